@@ -1,0 +1,117 @@
+//! Typed TOML configs: a file (or a plant's built-in default file) with `--set key=value`
+//! overrides on top, deserialized into documented structs that reject unknown keys.
+//!
+//! A run config has three sections: `[plant]` (the plant's parameters), `[controller]` (the
+//! reference controller's), and `[eval]` (the evaluation protocol's). Missing keys take their
+//! defaults; every run can print the effective config, with every default filled in.
+
+use std::path::Path;
+
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+
+use crate::error::{Error, Result};
+
+/// The sections a run config may have.
+pub const SECTIONS: &[&str] = &["plant", "controller", "eval"];
+
+/// Deserializes a typed config from a table, with an error that names the bad key.
+pub fn from_table<T: DeserializeOwned>(table: &toml::Table) -> Result<T> {
+    T::deserialize(toml::Value::Table(table.clone())).map_err(|e| Error::Config(e.to_string().trim().to_string()))
+}
+
+/// A typed config as a table, every field present (the effective config).
+pub fn to_table<T: Serialize>(config: &T) -> Result<toml::Table> {
+    toml::Table::try_from(config).map_err(|e| Error::Config(e.to_string()))
+}
+
+/// Reads a run config: `path` if given, else the plant's built-in default file.
+pub fn load(plant: &str, path: Option<&Path>) -> Result<toml::Table> {
+    let text = match path {
+        Some(path) => std::fs::read_to_string(path)
+            .map_err(|e| Error::Config(format!("cannot read {}: {e}", path.display())))?,
+        None => crate::plant::default_config_text(plant)?.to_string(),
+    };
+    let where_ = path.map_or_else(|| format!("built-in {plant} config"), |p| p.display().to_string());
+    let table: toml::Table = text.parse().map_err(|e: toml::de::Error| Error::Config(format!("{where_}: {e}")))?;
+    if let Some(bad) = table.keys().find(|k| !SECTIONS.contains(&k.as_str())) {
+        return Err(Error::Config(format!("{where_}: unknown section [{bad}]; sections are {SECTIONS:?}")));
+    }
+    Ok(table)
+}
+
+/// Applies `key=value` overrides, `key` a dotted path such as `plant.dt` and `value` a TOML
+/// value (`0.02`, `[1, 2]`, `"reject"`); a bare word that is not TOML is taken as a string.
+pub fn apply_overrides(table: &mut toml::Table, overrides: &[String]) -> Result<()> {
+    for item in overrides {
+        let (key, raw) = item
+            .split_once('=')
+            .ok_or_else(|| Error::Config(format!("--set '{item}': expected key=value")))?;
+        let path: Vec<&str> = key.trim().split('.').collect();
+        if path.len() < 2 || path.iter().any(|p| p.is_empty()) || !SECTIONS.contains(&path[0]) {
+            return Err(Error::Config(format!(
+                "--set '{item}': the key must be section.name with a section in {SECTIONS:?}"
+            )));
+        }
+        let value = parse_value(raw.trim());
+        let mut node = &mut *table;
+        for part in &path[..path.len() - 1] {
+            let entry = node.entry(part.to_string()).or_insert_with(|| toml::Value::Table(Default::default()));
+            node = entry
+                .as_table_mut()
+                .ok_or_else(|| Error::Config(format!("--set '{item}': '{part}' is not a table")))?;
+        }
+        node.insert(path[path.len() - 1].to_string(), value);
+    }
+    Ok(())
+}
+
+fn parse_value(raw: &str) -> toml::Value {
+    format!("v = {raw}")
+        .parse::<toml::Table>()
+        .ok()
+        .and_then(|mut t| t.remove("v"))
+        .unwrap_or_else(|| toml::Value::String(raw.to_string()))
+}
+
+/// The section `name` of a run config, empty if absent.
+pub fn section(table: &toml::Table, name: &str) -> Result<toml::Table> {
+    match table.get(name) {
+        None => Ok(toml::Table::new()),
+        Some(toml::Value::Table(t)) => Ok(t.clone()),
+        Some(_) => Err(Error::Config(format!("[{name}] must be a table"))),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plant::hyperchaos::Hyperchaos8dConfig;
+
+    #[test]
+    fn the_documented_file_is_the_default() {
+        // configs/hyperchaos8d.toml documents every field; it must say what the code does.
+        let table = load("hyperchaos8d", None).unwrap();
+        let from_file: Hyperchaos8dConfig = from_table(&section(&table, "plant").unwrap()).unwrap();
+        assert_eq!(from_file, Hyperchaos8dConfig::default());
+        let written = to_table(&Hyperchaos8dConfig::default()).unwrap();
+        let file_keys: Vec<_> = section(&table, "plant").unwrap().keys().cloned().collect();
+        let all_keys: Vec<_> = written.keys().cloned().collect();
+        assert_eq!(file_keys, all_keys, "the file must list every plant parameter");
+    }
+
+    #[test]
+    fn overrides_are_typed_and_unknown_keys_named() {
+        let mut table = load("hyperchaos8d", None).unwrap();
+        apply_overrides(&mut table, &["plant.dt=0.02".into(), "plant.action_bounds=reject".into()]).unwrap();
+        let config: Hyperchaos8dConfig = from_table(&section(&table, "plant").unwrap()).unwrap();
+        assert_eq!(config.dt, 0.02);
+        assert_eq!(config.action_bounds, crate::plant::ActionBounds::Reject);
+
+        apply_overrides(&mut table, &["plant.dtt=0.02".into()]).unwrap();
+        let err = from_table::<Hyperchaos8dConfig>(&section(&table, "plant").unwrap()).unwrap_err();
+        assert!(err.to_string().contains("dtt"), "{err}");
+        assert!(apply_overrides(&mut table, &["nosection=1".into()]).is_err());
+        assert!(apply_overrides(&mut table, &["plant.dt".into()]).is_err());
+    }
+}

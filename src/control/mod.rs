@@ -1,0 +1,89 @@
+//! Controllers that act on a plant's observation: the model-based reference controllers, and
+//! the trivial baselines that anchor normalized returns (zero and uniform random actions).
+
+pub mod feedback_lqr;
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::plant::noise::{GaussianStream, StreamId};
+use crate::plant::{BoxSpace, Plant};
+
+/// A feedback law from observations to actions.
+pub trait Controller: Send {
+    /// Starts an episode; `seed` seeds any randomness of the controller itself.
+    fn reset(&mut self, seed: u64);
+    /// The action for `observation` at time `time`.
+    fn act(&mut self, observation: &[f64], time: f64) -> Result<Vec<f64>>;
+}
+
+/// The controllers `build_controller` knows, with one line on each.
+pub const CONTROLLERS: &[(&str, &str)] = &[
+    ("reference", "the plant's model-based reference controller (hyperchaos8d: feedback linearization + LQR)"),
+    ("zero", "u = 0 always"),
+    ("random", "actions uniform in the action space (the 0 of normalized returns)"),
+];
+
+/// Configs of the controllers, the `[controller]` section of a run config.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ControllerConfig {
+    /// The reference controller's parameters.
+    pub reference: feedback_lqr::ReferenceConfig,
+}
+
+/// Builds the controller `name` for `plant`.
+pub fn build_controller(name: &str, plant: &dyn Plant, config: &ControllerConfig) -> Result<Box<dyn Controller>> {
+    let space = plant.spec().action_space.clone();
+    match name {
+        "reference" => Ok(Box::new(feedback_lqr::FeedbackLinearizingLqr::new(plant.dynamics(), &space, &config.reference)?)),
+        "zero" => Ok(Box::new(Zero { dim: space.dim() })),
+        "random" => Ok(Box::new(UniformRandom { space, stream: GaussianStream::new(0, StreamId::Process) })),
+        other => Err(Error::UnknownController {
+            name: other.into(),
+            plant: plant.spec().id.clone(),
+            available: CONTROLLERS.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", "),
+        }),
+    }
+}
+
+/// u = 0.
+struct Zero {
+    dim: usize,
+}
+
+impl Controller for Zero {
+    fn reset(&mut self, _seed: u64) {}
+    fn act(&mut self, _observation: &[f64], _time: f64) -> Result<Vec<f64>> {
+        Ok(vec![0.0; self.dim])
+    }
+}
+
+/// Uniform random actions; each component from the normal CDF of a draw, so one seeded stream
+/// type serves every source of randomness.
+struct UniformRandom {
+    space: BoxSpace,
+    stream: GaussianStream,
+}
+
+impl Controller for UniformRandom {
+    fn reset(&mut self, seed: u64) {
+        // Not the plant's noise: a different seed derivation keeps the two independent.
+        self.stream = GaussianStream::new(seed ^ 0x5EED_0F_AC7104, StreamId::Actuator);
+    }
+    fn act(&mut self, _observation: &[f64], _time: f64) -> Result<Vec<f64>> {
+        Ok((0..self.space.dim())
+            .map(|i| {
+                let p = 0.5 * libm::erfc(-self.stream.standard_normal() / std::f64::consts::SQRT_2);
+                self.space.low[i] + p * (self.space.high[i] - self.space.low[i])
+            })
+            .collect())
+    }
+}
+
+/// Clips each component of `u` into the space.
+pub(crate) fn clip_to(space: &BoxSpace, u: &mut [f64]) {
+    for (i, v) in u.iter_mut().enumerate() {
+        *v = v.clamp(space.low[i], space.high[i]);
+    }
+}

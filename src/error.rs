@@ -1,0 +1,85 @@
+//! The library's one error type: every fallible operation of plants, models, controllers,
+//! configs and evaluation reports one of these, with the fields a caller needs to say what
+//! was wrong (the service maps each variant to an HTTP status).
+
+use thiserror::Error;
+
+/// Everything that can go wrong in the library, with structured fields.
+#[derive(Debug, Error, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum Error {
+    /// An action, state or other vector had the wrong length.
+    #[error("{what} has length {got}, expected {want}")]
+    Shape {
+        /// What the vector is ("action", "initial_state", ...).
+        what: &'static str,
+        /// The length received.
+        got: usize,
+        /// The length required.
+        want: usize,
+    },
+    /// A vector held NaN or an infinity.
+    #[error("{what}[{index}] is not finite ({value})")]
+    NonFinite {
+        /// What the vector is.
+        what: &'static str,
+        /// The first offending index.
+        index: usize,
+        /// The offending value, printed (NaN, inf, -inf).
+        value: String,
+    },
+    /// An action component lies outside the action space and the plant rejects such actions.
+    #[error("action[{index}] = {value} is outside [{low}, {high}] (action_bounds = \"reject\")")]
+    ActionOutOfBounds {
+        /// The first offending index.
+        index: usize,
+        /// The offending value.
+        value: f64,
+        /// Lower bound of that component.
+        low: f64,
+        /// Upper bound of that component.
+        high: f64,
+    },
+    /// `step` was called when the episode cannot go on.
+    #[error("the episode needs a reset: {reason}")]
+    NeedsReset {
+        /// Why: never reset, terminated, or truncated.
+        reason: &'static str,
+    },
+    /// A configuration value or file was invalid.
+    #[error("invalid config: {0}")]
+    Config(String),
+    /// An unknown plant id.
+    #[error("unknown plant '{0}' (see `mtlhrl plants`)")]
+    UnknownPlant(String),
+    /// An unknown controller name, or one that does not apply to the plant.
+    #[error("unknown controller '{name}' for plant '{plant}'; available: {available}")]
+    UnknownController {
+        /// The name asked for.
+        name: String,
+        /// The plant it was asked for.
+        plant: String,
+        /// The names that would have worked.
+        available: String,
+    },
+    /// A numerical routine failed (singular matrix, no stabilizing solution, ...).
+    #[error("numerical failure: {0}")]
+    Numerical(String),
+    /// Writing an output (plot, report) failed.
+    #[error("output error: {0}")]
+    Output(String),
+}
+
+/// Shorthand for results with the library's error.
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+/// Checks that `values` has length `want` and holds only finite numbers.
+pub fn check_vector(what: &'static str, values: &[f64], want: usize) -> Result<()> {
+    if values.len() != want {
+        return Err(Error::Shape { what, got: values.len(), want });
+    }
+    match values.iter().position(|v| !v.is_finite()) {
+        Some(index) => Err(Error::NonFinite { what, index, value: values[index].to_string() }),
+        None => Ok(()),
+    }
+}

@@ -1,0 +1,172 @@
+//! Figures like the paper's (plotters, PNG and SVG): each state against its reference, the
+//! Euclidean error norm over seeds, and the control signals. Text uses the DejaVu Sans font
+//! compiled into the binary, so a bare machine without system fonts still draws labels.
+
+use std::path::Path;
+use std::sync::Once;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::error::{Error, Result};
+use crate::eval::metrics::Trajectory;
+
+/// One line of a panel.
+struct Line {
+    points: Vec<(f64, f64)>,
+    color: RGBAColor,
+    width: u32,
+    dashed: bool,
+    label: Option<String>,
+}
+
+/// One subplot.
+struct Panel {
+    title: String,
+    y_label: String,
+    lines: Vec<Line>,
+}
+
+static FONT: Once = Once::new();
+
+fn register_font() {
+    FONT.call_once(|| {
+        // The bytes are a valid TrueType file shipped by the dejavu crate.
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular());
+    });
+}
+
+fn output_error<E: std::fmt::Debug>(e: E) -> Error {
+    Error::Output(format!("{e:?}"))
+}
+
+fn draw_panels<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, title: &str, panels: &[Panel], columns: usize) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(output_error)?;
+    let root = root.titled(title, ("sans-serif", 26)).map_err(output_error)?;
+    let rows = panels.len().div_ceil(columns);
+    let areas = root.split_evenly((rows, columns));
+    for (panel, area) in panels.iter().zip(areas) {
+        let points = panel.lines.iter().flat_map(|l| l.points.iter());
+        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+        for (x, y) in points {
+            (x0, x1, y0, y1) = (x0.min(*x), x1.max(*x), y0.min(*y), y1.max(*y));
+        }
+        if x0 > x1 {
+            continue;
+        }
+        let pad = ((y1 - y0) * 0.05).max(1e-6);
+        let mut chart = ChartBuilder::on(&area)
+            .caption(&panel.title, ("sans-serif", 18))
+            .margin(8)
+            .x_label_area_size(32)
+            .y_label_area_size(56)
+            .build_cartesian_2d(x0..x1.max(x0 + 1e-9), (y0 - pad)..(y1 + pad))
+            .map_err(output_error)?;
+        chart
+            .configure_mesh()
+            .x_desc("t [s]")
+            .y_desc(&panel.y_label)
+            .label_style(("sans-serif", 13))
+            .light_line_style(WHITE.mix(0.0))
+            .draw()
+            .map_err(output_error)?;
+        let mut labelled = false;
+        for line in &panel.lines {
+            let style = ShapeStyle { color: line.color, filled: false, stroke_width: line.width };
+            let drawn = if line.dashed {
+                chart.draw_series(DashedLineSeries::new(line.points.iter().copied(), 6, 4, style))
+            } else {
+                chart.draw_series(LineSeries::new(line.points.iter().copied(), style))
+            }
+            .map_err(output_error)?;
+            if let Some(label) = &line.label {
+                labelled = true;
+                drawn.label(label).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
+            }
+        }
+        if labelled {
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK)
+                .label_font(("sans-serif", 13))
+                .draw()
+                .map_err(output_error)?;
+        }
+    }
+    root.present().map_err(output_error)
+}
+
+/// Draws `panels` into `dir/name.png` and `dir/name.svg`.
+fn render(dir: &Path, name: &str, title: &str, panels: &[Panel], columns: usize) -> Result<()> {
+    register_font();
+    let rows = panels.len().div_ceil(columns) as u32;
+    let size = (560 * columns as u32, 60 + 260 * rows);
+    let png = dir.join(format!("{name}.png"));
+    let svg = dir.join(format!("{name}.svg"));
+    draw_panels(BitMapBackend::new(&png, size).into_drawing_area(), title, panels, columns)?;
+    draw_panels(SVGBackend::new(&svg, size).into_drawing_area(), title, panels, columns)
+}
+
+fn series(times: &[f64], values: impl Iterator<Item = f64>) -> Vec<(f64, f64)> {
+    times.iter().copied().zip(values).collect()
+}
+
+fn solid(points: Vec<(f64, f64)>, color: RGBAColor, width: u32, label: Option<String>) -> Line {
+    Line { points, color, width, dashed: false, label }
+}
+
+/// Writes `states`, `error_norm` and `controls` figures (PNG and SVG) into `dir` for the
+/// trajectories of one controller: the first trajectory in the state and control panels, all of
+/// them in the error-norm panel. Returns the paths written.
+pub fn plot_evaluation(dir: &Path, plant: &str, controller: &str, trajectories: &[Trajectory]) -> Result<Vec<String>> {
+    let first = trajectories.first().ok_or_else(|| Error::Output("nothing to plot".into()))?;
+    std::fs::create_dir_all(dir).map_err(|e| Error::Output(format!("cannot create {}: {e}", dir.display())))?;
+    let blue = BLUE.to_rgba();
+    let red = RED.to_rgba();
+    let state_dim = first.states.first().map_or(0, Vec::len);
+    let states: Vec<Panel> = (0..state_dim)
+        .map(|i| Panel {
+            title: format!("x{} (seed {})", i + 1, 0),
+            y_label: format!("x{}", i + 1),
+            lines: vec![
+                solid(series(&first.times, first.states.iter().map(|x| x[i])), blue, 2, Some(controller.into())),
+                Line {
+                    points: series(&first.times, first.references.iter().map(|r| r[i])),
+                    color: red,
+                    width: 2,
+                    dashed: true,
+                    label: Some("reference".into()),
+                },
+            ],
+        })
+        .collect();
+    render(dir, "states", &format!("{plant}: states under {controller}"), &states, 2)?;
+
+    let norm = |e: &Vec<f64>| e.iter().map(|v| v * v).sum::<f64>().sqrt();
+    let mut lines: Vec<Line> = trajectories
+        .iter()
+        .skip(1)
+        .map(|t| solid(series(&t.times, t.errors.iter().map(norm)), BLACK.mix(0.2), 1, None))
+        .collect();
+    lines.push(solid(series(&first.times, first.errors.iter().map(norm)), blue, 2, Some(format!("{controller}, seed 0"))));
+    let title = format!("Euclidean error norm |e(t)|_2 over {} seeds", trajectories.len());
+    render(dir, "error_norm", &title, &[Panel { title: String::new(), y_label: "|e|_2".into(), lines }], 1)?;
+
+    let action_dim = first.actions.first().map_or(0, Vec::len);
+    let controls: Vec<Panel> = (0..action_dim)
+        .map(|i| Panel {
+            title: format!("u{} (seed 0)", i + 1),
+            y_label: format!("u{}", i + 1),
+            lines: vec![solid(series(&first.times, first.actions.iter().map(|u| u[i])), blue, 2, None)],
+        })
+        .collect();
+    render(dir, "controls", &format!("{plant}: control signals of {controller}"), &controls, 2)?;
+    Ok(["states", "error_norm", "controls"]
+        .iter()
+        .flat_map(|n| ["png", "svg"].map(|ext| dir.join(format!("{n}.{ext}")).display().to_string()))
+        .collect())
+}

@@ -1,0 +1,191 @@
+//! Rollouts and the K-seed protocol.
+
+use serde::{Deserialize, Serialize};
+
+use crate::control::Controller;
+use crate::error::{Error, Result};
+use crate::eval::metrics::{MetricSettings, Metrics, Trajectory};
+use crate::plant::{Plant, ResetOptions};
+
+/// The `[eval]` section of a run config.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct EvalConfig {
+    /// Number of seeds; seeds 0..seeds-1 are used.
+    pub seeds: usize,
+    /// |e|_2 threshold of the settling time.
+    pub settling_threshold: f64,
+    /// Final fraction of the episode over which the steady error is averaged.
+    pub steady_window: f64,
+}
+
+impl Default for EvalConfig {
+    fn default() -> Self {
+        Self { seeds: 20, settling_threshold: 0.5, steady_window: 0.1 }
+    }
+}
+
+impl EvalConfig {
+    /// Checks the fields.
+    pub fn validate(&self) -> Result<()> {
+        if self.seeds == 0 {
+            return Err(Error::Config("eval.seeds must be at least 1".into()));
+        }
+        if !(self.settling_threshold.is_finite() && self.settling_threshold > 0.0) {
+            return Err(Error::Config("eval.settling_threshold must be > 0".into()));
+        }
+        if !(self.steady_window > 0.0 && self.steady_window <= 1.0) {
+            return Err(Error::Config("eval.steady_window must be in (0, 1]".into()));
+        }
+        Ok(())
+    }
+
+    /// The settings of the indices.
+    pub fn metric_settings(&self) -> MetricSettings {
+        MetricSettings { settling_threshold: self.settling_threshold, steady_window: self.steady_window }
+    }
+}
+
+/// Runs one episode of `controller` on `plant` from the reset with `seed`, to termination or
+/// truncation, recording everything the indices and the figures need.
+pub fn rollout(plant: &mut dyn Plant, controller: &mut dyn Controller, seed: u64, options: &ResetOptions) -> Result<Trajectory> {
+    let reset = plant.reset(Some(seed), options)?;
+    controller.reset(seed);
+    let steps = plant.spec().max_steps;
+    let mut trajectory = Trajectory { dt: plant.spec().dt, ..Default::default() };
+    let record = |t: &mut Trajectory, info: &crate::plant::StepInfo| {
+        t.times.push(info.time);
+        t.states.push(info.state.clone());
+        t.references.push(info.reference.clone());
+        t.errors.push(info.error.clone());
+    };
+    trajectory.times.reserve(steps + 1);
+    trajectory.errors.reserve(steps + 1);
+    record(&mut trajectory, &reset.info);
+    let (mut observation, mut time) = (reset.observation, reset.info.time);
+    loop {
+        let action = controller.act(&observation, time)?;
+        let step = plant.step(&action)?;
+        record(&mut trajectory, &step.info);
+        trajectory.actions.push(step.info.applied_action.clone().unwrap_or(action));
+        trajectory.rewards.push(step.reward);
+        if step.terminated || step.truncated {
+            trajectory.diverged = step.info.diverged;
+            return Ok(trajectory);
+        }
+        observation = step.observation;
+        time = step.info.time;
+    }
+}
+
+/// The indices of one seed.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SeedResult {
+    /// The seed.
+    pub seed: u64,
+    /// Its indices.
+    #[serde(flatten)]
+    pub metrics: Metrics,
+}
+
+/// Mean or spread of the indices across seeds.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Summary {
+    /// IAE.
+    pub iae: f64,
+    /// ISE.
+    pub ise: f64,
+    /// Control energy.
+    pub energy: f64,
+    /// Peak |u|.
+    pub peak_u: f64,
+    /// Settling time; `None` when some seed never settled.
+    pub settling_time: Option<f64>,
+    /// Steady error.
+    pub steady_error: f64,
+    /// Episode return.
+    #[serde(rename = "return")]
+    pub episode_return: f64,
+}
+
+/// The outcome of the protocol.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EvalReport {
+    /// Plant id.
+    pub plant: String,
+    /// Controller name.
+    pub controller: String,
+    /// The seeds used.
+    pub seeds: Vec<u64>,
+    /// Indices per seed.
+    pub per_seed: Vec<SeedResult>,
+    /// Mean over seeds.
+    pub mean: Summary,
+    /// Sample standard deviation over seeds (0 for one seed).
+    pub std: Summary,
+    /// Seeds whose episode diverged.
+    pub diverged: usize,
+    /// Seeds that never settled.
+    pub unsettled: usize,
+}
+
+fn mean_std(values: &[f64]) -> (f64, f64) {
+    let n = values.len() as f64;
+    let mean = values.iter().sum::<f64>() / n;
+    let var = if values.len() > 1 { values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0) } else { 0.0 };
+    (mean, var.sqrt())
+}
+
+impl EvalReport {
+    /// Summarizes per-seed results.
+    pub fn new(plant: &str, controller: &str, per_seed: Vec<SeedResult>) -> Self {
+        let column = |f: fn(&Metrics) -> f64| mean_std(&per_seed.iter().map(|r| f(&r.metrics)).collect::<Vec<_>>());
+        let settling: Option<Vec<f64>> = per_seed.iter().map(|r| r.metrics.settling_time).collect();
+        let settling = settling.map(|s| mean_std(&s));
+        let (iae, ise, energy) = (column(|m| m.iae), column(|m| m.ise), column(|m| m.energy));
+        let (peak, steady, ret) = (column(|m| m.peak_u), column(|m| m.steady_error), column(|m| m.episode_return));
+        let pick = |first: bool| {
+            let p = |(m, s): (f64, f64)| if first { m } else { s };
+            Summary {
+                iae: p(iae),
+                ise: p(ise),
+                energy: p(energy),
+                peak_u: p(peak),
+                settling_time: settling.map(p),
+                steady_error: p(steady),
+                episode_return: p(ret),
+            }
+        };
+        Self {
+            plant: plant.into(),
+            controller: controller.into(),
+            seeds: per_seed.iter().map(|r| r.seed).collect(),
+            diverged: per_seed.iter().filter(|r| r.metrics.diverged).count(),
+            unsettled: per_seed.iter().filter(|r| r.metrics.settling_time.is_none()).count(),
+            mean: pick(true),
+            std: pick(false),
+            per_seed,
+        }
+    }
+}
+
+/// Runs the protocol: one rollout per seed, the indices of each, and their summary. Returns the
+/// report and the trajectories (for figures).
+pub fn evaluate(
+    plant: &mut dyn Plant,
+    controller: &mut dyn Controller,
+    controller_name: &str,
+    config: &EvalConfig,
+) -> Result<(EvalReport, Vec<Trajectory>)> {
+    config.validate()?;
+    let settings = config.metric_settings();
+    let mut per_seed = Vec::with_capacity(config.seeds);
+    let mut trajectories = Vec::with_capacity(config.seeds);
+    for seed in 0..config.seeds as u64 {
+        let trajectory = rollout(plant, controller, seed, &ResetOptions::default())?;
+        per_seed.push(SeedResult { seed, metrics: Metrics::of(&trajectory, &settings) });
+        trajectories.push(trajectory);
+    }
+    let id = plant.spec().id.clone();
+    Ok((EvalReport::new(&id, controller_name, per_seed), trajectories))
+}

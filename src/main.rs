@@ -1,0 +1,269 @@
+//! The `mtlhrl` command line: plants, evaluation, benchmarks.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use clap::{Parser, Subcommand, ValueEnum};
+
+use mtlhrl::bench;
+use mtlhrl::config;
+use mtlhrl::control::{self, ControllerConfig};
+use mtlhrl::eval::plot::plot_evaluation;
+use mtlhrl::eval::prediction::predict_hyperchaos_reference;
+use mtlhrl::eval::protocol::{EvalConfig, evaluate};
+use mtlhrl::eval::report::{self, EvalOutput};
+use mtlhrl::plant::{self, PLANTS, hyperchaos};
+
+/// Simulation, control and evaluation of the MTLHRL paper's stochastic plants.
+#[derive(Parser)]
+#[command(name = "mtlhrl", version, about, after_help = EXAMPLES)]
+struct Cli {
+    #[command(subcommand)]
+    command: Commands,
+}
+
+const EXAMPLES: &str = "Examples:
+  mtlhrl plants --format json
+  mtlhrl eval --plant hyperchaos8d --controller reference --seeds 20 --format json --predict
+  mtlhrl eval --plant hyperchaos8d --controller reference --set plant.process_noise_variance=0 --plot figures/
+  mtlhrl eval --plant hyperchaos8d --controller reference --print-config > my.toml
+  mtlhrl bench plant --plant hyperchaos8d --numpy";
+
+#[derive(Subcommand)]
+enum Commands {
+    /// List the plants and their specs.
+    Plants {
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Table)]
+        format: Format,
+    },
+    /// Evaluate a controller over K seeds: IAE, ISE, energy, peak |u|, settling time, steady error.
+    Eval(EvalArgs),
+    /// Benchmarks.
+    Bench {
+        #[command(subcommand)]
+        what: BenchCommand,
+    },
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Format {
+    Table,
+    Json,
+    Csv,
+}
+
+/// Where a run's config comes from.
+#[derive(clap::Args)]
+struct ConfigArgs {
+    /// Plant id (see `mtlhrl plants`).
+    #[arg(long)]
+    plant: String,
+    /// Config file (TOML with [plant], [controller], [eval]); default: the plant's built-in file.
+    #[arg(long)]
+    config: Option<PathBuf>,
+    /// Override a config key, e.g. `--set plant.dt=0.02` (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    overrides: Vec<String>,
+    /// Print the effective config (every default filled in) as TOML and exit.
+    #[arg(long)]
+    print_config: bool,
+}
+
+#[derive(clap::Args)]
+struct EvalArgs {
+    #[command(flatten)]
+    config: ConfigArgs,
+    /// Controller: reference, zero or random.
+    #[arg(long, default_value = "reference")]
+    controller: String,
+    /// Number of seeds (0..N-1); overrides eval.seeds.
+    #[arg(long)]
+    seeds: Option<usize>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+    /// Write figures (PNG and SVG) into this directory.
+    #[arg(long)]
+    plot: Option<PathBuf>,
+    /// Add the analytic Ornstein–Uhlenbeck prediction of IAE, ISE and the stationary spread
+    /// (reference controller on hyperchaos8d).
+    #[arg(long)]
+    predict: bool,
+}
+
+#[derive(Subcommand)]
+enum BenchCommand {
+    /// Control steps per second of a plant on one thread (holding the target's equilibrium action).
+    Plant {
+        #[command(flatten)]
+        config: ConfigArgs,
+        /// Control steps per repetition.
+        #[arg(long, default_value_t = 200_000)]
+        steps: u64,
+        /// Repetitions (best and median are reported).
+        #[arg(long, default_value_t = 5)]
+        repetitions: usize,
+        /// Also run the NumPy implementation in benches/ and report the ratio.
+        #[arg(long)]
+        numpy: bool,
+        /// Steps per repetition for the (much slower) NumPy run.
+        #[arg(long, default_value_t = 5_000)]
+        numpy_steps: u64,
+        /// Python interpreter with numpy installed.
+        #[arg(long, default_value = "python3")]
+        python: String,
+        /// Output format (table or json).
+        #[arg(long, value_enum, default_value_t = Format::Table)]
+        format: Format,
+    },
+}
+
+/// The effective run config and the typed sections.
+struct Run {
+    table: toml::Table,
+    plant_table: toml::Table,
+    controller: ControllerConfig,
+    eval: EvalConfig,
+}
+
+fn load_run(args: &ConfigArgs, seeds: Option<usize>) -> Result<Run> {
+    let mut table = config::load(&args.plant, args.config.as_deref())?;
+    config::apply_overrides(&mut table, &args.overrides)?;
+    let plant_table = plant::effective_config(&args.plant, &config::section(&table, "plant")?)?;
+    let controller: ControllerConfig = config::from_table(&config::section(&table, "controller")?)?;
+    let mut eval: EvalConfig = config::from_table(&config::section(&table, "eval")?)?;
+    if let Some(seeds) = seeds {
+        eval.seeds = seeds;
+    }
+    eval.validate()?;
+    let mut effective = toml::Table::new();
+    effective.insert("plant".into(), plant_table.clone().into());
+    effective.insert("controller".into(), config::to_table(&controller)?.into());
+    effective.insert("eval".into(), config::to_table(&eval)?.into());
+    Ok(Run { table: effective, plant_table, controller, eval })
+}
+
+fn print_config(run: &Run) -> Result<()> {
+    print!("{}", toml::to_string(&run.table).context("serializing the config")?);
+    Ok(())
+}
+
+fn plants(format: Format) -> Result<()> {
+    let specs = PLANTS
+        .iter()
+        .map(|(id, _)| plant::build_plant(id, &toml::Table::new()).map(|p| p.spec().clone()))
+        .collect::<mtlhrl::Result<Vec<_>>>()?;
+    match format {
+        Format::Json => println!("{}", serde_json::to_string_pretty(&specs)?),
+        Format::Table | Format::Csv => {
+            println!("{:<14} {:>5} {:>6} {:>7} {:>8} {:>8}  description", "plant", "obs", "action", "dt", "substeps", "horizon");
+            for s in &specs {
+                println!(
+                    "{:<14} {:>5} {:>6} {:>7} {:>8} {:>8}  {}",
+                    s.id,
+                    s.observation_space.dim(),
+                    s.action_space.dim(),
+                    s.dt,
+                    s.substeps,
+                    s.horizon,
+                    s.description
+                );
+            }
+            println!("\ncontrollers for `mtlhrl eval --controller`:");
+            for (name, what) in control::CONTROLLERS {
+                println!("  {name:<10} {what}");
+            }
+        }
+    }
+    Ok(())
+}
+
+fn eval(args: EvalArgs) -> Result<()> {
+    let run = load_run(&args.config, args.seeds)?;
+    if args.config.print_config {
+        return print_config(&run);
+    }
+    let mut plant = plant::build_plant(&args.config.plant, &run.plant_table)?;
+    let mut controller = control::build_controller(&args.controller, plant.as_ref(), &run.controller)?;
+    let (report, trajectories) = evaluate(plant.as_mut(), controller.as_mut(), &args.controller, &run.eval)?;
+    let prediction = if args.predict {
+        if args.config.plant != hyperchaos::ID || args.controller != "reference" {
+            bail!("--predict applies to --plant hyperchaos8d --controller reference");
+        }
+        Some(predict_hyperchaos_reference(&config::from_table(&run.plant_table)?, &run.controller.reference)?)
+    } else {
+        None
+    };
+    match args.format {
+        Format::Table => print!("{}", report::table(&report, prediction.as_ref())),
+        Format::Csv => print!("{}", report::csv(&report)),
+        Format::Json => {
+            let output = EvalOutput { report: &report, prediction: prediction.as_ref(), config: &run.table };
+            println!("{}", serde_json::to_string_pretty(&output)?);
+        }
+    }
+    if let Some(dir) = &args.plot {
+        for path in plot_evaluation(dir, &report.plant, &report.controller, &trajectories)? {
+            eprintln!("wrote {path}");
+        }
+    }
+    Ok(())
+}
+
+#[allow(clippy::too_many_arguments)]
+fn bench_plant(args: &ConfigArgs, steps: u64, repetitions: usize, numpy: bool, numpy_steps: u64, python: &str, format: Format) -> Result<()> {
+    let run = load_run(args, None)?;
+    if args.print_config {
+        return print_config(&run);
+    }
+    let mut plant = plant::build_plant(&args.plant, &run.plant_table)?;
+    let action = bench::holding_action(plant.as_ref())?;
+    let rust = bench::plant_throughput(plant.as_mut(), &action, steps, repetitions)?;
+    let reference = if numpy {
+        let script = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("benches").join(format!("{}_numpy.py", args.plant));
+        if !script.exists() {
+            bail!("no NumPy implementation for {} at {}", args.plant, script.display());
+        }
+        Some(bench::numpy_throughput(python, &script, numpy_steps, repetitions)?)
+    } else {
+        None
+    };
+    let ratio = reference.as_ref().map(|r| rust.steps_per_second / r.steps_per_second);
+    match format {
+        Format::Json => {
+            let out = serde_json::json!({"plant": args.plant, "rust": rust, "numpy": reference, "ratio": ratio});
+            println!("{}", serde_json::to_string_pretty(&out)?);
+        }
+        Format::Table | Format::Csv => {
+            println!(
+                "{}: rust {:.0} control steps/s (best of {repetitions}; median {:.0}), {:.3} us/step",
+                args.plant,
+                rust.steps_per_second,
+                rust.median_steps_per_second,
+                1e6 / rust.steps_per_second
+            );
+            if let (Some(r), Some(ratio)) = (&reference, ratio) {
+                println!(
+                    "{}: numpy {:.0} control steps/s (best; median {:.0}) -> rust/numpy = {ratio:.1}x",
+                    args.plant, r.steps_per_second, r.median_steps_per_second
+                );
+            }
+        }
+    }
+    Ok(())
+}
+
+fn main() -> Result<()> {
+    tracing_subscriber::fmt()
+        .with_env_filter(tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| "warn".into()))
+        .with_writer(std::io::stderr)
+        .init();
+    match Cli::parse().command {
+        Commands::Plants { format } => plants(format),
+        Commands::Eval(args) => eval(args),
+        Commands::Bench { what: BenchCommand::Plant { config, steps, repetitions, numpy, numpy_steps, python, format } } => {
+            bench_plant(&config, steps, repetitions, numpy, numpy_steps, python.as_str(), format)
+        }
+    }
+}

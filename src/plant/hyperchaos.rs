@@ -1,0 +1,453 @@
+//! `hyperchaos8d`: the paper's 8-D hyperchaotic system (§"8D Hyperchaotic System"), fully
+//! actuated, as an SDE with additive noise, driven to a constant target.
+//!
+//! ```text
+//! x1' = g1 (x2 - x1) + x4 + u1          x5' = -x2 - g4 x4 + x6 + u5
+//! x2' = g2 x1 - x1 x3 + x4 + u2         x6' = -g5 (x1 + x5) + g4 x7 + u6
+//! x3' = x1 x2 - x3 - x4 + x7 + u3       x7' = -g6 (x1 + x6 - x8) + u7
+//! x4' = -g3 (x1 + x2) + x5 + u4         x8' = -g7 x7 + u8
+//! ```
+//! with `g = [10, 76, 3, 0.2, 0.1, 0.1, 0.2]`, `dx = (f(x) + u) dt + sigma dW`,
+//! `sigma = sqrt(0.1)·I` (the paper's N(0, 0.1) read as variance per unit time). The control is
+//! held for `dt = 0.01 s` and integrated by Euler–Maruyama in `substeps` = 10 substeps.
+//! The observation is the error `e = x_d - x` (the target is constant, so nothing else is needed).
+
+use std::sync::Arc;
+
+use nalgebra::{DMatrix, DVector};
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result, check_vector};
+use crate::model::Dynamics;
+use crate::plant::noise::{GaussianStream, StreamId, entropy_seed};
+use crate::plant::sde::{euler_maruyama_step, within_bound};
+use crate::plant::{
+    ActionBounds, BoxSpace, NoiseSource, Plant, PlantSpec, Reset, ResetOptions, Step, StepInfo,
+    apply_action_bounds,
+};
+
+/// Plant id.
+pub const ID: &str = "hyperchaos8d";
+/// One line on the plant.
+pub const DESCRIPTION: &str =
+    "8-D hyperchaotic SDE (paper §8D), additive Wiener noise, fully actuated, constant target";
+/// State (and action) dimension.
+pub const N: usize = 8;
+
+/// Every parameter of the plant; `configs/hyperchaos8d.toml` documents each one.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Hyperchaos8dConfig {
+    /// The paper's gamma_1..gamma_7.
+    pub gamma: [f64; 7],
+    /// Variance per unit time of each component of the Wiener noise (sigma = sqrt of it).
+    pub process_noise_variance: f64,
+    /// x(0).
+    pub initial_state: [f64; N],
+    /// The constant target x_d.
+    pub target: [f64; N],
+    /// Control period in seconds.
+    pub dt: f64,
+    /// Euler–Maruyama substeps per control period.
+    pub substeps: usize,
+    /// Episode length in seconds.
+    pub horizon: f64,
+    /// Bound on each action component, |u_i| <= action_limit.
+    pub action_limit: f64,
+    /// `clip` or `reject` actions outside the bound.
+    pub action_bounds: ActionBounds,
+    /// The episode terminates as diverged when some |x_i| would exceed this.
+    pub divergence_bound: f64,
+    /// Weight rho of the action term in the reward -(|e|^2 + rho |u/u_max|^2) dt.
+    pub action_cost: f64,
+}
+
+impl Default for Hyperchaos8dConfig {
+    fn default() -> Self {
+        Self {
+            gamma: [10.0, 76.0, 3.0, 0.2, 0.1, 0.1, 0.2],
+            process_noise_variance: 0.1,
+            initial_state: [-1.1, -1.4, 1.7, 0.8, 1.45, -1.6, -1.8, 1.34],
+            target: [1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0],
+            dt: 0.01,
+            substeps: 10,
+            horizon: 10.0,
+            action_limit: 100.0,
+            action_bounds: ActionBounds::Clip,
+            divergence_bound: 1e4,
+            action_cost: 0.01,
+        }
+    }
+}
+
+impl Hyperchaos8dConfig {
+    /// Checks every field, naming the first bad one.
+    pub fn validate(&self) -> Result<()> {
+        let bad = |field: &str, why: &str| Err(Error::Config(format!("{field}: {why}")));
+        let all_finite = self.gamma.iter().chain(&self.initial_state).chain(&self.target).all(|v| v.is_finite());
+        if !all_finite {
+            return bad("gamma/initial_state/target", "must be finite");
+        }
+        if !(self.dt.is_finite() && self.dt > 0.0) {
+            return bad("dt", "must be a positive number of seconds");
+        }
+        if self.substeps == 0 {
+            return bad("substeps", "must be at least 1");
+        }
+        if !(self.horizon.is_finite() && self.horizon >= self.dt) {
+            return bad("horizon", "must be at least one control period");
+        }
+        if !(self.process_noise_variance.is_finite() && self.process_noise_variance >= 0.0) {
+            return bad("process_noise_variance", "must be >= 0");
+        }
+        if !(self.action_limit.is_finite() && self.action_limit > 0.0) {
+            return bad("action_limit", "must be > 0");
+        }
+        // Up to 1e150 so that squared errors, and so rewards, stay finite.
+        if !(self.divergence_bound > 0.0 && self.divergence_bound <= 1e150) {
+            return bad("divergence_bound", "must be in (0, 1e150]");
+        }
+        if !within_bound(&self.initial_state, self.divergence_bound) {
+            return bad("initial_state", "lies beyond divergence_bound");
+        }
+        if !(self.action_cost.is_finite() && self.action_cost >= 0.0) {
+            return bad("action_cost", "must be >= 0");
+        }
+        Ok(())
+    }
+
+    /// Control steps per episode.
+    pub fn max_steps(&self) -> usize {
+        (self.horizon / self.dt).round() as usize
+    }
+}
+
+/// The analytic model: the physical drift f(x) and, through [`Dynamics`], the error SDE
+/// `de = -(f(x_d - e) + u) dt - sigma dW`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Hyperchaos8dModel {
+    gamma: [f64; 7],
+    target: [f64; N],
+    sigma: f64,
+}
+
+impl Hyperchaos8dModel {
+    /// The model of a plant with this config.
+    pub fn new(config: &Hyperchaos8dConfig) -> Self {
+        Self { gamma: config.gamma, target: config.target, sigma: config.process_noise_variance.sqrt() }
+    }
+
+    /// The uncontrolled drift f(x) of the paper's equations (the control enters additively).
+    #[inline]
+    pub fn physical_drift(&self, x: &[f64; N]) -> [f64; N] {
+        let g = &self.gamma;
+        let [x1, x2, x3, x4, x5, x6, x7, x8] = *x;
+        [
+            g[0] * (x2 - x1) + x4,
+            g[1] * x1 - x1 * x3 + x4,
+            x1 * x2 - x3 - x4 + x7,
+            -g[2] * (x1 + x2) + x5,
+            -x2 - g[3] * x4 + x6,
+            -g[4] * (x1 + x5) + g[3] * x7,
+            -g[5] * (x1 + x6 - x8),
+            -g[6] * x7,
+        ]
+    }
+
+    /// The Jacobian df/dx at x.
+    pub fn physical_jacobian(&self, x: &[f64; N]) -> DMatrix<f64> {
+        let g = &self.gamma;
+        let [x1, x2, x3, ..] = *x;
+        #[rustfmt::skip]
+        let rows = [
+            -g[0],     g[0], 0.0, 1.0,   0.0,   0.0,  0.0,  0.0,
+            g[1] - x3, 0.0,  -x1, 1.0,   0.0,   0.0,  0.0,  0.0,
+            x2,        x1,   -1.0, -1.0, 0.0,   0.0,  1.0,  0.0,
+            -g[2],     -g[2], 0.0, 0.0,  1.0,   0.0,  0.0,  0.0,
+            0.0,       -1.0, 0.0, -g[3], 0.0,   1.0,  0.0,  0.0,
+            -g[4],     0.0,  0.0, 0.0,   -g[4], 0.0,  g[3], 0.0,
+            -g[5],     0.0,  0.0, 0.0,   0.0,   -g[5], 0.0, g[5],
+            0.0,       0.0,  0.0, 0.0,   0.0,   0.0,  -g[6], 0.0,
+        ];
+        DMatrix::from_row_slice(N, N, &rows)
+    }
+
+    /// The diffusion scale sigma (the noise is sigma·I).
+    pub fn sigma(&self) -> f64 {
+        self.sigma
+    }
+
+    /// The physical state of an error state, x = x_d - e.
+    fn state_of(&self, e: &[f64]) -> [f64; N] {
+        std::array::from_fn(|i| self.target[i] - e[i])
+    }
+}
+
+impl Dynamics for Hyperchaos8dModel {
+    fn state_dim(&self) -> usize {
+        N
+    }
+    fn action_dim(&self) -> usize {
+        N
+    }
+    fn noise_dim(&self) -> usize {
+        N
+    }
+
+    fn drift(&self, _t: f64, e: &[f64], u: &[f64]) -> Result<DVector<f64>> {
+        self.check_point(e, u)?;
+        let f = self.physical_drift(&self.state_of(e));
+        Ok(DVector::from_fn(N, |i, _| -(f[i] + u[i])))
+    }
+
+    fn diffusion(&self, _t: f64, e: &[f64], u: &[f64]) -> Result<DMatrix<f64>> {
+        self.check_point(e, u)?;
+        Ok(DMatrix::from_diagonal_element(N, N, -self.sigma))
+    }
+
+    fn jacobians(&self, _t: f64, e: &[f64], u: &[f64]) -> Result<(DMatrix<f64>, DMatrix<f64>)> {
+        self.check_point(e, u)?;
+        // de/dt = -f(x_d - e) - u: d/de = +J(x), d/du = -I.
+        Ok((self.physical_jacobian(&self.state_of(e)), -DMatrix::identity(N, N)))
+    }
+}
+
+/// Where an episode stands.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Phase {
+    NeverReset,
+    Running,
+    Terminated,
+    Truncated,
+}
+
+/// The `hyperchaos8d` plant.
+#[derive(Clone, Debug)]
+pub struct Hyperchaos8d {
+    config: Hyperchaos8dConfig,
+    spec: PlantSpec,
+    model: Arc<Hyperchaos8dModel>,
+    x: [f64; N],
+    step: usize,
+    phase: Phase,
+    noise: GaussianStream,
+    episode_seed: Option<u64>,
+    last_action: Option<[f64; N]>,
+    action_clipped: bool,
+    diverged: bool,
+}
+
+impl Hyperchaos8d {
+    /// A plant with this config (validated); call [`Plant::reset`] before stepping.
+    pub fn new(config: Hyperchaos8dConfig) -> Result<Self> {
+        config.validate()?;
+        let sigma = config.process_noise_variance.sqrt();
+        let spec = PlantSpec {
+            id: ID.into(),
+            description: DESCRIPTION.into(),
+            observation_space: BoxSpace::uniform(N, f64::NEG_INFINITY, f64::INFINITY),
+            action_space: BoxSpace::uniform(N, -config.action_limit, config.action_limit),
+            state_dim: N,
+            dt: config.dt,
+            substeps: config.substeps,
+            horizon: config.horizon,
+            max_steps: config.max_steps(),
+            action_bounds: config.action_bounds,
+            noise: vec![NoiseSource {
+                name: "process".into(),
+                description: "additive Wiener noise sigma·dW on every state; scale = sigma".into(),
+                scale: sigma,
+            }],
+        };
+        Ok(Self {
+            model: Arc::new(Hyperchaos8dModel::new(&config)),
+            x: config.initial_state,
+            step: 0,
+            phase: Phase::NeverReset,
+            noise: GaussianStream::new(0, StreamId::Process),
+            episode_seed: None,
+            last_action: None,
+            action_clipped: false,
+            diverged: false,
+            spec,
+            config,
+        })
+    }
+
+    /// The plant's config.
+    pub fn config(&self) -> &Hyperchaos8dConfig {
+        &self.config
+    }
+
+    fn error(&self) -> Vec<f64> {
+        (0..N).map(|i| self.config.target[i] - self.x[i]).collect()
+    }
+
+    fn current_info(&self) -> StepInfo {
+        StepInfo {
+            time: self.step as f64 * self.config.dt,
+            step: self.step,
+            state: self.x.to_vec(),
+            reference: self.config.target.to_vec(),
+            error: self.error(),
+            applied_action: self.last_action.map(|u| u.to_vec()),
+            action_clipped: self.action_clipped,
+            disturbance_active: false,
+            diverged: self.diverged,
+            episode_seed: self.episode_seed,
+        }
+    }
+
+    /// Integrates one control period with the action held; returns false if the state left the
+    /// divergence bound, in which case `x` is the last substep state within it.
+    fn integrate(&mut self, u: &[f64; N]) -> bool {
+        let h = self.config.dt / self.config.substeps as f64;
+        let noise_scale = (self.config.process_noise_variance * h).sqrt();
+        let model = &*self.model;
+        let drift = |x: &[f64; N]| {
+            let f = model.physical_drift(x);
+            std::array::from_fn(|i| f[i] + u[i])
+        };
+        for _ in 0..self.config.substeps {
+            let increment: [f64; N] = if noise_scale > 0.0 {
+                std::array::from_fn(|_| noise_scale * self.noise.standard_normal())
+            } else {
+                [0.0; N]
+            };
+            let before = self.x;
+            euler_maruyama_step(&mut self.x, h, drift, &increment);
+            if !within_bound(&self.x, self.config.divergence_bound) {
+                self.x = before;
+                return false;
+            }
+        }
+        true
+    }
+}
+
+impl Plant for Hyperchaos8d {
+    fn spec(&self) -> &PlantSpec {
+        &self.spec
+    }
+
+    fn reset(&mut self, seed: Option<u64>, options: &ResetOptions) -> Result<Reset> {
+        let x0 = match &options.initial_state {
+            Some(x0) => {
+                check_vector("initial_state", x0, N)?;
+                if !within_bound(x0, self.config.divergence_bound) {
+                    return Err(Error::Config("initial_state lies beyond divergence_bound".into()));
+                }
+                std::array::from_fn(|i| x0[i])
+            }
+            None => self.config.initial_state,
+        };
+        match (seed, self.phase) {
+            (Some(seed), _) => {
+                self.noise = GaussianStream::new(seed, StreamId::Process);
+                self.episode_seed = Some(seed);
+            }
+            (None, Phase::NeverReset) => {
+                let seed = entropy_seed();
+                self.noise = GaussianStream::new(seed, StreamId::Process);
+                self.episode_seed = Some(seed);
+            }
+            (None, _) => self.episode_seed = None,
+        }
+        self.x = x0;
+        self.step = 0;
+        self.phase = Phase::Running;
+        self.last_action = None;
+        self.action_clipped = false;
+        self.diverged = false;
+        Ok(Reset { observation: self.error(), info: self.current_info() })
+    }
+
+    fn step(&mut self, action: &[f64]) -> Result<Step> {
+        match self.phase {
+            Phase::Running => {}
+            Phase::NeverReset => return Err(Error::NeedsReset { reason: "the plant was never reset" }),
+            Phase::Terminated => return Err(Error::NeedsReset { reason: "the episode terminated (diverged)" }),
+            Phase::Truncated => return Err(Error::NeedsReset { reason: "the episode reached its horizon" }),
+        }
+        let (applied, clipped) = apply_action_bounds(&self.spec, action)?;
+        let u: [f64; N] = std::array::from_fn(|i| applied[i]);
+        let stayed = self.integrate(&u);
+        self.step += 1;
+        self.last_action = Some(u);
+        self.action_clipped = clipped;
+        self.diverged = !stayed;
+
+        let error = self.error();
+        let limit = self.config.action_limit;
+        let error_sq: f64 = error.iter().map(|e| e * e).sum();
+        let action_sq: f64 = u.iter().map(|u| (u / limit).powi(2)).sum();
+        let reward = -(error_sq + self.config.action_cost * action_sq) * self.config.dt;
+        let terminated = self.diverged;
+        let truncated = self.step >= self.spec.max_steps;
+        self.phase = if terminated {
+            Phase::Terminated
+        } else if truncated {
+            Phase::Truncated
+        } else {
+            Phase::Running
+        };
+        Ok(Step { observation: error, reward, terminated, truncated, info: self.current_info() })
+    }
+
+    fn info(&self) -> Result<StepInfo> {
+        match self.phase {
+            Phase::NeverReset => Err(Error::NeedsReset { reason: "the plant was never reset" }),
+            _ => Ok(self.current_info()),
+        }
+    }
+
+    fn dynamics(&self) -> Arc<dyn Dynamics> {
+        self.model.clone()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn holding_action_is_an_equilibrium_at_the_target() {
+        // u = -f(x_d) = [-1, -76, 1, 6, 1.2, 0.1, 0.1, 0] (DESIGN §3) keeps x_d fixed without noise.
+        let config = Hyperchaos8dConfig { process_noise_variance: 0.0, ..Default::default() };
+        let mut plant = Hyperchaos8d::new(config.clone()).unwrap();
+        let options = ResetOptions { initial_state: Some(config.target.to_vec()) };
+        plant.reset(Some(0), &options).unwrap();
+        let hold = [-1.0, -76.0, 1.0, 6.0, 1.2, 0.1, 0.1, 0.0];
+        for _ in 0..100 {
+            let step = plant.step(&hold).unwrap();
+            assert!(step.observation.iter().all(|e| e.abs() < 1e-12), "{:?}", step.observation);
+        }
+    }
+
+    #[test]
+    fn error_model_jacobian_matches_finite_differences() {
+        let model = Hyperchaos8dModel::new(&Hyperchaos8dConfig::default());
+        let e = [0.3, -0.2, 0.5, 0.1, -0.4, 0.2, 0.7, -0.1];
+        let u = [1.0; N];
+        let (a, b) = model.jacobians(0.0, &e, &u).unwrap();
+        let step = 1e-6;
+        for j in 0..N {
+            let mut plus = e;
+            let mut minus = e;
+            plus[j] += step;
+            minus[j] -= step;
+            let column = (model.drift(0.0, &plus, &u).unwrap() - model.drift(0.0, &minus, &u).unwrap()) / (2.0 * step);
+            assert!((column - a.column(j)).amax() < 1e-7, "column {j}");
+        }
+        assert_eq!(b, -DMatrix::identity(N, N));
+    }
+
+    #[test]
+    fn bad_configs_are_refused_with_the_field_named() {
+        let config = Hyperchaos8dConfig { substeps: 0, ..Default::default() };
+        let err = Hyperchaos8d::new(config).unwrap_err();
+        assert!(err.to_string().contains("substeps"), "{err}");
+        let config = Hyperchaos8dConfig { dt: f64::NAN, ..Default::default() };
+        assert!(Hyperchaos8d::new(config).unwrap_err().to_string().contains("dt"));
+    }
+}
