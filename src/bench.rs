@@ -38,7 +38,12 @@ pub fn holding_action(plant: &dyn Plant) -> Result<Vec<f64>> {
 
 /// Steps `plant` with `action` for `steps` control steps, `repetitions` times after a warm-up,
 /// resetting (continuing the noise streams) whenever an episode ends.
-pub fn plant_throughput(plant: &mut dyn Plant, action: &[f64], steps: u64, repetitions: usize) -> Result<Throughput> {
+pub fn plant_throughput(
+    plant: &mut dyn Plant,
+    action: &[f64],
+    steps: u64,
+    repetitions: usize,
+) -> Result<Throughput> {
     plant.reset(Some(0), &ResetOptions::default())?;
     let mut run = |n: u64| -> Result<f64> {
         let start = Instant::now();
@@ -51,16 +56,32 @@ pub fn plant_throughput(plant: &mut dyn Plant, action: &[f64], steps: u64, repet
         Ok(start.elapsed().as_secs_f64())
     };
     run(steps / 10 + 1)?;
-    let mut rates: Vec<f64> = (0..repetitions.max(1)).map(|_| run(steps).map(|s| steps as f64 / s)).collect::<Result<_>>()?;
+    let mut rates: Vec<f64> = (0..repetitions.max(1))
+        .map(|_| run(steps).map(|s| steps as f64 / s))
+        .collect::<Result<_>>()?;
     rates.sort_by(f64::total_cmp);
-    Ok(Throughput { steps, steps_per_second: rates[rates.len() - 1], median_steps_per_second: rates[rates.len() / 2] })
+    Ok(Throughput {
+        steps,
+        steps_per_second: rates[rates.len() - 1],
+        median_steps_per_second: rates[rates.len() / 2],
+    })
 }
 
 /// Runs the NumPy reference script (`benches/<plant>_numpy.py`) and reads its JSON result.
-pub fn numpy_throughput(python: &str, script: &Path, steps: u64, repetitions: usize) -> Result<Throughput> {
+pub fn numpy_throughput(
+    python: &str,
+    script: &Path,
+    steps: u64,
+    repetitions: usize,
+) -> Result<Throughput> {
     let output = Command::new(python)
         .arg(script)
-        .args(["--steps", &steps.to_string(), "--repetitions", &repetitions.to_string()])
+        .args([
+            "--steps",
+            &steps.to_string(),
+            "--repetitions",
+            &repetitions.to_string(),
+        ])
         .output()
         .map_err(|e| Error::Output(format!("cannot run {python} {}: {e}", script.display())))?;
     if !output.status.success() {
@@ -70,5 +91,6 @@ pub fn numpy_throughput(python: &str, script: &Path, steps: u64, repetitions: us
             String::from_utf8_lossy(&output.stderr).trim()
         )));
     }
-    serde_json::from_slice(&output.stdout).map_err(|e| Error::Output(format!("{}: bad JSON output: {e}", script.display())))
+    serde_json::from_slice(&output.stdout)
+        .map_err(|e| Error::Output(format!("{}: bad JSON output: {e}", script.display())))
 }

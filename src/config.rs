@@ -17,7 +17,8 @@ pub const SECTIONS: &[&str] = &["plant", "controller", "eval"];
 
 /// Deserializes a typed config from a table, with an error that names the bad key.
 pub fn from_table<T: DeserializeOwned>(table: &toml::Table) -> Result<T> {
-    T::deserialize(toml::Value::Table(table.clone())).map_err(|e| Error::Config(e.to_string().trim().to_string()))
+    T::deserialize(toml::Value::Table(table.clone()))
+        .map_err(|e| Error::Config(e.to_string().trim().to_string()))
 }
 
 /// A typed config as a table, every field present (the effective config).
@@ -32,10 +33,17 @@ pub fn load(plant: &str, path: Option<&Path>) -> Result<toml::Table> {
             .map_err(|e| Error::Config(format!("cannot read {}: {e}", path.display())))?,
         None => crate::plant::default_config_text(plant)?.to_string(),
     };
-    let where_ = path.map_or_else(|| format!("built-in {plant} config"), |p| p.display().to_string());
-    let table: toml::Table = text.parse().map_err(|e: toml::de::Error| Error::Config(format!("{where_}: {e}")))?;
+    let where_ = path.map_or_else(
+        || format!("built-in {plant} config"),
+        |p| p.display().to_string(),
+    );
+    let table: toml::Table = text
+        .parse()
+        .map_err(|e: toml::de::Error| Error::Config(format!("{where_}: {e}")))?;
     if let Some(bad) = table.keys().find(|k| !SECTIONS.contains(&k.as_str())) {
-        return Err(Error::Config(format!("{where_}: unknown section [{bad}]; sections are {SECTIONS:?}")));
+        return Err(Error::Config(format!(
+            "{where_}: unknown section [{bad}]; sections are {SECTIONS:?}"
+        )));
     }
     Ok(table)
 }
@@ -56,7 +64,9 @@ pub fn apply_overrides(table: &mut toml::Table, overrides: &[String]) -> Result<
         let value = parse_value(raw.trim());
         let mut node = &mut *table;
         for part in &path[..path.len() - 1] {
-            let entry = node.entry(part.to_string()).or_insert_with(|| toml::Value::Table(Default::default()));
+            let entry = node
+                .entry(part.to_string())
+                .or_insert_with(|| toml::Value::Table(Default::default()));
             node = entry
                 .as_table_mut()
                 .ok_or_else(|| Error::Config(format!("--set '{item}': '{part}' is not a table")))?;
@@ -97,13 +107,20 @@ mod tests {
         let written = to_table(&Hyperchaos8dConfig::default()).unwrap();
         let file_keys: Vec<_> = section(&table, "plant").unwrap().keys().cloned().collect();
         let all_keys: Vec<_> = written.keys().cloned().collect();
-        assert_eq!(file_keys, all_keys, "the file must list every plant parameter");
+        assert_eq!(
+            file_keys, all_keys,
+            "the file must list every plant parameter"
+        );
     }
 
     #[test]
     fn overrides_are_typed_and_unknown_keys_named() {
         let mut table = load("hyperchaos8d", None).unwrap();
-        apply_overrides(&mut table, &["plant.dt=0.02".into(), "plant.action_bounds=reject".into()]).unwrap();
+        apply_overrides(
+            &mut table,
+            &["plant.dt=0.02".into(), "plant.action_bounds=reject".into()],
+        )
+        .unwrap();
         let config: Hyperchaos8dConfig = from_table(&section(&table, "plant").unwrap()).unwrap();
         assert_eq!(config.dt, 0.02);
         assert_eq!(config.action_bounds, crate::plant::ActionBounds::Reject);

@@ -76,10 +76,18 @@ pub type Result<T, E = Error> = std::result::Result<T, E>;
 /// Checks that `values` has length `want` and holds only finite numbers.
 pub fn check_vector(what: &'static str, values: &[f64], want: usize) -> Result<()> {
     if values.len() != want {
-        return Err(Error::Shape { what, got: values.len(), want });
+        return Err(Error::Shape {
+            what,
+            got: values.len(),
+            want,
+        });
     }
     match values.iter().position(|v| !v.is_finite()) {
-        Some(index) => Err(Error::NonFinite { what, index, value: values[index].to_string() }),
+        Some(index) => Err(Error::NonFinite {
+            what,
+            index,
+            value: values[index].to_string(),
+        }),
         None => Ok(()),
     }
 }

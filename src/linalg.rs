@@ -13,10 +13,16 @@ pub const MAX_DIM: usize = 40;
 
 fn check_square(name: &str, m: &DMatrix<f64>, n: usize) -> Result<()> {
     if m.nrows() != n || m.ncols() != n {
-        return Err(Error::Numerical(format!("{name} is {}x{}, expected {n}x{n}", m.nrows(), m.ncols())));
+        return Err(Error::Numerical(format!(
+            "{name} is {}x{}, expected {n}x{n}",
+            m.nrows(),
+            m.ncols()
+        )));
     }
     if n > MAX_DIM {
-        return Err(Error::Numerical(format!("dimension {n} exceeds the dense solvers' limit {MAX_DIM}")));
+        return Err(Error::Numerical(format!(
+            "dimension {n} exceeds the dense solvers' limit {MAX_DIM}"
+        )));
     }
     Ok(())
 }
@@ -24,7 +30,10 @@ fn check_square(name: &str, m: &DMatrix<f64>, n: usize) -> Result<()> {
 fn solve_vectorized(op: DMatrix<f64>, rhs: &DMatrix<f64>, what: &str) -> Result<DMatrix<f64>> {
     let n = rhs.nrows();
     let b = DVector::from_column_slice(rhs.as_slice());
-    let x = op.lu().solve(&b).ok_or_else(|| Error::Numerical(format!("{what}: singular (no unique solution)")))?;
+    let x = op
+        .lu()
+        .solve(&b)
+        .ok_or_else(|| Error::Numerical(format!("{what}: singular (no unique solution)")))?;
     let x = DMatrix::from_column_slice(n, n, x.as_slice());
     Ok((&x + x.transpose()) * 0.5)
 }
@@ -53,12 +62,18 @@ pub fn solve_discrete_lyapunov(f: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<DMa
 
 /// The largest real part among the eigenvalues of `m`.
 pub fn spectral_abscissa(m: &DMatrix<f64>) -> f64 {
-    m.complex_eigenvalues().iter().map(|l| l.re).fold(f64::NEG_INFINITY, f64::max)
+    m.complex_eigenvalues()
+        .iter()
+        .map(|l| l.re)
+        .fold(f64::NEG_INFINITY, f64::max)
 }
 
 /// The largest eigenvalue modulus of `m`.
 pub fn spectral_radius(m: &DMatrix<f64>) -> f64 {
-    m.complex_eigenvalues().iter().map(|l| l.norm()).fold(0.0, f64::max)
+    m.complex_eigenvalues()
+        .iter()
+        .map(|l| l.norm())
+        .fold(0.0, f64::max)
 }
 
 /// A continuous-time LQR design: gain and Riccati solution.
@@ -80,9 +95,18 @@ pub fn lqr(a: &DMatrix<f64>, b: &DMatrix<f64>, q: &DMatrix<f64>, r: &DMatrix<f64
     check_square("A", a, n)?;
     check_square("Q", q, n)?;
     if b.nrows() != n || r.nrows() != m || r.ncols() != m {
-        return Err(Error::Numerical(format!("B is {}x{}, R is {}x{}: shapes do not match A ({n}x{n})", b.nrows(), m, r.nrows(), r.ncols())));
+        return Err(Error::Numerical(format!(
+            "B is {}x{}, R is {}x{}: shapes do not match A ({n}x{n})",
+            b.nrows(),
+            m,
+            r.nrows(),
+            r.ncols()
+        )));
     }
-    let r_inv = r.clone().try_inverse().ok_or_else(|| Error::Numerical("R is singular".into()))?;
+    let r_inv = r
+        .clone()
+        .try_inverse()
+        .ok_or_else(|| Error::Numerical("R is singular".into()))?;
     let g = b * &r_inv * b.transpose();
 
     // Hamiltonian H = [[A, -G], [-Q, -A^T]]; its stable invariant subspace gives P.
@@ -95,11 +119,15 @@ pub fn lqr(a: &DMatrix<f64>, b: &DMatrix<f64>, q: &DMatrix<f64>, r: &DMatrix<f64
     // Roberts: [W12; W22 + I] P = -[W11 + I; W21], solved in the least-squares sense.
     let eye = DMatrix::<f64>::identity(n, n);
     let mut lhs = DMatrix::zeros(2 * n, n);
-    lhs.view_mut((0, 0), (n, n)).copy_from(&w.view((0, n), (n, n)));
-    lhs.view_mut((n, 0), (n, n)).copy_from(&(w.view((n, n), (n, n)) + &eye));
+    lhs.view_mut((0, 0), (n, n))
+        .copy_from(&w.view((0, n), (n, n)));
+    lhs.view_mut((n, 0), (n, n))
+        .copy_from(&(w.view((n, n), (n, n)) + &eye));
     let mut rhs = DMatrix::zeros(2 * n, n);
-    rhs.view_mut((0, 0), (n, n)).copy_from(&(-(w.view((0, 0), (n, n)) + &eye)));
-    rhs.view_mut((n, 0), (n, n)).copy_from(&(-w.view((n, 0), (n, n))));
+    rhs.view_mut((0, 0), (n, n))
+        .copy_from(&(-(w.view((0, 0), (n, n)) + &eye)));
+    rhs.view_mut((n, 0), (n, n))
+        .copy_from(&(-w.view((n, 0), (n, n))));
     let mut p = lhs
         .svd(true, true)
         .solve(&rhs, 1e-14)
@@ -115,14 +143,23 @@ pub fn lqr(a: &DMatrix<f64>, b: &DMatrix<f64>, q: &DMatrix<f64>, r: &DMatrix<f64
     let residual = a.transpose() * &p + &p * a - &p * &g * &p + q;
     let scale = q.norm() + (a.transpose() * &p).norm() + (&p * &g * &p).norm();
     if residual.norm() > 1e-9 * scale {
-        return Err(Error::Numerical(format!("Riccati residual {:.3e} too large", residual.norm())));
+        return Err(Error::Numerical(format!(
+            "Riccati residual {:.3e} too large",
+            residual.norm()
+        )));
     }
     let gain = &r_inv * b.transpose() * &p;
     let closed_loop = a - b * &gain;
     if spectral_abscissa(&closed_loop) >= 0.0 {
-        return Err(Error::Numerical("no stabilizing LQR solution ((A, B) not stabilizable?)".into()));
+        return Err(Error::Numerical(
+            "no stabilizing LQR solution ((A, B) not stabilizable?)".into(),
+        ));
     }
-    Ok(Lqr { gain, riccati: p, closed_loop })
+    Ok(Lqr {
+        gain,
+        riccati: p,
+        closed_loop,
+    })
 }
 
 /// The matrix sign function by the scaled Newton iteration Z <- (Z / c + c Z^-1) / 2.
@@ -131,7 +168,9 @@ fn matrix_sign(mut z: DMatrix<f64>) -> Result<DMatrix<f64>> {
     for _ in 0..100 {
         let lu = z.clone().lu();
         let log_det: f64 = lu.u().diagonal().iter().map(|d| d.abs().ln()).sum();
-        let inv = lu.try_inverse().ok_or_else(|| Error::Numerical("Hamiltonian has eigenvalues on the imaginary axis".into()))?;
+        let inv = lu.try_inverse().ok_or_else(|| {
+            Error::Numerical("Hamiltonian has eigenvalues on the imaginary axis".into())
+        })?;
         let c = (log_det / dim).exp();
         let next = (&z / c + inv * c) * 0.5;
         let change = (&next - &z).norm();
@@ -140,7 +179,9 @@ fn matrix_sign(mut z: DMatrix<f64>) -> Result<DMatrix<f64>> {
             return Ok(z);
         }
     }
-    Err(Error::Numerical("matrix sign iteration did not converge".into()))
+    Err(Error::Numerical(
+        "matrix sign iteration did not converge".into(),
+    ))
 }
 
 #[cfg(test)]
@@ -151,9 +192,19 @@ mod tests {
     fn scalar_riccati_has_the_closed_form() {
         // x' = a x + b u: P = r (a + sqrt(a^2 + b^2 q / r)) / b^2.
         let (a, b, q, r) = (0.7, 2.0, 3.0, 0.5);
-        let lqr = lqr(&DMatrix::from_element(1, 1, a), &DMatrix::from_element(1, 1, b), &DMatrix::from_element(1, 1, q), &DMatrix::from_element(1, 1, r)).unwrap();
+        let lqr = lqr(
+            &DMatrix::from_element(1, 1, a),
+            &DMatrix::from_element(1, 1, b),
+            &DMatrix::from_element(1, 1, q),
+            &DMatrix::from_element(1, 1, r),
+        )
+        .unwrap();
         let expected = r * (a + (a * a + b * b * q / r).sqrt()) / (b * b);
-        assert!((lqr.riccati[(0, 0)] - expected).abs() < 1e-12, "{} vs {expected}", lqr.riccati[(0, 0)]);
+        assert!(
+            (lqr.riccati[(0, 0)] - expected).abs() < 1e-12,
+            "{} vs {expected}",
+            lqr.riccati[(0, 0)]
+        );
     }
 
     #[test]
@@ -172,11 +223,22 @@ mod tests {
         // A double integrator with an unstable mode, one input: not solvable by a diagonal guess.
         let a = DMatrix::from_row_slice(3, 3, &[0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.5, 0.0, 0.3]);
         let b = DMatrix::from_column_slice(3, 1, &[0.0, 0.0, 1.0]);
-        let lqr = lqr(&a, &b, &DMatrix::identity(3, 3), &DMatrix::from_element(1, 1, 0.1)).unwrap();
+        let lqr = lqr(
+            &a,
+            &b,
+            &DMatrix::identity(3, 3),
+            &DMatrix::from_element(1, 1, 0.1),
+        )
+        .unwrap();
         assert!(spectral_abscissa(&lqr.closed_loop) < 0.0);
         let g = &b * 10.0 * b.transpose();
-        let residual = a.transpose() * &lqr.riccati + &lqr.riccati * &a - &lqr.riccati * g * &lqr.riccati + DMatrix::identity(3, 3);
+        let residual = a.transpose() * &lqr.riccati + &lqr.riccati * &a
+            - &lqr.riccati * g * &lqr.riccati
+            + DMatrix::identity(3, 3);
         assert!(residual.norm() < 1e-9, "{}", residual.norm());
-        assert!(lqr.riccati.clone().cholesky().is_some(), "P must be positive definite");
+        assert!(
+            lqr.riccati.clone().cholesky().is_some(),
+            "P must be positive definite"
+        );
     }
 }

@@ -141,11 +141,19 @@ fn load_run(args: &ConfigArgs, seeds: Option<usize>) -> Result<Run> {
     effective.insert("plant".into(), plant_table.clone().into());
     effective.insert("controller".into(), config::to_table(&controller)?.into());
     effective.insert("eval".into(), config::to_table(&eval)?.into());
-    Ok(Run { table: effective, plant_table, controller, eval })
+    Ok(Run {
+        table: effective,
+        plant_table,
+        controller,
+        eval,
+    })
 }
 
 fn print_config(run: &Run) -> Result<()> {
-    print!("{}", toml::to_string(&run.table).context("serializing the config")?);
+    print!(
+        "{}",
+        toml::to_string(&run.table).context("serializing the config")?
+    );
     Ok(())
 }
 
@@ -157,7 +165,10 @@ fn plants(format: Format) -> Result<()> {
     match format {
         Format::Json => println!("{}", serde_json::to_string_pretty(&specs)?),
         Format::Table | Format::Csv => {
-            println!("{:<14} {:>5} {:>6} {:>7} {:>8} {:>8}  description", "plant", "obs", "action", "dt", "substeps", "horizon");
+            println!(
+                "{:<14} {:>5} {:>6} {:>7} {:>8} {:>8}  description",
+                "plant", "obs", "action", "dt", "substeps", "horizon"
+            );
             for s in &specs {
                 println!(
                     "{:<14} {:>5} {:>6} {:>7} {:>8} {:>8}  {}",
@@ -185,13 +196,22 @@ fn eval(args: EvalArgs) -> Result<()> {
         return print_config(&run);
     }
     let mut plant = plant::build_plant(&args.config.plant, &run.plant_table)?;
-    let mut controller = control::build_controller(&args.controller, plant.as_ref(), &run.controller)?;
-    let (report, trajectories) = evaluate(plant.as_mut(), controller.as_mut(), &args.controller, &run.eval)?;
+    let mut controller =
+        control::build_controller(&args.controller, plant.as_ref(), &run.controller)?;
+    let (report, trajectories) = evaluate(
+        plant.as_mut(),
+        controller.as_mut(),
+        &args.controller,
+        &run.eval,
+    )?;
     let prediction = if args.predict {
         if args.config.plant != hyperchaos::ID || args.controller != "reference" {
             bail!("--predict applies to --plant hyperchaos8d --controller reference");
         }
-        Some(predict_hyperchaos_reference(&config::from_table(&run.plant_table)?, &run.controller.reference)?)
+        Some(predict_hyperchaos_reference(
+            &config::from_table(&run.plant_table)?,
+            &run.controller.reference,
+        )?)
     } else {
         None
     };
@@ -199,7 +219,11 @@ fn eval(args: EvalArgs) -> Result<()> {
         Format::Table => print!("{}", report::table(&report, prediction.as_ref())),
         Format::Csv => print!("{}", report::csv(&report)),
         Format::Json => {
-            let output = EvalOutput { report: &report, prediction: prediction.as_ref(), config: &run.table };
+            let output = EvalOutput {
+                report: &report,
+                prediction: prediction.as_ref(),
+                config: &run.table,
+            };
             println!("{}", serde_json::to_string_pretty(&output)?);
         }
     }
@@ -212,7 +236,15 @@ fn eval(args: EvalArgs) -> Result<()> {
 }
 
 #[allow(clippy::too_many_arguments)]
-fn bench_plant(args: &ConfigArgs, steps: u64, repetitions: usize, numpy: bool, numpy_steps: u64, python: &str, format: Format) -> Result<()> {
+fn bench_plant(
+    args: &ConfigArgs,
+    steps: u64,
+    repetitions: usize,
+    numpy: bool,
+    numpy_steps: u64,
+    python: &str,
+    format: Format,
+) -> Result<()> {
     let run = load_run(args, None)?;
     if args.print_config {
         return print_config(&run);
@@ -221,15 +253,28 @@ fn bench_plant(args: &ConfigArgs, steps: u64, repetitions: usize, numpy: bool, n
     let action = bench::holding_action(plant.as_ref())?;
     let rust = bench::plant_throughput(plant.as_mut(), &action, steps, repetitions)?;
     let reference = if numpy {
-        let script = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("benches").join(format!("{}_numpy.py", args.plant));
+        let script = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("benches")
+            .join(format!("{}_numpy.py", args.plant));
         if !script.exists() {
-            bail!("no NumPy implementation for {} at {}", args.plant, script.display());
+            bail!(
+                "no NumPy implementation for {} at {}",
+                args.plant,
+                script.display()
+            );
         }
-        Some(bench::numpy_throughput(python, &script, numpy_steps, repetitions)?)
+        Some(bench::numpy_throughput(
+            python,
+            &script,
+            numpy_steps,
+            repetitions,
+        )?)
     } else {
         None
     };
-    let ratio = reference.as_ref().map(|r| rust.steps_per_second / r.steps_per_second);
+    let ratio = reference
+        .as_ref()
+        .map(|r| rust.steps_per_second / r.steps_per_second);
     match format {
         Format::Json => {
             let out = serde_json::json!({"plant": args.plant, "rust": rust, "numpy": reference, "ratio": ratio});
@@ -254,16 +299,45 @@ fn bench_plant(args: &ConfigArgs, steps: u64, repetitions: usize, numpy: bool, n
     Ok(())
 }
 
-fn main() -> Result<()> {
+fn main() -> std::process::ExitCode {
     tracing_subscriber::fmt()
-        .with_env_filter(tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| "warn".into()))
+        .with_env_filter(
+            tracing_subscriber::EnvFilter::try_from_default_env().unwrap_or_else(|_| "warn".into()),
+        )
         .with_writer(std::io::stderr)
         .init();
-    match Cli::parse().command {
+    match run(Cli::parse()) {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(cli: Cli) -> Result<()> {
+    match cli.command {
         Commands::Plants { format } => plants(format),
         Commands::Eval(args) => eval(args),
-        Commands::Bench { what: BenchCommand::Plant { config, steps, repetitions, numpy, numpy_steps, python, format } } => {
-            bench_plant(&config, steps, repetitions, numpy, numpy_steps, python.as_str(), format)
-        }
+        Commands::Bench {
+            what:
+                BenchCommand::Plant {
+                    config,
+                    steps,
+                    repetitions,
+                    numpy,
+                    numpy_steps,
+                    python,
+                    format,
+                },
+        } => bench_plant(
+            &config,
+            steps,
+            repetitions,
+            numpy,
+            numpy_steps,
+            python.as_str(),
+            format,
+        ),
     }
 }

@@ -31,7 +31,10 @@ pub struct ReferenceConfig {
 
 impl Default for ReferenceConfig {
     fn default() -> Self {
-        Self { state_weight: 1.0, action_weight: 0.01 }
+        Self {
+            state_weight: 1.0,
+            action_weight: 0.01,
+        }
     }
 }
 
@@ -48,16 +51,25 @@ pub struct FeedbackLinearizingLqr {
 
 impl FeedbackLinearizingLqr {
     /// Designs the controller for `model` at e = 0, with actions clipped into `space`.
-    pub fn new(model: Arc<dyn Dynamics>, space: &BoxSpace, config: &ReferenceConfig) -> Result<Self> {
+    pub fn new(
+        model: Arc<dyn Dynamics>,
+        space: &BoxSpace,
+        config: &ReferenceConfig,
+    ) -> Result<Self> {
         let (n, m) = (model.state_dim(), model.action_dim());
         if n != m {
             return Err(Error::Numerical(format!(
                 "feedback linearization needs a fully actuated plant; state {n}, action {m}"
             )));
         }
-        for (name, w) in [("state_weight", config.state_weight), ("action_weight", config.action_weight)] {
+        for (name, w) in [
+            ("state_weight", config.state_weight),
+            ("action_weight", config.action_weight),
+        ] {
             if !(w.is_finite() && w > 0.0) {
-                return Err(Error::Config(format!("controller.reference.{name} must be > 0")));
+                return Err(Error::Config(format!(
+                    "controller.reference.{name} must be > 0"
+                )));
             }
         }
         let zero_action = vec![0.0; m];
@@ -69,7 +81,15 @@ impl FeedbackLinearizingLqr {
         let q = DMatrix::identity(n, n) * config.state_weight;
         let r = DMatrix::identity(m, m) * config.action_weight;
         let design = lqr(&a, &b, &q, &r)?;
-        Ok(Self { model, linear_drift: a, input_matrix: b, input_inverse, design, space: space.clone(), zero_action })
+        Ok(Self {
+            model,
+            linear_drift: a,
+            input_matrix: b,
+            input_inverse,
+            design,
+            space: space.clone(),
+            zero_action,
+        })
     }
 
     /// The LQR design (gain, Riccati solution, closed-loop matrix A - BK).

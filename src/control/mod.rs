@@ -19,9 +19,15 @@ pub trait Controller: Send {
 
 /// The controllers `build_controller` knows, with one line on each.
 pub const CONTROLLERS: &[(&str, &str)] = &[
-    ("reference", "the plant's model-based reference controller (hyperchaos8d: feedback linearization + LQR)"),
+    (
+        "reference",
+        "the plant's model-based reference controller (hyperchaos8d: feedback linearization + LQR)",
+    ),
     ("zero", "u = 0 always"),
-    ("random", "actions uniform in the action space (the 0 of normalized returns)"),
+    (
+        "random",
+        "actions uniform in the action space (the 0 of normalized returns)",
+    ),
 ];
 
 /// Configs of the controllers, the `[controller]` section of a run config.
@@ -33,16 +39,31 @@ pub struct ControllerConfig {
 }
 
 /// Builds the controller `name` for `plant`.
-pub fn build_controller(name: &str, plant: &dyn Plant, config: &ControllerConfig) -> Result<Box<dyn Controller>> {
+pub fn build_controller(
+    name: &str,
+    plant: &dyn Plant,
+    config: &ControllerConfig,
+) -> Result<Box<dyn Controller>> {
     let space = plant.spec().action_space.clone();
     match name {
-        "reference" => Ok(Box::new(feedback_lqr::FeedbackLinearizingLqr::new(plant.dynamics(), &space, &config.reference)?)),
+        "reference" => Ok(Box::new(feedback_lqr::FeedbackLinearizingLqr::new(
+            plant.dynamics(),
+            &space,
+            &config.reference,
+        )?)),
         "zero" => Ok(Box::new(Zero { dim: space.dim() })),
-        "random" => Ok(Box::new(UniformRandom { space, stream: GaussianStream::new(0, StreamId::Process) })),
+        "random" => Ok(Box::new(UniformRandom {
+            space,
+            stream: GaussianStream::new(0, StreamId::Controller),
+        })),
         other => Err(Error::UnknownController {
             name: other.into(),
             plant: plant.spec().id.clone(),
-            available: CONTROLLERS.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", "),
+            available: CONTROLLERS
+                .iter()
+                .map(|(n, _)| *n)
+                .collect::<Vec<_>>()
+                .join(", "),
         }),
     }
 }
@@ -68,8 +89,8 @@ struct UniformRandom {
 
 impl Controller for UniformRandom {
     fn reset(&mut self, seed: u64) {
-        // Not the plant's noise: a different seed derivation keeps the two independent.
-        self.stream = GaussianStream::new(seed ^ 0x5EED_0F_AC7104, StreamId::Actuator);
+        // Its own stream of the seed, independent of every plant noise stream.
+        self.stream = GaussianStream::new(seed, StreamId::Controller);
     }
     fn act(&mut self, _observation: &[f64], _time: f64) -> Result<Vec<f64>> {
         Ok((0..self.space.dim())

@@ -61,7 +61,11 @@ pub struct Metrics {
 
 fn trapezoid(dt: f64, values: impl ExactSizeIterator<Item = f64>) -> f64 {
     let n = values.len();
-    values.enumerate().map(|(k, v)| if k == 0 || k + 1 == n { 0.5 * v } else { v }).sum::<f64>() * dt
+    values
+        .enumerate()
+        .map(|(k, v)| if k == 0 || k + 1 == n { 0.5 * v } else { v })
+        .sum::<f64>()
+        * dt
 }
 
 fn norm2(v: &[f64]) -> f64 {
@@ -75,17 +79,36 @@ impl Metrics {
         let errors = &trajectory.errors;
         let iae = trapezoid(dt, errors.iter().map(|e| e.iter().map(|x| x.abs()).sum()));
         let ise = trapezoid(dt, errors.iter().map(|e| e.iter().map(|x| x * x).sum()));
-        let energy = trajectory.actions.iter().map(|u| u.iter().map(|x| x * x).sum::<f64>()).sum::<f64>() * dt;
-        let peak_u = trajectory.actions.iter().flatten().fold(0.0f64, |m, u| m.max(u.abs()));
+        let energy = trajectory
+            .actions
+            .iter()
+            .map(|u| u.iter().map(|x| x * x).sum::<f64>())
+            .sum::<f64>()
+            * dt;
+        let peak_u = trajectory
+            .actions
+            .iter()
+            .flatten()
+            .fold(0.0f64, |m, u| m.max(u.abs()));
         let norms: Vec<f64> = errors.iter().map(|e| norm2(e)).collect();
-        let settling_time = match norms.iter().rposition(|n| *n >= settings.settling_threshold) {
+        let settling_time = match norms
+            .iter()
+            .rposition(|n| *n >= settings.settling_threshold)
+        {
             None => Some(trajectory.times.first().copied().unwrap_or(0.0)),
-            Some(last) if last + 1 < norms.len() && !trajectory.diverged => Some(trajectory.times[last + 1]),
+            Some(last) if last + 1 < norms.len() && !trajectory.diverged => {
+                Some(trajectory.times[last + 1])
+            }
             Some(_) => None,
         };
-        let window = ((norms.len() as f64 * settings.steady_window).ceil() as usize).clamp(1, norms.len().max(1));
+        let window = ((norms.len() as f64 * settings.steady_window).ceil() as usize)
+            .clamp(1, norms.len().max(1));
         let tail = &norms[norms.len().saturating_sub(window)..];
-        let steady_error = if tail.is_empty() { 0.0 } else { tail.iter().sum::<f64>() / tail.len() as f64 };
+        let steady_error = if tail.is_empty() {
+            0.0
+        } else {
+            tail.iter().sum::<f64>() / tail.len() as f64
+        };
         Self {
             iae,
             ise,
@@ -108,7 +131,10 @@ mod tests {
         let times: Vec<f64> = (0..=n).map(|k| k as f64 * dt).collect();
         Trajectory {
             dt,
-            errors: times.iter().map(|t| vec![(-t).exp(), -2.0 * (-t).exp()]).collect(),
+            errors: times
+                .iter()
+                .map(|t| vec![(-t).exp(), -2.0 * (-t).exp()])
+                .collect(),
             states: vec![vec![]; n + 1],
             references: vec![vec![]; n + 1],
             actions: vec![vec![1.0, -3.0]; n],
@@ -121,11 +147,25 @@ mod tests {
     #[test]
     fn indices_match_closed_forms() {
         let (n, dt) = (1000, 0.005);
-        let m = Metrics::of(&decaying(n, dt), &MetricSettings { settling_threshold: 0.1, steady_window: 0.1 });
+        let m = Metrics::of(
+            &decaying(n, dt),
+            &MetricSettings {
+                settling_threshold: 0.1,
+                steady_window: 0.1,
+            },
+        );
         let horizon = n as f64 * dt;
         // Trapezoid error for a smooth integrand over [0, 5] with dt = 0.005: ~dt^2/12 |f'| ≈ 1e-5.
-        assert!((m.iae - 3.0 * (1.0 - (-horizon).exp())).abs() < 1e-4, "{}", m.iae);
-        assert!((m.ise - 2.5 * (1.0 - (-2.0 * horizon).exp())).abs() < 1e-4, "{}", m.ise);
+        assert!(
+            (m.iae - 3.0 * (1.0 - (-horizon).exp())).abs() < 1e-4,
+            "{}",
+            m.iae
+        );
+        assert!(
+            (m.ise - 2.5 * (1.0 - (-2.0 * horizon).exp())).abs() < 1e-4,
+            "{}",
+            m.ise
+        );
         assert!((m.energy - 10.0 * horizon).abs() < 1e-9);
         assert_eq!(m.peak_u, 3.0);
         // |e|_2 = sqrt(5) e^-t < 0.1 from t = ln(10 sqrt 5) = 3.1073 on.
@@ -136,7 +176,13 @@ mod tests {
 
     #[test]
     fn an_error_that_never_settles_has_no_settling_time() {
-        let m = Metrics::of(&decaying(100, 0.01), &MetricSettings { settling_threshold: 1e-3, steady_window: 0.1 });
+        let m = Metrics::of(
+            &decaying(100, 0.01),
+            &MetricSettings {
+                settling_threshold: 1e-3,
+                steady_window: 0.1,
+            },
+        );
         assert_eq!(m.settling_time, None);
     }
 }

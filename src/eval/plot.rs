@@ -32,7 +32,11 @@ static FONT: Once = Once::new();
 fn register_font() {
     FONT.call_once(|| {
         // The bytes are a valid TrueType file shipped by the dejavu crate.
-        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular());
+        let _ = plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            dejavu::sans::regular(),
+        );
     });
 }
 
@@ -40,12 +44,19 @@ fn output_error<E: std::fmt::Debug>(e: E) -> Error {
     Error::Output(format!("{e:?}"))
 }
 
-fn draw_panels<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, title: &str, panels: &[Panel], columns: usize) -> Result<()>
+fn draw_panels<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    title: &str,
+    panels: &[Panel],
+    columns: usize,
+) -> Result<()>
 where
     DB::ErrorType: 'static,
 {
     root.fill(&WHITE).map_err(output_error)?;
-    let root = root.titled(title, ("sans-serif", 26)).map_err(output_error)?;
+    let root = root
+        .titled(title, ("sans-serif", 26))
+        .map_err(output_error)?;
     let rows = panels.len().div_ceil(columns);
     let areas = root.split_evenly((rows, columns));
     for (panel, area) in panels.iter().zip(areas) {
@@ -61,6 +72,7 @@ where
         let mut chart = ChartBuilder::on(&area)
             .caption(&panel.title, ("sans-serif", 18))
             .margin(8)
+            .margin_right(24)
             .x_label_area_size(32)
             .y_label_area_size(56)
             .build_cartesian_2d(x0..x1.max(x0 + 1e-9), (y0 - pad)..(y1 + pad))
@@ -75,16 +87,27 @@ where
             .map_err(output_error)?;
         let mut labelled = false;
         for line in &panel.lines {
-            let style = ShapeStyle { color: line.color, filled: false, stroke_width: line.width };
+            let style = ShapeStyle {
+                color: line.color,
+                filled: false,
+                stroke_width: line.width,
+            };
             let drawn = if line.dashed {
-                chart.draw_series(DashedLineSeries::new(line.points.iter().copied(), 6, 4, style))
+                chart.draw_series(DashedLineSeries::new(
+                    line.points.iter().copied(),
+                    6,
+                    4,
+                    style,
+                ))
             } else {
                 chart.draw_series(LineSeries::new(line.points.iter().copied(), style))
             }
             .map_err(output_error)?;
             if let Some(label) = &line.label {
                 labelled = true;
-                drawn.label(label).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
+                drawn
+                    .label(label)
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], style));
             }
         }
         if labelled {
@@ -104,11 +127,25 @@ where
 fn render(dir: &Path, name: &str, title: &str, panels: &[Panel], columns: usize) -> Result<()> {
     register_font();
     let rows = panels.len().div_ceil(columns) as u32;
-    let size = (560 * columns as u32, 60 + 260 * rows);
+    let size = if panels.len() == 1 {
+        (900, 520)
+    } else {
+        (560 * columns as u32, 60 + 260 * rows)
+    };
     let png = dir.join(format!("{name}.png"));
     let svg = dir.join(format!("{name}.svg"));
-    draw_panels(BitMapBackend::new(&png, size).into_drawing_area(), title, panels, columns)?;
-    draw_panels(SVGBackend::new(&svg, size).into_drawing_area(), title, panels, columns)
+    draw_panels(
+        BitMapBackend::new(&png, size).into_drawing_area(),
+        title,
+        panels,
+        columns,
+    )?;
+    draw_panels(
+        SVGBackend::new(&svg, size).into_drawing_area(),
+        title,
+        panels,
+        columns,
+    )
 }
 
 fn series(times: &[f64], values: impl Iterator<Item = f64>) -> Vec<(f64, f64)> {
@@ -116,15 +153,29 @@ fn series(times: &[f64], values: impl Iterator<Item = f64>) -> Vec<(f64, f64)> {
 }
 
 fn solid(points: Vec<(f64, f64)>, color: RGBAColor, width: u32, label: Option<String>) -> Line {
-    Line { points, color, width, dashed: false, label }
+    Line {
+        points,
+        color,
+        width,
+        dashed: false,
+        label,
+    }
 }
 
 /// Writes `states`, `error_norm` and `controls` figures (PNG and SVG) into `dir` for the
 /// trajectories of one controller: the first trajectory in the state and control panels, all of
 /// them in the error-norm panel. Returns the paths written.
-pub fn plot_evaluation(dir: &Path, plant: &str, controller: &str, trajectories: &[Trajectory]) -> Result<Vec<String>> {
-    let first = trajectories.first().ok_or_else(|| Error::Output("nothing to plot".into()))?;
-    std::fs::create_dir_all(dir).map_err(|e| Error::Output(format!("cannot create {}: {e}", dir.display())))?;
+pub fn plot_evaluation(
+    dir: &Path,
+    plant: &str,
+    controller: &str,
+    trajectories: &[Trajectory],
+) -> Result<Vec<String>> {
+    let first = trajectories
+        .first()
+        .ok_or_else(|| Error::Output("nothing to plot".into()))?;
+    std::fs::create_dir_all(dir)
+        .map_err(|e| Error::Output(format!("cannot create {}: {e}", dir.display())))?;
     let blue = BLUE.to_rgba();
     let red = RED.to_rgba();
     let state_dim = first.states.first().map_or(0, Vec::len);
@@ -133,40 +184,89 @@ pub fn plot_evaluation(dir: &Path, plant: &str, controller: &str, trajectories: 
             title: format!("x{} (seed {})", i + 1, 0),
             y_label: format!("x{}", i + 1),
             lines: vec![
-                solid(series(&first.times, first.states.iter().map(|x| x[i])), blue, 2, Some(controller.into())),
+                solid(
+                    series(&first.times, first.states.iter().map(|x| x[i])),
+                    blue,
+                    2,
+                    Some(format!("x{} under {controller}", i + 1)),
+                ),
                 Line {
                     points: series(&first.times, first.references.iter().map(|r| r[i])),
                     color: red,
                     width: 2,
                     dashed: true,
-                    label: Some("reference".into()),
+                    label: Some("target".into()),
                 },
             ],
         })
         .collect();
-    render(dir, "states", &format!("{plant}: states under {controller}"), &states, 2)?;
+    render(
+        dir,
+        "states",
+        &format!("{plant}: states under {controller}"),
+        &states,
+        2,
+    )?;
 
     let norm = |e: &Vec<f64>| e.iter().map(|v| v * v).sum::<f64>().sqrt();
     let mut lines: Vec<Line> = trajectories
         .iter()
         .skip(1)
-        .map(|t| solid(series(&t.times, t.errors.iter().map(norm)), BLACK.mix(0.2), 1, None))
+        .map(|t| {
+            solid(
+                series(&t.times, t.errors.iter().map(norm)),
+                BLACK.mix(0.2),
+                1,
+                None,
+            )
+        })
         .collect();
-    lines.push(solid(series(&first.times, first.errors.iter().map(norm)), blue, 2, Some(format!("{controller}, seed 0"))));
-    let title = format!("Euclidean error norm |e(t)|_2 over {} seeds", trajectories.len());
-    render(dir, "error_norm", &title, &[Panel { title: String::new(), y_label: "|e|_2".into(), lines }], 1)?;
+    lines.push(solid(
+        series(&first.times, first.errors.iter().map(norm)),
+        blue,
+        2,
+        Some(format!("{controller}, seed 0")),
+    ));
+    let title = format!(
+        "Euclidean error norm |e(t)|_2 over {} seeds",
+        trajectories.len()
+    );
+    render(
+        dir,
+        "error_norm",
+        &title,
+        &[Panel {
+            title: String::new(),
+            y_label: "|e|_2".into(),
+            lines,
+        }],
+        1,
+    )?;
 
     let action_dim = first.actions.first().map_or(0, Vec::len);
     let controls: Vec<Panel> = (0..action_dim)
         .map(|i| Panel {
             title: format!("u{} (seed 0)", i + 1),
             y_label: format!("u{}", i + 1),
-            lines: vec![solid(series(&first.times, first.actions.iter().map(|u| u[i])), blue, 2, None)],
+            lines: vec![solid(
+                series(&first.times, first.actions.iter().map(|u| u[i])),
+                blue,
+                2,
+                None,
+            )],
         })
         .collect();
-    render(dir, "controls", &format!("{plant}: control signals of {controller}"), &controls, 2)?;
+    render(
+        dir,
+        "controls",
+        &format!("{plant}: control signals of {controller}"),
+        &controls,
+        2,
+    )?;
     Ok(["states", "error_norm", "controls"]
         .iter()
-        .flat_map(|n| ["png", "svg"].map(|ext| dir.join(format!("{n}.{ext}")).display().to_string()))
+        .flat_map(|n| {
+            ["png", "svg"].map(|ext| dir.join(format!("{n}.{ext}")).display().to_string())
+        })
         .collect())
 }

@@ -39,7 +39,14 @@ pub struct SampledLoop {
 impl SampledLoop {
     /// The recursion for drift matrix `a`, input matrix `b`, gain `gain`, diffusion `sigma`,
     /// control period `dt` and `substeps` Euler–Maruyama substeps.
-    pub fn new(a: &DMatrix<f64>, b: &DMatrix<f64>, gain: &DMatrix<f64>, sigma: &DMatrix<f64>, dt: f64, substeps: usize) -> Self {
+    pub fn new(
+        a: &DMatrix<f64>,
+        b: &DMatrix<f64>,
+        gain: &DMatrix<f64>,
+        sigma: &DMatrix<f64>,
+        dt: f64,
+        substeps: usize,
+    ) -> Self {
         let n = a.nrows();
         let h = dt / substeps as f64;
         let m = DMatrix::identity(n, n) + a * h;
@@ -53,7 +60,10 @@ impl SampledLoop {
             power = &m * &power;
         }
         let transition = power - power_sum * h * b * gain;
-        Self { transition, noise_covariance }
+        Self {
+            transition,
+            noise_covariance,
+        }
     }
 }
 
@@ -82,7 +92,12 @@ fn mean_abs_gaussian(mean: f64, std: f64) -> f64 {
 
 /// Predicts the expected IAE and ISE, and the stationary spread, given the noise-free
 /// trajectory of the same controller (the mean path) and the sampled loop.
-pub fn predict(mean_path: &Trajectory, sampled: &SampledLoop, closed_loop: &DMatrix<f64>, sigma: &DMatrix<f64>) -> Result<OuPrediction> {
+pub fn predict(
+    mean_path: &Trajectory,
+    sampled: &SampledLoop,
+    closed_loop: &DMatrix<f64>,
+    sigma: &DMatrix<f64>,
+) -> Result<OuPrediction> {
     let n = closed_loop.nrows();
     let f = &sampled.transition;
     let mut covariance = DMatrix::<f64>::zeros(n, n);
@@ -100,16 +115,28 @@ pub fn predict(mean_path: &Trajectory, sampled: &SampledLoop, closed_loop: &DMat
     let stationary = solve_discrete_lyapunov(f, &sampled.noise_covariance)?;
     let continuous = solve_continuous_lyapunov(closed_loop, &(sigma * sigma.transpose()))?;
     let stds = |x: &DMatrix<f64>| x.diagonal().iter().map(|v| v.max(0.0).sqrt()).collect();
-    Ok(OuPrediction { iae, ise, stationary_std: stds(&stationary), continuous_stationary_std: stds(&continuous) })
+    Ok(OuPrediction {
+        iae,
+        ise,
+        stationary_std: stds(&stationary),
+        continuous_stationary_std: stds(&continuous),
+    })
 }
 
 /// The prediction for the `reference` controller on `hyperchaos8d` with this plant config: the
 /// mean path is the same controller on the noise-free plant.
-pub fn predict_hyperchaos_reference(config: &Hyperchaos8dConfig, reference: &ReferenceConfig) -> Result<OuPrediction> {
-    let noise_free = Hyperchaos8dConfig { process_noise_variance: 0.0, ..config.clone() };
+pub fn predict_hyperchaos_reference(
+    config: &Hyperchaos8dConfig,
+    reference: &ReferenceConfig,
+) -> Result<OuPrediction> {
+    let noise_free = Hyperchaos8dConfig {
+        process_noise_variance: 0.0,
+        ..config.clone()
+    };
     let mut plant = Hyperchaos8d::new(noise_free)?;
     let model = Hyperchaos8d::new(config.clone())?.dynamics();
-    let mut controller = FeedbackLinearizingLqr::new(model.clone(), &plant.spec().action_space, reference)?;
+    let mut controller =
+        FeedbackLinearizingLqr::new(model.clone(), &plant.spec().action_space, reference)?;
     let mean_path = rollout(&mut plant, &mut controller, 0, &ResetOptions::default())?;
     let n = model.state_dim();
     let sigma = model.diffusion(0.0, &vec![0.0; n], &vec![0.0; model.action_dim()])?;
@@ -126,7 +153,9 @@ mod tests {
     #[test]
     fn mean_abs_of_a_gaussian() {
         // E|N(0, s^2)| = s sqrt(2/pi); far from 0 the mean dominates.
-        assert!((mean_abs_gaussian(0.0, 2.0) - 2.0 * (2.0 / std::f64::consts::PI).sqrt()).abs() < 1e-15);
+        assert!(
+            (mean_abs_gaussian(0.0, 2.0) - 2.0 * (2.0 / std::f64::consts::PI).sqrt()).abs() < 1e-15
+        );
         assert!((mean_abs_gaussian(-10.0, 1.0) - 10.0).abs() < 1e-12);
     }
 
@@ -144,6 +173,9 @@ mod tests {
         };
         let exact = s * s / (2.0 * l);
         let (coarse, fine) = ((var(0.01) - exact).abs(), (var(0.001) - exact).abs());
-        assert!(coarse < 0.1 * exact && 5.0 * fine < coarse, "coarse {coarse}, fine {fine}");
+        assert!(
+            coarse < 0.1 * exact && 5.0 * fine < coarse,
+            "coarse {coarse}, fine {fine}"
+        );
     }
 }

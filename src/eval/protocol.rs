@@ -21,7 +21,11 @@ pub struct EvalConfig {
 
 impl Default for EvalConfig {
     fn default() -> Self {
-        Self { seeds: 20, settling_threshold: 0.5, steady_window: 0.1 }
+        Self {
+            seeds: 20,
+            settling_threshold: 0.5,
+            steady_window: 0.1,
+        }
     }
 }
 
@@ -42,17 +46,28 @@ impl EvalConfig {
 
     /// The settings of the indices.
     pub fn metric_settings(&self) -> MetricSettings {
-        MetricSettings { settling_threshold: self.settling_threshold, steady_window: self.steady_window }
+        MetricSettings {
+            settling_threshold: self.settling_threshold,
+            steady_window: self.steady_window,
+        }
     }
 }
 
 /// Runs one episode of `controller` on `plant` from the reset with `seed`, to termination or
 /// truncation, recording everything the indices and the figures need.
-pub fn rollout(plant: &mut dyn Plant, controller: &mut dyn Controller, seed: u64, options: &ResetOptions) -> Result<Trajectory> {
+pub fn rollout(
+    plant: &mut dyn Plant,
+    controller: &mut dyn Controller,
+    seed: u64,
+    options: &ResetOptions,
+) -> Result<Trajectory> {
     let reset = plant.reset(Some(seed), options)?;
     controller.reset(seed);
     let steps = plant.spec().max_steps;
-    let mut trajectory = Trajectory { dt: plant.spec().dt, ..Default::default() };
+    let mut trajectory = Trajectory {
+        dt: plant.spec().dt,
+        ..Default::default()
+    };
     let record = |t: &mut Trajectory, info: &crate::plant::StepInfo| {
         t.times.push(info.time);
         t.states.push(info.state.clone());
@@ -67,7 +82,9 @@ pub fn rollout(plant: &mut dyn Plant, controller: &mut dyn Controller, seed: u64
         let action = controller.act(&observation, time)?;
         let step = plant.step(&action)?;
         record(&mut trajectory, &step.info);
-        trajectory.actions.push(step.info.applied_action.clone().unwrap_or(action));
+        trajectory
+            .actions
+            .push(step.info.applied_action.clone().unwrap_or(action));
         trajectory.rewards.push(step.reward);
         if step.terminated || step.truncated {
             trajectory.diverged = step.info.diverged;
@@ -132,18 +149,28 @@ pub struct EvalReport {
 fn mean_std(values: &[f64]) -> (f64, f64) {
     let n = values.len() as f64;
     let mean = values.iter().sum::<f64>() / n;
-    let var = if values.len() > 1 { values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0) } else { 0.0 };
+    let var = if values.len() > 1 {
+        values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)
+    } else {
+        0.0
+    };
     (mean, var.sqrt())
 }
 
 impl EvalReport {
     /// Summarizes per-seed results.
     pub fn new(plant: &str, controller: &str, per_seed: Vec<SeedResult>) -> Self {
-        let column = |f: fn(&Metrics) -> f64| mean_std(&per_seed.iter().map(|r| f(&r.metrics)).collect::<Vec<_>>());
+        let column = |f: fn(&Metrics) -> f64| {
+            mean_std(&per_seed.iter().map(|r| f(&r.metrics)).collect::<Vec<_>>())
+        };
         let settling: Option<Vec<f64>> = per_seed.iter().map(|r| r.metrics.settling_time).collect();
         let settling = settling.map(|s| mean_std(&s));
         let (iae, ise, energy) = (column(|m| m.iae), column(|m| m.ise), column(|m| m.energy));
-        let (peak, steady, ret) = (column(|m| m.peak_u), column(|m| m.steady_error), column(|m| m.episode_return));
+        let (peak, steady, ret) = (
+            column(|m| m.peak_u),
+            column(|m| m.steady_error),
+            column(|m| m.episode_return),
+        );
         let pick = |first: bool| {
             let p = |(m, s): (f64, f64)| if first { m } else { s };
             Summary {
@@ -161,7 +188,10 @@ impl EvalReport {
             controller: controller.into(),
             seeds: per_seed.iter().map(|r| r.seed).collect(),
             diverged: per_seed.iter().filter(|r| r.metrics.diverged).count(),
-            unsettled: per_seed.iter().filter(|r| r.metrics.settling_time.is_none()).count(),
+            unsettled: per_seed
+                .iter()
+                .filter(|r| r.metrics.settling_time.is_none())
+                .count(),
             mean: pick(true),
             std: pick(false),
             per_seed,
@@ -183,9 +213,15 @@ pub fn evaluate(
     let mut trajectories = Vec::with_capacity(config.seeds);
     for seed in 0..config.seeds as u64 {
         let trajectory = rollout(plant, controller, seed, &ResetOptions::default())?;
-        per_seed.push(SeedResult { seed, metrics: Metrics::of(&trajectory, &settings) });
+        per_seed.push(SeedResult {
+            seed,
+            metrics: Metrics::of(&trajectory, &settings),
+        });
         trajectories.push(trajectory);
     }
     let id = plant.spec().id.clone();
-    Ok((EvalReport::new(&id, controller_name, per_seed), trajectories))
+    Ok((
+        EvalReport::new(&id, controller_name, per_seed),
+        trajectories,
+    ))
 }

@@ -84,7 +84,12 @@ impl Hyperchaos8dConfig {
     /// Checks every field, naming the first bad one.
     pub fn validate(&self) -> Result<()> {
         let bad = |field: &str, why: &str| Err(Error::Config(format!("{field}: {why}")));
-        let all_finite = self.gamma.iter().chain(&self.initial_state).chain(&self.target).all(|v| v.is_finite());
+        let all_finite = self
+            .gamma
+            .iter()
+            .chain(&self.initial_state)
+            .chain(&self.target)
+            .all(|v| v.is_finite());
         if !all_finite {
             return bad("gamma/initial_state/target", "must be finite");
         }
@@ -134,7 +139,11 @@ pub struct Hyperchaos8dModel {
 impl Hyperchaos8dModel {
     /// The model of a plant with this config.
     pub fn new(config: &Hyperchaos8dConfig) -> Self {
-        Self { gamma: config.gamma, target: config.target, sigma: config.process_noise_variance.sqrt() }
+        Self {
+            gamma: config.gamma,
+            target: config.target,
+            sigma: config.process_noise_variance.sqrt(),
+        }
     }
 
     /// The uncontrolled drift f(x) of the paper's equations (the control enters additively).
@@ -208,7 +217,10 @@ impl Dynamics for Hyperchaos8dModel {
     fn jacobians(&self, _t: f64, e: &[f64], u: &[f64]) -> Result<(DMatrix<f64>, DMatrix<f64>)> {
         self.check_point(e, u)?;
         // de/dt = -f(x_d - e) - u: d/de = +J(x), d/du = -I.
-        Ok((self.physical_jacobian(&self.state_of(e)), -DMatrix::identity(N, N)))
+        Ok((
+            self.physical_jacobian(&self.state_of(e)),
+            -DMatrix::identity(N, N),
+        ))
     }
 }
 
@@ -335,7 +347,9 @@ impl Plant for Hyperchaos8d {
             Some(x0) => {
                 check_vector("initial_state", x0, N)?;
                 if !within_bound(x0, self.config.divergence_bound) {
-                    return Err(Error::Config("initial_state lies beyond divergence_bound".into()));
+                    return Err(Error::Config(
+                        "initial_state lies beyond divergence_bound".into(),
+                    ));
                 }
                 std::array::from_fn(|i| x0[i])
             }
@@ -359,15 +373,30 @@ impl Plant for Hyperchaos8d {
         self.last_action = None;
         self.action_clipped = false;
         self.diverged = false;
-        Ok(Reset { observation: self.error(), info: self.current_info() })
+        Ok(Reset {
+            observation: self.error(),
+            info: self.current_info(),
+        })
     }
 
     fn step(&mut self, action: &[f64]) -> Result<Step> {
         match self.phase {
             Phase::Running => {}
-            Phase::NeverReset => return Err(Error::NeedsReset { reason: "the plant was never reset" }),
-            Phase::Terminated => return Err(Error::NeedsReset { reason: "the episode terminated (diverged)" }),
-            Phase::Truncated => return Err(Error::NeedsReset { reason: "the episode reached its horizon" }),
+            Phase::NeverReset => {
+                return Err(Error::NeedsReset {
+                    reason: "the plant was never reset",
+                });
+            }
+            Phase::Terminated => {
+                return Err(Error::NeedsReset {
+                    reason: "the episode terminated (diverged)",
+                });
+            }
+            Phase::Truncated => {
+                return Err(Error::NeedsReset {
+                    reason: "the episode reached its horizon",
+                });
+            }
         }
         let (applied, clipped) = apply_action_bounds(&self.spec, action)?;
         let u: [f64; N] = std::array::from_fn(|i| applied[i]);
@@ -391,12 +420,20 @@ impl Plant for Hyperchaos8d {
         } else {
             Phase::Running
         };
-        Ok(Step { observation: error, reward, terminated, truncated, info: self.current_info() })
+        Ok(Step {
+            observation: error,
+            reward,
+            terminated,
+            truncated,
+            info: self.current_info(),
+        })
     }
 
     fn info(&self) -> Result<StepInfo> {
         match self.phase {
-            Phase::NeverReset => Err(Error::NeedsReset { reason: "the plant was never reset" }),
+            Phase::NeverReset => Err(Error::NeedsReset {
+                reason: "the plant was never reset",
+            }),
             _ => Ok(self.current_info()),
         }
     }
@@ -413,14 +450,23 @@ mod tests {
     #[test]
     fn holding_action_is_an_equilibrium_at_the_target() {
         // u = -f(x_d) = [-1, -76, 1, 6, 1.2, 0.1, 0.1, 0] (DESIGN §3) keeps x_d fixed without noise.
-        let config = Hyperchaos8dConfig { process_noise_variance: 0.0, ..Default::default() };
+        let config = Hyperchaos8dConfig {
+            process_noise_variance: 0.0,
+            ..Default::default()
+        };
         let mut plant = Hyperchaos8d::new(config.clone()).unwrap();
-        let options = ResetOptions { initial_state: Some(config.target.to_vec()) };
+        let options = ResetOptions {
+            initial_state: Some(config.target.to_vec()),
+        };
         plant.reset(Some(0), &options).unwrap();
         let hold = [-1.0, -76.0, 1.0, 6.0, 1.2, 0.1, 0.1, 0.0];
         for _ in 0..100 {
             let step = plant.step(&hold).unwrap();
-            assert!(step.observation.iter().all(|e| e.abs() < 1e-12), "{:?}", step.observation);
+            assert!(
+                step.observation.iter().all(|e| e.abs() < 1e-12),
+                "{:?}",
+                step.observation
+            );
         }
     }
 
@@ -436,7 +482,9 @@ mod tests {
             let mut minus = e;
             plus[j] += step;
             minus[j] -= step;
-            let column = (model.drift(0.0, &plus, &u).unwrap() - model.drift(0.0, &minus, &u).unwrap()) / (2.0 * step);
+            let column = (model.drift(0.0, &plus, &u).unwrap()
+                - model.drift(0.0, &minus, &u).unwrap())
+                / (2.0 * step);
             assert!((column - a.column(j)).amax() < 1e-7, "column {j}");
         }
         assert_eq!(b, -DMatrix::identity(N, N));
@@ -444,10 +492,21 @@ mod tests {
 
     #[test]
     fn bad_configs_are_refused_with_the_field_named() {
-        let config = Hyperchaos8dConfig { substeps: 0, ..Default::default() };
+        let config = Hyperchaos8dConfig {
+            substeps: 0,
+            ..Default::default()
+        };
         let err = Hyperchaos8d::new(config).unwrap_err();
         assert!(err.to_string().contains("substeps"), "{err}");
-        let config = Hyperchaos8dConfig { dt: f64::NAN, ..Default::default() };
-        assert!(Hyperchaos8d::new(config).unwrap_err().to_string().contains("dt"));
+        let config = Hyperchaos8dConfig {
+            dt: f64::NAN,
+            ..Default::default()
+        };
+        assert!(
+            Hyperchaos8d::new(config)
+                .unwrap_err()
+                .to_string()
+                .contains("dt")
+        );
     }
 }

@@ -23,10 +23,16 @@ pub struct BoxSpace {
     /// Tensor shape (a single dimension for every plant here).
     pub shape: Vec<usize>,
     /// Lower bound per component; `null` in JSON stands for minus infinity.
-    #[serde(serialize_with = "json_safe_bounds::serialize", deserialize_with = "json_safe_bounds::low")]
+    #[serde(
+        serialize_with = "json_safe_bounds::serialize",
+        deserialize_with = "json_safe_bounds::low"
+    )]
     pub low: Vec<f64>,
     /// Upper bound per component; `null` in JSON stands for plus infinity.
-    #[serde(serialize_with = "json_safe_bounds::serialize", deserialize_with = "json_safe_bounds::high")]
+    #[serde(
+        serialize_with = "json_safe_bounds::serialize",
+        deserialize_with = "json_safe_bounds::high"
+    )]
     pub high: Vec<f64>,
     /// Element type, always `"float64"`.
     pub dtype: String,
@@ -35,7 +41,12 @@ pub struct BoxSpace {
 impl BoxSpace {
     /// A space of `n` components, each in `[low, high]`.
     pub fn uniform(n: usize, low: f64, high: f64) -> Self {
-        Self { shape: vec![n], low: vec![low; n], high: vec![high; n], dtype: "float64".into() }
+        Self {
+            shape: vec![n],
+            low: vec![low; n],
+            high: vec![high; n],
+            dtype: "float64".into(),
+        }
     }
 
     /// Number of components.
@@ -209,7 +220,12 @@ pub fn apply_action_bounds(spec: &PlantSpec, action: &[f64]) -> Result<(Vec<f64>
         let (low, high) = (space.low[index], space.high[index]);
         if *u < low || *u > high {
             if spec.action_bounds == ActionBounds::Reject {
-                return Err(Error::ActionOutOfBounds { index, value: *u, low, high });
+                return Err(Error::ActionOutOfBounds {
+                    index,
+                    value: *u,
+                    low,
+                    high,
+                });
             }
             *u = u.clamp(low, high);
             clipped = true;
@@ -225,9 +241,9 @@ pub const PLANTS: &[(&str, &str)] = &[(hyperchaos::ID, hyperchaos::DESCRIPTION)]
 /// missing keys take their defaults, unknown keys are an error).
 pub fn build_plant(id: &str, config: &toml::Table) -> Result<Box<dyn Plant>> {
     match id {
-        hyperchaos::ID => {
-            Ok(Box::new(hyperchaos::Hyperchaos8d::new(crate::config::from_table(config)?)?))
-        }
+        hyperchaos::ID => Ok(Box::new(hyperchaos::Hyperchaos8d::new(
+            crate::config::from_table(config)?,
+        )?)),
         other => Err(Error::UnknownPlant(other.to_string())),
     }
 }

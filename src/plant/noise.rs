@@ -18,6 +18,8 @@ pub enum StreamId {
     Actuator = 1,
     /// Sensor noise on the observation.
     Sensor = 2,
+    /// A controller's own randomness (exploration, random actions).
+    Controller = 3,
 }
 
 /// A stream of independent standard normal draws.

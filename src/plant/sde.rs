@@ -41,7 +41,10 @@ mod tests {
             (x[0] - (-1.0f64).exp()).abs()
         };
         let ratio = error(100) / error(200);
-        assert!((ratio - 2.0).abs() < 0.05, "halving h should halve the error, ratio {ratio}");
+        assert!(
+            (ratio - 2.0).abs() < 0.05,
+            "halving h should halve the error, ratio {ratio}"
+        );
     }
 
     #[test]

@@ -1,0 +1,219 @@
+//! The `mtlhrl` binary as a user runs it: the eval JSON schema of the README, determinism,
+//! the effective config round trip, figures, and clear errors for bad input.
+
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+fn mtlhrl(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_mtlhrl"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn ok_json(args: &[&str]) -> Value {
+    let out = mtlhrl(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("JSON on stdout")
+}
+
+fn failure(args: &[&str]) -> String {
+    let out = mtlhrl(args);
+    assert!(!out.status.success(), "{args:?} should fail");
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+const EVAL: &[&str] = &[
+    "eval",
+    "--plant",
+    "hyperchaos8d",
+    "--controller",
+    "reference",
+    "--seeds",
+    "20",
+    "--format",
+    "json",
+];
+
+#[test]
+fn eval_json_has_the_documented_shape_and_finite_figures() {
+    let mut args = EVAL.to_vec();
+    args.push("--predict");
+    let report = ok_json(&args);
+    assert_eq!(report["plant"], "hyperchaos8d");
+    assert_eq!(report["controller"], "reference");
+    assert_eq!(report["seeds"].as_array().unwrap().len(), 20);
+    let per_seed = report["per_seed"].as_array().unwrap();
+    assert_eq!(per_seed.len(), 20);
+    let keys = [
+        "iae",
+        "ise",
+        "energy",
+        "peak_u",
+        "settling_time",
+        "steady_error",
+        "return",
+    ];
+    for (k, row) in per_seed.iter().enumerate() {
+        assert_eq!(row["seed"], k as u64);
+        assert_eq!(row["diverged"], false);
+        for key in keys {
+            assert!(
+                row[key].as_f64().is_some_and(f64::is_finite),
+                "per_seed[{k}].{key} = {}",
+                row[key]
+            );
+        }
+    }
+    for summary in ["mean", "std"] {
+        for key in keys {
+            assert!(
+                report[summary][key].as_f64().is_some_and(f64::is_finite),
+                "{summary}.{key}"
+            );
+        }
+    }
+    // The mean IAE agrees with the OU prediction within 5 standard errors of the mean.
+    let (mean, std, predicted) = (
+        report["mean"]["iae"].as_f64().unwrap(),
+        report["std"]["iae"].as_f64().unwrap(),
+        report["prediction"]["iae"].as_f64().unwrap(),
+    );
+    assert!(
+        (mean - predicted).abs() < 5.0 * std / 20f64.sqrt(),
+        "IAE {mean} vs predicted {predicted}"
+    );
+    assert_eq!(report["config"]["plant"]["dt"], 0.01);
+}
+
+#[test]
+fn eval_is_reproducible_and_its_printed_config_replays_it() {
+    let first = mtlhrl(EVAL);
+    assert_eq!(first.stdout, mtlhrl(EVAL).stdout, "same seeds, same bytes");
+
+    let mut print = EVAL.to_vec();
+    print.extend(["--set", "plant.horizon=2.0", "--print-config"]);
+    let printed = mtlhrl(&print);
+    assert!(printed.status.success());
+    let dir = tempdir();
+    let file = dir.join("effective.toml");
+    std::fs::write(&file, &printed.stdout).unwrap();
+
+    let mut with_set = EVAL.to_vec();
+    with_set.extend(["--set", "plant.horizon=2.0"]);
+    let mut from_file = EVAL.to_vec();
+    from_file.extend(["--config", file.to_str().unwrap()]);
+    let (a, b) = (ok_json(&with_set), ok_json(&from_file));
+    assert_eq!(a, b);
+    assert_eq!(a["config"]["plant"]["horizon"], 2.0);
+}
+
+fn tempdir() -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!(
+        "mtlhrl-cli-{}-{:?}",
+        std::process::id(),
+        std::thread::current().id()
+    ));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn plot_writes_labelled_png_and_svg_figures() {
+    let dir = tempdir().join("figures");
+    let out = mtlhrl(&[
+        "eval",
+        "--plant",
+        "hyperchaos8d",
+        "--seeds",
+        "3",
+        "--plot",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for (name, title) in [
+        ("states", "states under reference"),
+        ("error_norm", "Euclidean error norm"),
+        ("controls", "control signals"),
+    ] {
+        let png = std::fs::read(dir.join(format!("{name}.png"))).unwrap();
+        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+        let svg = std::fs::read_to_string(dir.join(format!("{name}.svg"))).unwrap();
+        // Labels are drawn as text: the axis label and the title must be there.
+        assert!(
+            svg.contains("t [s]") && svg.contains(title),
+            "{name}.svg lacks its labels"
+        );
+    }
+}
+
+#[test]
+fn csv_has_a_row_per_seed_and_the_summary() {
+    let out = mtlhrl(&[
+        "eval",
+        "--plant",
+        "hyperchaos8d",
+        "--seeds",
+        "4",
+        "--format",
+        "csv",
+    ]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(
+        lines[0],
+        "seed,iae,ise,energy,peak_u,settling_time,steady_error,return,diverged"
+    );
+    assert_eq!(lines.len(), 1 + 4 + 2);
+    assert!(lines[5].starts_with("mean,") && lines[6].starts_with("std,"));
+}
+
+#[test]
+fn plants_lists_specs_with_json_safe_bounds() {
+    let specs = ok_json(&["plants", "--format", "json"]);
+    let spec = specs
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|s| s["id"] == "hyperchaos8d")
+        .unwrap();
+    assert_eq!(spec["action_space"]["high"][0], 100.0);
+    assert_eq!(
+        spec["observation_space"]["low"][0],
+        Value::Null,
+        "infinite bounds are null in JSON"
+    );
+    assert_eq!(spec["max_steps"], 1000);
+}
+
+#[test]
+fn bad_input_gets_a_clear_error() {
+    assert!(failure(&["eval", "--plant", "hyperchaos8d", "--set", "plant.dtt=1"]).contains("dtt"));
+    assert!(failure(&["eval", "--plant", "hyperchaos8d", "--set", "plant.dt=-1"]).contains("dt"));
+    assert!(failure(&["eval", "--plant", "hyperchaos8d", "--set", "plant.dt=fast"]).contains("dt"));
+    assert!(failure(&["eval", "--plant", "nope"]).contains("unknown plant 'nope'"));
+    assert!(
+        failure(&["eval", "--plant", "hyperchaos8d", "--controller", "magic"])
+            .contains("available: reference")
+    );
+    assert!(failure(&["eval", "--plant", "hyperchaos8d", "--seeds", "0"]).contains("seeds"));
+    assert!(
+        failure(&[
+            "eval",
+            "--plant",
+            "hyperchaos8d",
+            "--config",
+            "/nonexistent.toml"
+        ])
+        .contains("cannot read")
+    );
+}

@@ -1,0 +1,124 @@
+//! The reference controller of `hyperchaos8d`: the LQR design against an independent solver,
+//! the quadratic Lyapunov function it provides, and the noise-free closed loop.
+
+use mtlhrl::control::Controller;
+use mtlhrl::control::feedback_lqr::{FeedbackLinearizingLqr, ReferenceConfig};
+use mtlhrl::eval::protocol::rollout;
+use mtlhrl::plant::hyperchaos::{Hyperchaos8d, Hyperchaos8dConfig};
+use mtlhrl::plant::{Plant, ResetOptions};
+use nalgebra::DMatrix;
+
+fn design() -> (Hyperchaos8d, FeedbackLinearizingLqr) {
+    let plant = Hyperchaos8d::new(Hyperchaos8dConfig::default()).unwrap();
+    let controller = FeedbackLinearizingLqr::new(
+        plant.dynamics(),
+        &plant.spec().action_space,
+        &ReferenceConfig::default(),
+    )
+    .unwrap();
+    (plant, controller)
+}
+
+#[test]
+fn lqr_design_agrees_with_scipy() {
+    let (_, controller) = design();
+    let lqr = controller.design();
+    let mut eigen: Vec<_> = lqr
+        .closed_loop
+        .complex_eigenvalues()
+        .iter()
+        .copied()
+        .collect();
+    eigen.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+    // scipy.linalg.solve_continuous_are(A, -I, I, 0.01 I) on the same A = df/de(0), as
+    // eigenvalues of A - BK (scipy 1.17.1, an independent Riccati solver).
+    let scipy = [
+        (-31.214966060044702, -9.284690184716),
+        (-31.214966060044702, 9.284690184716),
+        (-10.158193157012837, -0.902796970045201),
+        (-10.158193157012837, 0.902796970045201),
+        (-10.142677087305737, 0.0),
+        (-10.05632934643382, 0.0),
+        (-10.045280890919727, -0.5403494483431142),
+        (-10.045280890919727, 0.5403494483431142),
+    ];
+    for (ours, (re, im)) in eigen.iter().zip(scipy) {
+        assert!(
+            (ours.re - re).abs() < 1e-8 && (ours.im - im).abs() < 1e-8,
+            "{ours} vs {re}{im:+}i"
+        );
+    }
+    // Its trace, again from scipy: tr P = 1.1203588664998843.
+    assert!(
+        (lqr.riccati.trace() - 1.1203588664998843).abs() < 1e-10,
+        "{}",
+        lqr.riccati.trace()
+    );
+}
+
+#[test]
+fn riccati_solution_is_a_quadratic_lyapunov_function_of_the_closed_loop() {
+    let (_, controller) = design();
+    let lqr = controller.design();
+    let p = &lqr.riccati;
+    assert!(
+        p.clone().cholesky().is_some(),
+        "P must be positive definite"
+    );
+    assert!((p - p.transpose()).amax() < 1e-12);
+    // d/dt e'Pe = e'(P A_cl + A_cl' P) e = -e'(Q + K'RK) e < 0 along the noise-free loop.
+    let decrease = p * &lqr.closed_loop + lqr.closed_loop.transpose() * p;
+    let expected = -(DMatrix::identity(8, 8) + lqr.gain.transpose() * &lqr.gain * 0.01);
+    assert!(
+        (&decrease - &expected).amax() < 1e-9,
+        "{}",
+        (&decrease - &expected).amax()
+    );
+}
+
+#[test]
+fn noise_free_closed_loop_reaches_the_target_within_the_bounds() {
+    let config = Hyperchaos8dConfig {
+        process_noise_variance: 0.0,
+        ..Default::default()
+    };
+    let mut plant = Hyperchaos8d::new(config).unwrap();
+    let mut controller = FeedbackLinearizingLqr::new(
+        plant.dynamics(),
+        &plant.spec().action_space,
+        &ReferenceConfig::default(),
+    )
+    .unwrap();
+    let trajectory = rollout(&mut plant, &mut controller, 0, &ResetOptions::default()).unwrap();
+    let norm = |e: &Vec<f64>| e.iter().map(|v| v * v).sum::<f64>().sqrt();
+    // Slowest mode -10.05 /s: after 2 s the error is below |e0| e^-20 ≈ 1e-8 (with margin).
+    let at_2s = norm(&trajectory.errors[200]);
+    assert!(at_2s < 1e-6, "|e(2 s)| = {at_2s}");
+    assert!(norm(trajectory.errors.last().unwrap()) < 1e-12);
+    assert!(
+        trajectory
+            .actions
+            .iter()
+            .flatten()
+            .all(|u| u.abs() <= 100.0)
+    );
+    // Holding the target needs u = -f(x_d).
+    let hold = [-1.0, -76.0, 1.0, 6.0, 1.2, 0.1, 0.1, 0.0];
+    let last = trajectory.actions.last().unwrap();
+    assert!(
+        last.iter().zip(hold).all(|(u, h)| (u - h).abs() < 1e-9),
+        "{last:?}"
+    );
+}
+
+#[test]
+fn actions_are_clipped_to_the_action_space() {
+    let (plant, mut controller) = design();
+    // A far error asks for far more than 100.
+    let u = controller.act(&[50.0; 8], 0.0).unwrap();
+    assert!(
+        u.iter()
+            .all(|u| u.abs() <= plant.spec().action_space.high[0])
+    );
+    assert!(u.iter().any(|u| u.abs() == 100.0));
+}
