@@ -37,7 +37,8 @@ pub struct MetricSettings {
     pub steady_window: f64,
 }
 
-/// The indices of one trajectory.
+/// The indices of one trajectory (or their mean or spread over seeds). A diverged trajectory's
+/// indices cover the part before divergence.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Metrics {
     /// ∫|e|_1 dt.
@@ -55,8 +56,6 @@ pub struct Metrics {
     /// Sum of rewards.
     #[serde(rename = "return")]
     pub episode_return: f64,
-    /// Whether the episode diverged (the indices then cover the part before divergence).
-    pub diverged: bool,
 }
 
 fn trapezoid(dt: f64, values: impl ExactSizeIterator<Item = f64>) -> f64 {
@@ -117,7 +116,6 @@ impl Metrics {
             settling_time,
             steady_error,
             episode_return: trajectory.rewards.iter().sum(),
-            diverged: trajectory.diverged,
         }
     }
 }

@@ -103,26 +103,8 @@ pub struct SeedResult {
     /// Its indices.
     #[serde(flatten)]
     pub metrics: Metrics,
-}
-
-/// Mean or spread of the indices across seeds.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Summary {
-    /// IAE.
-    pub iae: f64,
-    /// ISE.
-    pub ise: f64,
-    /// Control energy.
-    pub energy: f64,
-    /// Peak |u|.
-    pub peak_u: f64,
-    /// Settling time; `None` when some seed never settled.
-    pub settling_time: Option<f64>,
-    /// Steady error.
-    pub steady_error: f64,
-    /// Episode return.
-    #[serde(rename = "return")]
-    pub episode_return: f64,
+    /// Whether its episode diverged.
+    pub diverged: bool,
 }
 
 /// The outcome of the protocol.
@@ -136,10 +118,10 @@ pub struct EvalReport {
     pub seeds: Vec<u64>,
     /// Indices per seed.
     pub per_seed: Vec<SeedResult>,
-    /// Mean over seeds.
-    pub mean: Summary,
+    /// Mean over seeds; the settling time is `None` when some seed never settled.
+    pub mean: Metrics,
     /// Sample standard deviation over seeds (0 for one seed).
-    pub std: Summary,
+    pub std: Metrics,
     /// Seeds whose episode diverged.
     pub diverged: usize,
     /// Seeds that never settled.
@@ -171,29 +153,26 @@ impl EvalReport {
             column(|m| m.steady_error),
             column(|m| m.episode_return),
         );
-        let pick = |first: bool| {
-            let p = |(m, s): (f64, f64)| if first { m } else { s };
-            Summary {
-                iae: p(iae),
-                ise: p(ise),
-                energy: p(energy),
-                peak_u: p(peak),
-                settling_time: settling.map(p),
-                steady_error: p(steady),
-                episode_return: p(ret),
-            }
+        let pick = |part: fn((f64, f64)) -> f64| Metrics {
+            iae: part(iae),
+            ise: part(ise),
+            energy: part(energy),
+            peak_u: part(peak),
+            settling_time: settling.map(part),
+            steady_error: part(steady),
+            episode_return: part(ret),
         };
         Self {
             plant: plant.into(),
             controller: controller.into(),
             seeds: per_seed.iter().map(|r| r.seed).collect(),
-            diverged: per_seed.iter().filter(|r| r.metrics.diverged).count(),
+            diverged: per_seed.iter().filter(|r| r.diverged).count(),
             unsettled: per_seed
                 .iter()
                 .filter(|r| r.metrics.settling_time.is_none())
                 .count(),
-            mean: pick(true),
-            std: pick(false),
+            mean: pick(|(mean, _)| mean),
+            std: pick(|(_, std)| std),
             per_seed,
         }
     }
@@ -216,6 +195,7 @@ pub fn evaluate(
         per_seed.push(SeedResult {
             seed,
             metrics: Metrics::of(&trajectory, &settings),
+            diverged: trajectory.diverged,
         });
         trajectories.push(trajectory);
     }

@@ -4,8 +4,9 @@ use std::fmt::Write;
 
 use serde::Serialize;
 
+use crate::eval::metrics::Metrics;
 use crate::eval::prediction::OuPrediction;
-use crate::eval::protocol::{EvalReport, Summary};
+use crate::eval::protocol::EvalReport;
 
 /// What `mtlhrl eval --format json` prints: the report, the OU prediction when asked for, and
 /// the effective config of the run.
@@ -21,31 +22,39 @@ pub struct EvalOutput<'a> {
     pub config: &'a toml::Table,
 }
 
-fn opt(v: Option<f64>) -> String {
-    v.map_or_else(|| "-".into(), |v| format!("{v:.3}"))
+/// The rows of a report: each seed with its divergence flag, then `mean` and `std`.
+fn rows(report: &EvalReport) -> Vec<(String, &Metrics, Option<bool>)> {
+    let seeds = report
+        .per_seed
+        .iter()
+        .map(|r| (r.seed.to_string(), &r.metrics, Some(r.diverged)));
+    let summary =
+        [("mean", &report.mean), ("std", &report.std)].map(|(n, m)| (n.to_string(), m, None));
+    seeds.chain(summary).collect()
 }
 
 /// A human-readable table: one row per seed, then mean and std.
 pub fn table(report: &EvalReport, prediction: Option<&OuPrediction>) -> String {
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "plant {}  controller {}  seeds {}",
+    let opt = |v: Option<f64>| v.map_or_else(|| "-".into(), |v| format!("{v:.3}"));
+    let mut out = format!(
+        "plant {}  controller {}  seeds {}\n{:>6} {:>10} {:>10} {:>12} {:>8} {:>8} {:>8} {:>11} {:>8}\n",
         report.plant,
         report.controller,
-        report.seeds.len()
+        report.seeds.len(),
+        "seed",
+        "IAE",
+        "ISE",
+        "energy",
+        "peak|u|",
+        "settle",
+        "steady",
+        "return",
+        "diverged"
     );
-    let _ = writeln!(
-        out,
-        "{:>6} {:>10} {:>10} {:>12} {:>8} {:>8} {:>8} {:>11} {:>8}",
-        "seed", "IAE", "ISE", "energy", "peak|u|", "settle", "steady", "return", "diverged"
-    );
-    for r in &report.per_seed {
-        let m = &r.metrics;
+    for (name, m, diverged) in rows(report) {
         let _ = writeln!(
             out,
-            "{:>6} {:>10.4} {:>10.4} {:>12.2} {:>8.2} {:>8} {:>8.4} {:>11.4} {:>8}",
-            r.seed,
+            "{name:>6} {:>10.4} {:>10.4} {:>12.2} {:>8.2} {:>8} {:>8.4} {:>11.4} {:>8}",
             m.iae,
             m.ise,
             m.energy,
@@ -53,25 +62,9 @@ pub fn table(report: &EvalReport, prediction: Option<&OuPrediction>) -> String {
             opt(m.settling_time),
             m.steady_error,
             m.episode_return,
-            m.diverged
+            diverged.map_or_else(String::new, |d| d.to_string())
         );
     }
-    let row = |out: &mut String, name: &str, s: &Summary| {
-        let _ = writeln!(
-            out,
-            "{:>6} {:>10.4} {:>10.4} {:>12.2} {:>8.2} {:>8} {:>8.4} {:>11.4}",
-            name,
-            s.iae,
-            s.ise,
-            s.energy,
-            s.peak_u,
-            opt(s.settling_time),
-            s.steady_error,
-            s.episode_return
-        );
-    };
-    row(&mut out, "mean", &report.mean);
-    row(&mut out, "std", &report.std);
     let _ = writeln!(
         out,
         "diverged {}  never settled {}",
@@ -89,17 +82,15 @@ pub fn table(report: &EvalReport, prediction: Option<&OuPrediction>) -> String {
     out
 }
 
-/// CSV: a header, one row per seed, then rows `mean` and `std`.
+/// CSV: a header, one row per seed, then rows `mean` and `std` (empty `diverged`).
 pub fn csv(report: &EvalReport) -> String {
     let mut out =
         String::from("seed,iae,ise,energy,peak_u,settling_time,steady_error,return,diverged\n");
     let num = |v: Option<f64>| v.map_or_else(String::new, |v| v.to_string());
-    for r in &report.per_seed {
-        let m = &r.metrics;
+    for (name, m, diverged) in rows(report) {
         let _ = writeln!(
             out,
-            "{},{},{},{},{},{},{},{},{}",
-            r.seed,
+            "{name},{},{},{},{},{},{},{},{}",
             m.iae,
             m.ise,
             m.energy,
@@ -107,20 +98,7 @@ pub fn csv(report: &EvalReport) -> String {
             num(m.settling_time),
             m.steady_error,
             m.episode_return,
-            m.diverged
-        );
-    }
-    for (name, s) in [("mean", &report.mean), ("std", &report.std)] {
-        let _ = writeln!(
-            out,
-            "{name},{},{},{},{},{},{},{},",
-            s.iae,
-            s.ise,
-            s.energy,
-            s.peak_u,
-            num(s.settling_time),
-            s.steady_error,
-            s.episode_return
+            diverged.map_or_else(String::new, |d| d.to_string())
         );
     }
     out
