@@ -49,6 +49,9 @@ pub enum Error {
     /// A configuration value or file was invalid.
     #[error("invalid config: {0}")]
     Config(String),
+    /// A robot description (URDF) that cannot be used, with what is wrong.
+    #[error("bad URDF: {0}")]
+    Urdf(String),
     /// An unknown plant id.
     #[error("unknown plant '{0}' (see `mtlhrl plants`)")]
     UnknownPlant(String),

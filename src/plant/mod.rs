@@ -6,6 +6,7 @@
 //! computed on the true state; the observation is what a controller may see. No NaN or infinity
 //! ever leaves a plant: a step that would produce one ends the episode as diverged instead.
 
+pub mod arm;
 pub mod hyperchaos;
 pub mod noise;
 pub mod sde;
