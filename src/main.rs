@@ -210,7 +210,7 @@ fn eval(args: EvalArgs) -> Result<()> {
         }
         Some(predict_hyperchaos_reference(
             &config::from_table(&run.plant_table)?,
-            &run.controller.reference,
+            &run.controller.feedback_lqr,
         )?)
     } else {
         None

@@ -29,6 +29,15 @@ pub trait Dynamics: Send + Sync {
     /// Jacobians `(df/de, df/du)` at `(e, u, t)`.
     fn jacobians(&self, t: f64, e: &[f64], u: &[f64]) -> Result<(DMatrix<f64>, DMatrix<f64>)>;
 
+    /// The input matrix df/du alone (the second Jacobian); models with a cheap closed form
+    /// override it.
+    fn input_matrix(&self, t: f64, e: &[f64], u: &[f64]) -> Result<DMatrix<f64>> {
+        Ok(self.jacobians(t, e, u)?.1)
+    }
+
+    /// The concrete model, for controllers that need more than the SDE (in process only).
+    fn as_any(&self) -> &dyn std::any::Any;
+
     /// Checks the shapes and finiteness of a query point.
     fn check_point(&self, e: &[f64], u: &[f64]) -> Result<()> {
         check_vector("state", e, self.state_dim())?;

@@ -1,12 +1,14 @@
 //! The arm's rigid-body model against rapier's multibody simulation of the same URDF.
 
-use mtlhrl::plant::arm::description::{ARM5DOF_URDF, ArmDescription};
+use mtlhrl::plant::arm::Arm5dofConfig;
+use mtlhrl::plant::arm::description::ArmDescription;
 use mtlhrl::plant::arm::rigid_body::RigidBodyModel;
 use mtlhrl::plant::arm::sim::RapierArm;
 use mtlhrl::plant::noise::{GaussianStream, StreamId};
 
+/// The benchmark arm as the plant builds it (URDF damping and the config's armature).
 fn arm() -> ArmDescription {
-    ArmDescription::from_urdf_str(ARM5DOF_URDF).unwrap()
+    Arm5dofConfig::default().description().unwrap()
 }
 
 /// Rapier's joint acceleration over one step of size h from (q, qd) under tau.
@@ -41,9 +43,91 @@ fn model_accelerations_agree_with_rapier() {
         }
     }
     eprintln!("worst relative error: one step of 1e-5 s {worst_single:.3e}, extrapolated to h = 0 {worst_extrapolated:.3e}");
-    // Measured: 1.2e-3 and 2.8e-6; at ten times the step, 1.2e-2 and 2.8e-4 (the orders 1 and 2
-    // the integrator implies). A wrong inertia, Coriolis or gravity term would stay put as h
-    // shrinks; the bounds leave a few times the measured values.
-    assert!(worst_single < 5e-3, "{worst_single}");
-    assert!(worst_extrapolated < 2e-5, "{worst_extrapolated}");
+    // Measured: 3.8e-5 and 2.0e-9 (without armature, whose inertia hides the damping's
+    // implicit term: 1.2e-3 and 2.8e-6, and 10x and 100x that at ten times the step: the
+    // orders 1 and 2 the integrator implies). A wrong inertia, Coriolis, gravity or armature
+    // term would stay put as h shrinks; the bounds leave about five times the measured values.
+    assert!(worst_single < 2e-4, "{worst_single}");
+    assert!(worst_extrapolated < 1e-8, "{worst_extrapolated}");
+}
+
+#[test]
+fn mass_matrix_is_symmetric_positive_definite() {
+    let model = RigidBodyModel::new(&arm(), 9.81);
+    let mut rng = GaussianStream::new(3, StreamId::Process);
+    for _ in 0..200 {
+        let q: Vec<f64> = (0..5).map(|_| 3.0 * rng.standard_normal()).collect();
+        let m = model.mass_matrix(&q).unwrap();
+        assert!((&m - m.transpose()).amax() < 1e-12);
+        let eigen = m.symmetric_eigenvalues();
+        assert!(eigen.min() > 0.0, "q = {q:?}: eigenvalues {eigen}");
+    }
+}
+
+#[test]
+fn a_torque_on_one_joint_from_rest_accelerates_as_the_inverse_inertia_says() {
+    // Without gravity, from rest, q'' = M^-1 tau exactly (no Coriolis, no damping at q' = 0).
+    let arm = arm();
+    let model = RigidBodyModel::new(&arm, 0.0);
+    let q = [0.4, -0.9, 1.3, 0.6, -0.5];
+    for joint in 0..5 {
+        let mut tau = [0.0; 5];
+        tau[joint] = 2.0;
+        let expected = model.mass_matrix(&q).unwrap().try_inverse().unwrap() * nalgebra::DVector::from_column_slice(&tau);
+        let h = 1e-5;
+        let mut sim = RapierArm::new(&arm, 0.0, h, &q, &[0.0; 5]);
+        sim.step(&tau);
+        let measured: Vec<f64> = sim.velocities().iter().map(|v| v / h).collect();
+        for i in 0..5 {
+            // One implicit step from rest: off from M^-1 tau by O(h D / M) (damping sees the new
+            // velocity), below 1e-3 relative at h = 1e-5 s.
+            assert!((measured[i] - expected[i]).abs() < 1e-3 * expected.amax(), "torque on {joint}: {measured:?} vs {expected}");
+        }
+    }
+}
+
+#[test]
+fn gravity_compensation_holds_the_arm_still() {
+    let arm = arm();
+    let model = RigidBodyModel::new(&arm, 9.81);
+    let q0 = [0.3, -0.8, 1.2, 0.5, 0.7];
+    let hold: Vec<f64> = model.gravity_torques(&q0).unwrap().iter().copied().collect();
+    let mut sim = RapierArm::new(&arm, 9.81, 0.0025, &q0, &[0.0; 5]);
+    for _ in 0..400 {
+        sim.step(&hold);
+    }
+    let drift = sim.positions().iter().zip(q0).map(|(q, q0)| (q - q0).abs()).fold(0.0, f64::max);
+    let speed = sim.velocities().iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    // The model's G(q) balances rapier's gravity to rounding, so 1 s of holding leaves the
+    // pose within 1e-9 rad; a gravity term off by 1 % would sag by ~1e-1 rad.
+    assert!(drift < 1e-9 && speed < 1e-9, "drift {drift:e} rad, speed {speed:e} rad/s");
+}
+
+#[test]
+fn energy_drift_of_free_motion_stays_under_the_documented_bound() {
+    // No gravity, damping, noise or torque: the mechanical energy should stay constant; rapier's
+    // integrator changes it by an amount that shrinks with the step (DESIGN §3). Limits are
+    // moved out of reach so that only the dynamics act.
+    let mut arm = arm();
+    for joint in &mut arm.joints {
+        joint.damping = 0.0;
+        (joint.lower, joint.upper) = (-1e3, 1e3);
+    }
+    let model = RigidBodyModel::new(&arm, 0.0);
+    let (q0, v0) = ([0.2, -0.4, 0.9, 0.3, 0.0], [0.5, 1.0, -1.0, -0.5, 0.8]);
+    let e0 = model.energy(&q0, &v0).unwrap();
+    let mut drifts = Vec::new();
+    for substeps in [4, 8] {
+        let mut sim = RapierArm::new(&arm, 0.0, 0.01 / substeps as f64, &q0, &v0);
+        for _ in 0..(1000 * substeps) {
+            sim.step(&[0.0; 5]);
+        }
+        let e = model.energy(&sim.positions(), &sim.velocities()).unwrap();
+        drifts.push((e - e0).abs() / e0);
+    }
+    eprintln!("relative energy drift over 10 s: {:.3e} at 4 substeps, {:.3e} at 8", drifts[0], drifts[1]);
+    // Documented bound (README): under 1 % over 10 s at the default 4 substeps (measured
+    // 0.55 %), and halving the step must reduce it (measured: halved; first-order integrator).
+    assert!(drifts[0] < 0.01, "{drifts:?}");
+    assert!(drifts[1] < drifts[0], "{drifts:?}");
 }

@@ -4,7 +4,7 @@
 //! `eval::prediction` within sampling error.
 
 use mtlhrl::control::Controller;
-use mtlhrl::control::feedback_lqr::{FeedbackLinearizingLqr, ReferenceConfig};
+use mtlhrl::control::feedback_lqr::{FeedbackLinearizingLqr, FeedbackLqrConfig};
 use mtlhrl::eval::prediction::predict_hyperchaos_reference;
 use mtlhrl::eval::protocol::{EvalConfig, evaluate};
 use mtlhrl::plant::hyperchaos::{Hyperchaos8d, Hyperchaos8dConfig};
@@ -19,7 +19,7 @@ const SAMPLES_PER_PATH: usize = 10;
 #[test]
 fn stationary_error_variance_matches_the_sampled_ou_covariance() {
     let config = Hyperchaos8dConfig::default();
-    let reference = ReferenceConfig::default();
+    let reference = FeedbackLqrConfig::default();
     let prediction = predict_hyperchaos_reference(&config, &reference).unwrap();
     let mut plant = Hyperchaos8d::new(config.clone()).unwrap();
     let mut controller =
@@ -84,7 +84,7 @@ fn stationary_error_variance_matches_the_sampled_ou_covariance() {
 #[test]
 fn mean_iae_and_ise_over_seeds_match_the_prediction() {
     let config = Hyperchaos8dConfig::default();
-    let reference = ReferenceConfig::default();
+    let reference = FeedbackLqrConfig::default();
     let prediction = predict_hyperchaos_reference(&config, &reference).unwrap();
     let mut plant = Hyperchaos8d::new(config).unwrap();
     let mut controller =

@@ -2,7 +2,7 @@
 //! the quadratic Lyapunov function it provides, and the noise-free closed loop.
 
 use mtlhrl::control::Controller;
-use mtlhrl::control::feedback_lqr::{FeedbackLinearizingLqr, ReferenceConfig};
+use mtlhrl::control::feedback_lqr::{FeedbackLinearizingLqr, FeedbackLqrConfig};
 use mtlhrl::eval::protocol::rollout;
 use mtlhrl::plant::hyperchaos::{Hyperchaos8d, Hyperchaos8dConfig};
 use mtlhrl::plant::{Plant, ResetOptions};
@@ -13,7 +13,7 @@ fn design() -> (Hyperchaos8d, FeedbackLinearizingLqr) {
     let controller = FeedbackLinearizingLqr::new(
         plant.dynamics(),
         &plant.spec().action_space,
-        &ReferenceConfig::default(),
+        &FeedbackLqrConfig::default(),
     )
     .unwrap();
     (plant, controller)
@@ -86,7 +86,7 @@ fn noise_free_closed_loop_reaches_the_target_within_the_bounds() {
     let mut controller = FeedbackLinearizingLqr::new(
         plant.dynamics(),
         &plant.spec().action_space,
-        &ReferenceConfig::default(),
+        &FeedbackLqrConfig::default(),
     )
     .unwrap();
     let trajectory = rollout(&mut plant, &mut controller, 0, &ResetOptions::default()).unwrap();

@@ -19,17 +19,17 @@ use crate::linalg::{Lqr, lqr};
 use crate::model::Dynamics;
 use crate::plant::BoxSpace;
 
-/// Parameters of the reference controller (`[controller.reference]`).
+/// Parameters of the reference controller (`[controller.feedback_lqr]`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
-pub struct ReferenceConfig {
+pub struct FeedbackLqrConfig {
     /// Q = state_weight · I in the LQR cost.
     pub state_weight: f64,
     /// R = action_weight · I in the LQR cost.
     pub action_weight: f64,
 }
 
-impl Default for ReferenceConfig {
+impl Default for FeedbackLqrConfig {
     fn default() -> Self {
         Self {
             state_weight: 1.0,
@@ -54,7 +54,7 @@ impl FeedbackLinearizingLqr {
     pub fn new(
         model: Arc<dyn Dynamics>,
         space: &BoxSpace,
-        config: &ReferenceConfig,
+        config: &FeedbackLqrConfig,
     ) -> Result<Self> {
         let (n, m) = (model.state_dim(), model.action_dim());
         if n != m {
@@ -68,7 +68,7 @@ impl FeedbackLinearizingLqr {
         ] {
             if !(w.is_finite() && w > 0.0) {
                 return Err(Error::Config(format!(
-                    "controller.reference.{name} must be > 0"
+                    "controller.feedback_lqr.{name} must be > 0"
                 )));
             }
         }

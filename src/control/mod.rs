@@ -1,6 +1,7 @@
 //! Controllers that act on a plant's observation: the model-based reference controllers, and
 //! the trivial baselines that anchor normalized returns (zero and uniform random actions).
 
+pub mod computed_torque;
 pub mod feedback_lqr;
 
 use serde::{Deserialize, Serialize};
@@ -19,51 +20,46 @@ pub trait Controller: Send {
 
 /// The controllers `build_controller` knows, with one line on each.
 pub const CONTROLLERS: &[(&str, &str)] = &[
-    (
-        "reference",
-        "the plant's model-based reference controller (hyperchaos8d: feedback linearization + LQR)",
-    ),
+    ("reference", "the plant's model-based reference: feedback_lqr (fully actuated) or computed_torque (second order)"),
+    ("feedback_lqr", "feedback linearization + LQR on the linearization (hyperchaos8d)"),
+    ("computed_torque", "computed torque with PD error dynamics (arm5dof)"),
+    ("pd", "PD + gravity compensation, inertia-scaled gains (arm5dof, in process)"),
     ("zero", "u = 0 always"),
-    (
-        "random",
-        "actions uniform in the action space (the 0 of normalized returns)",
-    ),
+    ("random", "actions uniform in the action space (the 0 of normalized returns)"),
 ];
 
 /// Configs of the controllers, the `[controller]` section of a run config.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ControllerConfig {
-    /// The reference controller's parameters.
-    pub reference: feedback_lqr::ReferenceConfig,
+    /// Feedback linearization + LQR.
+    pub feedback_lqr: feedback_lqr::FeedbackLqrConfig,
+    /// Computed torque.
+    pub computed_torque: computed_torque::SecondOrderGains,
+    /// PD + gravity compensation.
+    pub pd: computed_torque::SecondOrderGains,
 }
 
-/// Builds the controller `name` for `plant`.
-pub fn build_controller(
-    name: &str,
-    plant: &dyn Plant,
-    config: &ControllerConfig,
-) -> Result<Box<dyn Controller>> {
+/// Builds the controller `name` for `plant`; `reference` picks the plant's model-based one by
+/// the shape of its model.
+pub fn build_controller(name: &str, plant: &dyn Plant, config: &ControllerConfig) -> Result<Box<dyn Controller>> {
     let space = plant.spec().action_space.clone();
+    let model = plant.dynamics();
+    let name = match name {
+        "reference" if model.state_dim() == model.action_dim() => "feedback_lqr",
+        "reference" => "computed_torque",
+        other => other,
+    };
     match name {
-        "reference" => Ok(Box::new(feedback_lqr::FeedbackLinearizingLqr::new(
-            plant.dynamics(),
-            &space,
-            &config.reference,
-        )?)),
+        "feedback_lqr" => Ok(Box::new(feedback_lqr::FeedbackLinearizingLqr::new(model, &space, &config.feedback_lqr)?)),
+        "computed_torque" => Ok(Box::new(computed_torque::ComputedTorque::new(model, &space, &config.computed_torque)?)),
+        "pd" => Ok(Box::new(computed_torque::PdGravity::new(model, &space, &config.pd)?)),
         "zero" => Ok(Box::new(Zero { dim: space.dim() })),
-        "random" => Ok(Box::new(UniformRandom {
-            space,
-            stream: GaussianStream::new(0, StreamId::Controller),
-        })),
+        "random" => Ok(Box::new(UniformRandom { space, stream: GaussianStream::new(0, StreamId::Controller) })),
         other => Err(Error::UnknownController {
             name: other.into(),
             plant: plant.spec().id.clone(),
-            available: CONTROLLERS
-                .iter()
-                .map(|(n, _)| *n)
-                .collect::<Vec<_>>()
-                .join(", "),
+            available: CONTROLLERS.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", "),
         }),
     }
 }

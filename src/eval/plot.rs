@@ -178,8 +178,9 @@ pub fn plot_evaluation(
         .map_err(|e| Error::Output(format!("cannot create {}: {e}", dir.display())))?;
     let blue = BLUE.to_rgba();
     let red = RED.to_rgba();
-    let state_dim = first.states.first().map_or(0, Vec::len);
-    let states: Vec<Panel> = (0..state_dim)
+    // One panel per tracked component (the arm's joint positions, the 8-D plant's states).
+    let tracked = first.references.first().map_or(0, Vec::len);
+    let states: Vec<Panel> = (0..tracked)
         .map(|i| Panel {
             title: format!("x{} (seed {})", i + 1, 0),
             y_label: format!("x{}", i + 1),

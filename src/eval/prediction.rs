@@ -19,7 +19,7 @@
 use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
-use crate::control::feedback_lqr::{FeedbackLinearizingLqr, ReferenceConfig};
+use crate::control::feedback_lqr::{FeedbackLinearizingLqr, FeedbackLqrConfig};
 use crate::error::Result;
 use crate::eval::metrics::Trajectory;
 use crate::eval::protocol::rollout;
@@ -127,7 +127,7 @@ pub fn predict(
 /// mean path is the same controller on the noise-free plant.
 pub fn predict_hyperchaos_reference(
     config: &Hyperchaos8dConfig,
-    reference: &ReferenceConfig,
+    reference: &FeedbackLqrConfig,
 ) -> Result<OuPrediction> {
     let noise_free = Hyperchaos8dConfig {
         process_noise_variance: 0.0,

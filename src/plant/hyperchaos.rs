@@ -214,6 +214,10 @@ impl Dynamics for Hyperchaos8dModel {
         Ok(DMatrix::from_diagonal_element(N, N, -self.sigma))
     }
 
+    fn as_any(&self) -> &dyn std::any::Any {
+        self
+    }
+
     fn jacobians(&self, _t: f64, e: &[f64], u: &[f64]) -> Result<(DMatrix<f64>, DMatrix<f64>)> {
         self.check_point(e, u)?;
         // de/dt = -f(x_d - e) - u: d/de = +J(x), d/du = -I.

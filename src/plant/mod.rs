@@ -236,7 +236,7 @@ pub fn apply_action_bounds(spec: &PlantSpec, action: &[f64]) -> Result<(Vec<f64>
 }
 
 /// The plants this build knows, with one line on each.
-pub const PLANTS: &[(&str, &str)] = &[(hyperchaos::ID, hyperchaos::DESCRIPTION)];
+pub const PLANTS: &[(&str, &str)] = &[(hyperchaos::ID, hyperchaos::DESCRIPTION), (arm::ID, arm::DESCRIPTION)];
 
 /// Builds a plant by id from its config table (the `[plant]` section of a config file;
 /// missing keys take their defaults, unknown keys are an error).
@@ -245,6 +245,7 @@ pub fn build_plant(id: &str, config: &toml::Table) -> Result<Box<dyn Plant>> {
         hyperchaos::ID => Ok(Box::new(hyperchaos::Hyperchaos8d::new(
             crate::config::from_table(config)?,
         )?)),
+        arm::ID => Ok(Box::new(arm::Arm5dof::new(crate::config::from_table(config)?)?)),
         other => Err(Error::UnknownPlant(other.to_string())),
     }
 }
@@ -257,6 +258,12 @@ pub fn effective_config(id: &str, config: &toml::Table) -> Result<toml::Table> {
             typed.validate()?;
             crate::config::to_table(&typed)
         }
+        arm::ID => {
+            let typed: arm::Arm5dofConfig = crate::config::from_table(config)?;
+            typed.description()?;
+            typed.validate()?;
+            crate::config::to_table(&typed)
+        }
         other => Err(Error::UnknownPlant(other.to_string())),
     }
 }
@@ -265,6 +272,7 @@ pub fn effective_config(id: &str, config: &toml::Table) -> Result<toml::Table> {
 pub fn default_config_text(id: &str) -> Result<&'static str> {
     match id {
         hyperchaos::ID => Ok(include_str!("../../configs/hyperchaos8d.toml")),
+        arm::ID => Ok(include_str!("../../configs/arm5dof.toml")),
         other => Err(Error::UnknownPlant(other.to_string())),
     }
 }

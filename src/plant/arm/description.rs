@@ -24,6 +24,9 @@ pub struct ArmJoint {
     pub effort: f64,
     /// Viscous damping, N m s / rad.
     pub damping: f64,
+    /// Reflected rotor inertia of the joint's actuator, kg m^2 (URDF has no such tag: 0 unless
+    /// a plant config sets it). It adds to the diagonal of M(q).
+    pub armature: f64,
 }
 
 /// The inertial data of one moving link, in its own frame.
@@ -150,6 +153,7 @@ impl ArmDescription {
                 upper: limit.upper,
                 effort: limit.effort,
                 damping,
+                armature: 0.0,
             });
             links.push(ArmLink {
                 name: child_name.clone(),

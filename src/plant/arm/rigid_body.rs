@@ -20,6 +20,7 @@ pub struct RigidBodyModel {
     coms: Vec<Vector3<f64>>,
     inertias: Vec<Matrix3<f64>>,
     damping: DVector<f64>,
+    armature: DVector<f64>,
     gravity: f64,
 }
 
@@ -33,6 +34,7 @@ impl RigidBodyModel {
             coms: arm.links.iter().map(|l| l.com).collect(),
             inertias: arm.links.iter().map(|l| l.inertia).collect(),
             damping: DVector::from_iterator(arm.dof(), arm.joints.iter().map(|j| j.damping)),
+            armature: DVector::from_iterator(arm.dof(), arm.joints.iter().map(|j| j.armature)),
             gravity,
         }
     }
@@ -98,7 +100,7 @@ impl RigidBodyModel {
         crate::error::check_vector(what, v, self.dof())
     }
 
-    /// The joint-space inertia matrix M(q) (symmetric positive definite).
+    /// The joint-space inertia matrix M(q), armature included (symmetric positive definite).
     pub fn mass_matrix(&self, q: &[f64]) -> Result<DMatrix<f64>> {
         self.check("q", q)?;
         let n = self.dof();
@@ -110,7 +112,7 @@ impl RigidBodyModel {
             m.set_column(j, &self.rnea(q, &zeros, &unit, 0.0));
             unit[j] = 0.0;
         }
-        Ok((&m + m.transpose()) * 0.5)
+        Ok((&m + m.transpose()) * 0.5 + DMatrix::from_diagonal(&self.armature))
     }
 
     /// The bias torques C(q, q')q' + G(q) (without damping).
@@ -125,13 +127,14 @@ impl RigidBodyModel {
         self.bias(q, &vec![0.0; self.dof()])
     }
 
-    /// Inverse dynamics with damping: M q'' + C q' + G + D q'.
+    /// Inverse dynamics with damping and armature: M q'' + C q' + G + D q'.
     pub fn inverse_dynamics(&self, q: &[f64], qd: &[f64], qdd: &[f64]) -> Result<DVector<f64>> {
         self.check("q", q)?;
         self.check("qd", qd)?;
         self.check("qdd", qdd)?;
         let damping = self.damping.component_mul(&DVector::from_column_slice(qd));
-        Ok(self.rnea(q, qd, qdd, 1.0) + damping)
+        let rotors = self.armature.component_mul(&DVector::from_column_slice(qdd));
+        Ok(self.rnea(q, qd, qdd, 1.0) + damping + rotors)
     }
 
     /// Forward dynamics: q'' = M^-1 (tau - C q' - G - D q').

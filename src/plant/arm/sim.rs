@@ -78,7 +78,8 @@ impl RapierArm {
             root_joint: root_joint.expect("at least one joint"),
         };
         let damping: Vec<f64> = arm.joints.iter().map(|j| j.damping).collect();
-        sim.set_state(q, qd, Some(&damping));
+        let armature: Vec<f64> = arm.joints.iter().map(|j| j.armature).collect();
+        sim.set_state(q, qd, Some((&damping, &armature)));
         sim
     }
 
@@ -86,15 +87,16 @@ impl RapierArm {
         self.world.multibody_joints.get(self.root_joint).expect("the arm's multibody").0
     }
 
-    /// Sets the joint positions and velocities (and, optionally, the joint damping).
-    fn set_state(&mut self, q: &[f64], qd: &[f64], damping: Option<&[f64]>) {
+    /// Sets the joint positions and velocities (and, optionally, the joint damping and armature).
+    fn set_state(&mut self, q: &[f64], qd: &[f64], joints: Option<(&[f64], &[f64])>) {
         let (mb, _) = self.world.multibody_joints.get_mut(self.root_joint).expect("the arm's multibody");
         // Until forward kinematics has run, the root (the fixed base) counts as a free joint.
         mb.forward_kinematics(&self.world.bodies, true);
         let current = self.positions();
         let (mb, _) = self.world.multibody_joints.get_mut(self.root_joint).expect("the arm's multibody");
-        if let Some(damping) = damping {
+        if let Some((damping, armature)) = joints {
             mb.damping_mut().copy_from_slice(damping);
+            mb.armature_mut().copy_from_slice(armature);
         }
         let displacement: Vec<f64> = q.iter().zip(&current).map(|(target, now)| target - now).collect();
         mb.apply_displacements(&displacement);
