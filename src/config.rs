@@ -98,19 +98,36 @@ mod tests {
     use super::*;
     use crate::plant::hyperchaos::Hyperchaos8dConfig;
 
-    #[test]
-    fn the_documented_file_is_the_default() {
-        // configs/hyperchaos8d.toml documents every field; it must say what the code does.
-        let table = load("hyperchaos8d", None).unwrap();
-        let from_file: Hyperchaos8dConfig = from_table(&section(&table, "plant").unwrap()).unwrap();
-        assert_eq!(from_file, Hyperchaos8dConfig::default());
-        let written = to_table(&Hyperchaos8dConfig::default()).unwrap();
+    fn check_file<T: DeserializeOwned + Serialize + Default + PartialEq + std::fmt::Debug>(
+        plant: &str,
+    ) {
+        let table = load(plant, None).unwrap();
+        let from_file: T = from_table(&section(&table, "plant").unwrap()).unwrap();
+        assert_eq!(
+            from_file,
+            T::default(),
+            "{plant}: the file must say what the code does"
+        );
         let file_keys: Vec<_> = section(&table, "plant").unwrap().keys().cloned().collect();
-        let all_keys: Vec<_> = written.keys().cloned().collect();
+        let all_keys: Vec<_> = to_table(&T::default()).unwrap().keys().cloned().collect();
         assert_eq!(
             file_keys, all_keys,
-            "the file must list every plant parameter"
+            "{plant}: the file must list every plant parameter"
         );
+        let controllers: crate::control::ControllerConfig =
+            from_table(&section(&table, "controller").unwrap()).unwrap();
+        assert_eq!(
+            controllers,
+            Default::default(),
+            "{plant}: controller defaults"
+        );
+    }
+
+    #[test]
+    fn the_documented_files_are_the_defaults() {
+        // configs/*.toml document every field; they must say what the code does.
+        check_file::<Hyperchaos8dConfig>("hyperchaos8d");
+        check_file::<crate::plant::arm::Arm5dofConfig>("arm5dof");
     }
 
     #[test]

@@ -12,10 +12,20 @@ fn arm() -> ArmDescription {
 }
 
 /// Rapier's joint acceleration over one step of size h from (q, qd) under tau.
-fn rapier_acceleration(arm: &ArmDescription, q: &[f64], qd: &[f64], tau: &[f64], h: f64) -> Vec<f64> {
+fn rapier_acceleration(
+    arm: &ArmDescription,
+    q: &[f64],
+    qd: &[f64],
+    tau: &[f64],
+    h: f64,
+) -> Vec<f64> {
     let mut sim = RapierArm::new(arm, 9.81, h, q, qd);
     sim.step(tau);
-    sim.velocities().iter().zip(qd).map(|(v, v0)| (v - v0) / h).collect()
+    sim.velocities()
+        .iter()
+        .zip(qd)
+        .map(|(v, v0)| (v - v0) / h)
+        .collect()
 }
 
 #[test]
@@ -23,15 +33,22 @@ fn model_accelerations_agree_with_rapier() {
     let arm = arm();
     let model = RigidBodyModel::new(&arm, 9.81);
     let mut rng = GaussianStream::new(11, StreamId::Process);
-    let uniform = |rng: &mut GaussianStream, half: f64| (half * rng.standard_normal()).clamp(-2.5, 2.5);
+    let uniform =
+        |rng: &mut GaussianStream, half: f64| (half * rng.standard_normal()).clamp(-2.5, 2.5);
     let (mut worst_single, mut worst_extrapolated) = (0.0f64, 0.0f64);
     for _ in 0..100 {
         let q: Vec<f64> = (0..5).map(|_| uniform(&mut rng, 1.2)).collect();
         let qd: Vec<f64> = (0..5).map(|_| rng.standard_normal()).collect();
-        let tau: Vec<f64> = [20.0, 40.0, 20.0, 5.0, 1.0].iter().map(|s| s * rng.standard_normal()).collect();
+        let tau: Vec<f64> = [20.0, 40.0, 20.0, 5.0, 1.0]
+            .iter()
+            .map(|s| s * rng.standard_normal())
+            .collect();
         let expected = model.forward_dynamics(&q, &qd, &tau).unwrap();
         let (h1, h2) = (2e-5, 1e-5);
-        let (a1, a2) = (rapier_acceleration(&arm, &q, &qd, &tau, h1), rapier_acceleration(&arm, &q, &qd, &tau, h2));
+        let (a1, a2) = (
+            rapier_acceleration(&arm, &q, &qd, &tau, h1),
+            rapier_acceleration(&arm, &q, &qd, &tau, h2),
+        );
         let scale = expected.amax().max(1.0);
         for i in 0..5 {
             // Rapier's step is first order in h (semi-implicit Euler with implicit joint damping),
@@ -42,7 +59,9 @@ fn model_accelerations_agree_with_rapier() {
             worst_extrapolated = worst_extrapolated.max((extrapolated - expected[i]).abs() / scale);
         }
     }
-    eprintln!("worst relative error: one step of 1e-5 s {worst_single:.3e}, extrapolated to h = 0 {worst_extrapolated:.3e}");
+    eprintln!(
+        "worst relative error: one step of 1e-5 s {worst_single:.3e}, extrapolated to h = 0 {worst_extrapolated:.3e}"
+    );
     // Measured: 3.8e-5 and 2.0e-9 (without armature, whose inertia hides the damping's
     // implicit term: 1.2e-3 and 2.8e-6, and 10x and 100x that at ten times the step: the
     // orders 1 and 2 the integrator implies). A wrong inertia, Coriolis, gravity or armature
@@ -73,7 +92,8 @@ fn a_torque_on_one_joint_from_rest_accelerates_as_the_inverse_inertia_says() {
     for joint in 0..5 {
         let mut tau = [0.0; 5];
         tau[joint] = 2.0;
-        let expected = model.mass_matrix(&q).unwrap().try_inverse().unwrap() * nalgebra::DVector::from_column_slice(&tau);
+        let expected = model.mass_matrix(&q).unwrap().try_inverse().unwrap()
+            * nalgebra::DVector::from_column_slice(&tau);
         let h = 1e-5;
         let mut sim = RapierArm::new(&arm, 0.0, h, &q, &[0.0; 5]);
         sim.step(&tau);
@@ -81,7 +101,10 @@ fn a_torque_on_one_joint_from_rest_accelerates_as_the_inverse_inertia_says() {
         for i in 0..5 {
             // One implicit step from rest: off from M^-1 tau by O(h D / M) (damping sees the new
             // velocity), below 1e-3 relative at h = 1e-5 s.
-            assert!((measured[i] - expected[i]).abs() < 1e-3 * expected.amax(), "torque on {joint}: {measured:?} vs {expected}");
+            assert!(
+                (measured[i] - expected[i]).abs() < 1e-3 * expected.amax(),
+                "torque on {joint}: {measured:?} vs {expected}"
+            );
         }
     }
 }
@@ -91,16 +114,29 @@ fn gravity_compensation_holds_the_arm_still() {
     let arm = arm();
     let model = RigidBodyModel::new(&arm, 9.81);
     let q0 = [0.3, -0.8, 1.2, 0.5, 0.7];
-    let hold: Vec<f64> = model.gravity_torques(&q0).unwrap().iter().copied().collect();
+    let hold: Vec<f64> = model
+        .gravity_torques(&q0)
+        .unwrap()
+        .iter()
+        .copied()
+        .collect();
     let mut sim = RapierArm::new(&arm, 9.81, 0.0025, &q0, &[0.0; 5]);
     for _ in 0..400 {
         sim.step(&hold);
     }
-    let drift = sim.positions().iter().zip(q0).map(|(q, q0)| (q - q0).abs()).fold(0.0, f64::max);
+    let drift = sim
+        .positions()
+        .iter()
+        .zip(q0)
+        .map(|(q, q0)| (q - q0).abs())
+        .fold(0.0, f64::max);
     let speed = sim.velocities().iter().fold(0.0f64, |m, v| m.max(v.abs()));
     // The model's G(q) balances rapier's gravity to rounding, so 1 s of holding leaves the
     // pose within 1e-9 rad; a gravity term off by 1 % would sag by ~1e-1 rad.
-    assert!(drift < 1e-9 && speed < 1e-9, "drift {drift:e} rad, speed {speed:e} rad/s");
+    assert!(
+        drift < 1e-9 && speed < 1e-9,
+        "drift {drift:e} rad, speed {speed:e} rad/s"
+    );
 }
 
 #[test]
@@ -125,7 +161,10 @@ fn energy_drift_of_free_motion_stays_under_the_documented_bound() {
         let e = model.energy(&sim.positions(), &sim.velocities()).unwrap();
         drifts.push((e - e0).abs() / e0);
     }
-    eprintln!("relative energy drift over 10 s: {:.3e} at 4 substeps, {:.3e} at 8", drifts[0], drifts[1]);
+    eprintln!(
+        "relative energy drift over 10 s: {:.3e} at 4 substeps, {:.3e} at 8",
+        drifts[0], drifts[1]
+    );
     // Documented bound (README): under 1 % over 10 s at the default 4 substeps (measured
     // 0.55 %), and halving the step must reduce it (measured: halved; first-order integrator).
     assert!(drifts[0] < 0.01, "{drifts:?}");

@@ -217,3 +217,37 @@ fn bad_input_gets_a_clear_error() {
         .contains("cannot read")
     );
 }
+
+#[test]
+fn the_arm_evaluates_with_its_reference_and_pd_controllers() {
+    for controller in ["reference", "pd"] {
+        let report = ok_json(&[
+            "eval",
+            "--plant",
+            "arm5dof",
+            "--controller",
+            controller,
+            "--seeds",
+            "2",
+            "--format",
+            "json",
+        ]);
+        assert_eq!(report["plant"], "arm5dof");
+        assert_eq!(report["diverged"], 0, "{controller}");
+        let iae = report["mean"]["iae"].as_f64().unwrap();
+        // Over 30 s with the paper's disturbance both track: IAE well below the 300 of u = 0.
+        assert!(iae.is_finite() && iae < 30.0, "{controller}: IAE {iae}");
+        assert_eq!(report["config"]["plant"]["substeps"], 4);
+    }
+    assert!(failure(&["eval", "--plant", "hyperchaos8d", "--controller", "pd"]).contains("arm"));
+    assert!(
+        failure(&[
+            "eval",
+            "--plant",
+            "arm5dof",
+            "--set",
+            "plant.urdf=/nonexistent.urdf"
+        ])
+        .contains("cannot read")
+    );
+}

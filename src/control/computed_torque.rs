@@ -33,7 +33,10 @@ pub struct SecondOrderGains {
 
 impl Default for SecondOrderGains {
     fn default() -> Self {
-        Self { natural_frequency: 10.0, damping_ratio: 1.0 }
+        Self {
+            natural_frequency: 10.0,
+            damping_ratio: 1.0,
+        }
     }
 }
 
@@ -42,7 +45,9 @@ impl SecondOrderGains {
     fn gains(&self, section: &str) -> Result<(f64, f64)> {
         let (w, z) = (self.natural_frequency, self.damping_ratio);
         if !(w.is_finite() && w > 0.0 && z.is_finite() && z >= 0.0) {
-            return Err(Error::Config(format!("controller.{section}: natural_frequency must be > 0, damping_ratio >= 0")));
+            return Err(Error::Config(format!(
+                "controller.{section}: natural_frequency must be > 0, damping_ratio >= 0"
+            )));
         }
         Ok((w * w, 2.0 * z * w))
     }
@@ -51,7 +56,9 @@ impl SecondOrderGains {
 fn split_dims(model: &dyn Dynamics, what: &str) -> Result<usize> {
     let (n, m) = (model.state_dim(), model.action_dim());
     if n != 2 * m {
-        return Err(Error::Numerical(format!("{what} needs a second-order plant (state 2 x action); state {n}, action {m}")));
+        return Err(Error::Numerical(format!(
+            "{what} needs a second-order plant (state 2 x action); state {n}, action {m}"
+        )));
     }
     Ok(m)
 }
@@ -67,10 +74,20 @@ pub struct ComputedTorque {
 
 impl ComputedTorque {
     /// The controller for `model` with torques clipped into `space`.
-    pub fn new(model: Arc<dyn Dynamics>, space: &BoxSpace, gains: &SecondOrderGains) -> Result<Self> {
+    pub fn new(
+        model: Arc<dyn Dynamics>,
+        space: &BoxSpace,
+        gains: &SecondOrderGains,
+    ) -> Result<Self> {
         let dof = split_dims(model.as_ref(), "computed torque")?;
         let (kp, kd) = gains.gains("computed_torque")?;
-        Ok(Self { model, kp, kd, space: space.clone(), dof })
+        Ok(Self {
+            model,
+            kp,
+            kd,
+            space: space.clone(),
+            dof,
+        })
     }
 }
 
@@ -84,8 +101,13 @@ impl Controller for ComputedTorque {
         let drift = self.model.drift(time, e, &zero)?;
         let input = self.model.input_matrix(time, e, &zero)?;
         let b_v: DMatrix<f64> = input.rows(m, m).into_owned();
-        let target = DVector::from_fn(m, |i, _| -self.kp * e[i] - self.kd * e[m + i] - drift[m + i]);
-        let u = b_v.lu().solve(&target).ok_or_else(|| Error::Numerical("the input matrix is singular".into()))?;
+        let target = DVector::from_fn(m, |i, _| {
+            -self.kp * e[i] - self.kd * e[m + i] - drift[m + i]
+        });
+        let u = b_v
+            .lu()
+            .solve(&target)
+            .ok_or_else(|| Error::Numerical("the input matrix is singular".into()))?;
         let mut u: Vec<f64> = u.iter().copied().collect();
         clip_to(&self.space, &mut u);
         Ok(u)
@@ -102,14 +124,27 @@ pub struct PdGravity {
 
 impl PdGravity {
     /// The controller for the arm model `model` with torques clipped into `space`.
-    pub fn new(model: Arc<dyn Dynamics>, space: &BoxSpace, gains: &SecondOrderGains) -> Result<Self> {
-        let arm = model
-            .as_any()
-            .downcast_ref::<ArmModel>()
-            .ok_or_else(|| Error::Numerical("PD + gravity compensation needs the arm's rigid-body model in process".into()))?;
+    pub fn new(
+        model: Arc<dyn Dynamics>,
+        space: &BoxSpace,
+        gains: &SecondOrderGains,
+    ) -> Result<Self> {
+        let arm = model.as_any().downcast_ref::<ArmModel>().ok_or_else(|| {
+            Error::Numerical(
+                "PD + gravity compensation needs the arm's rigid-body model in process".into(),
+            )
+        })?;
         let (kp, kd) = gains.gains("pd")?;
-        let inertia = arm.rigid_body().mass_matrix(&vec![0.0; arm.rigid_body().dof()])?.diagonal();
-        Ok(Self { kp: &inertia * kp, kd: &inertia * kd, space: space.clone(), model })
+        let inertia = arm
+            .rigid_body()
+            .mass_matrix(&vec![0.0; arm.rigid_body().dof()])?
+            .diagonal();
+        Ok(Self {
+            kp: &inertia * kp,
+            kd: &inertia * kd,
+            space: space.clone(),
+            model,
+        })
     }
 }
 
@@ -117,11 +152,17 @@ impl Controller for PdGravity {
     fn reset(&mut self, _seed: u64) {}
 
     fn act(&mut self, observation: &[f64], time: f64) -> Result<Vec<f64>> {
-        let arm = self.model.as_any().downcast_ref::<ArmModel>().expect("checked at construction");
+        let arm = self
+            .model
+            .as_any()
+            .downcast_ref::<ArmModel>()
+            .expect("checked at construction");
         let m = self.kp.len();
         let (q, _) = arm.joint_state(time, &observation[..2 * m]);
         let gravity = arm.rigid_body().gravity_torques(&q)?;
-        let mut u: Vec<f64> = (0..m).map(|i| self.kp[i] * observation[i] + self.kd[i] * observation[m + i] + gravity[i]).collect();
+        let mut u: Vec<f64> = (0..m)
+            .map(|i| self.kp[i] * observation[i] + self.kd[i] * observation[m + i] + gravity[i])
+            .collect();
         clip_to(&self.space, &mut u);
         Ok(u)
     }

@@ -20,12 +20,27 @@ pub trait Controller: Send {
 
 /// The controllers `build_controller` knows, with one line on each.
 pub const CONTROLLERS: &[(&str, &str)] = &[
-    ("reference", "the plant's model-based reference: feedback_lqr (fully actuated) or computed_torque (second order)"),
-    ("feedback_lqr", "feedback linearization + LQR on the linearization (hyperchaos8d)"),
-    ("computed_torque", "computed torque with PD error dynamics (arm5dof)"),
-    ("pd", "PD + gravity compensation, inertia-scaled gains (arm5dof, in process)"),
+    (
+        "reference",
+        "the plant's model-based reference: feedback_lqr (fully actuated) or computed_torque (second order)",
+    ),
+    (
+        "feedback_lqr",
+        "feedback linearization + LQR on the linearization (hyperchaos8d)",
+    ),
+    (
+        "computed_torque",
+        "computed torque with PD error dynamics (arm5dof)",
+    ),
+    (
+        "pd",
+        "PD + gravity compensation, inertia-scaled gains (arm5dof, in process)",
+    ),
     ("zero", "u = 0 always"),
-    ("random", "actions uniform in the action space (the 0 of normalized returns)"),
+    (
+        "random",
+        "actions uniform in the action space (the 0 of normalized returns)",
+    ),
 ];
 
 /// Configs of the controllers, the `[controller]` section of a run config.
@@ -42,7 +57,11 @@ pub struct ControllerConfig {
 
 /// Builds the controller `name` for `plant`; `reference` picks the plant's model-based one by
 /// the shape of its model.
-pub fn build_controller(name: &str, plant: &dyn Plant, config: &ControllerConfig) -> Result<Box<dyn Controller>> {
+pub fn build_controller(
+    name: &str,
+    plant: &dyn Plant,
+    config: &ControllerConfig,
+) -> Result<Box<dyn Controller>> {
     let space = plant.spec().action_space.clone();
     let model = plant.dynamics();
     let name = match name {
@@ -51,15 +70,32 @@ pub fn build_controller(name: &str, plant: &dyn Plant, config: &ControllerConfig
         other => other,
     };
     match name {
-        "feedback_lqr" => Ok(Box::new(feedback_lqr::FeedbackLinearizingLqr::new(model, &space, &config.feedback_lqr)?)),
-        "computed_torque" => Ok(Box::new(computed_torque::ComputedTorque::new(model, &space, &config.computed_torque)?)),
-        "pd" => Ok(Box::new(computed_torque::PdGravity::new(model, &space, &config.pd)?)),
+        "feedback_lqr" => Ok(Box::new(feedback_lqr::FeedbackLinearizingLqr::new(
+            model,
+            &space,
+            &config.feedback_lqr,
+        )?)),
+        "computed_torque" => Ok(Box::new(computed_torque::ComputedTorque::new(
+            model,
+            &space,
+            &config.computed_torque,
+        )?)),
+        "pd" => Ok(Box::new(computed_torque::PdGravity::new(
+            model, &space, &config.pd,
+        )?)),
         "zero" => Ok(Box::new(Zero { dim: space.dim() })),
-        "random" => Ok(Box::new(UniformRandom { space, stream: GaussianStream::new(0, StreamId::Controller) })),
+        "random" => Ok(Box::new(UniformRandom {
+            space,
+            stream: GaussianStream::new(0, StreamId::Controller),
+        })),
         other => Err(Error::UnknownController {
             name: other.into(),
             plant: plant.spec().id.clone(),
-            available: CONTROLLERS.iter().map(|(n, _)| *n).collect::<Vec<_>>().join(", "),
+            available: CONTROLLERS
+                .iter()
+                .map(|(n, _)| *n)
+                .collect::<Vec<_>>()
+                .join(", "),
         }),
     }
 }

@@ -236,7 +236,10 @@ pub fn apply_action_bounds(spec: &PlantSpec, action: &[f64]) -> Result<(Vec<f64>
 }
 
 /// The plants this build knows, with one line on each.
-pub const PLANTS: &[(&str, &str)] = &[(hyperchaos::ID, hyperchaos::DESCRIPTION), (arm::ID, arm::DESCRIPTION)];
+pub const PLANTS: &[(&str, &str)] = &[
+    (hyperchaos::ID, hyperchaos::DESCRIPTION),
+    (arm::ID, arm::DESCRIPTION),
+];
 
 /// Builds a plant by id from its config table (the `[plant]` section of a config file;
 /// missing keys take their defaults, unknown keys are an error).
@@ -245,7 +248,9 @@ pub fn build_plant(id: &str, config: &toml::Table) -> Result<Box<dyn Plant>> {
         hyperchaos::ID => Ok(Box::new(hyperchaos::Hyperchaos8d::new(
             crate::config::from_table(config)?,
         )?)),
-        arm::ID => Ok(Box::new(arm::Arm5dof::new(crate::config::from_table(config)?)?)),
+        arm::ID => Ok(Box::new(arm::Arm5dof::new(crate::config::from_table(
+            config,
+        )?)?)),
         other => Err(Error::UnknownPlant(other.to_string())),
     }
 }

@@ -62,7 +62,8 @@ fn pose(p: &urdf_rs::Pose) -> Isometry3<f64> {
     let [x, y, z] = p.xyz.0;
     let [roll, pitch, yaw] = p.rpy.0;
     // URDF rpy: R = Rz(yaw) Ry(pitch) Rx(roll), as nalgebra's from_euler_angles.
-    let rotation = UnitQuaternion::from_rotation_matrix(&Rotation3::from_euler_angles(roll, pitch, yaw));
+    let rotation =
+        UnitQuaternion::from_rotation_matrix(&Rotation3::from_euler_angles(roll, pitch, yaw));
     Isometry3::from_parts(Translation3::new(x, y, z), rotation)
 }
 
@@ -79,7 +80,8 @@ impl ArmDescription {
 
     /// Reads, parses and checks a URDF file.
     pub fn from_urdf_file(path: &std::path::Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::Urdf(format!("cannot read {}: {e}", path.display())))?;
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| Error::Urdf(format!("cannot read {}: {e}", path.display())))?;
         Self::from_urdf_str(&text).map_err(|e| Error::Urdf(format!("{}: {e}", path.display())))
     }
 
@@ -103,13 +105,22 @@ impl ArmDescription {
         let mut links = Vec::new();
         let mut parent = base.to_string();
         while let Some(joint) = robot.joints.iter().find(|j| j.parent.link == parent) {
-            let siblings = robot.joints.iter().filter(|j| j.parent.link == parent).count();
+            let siblings = robot
+                .joints
+                .iter()
+                .filter(|j| j.parent.link == parent)
+                .count();
             if siblings > 1 {
-                return bad(format!("link '{parent}' has {siblings} child joints: only serial chains are supported"));
+                return bad(format!(
+                    "link '{parent}' has {siblings} child joints: only serial chains are supported"
+                ));
             }
             let name = &joint.name;
             if !matches!(joint.joint_type, urdf_rs::JointType::Revolute) {
-                return bad(format!("joint '{name}' is {:?}; only revolute joints are supported", joint.joint_type));
+                return bad(format!(
+                    "joint '{name}' is {:?}; only revolute joints are supported",
+                    joint.joint_type
+                ));
             }
             let axis = Vector3::from(joint.axis.xyz.0);
             if !finite(axis.as_slice()) || axis.norm() < 1e-9 {
@@ -117,31 +128,47 @@ impl ArmDescription {
             }
             let limit = &joint.limit;
             if !(finite(&[limit.lower, limit.upper]) && limit.lower < limit.upper) {
-                return bad(format!("joint '{name}' needs limits with lower < upper (got {} .. {})", limit.lower, limit.upper));
+                return bad(format!(
+                    "joint '{name}' needs limits with lower < upper (got {} .. {})",
+                    limit.lower, limit.upper
+                ));
             }
             if !(limit.effort.is_finite() && limit.effort > 0.0) {
-                return bad(format!("joint '{name}' needs a positive effort limit (got {})", limit.effort));
+                return bad(format!(
+                    "joint '{name}' needs a positive effort limit (got {})",
+                    limit.effort
+                ));
             }
             let damping = joint.dynamics.as_ref().map_or(0.0, |d| d.damping);
             if !(damping.is_finite() && damping >= 0.0) {
-                return bad(format!("joint '{name}' has a negative or non-finite damping"));
+                return bad(format!(
+                    "joint '{name}' has a negative or non-finite damping"
+                ));
             }
             if !finite(&joint.origin.xyz.0) || !finite(&joint.origin.rpy.0) {
                 return bad(format!("joint '{name}' has a non-finite origin"));
             }
             let child_name = &joint.child.link;
             let Some(child) = link(child_name) else {
-                return bad(format!("joint '{name}' names child link '{child_name}', which does not exist"));
+                return bad(format!(
+                    "joint '{name}' names child link '{child_name}', which does not exist"
+                ));
             };
             let inertial = &child.inertial;
             let i = &inertial.inertia;
-            let inertia_local = Matrix3::new(i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz);
+            let inertia_local = Matrix3::new(
+                i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz,
+            );
             let mass = inertial.mass.value;
             if !(mass.is_finite() && mass > 0.0) {
-                return bad(format!("link '{child_name}' needs a positive mass (got {mass}); is its <inertial> missing?"));
+                return bad(format!(
+                    "link '{child_name}' needs a positive mass (got {mass}); is its <inertial> missing?"
+                ));
             }
             if !finite(inertia_local.as_slice()) || inertia_local.cholesky().is_none() {
-                return bad(format!("link '{child_name}' has an inertia tensor that is not positive definite"));
+                return bad(format!(
+                    "link '{child_name}' has an inertia tensor that is not positive definite"
+                ));
             }
             let frame = pose(&inertial.origin);
             let rotation = frame.rotation.to_rotation_matrix();
@@ -167,9 +194,17 @@ impl ArmDescription {
             }
         }
         if joints.len() != robot.joints.len() {
-            return bad(format!("{} joints are not on the chain from '{base}'", robot.joints.len() - joints.len()));
+            return bad(format!(
+                "{} joints are not on the chain from '{base}'",
+                robot.joints.len() - joints.len()
+            ));
         }
-        Ok(Self { name: robot.name.clone(), base: base.to_string(), joints, links })
+        Ok(Self {
+            name: robot.name.clone(),
+            base: base.to_string(),
+            joints,
+            links,
+        })
     }
 
     /// Number of joints.
@@ -188,7 +223,16 @@ mod tests {
         assert_eq!(arm.dof(), 5);
         assert_eq!(arm.base, "base_link");
         let names: Vec<_> = arm.joints.iter().map(|j| j.name.as_str()).collect();
-        assert_eq!(names, ["base_yaw", "shoulder_pitch", "elbow_pitch", "wrist_pitch", "wrist_roll"]);
+        assert_eq!(
+            names,
+            [
+                "base_yaw",
+                "shoulder_pitch",
+                "elbow_pitch",
+                "wrist_pitch",
+                "wrist_roll"
+            ]
+        );
         let moving: f64 = arm.links.iter().map(|l| l.mass).sum();
         assert!((moving - 7.2).abs() < 1e-12);
     }
@@ -196,28 +240,59 @@ mod tests {
     fn broken(from: &str, to: &str) -> String {
         let text = ARM5DOF_URDF.replacen(from, to, 1);
         assert_ne!(text, ARM5DOF_URDF, "the replacement must apply");
-        ArmDescription::from_urdf_str(&text).unwrap_err().to_string()
+        ArmDescription::from_urdf_str(&text)
+            .unwrap_err()
+            .to_string()
     }
 
     #[test]
     fn bad_urdfs_are_refused_with_what_is_wrong() {
         assert!(broken("<robot", "<robbot").contains("bad URDF"));
-        assert!(broken(r#"<mass value="1.5"/>"#, r#"<mass value="0"/>"#).contains("link 'turret' needs a positive mass"));
-        assert!(broken(r#"ixx="0.04375""#, r#"ixx="-1""#).contains("'upper_arm' has an inertia tensor that is not positive definite"));
-        assert!(broken(r#"type="revolute">
-    <parent link="turret"/>"#, r#"type="prismatic">
-    <parent link="turret"/>"#).contains("only revolute"));
-        assert!(broken(r#"<child link="forearm"/>"#, r#"<child link="fore_arm"/>"#).contains("does not exist"));
-        assert!(broken(r#"lower="-3.0" upper="3.0" effort="150""#, r#"lower="3.0" upper="-3.0" effort="150""#).contains("lower < upper"));
-        assert!(broken(r#"effort="80" velocity="6.0"/>
+        assert!(
+            broken(r#"<mass value="1.5"/>"#, r#"<mass value="0"/>"#)
+                .contains("link 'turret' needs a positive mass")
+        );
+        assert!(
+            broken(r#"ixx="0.04375""#, r#"ixx="-1""#)
+                .contains("'upper_arm' has an inertia tensor that is not positive definite")
+        );
+        assert!(
+            broken(
+                r#"type="revolute">
+    <parent link="turret"/>"#,
+                r#"type="prismatic">
+    <parent link="turret"/>"#
+            )
+            .contains("only revolute")
+        );
+        assert!(
+            broken(r#"<child link="forearm"/>"#, r#"<child link="fore_arm"/>"#)
+                .contains("does not exist")
+        );
+        assert!(
+            broken(
+                r#"lower="-3.0" upper="3.0" effort="150""#,
+                r#"lower="3.0" upper="-3.0" effort="150""#
+            )
+            .contains("lower < upper")
+        );
+        assert!(
+            broken(
+                r#"effort="80" velocity="6.0"/>
     <dynamics damping="0.05" friction="0"/>
   </joint>
 
-  <link name="turret">"#, r#"effort="0" velocity="6.0"/>
+  <link name="turret">"#,
+                r#"effort="0" velocity="6.0"/>
     <dynamics damping="0.05" friction="0"/>
   </joint>
 
-  <link name="turret">"#).contains("positive effort"));
-        assert!(broken(r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="0 0 0"/>"#).contains("no usable axis"));
+  <link name="turret">"#
+            )
+            .contains("positive effort")
+        );
+        assert!(
+            broken(r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="0 0 0"/>"#).contains("no usable axis")
+        );
     }
 }

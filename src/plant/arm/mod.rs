@@ -26,7 +26,8 @@ use crate::error::{Error, Result, check_vector};
 use crate::model::Dynamics;
 use crate::plant::noise::{GaussianStream, StreamId, entropy_seed};
 use crate::plant::{
-    ActionBounds, BoxSpace, NoiseSource, Plant, PlantSpec, Reset, ResetOptions, Step, StepInfo, apply_action_bounds,
+    ActionBounds, BoxSpace, NoiseSource, Plant, PlantSpec, Reset, ResetOptions, Step, StepInfo,
+    apply_action_bounds,
 };
 use description::{ARM5DOF_URDF, ArmDescription};
 use rigid_body::RigidBodyModel;
@@ -35,8 +36,7 @@ use sim::RapierArm;
 /// Plant id.
 pub const ID: &str = "arm5dof";
 /// One line on the plant.
-pub const DESCRIPTION: &str =
-    "5-DOF URDF arm in rapier3d (paper §5-DOF), torque control, actuator/process/sensor noise, windowed disturbance";
+pub const DESCRIPTION: &str = "5-DOF URDF arm in rapier3d (paper §5-DOF), torque control, actuator/process/sensor noise, windowed disturbance";
 /// Joints.
 pub const DOF: usize = 5;
 
@@ -107,12 +107,24 @@ impl Default for Arm5dofConfig {
             initial_velocity: [0.5, 1.0, -1.0, -0.5, 0.0],
             reference_amplitude: 2.0,
             reference_frequency: 0.5,
-            reference_phases: [PI / 5.0, 2.0 * PI / 5.0, 3.0 * PI / 5.0, 4.0 * PI / 5.0, 6.0 * PI / 5.0],
+            reference_phases: [
+                PI / 5.0,
+                2.0 * PI / 5.0,
+                3.0 * PI / 5.0,
+                4.0 * PI / 5.0,
+                6.0 * PI / 5.0,
+            ],
             disturbance_amplitude: 6.5,
             disturbance_scale: 0.5,
             disturbance_frequency: 4.0,
             disturbance_gains: [1.0, 0.9, 1.0, 0.9, 1.0],
-            disturbance_phases: [PI / 5.0, 2.0 * PI / 5.0, 3.0 * PI / 5.0, 2.0 * PI / 5.0, 2.0 * PI / 5.0],
+            disturbance_phases: [
+                PI / 5.0,
+                2.0 * PI / 5.0,
+                3.0 * PI / 5.0,
+                2.0 * PI / 5.0,
+                2.0 * PI / 5.0,
+            ],
             disturbance_start: 10.0,
             disturbance_end: 20.0,
             process_noise_variance: 0.05,
@@ -141,7 +153,10 @@ impl Arm5dofConfig {
             &self.armature,
         ];
         if !vectors.iter().all(|v| v.iter().all(|x| x.is_finite())) {
-            return bad("initial_position/initial_velocity/phases/gains/armature", "must be finite");
+            return bad(
+                "initial_position/initial_velocity/phases/gains/armature",
+                "must be finite",
+            );
         }
         if self.armature.iter().any(|a| *a < 0.0) {
             return bad("armature", "must be >= 0");
@@ -201,11 +216,17 @@ impl Arm5dofConfig {
             joint.armature = armature;
         }
         if arm.dof() != DOF {
-            return Err(Error::Urdf(format!("arm5dof needs 5 joints, the URDF has {}", arm.dof())));
+            return Err(Error::Urdf(format!(
+                "arm5dof needs 5 joints, the URDF has {}",
+                arm.dof()
+            )));
         }
         for (joint, q0) in arm.joints.iter().zip(self.initial_position) {
             if q0 <= joint.lower || q0 >= joint.upper {
-                return Err(Error::Config(format!("initial_position of '{}' lies outside its limits", joint.name)));
+                return Err(Error::Config(format!(
+                    "initial_position of '{}' lies outside its limits",
+                    joint.name
+                )));
             }
         }
         Ok(arm)
@@ -234,7 +255,9 @@ impl Arm5dofConfig {
         }
         let amplitude = self.disturbance_scale * self.disturbance_amplitude;
         std::array::from_fn(|i| {
-            amplitude * self.disturbance_gains[i] * (self.disturbance_frequency * t + self.disturbance_phases[i]).sin()
+            amplitude
+                * self.disturbance_gains[i]
+                * (self.disturbance_frequency * t + self.disturbance_phases[i]).sin()
         })
     }
 }
@@ -253,7 +276,10 @@ impl ArmModel {
     /// The model of a plant with this config.
     pub fn new(config: &Arm5dofConfig) -> Result<Self> {
         config.validate()?;
-        Ok(Self { rigid_body: RigidBodyModel::new(&config.description()?, config.gravity), config: config.clone() })
+        Ok(Self {
+            rigid_body: RigidBodyModel::new(&config.description()?, config.gravity),
+            config: config.clone(),
+        })
     }
 
     /// The rigid-body model (M, C q', G).
@@ -264,7 +290,10 @@ impl ArmModel {
     /// The joint state (q, q') of an error state at time t.
     pub fn joint_state(&self, t: f64, e: &[f64]) -> ([f64; DOF], [f64; DOF]) {
         let [qd, vd, _] = self.config.reference(t);
-        (std::array::from_fn(|i| qd[i] - e[i]), std::array::from_fn(|i| vd[i] - e[DOF + i]))
+        (
+            std::array::from_fn(|i| qd[i] - e[i]),
+            std::array::from_fn(|i| vd[i] - e[DOF + i]),
+        )
     }
 }
 
@@ -284,7 +313,13 @@ impl Dynamics for ArmModel {
         let (q, v) = self.joint_state(t, e);
         let acceleration = self.rigid_body.forward_dynamics(&q, &v, u)?;
         let [_, _, ad] = self.config.reference(t);
-        Ok(DVector::from_fn(2 * DOF, |k, _| if k < DOF { e[DOF + k] } else { ad[k - DOF] - acceleration[k - DOF] }))
+        Ok(DVector::from_fn(2 * DOF, |k, _| {
+            if k < DOF {
+                e[DOF + k]
+            } else {
+                ad[k - DOF] - acceleration[k - DOF]
+            }
+        }))
     }
 
     fn diffusion(&self, t: f64, e: &[f64], u: &[f64]) -> Result<DMatrix<f64>> {
@@ -404,12 +439,15 @@ impl Arm5dof {
             noise: vec![
                 NoiseSource {
                     name: "process".into(),
-                    description: "torque w ~ N(0, scale^2) per joint, drawn per control period".into(),
+                    description: "torque w ~ N(0, scale^2) per joint, drawn per control period"
+                        .into(),
                     scale: std(config.process_noise_variance),
                 },
                 NoiseSource {
                     name: "actuator".into(),
-                    description: "applied torque u (1 + scale xi), xi ~ N(0, 1) per joint and control period".into(),
+                    description:
+                        "applied torque u (1 + scale xi), xi ~ N(0, 1) per joint and control period"
+                            .into(),
                     scale: config.actuator_noise_std,
                 },
                 NoiseSource {
@@ -419,7 +457,13 @@ impl Arm5dof {
                 },
             ],
         };
-        let sim = RapierArm::new(&arm, config.gravity, config.dt / config.substeps as f64, &config.initial_position, &config.initial_velocity);
+        let sim = RapierArm::new(
+            &arm,
+            config.gravity,
+            config.dt / config.substeps as f64,
+            &config.initial_position,
+            &config.initial_velocity,
+        );
         Ok(Self {
             q: config.initial_position,
             v: config.initial_velocity,
@@ -459,8 +503,16 @@ impl Arm5dof {
         let sensor = self.config.sensor_noise_variance.sqrt();
         let mut obs = Vec::with_capacity(4 * DOF);
         for i in 0..2 * DOF {
-            let e = if i < DOF { qd[i] - self.q[i] } else { vd[i - DOF] - self.v[i - DOF] };
-            let noise = if sensor > 0.0 { sensor * self.streams.sensor.standard_normal() } else { 0.0 };
+            let e = if i < DOF {
+                qd[i] - self.q[i]
+            } else {
+                vd[i - DOF] - self.v[i - DOF]
+            };
+            let noise = if sensor > 0.0 {
+                sensor * self.streams.sensor.standard_normal()
+            } else {
+                0.0
+            };
             obs.push(e + noise);
         }
         obs.extend_from_slice(&qd);
@@ -497,13 +549,24 @@ impl Plant for Arm5dof {
                 check_vector("initial_state", x0, 2 * DOF)?;
                 for (i, joint) in self.arm.joints.iter().enumerate() {
                     if x0[i] <= joint.lower || x0[i] >= joint.upper {
-                        return Err(Error::Config(format!("initial_state: q of '{}' lies outside its limits", joint.name)));
+                        return Err(Error::Config(format!(
+                            "initial_state: q of '{}' lies outside its limits",
+                            joint.name
+                        )));
                     }
                 }
-                if x0[DOF..].iter().any(|v| v.abs() > self.config.divergence_velocity) {
-                    return Err(Error::Config("initial_state: a velocity exceeds divergence_velocity".into()));
+                if x0[DOF..]
+                    .iter()
+                    .any(|v| v.abs() > self.config.divergence_velocity)
+                {
+                    return Err(Error::Config(
+                        "initial_state: a velocity exceeds divergence_velocity".into(),
+                    ));
                 }
-                (std::array::from_fn(|i| x0[i]), std::array::from_fn(|i| x0[DOF + i]))
+                (
+                    std::array::from_fn(|i| x0[i]),
+                    std::array::from_fn(|i| x0[DOF + i]),
+                )
             }
             None => (self.config.initial_position, self.config.initial_velocity),
         };
@@ -520,7 +583,13 @@ impl Plant for Arm5dof {
             (None, _) => self.episode_seed = None,
         }
         // A fresh world per episode: nothing of the previous one (solver state) carries over.
-        self.sim = RapierArm::new(&self.arm, self.config.gravity, self.config.dt / self.config.substeps as f64, &q0, &v0);
+        self.sim = RapierArm::new(
+            &self.arm,
+            self.config.gravity,
+            self.config.dt / self.config.substeps as f64,
+            &q0,
+            &v0,
+        );
         (self.q, self.v) = (q0, v0);
         self.step = 0;
         self.phase = Phase::Running;
@@ -528,15 +597,30 @@ impl Plant for Arm5dof {
         self.action_clipped = false;
         self.diverged = false;
         let observation = self.observe();
-        Ok(Reset { observation, info: self.current_info() })
+        Ok(Reset {
+            observation,
+            info: self.current_info(),
+        })
     }
 
     fn step(&mut self, action: &[f64]) -> Result<Step> {
         match self.phase {
             Phase::Running => {}
-            Phase::NeverReset => return Err(Error::NeedsReset { reason: "the plant was never reset" }),
-            Phase::Terminated => return Err(Error::NeedsReset { reason: "the episode terminated (diverged)" }),
-            Phase::Truncated => return Err(Error::NeedsReset { reason: "the episode reached its horizon" }),
+            Phase::NeverReset => {
+                return Err(Error::NeedsReset {
+                    reason: "the plant was never reset",
+                });
+            }
+            Phase::Terminated => {
+                return Err(Error::NeedsReset {
+                    reason: "the episode terminated (diverged)",
+                });
+            }
+            Phase::Truncated => {
+                return Err(Error::NeedsReset {
+                    reason: "the episode reached its horizon",
+                });
+            }
         }
         let (applied, clipped) = apply_action_bounds(&self.spec, action)?;
         let c = &self.config;
@@ -556,7 +640,8 @@ impl Plant for Arm5dof {
             self.sim.step(&total);
         }
         let (q, v) = (self.sim.positions(), self.sim.velocities());
-        let finite = q.iter().all(|x| x.is_finite()) && v.iter().all(|x| x.abs() <= c.divergence_velocity);
+        let finite =
+            q.iter().all(|x| x.is_finite()) && v.iter().all(|x| x.abs() <= c.divergence_velocity);
         if finite {
             self.q = std::array::from_fn(|i| q[i]);
             self.v = std::array::from_fn(|i| v[i]);
@@ -581,12 +666,20 @@ impl Plant for Arm5dof {
         } else {
             Phase::Running
         };
-        Ok(Step { observation, reward, terminated, truncated, info: self.current_info() })
+        Ok(Step {
+            observation,
+            reward,
+            terminated,
+            truncated,
+            info: self.current_info(),
+        })
     }
 
     fn info(&self) -> Result<StepInfo> {
         match self.phase {
-            Phase::NeverReset => Err(Error::NeedsReset { reason: "the plant was never reset" }),
+            Phase::NeverReset => Err(Error::NeedsReset {
+                reason: "the plant was never reset",
+            }),
             _ => Ok(self.current_info()),
         }
     }

@@ -29,7 +29,11 @@ impl RigidBodyModel {
     pub fn new(arm: &ArmDescription, gravity: f64) -> Self {
         Self {
             origins: arm.joints.iter().map(|j| j.origin).collect(),
-            axes: arm.joints.iter().map(|j| Unit::new_normalize(j.axis)).collect(),
+            axes: arm
+                .joints
+                .iter()
+                .map(|j| Unit::new_normalize(j.axis))
+                .collect(),
             masses: arm.links.iter().map(|l| l.mass).collect(),
             coms: arm.links.iter().map(|l| l.com).collect(),
             inertias: arm.links.iter().map(|l| l.inertia).collect(),
@@ -53,7 +57,10 @@ impl RigidBodyModel {
     fn joint_transform(&self, i: usize, q: f64) -> (Rotation3<f64>, Vector3<f64>) {
         let motion = Rotation3::from_axis_angle(&self.axes[i], q);
         let origin = &self.origins[i];
-        (origin.rotation.to_rotation_matrix() * motion, origin.translation.vector)
+        (
+            origin.rotation.to_rotation_matrix() * motion,
+            origin.translation.vector,
+        )
     }
 
     /// Inverse dynamics without damping: the torques that give `qdd` at (q, qd), with gravity
@@ -88,7 +95,14 @@ impl RigidBodyModel {
         for i in (0..n).rev() {
             // f_next, n_next: the child's force and moment, already in this link's frame.
             let f = forces[i] + f_next;
-            let moment = moments[i] + n_next + self.coms[i].cross(&forces[i]) + if i + 1 < n { offsets[i + 1].cross(&f_next) } else { Vector3::zeros() };
+            let moment = moments[i]
+                + n_next
+                + self.coms[i].cross(&forces[i])
+                + if i + 1 < n {
+                    offsets[i + 1].cross(&f_next)
+                } else {
+                    Vector3::zeros()
+                };
             tau[i] = moment.dot(&self.axes[i]);
             f_next = rotations[i] * f;
             n_next = rotations[i] * moment;
@@ -133,7 +147,9 @@ impl RigidBodyModel {
         self.check("qd", qd)?;
         self.check("qdd", qdd)?;
         let damping = self.damping.component_mul(&DVector::from_column_slice(qd));
-        let rotors = self.armature.component_mul(&DVector::from_column_slice(qdd));
+        let rotors = self
+            .armature
+            .component_mul(&DVector::from_column_slice(qdd));
         Ok(self.rnea(q, qd, qdd, 1.0) + damping + rotors)
     }
 
@@ -141,8 +157,12 @@ impl RigidBodyModel {
     pub fn forward_dynamics(&self, q: &[f64], qd: &[f64], tau: &[f64]) -> Result<DVector<f64>> {
         self.check("tau", tau)?;
         let m = self.mass_matrix(q)?;
-        let rhs = DVector::from_column_slice(tau) - self.bias(q, qd)? - self.damping.component_mul(&DVector::from_column_slice(qd));
-        m.cholesky().map(|c| c.solve(&rhs)).ok_or_else(|| Error::Numerical("M(q) is not positive definite".into()))
+        let rhs = DVector::from_column_slice(tau)
+            - self.bias(q, qd)?
+            - self.damping.component_mul(&DVector::from_column_slice(qd));
+        m.cholesky()
+            .map(|c| c.solve(&rhs))
+            .ok_or_else(|| Error::Numerical("M(q) is not positive definite".into()))
     }
 
     /// World poses of the link frames at q.
@@ -150,7 +170,8 @@ impl RigidBodyModel {
         let mut pose = Isometry3::identity();
         (0..self.dof())
             .map(|i| {
-                pose *= self.origins[i] * nalgebra::UnitQuaternion::from_axis_angle(&self.axes[i], q[i]);
+                pose *= self.origins[i]
+                    * nalgebra::UnitQuaternion::from_axis_angle(&self.axes[i], q[i]);
                 pose
             })
             .collect()
@@ -190,12 +211,17 @@ mod tests {
         let qdd = m.forward_dynamics(&q, &qd, &tau).unwrap();
         let h = 1e-6;
         let step = |s: f64| -> (Vec<f64>, Vec<f64>) {
-            ((0..5).map(|i| q[i] + s * h * qd[i]).collect(), (0..5).map(|i| qd[i] + s * h * qdd[i]).collect())
+            (
+                (0..5).map(|i| q[i] + s * h * qd[i]).collect(),
+                (0..5).map(|i| qd[i] + s * h * qdd[i]).collect(),
+            )
         };
         let (qp, qdp) = step(1.0);
         let (qm, qdm) = step(-1.0);
         let rate = (m.energy(&qp, &qdp).unwrap() - m.energy(&qm, &qdm).unwrap()) / (2.0 * h);
-        let power: f64 = (0..5).map(|i| qd[i] * (tau[i] - m.damping()[i] * qd[i])).sum();
+        let power: f64 = (0..5)
+            .map(|i| qd[i] * (tau[i] - m.damping()[i] * qd[i]))
+            .sum();
         assert!((rate - power).abs() < 1e-6, "dE/dt {rate} vs power {power}");
     }
 
@@ -209,7 +235,8 @@ mod tests {
             let mut minus = q;
             plus[j] += 1e-6;
             minus[j] -= 1e-6;
-            let grad = (m.energy(&plus, &[0.0; 5]).unwrap() - m.energy(&minus, &[0.0; 5]).unwrap()) / 2e-6;
+            let grad =
+                (m.energy(&plus, &[0.0; 5]).unwrap() - m.energy(&minus, &[0.0; 5]).unwrap()) / 2e-6;
             assert!((grad - g[j]).abs() < 1e-6, "joint {j}: {grad} vs {}", g[j]);
         }
     }

@@ -12,8 +12,8 @@
 
 use rapier3d_f64::math::{Matrix, Pose, Rotation, Vector};
 use rapier3d_f64::prelude::{
-    GenericJointBuilder, JointAxesMask, JointAxis, MassProperties, Multibody, MultibodyJointHandle, PhysicsWorld,
-    RigidBodyBuilder, RigidBodyHandle,
+    GenericJointBuilder, JointAxesMask, JointAxis, MassProperties, Multibody, MultibodyJointHandle,
+    PhysicsWorld, RigidBodyBuilder, RigidBodyHandle,
 };
 
 use crate::plant::arm::description::ArmDescription;
@@ -21,7 +21,10 @@ use crate::plant::arm::description::ArmDescription;
 fn pose(iso: &nalgebra::Isometry3<f64>) -> Pose {
     let t = iso.translation.vector;
     let q = iso.rotation.quaternion();
-    Pose::from_parts(Vector::new(t.x, t.y, t.z), Rotation::from_xyzw(q.i, q.j, q.k, q.w))
+    Pose::from_parts(
+        Vector::new(t.x, t.y, t.z),
+        Rotation::from_xyzw(q.i, q.j, q.k, q.w),
+    )
 }
 
 fn vector(v: &nalgebra::Vector3<f64>) -> Vector {
@@ -51,22 +54,30 @@ impl RapierArm {
         let mut root_joint = None;
         for (joint, link) in arm.joints.iter().zip(&arm.links) {
             frame *= joint.origin;
-            let inertia = Matrix::from_cols_array(&std::array::from_fn(|k| link.inertia[(k % 3, k / 3)]));
+            let inertia =
+                Matrix::from_cols_array(&std::array::from_fn(|k| link.inertia[(k % 3, k / 3)]));
             let body = world.insert_body(
                 RigidBodyBuilder::dynamic()
                     .pose(pose(&frame))
-                    .additional_mass_properties(MassProperties::with_inertia_matrix(vector(&link.com), link.mass, inertia))
+                    .additional_mass_properties(MassProperties::with_inertia_matrix(
+                        vector(&link.com),
+                        link.mass,
+                        inertia,
+                    ))
                     .can_sleep(false),
             );
             // The joint frame's X is the rotation axis, in both bodies' frames.
-            let align = Pose::from_rotation(Rotation::from_rotation_arc(Vector::X, vector(&joint.axis)));
+            let align =
+                Pose::from_rotation(Rotation::from_rotation_arc(Vector::X, vector(&joint.axis)));
             let data = GenericJointBuilder::new(JointAxesMask::LOCKED_REVOLUTE_AXES)
                 .local_frame1(pose(&joint.origin) * align)
                 .local_frame2(align)
                 .limits(JointAxis::AngX, [joint.lower, joint.upper])
                 .contacts_enabled(false)
                 .build();
-            let handle = world.insert_multibody_joint(parent, body, data).expect("a serial chain is a valid multibody");
+            let handle = world
+                .insert_multibody_joint(parent, body, data)
+                .expect("a serial chain is a valid multibody");
             root_joint.get_or_insert(handle);
             links.push(body);
             parent = body;
@@ -84,21 +95,37 @@ impl RapierArm {
     }
 
     fn multibody(&self) -> &Multibody {
-        self.world.multibody_joints.get(self.root_joint).expect("the arm's multibody").0
+        self.world
+            .multibody_joints
+            .get(self.root_joint)
+            .expect("the arm's multibody")
+            .0
     }
 
     /// Sets the joint positions and velocities (and, optionally, the joint damping and armature).
     fn set_state(&mut self, q: &[f64], qd: &[f64], joints: Option<(&[f64], &[f64])>) {
-        let (mb, _) = self.world.multibody_joints.get_mut(self.root_joint).expect("the arm's multibody");
+        let (mb, _) = self
+            .world
+            .multibody_joints
+            .get_mut(self.root_joint)
+            .expect("the arm's multibody");
         // Until forward kinematics has run, the root (the fixed base) counts as a free joint.
         mb.forward_kinematics(&self.world.bodies, true);
         let current = self.positions();
-        let (mb, _) = self.world.multibody_joints.get_mut(self.root_joint).expect("the arm's multibody");
+        let (mb, _) = self
+            .world
+            .multibody_joints
+            .get_mut(self.root_joint)
+            .expect("the arm's multibody");
         if let Some((damping, armature)) = joints {
             mb.damping_mut().copy_from_slice(damping);
             mb.armature_mut().copy_from_slice(armature);
         }
-        let displacement: Vec<f64> = q.iter().zip(&current).map(|(target, now)| target - now).collect();
+        let displacement: Vec<f64> = q
+            .iter()
+            .zip(&current)
+            .map(|(target, now)| target - now)
+            .collect();
         mb.apply_displacements(&displacement);
         mb.generalized_velocity_mut().copy_from_slice(qd);
         mb.forward_kinematics(&self.world.bodies, true);
@@ -109,12 +136,18 @@ impl RapierArm {
     pub fn positions(&self) -> Vec<f64> {
         let mb = self.multibody();
         // Link 0 is the fixed base; a revolute joint's coordinate is its free angular axis (X).
-        (1..mb.num_links()).map(|i| mb.link(i).expect("link").joint().coords()[3]).collect()
+        (1..mb.num_links())
+            .map(|i| mb.link(i).expect("link").joint().coords()[3])
+            .collect()
     }
 
     /// Joint velocities, rad/s.
     pub fn velocities(&self) -> Vec<f64> {
-        self.multibody().generalized_velocity().iter().copied().collect()
+        self.multibody()
+            .generalized_velocity()
+            .iter()
+            .copied()
+            .collect()
     }
 
     /// Advances one rapier step with joint torques `tau` held.

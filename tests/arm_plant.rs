@@ -1,0 +1,262 @@
+//! The plant contract on `arm5dof`: bit-identical replay, independent noise streams, the
+//! disturbance window, truncation, divergence, bad actions and bad configs.
+
+use mtlhrl::Error;
+use mtlhrl::plant::arm::{Arm5dof, Arm5dofConfig};
+use mtlhrl::plant::{ActionBounds, Plant, ResetOptions, Step};
+
+fn plant(config: Arm5dofConfig) -> Arm5dof {
+    Arm5dof::new(config).unwrap()
+}
+
+/// A fixed torque sequence that roughly holds the arm up and wiggles every joint.
+fn action(k: usize) -> Vec<f64> {
+    (0..5)
+        .map(|i| [0.0, -20.0, -8.0, -1.0, 0.0][i] + 3.0 * ((k + 2 * i) as f64 * 0.05).sin())
+        .collect()
+}
+
+fn run(plant: &mut Arm5dof, seed: u64, steps: usize) -> Vec<Step> {
+    plant.reset(Some(seed), &ResetOptions::default()).unwrap();
+    (0..steps)
+        .map(|k| plant.step(&action(k)).unwrap())
+        .collect()
+}
+
+fn bits(values: impl Iterator<Item = f64>) -> Vec<u64> {
+    values.map(f64::to_bits).collect()
+}
+
+fn state_bits(steps: &[Step]) -> Vec<u64> {
+    bits(steps.iter().flat_map(|s| s.info.state.clone()))
+}
+
+#[test]
+fn same_seed_same_actions_replay_bit_for_bit() {
+    let a = run(&mut plant(Arm5dofConfig::default()), 4, 200);
+    let b = run(&mut plant(Arm5dofConfig::default()), 4, 200);
+    assert_eq!(a, b);
+    let c = run(&mut plant(Arm5dofConfig::default()), 5, 200);
+    assert_ne!(state_bits(&a), state_bits(&c));
+    // A reused plant forgets its previous episode at a seeded reset.
+    let mut reused = plant(Arm5dofConfig::default());
+    run(&mut reused, 9, 30);
+    assert_eq!(run(&mut reused, 4, 200), a);
+}
+
+#[test]
+fn switching_one_noise_off_leaves_the_others_draws_unchanged() {
+    let full = run(&mut plant(Arm5dofConfig::default()), 1, 100);
+    // Sensor noise only touches the observation: the true trajectory is the same, bit for bit.
+    let no_sensor = run(
+        &mut plant(Arm5dofConfig {
+            sensor_noise_variance: 0.0,
+            ..Default::default()
+        }),
+        1,
+        100,
+    );
+    assert_eq!(state_bits(&full), state_bits(&no_sensor));
+    assert_ne!(
+        bits(full.iter().flat_map(|s| s.observation.clone())),
+        bits(no_sensor.iter().flat_map(|s| s.observation.clone()))
+    );
+    // Process noise off: the sensor draws are unchanged, so observation - true error is too.
+    let no_process = run(
+        &mut plant(Arm5dofConfig {
+            process_noise_variance: 0.0,
+            ..Default::default()
+        }),
+        1,
+        100,
+    );
+    let sensor_part = |steps: &[Step]| -> Vec<f64> {
+        steps
+            .iter()
+            .flat_map(|s| {
+                (0..5)
+                    .map(|i| s.observation[i] - s.info.error[i])
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    };
+    let (a, b) = (sensor_part(&full), sensor_part(&no_process));
+    // (e + v) - e recovers v up to the rounding of e + v, below 1e-15 for |e| < 10.
+    assert!(
+        a.iter().zip(&b).all(|(x, y)| (x - y).abs() < 1e-14),
+        "the sensor draws changed"
+    );
+    assert_ne!(state_bits(&full), state_bits(&no_process));
+}
+
+#[test]
+fn the_disturbance_acts_only_from_10_s_on() {
+    let calm = Arm5dofConfig {
+        disturbance_amplitude: 0.0,
+        ..Default::default()
+    };
+    let a = run(&mut plant(Arm5dofConfig::default()), 2, 1100);
+    let b = run(&mut plant(calm), 2, 1100);
+    // Steps 1..=1000 end at t <= 10 s and integrate over [0, 10): identical, bit for bit.
+    assert_eq!(state_bits(&a[..1000]), state_bits(&b[..1000]));
+    assert!(
+        a[..1000]
+            .iter()
+            .all(|s| !s.info.disturbance_active || s.info.time >= 10.0)
+    );
+    // The step from 10.00 s to 10.01 s is the first the disturbance acts on.
+    assert_ne!(state_bits(&a[1000..1001]), state_bits(&b[1000..1001]));
+    assert!(a[1000].info.disturbance_active && !a[998].info.disturbance_active);
+}
+
+#[test]
+fn the_disturbance_window_closes_at_20_s() {
+    // Against the same plant whose window stays open to 30 s: identical, bit for bit, through
+    // the step ending at 20 s, different from the first step after it.
+    let shut = run(&mut plant(Arm5dofConfig::default()), 3, 2100);
+    let open = run(
+        &mut plant(Arm5dofConfig {
+            disturbance_end: 30.0,
+            ..Default::default()
+        }),
+        3,
+        2100,
+    );
+    assert_eq!(state_bits(&shut[..2000]), state_bits(&open[..2000]));
+    assert_ne!(state_bits(&shut[2000..2001]), state_bits(&open[2000..2001]));
+    assert!(shut[1998].info.disturbance_active && !shut[1999].info.disturbance_active);
+}
+
+#[test]
+fn the_horizon_truncates_at_3000_steps() {
+    let mut p = plant(Arm5dofConfig::default());
+    let steps = run(&mut p, 0, 3000);
+    assert!(steps[..2999].iter().all(|s| !s.truncated && !s.terminated));
+    assert!(steps[2999].truncated && (steps[2999].info.time - 30.0).abs() < 1e-9);
+    assert!(matches!(p.step(&action(0)), Err(Error::NeedsReset { .. })));
+}
+
+#[test]
+fn a_runaway_joint_terminates_as_diverged_without_nan() {
+    // Full torque on the light wrist roll spins it past a tight velocity bound quickly.
+    let mut p = plant(Arm5dofConfig {
+        divergence_velocity: 5.0,
+        ..Default::default()
+    });
+    p.reset(Some(0), &ResetOptions::default()).unwrap();
+    let last = (0..500)
+        .map(|_| p.step(&[0.0, 0.0, 0.0, 0.0, 10.0]).unwrap())
+        .find(|s| s.terminated)
+        .expect("diverges");
+    assert!(last.info.diverged);
+    let values = last
+        .observation
+        .iter()
+        .chain(&last.info.state)
+        .chain(std::iter::once(&last.reward));
+    assert!(values.clone().all(|v| v.is_finite()));
+    assert!(
+        last.info.state[5..].iter().all(|v| v.abs() <= 5.0),
+        "the last state within the bound is reported"
+    );
+}
+
+#[test]
+fn bad_actions_are_refused_and_change_nothing() {
+    let mut p = plant(Arm5dofConfig::default());
+    let mut twin = plant(Arm5dofConfig::default());
+    run(&mut p, 6, 20);
+    run(&mut twin, 6, 20);
+    let before = p.info().unwrap();
+    for bad in [
+        vec![0.0; 4],
+        vec![0.0; 6],
+        vec![0.0, f64::NAN, 0.0, 0.0, 0.0],
+        vec![f64::INFINITY; 5],
+    ] {
+        assert!(p.step(&bad).is_err());
+        assert_eq!(p.info().unwrap(), before);
+    }
+    assert_eq!(
+        p.step(&action(20)).unwrap(),
+        twin.step(&action(20)).unwrap(),
+        "noise streams untouched"
+    );
+
+    let mut reject = plant(Arm5dofConfig {
+        action_bounds: ActionBounds::Reject,
+        ..Default::default()
+    });
+    reject.reset(Some(0), &ResetOptions::default()).unwrap();
+    let err = reject.step(&[0.0, 150.5, 0.0, 0.0, 0.0]).unwrap_err();
+    assert_eq!(
+        err,
+        Error::ActionOutOfBounds {
+            index: 1,
+            value: 150.5,
+            low: -150.0,
+            high: 150.0
+        }
+    );
+    let mut clip = plant(Arm5dofConfig::default());
+    clip.reset(Some(0), &ResetOptions::default()).unwrap();
+    let step = clip.step(&[0.0, 0.0, 0.0, 0.0, -12.0]).unwrap();
+    assert!(step.info.action_clipped && step.info.applied_action.unwrap()[4] == -10.0);
+}
+
+#[test]
+fn bad_configs_and_urdfs_are_refused_with_the_reason() {
+    let err = |config: Arm5dofConfig| Arm5dof::new(config).err().expect("refused").to_string();
+    assert!(
+        err(Arm5dofConfig {
+            substeps: 0,
+            ..Default::default()
+        })
+        .contains("substeps")
+    );
+    assert!(
+        err(Arm5dofConfig {
+            initial_position: [0.0, -3.5, 0.0, 0.0, 0.0],
+            ..Default::default()
+        })
+        .contains("shoulder_pitch")
+    );
+    assert!(
+        err(Arm5dofConfig {
+            urdf: Some("/nonexistent.urdf".into()),
+            ..Default::default()
+        })
+        .contains("cannot read /nonexistent.urdf")
+    );
+    let dir = std::env::temp_dir().join(format!("mtlhrl-arm-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let four = dir.join("four.urdf");
+    let text = mtlhrl::plant::arm::description::ARM5DOF_URDF;
+    let cut = text.find("  <joint name=\"wrist_roll\"").unwrap();
+    std::fs::write(&four, format!("{}</robot>\n", &text[..cut])).unwrap();
+    assert!(
+        err(Arm5dofConfig {
+            urdf: Some(four),
+            ..Default::default()
+        })
+        .contains("needs 5 joints, the URDF has 4")
+    );
+}
+
+#[test]
+fn observation_is_noisy_error_then_reference() {
+    let mut p = plant(Arm5dofConfig {
+        sensor_noise_variance: 0.0,
+        ..Default::default()
+    });
+    let reset = p.reset(Some(0), &ResetOptions::default()).unwrap();
+    let c = Arm5dofConfig::default();
+    let [qd, vd, _] = c.reference(0.0);
+    for i in 0..5 {
+        assert_eq!(reset.observation[i], qd[i] - c.initial_position[i]);
+        assert_eq!(reset.observation[5 + i], vd[i] - c.initial_velocity[i]);
+        assert_eq!(reset.observation[10 + i], qd[i]);
+        assert_eq!(reset.observation[15 + i], vd[i]);
+    }
+    assert_eq!(reset.info.error, reset.observation[..5]);
+}
