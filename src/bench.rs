@@ -22,17 +22,20 @@ pub struct Throughput {
     pub median_steps_per_second: f64,
 }
 
-/// The action that holds the model's equilibrium at e = 0 (for a fully actuated control-affine
-/// model, u = -B^-1 f(0, 0)); zeros when the input matrix is not square and invertible.
+/// The action the benchmark holds: for a fully actuated control-affine model the one that keeps
+/// e = 0 an equilibrium, u = -B^-1 f(0, 0); for any other model, zeros.
 pub fn holding_action(plant: &dyn Plant) -> Result<Vec<f64>> {
     let model = plant.dynamics();
     let (n, m) = (model.state_dim(), model.action_dim());
     let zero_u = vec![0.0; m];
+    if n != m {
+        return Ok(zero_u);
+    }
     let drift = model.drift(0.0, &vec![0.0; n], &zero_u)?;
-    let (_, b) = model.jacobians(0.0, &vec![0.0; n], &zero_u)?;
+    let b = model.input_matrix(0.0, &vec![0.0; n], &zero_u)?;
     Ok(match b.try_inverse() {
-        Some(b_inv) if n == m => (-(b_inv * drift)).iter().copied().collect(),
-        _ => zero_u,
+        Some(b_inv) => (-(b_inv * drift)).iter().copied().collect(),
+        None => zero_u,
     })
 }
 
@@ -67,13 +70,40 @@ pub fn plant_throughput(
     })
 }
 
-/// Runs the NumPy reference script (`benches/<plant>_numpy.py`) and reads its JSON result.
-pub fn numpy_throughput(
+/// What a reference script in `benches/` measured (the fields after the first three only where
+/// the script has them).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ReferenceRun {
+    /// Control steps timed per repetition.
+    pub steps: u64,
+    /// Control steps per second of the whole plant step, best of the repetitions.
+    pub steps_per_second: f64,
+    /// The same, median.
+    pub median_steps_per_second: f64,
+    /// Control steps per second of the physics alone (the engine's own loop), best.
+    #[serde(default)]
+    pub physics_steps_per_second: Option<f64>,
+    /// Cost of one forward-dynamics evaluation, microseconds.
+    #[serde(default)]
+    pub forward_dynamics_us: Option<f64>,
+}
+
+/// The reference implementation of a plant in `benches/`, and what it is.
+pub fn reference_script(plant: &str) -> Option<(&'static str, &'static str)> {
+    match plant {
+        crate::plant::hyperchaos::ID => Some(("hyperchaos8d_numpy.py", "numpy")),
+        crate::plant::arm::ID => Some(("arm5dof_mujoco.py", "mujoco")),
+        _ => None,
+    }
+}
+
+/// Runs a reference script and reads its JSON result.
+pub fn reference_throughput(
     python: &str,
     script: &Path,
     steps: u64,
     repetitions: usize,
-) -> Result<Throughput> {
+) -> Result<ReferenceRun> {
     let output = Command::new(python)
         .arg(script)
         .args([
@@ -93,4 +123,46 @@ pub fn numpy_throughput(
     }
     serde_json::from_slice(&output.stdout)
         .map_err(|e| Error::Output(format!("{}: bad JSON output: {e}", script.display())))
+}
+
+/// Control steps per second of the arm's rapier physics alone (no noise, observation or
+/// reward): `substeps` rapier steps per control period with a constant torque, best of
+/// `repetitions`.
+pub fn arm_physics_throughput(
+    config: &crate::plant::arm::Arm5dofConfig,
+    steps: u64,
+    repetitions: usize,
+) -> Result<f64> {
+    let arm = config.description()?;
+    let torque = [0.0, -20.0, -8.0, -1.0, 0.0];
+    let h = config.dt / config.substeps as f64;
+    let mut best = 0.0f64;
+    for _ in 0..repetitions.max(1) {
+        let mut sim = crate::plant::arm::sim::RapierArm::new(
+            &arm,
+            config.gravity,
+            h,
+            &config.initial_position,
+            &config.initial_velocity,
+        );
+        let start = Instant::now();
+        for _ in 0..steps * config.substeps as u64 {
+            sim.step(&torque);
+        }
+        best = best.max(steps as f64 / start.elapsed().as_secs_f64());
+    }
+    Ok(best)
+}
+
+/// Mean cost of one `Dynamics::drift` evaluation at the origin of the error state, microseconds.
+pub fn drift_cost_us(plant: &dyn Plant, evaluations: u32) -> Result<f64> {
+    let model = plant.dynamics();
+    let (e, u) = (vec![0.01; model.state_dim()], vec![0.0; model.action_dim()]);
+    let start = Instant::now();
+    let mut sink = 0.0;
+    for k in 0..evaluations {
+        sink += model.drift(f64::from(k) * 1e-3, &e, &u)?[0];
+    }
+    std::hint::black_box(sink);
+    Ok(start.elapsed().as_secs_f64() * 1e6 / f64::from(evaluations.max(1)))
 }

@@ -27,7 +27,8 @@ const EXAMPLES: &str = "Examples:
   mtlhrl eval --plant hyperchaos8d --controller reference --seeds 20 --format json --predict
   mtlhrl eval --plant hyperchaos8d --controller reference --set plant.process_noise_variance=0 --plot figures/
   mtlhrl eval --plant hyperchaos8d --controller reference --print-config > my.toml
-  mtlhrl bench plant --plant hyperchaos8d --numpy";
+  mtlhrl bench plant --plant hyperchaos8d --compare
+  mtlhrl bench plant --plant arm5dof --compare --steps 20000";
 
 #[derive(Subcommand)]
 enum Commands {
@@ -95,28 +96,7 @@ struct EvalArgs {
 #[derive(Subcommand)]
 enum BenchCommand {
     /// Control steps per second of a plant on one thread (holding the target's equilibrium action).
-    Plant {
-        #[command(flatten)]
-        config: ConfigArgs,
-        /// Control steps per repetition.
-        #[arg(long, default_value_t = 200_000)]
-        steps: u64,
-        /// Repetitions (best and median are reported).
-        #[arg(long, default_value_t = 5)]
-        repetitions: usize,
-        /// Also run the NumPy implementation in benches/ and report the ratio.
-        #[arg(long)]
-        numpy: bool,
-        /// Steps per repetition for the (much slower) NumPy run.
-        #[arg(long, default_value_t = 5_000)]
-        numpy_steps: u64,
-        /// Python interpreter with numpy installed.
-        #[arg(long, default_value = "python3")]
-        python: String,
-        /// Output format (table or json).
-        #[arg(long, value_enum, default_value_t = Format::Table)]
-        format: Format,
-    },
+    Plant(BenchPlantArgs),
 }
 
 /// The effective run config and the typed sections.
@@ -235,65 +215,107 @@ fn eval(args: EvalArgs) -> Result<()> {
     Ok(())
 }
 
-#[allow(clippy::too_many_arguments)]
-fn bench_plant(
-    args: &ConfigArgs,
+/// Options of `mtlhrl bench plant`.
+#[derive(clap::Args)]
+struct BenchPlantArgs {
+    #[command(flatten)]
+    config: ConfigArgs,
+    /// Control steps per repetition.
+    #[arg(long, default_value_t = 200_000)]
     steps: u64,
+    /// Repetitions (best and median are reported).
+    #[arg(long, default_value_t = 5)]
     repetitions: usize,
-    numpy: bool,
-    numpy_steps: u64,
-    python: &str,
+    /// Also run the plant's reference implementation in benches/ (NumPy for hyperchaos8d,
+    /// MuJoCo for arm5dof) and report the ratios.
+    #[arg(long)]
+    compare: bool,
+    /// Steps per repetition for the reference run.
+    #[arg(long, default_value_t = 5_000)]
+    compare_steps: u64,
+    /// Python interpreter with the reference's packages (numpy; mujoco).
+    #[arg(long, default_value = "python3")]
+    python: String,
+    /// Output format (table or json).
+    #[arg(long, value_enum, default_value_t = Format::Table)]
     format: Format,
-) -> Result<()> {
-    let run = load_run(args, None)?;
-    if args.print_config {
+}
+
+fn bench_plant(args: &BenchPlantArgs) -> Result<()> {
+    let run = load_run(&args.config, None)?;
+    if args.config.print_config {
         return print_config(&run);
     }
-    let mut plant = plant::build_plant(&args.plant, &run.plant_table)?;
+    let id = args.config.plant.as_str();
+    let mut plant = plant::build_plant(id, &run.plant_table)?;
     let action = bench::holding_action(plant.as_ref())?;
-    let rust = bench::plant_throughput(plant.as_mut(), &action, steps, repetitions)?;
-    let reference = if numpy {
-        let script = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+    let rust = bench::plant_throughput(plant.as_mut(), &action, args.steps, args.repetitions)?;
+    let physics = match id {
+        plant::arm::ID => Some(bench::arm_physics_throughput(
+            &config::from_table(&run.plant_table)?,
+            args.steps / 10,
+            args.repetitions,
+        )?),
+        _ => None,
+    };
+    let drift_us = bench::drift_cost_us(plant.as_ref(), 20_000)?;
+    let reference = if args.compare {
+        let (script, _) = bench::reference_script(id)
+            .with_context(|| format!("no reference implementation for {id}"))?;
+        let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
             .join("benches")
-            .join(format!("{}_numpy.py", args.plant));
-        if !script.exists() {
-            bail!(
-                "no NumPy implementation for {} at {}",
-                args.plant,
-                script.display()
-            );
-        }
-        Some(bench::numpy_throughput(
-            python,
-            &script,
-            numpy_steps,
-            repetitions,
+            .join(script);
+        Some(bench::reference_throughput(
+            &args.python,
+            &path,
+            args.compare_steps,
+            args.repetitions,
         )?)
     } else {
         None
     };
+    let name = bench::reference_script(id).map_or("reference", |(_, name)| name);
     let ratio = reference
         .as_ref()
         .map(|r| rust.steps_per_second / r.steps_per_second);
-    match format {
-        Format::Json => {
-            let out = serde_json::json!({"plant": args.plant, "rust": rust, "numpy": reference, "ratio": ratio});
-            println!("{}", serde_json::to_string_pretty(&out)?);
-        }
-        Format::Table | Format::Csv => {
+    let physics_ratio = match (
+        physics,
+        reference.as_ref().and_then(|r| r.physics_steps_per_second),
+    ) {
+        (Some(ours), Some(theirs)) => Some(ours / theirs),
+        _ => None,
+    };
+    if args.format == Format::Json {
+        let out = serde_json::json!({
+            "plant": id, "rust": rust, "rust_physics_steps_per_second": physics, "drift_us": drift_us,
+            "reference": reference, "reference_name": name, "ratio": ratio, "physics_ratio": physics_ratio,
+        });
+        println!("{}", serde_json::to_string_pretty(&out)?);
+        return Ok(());
+    }
+    println!(
+        "{id}: rust {:.0} control steps/s (best of {}; median {:.0}), {:.3} us/step",
+        rust.steps_per_second,
+        args.repetitions,
+        rust.median_steps_per_second,
+        1e6 / rust.steps_per_second
+    );
+    if let Some(physics) = physics {
+        println!("{id}: rust physics alone {physics:.0} control steps/s");
+    }
+    println!("{id}: model drift evaluation {drift_us:.3} us");
+    if let (Some(r), Some(ratio)) = (&reference, ratio) {
+        println!(
+            "{id}: {name} {:.0} control steps/s (best; median {:.0}) -> rust/{name} = {ratio:.2}x",
+            r.steps_per_second, r.median_steps_per_second
+        );
+        if let (Some(theirs), Some(physics_ratio)) = (r.physics_steps_per_second, physics_ratio) {
             println!(
-                "{}: rust {:.0} control steps/s (best of {repetitions}; median {:.0}), {:.3} us/step",
-                args.plant,
-                rust.steps_per_second,
-                rust.median_steps_per_second,
-                1e6 / rust.steps_per_second
+                "{id}: {name} physics alone {theirs:.0} control steps/s -> rust/{name} = {physics_ratio:.2}x"
             );
-            if let (Some(r), Some(ratio)) = (&reference, ratio) {
-                println!(
-                    "{}: numpy {:.0} control steps/s (best; median {:.0}) -> rust/numpy = {ratio:.1}x",
-                    args.plant, r.steps_per_second, r.median_steps_per_second
-                );
-            }
+        }
+        if let Some(us) = r.forward_dynamics_us {
+            println!("{id}: {name} forward dynamics {us:.3} us (from Python)");
         }
     }
     Ok(())
@@ -320,24 +342,7 @@ fn run(cli: Cli) -> Result<()> {
         Commands::Plants { format } => plants(format),
         Commands::Eval(args) => eval(args),
         Commands::Bench {
-            what:
-                BenchCommand::Plant {
-                    config,
-                    steps,
-                    repetitions,
-                    numpy,
-                    numpy_steps,
-                    python,
-                    format,
-                },
-        } => bench_plant(
-            &config,
-            steps,
-            repetitions,
-            numpy,
-            numpy_steps,
-            python.as_str(),
-            format,
-        ),
+            what: BenchCommand::Plant(args),
+        } => bench_plant(&args),
     }
 }

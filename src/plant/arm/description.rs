@@ -91,6 +91,16 @@ impl ArmDescription {
             return bad("no joints".into());
         }
         let link = |name: &str| robot.links.iter().find(|l| l.name == name);
+        for joint in &robot.joints {
+            for (role, name) in [("parent", &joint.parent.link), ("child", &joint.child.link)] {
+                if link(name).is_none() {
+                    return bad(format!(
+                        "joint '{}' names {role} link '{name}', which does not exist",
+                        joint.name
+                    ));
+                }
+            }
+        }
         // The base is the one link that is no joint's child.
         let roots: Vec<&str> = robot
             .links
