@@ -19,11 +19,12 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result, check_vector};
 use crate::model::Dynamics;
-use crate::plant::noise::{GaussianStream, StreamId, entropy_seed};
+use crate::plant::episode::Episode;
+use crate::plant::noise::{GaussianStream, StreamId};
 use crate::plant::sde::{euler_maruyama_step, within_bound};
 use crate::plant::{
     ActionBounds, BoxSpace, NoiseSource, Plant, PlantSpec, Reset, ResetOptions, Step, StepInfo,
-    apply_action_bounds,
+    apply_action_bounds, tracking_reward,
 };
 
 /// Plant id.
@@ -228,15 +229,6 @@ impl Dynamics for Hyperchaos8dModel {
     }
 }
 
-/// Where an episode stands.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Phase {
-    NeverReset,
-    Running,
-    Terminated,
-    Truncated,
-}
-
 /// The `hyperchaos8d` plant.
 #[derive(Clone, Debug)]
 pub struct Hyperchaos8d {
@@ -244,10 +236,8 @@ pub struct Hyperchaos8d {
     spec: PlantSpec,
     model: Arc<Hyperchaos8dModel>,
     x: [f64; N],
-    step: usize,
-    phase: Phase,
+    episode: Episode,
     noise: GaussianStream,
-    episode_seed: Option<u64>,
     last_action: Option<[f64; N]>,
     action_clipped: bool,
     diverged: bool,
@@ -278,10 +268,8 @@ impl Hyperchaos8d {
         Ok(Self {
             model: Arc::new(Hyperchaos8dModel::new(&config)),
             x: config.initial_state,
-            step: 0,
-            phase: Phase::NeverReset,
+            episode: Episode::default(),
             noise: GaussianStream::new(0, StreamId::Process),
-            episode_seed: None,
             last_action: None,
             action_clipped: false,
             diverged: false,
@@ -301,8 +289,8 @@ impl Hyperchaos8d {
 
     fn current_info(&self) -> StepInfo {
         StepInfo {
-            time: self.step as f64 * self.config.dt,
-            step: self.step,
+            time: self.episode.step as f64 * self.config.dt,
+            step: self.episode.step,
             state: self.x.to_vec(),
             reference: self.config.target.to_vec(),
             error: self.error(),
@@ -310,7 +298,7 @@ impl Hyperchaos8d {
             action_clipped: self.action_clipped,
             disturbance_active: false,
             diverged: self.diverged,
-            episode_seed: self.episode_seed,
+            episode_seed: self.episode.seed,
         }
     }
 
@@ -359,21 +347,10 @@ impl Plant for Hyperchaos8d {
             }
             None => self.config.initial_state,
         };
-        match (seed, self.phase) {
-            (Some(seed), _) => {
-                self.noise = GaussianStream::new(seed, StreamId::Process);
-                self.episode_seed = Some(seed);
-            }
-            (None, Phase::NeverReset) => {
-                let seed = entropy_seed();
-                self.noise = GaussianStream::new(seed, StreamId::Process);
-                self.episode_seed = Some(seed);
-            }
-            (None, _) => self.episode_seed = None,
+        if let Some(seed) = self.episode.begin(seed) {
+            self.noise = GaussianStream::new(seed, StreamId::Process);
         }
         self.x = x0;
-        self.step = 0;
-        self.phase = Phase::Running;
         self.last_action = None;
         self.action_clipped = false;
         self.diverged = false;
@@ -384,46 +361,18 @@ impl Plant for Hyperchaos8d {
     }
 
     fn step(&mut self, action: &[f64]) -> Result<Step> {
-        match self.phase {
-            Phase::Running => {}
-            Phase::NeverReset => {
-                return Err(Error::NeedsReset {
-                    reason: "the plant was never reset",
-                });
-            }
-            Phase::Terminated => {
-                return Err(Error::NeedsReset {
-                    reason: "the episode terminated (diverged)",
-                });
-            }
-            Phase::Truncated => {
-                return Err(Error::NeedsReset {
-                    reason: "the episode reached its horizon",
-                });
-            }
-        }
+        self.episode.check_running()?;
         let (applied, clipped) = apply_action_bounds(&self.spec, action)?;
         let u: [f64; N] = std::array::from_fn(|i| applied[i]);
         let stayed = self.integrate(&u);
-        self.step += 1;
+        let (terminated, truncated) = self.episode.end_step(!stayed, self.spec.max_steps);
         self.last_action = Some(u);
         self.action_clipped = clipped;
         self.diverged = !stayed;
 
         let error = self.error();
-        let limit = self.config.action_limit;
-        let error_sq: f64 = error.iter().map(|e| e * e).sum();
-        let action_sq: f64 = u.iter().map(|u| (u / limit).powi(2)).sum();
-        let reward = -(error_sq + self.config.action_cost * action_sq) * self.config.dt;
-        let terminated = self.diverged;
-        let truncated = self.step >= self.spec.max_steps;
-        self.phase = if terminated {
-            Phase::Terminated
-        } else if truncated {
-            Phase::Truncated
-        } else {
-            Phase::Running
-        };
+        let high = &self.spec.action_space.high;
+        let reward = tracking_reward(&error, &u, high, self.config.action_cost, self.config.dt);
         Ok(Step {
             observation: error,
             reward,
@@ -434,12 +383,8 @@ impl Plant for Hyperchaos8d {
     }
 
     fn info(&self) -> Result<StepInfo> {
-        match self.phase {
-            Phase::NeverReset => Err(Error::NeedsReset {
-                reason: "the plant was never reset",
-            }),
-            _ => Ok(self.current_info()),
-        }
+        self.episode.check_started()?;
+        Ok(self.current_info())
     }
 
     fn dynamics(&self) -> Arc<dyn Dynamics> {

@@ -7,6 +7,7 @@
 //! ever leaves a plant: a step that would produce one ends the episode as diverged instead.
 
 pub mod arm;
+pub mod episode;
 pub mod hyperchaos;
 pub mod noise;
 pub mod sde;
@@ -233,6 +234,24 @@ pub fn apply_action_bounds(spec: &PlantSpec, action: &[f64]) -> Result<(Vec<f64>
         }
     }
     Ok((applied, clipped))
+}
+
+/// The reward of both plants (DESIGN §5): `-(|e|^2 + rho |u / u_max|^2) dt`, with `e` the true
+/// tracking error, `u` the applied action and `u_max` the action space's upper bounds.
+pub fn tracking_reward(
+    error: &[f64],
+    action: &[f64],
+    action_high: &[f64],
+    action_cost: f64,
+    dt: f64,
+) -> f64 {
+    let error_sq: f64 = error.iter().map(|e| e * e).sum();
+    let action_sq: f64 = action
+        .iter()
+        .zip(action_high)
+        .map(|(u, m)| (u / m).powi(2))
+        .sum();
+    -(error_sq + action_cost * action_sq) * dt
 }
 
 /// The plants this build knows, with one line on each.

@@ -24,10 +24,11 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result, check_vector};
 use crate::model::Dynamics;
-use crate::plant::noise::{GaussianStream, StreamId, entropy_seed};
+use crate::plant::episode::Episode;
+use crate::plant::noise::{GaussianStream, StreamId};
 use crate::plant::{
     ActionBounds, BoxSpace, NoiseSource, Plant, PlantSpec, Reset, ResetOptions, Step, StepInfo,
-    apply_action_bounds,
+    apply_action_bounds, tracking_reward,
 };
 use description::{ARM5DOF_URDF, ArmDescription};
 use rigid_body::RigidBodyModel;
@@ -367,15 +368,6 @@ impl Dynamics for ArmModel {
     }
 }
 
-/// Where an episode stands.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Phase {
-    NeverReset,
-    Running,
-    Terminated,
-    Truncated,
-}
-
 /// The noise streams of an episode.
 struct Streams {
     process: GaussianStream,
@@ -402,11 +394,9 @@ pub struct Arm5dof {
     sim: RapierArm,
     q: [f64; DOF],
     v: [f64; DOF],
-    step: usize,
-    phase: Phase,
+    episode: Episode,
     streams: Streams,
     observation: Vec<f64>,
-    episode_seed: Option<u64>,
     last_action: Option<[f64; DOF]>,
     action_clipped: bool,
     diverged: bool,
@@ -471,11 +461,9 @@ impl Arm5dof {
             arm,
             spec,
             model,
-            step: 0,
-            phase: Phase::NeverReset,
+            episode: Episode::default(),
             streams: Streams::new(0),
             observation: vec![0.0; 4 * DOF],
-            episode_seed: None,
             last_action: None,
             action_clipped: false,
             diverged: false,
@@ -489,7 +477,7 @@ impl Arm5dof {
     }
 
     fn time(&self) -> f64 {
-        self.step as f64 * self.config.dt
+        self.episode.step as f64 * self.config.dt
     }
 
     fn tracking_error(&self) -> Vec<f64> {
@@ -525,7 +513,7 @@ impl Arm5dof {
         let t = self.time();
         StepInfo {
             time: t,
-            step: self.step,
+            step: self.episode.step,
             state: self.q.iter().chain(&self.v).copied().collect(),
             reference: self.config.reference(t)[0].to_vec(),
             error: self.tracking_error(),
@@ -533,7 +521,7 @@ impl Arm5dof {
             action_clipped: self.action_clipped,
             disturbance_active: self.config.disturbance_active(t),
             diverged: self.diverged,
-            episode_seed: self.episode_seed,
+            episode_seed: self.episode.seed,
         }
     }
 }
@@ -570,17 +558,8 @@ impl Plant for Arm5dof {
             }
             None => (self.config.initial_position, self.config.initial_velocity),
         };
-        match (seed, self.phase) {
-            (Some(seed), _) => {
-                self.streams = Streams::new(seed);
-                self.episode_seed = Some(seed);
-            }
-            (None, Phase::NeverReset) => {
-                let seed = entropy_seed();
-                self.streams = Streams::new(seed);
-                self.episode_seed = Some(seed);
-            }
-            (None, _) => self.episode_seed = None,
+        if let Some(seed) = self.episode.begin(seed) {
+            self.streams = Streams::new(seed);
         }
         // A fresh world per episode: nothing of the previous one (solver state) carries over.
         self.sim = RapierArm::new(
@@ -591,8 +570,6 @@ impl Plant for Arm5dof {
             &v0,
         );
         (self.q, self.v) = (q0, v0);
-        self.step = 0;
-        self.phase = Phase::Running;
         self.last_action = None;
         self.action_clipped = false;
         self.diverged = false;
@@ -604,24 +581,7 @@ impl Plant for Arm5dof {
     }
 
     fn step(&mut self, action: &[f64]) -> Result<Step> {
-        match self.phase {
-            Phase::Running => {}
-            Phase::NeverReset => {
-                return Err(Error::NeedsReset {
-                    reason: "the plant was never reset",
-                });
-            }
-            Phase::Terminated => {
-                return Err(Error::NeedsReset {
-                    reason: "the episode terminated (diverged)",
-                });
-            }
-            Phase::Truncated => {
-                return Err(Error::NeedsReset {
-                    reason: "the episode reached its horizon",
-                });
-            }
-        }
+        self.episode.check_running()?;
         let (applied, clipped) = apply_action_bounds(&self.spec, action)?;
         let c = &self.config;
         let process = c.process_noise_variance.sqrt();
@@ -646,26 +606,21 @@ impl Plant for Arm5dof {
             self.q = std::array::from_fn(|i| q[i]);
             self.v = std::array::from_fn(|i| v[i]);
         }
-        self.step += 1;
+        let (terminated, truncated) = self.episode.end_step(!finite, self.spec.max_steps);
         self.last_action = Some(std::array::from_fn(|i| applied[i]));
         self.action_clipped = clipped;
         self.diverged = !finite;
 
         let observation = self.observe();
         let error = self.tracking_error();
-        let error_sq: f64 = error.iter().map(|e| e * e).sum();
         let high = &self.spec.action_space.high;
-        let action_sq: f64 = applied.iter().zip(high).map(|(u, m)| (u / m).powi(2)).sum();
-        let reward = -(error_sq + self.config.action_cost * action_sq) * self.config.dt;
-        let terminated = self.diverged;
-        let truncated = self.step >= self.spec.max_steps;
-        self.phase = if terminated {
-            Phase::Terminated
-        } else if truncated {
-            Phase::Truncated
-        } else {
-            Phase::Running
-        };
+        let reward = tracking_reward(
+            &error,
+            &applied,
+            high,
+            self.config.action_cost,
+            self.config.dt,
+        );
         Ok(Step {
             observation,
             reward,
@@ -676,12 +631,8 @@ impl Plant for Arm5dof {
     }
 
     fn info(&self) -> Result<StepInfo> {
-        match self.phase {
-            Phase::NeverReset => Err(Error::NeedsReset {
-                reason: "the plant was never reset",
-            }),
-            _ => Ok(self.current_info()),
-        }
+        self.episode.check_started()?;
+        Ok(self.current_info())
     }
 
     fn dynamics(&self) -> Arc<dyn Dynamics> {
