@@ -22,6 +22,7 @@
 
 #![warn(missing_docs)]
 
+pub mod api;
 pub mod bench;
 pub mod config;
 pub mod control;

@@ -23,6 +23,7 @@ struct Cli {
 }
 
 const EXAMPLES: &str = "Examples:
+  mtlhrl serve --bind 127.0.0.1:8000
   mtlhrl plants --format json
   mtlhrl eval --plant hyperchaos8d --controller reference --seeds 20 --format json --predict
   mtlhrl eval --plant hyperchaos8d --controller reference --set plant.process_noise_variance=0 --plot figures/
@@ -32,6 +33,24 @@ const EXAMPLES: &str = "Examples:
 
 #[derive(Subcommand)]
 enum Commands {
+    /// Serve both plants over HTTP/JSON (the main job): /v1/plants, /v1/envs, /v1/health, /metrics.
+    Serve {
+        /// Address to bind (loopback by default).
+        #[arg(long, default_value = "127.0.0.1:8000")]
+        bind: std::net::SocketAddr,
+        /// Require `Authorization: Bearer TOKEN` on every route but /v1/health.
+        #[arg(long, env = "MTLHRL_TOKEN")]
+        token: Option<String>,
+        /// Most live plants (a vector env of n counts n).
+        #[arg(long, default_value_t = 4096)]
+        max_envs: usize,
+        /// Envs unused for this many seconds are removed.
+        #[arg(long, default_value_t = 600)]
+        idle_timeout: u64,
+        /// Largest request body, bytes.
+        #[arg(long, default_value_t = 8 << 20)]
+        max_body_bytes: usize,
+    },
     /// List the plants and their specs.
     Plants {
         /// Output format.
@@ -339,6 +358,25 @@ fn main() -> std::process::ExitCode {
 
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
+        Commands::Serve {
+            bind,
+            token,
+            max_envs,
+            idle_timeout,
+            max_body_bytes,
+        } => {
+            let config = mtlhrl::api::ServeConfig {
+                bind,
+                token,
+                max_plants: max_envs,
+                idle_timeout: std::time::Duration::from_secs(idle_timeout),
+                max_body_bytes,
+            };
+            let runtime = tokio::runtime::Runtime::new().context("starting the runtime")?;
+            runtime
+                .block_on(mtlhrl::api::serve(config))
+                .context("serving")
+        }
         Commands::Plants { format } => plants(format),
         Commands::Eval(args) => eval(args),
         Commands::Bench {

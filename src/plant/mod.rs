@@ -11,6 +11,7 @@ pub mod episode;
 pub mod hyperchaos;
 pub mod noise;
 pub mod sde;
+pub mod vector;
 
 use std::sync::Arc;
 

@@ -1,0 +1,143 @@
+//! The live environments of the service: sessions by id, each behind its own lock (steps on one
+//! env are serialized, steps on different envs run in parallel), with a limit on live plants and
+//! reaping of idle sessions.
+
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, MutexGuard};
+use std::time::{Duration, Instant};
+
+use axum::http::StatusCode;
+
+use crate::api::error::ApiError;
+use crate::plant::Plant;
+use crate::plant::vector::VectorEnv;
+
+/// A single env or a vector of them.
+pub enum Env {
+    /// One plant, Gymnasium `Env` semantics (no autoreset).
+    Single(Box<dyn Plant>),
+    /// A vector env with an autoreset mode.
+    Vector(VectorEnv),
+}
+
+impl Env {
+    /// Plants in this env.
+    pub fn plants(&self) -> usize {
+        match self {
+            Env::Single(_) => 1,
+            Env::Vector(v) => v.len(),
+        }
+    }
+}
+
+/// One env and its bookkeeping.
+pub struct Session {
+    /// The env.
+    pub env: Env,
+    /// When a request last used it.
+    pub last_used: Instant,
+}
+
+/// A shared handle to one session.
+pub type SessionHandle = Arc<Mutex<Session>>;
+
+/// All sessions.
+pub struct EnvStore {
+    sessions: Mutex<HashMap<String, SessionHandle>>,
+    max_plants: usize,
+}
+
+/// Locks a mutex, recovering the data if a panicking holder poisoned it (a plant step never
+/// leaves a half-updated state visible: it either completes or returns an error first).
+pub fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
+    mutex
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+impl EnvStore {
+    /// A store admitting at most `max_plants` live plants (a vector env of n counts n).
+    pub fn new(max_plants: usize) -> Self {
+        Self {
+            sessions: Mutex::new(HashMap::new()),
+            max_plants,
+        }
+    }
+
+    /// Live plants across all sessions.
+    pub fn live_plants(&self) -> usize {
+        lock(&self.sessions)
+            .values()
+            .map(|s| lock(s).env.plants())
+            .sum()
+    }
+
+    /// Number of sessions.
+    pub fn len(&self) -> usize {
+        lock(&self.sessions).len()
+    }
+
+    /// Whether there are no sessions.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Adds an env and returns its new id; 429 when it would exceed the limit.
+    pub fn insert(&self, env: Env) -> Result<String, ApiError> {
+        let mut sessions = lock(&self.sessions);
+        let live: usize = sessions.values().map(|s| lock(s).env.plants()).sum();
+        if live + env.plants() > self.max_plants {
+            return Err(ApiError::new(
+                StatusCode::TOO_MANY_REQUESTS,
+                "too_many_envs",
+                format!(
+                    "{live} plants live, {} more would exceed the limit of {}",
+                    env.plants(),
+                    self.max_plants
+                ),
+            ));
+        }
+        let id = loop {
+            let candidate = format!("{:016x}", rand::random::<u64>());
+            if !sessions.contains_key(&candidate) {
+                break candidate;
+            }
+        };
+        sessions.insert(
+            id.clone(),
+            Arc::new(Mutex::new(Session {
+                env,
+                last_used: Instant::now(),
+            })),
+        );
+        Ok(id)
+    }
+
+    /// The session with this id.
+    pub fn get(&self, id: &str) -> Result<SessionHandle, ApiError> {
+        lock(&self.sessions)
+            .get(id)
+            .cloned()
+            .ok_or_else(|| ApiError::unknown_env(id))
+    }
+
+    /// Removes a session.
+    pub fn remove(&self, id: &str) -> Result<(), ApiError> {
+        lock(&self.sessions)
+            .remove(id)
+            .map(|_| ())
+            .ok_or_else(|| ApiError::unknown_env(id))
+    }
+
+    /// Removes the sessions unused for longer than `idle`, skipping any in use right now.
+    /// Returns how many were removed.
+    pub fn reap(&self, idle: Duration) -> usize {
+        let mut sessions = lock(&self.sessions);
+        let before = sessions.len();
+        sessions.retain(|_, s| match s.try_lock() {
+            Ok(session) => session.last_used.elapsed() <= idle,
+            Err(_) => true,
+        });
+        before - sessions.len()
+    }
+}

@@ -1,0 +1,587 @@
+//! Black-box tests of the HTTP API, driving the router directly: every endpoint, every error
+//! class with its status and an unchanged env, vector autoreset modes, model queries and
+//! determinism against the in-process plant.
+
+use axum::Router;
+use axum::body::Body;
+use axum::http::{Request, StatusCode};
+use http_body_util::BodyExt;
+use mtlhrl::api::{AppState, ServeConfig, app};
+use mtlhrl::plant::hyperchaos::{Hyperchaos8d, Hyperchaos8dConfig};
+use mtlhrl::plant::{Plant, ResetOptions};
+use serde_json::{Value, json};
+use tower::ServiceExt;
+
+fn router_with(config: ServeConfig) -> Router {
+    let body_limit = config.max_body_bytes;
+    app(AppState::new(&config), body_limit)
+}
+
+fn router() -> Router {
+    router_with(ServeConfig::default())
+}
+
+async fn call(
+    router: &Router,
+    method: &str,
+    path: &str,
+    body: Option<String>,
+    token: Option<&str>,
+) -> (StatusCode, Value) {
+    let mut request = Request::builder().method(method).uri(path);
+    if body.is_some() {
+        request = request.header("content-type", "application/json");
+    }
+    if let Some(token) = token {
+        request = request.header("authorization", format!("Bearer {token}"));
+    }
+    let request = request
+        .body(body.map_or_else(Body::empty, Body::from))
+        .unwrap();
+    let response = router.clone().oneshot(request).await.unwrap();
+    let status = response.status();
+    let bytes = response.into_body().collect().await.unwrap().to_bytes();
+    let value = if bytes.is_empty() {
+        Value::Null
+    } else {
+        serde_json::from_slice(&bytes)
+            .unwrap_or_else(|_| Value::String(String::from_utf8_lossy(&bytes).into()))
+    };
+    (status, value)
+}
+
+async fn post(router: &Router, path: &str, body: Value) -> (StatusCode, Value) {
+    call(router, "POST", path, Some(body.to_string()), None).await
+}
+
+async fn get(router: &Router, path: &str) -> (StatusCode, Value) {
+    call(router, "GET", path, None, None).await
+}
+
+async fn create(router: &Router, body: Value) -> String {
+    let (status, reply) = post(router, "/v1/envs", body).await;
+    assert_eq!(status, StatusCode::CREATED, "{reply}");
+    reply["env_id"].as_str().unwrap().to_string()
+}
+
+fn assert_error(status: StatusCode, reply: &Value, want: StatusCode, code: &str) {
+    assert_eq!(status, want, "{reply}");
+    assert_eq!(reply["error"]["code"], code, "{reply}");
+    assert!(
+        reply["error"]["message"]
+            .as_str()
+            .is_some_and(|m| !m.is_empty())
+    );
+}
+
+#[tokio::test]
+async fn health_plants_and_specs() {
+    let r = router();
+    let (status, health) = get(&r, "/v1/health").await;
+    assert_eq!(
+        (status, health["status"].as_str()),
+        (StatusCode::OK, Some("ok"))
+    );
+    let (_, plants) = get(&r, "/v1/plants").await;
+    let ids: Vec<&str> = plants["plants"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p["id"].as_str().unwrap())
+        .collect();
+    assert_eq!(ids, ["hyperchaos8d", "arm5dof"]);
+    let (status, spec) = get(&r, "/v1/plants/arm5dof").await;
+    assert_eq!(status, StatusCode::OK);
+    assert_eq!(
+        spec["spec"]["action_space"]["high"],
+        json!([80.0, 150.0, 80.0, 30.0, 10.0])
+    );
+    assert_eq!(spec["spec"]["observation_space"]["low"][0], Value::Null);
+    assert_eq!(spec["config"]["substeps"], 4);
+    let (status, reply) = get(&r, "/v1/plants/nope").await;
+    assert_error(status, &reply, StatusCode::NOT_FOUND, "unknown_plant");
+    let (status, reply) = get(&r, "/nowhere").await;
+    assert_error(status, &reply, StatusCode::NOT_FOUND, "not_found");
+}
+
+#[tokio::test]
+async fn an_episode_over_http_is_the_in_process_episode_bit_for_bit() {
+    let r = router();
+    let id = create(&r, json!({"plant": "hyperchaos8d"})).await;
+    let (status, reset) = post(&r, &format!("/v1/envs/{id}/reset"), json!({"seed": 7})).await;
+    assert_eq!(status, StatusCode::OK);
+    let mut local = Hyperchaos8d::new(Hyperchaos8dConfig::default()).unwrap();
+    let local_reset = local.reset(Some(7), &ResetOptions::default()).unwrap();
+    assert_eq!(serde_json::to_value(&local_reset).unwrap(), reset);
+    for k in 0..50 {
+        let action: Vec<f64> = (0..8)
+            .map(|i| {
+                [-1.0, -76.0, 1.0, 6.0, 1.2, 0.1, 0.1, 0.0][i] + (k as f64 * 0.3 + i as f64).sin()
+            })
+            .collect();
+        let (status, step) = post(
+            &r,
+            &format!("/v1/envs/{id}/step"),
+            json!({"action": action}),
+        )
+        .await;
+        assert_eq!(status, StatusCode::OK);
+        let expected = serde_json::to_value(local.step(&action).unwrap()).unwrap();
+        // Regression: serde_json parses floats exactly only with its `float_roundtrip` feature;
+        // without it actions and replies were off in the last digit and replays not bit-identical.
+        assert_eq!(step, expected, "step {k}");
+    }
+    let (status, state) = get(&r, &format!("/v1/envs/{id}/state")).await;
+    assert_eq!(status, StatusCode::OK);
+    assert_eq!(state, serde_json::to_value(local.info().unwrap()).unwrap());
+    let (status, _) = call(&r, "DELETE", &format!("/v1/envs/{id}"), None, None).await;
+    assert_eq!(status, StatusCode::NO_CONTENT);
+    let (status, reply) = get(&r, &format!("/v1/envs/{id}/state")).await;
+    assert_error(status, &reply, StatusCode::NOT_FOUND, "unknown_env");
+}
+
+#[tokio::test]
+async fn every_bad_request_gets_its_status_and_changes_nothing() {
+    let r = router();
+    let id = create(&r, json!({"plant": "hyperchaos8d", "seed": 1})).await;
+    let step = format!("/v1/envs/{id}/step");
+    let state = format!("/v1/envs/{id}/state");
+    let (_, before) = get(&r, &state).await;
+    let bad: Vec<(Option<String>, StatusCode, &str)> = vec![
+        (
+            Some("{\"action\": [1, 2".into()),
+            StatusCode::BAD_REQUEST,
+            "malformed_json",
+        ),
+        (
+            Some(json!({"action": vec![0.0; 7]}).to_string()),
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "wrong_shape",
+        ),
+        (
+            Some(json!({"action": "fast"}).to_string()),
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "wrong_shape",
+        ),
+        (
+            Some(json!({"action": [0, 0, 0, "NaN", 0, 0, 0, 0]}).to_string()),
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "wrong_shape",
+        ),
+        (
+            Some("{\"action\": [0, 0, 0, 1e999, 0, 0, 0, 0]}".into()),
+            StatusCode::BAD_REQUEST,
+            "malformed_json",
+        ),
+        (
+            Some(json!({"action": vec![0.0; 8], "extra": 1}).to_string()),
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "invalid_body",
+        ),
+        (
+            Some(json!({}).to_string()),
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "invalid_body",
+        ),
+    ];
+    for (body, want, code) in bad {
+        let (status, reply) = call(&r, "POST", &step, body.clone(), None).await;
+        assert_error(status, &reply, want, code);
+        assert_eq!(get(&r, &state).await.1, before, "{body:?} changed the env");
+    }
+    let (status, reply) = call(&r, "POST", &step, None, None).await;
+    assert_error(
+        status,
+        &reply,
+        StatusCode::UNSUPPORTED_MEDIA_TYPE,
+        "content_type",
+    );
+    let (status, reply) = post(&r, "/v1/envs/0000/step", json!({"action": vec![0.0; 8]})).await;
+    assert_error(status, &reply, StatusCode::NOT_FOUND, "unknown_env");
+    let (status, reply) = post(
+        &r,
+        "/v1/envs",
+        json!({"plant": "hyperchaos8d", "config": {"dt": -1}}),
+    )
+    .await;
+    assert_error(
+        status,
+        &reply,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        "invalid_config",
+    );
+    let (status, reply) = post(
+        &r,
+        "/v1/envs",
+        json!({"plant": "hyperchaos8d", "config": {"dtt": 1}}),
+    )
+    .await;
+    assert_error(
+        status,
+        &reply,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        "invalid_config",
+    );
+    let (status, reply) = post(&r, "/v1/envs", json!({"plant": "nope"})).await;
+    assert_error(status, &reply, StatusCode::NOT_FOUND, "unknown_plant");
+    let (status, reply) = post(
+        &r,
+        &format!("/v1/envs/{id}/reset"),
+        json!({"options": {"initial_state": [1.0]}}),
+    )
+    .await;
+    assert_error(
+        status,
+        &reply,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        "wrong_shape",
+    );
+    assert_eq!(get(&r, &state).await.1, before);
+    // A good step still works and equals the in-process one: nothing was consumed.
+    let mut local = Hyperchaos8d::new(Hyperchaos8dConfig::default()).unwrap();
+    local.reset(Some(1), &ResetOptions::default()).unwrap();
+    let (_, reply) = post(&r, &step, json!({"action": vec![0.0; 8]})).await;
+    assert_eq!(
+        reply,
+        serde_json::to_value(local.step(&[0.0; 8]).unwrap()).unwrap()
+    );
+}
+
+#[tokio::test]
+async fn stepping_an_ended_episode_is_a_conflict() {
+    let r = router();
+    let id = create(
+        &r,
+        json!({"plant": "hyperchaos8d", "seed": 0, "config": {"horizon": 0.02}}),
+    )
+    .await;
+    let step = format!("/v1/envs/{id}/step");
+    assert_eq!(
+        post(&r, &step, json!({"action": vec![0.0; 8]})).await.1["truncated"],
+        false
+    );
+    assert_eq!(
+        post(&r, &step, json!({"action": vec![0.0; 8]})).await.1["truncated"],
+        true
+    );
+    let (status, reply) = post(&r, &step, json!({"action": vec![0.0; 8]})).await;
+    assert_error(status, &reply, StatusCode::CONFLICT, "needs_reset");
+    let fresh = create(&r, json!({"plant": "arm5dof"})).await;
+    let (status, reply) = post(
+        &r,
+        &format!("/v1/envs/{fresh}/step"),
+        json!({"action": vec![0.0; 5]}),
+    )
+    .await;
+    assert_error(status, &reply, StatusCode::CONFLICT, "needs_reset");
+}
+
+#[tokio::test]
+async fn limits_on_bodies_envs_and_tokens() {
+    let r = router_with(ServeConfig {
+        max_plants: 3,
+        max_body_bytes: 1024,
+        token: Some("s3cret".into()),
+        ..Default::default()
+    });
+    let authed = |method: &'static str, path: String, body: Value| {
+        let r = r.clone();
+        async move { call(&r, method, &path, Some(body.to_string()), Some("s3cret")).await }
+    };
+    let (status, reply) = post(&r, "/v1/envs", json!({"plant": "hyperchaos8d"})).await;
+    assert_error(status, &reply, StatusCode::UNAUTHORIZED, "unauthorized");
+    let (status, reply) = call(
+        &r,
+        "POST",
+        "/v1/envs",
+        Some(json!({"plant": "hyperchaos8d"}).to_string()),
+        Some("wrong"),
+    )
+    .await;
+    assert_error(status, &reply, StatusCode::UNAUTHORIZED, "unauthorized");
+    assert_eq!(
+        get(&r, "/v1/health").await.0,
+        StatusCode::OK,
+        "health needs no token"
+    );
+    let (status, reply) = authed(
+        "POST",
+        "/v1/envs".into(),
+        json!({"plant": "hyperchaos8d", "num_envs": 2}),
+    )
+    .await;
+    assert_eq!(status, StatusCode::CREATED, "{reply}");
+    let (status, reply) = authed(
+        "POST",
+        "/v1/envs".into(),
+        json!({"plant": "hyperchaos8d", "num_envs": 2}),
+    )
+    .await;
+    assert_error(
+        status,
+        &reply,
+        StatusCode::TOO_MANY_REQUESTS,
+        "too_many_envs",
+    );
+    let (status, reply) = authed(
+        "POST",
+        "/v1/envs".into(),
+        json!({"plant": "hyperchaos8d", "config": {"gamma": vec![1.0; 400]}}),
+    )
+    .await;
+    assert_error(status, &reply, StatusCode::PAYLOAD_TOO_LARGE, "too_large");
+    assert_eq!(
+        r.clone()
+            .oneshot(Request::get("/v1/health").body(Body::empty()).unwrap())
+            .await
+            .unwrap()
+            .status(),
+        StatusCode::OK
+    );
+}
+
+#[tokio::test]
+async fn vector_envs_autoreset_as_gymnasium_does() {
+    let r = router();
+    let horizon = json!({"horizon": 0.02});
+    for (mode, expect) in [("next_step", 0), ("same_step", 1), ("disabled", 2)] {
+        let id = create(&r, json!({"plant": "hyperchaos8d", "num_envs": 3, "seed": 10, "autoreset_mode": mode, "config": horizon})).await;
+        let step = format!("/v1/envs/{id}/step");
+        let actions = json!({"action": vec![vec![0.0; 8]; 3]});
+        let first = post(&r, &step, actions.clone()).await.1;
+        assert_eq!(first["truncated"], json!([false, false, false]));
+        let (status, second) = post(&r, &step, actions.clone()).await;
+        assert_eq!(status, StatusCode::OK);
+        assert_eq!(second["truncated"], json!([true, true, true]), "{mode}");
+        match expect {
+            0 => {
+                // The next step is the reset step: reward 0, flags false, first observation.
+                let third = post(&r, &step, actions.clone()).await.1;
+                assert_eq!(third["reward"], json!([0.0, 0.0, 0.0]));
+                assert_eq!(third["info"][0]["autoreset"], true);
+                assert_eq!(third["info"][0]["time"], 0.0);
+            }
+            1 => {
+                assert_eq!(second["info"][1]["autoreset"], true);
+                assert_eq!(second["info"][1]["time"], 0.0, "already reset");
+                assert!(
+                    (second["info"][1]["final_info"]["time"].as_f64().unwrap() - 0.02).abs()
+                        < 1e-12
+                );
+                assert!(second["info"][1]["final_observation"].is_array());
+            }
+            _ => {
+                let (status, reply) = post(&r, &step, actions.clone()).await;
+                assert_error(status, &reply, StatusCode::CONFLICT, "needs_reset");
+                let (status, reply) = post(
+                    &r,
+                    &format!("/v1/envs/{id}/reset"),
+                    json!({"options": {"reset_mask": [false, true, false]}}),
+                )
+                .await;
+                assert_eq!(
+                    (status, reply["indices"].clone()),
+                    (StatusCode::OK, json!([1]))
+                );
+            }
+        }
+        // Sub-env i was seeded 10 + i: its first observation equals a single env's with that seed.
+        let mut local = Hyperchaos8d::new(Hyperchaos8dConfig {
+            horizon: 0.02,
+            ..Default::default()
+        })
+        .unwrap();
+        local.reset(Some(12), &ResetOptions::default()).unwrap();
+        assert_eq!(
+            first["observation"][2],
+            json!(local.step(&[0.0; 8]).unwrap().observation)
+        );
+    }
+    let id = create(
+        &r,
+        json!({"plant": "hyperchaos8d", "num_envs": 2, "seed": 0}),
+    )
+    .await;
+    let (status, reply) = post(
+        &r,
+        &format!("/v1/envs/{id}/step"),
+        json!({"action": [vec![0.0; 8], vec![0.0; 7]]}),
+    )
+    .await;
+    assert_error(
+        status,
+        &reply,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        "wrong_shape",
+    );
+    let (_, state) = get(&r, &format!("/v1/envs/{id}/state")).await;
+    assert!(
+        state["envs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|e| e["step"] == 0),
+        "no sub-env moved"
+    );
+}
+
+#[tokio::test]
+async fn model_queries_match_the_in_process_model() {
+    let r = router();
+    let e = vec![0.1, -0.2, 0.3, 0.0, 0.5, -0.1, 0.2, 0.05];
+    let u = vec![1.0; 8];
+    let (status, reply) = post(
+        &r,
+        "/v1/plants/hyperchaos8d/model",
+        json!({"states": [e], "actions": [u]}),
+    )
+    .await;
+    assert_eq!(status, StatusCode::OK, "{reply}");
+    let model = Hyperchaos8d::new(Hyperchaos8dConfig::default())
+        .unwrap()
+        .dynamics();
+    let drift = model.drift(0.0, &e, &u).unwrap();
+    assert_eq!(reply["drift"][0], json!(drift.as_slice()));
+    let (a, _) = model.jacobians(0.0, &e, &u).unwrap();
+    assert_eq!(
+        reply["jacobians"]["state"][0][1],
+        json!(a.row(1).iter().copied().collect::<Vec<_>>())
+    );
+    assert_eq!(reply["diffusion"][0][0][0], json!(-(0.1f64.sqrt())));
+    let (status, reply) = post(&r, "/v1/plants/arm5dof/model", json!({"states": [vec![0.0; 10]], "actions": [vec![0.0; 5]], "t": [1.0], "quantities": ["drift"]})).await;
+    assert_eq!(status, StatusCode::OK, "{reply}");
+    assert_eq!(reply["drift"][0].as_array().unwrap().len(), 10);
+    assert!(reply.get("diffusion").is_none());
+    let (status, reply) = post(
+        &r,
+        "/v1/plants/hyperchaos8d/model",
+        json!({"states": [vec![0.0; 7]], "actions": [vec![0.0; 8]]}),
+    )
+    .await;
+    assert_error(
+        status,
+        &reply,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        "wrong_shape",
+    );
+    let (status, reply) = post(
+        &r,
+        "/v1/plants/hyperchaos8d/model",
+        json!({"states": [vec![0.0; 8]], "actions": []}),
+    )
+    .await;
+    assert_error(
+        status,
+        &reply,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        "wrong_shape",
+    );
+    let (status, reply) = post(
+        &r,
+        "/v1/plants/hyperchaos8d/model",
+        json!({"states": [vec![0.0; 8]], "actions": [vec![0.0; 8]], "quantities": ["hessian"]}),
+    )
+    .await;
+    assert_error(
+        status,
+        &reply,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        "invalid_body",
+    );
+}
+
+#[tokio::test]
+async fn metrics_count_requests_steps_and_envs() {
+    let r = router();
+    let id = create(&r, json!({"plant": "hyperchaos8d", "seed": 0})).await;
+    for _ in 0..3 {
+        post(
+            &r,
+            &format!("/v1/envs/{id}/step"),
+            json!({"action": vec![0.0; 8]}),
+        )
+        .await;
+    }
+    let response = r
+        .clone()
+        .oneshot(Request::get("/metrics").body(Body::empty()).unwrap())
+        .await
+        .unwrap();
+    let text = String::from_utf8(
+        response
+            .into_body()
+            .collect()
+            .await
+            .unwrap()
+            .to_bytes()
+            .to_vec(),
+    )
+    .unwrap();
+    assert!(
+        text.contains("mtlhrl_requests_total{route=\"/v1/envs/{env_id}/step\",status=\"200\"} 3"),
+        "{text}"
+    );
+    assert!(text.contains("mtlhrl_env_steps_total 3"));
+    assert!(text.contains("mtlhrl_live_envs 1"));
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 4)]
+async fn concurrent_steps_on_one_env_are_serialized_and_none_is_lost() {
+    let r = router();
+    let shared = create(
+        &r,
+        json!({"plant": "hyperchaos8d", "seed": 0, "config": {"horizon": 100.0}}),
+    )
+    .await;
+    let own: Vec<String> = create_many(&r, 4).await;
+    let mut tasks = Vec::new();
+    for client in 0..8 {
+        let (r, shared, own) = (r.clone(), shared.clone(), own[client % 4].clone());
+        tasks.push(tokio::spawn(async move {
+            for _ in 0..50 {
+                let target = if client < 4 { &shared } else { &own };
+                let (status, reply) = post(
+                    &r,
+                    &format!("/v1/envs/{target}/step"),
+                    json!({"action": vec![0.0; 8]}),
+                )
+                .await;
+                assert_eq!(status, StatusCode::OK, "{reply}");
+            }
+        }));
+    }
+    for task in tasks {
+        task.await.unwrap();
+    }
+    assert_eq!(
+        get(&r, &format!("/v1/envs/{shared}/state")).await.1["step"],
+        200,
+        "4 clients x 50 steps, none lost or doubled"
+    );
+    let total: u64 = total_steps(&r, &own).await;
+    assert_eq!(total, 200);
+}
+
+async fn create_many(r: &Router, n: usize) -> Vec<String> {
+    let mut ids = Vec::new();
+    for seed in 0..n {
+        ids.push(
+            create(
+                r,
+                json!({"plant": "hyperchaos8d", "seed": seed, "config": {"horizon": 100.0}}),
+            )
+            .await,
+        );
+    }
+    ids
+}
+
+async fn total_steps(r: &Router, ids: &[String]) -> u64 {
+    let mut total = 0;
+    for id in ids {
+        total += get(r, &format!("/v1/envs/{id}/state")).await.1["step"]
+            .as_u64()
+            .unwrap();
+    }
+    total
+}
