@@ -68,6 +68,16 @@ pub enum Error {
     /// A numerical routine failed (singular matrix, no stabilizing solution, ...).
     #[error("numerical failure: {0}")]
     Numerical(String),
+    /// The service refused a request of the remote client, or could not be reached.
+    #[error("remote: {code} (HTTP {status}): {message}")]
+    Remote {
+        /// HTTP status (0 when no reply came).
+        status: u16,
+        /// The service's error code.
+        code: String,
+        /// The service's message.
+        message: String,
+    },
     /// Writing an output (plot, report) failed.
     #[error("output error: {0}")]
     Output(String),

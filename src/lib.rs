@@ -24,6 +24,7 @@
 
 pub mod api;
 pub mod bench;
+pub mod client;
 pub mod config;
 pub mod control;
 pub mod error;

@@ -106,6 +106,12 @@ struct EvalArgs {
     /// Write figures (PNG and SVG) into this directory.
     #[arg(long)]
     plot: Option<PathBuf>,
+    /// Evaluate against the plant of a running `mtlhrl serve` at this URL instead of in process.
+    #[arg(long, value_name = "URL")]
+    remote: Option<String>,
+    /// Bearer token for --remote.
+    #[arg(long, env = "MTLHRL_TOKEN")]
+    token: Option<String>,
     /// Add the analytic Ornstein–Uhlenbeck prediction of IAE, ISE and the stationary spread
     /// (reference controller on hyperchaos8d).
     #[arg(long)]
@@ -194,7 +200,15 @@ fn eval(args: EvalArgs) -> Result<()> {
     if args.config.print_config {
         return print_config(&run);
     }
-    let mut plant = plant::build_plant(&args.config.plant, &run.plant_table)?;
+    let mut plant: Box<dyn plant::Plant> = match &args.remote {
+        Some(url) => Box::new(mtlhrl::client::RemotePlant::connect(
+            url,
+            &args.config.plant,
+            &run.plant_table,
+            args.token.clone(),
+        )?),
+        None => plant::build_plant(&args.config.plant, &run.plant_table)?,
+    };
     let mut controller =
         control::build_controller(&args.controller, plant.as_ref(), &run.controller)?;
     let (report, trajectories) = evaluate(

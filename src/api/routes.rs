@@ -79,12 +79,14 @@ pub async fn plants() -> Result<Json<Value>, ApiError> {
     Ok(Json(json!({"plants": to_json(&specs)?})))
 }
 
-/// `GET /v1/plants/{plant}`: the spec and the default config.
+/// `GET /v1/plants/{plant}`: the spec, the default config, and the model's dimensions.
 pub async fn plant_spec(Path(id): Path<String>) -> Result<Json<Value>, ApiError> {
-    let spec = build(&id, &toml::Table::new())?.spec().clone();
+    let plant = build(&id, &toml::Table::new())?;
     let defaults = plant::effective_config(&id, &toml::Table::new())?;
+    let model = plant.dynamics();
+    let dims = json!({"state_dim": model.state_dim(), "action_dim": model.action_dim(), "noise_dim": model.noise_dim()});
     Ok(Json(
-        json!({"spec": to_json(&spec)?, "config": to_json(&defaults)?}),
+        json!({"spec": to_json(plant.spec())?, "config": to_json(&defaults)?, "model": dims}),
     ))
 }
 

@@ -1,0 +1,111 @@
+//! The remote client: `mtlhrl eval --remote URL` against a running `mtlhrl serve` prints the
+//! same report as the in-process evaluation, bit for bit, for both plants.
+
+use std::io::{BufRead, BufReader};
+use std::process::{Child, Command, Stdio};
+
+struct Server {
+    child: Child,
+    url: String,
+}
+
+impl Server {
+    fn start(extra: &[&str]) -> Self {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_mtlhrl"))
+            .args(["serve", "--bind", "127.0.0.1:0"])
+            .args(extra)
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let mut line = String::new();
+        BufReader::new(child.stderr.take().unwrap())
+            .read_line(&mut line)
+            .unwrap();
+        let url = format!("http://{}", line.trim().rsplit("http://").next().unwrap());
+        Self { child, url }
+    }
+}
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+fn eval(args: &[&str]) -> (bool, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_mtlhrl"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.success(),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+#[test]
+fn remote_evaluation_equals_in_process_bit_for_bit() {
+    let server = Server::start(&[]);
+    for (plant, seeds) in [("hyperchaos8d", "3"), ("arm5dof", "1")] {
+        let local = [
+            "eval",
+            "--plant",
+            plant,
+            "--controller",
+            "reference",
+            "--seeds",
+            seeds,
+            "--format",
+            "json",
+        ];
+        let (ok, in_process, err) = eval(&local);
+        assert!(ok, "{err}");
+        let mut remote = local.to_vec();
+        remote.extend(["--remote", &server.url]);
+        let (ok, over_http, err) = eval(&remote);
+        assert!(ok, "{err}");
+        assert_eq!(
+            in_process, over_http,
+            "{plant}: the remote report must be byte-identical"
+        );
+    }
+}
+
+#[test]
+fn remote_errors_name_the_service_and_the_cause() {
+    let server = Server::start(&["--token", "t0k"]);
+    let (ok, _, err) = eval(&[
+        "eval",
+        "--plant",
+        "hyperchaos8d",
+        "--seeds",
+        "1",
+        "--remote",
+        &server.url,
+    ]);
+    assert!(!ok && err.contains("unauthorized"), "{err}");
+    let (ok, out, err) = eval(&[
+        "eval",
+        "--plant",
+        "hyperchaos8d",
+        "--seeds",
+        "1",
+        "--remote",
+        &server.url,
+        "--token",
+        "t0k",
+    ]);
+    assert!(ok, "stdout {out} stderr {err}");
+    let (ok, _, err) = eval(&[
+        "eval",
+        "--plant",
+        "hyperchaos8d",
+        "--seeds",
+        "1",
+        "--remote",
+        "http://127.0.0.1:9",
+    ]);
+    assert!(!ok && err.contains("unreachable"), "{err}");
+}
