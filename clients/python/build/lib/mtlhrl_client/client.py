@@ -1,0 +1,74 @@
+"""The raw HTTP/JSON API of `mtlhrl serve`, over one keep-alive session."""
+
+from __future__ import annotations
+
+from typing import Any, Optional
+
+import requests
+
+
+class MtlhrlError(RuntimeError):
+    """An error reply of the service: HTTP status, error code and message."""
+
+    def __init__(self, status: int, code: str, message: str):
+        super().__init__(f"{code} (HTTP {status}): {message}")
+        self.status, self.code, self.message = status, code, message
+
+
+class Client:
+    """A connection to `mtlhrl serve` at `base_url`."""
+
+    def __init__(self, base_url: str = "http://127.0.0.1:8000", token: Optional[str] = None, timeout: float = 60.0):
+        self.base_url = base_url.rstrip("/")
+        self.timeout = timeout
+        self.session = requests.Session()
+        if token:
+            self.session.headers["Authorization"] = f"Bearer {token}"
+
+    def _call(self, method: str, path: str, body: Optional[dict] = None) -> Any:
+        response = self.session.request(method, self.base_url + path, json=body, timeout=self.timeout)
+        if response.status_code >= 400:
+            try:
+                error = response.json()["error"]
+            except (ValueError, KeyError, TypeError):
+                error = {"code": "unexpected", "message": response.text}
+            raise MtlhrlError(response.status_code, error["code"], error["message"])
+        return response.json() if response.content else None
+
+    def plants(self) -> list:
+        return self._call("GET", "/v1/plants")["plants"]
+
+    def plant(self, plant: str) -> dict:
+        return self._call("GET", f"/v1/plants/{plant}")
+
+    def create_env(self, plant: str, seed: Optional[int] = None, num_envs: Optional[int] = None,
+                   autoreset_mode: Optional[str] = None, config: Optional[dict] = None) -> dict:
+        body: dict = {"plant": plant}
+        for key, value in (("seed", seed), ("num_envs", num_envs), ("autoreset_mode", autoreset_mode), ("config", config)):
+            if value is not None:
+                body[key] = value
+        return self._call("POST", "/v1/envs", body)
+
+    def reset(self, env_id: str, seed: Optional[int] = None, options: Optional[dict] = None) -> dict:
+        body: dict = {}
+        if seed is not None:
+            body["seed"] = int(seed)
+        if options:
+            body["options"] = options
+        return self._call("POST", f"/v1/envs/{env_id}/reset", body)
+
+    def step(self, env_id: str, action) -> dict:
+        return self._call("POST", f"/v1/envs/{env_id}/step", {"action": action})
+
+    def state(self, env_id: str) -> dict:
+        return self._call("GET", f"/v1/envs/{env_id}/state")
+
+    def delete(self, env_id: str) -> None:
+        self._call("DELETE", f"/v1/envs/{env_id}")
+
+    def model(self, plant: str, states, actions, t=None, quantities=None, config=None) -> dict:
+        body: dict = {"states": states, "actions": actions}
+        for key, value in (("t", t), ("quantities", quantities), ("config", config)):
+            if value is not None:
+                body[key] = value
+        return self._call("POST", f"/v1/plants/{plant}/model", body)
