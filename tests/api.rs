@@ -452,42 +452,24 @@ async fn model_queries_match_the_in_process_model() {
     assert_eq!(status, StatusCode::OK, "{reply}");
     assert_eq!(reply["drift"][0].as_array().unwrap().len(), 10);
     assert!(reply.get("diffusion").is_none());
-    let (status, reply) = post(
-        &r,
-        "/v1/plants/hyperchaos8d/model",
-        json!({"states": [vec![0.0; 7]], "actions": [vec![0.0; 8]]}),
-    )
-    .await;
-    assert_error(
-        status,
-        &reply,
-        StatusCode::UNPROCESSABLE_ENTITY,
-        "wrong_shape",
-    );
-    let (status, reply) = post(
-        &r,
-        "/v1/plants/hyperchaos8d/model",
-        json!({"states": [vec![0.0; 8]], "actions": []}),
-    )
-    .await;
-    assert_error(
-        status,
-        &reply,
-        StatusCode::UNPROCESSABLE_ENTITY,
-        "wrong_shape",
-    );
-    let (status, reply) = post(
-        &r,
-        "/v1/plants/hyperchaos8d/model",
-        json!({"states": [vec![0.0; 8]], "actions": [vec![0.0; 8]], "quantities": ["hessian"]}),
-    )
-    .await;
-    assert_error(
-        status,
-        &reply,
-        StatusCode::UNPROCESSABLE_ENTITY,
-        "invalid_body",
-    );
+    let bad = [
+        (
+            json!({"states": [vec![0.0; 7]], "actions": [vec![0.0; 8]]}),
+            "wrong_shape",
+        ),
+        (
+            json!({"states": [vec![0.0; 8]], "actions": []}),
+            "wrong_shape",
+        ),
+        (
+            json!({"states": [vec![0.0; 8]], "actions": [vec![0.0; 8]], "quantities": ["hessian"]}),
+            "invalid_body",
+        ),
+    ];
+    for (body, code) in bad {
+        let (status, reply) = post(&r, "/v1/plants/hyperchaos8d/model", body).await;
+        assert_error(status, &reply, StatusCode::UNPROCESSABLE_ENTITY, code);
+    }
 }
 
 #[tokio::test]

@@ -76,36 +76,23 @@ fn remote_evaluation_equals_in_process_bit_for_bit() {
 #[test]
 fn remote_errors_name_the_service_and_the_cause() {
     let server = Server::start(&["--token", "t0k"]);
-    let (ok, _, err) = eval(&[
-        "eval",
-        "--plant",
-        "hyperchaos8d",
-        "--seeds",
-        "1",
-        "--remote",
-        &server.url,
-    ]);
+    let run = |url: &str, token: Option<&str>| {
+        let mut args = vec![
+            "eval",
+            "--plant",
+            "hyperchaos8d",
+            "--seeds",
+            "1",
+            "--remote",
+            url,
+        ];
+        args.extend(token.map(|t| ["--token", t]).into_iter().flatten());
+        eval(&args)
+    };
+    let (ok, _, err) = run(&server.url, None);
     assert!(!ok && err.contains("unauthorized"), "{err}");
-    let (ok, out, err) = eval(&[
-        "eval",
-        "--plant",
-        "hyperchaos8d",
-        "--seeds",
-        "1",
-        "--remote",
-        &server.url,
-        "--token",
-        "t0k",
-    ]);
+    let (ok, out, err) = run(&server.url, Some("t0k"));
     assert!(ok, "stdout {out} stderr {err}");
-    let (ok, _, err) = eval(&[
-        "eval",
-        "--plant",
-        "hyperchaos8d",
-        "--seeds",
-        "1",
-        "--remote",
-        "http://127.0.0.1:9",
-    ]);
+    let (ok, _, err) = run("http://127.0.0.1:9", None);
     assert!(!ok && err.contains("unreachable"), "{err}");
 }

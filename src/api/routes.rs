@@ -26,24 +26,30 @@ fn to_json<T: serde::Serialize>(value: &T) -> Result<Value, ApiError> {
         .map_err(|e| ApiError::new(StatusCode::INTERNAL_SERVER_ERROR, "internal", e.to_string()))
 }
 
-/// Runs `work` on a session in the blocking pool, touching its idle clock.
-async fn with_session<T: Send + 'static>(
-    session: SessionHandle,
-    work: impl FnOnce(&mut Env) -> Result<T, ApiError> + Send + 'static,
+/// Runs `work` in the blocking pool (physics and model evaluations are CPU work).
+async fn blocking<T: Send + 'static>(
+    work: impl FnOnce() -> Result<T, ApiError> + Send + 'static,
 ) -> Result<T, ApiError> {
-    tokio::task::spawn_blocking(move || {
-        let mut guard = lock(&session);
-        guard.last_used = Instant::now();
-        work(&mut guard.env)
-    })
-    .await
-    .map_err(|_| {
+    tokio::task::spawn_blocking(work).await.map_err(|_| {
         ApiError::new(
             StatusCode::INTERNAL_SERVER_ERROR,
             "internal",
             "internal error",
         )
     })?
+}
+
+/// Runs `work` on a session in the blocking pool, touching its idle clock.
+async fn with_session<T: Send + 'static>(
+    session: SessionHandle,
+    work: impl FnOnce(&mut Env) -> Result<T, ApiError> + Send + 'static,
+) -> Result<T, ApiError> {
+    blocking(move || {
+        let mut guard = lock(&session);
+        guard.last_used = Instant::now();
+        work(&mut guard.env)
+    })
+    .await
 }
 
 fn json_config(config: Option<serde_json::Map<String, Value>>) -> Result<toml::Table, ApiError> {
@@ -123,7 +129,7 @@ pub async fn create_env(
         body.num_envs,
         body.autoreset_mode.unwrap_or_default(),
     );
-    let (env, first) = tokio::task::spawn_blocking(move || -> Result<(Env, Value), ApiError> {
+    let (env, first) = blocking(move || -> Result<(Env, Value), ApiError> {
         match num_envs {
             None => {
                 let mut plant = build(&plant_id, &config)?;
@@ -155,14 +161,7 @@ pub async fn create_env(
             }
         }
     })
-    .await
-    .map_err(|_| {
-        ApiError::new(
-            StatusCode::INTERNAL_SERVER_ERROR,
-            "internal",
-            "internal error",
-        )
-    })??;
+    .await?;
     let spec = match &env {
         Env::Single(p) => to_json(p.spec())?,
         Env::Vector(v) => to_json(v.spec())?,
@@ -362,7 +361,7 @@ pub async fn model_query(
             format!("unknown quantity '{bad}' (drift, diffusion, jacobians)"),
         ));
     }
-    let reply = tokio::task::spawn_blocking(move || -> Result<Value, ApiError> {
+    let reply = blocking(move || -> Result<Value, ApiError> {
         let model = build(&id, &config)?.dynamics();
         let times = query.t.unwrap_or_else(|| vec![0.0; n]);
         if let Some(k) = times.iter().position(|t| !t.is_finite()) {
@@ -400,14 +399,7 @@ pub async fn model_query(
         }
         Ok(Value::Object(reply))
     })
-    .await
-    .map_err(|_| {
-        ApiError::new(
-            StatusCode::INTERNAL_SERVER_ERROR,
-            "internal",
-            "internal error",
-        )
-    })??;
+    .await?;
     Ok(Json(reply))
 }
 
