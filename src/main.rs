@@ -29,7 +29,8 @@ const EXAMPLES: &str = "Examples:
   mtlhrl eval --plant hyperchaos8d --controller reference --set plant.process_noise_variance=0 --plot figures/
   mtlhrl eval --plant hyperchaos8d --controller reference --print-config > my.toml
   mtlhrl bench plant --plant hyperchaos8d --compare
-  mtlhrl bench plant --plant arm5dof --compare --steps 20000";
+  mtlhrl bench plant --plant arm5dof --compare --steps 20000
+  mtlhrl bench service --compare";
 
 #[derive(Subcommand)]
 enum Commands {
@@ -122,6 +123,78 @@ struct EvalArgs {
 enum BenchCommand {
     /// Control steps per second of a plant on one thread (holding the target's equilibrium action).
     Plant(BenchPlantArgs),
+    /// HTTP round-trip p50/p99 of single-env steps and env-steps/s through a vector env
+    /// (hyperchaos8d), optionally next to a Flask + Gymnasium server (gym-http-api pattern).
+    Service(BenchServiceArgs),
+}
+
+/// Options of `mtlhrl bench service`.
+#[derive(clap::Args)]
+struct BenchServiceArgs {
+    /// Single-env steps timed.
+    #[arg(long, default_value_t = 20_000)]
+    steps: usize,
+    /// Sub-envs of the vector figure.
+    #[arg(long, default_value_t = 256)]
+    num_envs: usize,
+    /// Vector steps timed.
+    #[arg(long, default_value_t = 400)]
+    vector_steps: usize,
+    /// Also run benches/flask_gym_server.py (needs flask, gymnasium, numpy) and report the ratios.
+    #[arg(long)]
+    compare: bool,
+    /// Single-env steps (and env steps of the vector figure) for the slower Flask run.
+    #[arg(long, default_value_t = 2_000)]
+    compare_steps: usize,
+    /// Python interpreter for --compare.
+    #[arg(long, default_value = "python3")]
+    python: String,
+    /// Output format (table or json).
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+}
+
+fn bench_service(args: &BenchServiceArgs) -> Result<()> {
+    use mtlhrl::bench::service;
+    let addr = service::start_server()?;
+    let ours = service::bench_mtlhrl(addr, args.steps, args.num_envs, args.vector_steps)?;
+    let flask = if args.compare {
+        let script = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("benches")
+            .join("flask_gym_server.py");
+        let server = service::start_flask(&args.python, &script)?;
+        let vector_steps = (args.compare_steps / args.num_envs).max(2);
+        Some(service::bench_gym_http_api(
+            server.addr,
+            args.compare_steps,
+            args.num_envs,
+            vector_steps,
+        )?)
+    } else {
+        None
+    };
+    if args.format == Format::Json {
+        let out = serde_json::json!({"mtlhrl": ours, "flask_gym_http_api": flask});
+        println!("{}", serde_json::to_string_pretty(&out)?);
+        return Ok(());
+    }
+    let show = |name: &str, f: &service::ServiceFigures| {
+        println!(
+            "{name}: single-env step round trip p50 {:.1} us, p99 {:.1} us ({} requests); {} envs: {:.0} env-steps/s",
+            f.single.p50_us, f.single.p99_us, f.single.requests, f.num_envs, f.env_steps_per_second
+        );
+    };
+    show("mtlhrl serve", &ours);
+    if let Some(flask) = &flask {
+        show("flask gym-http-api", flask);
+        println!(
+            "ratios: p50 {:.1}x lower, p99 {:.1}x lower, env-steps/s {:.0}x higher",
+            flask.single.p50_us / ours.single.p50_us,
+            flask.single.p99_us / ours.single.p99_us,
+            ours.env_steps_per_second / flask.env_steps_per_second
+        );
+    }
+    Ok(())
 }
 
 /// The effective run config and the typed sections.
@@ -396,5 +469,8 @@ fn run(cli: Cli) -> Result<()> {
         Commands::Bench {
             what: BenchCommand::Plant(args),
         } => bench_plant(&args),
+        Commands::Bench {
+            what: BenchCommand::Service(args),
+        } => bench_service(&args),
     }
 }

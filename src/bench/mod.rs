@@ -1,6 +1,8 @@
-//! `mtlhrl bench plant`: single-thread control-step throughput of a plant, optionally next to
+//! Benchmarks. `mtlhrl bench plant`: single-thread control-step throughput of a plant, optionally next to
 //! the straightforward NumPy implementation in `benches/`, run on the same machine in the same
 //! command so that the ratio compares like with like.
+
+pub mod service;
 
 use std::path::Path;
 use std::process::Command;

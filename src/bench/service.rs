@@ -1,0 +1,292 @@
+//! `mtlhrl bench service`: HTTP round-trip latency of single-env steps (p50/p99, loopback,
+//! keep-alive) and env-steps/s through a vector env, for `mtlhrl serve` and, next to it, for
+//! the gym-http-api pattern (Flask + Gymnasium, `benches/flask_gym_server.py`) on the same
+//! machine. The client is a minimal HTTP/1.1 writer/reader over one kept-alive TCP connection,
+//! so the figures are the servers', not a client library's.
+
+use std::io::{BufRead, BufReader, Read, Write};
+use std::net::{SocketAddr, TcpStream};
+use std::process::{Child, Command, Stdio};
+use std::time::Instant;
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+
+fn io_error(e: std::io::Error) -> Error {
+    Error::Output(format!("benchmark connection: {e}"))
+}
+
+/// One HTTP/1.1 connection, kept alive unless the server closes it (werkzeug's development
+/// server, behind the Flask comparison, answers `Connection: close`; then it reconnects).
+pub struct RawHttp {
+    addr: SocketAddr,
+    writer: TcpStream,
+    reader: BufReader<TcpStream>,
+}
+
+impl RawHttp {
+    /// Connects to `addr`.
+    pub fn connect(addr: SocketAddr) -> Result<Self> {
+        let writer = TcpStream::connect(addr).map_err(io_error)?;
+        writer.set_nodelay(true).map_err(io_error)?;
+        let reader = BufReader::new(writer.try_clone().map_err(io_error)?);
+        Ok(Self {
+            addr,
+            writer,
+            reader,
+        })
+    }
+
+    /// Sends one request and reads the whole reply: (status, body).
+    pub fn request(&mut self, method: &str, path: &str, body: &str) -> Result<(u16, Vec<u8>)> {
+        let head = format!(
+            "{method} {path} HTTP/1.1\r\nHost: localhost\r\nContent-Type: application/json\r\nContent-Length: {}\r\n\r\n",
+            body.len()
+        );
+        self.writer.write_all(head.as_bytes()).map_err(io_error)?;
+        self.writer.write_all(body.as_bytes()).map_err(io_error)?;
+        let mut line = String::new();
+        self.reader.read_line(&mut line).map_err(io_error)?;
+        let status = line
+            .split_whitespace()
+            .nth(1)
+            .and_then(|s| s.parse().ok())
+            .ok_or_else(|| Error::Output(format!("bad status line {line:?}")))?;
+        let (mut length, mut close) = (0usize, false);
+        loop {
+            line.clear();
+            self.reader.read_line(&mut line).map_err(io_error)?;
+            if line == "\r\n" || line.is_empty() {
+                break;
+            }
+            let lower = line.to_ascii_lowercase();
+            if let Some(v) = lower.strip_prefix("content-length:") {
+                length = v.trim().parse().unwrap_or(0);
+            }
+            close |= lower.starts_with("connection:") && lower.contains("close");
+        }
+        let mut reply = vec![0; length];
+        self.reader.read_exact(&mut reply).map_err(io_error)?;
+        if close {
+            *self = Self::connect(self.addr)?;
+        }
+        Ok((status, reply))
+    }
+
+    fn json(&mut self, method: &str, path: &str, body: &str) -> Result<serde_json::Value> {
+        let (status, reply) = self.request(method, path, body)?;
+        if status >= 400 {
+            return Err(Error::Output(format!(
+                "{path}: HTTP {status}: {}",
+                String::from_utf8_lossy(&reply)
+            )));
+        }
+        serde_json::from_slice(&reply).map_err(|e| Error::Output(format!("{path}: {e}")))
+    }
+}
+
+/// Latency of single-env step round trips.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Latency {
+    /// Requests timed.
+    pub requests: usize,
+    /// Median, microseconds.
+    pub p50_us: f64,
+    /// 99th percentile, microseconds.
+    pub p99_us: f64,
+}
+
+/// The figures of one server.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ServiceFigures {
+    /// Single-env step round trips.
+    pub single: Latency,
+    /// Sub-envs of the vector figure.
+    pub num_envs: usize,
+    /// Env steps per second through `num_envs` envs (one request per vector step where the
+    /// server batches, one per env step where it does not).
+    pub env_steps_per_second: f64,
+}
+
+fn latency(mut samples: Vec<f64>) -> Latency {
+    samples.sort_by(f64::total_cmp);
+    let pick = |q: f64| samples[((samples.len() as f64 - 1.0) * q).round() as usize];
+    Latency {
+        requests: samples.len(),
+        p50_us: pick(0.5),
+        p99_us: pick(0.99),
+    }
+}
+
+const HOLD: &str = "[-1.0, -76.0, 1.0, 6.0, 1.2, 0.1, 0.1, 0.0]";
+
+/// Starts `mtlhrl serve` (this build's router) on an ephemeral loopback port in a background
+/// thread with its own runtime, and returns its address.
+pub fn start_server() -> Result<SocketAddr> {
+    let (sender, receiver) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let runtime = match tokio::runtime::Runtime::new() {
+            Ok(r) => r,
+            Err(e) => return sender.send(Err(e.to_string())).unwrap_or(()),
+        };
+        runtime.block_on(async move {
+            let config = crate::api::ServeConfig::default();
+            let listener = match tokio::net::TcpListener::bind("127.0.0.1:0").await {
+                Ok(l) => l,
+                Err(e) => return sender.send(Err(e.to_string())).unwrap_or(()),
+            };
+            let _ = sender.send(listener.local_addr().map_err(|e| e.to_string()));
+            let app = crate::api::app(crate::api::AppState::new(&config), config.max_body_bytes);
+            let _ = axum::serve(listener, app).await;
+        });
+    });
+    receiver
+        .recv()
+        .map_err(|e| Error::Output(e.to_string()))?
+        .map_err(Error::Output)
+}
+
+/// Benchmarks `mtlhrl serve` at `addr` on hyperchaos8d.
+pub fn bench_mtlhrl(
+    addr: SocketAddr,
+    steps: usize,
+    num_envs: usize,
+    vector_steps: usize,
+) -> Result<ServiceFigures> {
+    let mut http = RawHttp::connect(addr)?;
+    let created = http.json(
+        "POST",
+        "/v1/envs",
+        r#"{"plant": "hyperchaos8d", "seed": 0, "config": {"horizon": 1000000.0}}"#,
+    )?;
+    let id = created["env_id"].as_str().unwrap_or_default().to_string();
+    let path = format!("/v1/envs/{id}/step");
+    let body = format!("{{\"action\": {HOLD}}}");
+    for _ in 0..steps / 10 {
+        http.request("POST", &path, &body)?;
+    }
+    let mut samples = Vec::with_capacity(steps);
+    for _ in 0..steps {
+        let start = Instant::now();
+        let (status, _) = http.request("POST", &path, &body)?;
+        samples.push(start.elapsed().as_secs_f64() * 1e6);
+        if status != 200 {
+            return Err(Error::Output(format!("step: HTTP {status}")));
+        }
+    }
+    let create = format!(
+        r#"{{"plant": "hyperchaos8d", "seed": 0, "num_envs": {num_envs}, "config": {{"horizon": 1000000.0}}}}"#
+    );
+    let vector = http.json("POST", "/v1/envs", &create)?;
+    let vid = vector["env_id"].as_str().unwrap_or_default().to_string();
+    let vpath = format!("/v1/envs/{vid}/step");
+    let rows = vec![HOLD; num_envs].join(", ");
+    let vbody = format!("{{\"action\": [{rows}]}}");
+    http.request("POST", &vpath, &vbody)?;
+    let start = Instant::now();
+    for _ in 0..vector_steps {
+        http.request("POST", &vpath, &vbody)?;
+    }
+    let rate = (vector_steps * num_envs) as f64 / start.elapsed().as_secs_f64();
+    Ok(ServiceFigures {
+        single: latency(samples),
+        num_envs,
+        env_steps_per_second: rate,
+    })
+}
+
+/// A Flask gym-http-api server in a child process.
+pub struct FlaskServer {
+    child: Child,
+    /// Its address.
+    pub addr: SocketAddr,
+}
+
+impl Drop for FlaskServer {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+/// Starts `benches/flask_gym_server.py` with `python` on a free loopback port.
+pub fn start_flask(python: &str, script: &std::path::Path) -> Result<FlaskServer> {
+    let port = std::net::TcpListener::bind("127.0.0.1:0")
+        .and_then(|l| l.local_addr())
+        .map_err(io_error)?
+        .port();
+    let mut child = Command::new(python)
+        .arg(script)
+        .args(["--port", &port.to_string()])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .map_err(|e| Error::Output(format!("cannot run {python} {}: {e}", script.display())))?;
+    let mut line = String::new();
+    BufReader::new(child.stdout.take().expect("piped"))
+        .read_line(&mut line)
+        .map_err(io_error)?;
+    let addr = SocketAddr::from(([127, 0, 0, 1], port));
+    // The banner comes just before app.run binds: wait until it accepts.
+    for _ in 0..200 {
+        if TcpStream::connect(addr).is_ok() {
+            return Ok(FlaskServer { child, addr });
+        }
+        std::thread::sleep(std::time::Duration::from_millis(25));
+    }
+    Err(Error::Output(format!(
+        "{} did not start ({line:?})",
+        script.display()
+    )))
+}
+
+/// Benchmarks a gym-http-api server at `addr`: one env per request, no batching.
+pub fn bench_gym_http_api(
+    addr: SocketAddr,
+    steps: usize,
+    num_envs: usize,
+    vector_steps: usize,
+) -> Result<ServiceFigures> {
+    let mut http = RawHttp::connect(addr)?;
+    let create = |http: &mut RawHttp| -> Result<String> {
+        let id = http.json("POST", "/v1/envs/", r#"{"env_id": "hyperchaos8d"}"#)?["instance_id"]
+            .as_str()
+            .unwrap_or_default()
+            .to_string();
+        http.json("POST", &format!("/v1/envs/{id}/reset/"), "{}")?;
+        Ok(id)
+    };
+    let id = create(&mut http)?;
+    let body = format!("{{\"action\": {HOLD}, \"render\": false}}");
+    let path = format!("/v1/envs/{id}/step/");
+    let mut samples = Vec::with_capacity(steps);
+    for k in 0..steps + steps / 10 {
+        let start = Instant::now();
+        let (status, reply) = http.request("POST", &path, &body)?;
+        if k >= steps / 10 {
+            samples.push(start.elapsed().as_secs_f64() * 1e6);
+        }
+        if status != 200 {
+            return Err(Error::Output(format!("step: HTTP {status}")));
+        }
+        if reply.windows(12).any(|w| w == b"\"done\":true,") {
+            http.json("POST", &format!("/v1/envs/{id}/reset/"), "{}")?;
+        }
+    }
+    let ids = (0..num_envs)
+        .map(|_| create(&mut http))
+        .collect::<Result<Vec<_>>>()?;
+    let start = Instant::now();
+    for _ in 0..vector_steps {
+        for id in &ids {
+            http.request("POST", &format!("/v1/envs/{id}/step/"), &body)?;
+        }
+    }
+    let rate = (vector_steps * num_envs) as f64 / start.elapsed().as_secs_f64();
+    Ok(ServiceFigures {
+        single: latency(samples),
+        num_envs,
+        env_steps_per_second: rate,
+    })
+}
