@@ -41,9 +41,10 @@ pub struct Session {
 /// A shared handle to one session.
 pub type SessionHandle = Arc<Mutex<Session>>;
 
-/// All sessions.
+/// All sessions, each with its plant count (kept beside the handle, so that counting plants
+/// never waits on a session that is stepping).
 pub struct EnvStore {
-    sessions: Mutex<HashMap<String, SessionHandle>>,
+    sessions: Mutex<HashMap<String, (usize, SessionHandle)>>,
     max_plants: usize,
 }
 
@@ -68,7 +69,7 @@ impl EnvStore {
     pub fn live_plants(&self) -> usize {
         lock(&self.sessions)
             .values()
-            .map(|s| lock(s).env.plants())
+            .map(|(plants, _)| plants)
             .sum()
     }
 
@@ -85,14 +86,14 @@ impl EnvStore {
     /// Adds an env and returns its new id; 429 when it would exceed the limit.
     pub fn insert(&self, env: Env) -> Result<String, ApiError> {
         let mut sessions = lock(&self.sessions);
-        let live: usize = sessions.values().map(|s| lock(s).env.plants()).sum();
-        if live + env.plants() > self.max_plants {
+        let live: usize = sessions.values().map(|(plants, _)| plants).sum();
+        let plants = env.plants();
+        if live + plants > self.max_plants {
             return Err(ApiError::new(
                 StatusCode::TOO_MANY_REQUESTS,
                 "too_many_envs",
                 format!(
-                    "{live} plants live, {} more would exceed the limit of {}",
-                    env.plants(),
+                    "{live} plants live, {plants} more would exceed the limit of {}",
                     self.max_plants
                 ),
             ));
@@ -103,13 +104,11 @@ impl EnvStore {
                 break candidate;
             }
         };
-        sessions.insert(
-            id.clone(),
-            Arc::new(Mutex::new(Session {
-                env,
-                last_used: Instant::now(),
-            })),
-        );
+        let session = Arc::new(Mutex::new(Session {
+            env,
+            last_used: Instant::now(),
+        }));
+        sessions.insert(id.clone(), (plants, session));
         Ok(id)
     }
 
@@ -117,7 +116,7 @@ impl EnvStore {
     pub fn get(&self, id: &str) -> Result<SessionHandle, ApiError> {
         lock(&self.sessions)
             .get(id)
-            .cloned()
+            .map(|(_, s)| s.clone())
             .ok_or_else(|| ApiError::unknown_env(id))
     }
 
@@ -134,10 +133,55 @@ impl EnvStore {
     pub fn reap(&self, idle: Duration) -> usize {
         let mut sessions = lock(&self.sessions);
         let before = sessions.len();
-        sessions.retain(|_, s| match s.try_lock() {
+        sessions.retain(|_, (_, s)| match s.try_lock() {
             Ok(session) => session.last_used.elapsed() <= idle,
             Err(_) => true,
         });
         before - sessions.len()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn env() -> Env {
+        Env::Single(
+            crate::plant::build_plant("hyperchaos8d", &toml::Table::new()).expect("default plant"),
+        )
+    }
+
+    #[test]
+    fn idle_sessions_are_reaped_and_busy_ones_kept() {
+        let store = EnvStore::new(10);
+        let (idle, busy) = (store.insert(env()).unwrap(), store.insert(env()).unwrap());
+        assert_eq!(
+            store.reap(Duration::from_secs(60)),
+            0,
+            "nothing is idle for a minute yet"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+        let handle = store.get(&busy).unwrap();
+        let _in_use = lock(&handle);
+        assert_eq!(store.reap(Duration::from_millis(5)), 1);
+        assert!(store.get(&idle).is_err() && store.get(&busy).is_ok());
+        assert_eq!(
+            store.live_plants(),
+            1,
+            "counting does not wait on the busy session"
+        );
+    }
+
+    #[test]
+    fn the_plant_limit_counts_vector_envs_by_size() {
+        let store = EnvStore::new(2);
+        store.insert(env()).unwrap();
+        store.insert(env()).unwrap();
+        let err = store.insert(env()).unwrap_err();
+        assert_eq!(
+            (err.status, err.code),
+            (StatusCode::TOO_MANY_REQUESTS, "too_many_envs")
+        );
+        assert_eq!(store.len(), 2);
     }
 }
