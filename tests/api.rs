@@ -170,8 +170,8 @@ async fn every_bad_request_gets_its_status_and_changes_nothing() {
         ),
         (
             Some("{\"action\": [0, 0, 0, 1e999, 0, 0, 0, 0]}".into()),
-            StatusCode::BAD_REQUEST,
-            "malformed_json",
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "non_finite",
         ),
         (
             Some(json!({"action": vec![0.0; 8], "extra": 1}).to_string()),

@@ -39,11 +39,19 @@ async fn blocking<T: Send + 'static>(
     })?
 }
 
-/// Runs `work` on a session in the blocking pool, touching its idle clock.
+/// Runs `work` on a session, touching its idle clock. A single env steps in microseconds (30 at
+/// most, the arm), so it runs inline and saves the blocking pool's hand-off; a vector env, or a
+/// session another request holds right now, goes to the blocking pool.
 async fn with_session<T: Send + 'static>(
     session: SessionHandle,
     work: impl FnOnce(&mut Env) -> Result<T, ApiError> + Send + 'static,
 ) -> Result<T, ApiError> {
+    if let Ok(mut guard) = session.try_lock()
+        && matches!(guard.env, Env::Single(_))
+    {
+        guard.last_used = Instant::now();
+        return work(&mut guard.env);
+    }
     blocking(move || {
         let mut guard = lock(&session);
         guard.last_used = Instant::now();
@@ -239,14 +247,24 @@ pub async fn reset_env(
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct StepBody {
-    action: Value,
+    /// Kept raw and parsed once the env's kind (single or vector) says into what.
+    action: Box<serde_json::value::RawValue>,
 }
 
-fn parse_action<T: serde::de::DeserializeOwned>(action: Value, want: &str) -> Result<T, ApiError> {
-    serde_json::from_value(action).map_err(|e| {
+fn parse_action<T: serde::de::DeserializeOwned>(
+    action: &serde_json::value::RawValue,
+    want: &str,
+) -> Result<T, ApiError> {
+    serde_json::from_str(action.get()).map_err(|e| {
+        // JSON has no NaN or infinity; a literal beyond f64's range (1e999) is how one arrives.
+        let code = if e.to_string().contains("out of range") {
+            "non_finite"
+        } else {
+            "wrong_shape"
+        };
         ApiError::new(
             StatusCode::UNPROCESSABLE_ENTITY,
-            "wrong_shape",
+            code,
             format!("action must be {want}: {e}"),
         )
     })
@@ -257,42 +275,76 @@ pub async fn step_env(
     State(state): State<AppState>,
     Path(id): Path<String>,
     ApiJson(body): ApiJson<StepBody>,
-) -> Result<Json<Value>, ApiError> {
+) -> Result<Response, ApiError> {
     let session = state.store.get(&id)?;
     let metrics = state.metrics.clone();
-    let reply = with_session(session, move |env| match env {
+    // Replies are serialized straight from the step structs (no intermediate JSON tree): the
+    // step route is the hot path.
+    let bytes = with_session(session, move |env| match env {
         Env::Single(plant) => {
-            let action: Vec<f64> = parse_action(body.action, "an array of numbers")?;
+            let action: Vec<f64> = parse_action(&body.action, "an array of numbers")?;
             let step = plant.step(&action)?;
             metrics.env_steps.fetch_add(1, Ordering::Relaxed);
-            to_json(&step)
+            json_bytes(&step)
         }
         Env::Vector(vector) => {
-            let actions: Vec<Vec<f64>> = parse_action(body.action, "an array of num_envs arrays of numbers")?;
+            let actions: Vec<Vec<f64>> =
+                parse_action(&body.action, "an array of num_envs arrays of numbers")?;
             let steps = vector.step(&actions)?;
-            metrics.env_steps.fetch_add(steps.len() as u64, Ordering::Relaxed);
-            let column = |f: &dyn Fn(&crate::plant::vector::SubStep) -> Value| Value::Array(steps.iter().map(f).collect());
-            Ok(json!({
-                "observation": column(&|s| json!(s.observation)),
-                "reward": column(&|s| json!(s.reward)),
-                "terminated": column(&|s| json!(s.terminated)),
-                "truncated": column(&|s| json!(s.truncated)),
-                "info": column(&|s| {
-                    let mut info = serde_json::to_value(&s.info).unwrap_or(Value::Null);
-                    if let Value::Object(map) = &mut info {
-                        map.insert("autoreset".into(), json!(s.autoreset));
-                        if let (Some(obs), Some(fin)) = (&s.final_observation, &s.final_info) {
-                            map.insert("final_observation".into(), json!(obs));
-                            map.insert("final_info".into(), serde_json::to_value(fin).unwrap_or(Value::Null));
-                        }
-                    }
-                    info
-                }),
-            }))
+            metrics
+                .env_steps
+                .fetch_add(steps.len() as u64, Ordering::Relaxed);
+            json_bytes(&VectorStepReply {
+                observation: steps.iter().map(|s| s.observation.as_slice()).collect(),
+                reward: steps.iter().map(|s| s.reward).collect(),
+                terminated: steps.iter().map(|s| s.terminated).collect(),
+                truncated: steps.iter().map(|s| s.truncated).collect(),
+                info: steps
+                    .iter()
+                    .map(|s| VectorInfo {
+                        info: &s.info,
+                        autoreset: s.autoreset,
+                        final_observation: s.final_observation.as_deref(),
+                        final_info: s.final_info.as_ref(),
+                    })
+                    .collect(),
+            })
         }
     })
     .await?;
-    Ok(Json(reply))
+    Ok((
+        [(axum::http::header::CONTENT_TYPE, "application/json")],
+        bytes,
+    )
+        .into_response())
+}
+
+fn json_bytes<T: serde::Serialize>(value: &T) -> Result<Vec<u8>, ApiError> {
+    serde_json::to_vec(value)
+        .map_err(|e| ApiError::new(StatusCode::INTERNAL_SERVER_ERROR, "internal", e.to_string()))
+}
+
+/// The reply of a vector step: one column per field.
+#[derive(serde::Serialize)]
+struct VectorStepReply<'a> {
+    observation: Vec<&'a [f64]>,
+    reward: Vec<f64>,
+    terminated: Vec<bool>,
+    truncated: Vec<bool>,
+    info: Vec<VectorInfo<'a>>,
+}
+
+/// One sub-env's info in a vector step: its `StepInfo`, whether it was reset automatically, and
+/// in `same_step` mode the episode's final observation and info.
+#[derive(serde::Serialize)]
+struct VectorInfo<'a> {
+    #[serde(flatten)]
+    info: &'a plant::StepInfo,
+    autoreset: bool,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    final_observation: Option<&'a [f64]>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    final_info: Option<&'a plant::StepInfo>,
 }
 
 /// `GET /v1/envs/{id}/state`: true state, reference, error, time.
