@@ -181,8 +181,8 @@ pub async fn create_env(
     let id = state.store.insert(env)?;
     let mut reply =
         json!({"env_id": id, "spec": spec, "num_envs": num_envs, "autoreset_mode": mode});
-    if let Value::Object(first) = first {
-        reply.as_object_mut().expect("an object").extend(first);
+    if let (Value::Object(first), Value::Object(reply)) = (first, &mut reply) {
+        reply.extend(first);
     }
     Ok((StatusCode::CREATED, Json(reply)).into_response())
 }

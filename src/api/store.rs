@@ -154,14 +154,17 @@ mod tests {
     #[test]
     fn idle_sessions_are_reaped_and_busy_ones_kept() {
         let store = EnvStore::new(10);
-        let (idle, busy) = (store.insert(env()).unwrap(), store.insert(env()).unwrap());
+        let (idle, busy) = (
+            store.insert(env()).expect("in the store"),
+            store.insert(env()).expect("in the store"),
+        );
         assert_eq!(
             store.reap(Duration::from_secs(60)),
             0,
             "nothing is idle for a minute yet"
         );
         std::thread::sleep(Duration::from_millis(20));
-        let handle = store.get(&busy).unwrap();
+        let handle = store.get(&busy).expect("in the store");
         let _in_use = lock(&handle);
         assert_eq!(store.reap(Duration::from_millis(5)), 1);
         assert!(store.get(&idle).is_err() && store.get(&busy).is_ok());
@@ -175,9 +178,9 @@ mod tests {
     #[test]
     fn the_plant_limit_counts_vector_envs_by_size() {
         let store = EnvStore::new(2);
-        store.insert(env()).unwrap();
-        store.insert(env()).unwrap();
-        let err = store.insert(env()).unwrap_err();
+        store.insert(env()).expect("in the store");
+        store.insert(env()).expect("in the store");
+        let err = store.insert(env()).expect_err("refused");
         assert_eq!(
             (err.status, err.code),
             (StatusCode::TOO_MANY_REQUESTS, "too_many_envs")
