@@ -452,6 +452,22 @@ async fn model_queries_match_the_in_process_model() {
     assert_eq!(status, StatusCode::OK, "{reply}");
     assert_eq!(reply["drift"][0].as_array().unwrap().len(), 10);
     assert!(reply.get("diffusion").is_none());
+    let (status, reply) = post(
+        &r,
+        "/v1/plants/arm5dof/model",
+        json!({"states": [vec![0.0; 10]], "actions": [vec![0.0; 5]], "quantities": ["input_matrix"]}),
+    )
+    .await;
+    assert_eq!(status, StatusCode::OK, "{reply}");
+    let b = reply["input_matrix"][0].as_array().unwrap();
+    // de/du = [0; -M^-1]: 10 x 5, zero on the position rows, negative diagonal below.
+    assert_eq!(b.len(), 10);
+    assert!(
+        b[..5]
+            .iter()
+            .all(|row| row.as_array().unwrap().iter().all(|v| v == 0.0))
+    );
+    assert!((0..5).all(|i| b[5 + i][i].as_f64().unwrap() < 0.0));
     let bad = [
         (
             json!({"states": [vec![0.0; 7]], "actions": [vec![0.0; 8]]}),

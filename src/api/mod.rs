@@ -56,6 +56,8 @@ pub struct AppState {
     pub store: Arc<EnvStore>,
     /// Counters.
     pub metrics: Arc<Metrics>,
+    /// Models for model queries.
+    pub models: Arc<store::ModelCache>,
     token: Option<Arc<str>>,
 }
 
@@ -65,6 +67,7 @@ impl AppState {
         Self {
             store: Arc::new(EnvStore::new(config.max_plants)),
             metrics: Arc::new(Metrics::default()),
+            models: Arc::new(store::ModelCache::default()),
             token: config.token.as_deref().map(Arc::from),
         }
     }

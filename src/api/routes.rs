@@ -384,10 +384,12 @@ pub struct ModelQuery {
 /// `POST /v1/plants/{plant}/model`: drift, diffusion and Jacobians of the error-state SDE at a
 /// batch of (state, action, time) points.
 pub async fn model_query(
+    State(state): State<AppState>,
     Path(id): Path<String>,
     ApiJson(query): ApiJson<ModelQuery>,
 ) -> Result<Json<Value>, ApiError> {
     let config = json_config(query.config)?;
+    let models = state.models.clone();
     let n = query.states.len();
     let invalid = |msg: String| ApiError::new(StatusCode::UNPROCESSABLE_ENTITY, "wrong_shape", msg);
     if n == 0 || n > MAX_MODEL_BATCH {
@@ -405,16 +407,16 @@ pub async fn model_query(
         .unwrap_or_else(|| vec!["drift".into(), "diffusion".into(), "jacobians".into()]);
     if let Some(bad) = quantities
         .iter()
-        .find(|q| !["drift", "diffusion", "jacobians"].contains(&q.as_str()))
+        .find(|q| !["drift", "diffusion", "jacobians", "input_matrix"].contains(&q.as_str()))
     {
         return Err(ApiError::new(
             StatusCode::UNPROCESSABLE_ENTITY,
             "invalid_body",
-            format!("unknown quantity '{bad}' (drift, diffusion, jacobians)"),
+            format!("unknown quantity '{bad}' (drift, diffusion, jacobians, input_matrix)"),
         ));
     }
     let reply = blocking(move || -> Result<Value, ApiError> {
-        let model = build(&id, &config)?.dynamics();
+        let model = models.get(&id, &config)?;
         let times = query.t.unwrap_or_else(|| vec![0.0; n]);
         if let Some(k) = times.iter().position(|t| !t.is_finite()) {
             return Err(ApiError::from(crate::Error::NonFinite {
@@ -435,6 +437,7 @@ pub async fn model_query(
                 match quantity.as_str() {
                     "drift" => values.push(json!(model.drift(t, e, u)?.as_slice())),
                     "diffusion" => values.push(json!(rows(&model.diffusion(t, e, u)?))),
+                    "input_matrix" => values.push(json!(rows(&model.input_matrix(t, e, u)?))),
                     _ => {
                         let (a, b) = model.jacobians(t, e, u)?;
                         values.push(json!(rows(&a)));

@@ -141,6 +141,37 @@ impl EnvStore {
     }
 }
 
+/// Most distinct (plant, config) models the cache keeps; past it, it starts afresh.
+const MAX_CACHED_MODELS: usize = 64;
+
+/// Plant models by (plant id, config), so that a remote trainer's model query per step does not
+/// rebuild the model (for the arm: parse the URDF) every time.
+#[derive(Default)]
+pub struct ModelCache {
+    models: Mutex<HashMap<(String, String), Arc<dyn crate::model::Dynamics>>>,
+}
+
+impl ModelCache {
+    /// The model of `plant` with `config`, built on first use.
+    pub fn get(
+        &self,
+        plant: &str,
+        config: &toml::Table,
+    ) -> crate::Result<Arc<dyn crate::model::Dynamics>> {
+        let key = (plant.to_string(), config.to_string());
+        if let Some(model) = lock(&self.models).get(&key) {
+            return Ok(model.clone());
+        }
+        let model = crate::plant::build_model(plant, config)?;
+        let mut models = lock(&self.models);
+        if models.len() >= MAX_CACHED_MODELS {
+            models.clear();
+        }
+        models.insert(key, model.clone());
+        Ok(model)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

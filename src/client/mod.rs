@@ -256,6 +256,11 @@ impl Dynamics for RemoteModel {
         Ok((matrix(&value["state"][0])?, matrix(&value["action"][0])?))
     }
 
+    fn input_matrix(&self, t: f64, e: &[f64], u: &[f64]) -> Result<DMatrix<f64>> {
+        // Its own query: the server has a closed form where the full Jacobians need differences.
+        matrix(&self.query(t, e, u, "input_matrix")?[0])
+    }
+
     fn as_any(&self) -> &dyn std::any::Any {
         self
     }

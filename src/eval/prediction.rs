@@ -24,7 +24,7 @@ use crate::error::Result;
 use crate::eval::metrics::Trajectory;
 use crate::eval::protocol::rollout;
 use crate::linalg::{solve_continuous_lyapunov, solve_discrete_lyapunov};
-use crate::plant::hyperchaos::{Hyperchaos8d, Hyperchaos8dConfig};
+use crate::plant::hyperchaos::{Hyperchaos8d, Hyperchaos8dConfig, Hyperchaos8dModel};
 use crate::plant::{Plant, ResetOptions};
 
 /// The sampled-data linear closed loop at control instants.
@@ -134,7 +134,8 @@ pub fn predict_hyperchaos_reference(
         ..config.clone()
     };
     let mut plant = Hyperchaos8d::new(noise_free)?;
-    let model = Hyperchaos8d::new(config.clone())?.dynamics();
+    let model: std::sync::Arc<dyn crate::model::Dynamics> =
+        std::sync::Arc::new(Hyperchaos8dModel::new(config));
     let mut controller =
         FeedbackLinearizingLqr::new(model.clone(), &plant.spec().action_space, reference)?;
     let mean_path = rollout(&mut plant, &mut controller, 0, &ResetOptions::default())?;

@@ -275,6 +275,21 @@ pub fn build_plant(id: &str, config: &toml::Table) -> Result<Box<dyn Plant>> {
     }
 }
 
+/// Builds only a plant's analytic model (no simulation), for model queries.
+pub fn build_model(id: &str, config: &toml::Table) -> Result<Arc<dyn Dynamics>> {
+    match id {
+        hyperchaos::ID => {
+            let config: hyperchaos::Hyperchaos8dConfig = crate::config::from_table(config)?;
+            config.validate()?;
+            Ok(Arc::new(hyperchaos::Hyperchaos8dModel::new(&config)))
+        }
+        arm::ID => Ok(Arc::new(arm::ArmModel::new(&crate::config::from_table(
+            config,
+        )?)?)),
+        other => Err(Error::UnknownPlant(other.to_string())),
+    }
+}
+
 /// The effective `[plant]` section: `config` with every default filled in (validated).
 pub fn effective_config(id: &str, config: &toml::Table) -> Result<toml::Table> {
     match id {
