@@ -34,7 +34,8 @@ const EXAMPLES: &str = "Examples:
 
 #[derive(Subcommand)]
 enum Commands {
-    /// Serve both plants over HTTP/JSON (the main job): /v1/plants, /v1/envs, /v1/health, /metrics.
+    /// Serve both plants over HTTP/JSON (the main job): /v1/plants, /v1/envs, /v1/health, /metrics,
+    /// /openapi.json.
     Serve {
         /// Address to bind (loopback by default).
         #[arg(long, default_value = "127.0.0.1:8000")]
@@ -58,6 +59,8 @@ enum Commands {
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
     },
+    /// Print the service's OpenAPI document (what `GET /openapi.json` serves).
+    Openapi,
     /// Evaluate a controller over K seeds: IAE, ISE, energy, peak |u|, settling time, steady error.
     Eval(EvalArgs),
     /// Benchmarks.
@@ -185,6 +188,14 @@ fn bench_service(args: &BenchServiceArgs) -> Result<()> {
         );
     };
     show("mtlhrl serve", &ours);
+    if let Some(floor) = &ours.loopback_floor {
+        println!(
+            "loopback floor (bare TCP echo, same message sizes): p50 {:.1} us, p99 {:.1} us -> mtlhrl p50 is {:.2}x the floor",
+            floor.p50_us,
+            floor.p99_us,
+            ours.single.p50_us / floor.p50_us
+        );
+    }
     if let Some(flask) = &flask {
         show("flask gym-http-api", flask);
         println!(
@@ -465,6 +476,13 @@ fn run(cli: Cli) -> Result<()> {
                 .context("serving")
         }
         Commands::Plants { format } => plants(format),
+        Commands::Openapi => {
+            let document = mtlhrl::api::openapi()
+                .to_pretty_json()
+                .context("serializing the OpenAPI document")?;
+            println!("{document}");
+            Ok(())
+        }
         Commands::Eval(args) => eval(args),
         Commands::Bench {
             what: BenchCommand::Plant(args),

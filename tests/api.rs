@@ -1,6 +1,11 @@
 //! Black-box tests of the HTTP API, driving the router directly: every endpoint, every error
 //! class with its status and an unchanged env, vector autoreset modes, model queries and
-//! determinism against the in-process plant.
+//! determinism against the in-process plant. Every exchange is also checked against the OpenAPI
+//! document the server serves: the reply's status must be documented for its route and its body
+//! must validate against the documented schema, and every accepted request body must validate
+//! against the documented request schema.
+
+use std::sync::LazyLock;
 
 use axum::Router;
 use axum::body::Body;
@@ -35,11 +40,16 @@ async fn call(
     if let Some(token) = token {
         request = request.header("authorization", format!("Bearer {token}"));
     }
+    let request_body = body.as_deref().and_then(|b| serde_json::from_str(b).ok());
     let request = request
         .body(body.map_or_else(Body::empty, Body::from))
         .unwrap();
     let response = router.clone().oneshot(request).await.unwrap();
     let status = response.status();
+    let json_reply = response
+        .headers()
+        .get("content-type")
+        .is_some_and(|v| v.as_bytes().starts_with(b"application/json"));
     let bytes = response.into_body().collect().await.unwrap().to_bytes();
     let value = if bytes.is_empty() {
         Value::Null
@@ -47,7 +57,100 @@ async fn call(
         serde_json::from_slice(&bytes)
             .unwrap_or_else(|_| Value::String(String::from_utf8_lossy(&bytes).into()))
     };
+    conforms(
+        method,
+        path,
+        request_body.as_ref(),
+        status,
+        json_reply.then_some(&value),
+    );
     (status, value)
+}
+
+/// The document the server serves (a test below checks that `/openapi.json` is this one).
+static OPENAPI: LazyLock<Value> =
+    LazyLock::new(|| serde_json::to_value(mtlhrl::api::openapi()).unwrap());
+
+/// The documented path template `path` falls under, if any (`/v1/envs/abc/step` ->
+/// `/v1/envs/{env_id}/step`).
+fn template_of(path: &str) -> Option<String> {
+    let path = path.split('?').next().unwrap();
+    let parts: Vec<&str> = path.split('/').collect();
+    OPENAPI["paths"]
+        .as_object()
+        .unwrap()
+        .keys()
+        .find(|template| {
+            let t: Vec<&str> = template.split('/').collect();
+            t.len() == parts.len()
+                && t.iter()
+                    .zip(&parts)
+                    .all(|(t, p)| t == p || (t.starts_with('{') && !p.is_empty()))
+        })
+        .cloned()
+}
+
+/// Where `instance` fails `schema`, resolving `$ref`s in the document's components.
+fn schema_errors(schema: &Value, instance: &Value) -> Vec<String> {
+    let wrapped = json!({
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "components": OPENAPI["components"],
+        "allOf": [schema],
+    });
+    let validator = jsonschema::validator_for(&wrapped).unwrap();
+    validator
+        .iter_errors(instance)
+        .map(|e| format!("{e} at {}", e.instance_path))
+        .collect()
+}
+
+/// Asserts that `instance` matches `schema`.
+fn validate(schema: &Value, instance: &Value, what: &str) {
+    let errors = schema_errors(schema, instance);
+    assert!(
+        errors.is_empty(),
+        "{what} does not match the OpenAPI document: {errors:?}\n{instance}"
+    );
+}
+
+/// Checks one exchange against the document (see the module doc).
+fn conforms(
+    method: &str,
+    path: &str,
+    request: Option<&Value>,
+    status: StatusCode,
+    reply: Option<&Value>,
+) {
+    let error_schema = json!({"$ref": "#/components/schemas/ErrorReply"});
+    let Some(template) = template_of(path) else {
+        // The fallback: a JSON 404 for any undocumented path.
+        assert_eq!(status, StatusCode::NOT_FOUND, "{method} {path}");
+        validate(&error_schema, reply.unwrap(), "the 404 of an unknown path");
+        return;
+    };
+    let operation = &OPENAPI["paths"][&template][method.to_lowercase()];
+    if operation.is_null() {
+        // axum answers a known path with an undocumented method 405, without a body.
+        assert_eq!(status, StatusCode::METHOD_NOT_ALLOWED, "{method} {path}");
+        return;
+    }
+    let what = format!("{method} {template} -> {}", status.as_u16());
+    let response = &operation["responses"][status.as_str()];
+    assert!(!response.is_null(), "{what}: status not documented");
+    if let Some(reply) = reply {
+        let schema = &response["content"]["application/json"]["schema"];
+        assert!(
+            !schema.is_null(),
+            "{what}: a JSON reply with no documented schema"
+        );
+        validate(schema, reply, &format!("{what} reply"));
+    }
+    if status.is_success()
+        && let Some(request) = request
+    {
+        let schema = &operation["requestBody"]["content"]["application/json"]["schema"];
+        validate(schema, request, &format!("{what} request"));
+    }
 }
 
 async fn post(router: &Router, path: &str, body: Value) -> (StatusCode, Value) {
@@ -304,6 +407,12 @@ async fn limits_on_bodies_envs_and_tokens() {
         StatusCode::OK,
         "health needs no token"
     );
+    assert_eq!(
+        get(&r, "/openapi.json").await.0,
+        StatusCode::OK,
+        "the API document needs no token"
+    );
+    assert_eq!(get(&r, "/metrics").await.0, StatusCode::UNAUTHORIZED);
     let (status, reply) = authed(
         "POST",
         "/v1/envs".into(),
@@ -582,4 +691,41 @@ async fn total_steps(r: &Router, ids: &[String]) -> u64 {
             .unwrap();
     }
     total
+}
+
+#[tokio::test]
+async fn the_openapi_document_is_served_and_its_schemas_can_fail() {
+    let r = router();
+    let (status, served) = get(&r, "/openapi.json").await;
+    assert_eq!(status, StatusCode::OK);
+    assert_eq!(served, *OPENAPI);
+    assert_eq!(served["openapi"], "3.1.0");
+    let paths: Vec<&String> = served["paths"].as_object().unwrap().keys().collect();
+    assert_eq!(paths.len(), 11, "{paths:?}");
+    // Public routes carry no security requirement; all others name the bearer scheme.
+    for (path, item) in served["paths"].as_object().unwrap() {
+        for operation in item.as_object().unwrap().values() {
+            let public = ["/v1/health", "/openapi.json"].contains(&path.as_str());
+            assert_eq!(operation["security"].is_null(), public, "{path}");
+        }
+    }
+    // The checker `call` runs on every exchange is only worth something if it can fail: a real
+    // step reply passes, the same reply with a mistyped or a missing field does not.
+    let id = create(&r, json!({"plant": "hyperchaos8d", "seed": 3})).await;
+    let (_, step) = post(
+        &r,
+        &format!("/v1/envs/{id}/step"),
+        json!({"action": vec![0.0; 8]}),
+    )
+    .await;
+    let schema = json!({"$ref": "#/components/schemas/StepReply"});
+    assert!(schema_errors(&schema, &step).is_empty());
+    let mut mistyped = step.clone();
+    mistyped["reward"] = json!("-0.1");
+    assert!(!schema_errors(&schema, &mistyped).is_empty());
+    let mut missing = step.clone();
+    missing["info"].as_object_mut().unwrap().remove("state");
+    assert!(!schema_errors(&schema, &missing).is_empty());
+    let created = json!({"$ref": "#/components/schemas/Created"});
+    assert!(!schema_errors(&created, &json!({"spec": served["paths"]})).is_empty());
 }

@@ -196,6 +196,16 @@ fn plants_lists_specs_with_json_safe_bounds() {
 }
 
 #[test]
+fn openapi_prints_the_served_document() {
+    let document = ok_json(&["openapi"]);
+    assert_eq!(
+        document,
+        serde_json::to_value(mtlhrl::api::openapi()).unwrap()
+    );
+    assert!(document["paths"]["/v1/envs/{env_id}/step"]["post"].is_object());
+}
+
+#[test]
 fn bad_input_gets_a_clear_error() {
     assert!(failure(&["eval", "--plant", "hyperchaos8d", "--set", "plant.dtt=1"]).contains("dtt"));
     assert!(failure(&["eval", "--plant", "hyperchaos8d", "--set", "plant.dt=-1"]).contains("dt"));

@@ -5,8 +5,8 @@ use axum::extract::rejection::JsonRejection;
 use axum::extract::{FromRequest, Request};
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
+use serde::Serialize;
 use serde::de::DeserializeOwned;
-use serde_json::json;
 
 use crate::error::Error;
 
@@ -65,9 +65,30 @@ impl From<Error> for ApiError {
     }
 }
 
+/// The body of every error reply.
+#[derive(Serialize, utoipa::ToSchema)]
+pub struct ErrorReply {
+    /// What failed.
+    pub error: ErrorDetail,
+}
+
+/// The `error` member of an error reply.
+#[derive(Serialize, utoipa::ToSchema)]
+pub struct ErrorDetail {
+    /// A stable machine-readable code (`unknown_env`, `wrong_shape`, `needs_reset`, ...).
+    pub code: &'static str,
+    /// What went wrong, for a person.
+    pub message: String,
+}
+
 impl IntoResponse for ApiError {
     fn into_response(self) -> Response {
-        let body = json!({"error": {"code": self.code, "message": self.message}});
+        let body = ErrorReply {
+            error: ErrorDetail {
+                code: self.code,
+                message: self.message,
+            },
+        };
         (self.status, axum::Json(body)).into_response()
     }
 }

@@ -16,7 +16,9 @@ use axum::extract::{DefaultBodyLimit, MatchedPath, Request, State};
 use axum::http::{StatusCode, header};
 use axum::middleware::{self, Next};
 use axum::response::{IntoResponse, Response};
-use axum::routing::{get, post};
+use utoipa::OpenApi;
+use utoipa_axum::router::OpenApiRouter;
+use utoipa_axum::routes;
 
 use error::ApiError;
 use metrics::Metrics;
@@ -106,25 +108,74 @@ async fn measure(State(state): State<AppState>, request: Request, next: Next) ->
     response
 }
 
+/// The document's fixed parts; the paths and schemas come from the handlers' annotations.
+#[derive(OpenApi)]
+#[openapi(
+    info(
+        title = "mtlhrl",
+        description = "Stochastic plants (hyperchaos8d, arm5dof) with Gymnasium semantics over HTTP/JSON: \
+            envs (single or vector), reset, step, state, and model queries (drift, diffusion, Jacobians of \
+            the error-state SDE). Every error is `{\"error\": {\"code\", \"message\"}}` and changes no state. \
+            Unbounded space components are `null`."
+    ),
+    modifiers(&BearerScheme),
+    tags(
+        (name = "envs", description = "Create, reset, step, inspect and delete envs"),
+        (name = "plants", description = "Plant specs and model queries"),
+        (name = "service", description = "Health, metrics, this document"),
+    )
+)]
+struct ApiDoc;
+
+/// Declares the bearer scheme the protected routes name; it applies when the server runs with
+/// `--token`.
+struct BearerScheme;
+
+impl utoipa::Modify for BearerScheme {
+    fn modify(&self, openapi: &mut utoipa::openapi::OpenApi) {
+        use utoipa::openapi::security::{Http, HttpAuthScheme, SecurityScheme};
+        openapi
+            .components
+            .get_or_insert_with(Default::default)
+            .add_security_scheme(
+                "bearer",
+                SecurityScheme::Http(Http::new(HttpAuthScheme::Bearer)),
+            );
+    }
+}
+
+/// The routes with their OpenAPI paths, one source for both.
+fn documented_routes(state: &AppState) -> OpenApiRouter<AppState> {
+    let protected = OpenApiRouter::new()
+        .routes(routes!(routes::plants))
+        .routes(routes!(routes::plant_spec))
+        .routes(routes!(routes::model_query))
+        .routes(routes!(routes::create_env))
+        .routes(routes!(routes::delete_env))
+        .routes(routes!(routes::reset_env))
+        .routes(routes!(routes::step_env))
+        .routes(routes!(routes::env_state))
+        .routes(routes!(routes::metrics))
+        .route_layer(middleware::from_fn_with_state(state.clone(), authorize));
+    OpenApiRouter::with_openapi(ApiDoc::openapi())
+        .routes(routes!(routes::health))
+        .routes(routes!(routes::openapi_document))
+        .merge(protected)
+}
+
+/// The OpenAPI document of the service, as `GET /openapi.json` serves it.
+pub fn openapi() -> utoipa::openapi::OpenApi {
+    let state = AppState::new(&ServeConfig::default());
+    documented_routes(&state).into_openapi()
+}
+
 /// The router, for `serve` and for tests that drive it directly.
 pub fn app(state: AppState, max_body_bytes: usize) -> Router {
-    let protected = Router::new()
-        .route("/v1/plants", get(routes::plants))
-        .route("/v1/plants/{plant}", get(routes::plant_spec))
-        .route("/v1/plants/{plant}/model", post(routes::model_query))
-        .route("/v1/envs", post(routes::create_env))
-        .route(
-            "/v1/envs/{env_id}",
-            axum::routing::delete(routes::delete_env),
-        )
-        .route("/v1/envs/{env_id}/reset", post(routes::reset_env))
-        .route("/v1/envs/{env_id}/step", post(routes::step_env))
-        .route("/v1/envs/{env_id}/state", get(routes::env_state))
-        .route("/metrics", get(routes::metrics))
-        .route_layer(middleware::from_fn_with_state(state.clone(), authorize));
-    Router::new()
-        .route("/v1/health", get(routes::health))
-        .merge(protected)
+    let (router, document) = documented_routes(&state).split_for_parts();
+    // The document is plain data: serializing it cannot fail, and an empty one would show.
+    let json = serde_json::to_string(&document).unwrap_or_default();
+    router
+        .layer(axum::Extension(routes::OpenApiDocument(json.into())))
         .fallback(routes::not_found)
         .layer(middleware::from_fn_with_state(state.clone(), measure))
         .layer(DefaultBodyLimit::max(max_body_bytes))

@@ -7,24 +7,27 @@ use axum::Json;
 use axum::extract::{Path, State};
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
-use serde::Deserialize;
-use serde_json::{Value, json};
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use utoipa::ToSchema;
 
 use crate::api::AppState;
-use crate::api::error::{ApiError, ApiJson};
+use crate::api::error::{ApiError, ApiJson, ErrorReply};
 use crate::api::store::{Env, SessionHandle, lock};
-use crate::plant::vector::{AutoresetMode, VectorEnv};
-use crate::plant::{self, PLANTS, Plant, ResetOptions};
+use crate::plant::vector::{AutoresetMode, SubStep, VectorEnv};
+use crate::plant::{self, PLANTS, Plant, PlantSpec, Reset, ResetOptions, Step, StepInfo};
 
 /// Most sub-envs in one vector env.
 pub const MAX_VECTOR: usize = 4096;
 /// Most points in one model query.
 pub const MAX_MODEL_BATCH: usize = 4096;
 
-fn to_json<T: serde::Serialize>(value: &T) -> Result<Value, ApiError> {
-    serde_json::to_value(value)
-        .map_err(|e| ApiError::new(StatusCode::INTERNAL_SERVER_ERROR, "internal", e.to_string()))
-}
+/// The OpenAPI tag of the env routes.
+const ENVS: &str = "envs";
+/// The OpenAPI tag of the plant and model routes.
+const PLANTS_TAG: &str = "plants";
+/// The OpenAPI tag of health, metrics and the document itself.
+const SERVICE: &str = "service";
 
 /// Runs `work` in the blocking pool (physics and model evaluations are CPU work).
 async fn blocking<T: Send + 'static>(
@@ -77,48 +80,211 @@ fn build(plant_id: &str, config: &toml::Table) -> Result<Box<dyn Plant>, ApiErro
     Ok(plant::build_plant(plant_id, config)?)
 }
 
+/// Reply of `GET /v1/health`.
+#[derive(Serialize, ToSchema)]
+pub struct Health {
+    /// Always `"ok"`.
+    status: &'static str,
+    /// The server's version.
+    version: &'static str,
+    /// Live envs (a vector env counts once).
+    envs: usize,
+    /// Live plants (a vector env of n counts n).
+    plants: usize,
+}
+
 /// `GET /v1/health`.
-pub async fn health(State(state): State<AppState>) -> Json<Value> {
-    Json(
-        json!({"status": "ok", "version": env!("CARGO_PKG_VERSION"), "envs": state.store.len(), "plants": state.store.live_plants()}),
-    )
+#[utoipa::path(get, path = "/v1/health", tag = SERVICE,
+    responses((status = 200, description = "The service is up", body = Health)))]
+pub async fn health(State(state): State<AppState>) -> Json<Health> {
+    Json(Health {
+        status: "ok",
+        version: env!("CARGO_PKG_VERSION"),
+        envs: state.store.len(),
+        plants: state.store.live_plants(),
+    })
+}
+
+/// Reply of `GET /v1/plants`.
+#[derive(Serialize, ToSchema)]
+pub struct PlantList {
+    /// Every plant's spec at its default config.
+    plants: Vec<PlantSpec>,
 }
 
 /// `GET /v1/plants`.
-pub async fn plants() -> Result<Json<Value>, ApiError> {
-    let specs = PLANTS
+#[utoipa::path(get, path = "/v1/plants", tag = PLANTS_TAG, security(("bearer" = [])),
+    responses(
+        (status = 200, description = "The plants this server runs", body = PlantList),
+        (status = 401, description = "Missing or wrong bearer token", body = ErrorReply),
+    ))]
+pub async fn plants() -> Result<Json<PlantList>, ApiError> {
+    let plants = PLANTS
         .iter()
         .map(|(id, _)| build(id, &toml::Table::new()).map(|p| p.spec().clone()))
         .collect::<Result<Vec<_>, _>>()?;
-    Ok(Json(json!({"plants": to_json(&specs)?})))
+    Ok(Json(PlantList { plants }))
+}
+
+/// Dimensions of a plant's error-state SDE.
+#[derive(Serialize, ToSchema)]
+pub struct ModelDims {
+    /// Dimension of the error state e.
+    state_dim: usize,
+    /// Dimension of the action u.
+    action_dim: usize,
+    /// Dimension of the Brownian motion (columns of the diffusion).
+    noise_dim: usize,
+}
+
+/// Reply of `GET /v1/plants/{plant}`.
+#[derive(Serialize, ToSchema)]
+pub struct PlantDetail {
+    /// The spec at the default config.
+    spec: PlantSpec,
+    /// The default `[plant]` config, every key filled in.
+    #[schema(value_type = Object)]
+    config: toml::Table,
+    /// The model's dimensions.
+    model: ModelDims,
 }
 
 /// `GET /v1/plants/{plant}`: the spec, the default config, and the model's dimensions.
-pub async fn plant_spec(Path(id): Path<String>) -> Result<Json<Value>, ApiError> {
+#[utoipa::path(get, path = "/v1/plants/{plant}", tag = PLANTS_TAG, security(("bearer" = [])),
+    params(("plant" = String, Path, description = "Plant id (`hyperchaos8d`, `arm5dof`)")),
+    responses(
+        (status = 200, description = "The plant", body = PlantDetail),
+        (status = 401, description = "Missing or wrong bearer token", body = ErrorReply),
+        (status = 404, description = "Unknown plant (`unknown_plant`)", body = ErrorReply),
+    ))]
+pub async fn plant_spec(Path(id): Path<String>) -> Result<Json<PlantDetail>, ApiError> {
     let plant = build(&id, &toml::Table::new())?;
-    let defaults = plant::effective_config(&id, &toml::Table::new())?;
     let model = plant.dynamics();
-    let dims = json!({"state_dim": model.state_dim(), "action_dim": model.action_dim(), "noise_dim": model.noise_dim()});
-    Ok(Json(
-        json!({"spec": to_json(plant.spec())?, "config": to_json(&defaults)?, "model": dims}),
-    ))
+    Ok(Json(PlantDetail {
+        spec: plant.spec().clone(),
+        config: plant::effective_config(&id, &toml::Table::new())?,
+        model: ModelDims {
+            state_dim: model.state_dim(),
+            action_dim: model.action_dim(),
+            noise_dim: model.noise_dim(),
+        },
+    }))
 }
 
 /// Body of `POST /v1/envs`.
-#[derive(Deserialize)]
+#[derive(Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct CreateEnv {
+    /// Plant id.
     plant: String,
     /// When given, the env is reset with it at once and the reply carries the first observation.
     seed: Option<u64>,
-    /// When given, a vector env of this many sub-envs.
+    /// When given, a vector env of this many sub-envs (1..=4096); sub-env i is seeded seed + i.
+    #[schema(minimum = 1, maximum = 4096)]
     num_envs: Option<usize>,
+    /// Vector envs only: when ended sub-envs restart (default `next_step`).
     autoreset_mode: Option<AutoresetMode>,
-    /// Overrides of the plant's config (the `[plant]` keys).
+    /// Overrides of the plant's config (the `[plant]` keys of its config file).
+    #[schema(value_type = Option<Object>)]
     config: Option<serde_json::Map<String, Value>>,
 }
 
+/// An observation or an action: one vector for a single env, one per sub-env (in sub-env
+/// order) for a vector env.
+#[derive(Serialize, ToSchema)]
+#[serde(untagged)]
+pub enum EnvVectors {
+    /// A single env's vector.
+    Single(Vec<f64>),
+    /// A vector env's vectors, in sub-env order.
+    Vector(Vec<Vec<f64>>),
+}
+
+/// Infos: one for a single env, one per sub-env for a vector env.
+#[derive(Serialize, ToSchema)]
+#[serde(untagged)]
+pub enum Infos {
+    /// A single env's info.
+    Single(StepInfo),
+    /// A vector env's infos, in sub-env order.
+    Vector(Vec<StepInfo>),
+}
+
+/// Reply of a reset: a single env's `Reset`, or a vector env's reset sub-envs.
+#[derive(Serialize, ToSchema)]
+pub struct ResetReply {
+    /// First observation(s).
+    observation: EnvVectors,
+    /// Info(s) at time zero.
+    info: Infos,
+    /// Vector envs: the sub-envs that were reset, in the order of `observation`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    indices: Option<Vec<usize>>,
+}
+
+impl From<Reset> for ResetReply {
+    fn from(reset: Reset) -> Self {
+        Self {
+            observation: EnvVectors::Single(reset.observation),
+            info: Infos::Single(reset.info),
+            indices: None,
+        }
+    }
+}
+
+impl From<Vec<(usize, Vec<f64>, StepInfo)>> for ResetReply {
+    fn from(resets: Vec<(usize, Vec<f64>, StepInfo)>) -> Self {
+        let mut indices = Vec::with_capacity(resets.len());
+        let mut observations = Vec::with_capacity(resets.len());
+        let mut infos = Vec::with_capacity(resets.len());
+        for (index, observation, info) in resets {
+            indices.push(index);
+            observations.push(observation);
+            infos.push(info);
+        }
+        Self {
+            observation: EnvVectors::Vector(observations),
+            info: Infos::Vector(infos),
+            indices: Some(indices),
+        }
+    }
+}
+
+/// Reply of `POST /v1/envs`.
+#[derive(Serialize, ToSchema)]
+pub struct Created {
+    /// The new env's id.
+    env_id: String,
+    /// The plant's spec at the env's config.
+    spec: PlantSpec,
+    /// Vector envs: the number of sub-envs (`null` for a single env).
+    num_envs: Option<usize>,
+    /// Vector envs: the autoreset mode (`null` for a single env).
+    autoreset_mode: Option<AutoresetMode>,
+    /// With a seed: the first observation(s), as a reset replies.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    observation: Option<EnvVectors>,
+    /// With a seed: the info(s) at time zero.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    info: Option<Infos>,
+    /// With a seed and a vector env: the sub-envs reset (all of them).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    indices: Option<Vec<usize>>,
+}
+
 /// `POST /v1/envs`.
+#[utoipa::path(post, path = "/v1/envs", tag = ENVS, security(("bearer" = [])),
+    request_body = CreateEnv,
+    responses(
+        (status = 201, description = "The env; with a seed, reset and its first observation", body = Created),
+        (status = 400, description = "Malformed JSON (`malformed_json`)", body = ErrorReply),
+        (status = 401, description = "Missing or wrong bearer token", body = ErrorReply),
+        (status = 404, description = "Unknown plant (`unknown_plant`)", body = ErrorReply),
+        (status = 413, description = "Body over the size limit (`too_large`)", body = ErrorReply),
+        (status = 415, description = "Not `application/json` (`content_type`)", body = ErrorReply),
+        (status = 422, description = "Bad body or config (`invalid_body`, `invalid_config`)", body = ErrorReply),
+        (status = 429, description = "The plant limit is reached (`too_many_envs`)", body = ErrorReply),
+    ))]
 pub async fn create_env(
     State(state): State<AppState>,
     ApiJson(body): ApiJson<CreateEnv>,
@@ -137,13 +303,13 @@ pub async fn create_env(
         body.num_envs,
         body.autoreset_mode.unwrap_or_default(),
     );
-    let (env, first) = blocking(move || -> Result<(Env, Value), ApiError> {
+    let (env, first) = blocking(move || -> Result<(Env, Option<ResetReply>), ApiError> {
         match num_envs {
             None => {
                 let mut plant = build(&plant_id, &config)?;
                 let first = match seed {
-                    Some(seed) => to_json(&plant.reset(Some(seed), &ResetOptions::default())?)?,
-                    None => Value::Null,
+                    Some(seed) => Some(plant.reset(Some(seed), &ResetOptions::default())?.into()),
+                    None => None,
                 };
                 Ok((Env::Single(plant), first))
             }
@@ -158,65 +324,85 @@ pub async fn create_env(
                     .collect::<Result<Vec<_>, _>>()?;
                 let mut vector = VectorEnv::new(plants, mode)?;
                 let first = match seed {
-                    Some(seed) => vector_reset_reply(vector.reset(
-                        Some(seed),
-                        &ResetOptions::default(),
-                        None,
-                    )?),
-                    None => Value::Null,
+                    Some(seed) => Some(
+                        vector
+                            .reset(Some(seed), &ResetOptions::default(), None)?
+                            .into(),
+                    ),
+                    None => None,
                 };
                 Ok((Env::Vector(vector), first))
             }
         }
     })
     .await?;
-    let spec = match &env {
-        Env::Single(p) => to_json(p.spec())?,
-        Env::Vector(v) => to_json(v.spec())?,
+    let (spec, num_envs, autoreset_mode) = match &env {
+        Env::Single(p) => (p.spec().clone(), None, None),
+        Env::Vector(v) => (v.spec().clone(), Some(v.len()), Some(v.mode())),
     };
-    let (num_envs, mode) = match &env {
-        Env::Single(_) => (Value::Null, Value::Null),
-        Env::Vector(v) => (json!(v.len()), to_json(&v.mode())?),
+    let env_id = state.store.insert(env)?;
+    let (observation, info, indices) = match first {
+        Some(first) => (Some(first.observation), Some(first.info), first.indices),
+        None => (None, None, None),
     };
-    let id = state.store.insert(env)?;
-    let mut reply =
-        json!({"env_id": id, "spec": spec, "num_envs": num_envs, "autoreset_mode": mode});
-    if let (Value::Object(first), Value::Object(reply)) = (first, &mut reply) {
-        reply.extend(first);
-    }
+    let reply = Created {
+        env_id,
+        spec,
+        num_envs,
+        autoreset_mode,
+        observation,
+        info,
+        indices,
+    };
     Ok((StatusCode::CREATED, Json(reply)).into_response())
 }
 
-fn vector_reset_reply(resets: Vec<(usize, Vec<f64>, plant::StepInfo)>) -> Value {
-    let indices: Vec<usize> = resets.iter().map(|r| r.0).collect();
-    let observations: Vec<&Vec<f64>> = resets.iter().map(|r| &r.1).collect();
-    let infos: Vec<&plant::StepInfo> = resets.iter().map(|r| &r.2).collect();
-    json!({"observation": observations, "info": infos, "indices": indices})
-}
-
 /// Options of a reset.
-#[derive(Deserialize, Default)]
+#[derive(Deserialize, Default, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ApiResetOptions {
+    /// Start from this true state instead of the configured initial state.
     initial_state: Option<Vec<f64>>,
     /// Vector envs: which sub-envs to reset (all when absent).
     reset_mask: Option<Vec<bool>>,
 }
 
 /// Body of `POST /v1/envs/{id}/reset`.
-#[derive(Deserialize, Default)]
+#[derive(Deserialize, Default, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ResetBody {
+    /// Reseeds every noise stream (sub-env i of a vector env: seed + i); without it the streams
+    /// continue.
     seed: Option<u64>,
+    /// Reset options.
     options: Option<ApiResetOptions>,
 }
 
+/// The env-id path parameter.
+#[derive(Deserialize, utoipa::IntoParams)]
+#[into_params(parameter_in = Path)]
+pub struct EnvId {
+    /// The id `POST /v1/envs` returned.
+    env_id: String,
+}
+
 /// `POST /v1/envs/{id}/reset`.
+#[utoipa::path(post, path = "/v1/envs/{env_id}/reset", tag = ENVS, security(("bearer" = [])),
+    params(EnvId), request_body = ResetBody,
+    responses(
+        (status = 200, description = "The first observation and info", body = ResetReply),
+        (status = 400, description = "Malformed JSON (`malformed_json`)", body = ErrorReply),
+        (status = 401, description = "Missing or wrong bearer token", body = ErrorReply),
+        (status = 404, description = "Unknown env (`unknown_env`)", body = ErrorReply),
+        (status = 413, description = "Body over the size limit (`too_large`)", body = ErrorReply),
+        (status = 415, description = "Not `application/json` (`content_type`)", body = ErrorReply),
+        (status = 422, description = "Bad body: wrong shape or non-finite initial state, a reset mask on a single env (`invalid_body`, `wrong_shape`, `non_finite`)", body = ErrorReply),
+    ))]
 pub async fn reset_env(
     State(state): State<AppState>,
-    Path(id): Path<String>,
+    Path(EnvId { env_id: id }): Path<EnvId>,
     ApiJson(body): ApiJson<ResetBody>,
-) -> Result<Json<Value>, ApiError> {
+) -> Result<Json<ResetReply>, ApiError> {
     let session = state.store.get(&id)?;
     let options = body.options.unwrap_or_default();
     let plant_options = ResetOptions {
@@ -231,23 +417,23 @@ pub async fn reset_env(
                     "reset_mask applies to vector envs",
                 ));
             }
-            to_json(&plant.reset(body.seed, &plant_options)?)
+            Ok(plant.reset(body.seed, &plant_options)?.into())
         }
-        Env::Vector(vector) => Ok(vector_reset_reply(vector.reset(
-            body.seed,
-            &plant_options,
-            options.reset_mask.as_deref(),
-        )?)),
+        Env::Vector(vector) => Ok(vector
+            .reset(body.seed, &plant_options, options.reset_mask.as_deref())?
+            .into()),
     })
     .await?;
     Ok(Json(reply))
 }
 
 /// Body of `POST /v1/envs/{id}/step`.
-#[derive(Deserialize)]
+#[derive(Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct StepBody {
-    /// Kept raw and parsed once the env's kind (single or vector) says into what.
+    /// The action: an array of numbers, or for a vector env one such array per sub-env. Kept
+    /// raw and parsed once the env's kind (single or vector) says into what.
+    #[schema(value_type = EnvVectors)]
     action: Box<serde_json::value::RawValue>,
 }
 
@@ -271,9 +457,21 @@ fn parse_action<T: serde::de::DeserializeOwned>(
 }
 
 /// `POST /v1/envs/{id}/step`.
+#[utoipa::path(post, path = "/v1/envs/{env_id}/step", tag = ENVS, security(("bearer" = [])),
+    params(EnvId), request_body = StepBody,
+    responses(
+        (status = 200, description = "The transition", body = StepReply),
+        (status = 400, description = "Malformed JSON (`malformed_json`)", body = ErrorReply),
+        (status = 401, description = "Missing or wrong bearer token", body = ErrorReply),
+        (status = 404, description = "Unknown env (`unknown_env`)", body = ErrorReply),
+        (status = 409, description = "The episode ended or never began: reset first (`needs_reset`)", body = ErrorReply),
+        (status = 413, description = "Body over the size limit (`too_large`)", body = ErrorReply),
+        (status = 415, description = "Not `application/json` (`content_type`)", body = ErrorReply),
+        (status = 422, description = "Wrong action length, a non-finite or (with `action_bounds = \"reject\"`) out-of-bounds component (`wrong_shape`, `non_finite`, `out_of_bounds`, `invalid_body`)", body = ErrorReply),
+    ))]
 pub async fn step_env(
     State(state): State<AppState>,
-    Path(id): Path<String>,
+    Path(EnvId { env_id: id }): Path<EnvId>,
     ApiJson(body): ApiJson<StepBody>,
 ) -> Result<Response, ApiError> {
     let session = state.store.get(&id)?;
@@ -285,7 +483,7 @@ pub async fn step_env(
             let action: Vec<f64> = parse_action(&body.action, "an array of numbers")?;
             let step = plant.step(&action)?;
             metrics.env_steps.fetch_add(1, Ordering::Relaxed);
-            json_bytes(&step)
+            json_bytes(&StepReply::Single(step), REPLY_BYTES_PER_ENV)
         }
         Env::Vector(vector) => {
             let actions: Vec<Vec<f64>> =
@@ -294,21 +492,10 @@ pub async fn step_env(
             metrics
                 .env_steps
                 .fetch_add(steps.len() as u64, Ordering::Relaxed);
-            json_bytes(&VectorStepReply {
-                observation: steps.iter().map(|s| s.observation.as_slice()).collect(),
-                reward: steps.iter().map(|s| s.reward).collect(),
-                terminated: steps.iter().map(|s| s.terminated).collect(),
-                truncated: steps.iter().map(|s| s.truncated).collect(),
-                info: steps
-                    .iter()
-                    .map(|s| VectorInfo {
-                        info: &s.info,
-                        autoreset: s.autoreset,
-                        final_observation: s.final_observation.as_deref(),
-                        final_info: s.final_info.as_ref(),
-                    })
-                    .collect(),
-            })
+            json_bytes(
+                &StepReply::Vector(steps.into()),
+                REPLY_BYTES_PER_ENV * actions.len(),
+            )
         }
     })
     .await?;
@@ -319,75 +506,218 @@ pub async fn step_env(
         .into_response())
 }
 
-fn json_bytes<T: serde::Serialize>(value: &T) -> Result<Vec<u8>, ApiError> {
-    serde_json::to_vec(value)
-        .map_err(|e| ApiError::new(StatusCode::INTERNAL_SERVER_ERROR, "internal", e.to_string()))
+/// About the size of one env's part of a step reply (hyperchaos8d: 743 bytes). Sizing the
+/// buffer up front saves the copies of growing it: a 256-env reply is ~190 kB.
+const REPLY_BYTES_PER_ENV: usize = 1024;
+
+fn json_bytes<T: serde::Serialize>(value: &T, capacity: usize) -> Result<Vec<u8>, ApiError> {
+    let mut bytes = Vec::with_capacity(capacity);
+    serde_json::to_writer(&mut bytes, value)
+        .map_err(|e| ApiError::new(StatusCode::INTERNAL_SERVER_ERROR, "internal", e.to_string()))?;
+    Ok(bytes)
 }
 
-/// The reply of a vector step: one column per field.
-#[derive(serde::Serialize)]
-struct VectorStepReply<'a> {
-    observation: Vec<&'a [f64]>,
+/// Reply of a step: a single env's `Step`, or a vector env's columns.
+#[derive(Serialize, ToSchema)]
+#[serde(untagged)]
+pub enum StepReply {
+    /// A single env's transition.
+    Single(Step),
+    /// A vector env's transitions.
+    Vector(VectorStepReply),
+}
+
+/// The reply of a vector step: one column per field, in sub-env order.
+#[derive(Serialize, ToSchema)]
+pub struct VectorStepReply {
+    /// Observations (after an automatic reset: the new episode's first).
+    observation: Vec<Vec<f64>>,
+    /// Rewards (0 for a `next_step` reset step).
     reward: Vec<f64>,
+    /// Whether each episode diverged in this step.
     terminated: Vec<bool>,
+    /// Whether each episode reached its horizon in this step.
     truncated: Vec<bool>,
-    info: Vec<VectorInfo<'a>>,
+    /// Infos.
+    info: Vec<VectorInfo>,
+}
+
+impl From<Vec<SubStep>> for VectorStepReply {
+    fn from(steps: Vec<SubStep>) -> Self {
+        let n = steps.len();
+        let mut reply = Self {
+            observation: Vec::with_capacity(n),
+            reward: Vec::with_capacity(n),
+            terminated: Vec::with_capacity(n),
+            truncated: Vec::with_capacity(n),
+            info: Vec::with_capacity(n),
+        };
+        for step in steps {
+            reply.observation.push(step.observation);
+            reply.reward.push(step.reward);
+            reply.terminated.push(step.terminated);
+            reply.truncated.push(step.truncated);
+            reply.info.push(VectorInfo {
+                info: step.info,
+                autoreset: step.autoreset,
+                final_observation: step.final_observation,
+                final_info: step.final_info,
+            });
+        }
+        reply
+    }
 }
 
 /// One sub-env's info in a vector step: its `StepInfo`, whether it was reset automatically, and
 /// in `same_step` mode the episode's final observation and info.
-#[derive(serde::Serialize)]
-struct VectorInfo<'a> {
+#[derive(Serialize, ToSchema)]
+pub struct VectorInfo {
+    /// The sub-env's info.
     #[serde(flatten)]
-    info: &'a plant::StepInfo,
+    info: StepInfo,
+    /// This step was an automatic reset.
     autoreset: bool,
+    /// `same_step`: the observation the episode ended with.
     #[serde(skip_serializing_if = "Option::is_none")]
-    final_observation: Option<&'a [f64]>,
+    final_observation: Option<Vec<f64>>,
+    /// `same_step`: the info the episode ended with.
     #[serde(skip_serializing_if = "Option::is_none")]
-    final_info: Option<&'a plant::StepInfo>,
+    final_info: Option<StepInfo>,
+}
+
+/// Reply of `GET /v1/envs/{id}/state`.
+#[derive(Serialize, ToSchema)]
+#[serde(untagged)]
+pub enum StateReply {
+    /// A single env's current info.
+    Single(StepInfo),
+    /// A vector env's current infos, in sub-env order.
+    Vector {
+        /// One info per sub-env.
+        envs: Vec<StepInfo>,
+    },
 }
 
 /// `GET /v1/envs/{id}/state`: true state, reference, error, time.
+#[utoipa::path(get, path = "/v1/envs/{env_id}/state", tag = ENVS, security(("bearer" = [])),
+    params(EnvId),
+    responses(
+        (status = 200, description = "True state, reference, error and time", body = StateReply),
+        (status = 401, description = "Missing or wrong bearer token", body = ErrorReply),
+        (status = 404, description = "Unknown env (`unknown_env`)", body = ErrorReply),
+        (status = 409, description = "Never reset (`needs_reset`)", body = ErrorReply),
+    ))]
 pub async fn env_state(
     State(state): State<AppState>,
-    Path(id): Path<String>,
-) -> Result<Json<Value>, ApiError> {
+    Path(EnvId { env_id: id }): Path<EnvId>,
+) -> Result<Json<StateReply>, ApiError> {
     let session = state.store.get(&id)?;
     let reply = with_session(session, |env| match env {
-        Env::Single(plant) => to_json(&plant.info()?),
-        Env::Vector(vector) => Ok(json!({"envs": to_json(&vector.infos()?)?})),
+        Env::Single(plant) => Ok(StateReply::Single(plant.info()?)),
+        Env::Vector(vector) => Ok(StateReply::Vector {
+            envs: vector.infos()?,
+        }),
     })
     .await?;
     Ok(Json(reply))
 }
 
 /// `DELETE /v1/envs/{id}`.
+#[utoipa::path(delete, path = "/v1/envs/{env_id}", tag = ENVS, security(("bearer" = [])),
+    params(EnvId),
+    responses(
+        (status = 204, description = "Deleted"),
+        (status = 401, description = "Missing or wrong bearer token", body = ErrorReply),
+        (status = 404, description = "Unknown env (`unknown_env`)", body = ErrorReply),
+    ))]
 pub async fn delete_env(
     State(state): State<AppState>,
-    Path(id): Path<String>,
+    Path(EnvId { env_id: id }): Path<EnvId>,
 ) -> Result<StatusCode, ApiError> {
     state.store.remove(&id)?;
     Ok(StatusCode::NO_CONTENT)
 }
 
+/// A quantity a model query can ask for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Quantity {
+    /// f(t, e, u), n values per point.
+    Drift,
+    /// sigma(t, e, u), n x d per point.
+    Diffusion,
+    /// df/de (n x n) and df/du (n x m) per point.
+    Jacobians,
+    /// df/du in closed form where the model has one (n x m per point).
+    InputMatrix,
+}
+
 /// Body of `POST /v1/plants/{plant}/model`.
-#[derive(Deserialize)]
+#[derive(Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ModelQuery {
+    /// Error states e, one per point (1..=4096 points).
     states: Vec<Vec<f64>>,
+    /// Actions u, one per point.
     actions: Vec<Vec<f64>>,
+    /// Times, one per point (0 when absent).
     t: Option<Vec<f64>>,
-    quantities: Option<Vec<String>>,
+    /// What to evaluate (default drift, diffusion and jacobians).
+    quantities: Option<Vec<Quantity>>,
+    /// Overrides of the plant's config, as in `POST /v1/envs`.
+    #[schema(value_type = Option<Object>)]
     config: Option<serde_json::Map<String, Value>>,
+}
+
+/// A matrix, as its rows.
+#[derive(Serialize, ToSchema)]
+#[serde(transparent)]
+pub struct Matrix(Vec<Vec<f64>>);
+
+/// The Jacobians of the drift at each point.
+#[derive(Serialize, ToSchema, Default)]
+pub struct Jacobians {
+    /// df/de, n x n per point.
+    state: Vec<Matrix>,
+    /// df/du, n x m per point.
+    action: Vec<Matrix>,
+}
+
+/// Reply of a model query: the asked quantities, one entry per point.
+#[derive(Serialize, ToSchema, Default)]
+pub struct ModelReply {
+    /// f(t, e, u) per point.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    drift: Option<Vec<Vec<f64>>>,
+    /// sigma(t, e, u) per point.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    diffusion: Option<Vec<Matrix>>,
+    /// df/de and df/du per point.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    jacobians: Option<Jacobians>,
+    /// df/du per point, in closed form.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    input_matrix: Option<Vec<Matrix>>,
 }
 
 /// `POST /v1/plants/{plant}/model`: drift, diffusion and Jacobians of the error-state SDE at a
 /// batch of (state, action, time) points.
+#[utoipa::path(post, path = "/v1/plants/{plant}/model", tag = PLANTS_TAG, security(("bearer" = [])),
+    params(("plant" = String, Path, description = "Plant id")), request_body = ModelQuery,
+    responses(
+        (status = 200, description = "The quantities at every point", body = ModelReply),
+        (status = 400, description = "Malformed JSON (`malformed_json`)", body = ErrorReply),
+        (status = 401, description = "Missing or wrong bearer token", body = ErrorReply),
+        (status = 404, description = "Unknown plant (`unknown_plant`)", body = ErrorReply),
+        (status = 413, description = "Body over the size limit (`too_large`)", body = ErrorReply),
+        (status = 415, description = "Not `application/json` (`content_type`)", body = ErrorReply),
+        (status = 422, description = "Wrong shapes, non-finite values, an unknown quantity or a bad config (`wrong_shape`, `non_finite`, `invalid_body`, `invalid_config`)", body = ErrorReply),
+    ))]
 pub async fn model_query(
     State(state): State<AppState>,
     Path(id): Path<String>,
     ApiJson(query): ApiJson<ModelQuery>,
-) -> Result<Json<Value>, ApiError> {
+) -> Result<Json<ModelReply>, ApiError> {
     let config = json_config(query.config)?;
     let models = state.models.clone();
     let n = query.states.len();
@@ -404,18 +734,8 @@ pub async fn model_query(
     }
     let quantities = query
         .quantities
-        .unwrap_or_else(|| vec!["drift".into(), "diffusion".into(), "jacobians".into()]);
-    if let Some(bad) = quantities
-        .iter()
-        .find(|q| !["drift", "diffusion", "jacobians", "input_matrix"].contains(&q.as_str()))
-    {
-        return Err(ApiError::new(
-            StatusCode::UNPROCESSABLE_ENTITY,
-            "invalid_body",
-            format!("unknown quantity '{bad}' (drift, diffusion, jacobians, input_matrix)"),
-        ));
-    }
-    let reply = blocking(move || -> Result<Value, ApiError> {
+        .unwrap_or_else(|| vec![Quantity::Drift, Quantity::Diffusion, Quantity::Jacobians]);
+    let reply = blocking(move || -> Result<ModelReply, ApiError> {
         let model = models.get(&id, &config)?;
         let times = query.t.unwrap_or_else(|| vec![0.0; n]);
         if let Some(k) = times.iter().position(|t| !t.is_finite()) {
@@ -425,40 +745,57 @@ pub async fn model_query(
                 value: times[k].to_string(),
             }));
         }
-        let mut reply = serde_json::Map::new();
-        let rows = |m: &nalgebra::DMatrix<f64>| -> Vec<Vec<f64>> {
-            m.row_iter().map(|r| r.iter().copied().collect()).collect()
+        let rows = |m: &nalgebra::DMatrix<f64>| {
+            Matrix(m.row_iter().map(|r| r.iter().copied().collect()).collect())
         };
-        for quantity in &quantities {
-            let mut values = Vec::with_capacity(n);
-            let mut actions_jac = Vec::new();
-            for ((t, e), u) in times.iter().zip(&query.states).zip(&query.actions) {
-                let t = *t;
-                match quantity.as_str() {
-                    "drift" => values.push(json!(model.drift(t, e, u)?.as_slice())),
-                    "diffusion" => values.push(json!(rows(&model.diffusion(t, e, u)?))),
-                    "input_matrix" => values.push(json!(rows(&model.input_matrix(t, e, u)?))),
-                    _ => {
-                        let (a, b) = model.jacobians(t, e, u)?;
-                        values.push(json!(rows(&a)));
-                        actions_jac.push(json!(rows(&b)));
+        let points = || times.iter().zip(&query.states).zip(&query.actions);
+        let mut reply = ModelReply::default();
+        for quantity in quantities {
+            match quantity {
+                Quantity::Drift => {
+                    reply.drift = Some(
+                        points()
+                            .map(|((t, e), u)| Ok(model.drift(*t, e, u)?.as_slice().to_vec()))
+                            .collect::<crate::Result<_>>()?,
+                    );
+                }
+                Quantity::Diffusion => {
+                    reply.diffusion = Some(
+                        points()
+                            .map(|((t, e), u)| Ok(rows(&model.diffusion(*t, e, u)?)))
+                            .collect::<crate::Result<_>>()?,
+                    );
+                }
+                Quantity::InputMatrix => {
+                    reply.input_matrix = Some(
+                        points()
+                            .map(|((t, e), u)| Ok(rows(&model.input_matrix(*t, e, u)?)))
+                            .collect::<crate::Result<_>>()?,
+                    );
+                }
+                Quantity::Jacobians => {
+                    let mut jacobians = Jacobians::default();
+                    for ((t, e), u) in points() {
+                        let (a, b) = model.jacobians(*t, e, u)?;
+                        jacobians.state.push(rows(&a));
+                        jacobians.action.push(rows(&b));
                     }
+                    reply.jacobians = Some(jacobians);
                 }
             }
-            let value = if quantity == "jacobians" {
-                json!({"state": values, "action": actions_jac})
-            } else {
-                Value::Array(values)
-            };
-            reply.insert(quantity.clone(), value);
         }
-        Ok(Value::Object(reply))
+        Ok(reply)
     })
     .await?;
     Ok(Json(reply))
 }
 
 /// `GET /metrics`: Prometheus text.
+#[utoipa::path(get, path = "/metrics", tag = SERVICE, security(("bearer" = [])),
+    responses(
+        (status = 200, description = "Requests and latency by route, live envs, env steps", body = String, content_type = "text/plain"),
+        (status = 401, description = "Missing or wrong bearer token", body = ErrorReply),
+    ))]
 pub async fn metrics(State(state): State<AppState>) -> Response {
     let text = state
         .metrics
@@ -472,6 +809,23 @@ pub async fn metrics(State(state): State<AppState>) -> Response {
     )
         .into_response()
 }
+
+/// `GET /openapi.json`: this service's OpenAPI document, generated from the handlers.
+#[utoipa::path(get, path = "/openapi.json", tag = SERVICE,
+    responses((status = 200, description = "The OpenAPI 3.1 document", body = Object)))]
+pub async fn openapi_document(
+    axum::Extension(document): axum::Extension<OpenApiDocument>,
+) -> Response {
+    (
+        [(axum::http::header::CONTENT_TYPE, "application/json")],
+        document.0.to_string(),
+    )
+        .into_response()
+}
+
+/// The OpenAPI document, serialized once when the router is built.
+#[derive(Clone)]
+pub struct OpenApiDocument(pub std::sync::Arc<str>);
 
 /// Any other path: a JSON 404.
 pub async fn not_found() -> ApiError {

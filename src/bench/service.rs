@@ -40,12 +40,15 @@ impl RawHttp {
 
     /// Sends one request and reads the whole reply: (status, body).
     pub fn request(&mut self, method: &str, path: &str, body: &str) -> Result<(u16, Vec<u8>)> {
-        let head = format!(
-            "{method} {path} HTTP/1.1\r\nHost: localhost\r\nContent-Type: application/json\r\nContent-Length: {}\r\n\r\n",
+        // One write per request, as an HTTP client library does: with TCP_NODELAY, a separate
+        // write for the body is a second segment and a second wake-up of the server.
+        let request = format!(
+            "{method} {path} HTTP/1.1\r\nHost: localhost\r\nContent-Type: application/json\r\nContent-Length: {}\r\n\r\n{body}",
             body.len()
         );
-        self.writer.write_all(head.as_bytes()).map_err(io_error)?;
-        self.writer.write_all(body.as_bytes()).map_err(io_error)?;
+        self.writer
+            .write_all(request.as_bytes())
+            .map_err(io_error)?;
         let mut line = String::new();
         self.reader.read_line(&mut line).map_err(io_error)?;
         let status = line
@@ -102,6 +105,9 @@ pub struct Latency {
 pub struct ServiceFigures {
     /// Single-env step round trips.
     pub single: Latency,
+    /// The bare TCP echo round trip with messages of the same sizes (see [`loopback_floor`]),
+    /// measured right after `single`.
+    pub loopback_floor: Option<Latency>,
     /// Sub-envs of the vector figure.
     pub num_envs: usize,
     /// Env steps per second through `num_envs` envs (one request per vector step where the
@@ -167,14 +173,18 @@ pub fn bench_mtlhrl(
         http.request("POST", &path, &body)?;
     }
     let mut samples = Vec::with_capacity(steps);
+    let mut reply_bytes = 0;
     for _ in 0..steps {
         let start = Instant::now();
-        let (status, _) = http.request("POST", &path, &body)?;
+        let (status, reply) = http.request("POST", &path, &body)?;
         samples.push(start.elapsed().as_secs_f64() * 1e6);
         if status != 200 {
             return Err(Error::Output(format!("step: HTTP {status}")));
         }
+        reply_bytes = reply.len();
     }
+    // Headers: the request's ~110 bytes of head, the reply's ~100.
+    let floor = loopback_floor(steps, body.len() + 110, reply_bytes + 100)?;
     let create = format!(
         r#"{{"plant": "hyperchaos8d", "seed": 0, "num_envs": {num_envs}, "config": {{"horizon": 1000000.0}}}}"#
     );
@@ -191,9 +201,44 @@ pub fn bench_mtlhrl(
     let rate = (vector_steps * num_envs) as f64 / start.elapsed().as_secs_f64();
     Ok(ServiceFigures {
         single: latency(samples),
+        loopback_floor: Some(floor),
         num_envs,
         env_steps_per_second: rate,
     })
+}
+
+/// The machine's floor under any HTTP figure: the round trip of a bare TCP echo between two
+/// threads of this process over loopback, with a request and a reply of `request_bytes` and
+/// `reply_bytes` (those of a single-env step). No server can answer faster than this.
+pub fn loopback_floor(steps: usize, request_bytes: usize, reply_bytes: usize) -> Result<Latency> {
+    let listener = std::net::TcpListener::bind("127.0.0.1:0").map_err(io_error)?;
+    let addr = listener.local_addr().map_err(io_error)?;
+    let echo = std::thread::spawn(move || -> std::io::Result<()> {
+        let (mut stream, _) = listener.accept()?;
+        stream.set_nodelay(true)?;
+        let (mut request, reply) = (vec![0; request_bytes], vec![b' '; reply_bytes]);
+        while stream.read_exact(&mut request).is_ok() {
+            stream.write_all(&reply)?;
+        }
+        Ok(())
+    });
+    let mut stream = TcpStream::connect(addr).map_err(io_error)?;
+    stream.set_nodelay(true).map_err(io_error)?;
+    let (request, mut reply) = (vec![b' '; request_bytes], vec![0; reply_bytes]);
+    let mut samples = Vec::with_capacity(steps);
+    for k in 0..steps + steps / 10 {
+        let start = Instant::now();
+        stream.write_all(&request).map_err(io_error)?;
+        stream.read_exact(&mut reply).map_err(io_error)?;
+        if k >= steps / 10 {
+            samples.push(start.elapsed().as_secs_f64() * 1e6);
+        }
+    }
+    drop(stream);
+    echo.join()
+        .map_err(|_| Error::Output("the echo thread panicked".into()))?
+        .map_err(io_error)?;
+    Ok(latency(samples))
 }
 
 /// A Flask gym-http-api server in a child process.
@@ -286,6 +331,7 @@ pub fn bench_gym_http_api(
     let rate = (vector_steps * num_envs) as f64 / start.elapsed().as_secs_f64();
     Ok(ServiceFigures {
         single: latency(samples),
+        loopback_floor: None,
         num_envs,
         env_steps_per_second: rate,
     })

@@ -21,7 +21,7 @@ use crate::error::{Error, Result};
 use crate::model::Dynamics;
 
 /// A box-shaped space of `f64` vectors, as Gymnasium's `Box`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct BoxSpace {
     /// Tensor shape (a single dimension for every plant here).
     pub shape: Vec<usize>,
@@ -30,12 +30,14 @@ pub struct BoxSpace {
         serialize_with = "json_safe_bounds::serialize",
         deserialize_with = "json_safe_bounds::low"
     )]
+    #[schema(value_type = Vec<Option<f64>>)]
     pub low: Vec<f64>,
     /// Upper bound per component; `null` in JSON stands for plus infinity.
     #[serde(
         serialize_with = "json_safe_bounds::serialize",
         deserialize_with = "json_safe_bounds::high"
     )]
+    #[schema(value_type = Vec<Option<f64>>)]
     pub high: Vec<f64>,
     /// Element type, always `"float64"`.
     pub dtype: String,
@@ -82,7 +84,7 @@ mod json_safe_bounds {
 }
 
 /// What a plant does with an action component outside the action space.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum ActionBounds {
     /// Clip to the bounds and report the applied action (the default).
@@ -93,7 +95,7 @@ pub enum ActionBounds {
 }
 
 /// One noise source of a plant, as published in its spec.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct NoiseSource {
     /// Name of the source, also naming its RNG stream.
     pub name: String,
@@ -104,7 +106,7 @@ pub struct NoiseSource {
 }
 
 /// Everything a client needs to know about a plant before using it.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct PlantSpec {
     /// Plant id, as used on the command line and in the API.
     pub id: String,
@@ -131,7 +133,7 @@ pub struct PlantSpec {
 }
 
 /// Options of a reset, beyond the seed.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ResetOptions {
     /// Start from this true state instead of the configured initial state.
@@ -140,7 +142,7 @@ pub struct ResetOptions {
 }
 
 /// What a plant reports with every observation.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct StepInfo {
     /// Simulated time in seconds.
     pub time: f64,
@@ -166,7 +168,7 @@ pub struct StepInfo {
 }
 
 /// The result of [`Plant::reset`].
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct Reset {
     /// The first observation.
     pub observation: Vec<f64>,
@@ -175,7 +177,7 @@ pub struct Reset {
 }
 
 /// The result of [`Plant::step`].
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct Step {
     /// The observation after the step.
     pub observation: Vec<f64>,

@@ -17,7 +17,7 @@ use crate::error::{Error, Result};
 use crate::plant::{Plant, PlantSpec, ResetOptions, StepInfo};
 
 /// When ended sub-envs restart.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum AutoresetMode {
     /// Reset on the step after the one that ended the episode.

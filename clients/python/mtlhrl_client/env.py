@@ -81,9 +81,22 @@ class MtlhrlVectorEnv(VectorEnv):
         self.metadata = {"autoreset_mode": _MODES[autoreset_mode]}
 
     def _infos(self, infos: list) -> dict:
+        """Gymnasium's vector info layout: every key of the sub-envs' infos as an array over
+        sub-envs, with a boolean `_key` mask of the sub-envs that have a value (`applied_action`
+        is null after a reset, `episode_seed` without a seed). Episode-end fields are added by
+        `step` as `final_obs` / `final_info`."""
         out: dict[str, Any] = {}
-        for key in ("time", "error", "state", "diverged"):
-            out[key] = np.asarray([info[key] for info in infos])
+        keys = [k for k in infos[0] if k not in ("final_observation", "final_info")] if infos else []
+        for key in keys:
+            values = [info.get(key) for info in infos]
+            mask = np.array([v is not None for v in values])
+            if mask.all():
+                out[key] = np.asarray(values)
+            else:
+                out[key] = np.array(
+                    [np.asarray(v) if isinstance(v, list) else v for v in values], dtype=object
+                )
+            out["_" + key] = mask
         return out
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
@@ -98,6 +111,11 @@ class MtlhrlVectorEnv(VectorEnv):
         if any(f is not None for f in finals):
             infos["final_obs"] = np.array([np.asarray(f) if f is not None else None for f in finals], dtype=object)
             infos["_final_obs"] = np.array([f is not None for f in finals])
+            infos["final_info"] = np.array(
+                [_info(info["final_info"]) if "final_info" in info else None for info in reply["info"]],
+                dtype=object,
+            )
+            infos["_final_info"] = infos["_final_obs"]
         return (
             np.asarray(reply["observation"], dtype=np.float64),
             np.asarray(reply["reward"], dtype=np.float64),

@@ -59,13 +59,35 @@ def test_vector_env_steps_all_sub_envs_and_autoresets(server):
     envs = MtlhrlVectorEnv("hyperchaos8d", num_envs=4, base_url=server, config={"horizon": 0.02})
     obs, infos = envs.reset(seed=1)
     assert obs.shape == (4, 8) and infos["time"].tolist() == [0.0] * 4
+    # Every info key arrives, with Gymnasium's masks: no action applied yet after a reset.
+    assert infos["state"].shape == (4, 8) and infos["episode_seed"].tolist() == [1, 2, 3, 4]
+    assert not infos["_applied_action"].any() and infos["_state"].all()
     actions = np.zeros((4, 8))
-    envs.step(actions)
+    _, _, _, _, infos = envs.step(actions)
+    assert infos["applied_action"].shape == (4, 8) and infos["_applied_action"].all()
+    assert not infos["autoreset"].any() and not infos["disturbance_active"].any()
     _, _, terminated, truncated, _ = envs.step(actions)
     assert truncated.all() and not terminated.any()
     obs, rewards, terminated, truncated, infos = envs.step(actions)
     # next_step: this step was the reset.
     assert (rewards == 0).all() and infos["time"].tolist() == [0.0] * 4
+    assert infos["autoreset"].all()
+    envs.close()
+
+
+def test_same_step_vector_env_reports_final_observation_and_info(server):
+    envs = MtlhrlVectorEnv(
+        "hyperchaos8d", num_envs=2, base_url=server, config={"horizon": 0.02}, autoreset_mode="same_step"
+    )
+    envs.reset(seed=5)
+    actions = np.zeros((2, 8))
+    envs.step(actions)
+    obs, _, _, truncated, infos = envs.step(actions)
+    assert truncated.all() and infos["_final_obs"].all()
+    # The new episode's first observation is returned; the ended one's is in final_obs.
+    assert infos["time"].tolist() == [0.0, 0.0]
+    assert [f["time"] for f in infos["final_info"]] == [0.02, 0.02]
+    assert not np.allclose(infos["final_obs"][0], obs[0])
     envs.close()
 
 
