@@ -1,9 +1,11 @@
 //! Typed TOML configs: a file (or a plant's built-in default file) with `--set key=value`
 //! overrides on top, deserialized into documented structs that reject unknown keys.
 //!
-//! A run config has three sections: `[plant]` (the plant's parameters), `[controller]` (the
-//! reference controller's), and `[eval]` (the evaluation protocol's). Missing keys take their
-//! defaults; every run can print the effective config, with every default filled in.
+//! A run config has the sections `[plant]` (the plant's parameters), `[controller]` (the
+//! reference controllers'), `[eval]` (the evaluation protocol's), and for training `[train]`
+//! (budget, evaluation and checkpoint periods, seed) and one per algorithm (`[sac]`, `[ddpg]`).
+//! Missing keys take their defaults; every run can print the effective config, with every
+//! default filled in.
 
 use std::path::Path;
 
@@ -13,7 +15,7 @@ use serde::de::DeserializeOwned;
 use crate::error::{Error, Result};
 
 /// The sections a run config may have.
-pub const SECTIONS: &[&str] = &["plant", "controller", "eval"];
+pub const SECTIONS: &[&str] = &["plant", "controller", "eval", "train", "sac", "ddpg"];
 
 /// Deserializes a typed config from a table, with an error that names the bad key.
 pub fn from_table<T: DeserializeOwned>(table: &toml::Table) -> Result<T> {
@@ -49,13 +51,20 @@ pub fn load(plant: &str, path: Option<&Path>) -> Result<toml::Table> {
 }
 
 /// Applies `key=value` overrides, `key` a dotted path such as `plant.dt` and `value` a TOML
-/// value (`0.02`, `[1, 2]`, `"reject"`); a bare word that is not TOML is taken as a string.
+/// value (`0.02`, `[1, 2]`, `"reject"`); a bare word that is not TOML is taken as a string. A
+/// key without a section is a `[train]` key (`total_steps=20000`).
 pub fn apply_overrides(table: &mut toml::Table, overrides: &[String]) -> Result<()> {
     for item in overrides {
         let (key, raw) = item
             .split_once('=')
             .ok_or_else(|| Error::Config(format!("--set '{item}': expected key=value")))?;
-        let path: Vec<&str> = key.trim().split('.').collect();
+        let key = key.trim();
+        let key = if key.contains('.') {
+            key.to_string()
+        } else {
+            format!("train.{key}")
+        };
+        let path: Vec<&str> = key.split('.').collect();
         if path.len() < 2 || path.iter().any(|p| p.is_empty()) || !SECTIONS.contains(&path[0]) {
             return Err(Error::Config(format!(
                 "--set '{item}': the key must be section.name with a section in {SECTIONS:?}"
@@ -128,6 +137,7 @@ mod tests {
         // configs/*.toml document every field; they must say what the code does.
         check_file::<Hyperchaos8dConfig>("hyperchaos8d");
         check_file::<crate::plant::arm::Arm5dofConfig>("arm5dof");
+        check_file::<crate::plant::pendulum::PendulumConfig>("pendulum");
     }
 
     #[test]

@@ -29,6 +29,7 @@ pub mod config;
 pub mod control;
 pub mod error;
 pub mod eval;
+pub mod learn;
 pub mod linalg;
 pub mod model;
 pub mod plant;

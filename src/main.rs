@@ -12,6 +12,7 @@ use mtlhrl::eval::plot::plot_evaluation;
 use mtlhrl::eval::prediction::predict_hyperchaos_reference;
 use mtlhrl::eval::protocol::{EvalConfig, evaluate};
 use mtlhrl::eval::report::{self, EvalOutput};
+use mtlhrl::learn::train::{Algo, CurvePoint, Observer, ProgressState, RunDir, TrainSpec};
 use mtlhrl::plant::{self, PLANTS, hyperchaos};
 
 /// Simulation, control and evaluation of the MTLHRL paper's stochastic plants.
@@ -30,7 +31,10 @@ const EXAMPLES: &str = "Examples:
   mtlhrl eval --plant hyperchaos8d --controller reference --print-config > my.toml
   mtlhrl bench plant --plant hyperchaos8d --compare
   mtlhrl bench plant --plant arm5dof --compare --steps 20000
-  mtlhrl bench service --compare";
+  mtlhrl bench service --compare
+  mtlhrl train --algo sac --plant pendulum --set total_steps=20000 --out runs/sac-pendulum
+  mtlhrl train --resume runs/sac-pendulum
+  mtlhrl eval --plant pendulum --controller checkpoint:runs/sac-pendulum";
 
 #[derive(Subcommand)]
 enum Commands {
@@ -61,6 +65,8 @@ enum Commands {
     },
     /// Print the service's OpenAPI document (what `GET /openapi.json` serves).
     Openapi,
+    /// Train an agent (SAC, DDPG) on a plant: learning curve, checkpoints, --resume.
+    Train(TrainArgs),
     /// Evaluate a controller over K seeds: IAE, ISE, energy, peak |u|, settling time, steady error.
     Eval(EvalArgs),
     /// Benchmarks.
@@ -120,6 +126,47 @@ struct EvalArgs {
     /// (reference controller on hyperchaos8d).
     #[arg(long)]
     predict: bool,
+}
+
+/// Options of `mtlhrl train`.
+#[derive(clap::Args)]
+struct TrainArgs {
+    /// The algorithm.
+    #[arg(long, value_enum, required_unless_present = "resume")]
+    algo: Option<Algo>,
+    /// Plant id (see `mtlhrl plants`).
+    #[arg(long, required_unless_present = "resume")]
+    plant: Option<String>,
+    /// Config file (TOML: [plant], [controller], [eval], [train], [sac], [ddpg]); default: the
+    /// plant's built-in file and every training default.
+    #[arg(long)]
+    config: Option<PathBuf>,
+    /// Override a config key, e.g. `--set total_steps=20000` (a [train] key) or
+    /// `--set sac.batch_size=128` (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    overrides: Vec<String>,
+    /// Print the effective config and exit.
+    #[arg(long)]
+    print_config: bool,
+    /// Output directory (config.toml, curve.csv, episodes.csv, train.log, checkpoint/).
+    #[arg(long, conflicts_with = "resume")]
+    out: Option<PathBuf>,
+    /// Seed of the networks, the exploration and the training episodes (train.seed).
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Continue the run in DIR from its checkpoint, bit for bit (only --set total_steps=N may
+    /// change its config).
+    #[arg(long, value_name = "DIR")]
+    resume: Option<PathBuf>,
+    /// Stop at the first episode end at or after this many env steps, with a checkpoint.
+    #[arg(long, value_name = "STEPS")]
+    until: Option<u64>,
+    /// Train against the plant of a running `mtlhrl serve` at this URL.
+    #[arg(long, value_name = "URL")]
+    remote: Option<String>,
+    /// Bearer token for --remote.
+    #[arg(long, env = "MTLHRL_TOKEN")]
+    token: Option<String>,
 }
 
 #[derive(Subcommand)]
@@ -203,6 +250,171 @@ fn bench_service(args: &BenchServiceArgs) -> Result<()> {
             flask.single.p50_us / ours.single.p50_us,
             flask.single.p99_us / ours.single.p99_us,
             ours.env_steps_per_second / flask.env_steps_per_second
+        );
+    }
+    Ok(())
+}
+
+/// The training progress on stderr: a bar with the episode return, the last evaluation's IAE,
+/// and updates/s; a line per evaluation, also appended to `train.log`.
+struct Progress {
+    bar: indicatif::ProgressBar,
+    log: PathBuf,
+    last_return: Option<f64>,
+    last_iae: Option<f64>,
+}
+
+impl Observer for Progress {
+    fn step(
+        &mut self,
+        progress: &ProgressState,
+        episode_return: Option<f64>,
+        updates_per_second: f64,
+    ) {
+        self.last_return = episode_return.or(self.last_return);
+        self.bar.set_position(progress.env_steps);
+        if progress.env_steps % 100 == 0 || episode_return.is_some() {
+            let show = |v: Option<f64>| v.map_or_else(|| "-".to_string(), |v| format!("{v:.2}"));
+            self.bar.set_message(format!(
+                "episode {} return {} | eval IAE {} | {updates_per_second:.0} updates/s",
+                progress.episodes,
+                show(self.last_return),
+                show(self.last_iae)
+            ));
+        }
+    }
+
+    fn evaluated(&mut self, point: &CurvePoint) {
+        self.last_iae = Some(point.iae);
+        let line = format!(
+            "env_steps {} episodes {} updates {}: eval return {:.3}{}, IAE {:.4}, ISE {:.4}, diverged {}, {:.1} s",
+            point.env_steps,
+            point.episodes,
+            point.updates,
+            point.eval_return,
+            point
+                .normalized_return
+                .map_or_else(String::new, |n| format!(" (normalized {n:.3})")),
+            point.iae,
+            point.ise,
+            point.diverged,
+            point.wall_seconds
+        );
+        self.bar.println(&line);
+        let appended = std::fs::OpenOptions::new()
+            .append(true)
+            .create(true)
+            .open(&self.log)
+            .and_then(|mut f| std::io::Write::write_all(&mut f, format!("{line}\n").as_bytes()));
+        if let Err(e) = appended {
+            self.bar
+                .println(format!("warning: cannot write {}: {e}", self.log.display()));
+        }
+    }
+}
+
+fn train(args: TrainArgs) -> Result<()> {
+    let (algo, plant_id, mut table, out) = match &args.resume {
+        Some(dir) => {
+            let state: mtlhrl::learn::train::CheckpointState =
+                mtlhrl::learn::checkpoint::load_state(&dir.join("checkpoint"))
+                    .with_context(|| format!("{} holds no checkpoint to resume", dir.display()))?;
+            if args.algo.is_some_and(|a| a != state.algo)
+                || args.plant.as_ref().is_some_and(|p| *p != state.plant)
+            {
+                bail!(
+                    "{} is a {} run on {}",
+                    dir.display(),
+                    state.algo.name(),
+                    state.plant
+                );
+            }
+            if args.config.is_some() || args.seed.is_some() {
+                bail!(
+                    "--resume takes its config from the checkpoint (only --set total_steps=N may change)"
+                );
+            }
+            let table: toml::Table = state.config.parse().context("the checkpoint's config")?;
+            (state.algo, state.plant, table, dir.clone())
+        }
+        None => {
+            let (algo, plant_id) = (
+                args.algo.context("--algo")?,
+                args.plant.clone().context("--plant")?,
+            );
+            let table = config::load(&plant_id, args.config.as_deref())?;
+            let out = args.out.clone().unwrap_or_else(|| {
+                PathBuf::from(format!(
+                    "runs/{}-{plant_id}-{}",
+                    algo.name(),
+                    args.seed.unwrap_or(0)
+                ))
+            });
+            (algo, plant_id, table, out)
+        }
+    };
+    config::apply_overrides(&mut table, &args.overrides)?;
+    if let Some(seed) = args.seed {
+        config::apply_overrides(&mut table, &[format!("train.seed={seed}")])?;
+    }
+    let spec = TrainSpec::from_table(algo, &plant_id, &table)?;
+    if args.print_config {
+        print!(
+            "{}",
+            toml::to_string(&spec.table()?).context("serializing the config")?
+        );
+        return Ok(());
+    }
+    let mut plant: Box<dyn plant::Plant> = match &args.remote {
+        Some(url) => Box::new(mtlhrl::client::RemotePlant::connect(
+            url,
+            &plant_id,
+            &spec.plant_table,
+            args.token.clone(),
+        )?),
+        None => plant::build_plant(&plant_id, &spec.plant_table)?,
+    };
+    let mut eval_plant = plant::build_plant(&plant_id, &spec.plant_table)?;
+    let bar = indicatif::ProgressBar::new(spec.train.total_steps).with_style(
+        indicatif::ProgressStyle::with_template(
+            "{elapsed_precise} [{bar:30}] {pos}/{len} env steps, {per_sec} | {msg}",
+        )
+        .context("progress style")?
+        .progress_chars("=> "),
+    );
+    let mut progress = Progress {
+        bar,
+        log: out.join("train.log"),
+        last_return: None,
+        last_iae: None,
+    };
+    let dir = RunDir { root: out.clone() };
+    let outcome = mtlhrl::learn::train::train(
+        &spec,
+        plant.as_mut(),
+        eval_plant.as_mut(),
+        &dir,
+        args.resume.is_some(),
+        args.until,
+        &mut progress,
+    )?;
+    progress.bar.finish_and_clear();
+    let state = if outcome.finished {
+        "finished"
+    } else {
+        "stopped (resume with --resume)"
+    };
+    eprintln!(
+        "{state} after {} env steps, {} episodes, {:.1} s; run in {}",
+        outcome.progress.env_steps,
+        outcome.progress.episodes,
+        outcome.progress.wall_seconds,
+        out.display()
+    );
+    if let Some(last) = outcome.last {
+        eprintln!(
+            "last evaluation: return {:.3}, IAE {:.4}, ISE {:.4} over {} seeds",
+            last.eval_return, last.iae, last.ise, spec.train.eval_seeds
         );
     }
     Ok(())
@@ -293,8 +505,21 @@ fn eval(args: EvalArgs) -> Result<()> {
         )?),
         None => plant::build_plant(&args.config.plant, &run.plant_table)?,
     };
-    let mut controller =
-        control::build_controller(&args.controller, plant.as_ref(), &run.controller)?;
+    let mut controller = match args.controller.strip_prefix("checkpoint:") {
+        Some(dir) => {
+            let (spec, policy) = mtlhrl::learn::train::load_policy(std::path::Path::new(dir))
+                .with_context(|| format!("loading the policy in {dir}"))?;
+            if spec.plant != args.config.plant {
+                bail!(
+                    "{dir} was trained on {}, not {}",
+                    spec.plant,
+                    args.config.plant
+                );
+            }
+            policy
+        }
+        None => control::build_controller(&args.controller, plant.as_ref(), &run.controller)?,
+    };
     let (report, trajectories) = evaluate(
         plant.as_mut(),
         controller.as_mut(),
@@ -484,6 +709,7 @@ fn run(cli: Cli) -> Result<()> {
             Ok(())
         }
         Commands::Eval(args) => eval(args),
+        Commands::Train(args) => train(args),
         Commands::Bench {
             what: BenchCommand::Plant(args),
         } => bench_plant(&args),

@@ -192,7 +192,7 @@ async fn health_plants_and_specs() {
         .iter()
         .map(|p| p["id"].as_str().unwrap())
         .collect();
-    assert_eq!(ids, ["hyperchaos8d", "arm5dof"]);
+    assert_eq!(ids, ["hyperchaos8d", "arm5dof", "pendulum"]);
     let (status, spec) = get(&r, "/v1/plants/arm5dof").await;
     assert_eq!(status, StatusCode::OK);
     assert_eq!(

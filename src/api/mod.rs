@@ -113,7 +113,7 @@ async fn measure(State(state): State<AppState>, request: Request, next: Next) ->
 #[openapi(
     info(
         title = "mtlhrl",
-        description = "Stochastic plants (hyperchaos8d, arm5dof) with Gymnasium semantics over HTTP/JSON: \
+        description = "Stochastic plants (hyperchaos8d, arm5dof; pendulum, Gymnasium's Pendulum-v1) with Gymnasium semantics over HTTP/JSON: \
             envs (single or vector), reset, step, state, and model queries (drift, diffusion, Jacobians of \
             the error-state SDE). Every error is `{\"error\": {\"code\", \"message\"}}` and changes no state. \
             Unbounded space components are `null`."

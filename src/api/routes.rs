@@ -151,7 +151,7 @@ pub struct PlantDetail {
 
 /// `GET /v1/plants/{plant}`: the spec, the default config, and the model's dimensions.
 #[utoipa::path(get, path = "/v1/plants/{plant}", tag = PLANTS_TAG, security(("bearer" = [])),
-    params(("plant" = String, Path, description = "Plant id (`hyperchaos8d`, `arm5dof`)")),
+    params(("plant" = String, Path, description = "Plant id (`hyperchaos8d`, `arm5dof`, `pendulum`)")),
     responses(
         (status = 200, description = "The plant", body = PlantDetail),
         (status = 401, description = "Missing or wrong bearer token", body = ErrorReply),

@@ -10,6 +10,7 @@ pub mod arm;
 pub mod episode;
 pub mod hyperchaos;
 pub mod noise;
+pub mod pendulum;
 pub mod sde;
 pub mod vector;
 
@@ -261,6 +262,7 @@ pub fn tracking_reward(
 pub const PLANTS: &[(&str, &str)] = &[
     (hyperchaos::ID, hyperchaos::DESCRIPTION),
     (arm::ID, arm::DESCRIPTION),
+    (pendulum::ID, pendulum::DESCRIPTION),
 ];
 
 /// Builds a plant by id from its config table (the `[plant]` section of a config file;
@@ -273,6 +275,9 @@ pub fn build_plant(id: &str, config: &toml::Table) -> Result<Box<dyn Plant>> {
         arm::ID => Ok(Box::new(arm::Arm5dof::new(crate::config::from_table(
             config,
         )?)?)),
+        pendulum::ID => Ok(Box::new(pendulum::Pendulum::new(
+            crate::config::from_table(config)?,
+        )?)),
         other => Err(Error::UnknownPlant(other.to_string())),
     }
 }
@@ -288,6 +293,11 @@ pub fn build_model(id: &str, config: &toml::Table) -> Result<Arc<dyn Dynamics>> 
         arm::ID => Ok(Arc::new(arm::ArmModel::new(&crate::config::from_table(
             config,
         )?)?)),
+        pendulum::ID => {
+            let config: pendulum::PendulumConfig = crate::config::from_table(config)?;
+            config.validate()?;
+            Ok(Arc::new(pendulum::PendulumModel))
+        }
         other => Err(Error::UnknownPlant(other.to_string())),
     }
 }
@@ -306,6 +316,11 @@ pub fn effective_config(id: &str, config: &toml::Table) -> Result<toml::Table> {
             typed.validate()?;
             crate::config::to_table(&typed)
         }
+        pendulum::ID => {
+            let typed: pendulum::PendulumConfig = crate::config::from_table(config)?;
+            typed.validate()?;
+            crate::config::to_table(&typed)
+        }
         other => Err(Error::UnknownPlant(other.to_string())),
     }
 }
@@ -315,6 +330,7 @@ pub fn default_config_text(id: &str) -> Result<&'static str> {
     match id {
         hyperchaos::ID => Ok(include_str!("../../configs/hyperchaos8d.toml")),
         arm::ID => Ok(include_str!("../../configs/arm5dof.toml")),
+        pendulum::ID => Ok(include_str!("../../configs/pendulum.toml")),
         other => Err(Error::UnknownPlant(other.to_string())),
     }
 }

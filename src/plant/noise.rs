@@ -1,4 +1,4 @@
-//! Seeded Gaussian noise streams, one per noise source.
+//! Seeded noise streams (Gaussian, and uniform for random initial states), one per source.
 //!
 //! Every stream of an episode is derived from the reset seed and the source's fixed stream index
 //! by Xoshiro256++ jumps (2^128 draws apart), so streams never overlap and switching one noise
@@ -20,6 +20,8 @@ pub enum StreamId {
     Sensor = 2,
     /// A controller's own randomness (exploration, random actions).
     Controller = 3,
+    /// Random initial states (plants that draw them at reset).
+    InitialState = 4,
 }
 
 /// A stream of independent standard normal draws.
@@ -42,6 +44,11 @@ impl GaussianStream {
     #[inline]
     pub fn standard_normal(&mut self) -> f64 {
         self.rng.sample(StandardNormal)
+    }
+
+    /// One draw uniform in `[low, high)`.
+    pub fn uniform(&mut self, low: f64, high: f64) -> f64 {
+        low + (high - low) * self.rng.random::<f64>()
     }
 }
 

@@ -1,0 +1,152 @@
+//! What the training loop sees of an algorithm: act, observe (and learn when the algorithm
+//! says), save, and hand out its greedy policy as a [`Controller`] for evaluation. Also the
+//! pieces the off-policy agents share: the noise stream, the critic input, the policy
+//! controller.
+
+use std::path::Path;
+
+use burn::module::Module;
+use burn::tensor::{Device, Tensor, TensorData};
+use rand::SeedableRng;
+use rand_distr::{Distribution, StandardNormal};
+use rand_xoshiro::Xoshiro256PlusPlus;
+use serde::{Deserialize, Serialize};
+
+use crate::control::Controller;
+use crate::error::Result;
+use crate::learn::policy::ActionScale;
+use crate::learn::{batch, cpu, values};
+
+/// One environment transition, as the loop hands it to the agent.
+#[derive(Clone, Copy, Debug)]
+pub struct Transition<'a> {
+    /// The observation acted on.
+    pub observation: &'a [f64],
+    /// The action applied (after the plant's clipping).
+    pub action: &'a [f64],
+    /// The reward.
+    pub reward: f64,
+    /// The observation the step ended in.
+    pub next_observation: &'a [f64],
+    /// The episode terminated (diverged): no bootstrap from `next_observation`.
+    pub terminated: bool,
+    /// The episode was truncated at its horizon.
+    pub truncated: bool,
+}
+
+/// Figures of the updates an `observe` call made (averaged when it made several).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct UpdateStats {
+    /// Updates made in this call.
+    pub updates: u64,
+    /// The critic (or value) loss.
+    pub critic_loss: f64,
+    /// The actor (policy) loss.
+    pub actor_loss: f64,
+    /// Algorithm-specific extra figure (SAC: the temperature; PPO: the approximate KL).
+    pub extra: f64,
+}
+
+/// A learning algorithm, driven by the training loop one environment step at a time.
+pub trait Agent {
+    /// The action for `observation`: with the algorithm's exploration when `explore`.
+    fn act(&mut self, observation: &[f64], explore: bool) -> Result<Vec<f64>>;
+
+    /// Records a transition and learns when the algorithm's schedule says; `progress` in [0, 1]
+    /// is the fraction of the training budget spent.
+    fn observe(
+        &mut self,
+        transition: &Transition<'_>,
+        progress: f64,
+    ) -> Result<Option<UpdateStats>>;
+
+    /// Writes the networks and optimizer states into `dir` and returns the rest of the agent's
+    /// state (counters, generators, buffer) for the sidecar.
+    fn save(&self, dir: &Path) -> Result<serde_json::Value>;
+
+    /// The greedy policy, on the non-autodiff device, for evaluation.
+    fn policy(&self) -> Result<Box<dyn Controller>>;
+
+    /// Gradient updates made so far.
+    fn updates(&self) -> u64;
+}
+
+/// A seeded standard-normal stream whose state a checkpoint can save.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct NoiseStream {
+    rng: Xoshiro256PlusPlus,
+}
+
+impl NoiseStream {
+    /// A stream from `seed`.
+    pub fn new(seed: u64) -> Self {
+        Self {
+            rng: Xoshiro256PlusPlus::seed_from_u64(seed),
+        }
+    }
+
+    /// `n` standard normal draws.
+    pub fn normals(&mut self, n: usize) -> Vec<f64> {
+        (0..n)
+            .map(|_| StandardNormal.sample(&mut self.rng))
+            .collect()
+    }
+
+    /// An `rows x cols` tensor of standard normal draws.
+    pub fn tensor(&mut self, rows: usize, cols: usize, device: &Device) -> Tensor<2> {
+        let draws: Vec<f32> = (0..rows * cols)
+            .map(|_| StandardNormal.sample(&mut self.rng))
+            .collect();
+        Tensor::from_data(TensorData::new(draws, [rows, cols]), device)
+    }
+
+    /// The generator itself (uniform draws, replay sampling).
+    pub fn rng(&mut self) -> &mut Xoshiro256PlusPlus {
+        &mut self.rng
+    }
+}
+
+/// A network mapping observations to squashed actions in `[-1, 1]` (its greedy policy).
+pub trait Actor: Module + Send + 'static {
+    /// Greedy squashed actions for a batch of observations.
+    fn greedy(&self, observations: Tensor<2>) -> Tensor<2>;
+}
+
+/// A trained actor as a controller: observation -> greedy action in the plant's box.
+pub struct PolicyController<A: Actor> {
+    actor: A,
+    scale: ActionScale,
+    obs_dim: usize,
+    device: Device,
+}
+
+impl<A: Actor> PolicyController<A> {
+    /// A controller from an actor (on any device: it is copied to the plain CPU device).
+    pub fn new(actor: &A, scale: ActionScale, obs_dim: usize) -> Self {
+        Self {
+            actor: actor.valid(),
+            scale,
+            obs_dim,
+            device: cpu(),
+        }
+    }
+}
+
+impl<A: Actor> Controller for PolicyController<A> {
+    fn reset(&mut self, _seed: u64) {}
+
+    fn act(&mut self, observation: &[f64], _time: f64) -> Result<Vec<f64>> {
+        crate::error::check_vector("observation", observation, self.obs_dim)?;
+        let squashed =
+            values(
+                self.actor
+                    .greedy(batch(observation, 1, self.obs_dim, &self.device)),
+            )?;
+        Ok(self.scale.to_action(&squashed))
+    }
+}
+
+/// The critic's input: observations and squashed actions side by side.
+pub fn critic_input(observations: Tensor<2>, squashed_actions: Tensor<2>) -> Tensor<2> {
+    Tensor::cat(vec![observations, squashed_actions], 1)
+}

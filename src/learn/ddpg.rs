@@ -1,0 +1,381 @@
+//! Deep deterministic policy gradient (Lillicrap et al. 2016), as CleanRL's
+//! `ddpg_continuous_action.py`: a deterministic tanh actor explored with Gaussian action noise,
+//! one Q critic, Polyak targets of both, and per environment step (after `learning_starts`
+//! random steps) one critic update toward r + gamma (1 - done) Q'(s', mu'(s')) and, every
+//! `policy_frequency` updates, one actor update along dQ/da and one Polyak step.
+
+use std::path::Path;
+
+use burn::module::Module;
+use burn::optim::{GradientsParams, ModuleOptimizer};
+use burn::tensor::Tensor;
+use serde::{Deserialize, Serialize};
+
+use crate::control::Controller;
+use crate::error::{Error, Result};
+use crate::learn::agent::{
+    Actor, Agent, NoiseStream, PolicyController, Transition, UpdateStats, critic_input,
+};
+use crate::learn::checkpoint::{
+    load_network, load_optimizer, named_ids, save_network, save_optimizer,
+};
+use crate::learn::mlp::{Mlp, MlpConfig};
+use crate::learn::policy::{ActionScale, DeterministicPolicy};
+use crate::learn::replay::{PrioritizedConfig, Replay};
+use crate::learn::target::{fresh_copy, polyak_update};
+use crate::learn::{adam, autodiff, batch, cpu, scalar, values};
+use crate::plant::PlantSpec;
+
+/// The `[ddpg]` section of a training config.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DdpgConfig {
+    /// Actor network.
+    pub actor: MlpConfig,
+    /// Critic network.
+    pub critic: MlpConfig,
+    /// Actor learning rate (Adam).
+    pub actor_lr: f64,
+    /// Critic learning rate (Adam).
+    pub critic_lr: f64,
+    /// Discount.
+    pub gamma: f64,
+    /// Polyak rate of the targets.
+    pub tau: f64,
+    /// Exploration noise: standard deviation in units of the action box's half width.
+    pub exploration_noise: f64,
+    /// Replay batch size.
+    pub batch_size: usize,
+    /// Replay capacity in transitions.
+    pub buffer_size: usize,
+    /// Steps of uniform random actions before learning starts.
+    pub learning_starts: u64,
+    /// Critic updates per actor (and target) update.
+    pub policy_frequency: u64,
+    /// Per-parameter gradient norm clip; none when absent.
+    pub grad_clip_norm: Option<f64>,
+    /// Prioritized replay on |TD error|; uniform when absent.
+    pub prioritized: Option<PrioritizedConfig>,
+}
+
+impl Default for DdpgConfig {
+    fn default() -> Self {
+        Self {
+            actor: MlpConfig::default(),
+            critic: MlpConfig::default(),
+            actor_lr: 1e-3,
+            critic_lr: 1e-3,
+            gamma: 0.99,
+            tau: 0.005,
+            exploration_noise: 0.1,
+            batch_size: 256,
+            buffer_size: 1_000_000,
+            learning_starts: 1000,
+            policy_frequency: 2,
+            grad_clip_norm: None,
+            prioritized: None,
+        }
+    }
+}
+
+impl DdpgConfig {
+    /// Checks every field.
+    pub fn validate(&self) -> Result<()> {
+        self.actor.validate("ddpg.actor")?;
+        self.critic.validate("ddpg.critic")?;
+        if [self.actor_lr, self.critic_lr]
+            .iter()
+            .any(|r| !(r.is_finite() && *r > 0.0))
+        {
+            return Err(Error::Config("ddpg: learning rates must be > 0".into()));
+        }
+        if !(0.0..=1.0).contains(&self.gamma) || !(0.0..=1.0).contains(&self.tau) {
+            return Err(Error::Config(
+                "ddpg: gamma and tau must be in [0, 1]".into(),
+            ));
+        }
+        if !(self.exploration_noise.is_finite() && self.exploration_noise >= 0.0) {
+            return Err(Error::Config("ddpg: exploration_noise must be >= 0".into()));
+        }
+        if self.batch_size == 0 || self.buffer_size < self.batch_size || self.policy_frequency == 0
+        {
+            return Err(Error::Config(
+                "ddpg: need 1 <= batch_size <= buffer_size and policy_frequency >= 1".into(),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// A Q network over (observation, squashed action).
+#[derive(Module, Debug)]
+pub struct QNetwork {
+    net: Mlp,
+}
+
+impl QNetwork {
+    /// Q values, `n x 1`.
+    pub fn forward(&self, input: Tensor<2>) -> Tensor<2> {
+        self.net.forward(input)
+    }
+}
+
+impl Actor for DeterministicPolicy {
+    fn greedy(&self, observations: Tensor<2>) -> Tensor<2> {
+        self.forward(observations)
+    }
+}
+
+/// What the sidecar keeps of a DDPG agent.
+#[derive(Serialize, Deserialize)]
+struct DdpgState {
+    steps: u64,
+    updates: u64,
+    noise: NoiseStream,
+    ids: Vec<(String, Vec<u64>)>,
+}
+
+/// A DDPG agent.
+pub struct Ddpg {
+    config: DdpgConfig,
+    obs_dim: usize,
+    action_dim: usize,
+    scale: ActionScale,
+    actor: DeterministicPolicy,
+    actor_target: DeterministicPolicy,
+    critic: QNetwork,
+    critic_target: QNetwork,
+    actor_optimizer: ModuleOptimizer,
+    critic_optimizer: ModuleOptimizer,
+    replay: Replay,
+    noise: NoiseStream,
+    steps: u64,
+    updates: u64,
+}
+
+impl Ddpg {
+    /// A fresh agent for `spec`, its networks initialized from the backend seeded with `seed`.
+    pub fn new(config: DdpgConfig, spec: &PlantSpec, seed: u64) -> Result<Self> {
+        config.validate()?;
+        let (obs_dim, action_dim) = (spec.observation_space.dim(), spec.action_space.dim());
+        crate::learn::seed_backend(seed);
+        let device = autodiff();
+        let actor = DeterministicPolicy::new(&config.actor, obs_dim, action_dim, &device);
+        let critic = QNetwork {
+            net: config.critic.init(obs_dim + action_dim, 1, &device),
+        };
+        let replay = match &config.prioritized {
+            Some(p) => Replay::prioritized(obs_dim, action_dim, config.buffer_size, p.clone()),
+            None => Replay::uniform(obs_dim, action_dim, config.buffer_size),
+        };
+        Ok(Self {
+            scale: ActionScale::of(&spec.action_space)?,
+            actor_target: fresh_copy(&actor, &cpu()),
+            critic_target: fresh_copy(&critic, &cpu()),
+            actor_optimizer: adam(config.grad_clip_norm),
+            critic_optimizer: adam(config.grad_clip_norm),
+            noise: NoiseStream::new(seed ^ 0xDD96_DD96),
+            steps: 0,
+            updates: 0,
+            obs_dim,
+            action_dim,
+            actor,
+            critic,
+            replay,
+            config,
+        })
+    }
+
+    /// An agent restored from a checkpoint directory written by [`Agent::save`].
+    pub fn load(
+        config: DdpgConfig,
+        spec: &PlantSpec,
+        dir: &Path,
+        state: serde_json::Value,
+    ) -> Result<Self> {
+        let mut agent = Self::new(config, spec, 0)?;
+        let state: DdpgState = serde_json::from_value(state)
+            .map_err(|e| Error::Output(format!("{}: DDPG state: {e}", dir.display())))?;
+        let ids = |name: &str| named_ids(&state.ids, name, dir);
+        agent.actor = load_network(agent.actor, dir, "actor", ids("actor")?)?;
+        agent.actor_target = load_network(
+            agent.actor_target,
+            dir,
+            "actor_target",
+            ids("actor_target")?,
+        )?;
+        agent.critic = load_network(agent.critic, dir, "critic", ids("critic")?)?;
+        agent.critic_target = load_network(
+            agent.critic_target,
+            dir,
+            "critic_target",
+            ids("critic_target")?,
+        )?;
+        agent.actor_optimizer = load_optimizer(agent.actor_optimizer, dir, "actor")?;
+        agent.critic_optimizer = load_optimizer(agent.critic_optimizer, dir, "critic")?;
+        agent.replay = Replay::load(&dir.join("replay.safetensors"))?;
+        agent.noise = state.noise;
+        agent.steps = state.steps;
+        agent.updates = state.updates;
+        Ok(agent)
+    }
+
+    /// The greedy policy of a checkpoint, for evaluation.
+    pub fn load_policy(
+        config: DdpgConfig,
+        spec: &PlantSpec,
+        dir: &Path,
+        state: serde_json::Value,
+    ) -> Result<Box<dyn Controller>> {
+        let (obs_dim, action_dim) = (spec.observation_space.dim(), spec.action_space.dim());
+        let actor = DeterministicPolicy::new(&config.actor, obs_dim, action_dim, &cpu());
+        let state: DdpgState = serde_json::from_value(state)
+            .map_err(|e| Error::Output(format!("{}: DDPG state: {e}", dir.display())))?;
+        let actor = load_network(actor, dir, "actor", named_ids(&state.ids, "actor", dir)?)?;
+        Ok(Box::new(PolicyController::new(
+            &actor,
+            ActionScale::of(&spec.action_space)?,
+            obs_dim,
+        )))
+    }
+
+    fn update(&mut self, progress: f64) -> Result<UpdateStats> {
+        let (n, o, m) = (self.config.batch_size, self.obs_dim, self.action_dim);
+        let sample = self.replay.sample(n, progress, self.noise.rng());
+        let (device, plain) = (autodiff(), cpu());
+
+        // Critic targets from the target networks, without gradients.
+        let next_obs = batch(&sample.next_observations, n, o, &plain);
+        let next_actions = self.actor_target.forward(next_obs.clone());
+        let next_q = values(
+            self.critic_target
+                .forward(critic_input(next_obs, next_actions)),
+        )?;
+        let targets: Vec<f64> = (0..n)
+            .map(|k| {
+                sample.rewards[k] + self.config.gamma * (1.0 - sample.terminals[k]) * next_q[k]
+            })
+            .collect();
+
+        let obs = batch(&sample.observations, n, o, &device);
+        let actions = batch(&self.scale.to_squashed(&sample.actions), n, m, &device);
+        let td = self.critic.forward(critic_input(obs.clone(), actions))
+            - batch(&targets, n, 1, &device);
+        let priorities = values(td.clone().abs().detach())?;
+        let critic_loss = (batch(&sample.weights, n, 1, &device) * td.square()).mean();
+        let critic_loss_value = scalar(critic_loss.clone().detach())?;
+        let grads = GradientsParams::from_grads(critic_loss.backward(), &self.critic);
+        self.critic = self
+            .critic_optimizer
+            .step(self.config.critic_lr, self.critic.clone(), grads);
+        self.replay.update_priorities(&sample.indices, &priorities);
+        self.updates += 1;
+
+        let mut actor_loss_value = f64::NAN;
+        if self.updates % self.config.policy_frequency == 0 {
+            let q = self
+                .critic
+                .forward(critic_input(obs.clone(), self.actor.forward(obs)));
+            let actor_loss = q.neg().mean();
+            actor_loss_value = scalar(actor_loss.clone().detach())?;
+            let grads = GradientsParams::from_grads(actor_loss.backward(), &self.actor);
+            self.actor = self
+                .actor_optimizer
+                .step(self.config.actor_lr, self.actor.clone(), grads);
+            let tau = self.config.tau;
+            self.actor_target = polyak_update(self.actor_target.clone(), &self.actor, tau, &plain);
+            self.critic_target =
+                polyak_update(self.critic_target.clone(), &self.critic, tau, &plain);
+        }
+        Ok(UpdateStats {
+            updates: 1,
+            critic_loss: critic_loss_value,
+            // No actor update this time: report 0 rather than a NaN.
+            actor_loss: if actor_loss_value.is_finite() {
+                actor_loss_value
+            } else {
+                0.0
+            },
+            extra: 0.0,
+        })
+    }
+}
+
+impl Agent for Ddpg {
+    fn act(&mut self, observation: &[f64], explore: bool) -> Result<Vec<f64>> {
+        crate::error::check_vector("observation", observation, self.obs_dim)?;
+        if explore && self.steps < self.config.learning_starts {
+            let uniform: Vec<f64> = (0..self.action_dim)
+                .map(|_| rand::RngExt::random_range(self.noise.rng(), -1.0..=1.0))
+                .collect();
+            return Ok(self.scale.to_action(&uniform));
+        }
+        let obs = batch(observation, 1, self.obs_dim, &cpu());
+        let mut squashed = values(self.actor.valid().forward(obs))?;
+        if explore {
+            let sd = self.config.exploration_noise;
+            for (y, z) in squashed.iter_mut().zip(self.noise.normals(self.action_dim)) {
+                *y = (*y + sd * z).clamp(-1.0, 1.0);
+            }
+        }
+        Ok(self.scale.to_action(&squashed))
+    }
+
+    fn observe(&mut self, t: &Transition<'_>, progress: f64) -> Result<Option<UpdateStats>> {
+        self.replay.push(
+            t.observation,
+            t.action,
+            t.reward,
+            t.next_observation,
+            t.terminated,
+        );
+        self.steps += 1;
+        if self.steps < self.config.learning_starts || self.replay.len() < self.config.batch_size {
+            return Ok(None);
+        }
+        self.update(progress).map(Some)
+    }
+
+    fn save(&self, dir: &Path) -> Result<serde_json::Value> {
+        let ids = vec![
+            (
+                "actor".to_string(),
+                save_network(&self.actor, dir, "actor")?,
+            ),
+            (
+                "actor_target".to_string(),
+                save_network(&self.actor_target, dir, "actor_target")?,
+            ),
+            (
+                "critic".to_string(),
+                save_network(&self.critic, dir, "critic")?,
+            ),
+            (
+                "critic_target".to_string(),
+                save_network(&self.critic_target, dir, "critic_target")?,
+            ),
+        ];
+        save_optimizer(&self.actor_optimizer, dir, "actor")?;
+        save_optimizer(&self.critic_optimizer, dir, "critic")?;
+        self.replay.save(&dir.join("replay.safetensors"))?;
+        let state = DdpgState {
+            steps: self.steps,
+            updates: self.updates,
+            noise: self.noise.clone(),
+            ids,
+        };
+        serde_json::to_value(state).map_err(|e| Error::Output(e.to_string()))
+    }
+
+    fn policy(&self) -> Result<Box<dyn Controller>> {
+        Ok(Box::new(PolicyController::new(
+            &self.actor,
+            self.scale.clone(),
+            self.obs_dim,
+        )))
+    }
+
+    fn updates(&self) -> u64 {
+        self.updates
+    }
+}

@@ -1,0 +1,74 @@
+//! The learning machinery (DESIGN §5, §8): networks on burn's `flex` CPU backend, replay,
+//! normalization, advantage estimation, schedules, and the agents built from them. Learning sees
+//! plants only through the [`Plant`](crate::plant::Plant) trait.
+//!
+//! Networks run in f32 (burn's default float); plants, rewards and statistics stay f64.
+
+pub mod agent;
+pub mod checkpoint;
+pub mod ddpg;
+pub mod gae;
+pub mod mlp;
+pub mod normalize;
+pub mod policy;
+pub mod replay;
+pub mod sac;
+pub mod schedule;
+pub mod target;
+pub mod train;
+
+use burn::optim::grad_clipping::GradientClippingConfig;
+use burn::optim::{AdamConfig, ModuleOptimizer};
+use burn::tensor::{Device, Tensor, TensorData};
+
+use crate::error::{Error, Result};
+
+/// The CPU device the networks live on, without autodiff (acting, targets, evaluation).
+pub fn cpu() -> Device {
+    Device::flex()
+}
+
+/// The training device: the CPU device with autodiff.
+pub fn autodiff() -> Device {
+    Device::flex().autodiff()
+}
+
+/// Seeds the backend's generator (parameter initialization, `Tensor::random`), so runs repeat
+/// bit for bit.
+pub fn seed_backend(seed: u64) {
+    // The autodiff device wraps the same backend: one seed covers both.
+    cpu().seed(seed);
+}
+
+/// A `rows x cols` tensor from row-major f64 values (cast to the network's f32).
+pub fn batch(values: &[f64], rows: usize, cols: usize, device: &Device) -> Tensor<2> {
+    debug_assert_eq!(values.len(), rows * cols);
+    let data: Vec<f32> = values.iter().map(|v| *v as f32).collect();
+    Tensor::from_data(TensorData::new(data, [rows, cols]), device)
+}
+
+/// A tensor's values, row-major, as f64.
+pub fn values<const D: usize>(tensor: Tensor<D>) -> Result<Vec<f64>> {
+    let data = tensor.into_data();
+    let values: Vec<f32> = data
+        .try_into_vec()
+        .map_err(|e| Error::Numerical(format!("reading a tensor: {e:?}")))?;
+    Ok(values.into_iter().map(f64::from).collect())
+}
+
+/// A scalar tensor's value.
+pub fn scalar(tensor: Tensor<1>) -> Result<f64> {
+    values(tensor)?
+        .first()
+        .copied()
+        .ok_or_else(|| Error::Numerical("an empty tensor where a scalar was expected".into()))
+}
+
+/// Adam with PyTorch's epsilon (1e-8; burn's default is 1e-5) and an optional per-parameter
+/// gradient norm clip.
+pub fn adam(clip_norm: Option<f64>) -> ModuleOptimizer {
+    AdamConfig::new()
+        .with_epsilon(1e-8)
+        .with_grad_clipping(clip_norm.map(|c| GradientClippingConfig::Norm(c as f32)))
+        .init()
+}

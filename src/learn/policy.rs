@@ -1,0 +1,193 @@
+//! Policies with action bounds: a deterministic one (DDPG: `tanh` of an MLP, scaled to the action
+//! box) and a tanh-squashed Gaussian (SAC: reparameterized samples and their exact
+//! log-densities). Noise comes in as a tensor drawn by the caller from its own seeded stream, so
+//! a run's randomness is all in generators a checkpoint can save.
+
+use burn::module::Module;
+use burn::tensor::{Device, Tensor};
+
+use crate::learn::mlp::{Mlp, MlpConfig};
+use crate::plant::BoxSpace;
+
+/// Maps `[-1, 1]` to an action box: `a = center + half_width * y`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ActionScale {
+    /// Box centers.
+    pub center: Vec<f64>,
+    /// Box half widths.
+    pub half_width: Vec<f64>,
+}
+
+impl ActionScale {
+    /// The scale of a bounded space (every component finite).
+    pub fn of(space: &BoxSpace) -> crate::Result<Self> {
+        if space.low.iter().chain(&space.high).any(|v| !v.is_finite()) {
+            return Err(crate::Error::Config(
+                "learning needs a bounded action space".into(),
+            ));
+        }
+        Ok(Self {
+            center: space
+                .low
+                .iter()
+                .zip(&space.high)
+                .map(|(l, h)| 0.5 * (l + h))
+                .collect(),
+            half_width: space
+                .low
+                .iter()
+                .zip(&space.high)
+                .map(|(l, h)| 0.5 * (h - l))
+                .collect(),
+        })
+    }
+
+    /// Actions from squashed values in `[-1, 1]`, row-major.
+    pub fn to_action(&self, squashed: &[f64]) -> Vec<f64> {
+        let m = self.center.len();
+        squashed
+            .iter()
+            .enumerate()
+            .map(|(k, y)| self.center[k % m] + self.half_width[k % m] * y)
+            .collect()
+    }
+
+    /// Squashed values in `[-1, 1]` from actions, row-major (clipped, for stored actions).
+    pub fn to_squashed(&self, actions: &[f64]) -> Vec<f64> {
+        let m = self.center.len();
+        actions
+            .iter()
+            .enumerate()
+            .map(|(k, a)| ((a - self.center[k % m]) / self.half_width[k % m]).clamp(-1.0, 1.0))
+            .collect()
+    }
+}
+
+/// A deterministic policy: `y = tanh(MLP(obs))` in `[-1, 1]^m`.
+#[derive(Module, Debug)]
+pub struct DeterministicPolicy {
+    net: Mlp,
+}
+
+impl DeterministicPolicy {
+    /// A policy from `obs_dim` to `action_dim`.
+    pub fn new(config: &MlpConfig, obs_dim: usize, action_dim: usize, device: &Device) -> Self {
+        Self {
+            net: config.init(obs_dim, action_dim, device),
+        }
+    }
+
+    /// Squashed actions for a batch of observations.
+    pub fn forward(&self, observations: Tensor<2>) -> Tensor<2> {
+        self.net.forward(observations).tanh()
+    }
+}
+
+/// Bounds of the Gaussian's log standard deviation (CleanRL's SAC).
+const LOG_STD_MIN: f64 = -5.0;
+const LOG_STD_MAX: f64 = 2.0;
+
+/// A tanh-squashed Gaussian policy: `u ~ N(mu(obs), sigma(obs)^2)`, `y = tanh(u)`.
+#[derive(Module, Debug)]
+pub struct GaussianPolicy {
+    net: Mlp,
+    #[module(skip)]
+    action_dim: usize,
+}
+
+/// A reparameterized sample of a [`GaussianPolicy`].
+pub struct Sample {
+    /// Squashed actions `y = tanh(u)`, `n x m`.
+    pub squashed: Tensor<2>,
+    /// log pi(y | obs) of each row, `n x 1`, including the tanh correction.
+    pub log_prob: Tensor<2>,
+    /// `tanh(mu)`: the policy's deterministic (evaluation) action.
+    pub mean: Tensor<2>,
+}
+
+impl GaussianPolicy {
+    /// A policy from `obs_dim` to `action_dim`.
+    pub fn new(config: &MlpConfig, obs_dim: usize, action_dim: usize, device: &Device) -> Self {
+        Self {
+            net: config.init(obs_dim, 2 * action_dim, device),
+            action_dim,
+        }
+    }
+
+    /// Mean and log standard deviation of the pre-squash Gaussian.
+    pub fn distribution(&self, observations: Tensor<2>) -> (Tensor<2>, Tensor<2>) {
+        let out = self.net.forward(observations);
+        let m = self.action_dim;
+        let mean = out.clone().narrow(1, 0, m);
+        // tanh into [LOG_STD_MIN, LOG_STD_MAX]: smooth, unlike a clamp.
+        let log_std = out
+            .narrow(1, m, m)
+            .tanh()
+            .add_scalar(1.0)
+            .mul_scalar(0.5 * (LOG_STD_MAX - LOG_STD_MIN))
+            .add_scalar(LOG_STD_MIN);
+        (mean, log_std)
+    }
+
+    /// `u = mu + sigma * noise` squashed, with its log-density; `noise` is standard normal,
+    /// `n x m`.
+    pub fn sample(&self, observations: Tensor<2>, noise: Tensor<2>) -> Sample {
+        let (mean, log_std) = self.distribution(observations);
+        let u = mean.clone() + log_std.clone().exp() * noise.clone();
+        let squashed = u.tanh();
+        // log N(u; mu, sigma) = -noise^2 / 2 - log sigma - log(2 pi) / 2, minus
+        // log(1 - tanh(u)^2) for the squash (1e-6 keeps the log finite at |y| -> 1).
+        let log_two_pi = (2.0 * std::f64::consts::PI).ln();
+        let gaussian = noise.square().mul_scalar(-0.5) - log_std - log_two_pi / 2.0;
+        let correction = squashed.clone().square().neg().add_scalar(1.0 + 1e-6).log();
+        let log_prob = (gaussian - correction).sum_dim(1);
+        Sample {
+            squashed,
+            log_prob,
+            mean: mean.tanh(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::learn::{batch, cpu, seed_backend, values};
+
+    #[test]
+    fn the_squashed_gaussian_log_density_integrates_to_one() {
+        // One action dim: integrate pi(y) over y in (-1, 1) numerically via the change of
+        // variables; the density must integrate to 1 within the quadrature error.
+        seed_backend(1);
+        let policy = GaussianPolicy::new(&MlpConfig::default(), 2, 1, &cpu());
+        let n = 4001;
+        let noise: Vec<f64> = (0..n)
+            .map(|k| -6.0 + 12.0 * k as f64 / (n - 1) as f64)
+            .collect();
+        let obs: Vec<f64> = (0..n).flat_map(|_| [0.3, -0.7]).collect();
+        let sample = policy.sample(batch(&obs, n, 2, &cpu()), batch(&noise, n, 1, &cpu()));
+        let y = values(sample.squashed).unwrap();
+        let log_p = values(sample.log_prob).unwrap();
+        // Trapezoid rule in y (monotone in the noise).
+        let integral: f64 = (1..n)
+            .map(|k| 0.5 * (log_p[k].exp() + log_p[k - 1].exp()) * (y[k] - y[k - 1]))
+            .sum();
+        // The tails beyond 6 sigma hold 2e-9 of the mass; the 1e-6 in the correction and f32
+        // arithmetic cost a few 1e-4 at most.
+        assert!((integral - 1.0).abs() < 2e-3, "{integral}");
+    }
+
+    #[test]
+    fn action_scale_round_trips() {
+        let scale = ActionScale::of(&BoxSpace::uniform(2, -2.0, 4.0)).unwrap();
+        assert_eq!(
+            scale.to_action(&[-1.0, 1.0, 0.0, 0.5]),
+            vec![-2.0, 4.0, 1.0, 2.5]
+        );
+        assert_eq!(
+            scale.to_squashed(&[-2.0, 4.0, 1.0, 9.0]),
+            vec![-1.0, 1.0, 0.0, 1.0]
+        );
+        assert!(ActionScale::of(&BoxSpace::uniform(1, f64::NEG_INFINITY, 0.0)).is_err());
+    }
+}

@@ -1,0 +1,566 @@
+//! The training loop (`mtlhrl train`): one plant, one agent, stepped one transition at a time;
+//! evaluations with the K-seed protocol on a separate plant, a learning-curve CSV, an episode
+//! log, a progress bar, and atomic checkpoints from which `--resume` continues bit for bit.
+//!
+//! Checkpoints are taken at episode boundaries only (the plant's own state never needs saving):
+//! every `checkpoint_every` env steps the next episode end writes one, and `until` stops a run
+//! at the first episode end at or after that many env steps, with a checkpoint. Training
+//! episode k is reset with seed `1_000_000 (seed + 1) + k`, disjoint from the evaluation seeds
+//! 0..K-1.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use serde::{Deserialize, Serialize};
+
+use crate::control::{self, Controller, ControllerConfig};
+use crate::error::{Error, Result};
+use crate::eval::protocol::{EvalConfig, evaluate};
+use crate::learn::agent::{Agent, Transition};
+use crate::learn::checkpoint::{load_state, save_state, write_atomically};
+use crate::learn::ddpg::{Ddpg, DdpgConfig};
+use crate::learn::sac::{Sac, SacConfig};
+use crate::plant::{Plant, ResetOptions};
+
+/// The algorithms `mtlhrl train --algo` knows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "snake_case")]
+pub enum Algo {
+    /// Soft actor-critic.
+    Sac,
+    /// Deep deterministic policy gradient.
+    Ddpg,
+}
+
+impl Algo {
+    /// The algorithm's config section name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Sac => "sac",
+            Self::Ddpg => "ddpg",
+        }
+    }
+}
+
+/// The `[train]` section of a run config.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct TrainConfig {
+    /// The budget in environment steps (`--set total_steps=N`).
+    pub total_steps: u64,
+    /// Evaluate every this many env steps (and at the end).
+    pub eval_every: u64,
+    /// Evaluation seeds 0..eval_seeds-1.
+    pub eval_seeds: usize,
+    /// Write a checkpoint at the first episode end after every this many env steps.
+    pub checkpoint_every: u64,
+    /// Seed of the networks, the agent's noise and the training episodes (`--seed`).
+    pub seed: u64,
+}
+
+impl Default for TrainConfig {
+    fn default() -> Self {
+        Self {
+            total_steps: 100_000,
+            eval_every: 10_000,
+            eval_seeds: 5,
+            checkpoint_every: 10_000,
+            seed: 0,
+        }
+    }
+}
+
+impl TrainConfig {
+    /// Checks every field.
+    pub fn validate(&self) -> Result<()> {
+        if self.total_steps == 0
+            || self.eval_every == 0
+            || self.checkpoint_every == 0
+            || self.eval_seeds == 0
+        {
+            return Err(Error::Config(
+                "train: total_steps, eval_every, checkpoint_every and eval_seeds must be >= 1"
+                    .into(),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Everything a training run is configured by: the effective config, sections typed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TrainSpec {
+    /// The algorithm.
+    pub algo: Algo,
+    /// Plant id.
+    pub plant: String,
+    /// The effective `[plant]` section.
+    pub plant_table: toml::Table,
+    /// `[train]`.
+    pub train: TrainConfig,
+    /// `[eval]` (settling threshold, steady window; seeds come from `train.eval_seeds`).
+    pub eval: EvalConfig,
+    /// `[controller]`: the reference controller that anchors normalized returns.
+    pub controller: ControllerConfig,
+    /// `[sac]`.
+    pub sac: SacConfig,
+    /// `[ddpg]`.
+    pub ddpg: DdpgConfig,
+}
+
+impl TrainSpec {
+    /// The typed spec of a run config table (missing sections take their defaults).
+    pub fn from_table(algo: Algo, plant: &str, table: &toml::Table) -> Result<Self> {
+        use crate::config::{from_table, section};
+        let spec = Self {
+            algo,
+            plant: plant.to_string(),
+            plant_table: crate::plant::effective_config(plant, &section(table, "plant")?)?,
+            train: from_table(&section(table, "train")?)?,
+            eval: from_table(&section(table, "eval")?)?,
+            controller: from_table(&section(table, "controller")?)?,
+            sac: from_table(&section(table, "sac")?)?,
+            ddpg: from_table(&section(table, "ddpg")?)?,
+        };
+        spec.train.validate()?;
+        spec.eval.validate()?;
+        spec.sac.validate()?;
+        spec.ddpg.validate()?;
+        Ok(spec)
+    }
+
+    /// The effective config, every default filled in (what `config.toml` and the checkpoint
+    /// record; the algorithm's own section only).
+    pub fn table(&self) -> Result<toml::Table> {
+        use crate::config::to_table;
+        let mut table = toml::Table::new();
+        table.insert("plant".into(), self.plant_table.clone().into());
+        table.insert("train".into(), to_table(&self.train)?.into());
+        table.insert("eval".into(), to_table(&self.eval)?.into());
+        table.insert("controller".into(), to_table(&self.controller)?.into());
+        let algo = match self.algo {
+            Algo::Sac => to_table(&self.sac)?,
+            Algo::Ddpg => to_table(&self.ddpg)?,
+        };
+        table.insert(self.algo.name().into(), algo.into());
+        Ok(table)
+    }
+
+    fn new_agent(&self, plant: &dyn Plant) -> Result<Box<dyn Agent>> {
+        let spec = plant.spec();
+        Ok(match self.algo {
+            Algo::Sac => Box::new(Sac::new(self.sac.clone(), spec, self.train.seed)?),
+            Algo::Ddpg => Box::new(Ddpg::new(self.ddpg.clone(), spec, self.train.seed)?),
+        })
+    }
+
+    fn load_agent(
+        &self,
+        plant: &dyn Plant,
+        dir: &Path,
+        state: serde_json::Value,
+    ) -> Result<Box<dyn Agent>> {
+        let spec = plant.spec();
+        Ok(match self.algo {
+            Algo::Sac => Box::new(Sac::load(self.sac.clone(), spec, dir, state)?),
+            Algo::Ddpg => Box::new(Ddpg::load(self.ddpg.clone(), spec, dir, state)?),
+        })
+    }
+
+    fn eval_config(&self) -> EvalConfig {
+        EvalConfig {
+            seeds: self.train.eval_seeds,
+            ..self.eval.clone()
+        }
+    }
+}
+
+/// The sidecar of a checkpoint.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct CheckpointState {
+    /// The algorithm.
+    pub algo: Algo,
+    /// Plant id.
+    pub plant: String,
+    /// The effective config (TOML text).
+    pub config: String,
+    /// Where the run stands.
+    pub progress: ProgressState,
+    /// The agent's own state.
+    pub agent: serde_json::Value,
+}
+
+/// Counters of a run.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct ProgressState {
+    /// Environment steps taken.
+    pub env_steps: u64,
+    /// Training episodes finished.
+    pub episodes: u64,
+    /// Seconds spent training, over all sessions of the run.
+    pub wall_seconds: f64,
+    /// The next evaluation's env step.
+    pub next_eval: u64,
+    /// The next checkpoint's env step.
+    pub next_checkpoint: u64,
+    /// Returns of the anchors of normalized returns on the evaluation seeds: (random, reference).
+    pub anchors: Option<(f64, f64)>,
+}
+
+/// One evaluation: a row of the learning curve.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CurvePoint {
+    /// Env steps at the evaluation.
+    pub env_steps: u64,
+    /// Training episodes finished.
+    pub episodes: u64,
+    /// Gradient updates made.
+    pub updates: u64,
+    /// Mean evaluation return of the greedy policy.
+    pub eval_return: f64,
+    /// (return - random) / (reference - random), when both anchors exist.
+    pub normalized_return: Option<f64>,
+    /// Mean IAE over the evaluation seeds.
+    pub iae: f64,
+    /// Mean ISE over the evaluation seeds.
+    pub ise: f64,
+    /// Evaluation episodes that diverged.
+    pub diverged: usize,
+    /// Wall time in seconds since the run began (over all its sessions).
+    pub wall_seconds: f64,
+}
+
+/// The outcome of [`train`].
+#[derive(Clone, Debug)]
+pub struct TrainOutcome {
+    /// Where the run stands at the end.
+    pub progress: ProgressState,
+    /// The last evaluation.
+    pub last: Option<CurvePoint>,
+    /// Whether the budget was spent (false when `until` stopped the run early).
+    pub finished: bool,
+}
+
+/// Where a run writes.
+pub struct RunDir {
+    /// The output directory.
+    pub root: PathBuf,
+}
+
+const CURVE_HEADER: &str =
+    "env_steps,episodes,updates,eval_return,normalized_return,iae,ise,diverged,wall_seconds";
+const EPISODE_HEADER: &str = "episode,env_steps,return,length";
+
+impl RunDir {
+    /// The checkpoint directory.
+    pub fn checkpoint(&self) -> PathBuf {
+        self.root.join("checkpoint")
+    }
+
+    fn file(&self, name: &str) -> PathBuf {
+        self.root.join(name)
+    }
+
+    /// Keeps the rows of a CSV up to `env_steps` (column `column`), dropping what a run wrote
+    /// after its last checkpoint; creates the file with its header if absent.
+    fn trim_csv(&self, name: &str, header: &str, column: usize, env_steps: u64) -> Result<()> {
+        let path = self.file(name);
+        let text = std::fs::read_to_string(&path).unwrap_or_default();
+        let mut out = format!("{header}\n");
+        for line in text.lines().skip(1) {
+            let steps: Option<u64> = line.split(',').nth(column).and_then(|v| v.parse().ok());
+            if steps.is_some_and(|s| s <= env_steps) {
+                out.push_str(line);
+                out.push('\n');
+            }
+        }
+        std::fs::write(&path, out).map_err(|e| Error::Output(format!("{}: {e}", path.display())))
+    }
+
+    fn append(&self, name: &str, line: &str) -> Result<()> {
+        let path = self.file(name);
+        let mut file = std::fs::OpenOptions::new()
+            .append(true)
+            .create(true)
+            .open(&path)
+            .map_err(|e| Error::Output(format!("{}: {e}", path.display())))?;
+        writeln!(file, "{line}").map_err(|e| Error::Output(format!("{}: {e}", path.display())))
+    }
+}
+
+fn cell(v: Option<f64>) -> String {
+    v.map_or_else(String::new, |v| format!("{v}"))
+}
+
+/// A config text without `train.total_steps`, the one key a resumed run may change.
+fn without_budget(text: &str) -> Option<toml::Table> {
+    let mut table: toml::Table = text.parse().ok()?;
+    if let Some(toml::Value::Table(train)) = table.get_mut("train") {
+        train.remove("total_steps");
+    }
+    Some(table)
+}
+
+/// The seed of training episode `k`.
+pub fn episode_seed(seed: u64, k: u64) -> u64 {
+    1_000_000u64
+        .wrapping_mul(seed.wrapping_add(1))
+        .wrapping_add(k)
+}
+
+/// Mean evaluation return of a controller on the evaluation seeds.
+fn mean_return(
+    plant: &mut dyn Plant,
+    controller: &mut dyn Controller,
+    config: &EvalConfig,
+) -> Result<f64> {
+    Ok(evaluate(plant, controller, "anchor", config)?
+        .0
+        .mean
+        .episode_return)
+}
+
+/// The anchors of normalized returns: uniform random actions and the plant's reference
+/// controller, when it has one that beats them.
+fn anchors(spec: &TrainSpec, plant: &mut dyn Plant) -> Result<Option<(f64, f64)>> {
+    let config = spec.eval_config();
+    let Ok(mut reference) = control::build_controller("reference", plant, &spec.controller) else {
+        return Ok(None);
+    };
+    let mut random = control::build_controller("random", plant, &spec.controller)?;
+    let random = mean_return(plant, random.as_mut(), &config)?;
+    let reference = mean_return(plant, reference.as_mut(), &config)?;
+    // A "reference" no better than random actions (the pendulum's torque-limited computed
+    // torque cannot swing up) anchors nothing.
+    Ok((reference > random + 1e-12).then_some((random, reference)))
+}
+
+/// Observes the run: the progress bar and the log lines.
+pub trait Observer {
+    /// After every env step.
+    fn step(
+        &mut self,
+        progress: &ProgressState,
+        episode_return: Option<f64>,
+        updates_per_second: f64,
+    );
+    /// After every evaluation.
+    fn evaluated(&mut self, point: &CurvePoint);
+}
+
+/// Trains `spec` on `plant` (evaluating on `eval_plant`), writing into `dir`; resumes from
+/// `dir`'s checkpoint when `resume`. Stops at the budget, or at the first episode end at or
+/// after `until` env steps.
+pub fn train(
+    spec: &TrainSpec,
+    plant: &mut dyn Plant,
+    eval_plant: &mut dyn Plant,
+    dir: &RunDir,
+    resume: bool,
+    until: Option<u64>,
+    observer: &mut dyn Observer,
+) -> Result<TrainOutcome> {
+    std::fs::create_dir_all(&dir.root)
+        .map_err(|e| Error::Output(format!("{}: {e}", dir.root.display())))?;
+    let config_text = toml::to_string(&spec.table()?).map_err(|e| Error::Config(e.to_string()))?;
+    let (mut agent, mut progress) = if resume {
+        let state: CheckpointState = load_state(&dir.checkpoint())?;
+        if state.algo != spec.algo || state.plant != spec.plant {
+            return Err(Error::Config(format!(
+                "the checkpoint is {} on {}, not {} on {}",
+                state.algo.name(),
+                state.plant,
+                spec.algo.name(),
+                spec.plant
+            )));
+        }
+        if without_budget(&state.config) != without_budget(&config_text) {
+            return Err(Error::Config(
+                "the checkpoint's config differs from this run's; only train.total_steps may change on --resume".into(),
+            ));
+        }
+        std::fs::write(dir.file("config.toml"), &config_text)
+            .map_err(|e| Error::Output(format!("{}: {e}", dir.root.display())))?;
+        let agent = spec.load_agent(plant, &dir.checkpoint(), state.agent)?;
+        dir.trim_csv("curve.csv", CURVE_HEADER, 0, state.progress.env_steps)?;
+        dir.trim_csv("episodes.csv", EPISODE_HEADER, 1, state.progress.env_steps)?;
+        (agent, state.progress)
+    } else {
+        if dir.checkpoint().exists() {
+            return Err(Error::Config(format!(
+                "{} already holds a run: --resume it, or choose another --out",
+                dir.root.display()
+            )));
+        }
+        std::fs::write(dir.file("config.toml"), &config_text)
+            .map_err(|e| Error::Output(format!("{}: {e}", dir.root.display())))?;
+        dir.trim_csv("curve.csv", CURVE_HEADER, 0, 0)?;
+        dir.trim_csv("episodes.csv", EPISODE_HEADER, 1, 0)?;
+        let progress = ProgressState {
+            next_eval: spec.train.eval_every,
+            next_checkpoint: spec.train.checkpoint_every,
+            anchors: anchors(spec, eval_plant)?,
+            ..Default::default()
+        };
+        (spec.new_agent(plant)?, progress)
+    };
+
+    let total = spec.train.total_steps;
+    let session_start = Instant::now();
+    let wall_before = progress.wall_seconds;
+    let updates_before = agent.updates();
+    let mut last = None;
+    let write_checkpoint = |agent: &dyn Agent, progress: &ProgressState| -> Result<()> {
+        write_atomically(&dir.checkpoint(), |staging| {
+            let state = CheckpointState {
+                algo: spec.algo,
+                plant: spec.plant.clone(),
+                config: config_text.clone(),
+                progress: progress.clone(),
+                agent: agent.save(staging)?,
+            };
+            save_state(&state, staging)
+        })
+    };
+    let evaluate_now = |agent: &dyn Agent,
+                        progress: &ProgressState,
+                        eval_plant: &mut dyn Plant|
+     -> Result<CurvePoint> {
+        let mut policy = agent.policy()?;
+        let (report, _) = evaluate(
+            eval_plant,
+            policy.as_mut(),
+            spec.algo.name(),
+            &spec.eval_config(),
+        )?;
+        let eval_return = report.mean.episode_return;
+        let point = CurvePoint {
+            env_steps: progress.env_steps,
+            episodes: progress.episodes,
+            updates: agent.updates(),
+            eval_return,
+            normalized_return: progress
+                .anchors
+                .map(|(random, reference)| (eval_return - random) / (reference - random)),
+            iae: report.mean.iae,
+            ise: report.mean.ise,
+            diverged: report.diverged,
+            wall_seconds: progress.wall_seconds,
+        };
+        dir.append(
+            "curve.csv",
+            &format!(
+                "{},{},{},{},{},{},{},{},{:.3}",
+                point.env_steps,
+                point.episodes,
+                point.updates,
+                point.eval_return,
+                cell(point.normalized_return),
+                point.iae,
+                point.ise,
+                point.diverged,
+                point.wall_seconds
+            ),
+        )?;
+        Ok(point)
+    };
+
+    'episodes: while progress.env_steps < total {
+        if until.is_some_and(|u| progress.env_steps >= u) {
+            break;
+        }
+        let reset = plant.reset(
+            Some(episode_seed(spec.train.seed, progress.episodes)),
+            &ResetOptions::default(),
+        )?;
+        let (mut observation, mut episode_return, mut length) = (reset.observation, 0.0, 0u64);
+        loop {
+            let action = agent.act(&observation, true)?;
+            let step = plant.step(&action)?;
+            let applied = step.info.applied_action.clone().unwrap_or(action);
+            let fraction = progress.env_steps as f64 / total as f64;
+            agent.observe(
+                &Transition {
+                    observation: &observation,
+                    action: &applied,
+                    reward: step.reward,
+                    next_observation: &step.observation,
+                    terminated: step.terminated,
+                    truncated: step.truncated,
+                },
+                fraction,
+            )?;
+            progress.env_steps += 1;
+            length += 1;
+            episode_return += step.reward;
+            progress.wall_seconds = wall_before + session_start.elapsed().as_secs_f64();
+            let rate = (agent.updates() - updates_before) as f64
+                / session_start.elapsed().as_secs_f64().max(1e-9);
+            let ended = step.terminated || step.truncated;
+            if ended {
+                progress.episodes += 1;
+                dir.append(
+                    "episodes.csv",
+                    &format!(
+                        "{},{},{},{}",
+                        progress.episodes, progress.env_steps, episode_return, length
+                    ),
+                )?;
+            }
+            observer.step(&progress, ended.then_some(episode_return), rate);
+            if progress.env_steps >= progress.next_eval || progress.env_steps == total {
+                let point = evaluate_now(agent.as_ref(), &progress, eval_plant)?;
+                observer.evaluated(&point);
+                last = Some(point);
+                progress.next_eval += spec.train.eval_every;
+            }
+            if progress.env_steps == total && !ended {
+                // The budget ends mid-episode: the run is over, nothing to resume.
+                break 'episodes;
+            }
+            if ended {
+                break;
+            }
+            observation = step.observation;
+        }
+        let stopping =
+            progress.env_steps >= total || until.is_some_and(|u| progress.env_steps >= u);
+        if progress.env_steps >= progress.next_checkpoint || stopping {
+            while progress.next_checkpoint <= progress.env_steps {
+                progress.next_checkpoint += spec.train.checkpoint_every;
+            }
+            write_checkpoint(agent.as_ref(), &progress)?;
+        }
+    }
+    if progress.env_steps >= total {
+        write_checkpoint(agent.as_ref(), &progress)?;
+    }
+    Ok(TrainOutcome {
+        finished: progress.env_steps >= total,
+        progress,
+        last,
+    })
+}
+
+/// The greedy policy of a checkpoint directory (a run's `checkpoint/`, or the run directory
+/// holding one), with the spec it was trained with.
+pub fn load_policy(dir: &Path) -> Result<(TrainSpec, Box<dyn Controller>)> {
+    let dir = if dir.join(crate::learn::checkpoint::STATE_FILE).is_file() {
+        dir.to_path_buf()
+    } else {
+        dir.join("checkpoint")
+    };
+    let state: CheckpointState = load_state(&dir)?;
+    let table: toml::Table = state
+        .config
+        .parse()
+        .map_err(|e| Error::Config(format!("{}: config: {e}", dir.display())))?;
+    let spec = TrainSpec::from_table(state.algo, &state.plant, &table)?;
+    let plant = crate::plant::build_plant(&spec.plant, &spec.plant_table)?;
+    let policy = match state.algo {
+        Algo::Sac => Sac::load_policy(spec.sac.clone(), plant.spec(), &dir, state.agent)?,
+        Algo::Ddpg => Ddpg::load_policy(spec.ddpg.clone(), plant.spec(), &dir, state.agent)?,
+    };
+    Ok((spec, policy))
+}
