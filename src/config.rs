@@ -3,7 +3,7 @@
 //!
 //! A run config has the sections `[plant]` (the plant's parameters), `[controller]` (the
 //! reference controllers'), `[eval]` (the evaluation protocol's), and for training `[train]`
-//! (budget, evaluation and checkpoint periods, seed) and one per algorithm (`[sac]`, `[ddpg]`).
+//! (budget, evaluation and checkpoint periods, seed) and one per algorithm (`[sac]`, `[ddpg]`, `[ppo]`).
 //! Missing keys take their defaults; every run can print the effective config, with every
 //! default filled in.
 
@@ -15,7 +15,7 @@ use serde::de::DeserializeOwned;
 use crate::error::{Error, Result};
 
 /// The sections a run config may have.
-pub const SECTIONS: &[&str] = &["plant", "controller", "eval", "train", "sac", "ddpg"];
+pub const SECTIONS: &[&str] = &["plant", "controller", "eval", "train", "sac", "ddpg", "ppo"];
 
 /// Deserializes a typed config from a table, with an error that names the bad key.
 pub fn from_table<T: DeserializeOwned>(table: &toml::Table) -> Result<T> {
@@ -155,7 +155,14 @@ mod tests {
         apply_overrides(&mut table, &["plant.dtt=0.02".into()]).unwrap();
         let err = from_table::<Hyperchaos8dConfig>(&section(&table, "plant").unwrap()).unwrap_err();
         assert!(err.to_string().contains("dtt"), "{err}");
-        assert!(apply_overrides(&mut table, &["nosection=1".into()]).is_err());
+        assert!(apply_overrides(&mut table, &["bogus.key=1".into()]).is_err());
+        // A bare key is a [train] key, checked (and named) when the section is read.
+        apply_overrides(&mut table, &["total_stepz=1".into()]).unwrap();
+        assert_eq!(table["train"]["total_stepz"].as_integer(), Some(1));
+        let err =
+            from_table::<crate::learn::train::TrainConfig>(&section(&table, "train").unwrap())
+                .unwrap_err();
+        assert!(err.to_string().contains("total_stepz"), "{err}");
         assert!(apply_overrides(&mut table, &["plant.dt".into()]).is_err());
     }
 }

@@ -65,7 +65,7 @@ enum Commands {
     },
     /// Print the service's OpenAPI document (what `GET /openapi.json` serves).
     Openapi,
-    /// Train an agent (SAC, DDPG) on a plant: learning curve, checkpoints, --resume.
+    /// Train an agent (SAC, DDPG, PPO) on a plant: learning curve, checkpoints, --resume.
     Train(TrainArgs),
     /// Evaluate a controller over K seeds: IAE, ISE, energy, peak |u|, settling time, steady error.
     Eval(EvalArgs),
@@ -137,7 +137,7 @@ struct TrainArgs {
     /// Plant id (see `mtlhrl plants`).
     #[arg(long, required_unless_present = "resume")]
     plant: Option<String>,
-    /// Config file (TOML: [plant], [controller], [eval], [train], [sac], [ddpg]); default: the
+    /// Config file (TOML: [plant], [controller], [eval], [train], [sac], [ddpg], [ppo]); default: the
     /// plant's built-in file and every training default.
     #[arg(long)]
     config: Option<PathBuf>,
@@ -176,6 +176,95 @@ enum BenchCommand {
     /// HTTP round-trip p50/p99 of single-env steps and env-steps/s through a vector env
     /// (hyperchaos8d), optionally next to a Flask + Gymnasium server (gym-http-api pattern).
     Service(BenchServiceArgs),
+    /// Gradient updates/s of each agent at 2x64 and 3x256 (batch 256), optionally next to
+    /// PyTorch on one thread, and env-steps/s of the whole training loop.
+    Learn(BenchLearnArgs),
+}
+
+/// Options of `mtlhrl bench learn`.
+#[derive(clap::Args)]
+struct BenchLearnArgs {
+    /// Algorithms (repeatable; all when absent).
+    #[arg(long, value_enum)]
+    algo: Vec<Algo>,
+    /// Updates timed per algorithm and size.
+    #[arg(long, default_value_t = 200)]
+    updates: u64,
+    /// Also run benches/torch_updates.py (needs torch) and report the ratios.
+    #[arg(long)]
+    compare: bool,
+    /// Python interpreter for --compare.
+    #[arg(long, default_value = "python3")]
+    python: String,
+    /// Env steps of the training-loop figure (0 skips it).
+    #[arg(long, default_value_t = 3000)]
+    loop_steps: u64,
+    /// Output format (table or json).
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+}
+
+fn bench_learn(args: &BenchLearnArgs) -> Result<()> {
+    use mtlhrl::bench::learn;
+    let algos = if args.algo.is_empty() {
+        vec![Algo::Sac, Algo::Ddpg, Algo::Ppo]
+    } else {
+        args.algo.clone()
+    };
+    let torch = if args.compare {
+        Some(learn::torch_rates(&args.python, args.updates)?)
+    } else {
+        None
+    };
+    let mut rows = Vec::new();
+    for &algo in &algos {
+        for (label, depth, width) in learn::SIZES {
+            let ours = learn::update_rate(algo, depth, width, args.updates)?;
+            let key = format!("{}/{label}", algo.name());
+            let theirs = torch
+                .as_ref()
+                .and_then(|t| t["updates_per_second"][&key].as_f64());
+            rows.push((ours, theirs));
+        }
+    }
+    let mut loops = Vec::new();
+    if args.loop_steps > 0 {
+        for &algo in &algos {
+            loops.push((algo.name(), learn::loop_rate(algo, args.loop_steps)?));
+        }
+    }
+    if args.format == Format::Json {
+        let out = serde_json::json!({
+            "updates": rows.iter().map(|(o, t)| serde_json::json!({"mtlhrl": o, "torch_updates_per_second": t})).collect::<Vec<_>>(),
+            "torch": torch,
+            "training_loop": loops.iter().map(|(a, (s, u))| serde_json::json!({"algo": a, "env_steps_per_second": s, "updates_per_second": u})).collect::<Vec<_>>(),
+        });
+        println!("{}", serde_json::to_string_pretty(&out)?);
+        return Ok(());
+    }
+    println!(
+        "{:<6} {:>6} {:>14} {:>14} {:>7}",
+        "algo", "size", "updates/s", "torch upd/s", "ratio"
+    );
+    for (ours, theirs) in &rows {
+        let (t, r) = match theirs {
+            Some(t) => (
+                format!("{t:.1}"),
+                format!("{:.2}x", ours.updates_per_second / t),
+            ),
+            None => ("-".into(), "-".into()),
+        };
+        println!(
+            "{:<6} {:>6} {:>14.1} {:>14} {:>7}",
+            ours.algo, ours.size, ours.updates_per_second, t, r
+        );
+    }
+    for (algo, (steps, updates)) in &loops {
+        println!(
+            "training loop {algo} (default networks, hyperchaos8d): {steps:.0} env-steps/s, {updates:.1} updates/s"
+        );
+    }
+    Ok(())
 }
 
 /// Options of `mtlhrl bench service`.
@@ -273,7 +362,7 @@ impl Observer for Progress {
     ) {
         self.last_return = episode_return.or(self.last_return);
         self.bar.set_position(progress.env_steps);
-        if progress.env_steps % 100 == 0 || episode_return.is_some() {
+        if progress.env_steps.is_multiple_of(100) || episode_return.is_some() {
             let show = |v: Option<f64>| v.map_or_else(|| "-".to_string(), |v| format!("{v:.2}"));
             self.bar.set_message(format!(
                 "episode {} return {} | eval IAE {} | {updates_per_second:.0} updates/s",
@@ -716,5 +805,8 @@ fn run(cli: Cli) -> Result<()> {
         Commands::Bench {
             what: BenchCommand::Service(args),
         } => bench_service(&args),
+        Commands::Bench {
+            what: BenchCommand::Learn(args),
+        } => bench_learn(&args),
     }
 }

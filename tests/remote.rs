@@ -96,3 +96,49 @@ fn remote_errors_name_the_service_and_the_cause() {
     let (ok, _, err) = run("http://127.0.0.1:9", None);
     assert!(!ok && err.contains("unreachable"), "{err}");
 }
+
+#[test]
+fn remote_training_equals_in_process_training_bit_for_bit() {
+    let server = Server::start(&[]);
+    let dir = std::env::temp_dir().join(format!("mtlhrl-remote-train-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let train = |out: &std::path::Path, remote: Option<&str>| {
+        let mut args = vec![
+            "train",
+            "--algo",
+            "ddpg",
+            "--plant",
+            "pendulum",
+            "--seed",
+            "2",
+            "--set",
+            "total_steps=400",
+            "--set",
+            "eval_every=400",
+            "--set",
+            "eval_seeds=1",
+            "--set",
+            "ddpg.learning_starts=200",
+            "--set",
+            "ddpg.batch_size=16",
+            "--set",
+            "ddpg.actor.width=16",
+            "--set",
+            "ddpg.critic.width=16",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        if let Some(url) = remote {
+            args.extend(["--remote", url]);
+        }
+        let (ok, _, err) = eval(&args);
+        assert!(ok, "{err}");
+        std::fs::read_to_string(out.join("episodes.csv")).unwrap()
+    };
+    let local = train(&dir.join("local"), None);
+    let remote = train(&dir.join("remote"), Some(&server.url));
+    // Episode returns are sums of every reward: equal text means every step agreed.
+    assert_eq!(local, remote);
+    assert_eq!(local.lines().count(), 3, "{local}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -52,12 +52,23 @@ fn small(algo: &str) -> Vec<String> {
     .iter()
     .map(|s| s.to_string())
     .collect();
-    for key in [
-        "learning_starts=300",
-        "batch_size=32",
-        "actor.width=32",
-        "critic.width=32",
-    ] {
+    let keys: &[&str] = if algo == "ppo" {
+        &[
+            "rollout_steps=256",
+            "minibatches=4",
+            "epochs=2",
+            "actor.width=32",
+            "critic.width=32",
+        ]
+    } else {
+        &[
+            "learning_starts=300",
+            "batch_size=32",
+            "actor.width=32",
+            "critic.width=32",
+        ]
+    };
+    for key in keys {
         args.push("--set".into());
         args.push(format!("{algo}.{key}"));
     }
@@ -105,7 +116,12 @@ fn tensors(path: &Path) -> Vec<(String, String, Vec<usize>, Vec<u8>)> {
 }
 
 fn assert_same_run(a: &Path, b: &Path, networks: &[&str]) {
-    for name in networks.iter().chain(&["replay"]) {
+    let buffers: &[&str] = if a.join("checkpoint/replay.safetensors").exists() {
+        &["replay"]
+    } else {
+        &[]
+    };
+    for name in networks.iter().chain(buffers) {
         let file = format!("checkpoint/{name}.safetensors");
         let (ta, tb) = (tensors(&a.join(&file)), tensors(&b.join(&file)));
         assert!(!ta.is_empty());
@@ -126,6 +142,7 @@ fn an_interrupted_and_resumed_run_is_bit_identical_to_an_uninterrupted_one() {
             "ddpg",
             &["actor", "actor_target", "critic", "critic_target"][..],
         ),
+        ("ppo", &["model"][..]),
     ] {
         let whole = scratch(&format!("{algo}-whole"));
         let parts = scratch(&format!("{algo}-parts"));
@@ -148,7 +165,13 @@ fn an_interrupted_and_resumed_run_is_bit_identical_to_an_uninterrupted_one() {
             "env_steps,episodes,updates,eval_return,normalized_return,iae,ise,diverged"
         );
         assert_eq!(curve.len(), 3, "{curve:?}");
-        assert!(curve[2].starts_with("1200,6,901,"), "{curve:?}");
+        // Updates: SAC and DDPG one per step from step 300; PPO 4 rollouts of 256 steps, 2
+        // epochs of 4 minibatches each.
+        let updates = if algo == "ppo" { 32 } else { 901 };
+        assert!(
+            curve[2].starts_with(&format!("1200,6,{updates},")),
+            "{curve:?}"
+        );
 
         // The trained policy evaluates through the common protocol.
         let report = ok(&[

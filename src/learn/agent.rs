@@ -14,6 +14,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::Controller;
 use crate::error::Result;
+use crate::learn::normalize::RunningNorm;
 use crate::learn::policy::ActionScale;
 use crate::learn::{batch, cpu, values};
 
@@ -117,6 +118,7 @@ pub struct PolicyController<A: Actor> {
     actor: A,
     scale: ActionScale,
     obs_dim: usize,
+    normalizer: Option<RunningNorm>,
     device: Device,
 }
 
@@ -127,8 +129,15 @@ impl<A: Actor> PolicyController<A> {
             actor: actor.valid(),
             scale,
             obs_dim,
+            normalizer: None,
             device: cpu(),
         }
+    }
+
+    /// Normalizes observations with these (frozen) statistics before the actor sees them.
+    pub fn with_normalizer(mut self, normalizer: Option<RunningNorm>) -> Self {
+        self.normalizer = normalizer;
+        self
     }
 }
 
@@ -137,11 +146,12 @@ impl<A: Actor> Controller for PolicyController<A> {
 
     fn act(&mut self, observation: &[f64], _time: f64) -> Result<Vec<f64>> {
         crate::error::check_vector("observation", observation, self.obs_dim)?;
-        let squashed =
-            values(
-                self.actor
-                    .greedy(batch(observation, 1, self.obs_dim, &self.device)),
-            )?;
+        let normalized = self.normalizer.as_ref().map(|n| n.normalize(observation));
+        let input = normalized.as_deref().unwrap_or(observation);
+        let squashed = values(
+            self.actor
+                .greedy(batch(input, 1, self.obs_dim, &self.device)),
+        )?;
         Ok(self.scale.to_action(&squashed))
     }
 }

@@ -20,10 +20,11 @@ use crate::learn::checkpoint::{
     load_network, load_optimizer, named_ids, save_network, save_optimizer,
 };
 use crate::learn::mlp::{Mlp, MlpConfig};
+use crate::learn::optim::adam;
 use crate::learn::policy::{ActionScale, DeterministicPolicy};
 use crate::learn::replay::{PrioritizedConfig, Replay};
 use crate::learn::target::{fresh_copy, polyak_update};
-use crate::learn::{adam, autodiff, batch, cpu, scalar, values};
+use crate::learn::{autodiff, batch, cpu, scalar, values};
 use crate::plant::PlantSpec;
 
 /// The `[ddpg]` section of a training config.
@@ -272,7 +273,7 @@ impl Ddpg {
         self.updates += 1;
 
         let mut actor_loss_value = f64::NAN;
-        if self.updates % self.config.policy_frequency == 0 {
+        if self.updates.is_multiple_of(self.config.policy_frequency) {
             let q = self
                 .critic
                 .forward(critic_input(obs.clone(), self.actor.forward(obs)));

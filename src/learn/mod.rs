@@ -10,15 +10,15 @@ pub mod ddpg;
 pub mod gae;
 pub mod mlp;
 pub mod normalize;
+pub mod optim;
 pub mod policy;
+pub mod ppo;
 pub mod replay;
 pub mod sac;
 pub mod schedule;
 pub mod target;
 pub mod train;
 
-use burn::optim::grad_clipping::GradientClippingConfig;
-use burn::optim::{AdamConfig, ModuleOptimizer};
 use burn::tensor::{Device, Tensor, TensorData};
 
 use crate::error::{Error, Result};
@@ -62,13 +62,4 @@ pub fn scalar(tensor: Tensor<1>) -> Result<f64> {
         .first()
         .copied()
         .ok_or_else(|| Error::Numerical("an empty tensor where a scalar was expected".into()))
-}
-
-/// Adam with PyTorch's epsilon (1e-8; burn's default is 1e-5) and an optional per-parameter
-/// gradient norm clip.
-pub fn adam(clip_norm: Option<f64>) -> ModuleOptimizer {
-    AdamConfig::new()
-        .with_epsilon(1e-8)
-        .with_grad_clipping(clip_norm.map(|c| GradientClippingConfig::Norm(c as f32)))
-        .init()
 }

@@ -23,10 +23,11 @@ use crate::learn::checkpoint::{
     load_network, load_optimizer, named_ids, save_network, save_optimizer,
 };
 use crate::learn::mlp::{Mlp, MlpConfig};
+use crate::learn::optim::adam;
 use crate::learn::policy::{ActionScale, GaussianPolicy};
 use crate::learn::replay::{PrioritizedConfig, Replay};
 use crate::learn::target::{fresh_copy, polyak_update};
-use crate::learn::{adam, autodiff, batch, cpu, scalar, values};
+use crate::learn::{autodiff, batch, cpu, scalar, values};
 use crate::plant::PlantSpec;
 
 /// The `[sac]` section of a training config.

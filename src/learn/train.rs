@@ -20,6 +20,7 @@ use crate::eval::protocol::{EvalConfig, evaluate};
 use crate::learn::agent::{Agent, Transition};
 use crate::learn::checkpoint::{load_state, save_state, write_atomically};
 use crate::learn::ddpg::{Ddpg, DdpgConfig};
+use crate::learn::ppo::{Ppo, PpoConfig};
 use crate::learn::sac::{Sac, SacConfig};
 use crate::plant::{Plant, ResetOptions};
 
@@ -31,6 +32,8 @@ pub enum Algo {
     Sac,
     /// Deep deterministic policy gradient.
     Ddpg,
+    /// Proximal policy optimization.
+    Ppo,
 }
 
 impl Algo {
@@ -39,6 +42,7 @@ impl Algo {
         match self {
             Self::Sac => "sac",
             Self::Ddpg => "ddpg",
+            Self::Ppo => "ppo",
         }
     }
 }
@@ -107,6 +111,8 @@ pub struct TrainSpec {
     pub sac: SacConfig,
     /// `[ddpg]`.
     pub ddpg: DdpgConfig,
+    /// `[ppo]`.
+    pub ppo: PpoConfig,
 }
 
 impl TrainSpec {
@@ -122,11 +128,13 @@ impl TrainSpec {
             controller: from_table(&section(table, "controller")?)?,
             sac: from_table(&section(table, "sac")?)?,
             ddpg: from_table(&section(table, "ddpg")?)?,
+            ppo: from_table(&section(table, "ppo")?)?,
         };
         spec.train.validate()?;
         spec.eval.validate()?;
         spec.sac.validate()?;
         spec.ddpg.validate()?;
+        spec.ppo.validate()?;
         Ok(spec)
     }
 
@@ -142,16 +150,19 @@ impl TrainSpec {
         let algo = match self.algo {
             Algo::Sac => to_table(&self.sac)?,
             Algo::Ddpg => to_table(&self.ddpg)?,
+            Algo::Ppo => to_table(&self.ppo)?,
         };
         table.insert(self.algo.name().into(), algo.into());
         Ok(table)
     }
 
-    fn new_agent(&self, plant: &dyn Plant) -> Result<Box<dyn Agent>> {
+    /// A fresh agent of this spec for `plant`.
+    pub fn new_agent(&self, plant: &dyn Plant) -> Result<Box<dyn Agent>> {
         let spec = plant.spec();
         Ok(match self.algo {
             Algo::Sac => Box::new(Sac::new(self.sac.clone(), spec, self.train.seed)?),
             Algo::Ddpg => Box::new(Ddpg::new(self.ddpg.clone(), spec, self.train.seed)?),
+            Algo::Ppo => Box::new(Ppo::new(self.ppo.clone(), spec, self.train.seed)?),
         })
     }
 
@@ -165,6 +176,7 @@ impl TrainSpec {
         Ok(match self.algo {
             Algo::Sac => Box::new(Sac::load(self.sac.clone(), spec, dir, state)?),
             Algo::Ddpg => Box::new(Ddpg::load(self.ddpg.clone(), spec, dir, state)?),
+            Algo::Ppo => Box::new(Ppo::load(self.ppo.clone(), spec, dir, state)?),
         })
     }
 
@@ -561,6 +573,7 @@ pub fn load_policy(dir: &Path) -> Result<(TrainSpec, Box<dyn Controller>)> {
     let policy = match state.algo {
         Algo::Sac => Sac::load_policy(spec.sac.clone(), plant.spec(), &dir, state.agent)?,
         Algo::Ddpg => Ddpg::load_policy(spec.ddpg.clone(), plant.spec(), &dir, state.agent)?,
+        Algo::Ppo => Ppo::load_policy(spec.ppo.clone(), plant.spec(), &dir, state.agent)?,
     };
     Ok((spec, policy))
 }

@@ -217,7 +217,8 @@ impl Plant for Pendulum {
         let (applied, clipped) = apply_action_bounds(&self.spec, action)?;
         let u = applied[0];
         let [th, thdot] = self.x;
-        let cost = angle_normalize(th).powi(2) + 0.1 * thdot * thdot + 0.001 * u * u;
+        // Gymnasium's order of operations, so the two agree to the last bit.
+        let cost = angle_normalize(th).powi(2) + 0.1 * (thdot * thdot) + 0.001 * (u * u);
         let accel = 3.0 * G / (2.0 * LENGTH) * th.sin() + 3.0 / (MASS * LENGTH * LENGTH) * u;
         let new_thdot = (thdot + accel * DT).clamp(-MAX_SPEED, MAX_SPEED);
         self.x = [th + new_thdot * DT, new_thdot];

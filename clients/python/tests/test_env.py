@@ -8,7 +8,7 @@ from gymnasium.utils.env_checker import check_env
 from mtlhrl_client import Client, MtlhrlEnv, MtlhrlError, MtlhrlVectorEnv
 
 
-@pytest.mark.parametrize("plant", ["hyperchaos8d", "arm5dof"])
+@pytest.mark.parametrize("plant", ["hyperchaos8d", "arm5dof", "pendulum"])
 def test_passes_gymnasiums_env_checker(server, plant):
     env = MtlhrlEnv(plant, base_url=server)
     check_env(env, skip_render_check=True)
@@ -96,3 +96,25 @@ def test_model_queries(server):
     reply = client.model("hyperchaos8d", [[0.0] * 8], [[0.0] * 8], quantities=["drift"])
     # de/dt at e = 0, u = 0 is -f(x_d) = [-1, -76, 1, 6, 1.2, 0.1, 0.1, 0].
     assert np.allclose(reply["drift"][0], [-1, -76, 1, 6, 1.2, 0.1, 0.1, 0])
+
+
+def test_pendulum_is_gymnasiums_pendulum_v1_to_the_last_bit(server):
+    # Same start, same torques (some beyond the bound, to check the clip): the same states and
+    # rewards exactly; observations within float32 rounding (Gymnasium returns float32).
+    reference = gym.make("Pendulum-v1").unwrapped
+    reference.reset(seed=0)
+    env = MtlhrlEnv("pendulum", base_url=server)
+    rng = np.random.default_rng(3)
+    start = [float(rng.uniform(-np.pi, np.pi)), float(rng.uniform(-1, 1))]
+    obs, info = env.reset(seed=0, options={"initial_state": start})
+    reference.state = np.array(start)
+    np.testing.assert_allclose(obs, reference._get_obs(), rtol=0, atol=1e-6)
+    for k in range(200):
+        u = rng.uniform(-3, 3, size=1)
+        obs, reward, terminated, truncated, info = env.step(u)
+        ref_obs, ref_reward, *_ = reference.step(u)
+        assert info["state"].tolist() == reference.state.tolist(), k
+        assert reward == ref_reward, k
+        np.testing.assert_allclose(obs, ref_obs, rtol=0, atol=1e-6)
+        assert not terminated and truncated == (k == 199)
+    env.close()

@@ -1,0 +1,173 @@
+//! `mtlhrl bench learn`: gradient updates per second of each agent at the paper's network size
+//! (3 x 256) and a small one (2 x 64), batch 256, obs and action dimension 8 (hyperchaos8d),
+//! next to the same updates in PyTorch on one thread (`benches/torch_updates.py`); and the
+//! env-steps/s of the whole training loop.
+
+use std::time::Instant;
+
+use rand::SeedableRng;
+use rand_distr::{Distribution, StandardNormal};
+use rand_xoshiro::Xoshiro256PlusPlus;
+use serde::{Deserialize, Serialize};
+
+use crate::error::Result;
+use crate::learn::agent::Transition;
+use crate::learn::train::{Algo, Observer, RunDir, TrainSpec};
+
+/// One figure of the update benchmark.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct UpdateRate {
+    /// Algorithm.
+    pub algo: String,
+    /// Hidden layers, "depth x width".
+    pub size: String,
+    /// Gradient updates timed.
+    pub updates: u64,
+    /// Updates per second.
+    pub updates_per_second: f64,
+}
+
+/// The sizes benchmarked: (label, depth, width).
+pub const SIZES: [(&str, usize, usize); 2] = [("2x64", 2, 64), ("3x256", 3, 256)];
+
+/// The spec of the update benchmark: networks `depth x width`, batch (PPO: minibatch) 256,
+/// learning from the first full batch, DDPG's actor updated every step (as the PyTorch script).
+fn bench_spec(algo: Algo, depth: usize, width: usize) -> Result<TrainSpec> {
+    let name = algo.name();
+    let mut table = toml::Table::new();
+    let mut overrides = vec![];
+    for net in ["actor", "critic"] {
+        overrides.push(format!("{name}.{net}.width={width}"));
+        overrides.push(format!("{name}.{net}.depth={depth}"));
+    }
+    match algo {
+        Algo::Sac | Algo::Ddpg => {
+            overrides.push(format!("{name}.batch_size=256"));
+            overrides.push(format!("{name}.learning_starts=256"));
+        }
+        Algo::Ppo => {
+            overrides.push("ppo.rollout_steps=2048".into());
+            overrides.push("ppo.minibatches=8".into());
+        }
+    }
+    if algo == Algo::Ddpg {
+        overrides.push("ddpg.policy_frequency=1".into());
+    }
+    crate::config::apply_overrides(&mut table, &overrides)?;
+    TrainSpec::from_table(algo, crate::plant::hyperchaos::ID, &table)
+}
+
+/// Updates per second of `algo` at `depth x width`, over at least `updates` updates, fed with
+/// random transitions (the update's cost does not depend on their values).
+pub fn update_rate(algo: Algo, depth: usize, width: usize, updates: u64) -> Result<UpdateRate> {
+    let spec = bench_spec(algo, depth, width)?;
+    let plant = crate::plant::build_plant(&spec.plant, &spec.plant_table)?;
+    let mut agent = spec.new_agent(plant.as_ref())?;
+    let n = plant.spec().observation_space.dim();
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(0);
+    let mut draw =
+        |k: usize| -> Vec<f64> { (0..k).map(|_| StandardNormal.sample(&mut rng)).collect() };
+    let (mut timed, mut counted, mut warm) = (0.0, 0u64, true);
+    while counted < updates {
+        let observation = draw(n);
+        let next = draw(n);
+        let action = agent.act(&observation, true)?;
+        let transition = Transition {
+            observation: &observation,
+            action: &action,
+            reward: draw(1)[0],
+            next_observation: &next,
+            terminated: false,
+            truncated: false,
+        };
+        let before = agent.updates();
+        let start = Instant::now();
+        agent.observe(&transition, 0.5)?;
+        let elapsed = start.elapsed().as_secs_f64();
+        let made = agent.updates() - before;
+        if made > 0 {
+            // The first updating call warms caches and allocators up.
+            if !warm {
+                timed += elapsed;
+                counted += made;
+            }
+            warm = false;
+        }
+    }
+    Ok(UpdateRate {
+        algo: algo.name().into(),
+        size: format!("{depth}x{width}"),
+        updates: counted,
+        updates_per_second: counted as f64 / timed,
+    })
+}
+
+struct Quiet;
+
+impl Observer for Quiet {
+    fn step(&mut self, _: &crate::learn::train::ProgressState, _: Option<f64>, _: f64) {}
+    fn evaluated(&mut self, _: &crate::learn::train::CurvePoint) {}
+}
+
+/// Env-steps/s of the whole training loop (act, plant step, observe and learn, CSV logging) of
+/// `algo` with its default networks on hyperchaos8d for `steps` env steps, learning from the
+/// first full batch. Returns (env steps/s, updates/s).
+pub fn loop_rate(algo: Algo, steps: u64) -> Result<(f64, f64)> {
+    let name = algo.name();
+    let mut table = toml::Table::new();
+    let mut overrides = vec![
+        format!("train.total_steps={steps}"),
+        format!("train.eval_every={}", steps * 10),
+        format!("train.checkpoint_every={}", steps * 10),
+    ];
+    if algo != Algo::Ppo {
+        overrides.push(format!("{name}.learning_starts=256"));
+    }
+    crate::config::apply_overrides(&mut table, &overrides)?;
+    let spec = TrainSpec::from_table(algo, crate::plant::hyperchaos::ID, &table)?;
+    let mut plant = crate::plant::build_plant(&spec.plant, &spec.plant_table)?;
+    let mut eval_plant = crate::plant::build_plant(&spec.plant, &spec.plant_table)?;
+    let root =
+        std::env::temp_dir().join(format!("mtlhrl-bench-loop-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&root);
+    let dir = RunDir { root: root.clone() };
+    let start = Instant::now();
+    let outcome = crate::learn::train::train(
+        &spec,
+        plant.as_mut(),
+        eval_plant.as_mut(),
+        &dir,
+        false,
+        None,
+        &mut Quiet,
+    );
+    let seconds = start.elapsed().as_secs_f64();
+    let _ = std::fs::remove_dir_all(&root);
+    let outcome = outcome?;
+    let updates = outcome.last.map_or(0, |p| p.updates);
+    Ok((
+        outcome.progress.env_steps as f64 / seconds,
+        updates as f64 / seconds,
+    ))
+}
+
+/// Runs `benches/torch_updates.py` with `python` and returns its figures by "algo/size".
+pub fn torch_rates(python: &str, updates: u64) -> Result<serde_json::Value> {
+    let script = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/torch_updates.py");
+    let out = std::process::Command::new(python)
+        .arg(&script)
+        .args(["--updates", &updates.to_string()])
+        .output()
+        .map_err(|e| {
+            crate::Error::Output(format!("cannot run {python} {}: {e}", script.display()))
+        })?;
+    if !out.status.success() {
+        return Err(crate::Error::Output(format!(
+            "{} failed: {}",
+            script.display(),
+            String::from_utf8_lossy(&out.stderr)
+        )));
+    }
+    serde_json::from_slice(&out.stdout)
+        .map_err(|e| crate::Error::Output(format!("{}: {e}", script.display())))
+}
