@@ -577,3 +577,32 @@ pub fn load_policy(dir: &Path) -> Result<(TrainSpec, Box<dyn Controller>)> {
     };
     Ok((spec, policy))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::{from_table, section, to_table};
+
+    fn check<T: Default + PartialEq + std::fmt::Debug + Serialize + serde::de::DeserializeOwned>(
+        file: &toml::Table,
+        name: &str,
+    ) {
+        let table = section(file, name).unwrap();
+        let parsed: T = from_table(&table).unwrap();
+        assert_eq!(parsed, T::default(), "[{name}] must say what the code does");
+        let mut file_keys: Vec<_> = table.keys().cloned().collect();
+        let mut code_keys: Vec<_> = to_table(&T::default()).unwrap().keys().cloned().collect();
+        file_keys.sort();
+        code_keys.sort();
+        assert_eq!(file_keys, code_keys, "[{name}] must list every key");
+    }
+
+    #[test]
+    fn the_documented_training_file_is_the_defaults() {
+        let file: toml::Table = include_str!("../../configs/train.toml").parse().unwrap();
+        check::<TrainConfig>(&file, "train");
+        check::<SacConfig>(&file, "sac");
+        check::<DdpgConfig>(&file, "ddpg");
+        check::<PpoConfig>(&file, "ppo");
+    }
+}
