@@ -13,9 +13,10 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
 
 use crate::control::Controller;
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::learn::normalize::RunningNorm;
 use crate::learn::policy::ActionScale;
+use crate::learn::replay::{PrioritizedConfig, Replay};
 use crate::learn::{batch, cpu, values};
 
 /// One environment transition, as the loop hands it to the agent.
@@ -159,4 +160,116 @@ impl<A: Actor> Controller for PolicyController<A> {
 /// The critic's input: observations and squashed actions side by side.
 pub fn critic_input(observations: Tensor<2>, squashed_actions: Tensor<2>) -> Tensor<2> {
     Tensor::cat(vec![observations, squashed_actions], 1)
+}
+
+/// What an off-policy agent keeps besides its networks: the replay buffer, its noise stream and
+/// its counters, with the warm-up of uniform random actions and the schedule of updates.
+pub struct Experience {
+    /// The replay buffer.
+    pub replay: Replay,
+    /// Exploration noise, warm-up actions and replay sampling.
+    pub noise: NoiseStream,
+    /// Transitions recorded.
+    pub steps: u64,
+    /// Gradient updates made.
+    pub updates: u64,
+    learning_starts: u64,
+    batch_size: usize,
+}
+
+/// The sidecar part of an [`Experience`], with the agent's network ids.
+#[derive(Serialize, Deserialize)]
+struct ExperienceState {
+    steps: u64,
+    updates: u64,
+    noise: NoiseStream,
+    ids: Vec<(String, Vec<u64>)>,
+}
+
+impl ExperienceState {
+    fn parse(state: serde_json::Value, dir: &Path) -> Result<Self> {
+        serde_json::from_value(state)
+            .map_err(|e| Error::Output(format!("{}: agent state: {e}", dir.display())))
+    }
+}
+
+impl Experience {
+    /// An empty buffer (prioritized when `prioritized` is given) and a noise stream from `seed`.
+    pub fn new(
+        dims: (usize, usize),
+        capacity: usize,
+        prioritized: Option<&PrioritizedConfig>,
+        learning_starts: u64,
+        batch_size: usize,
+        seed: u64,
+    ) -> Self {
+        let (obs_dim, action_dim) = dims;
+        Self {
+            replay: match prioritized {
+                Some(p) => Replay::prioritized(obs_dim, action_dim, capacity, p.clone()),
+                None => Replay::uniform(obs_dim, action_dim, capacity),
+            },
+            noise: NoiseStream::new(seed),
+            steps: 0,
+            updates: 0,
+            learning_starts,
+            batch_size,
+        }
+    }
+
+    /// While warming up and exploring: an action uniform in the box.
+    pub fn warm_up_action(&mut self, explore: bool, scale: &ActionScale) -> Option<Vec<f64>> {
+        if !explore || self.steps >= self.learning_starts {
+            return None;
+        }
+        let uniform: Vec<f64> = (0..scale.center.len())
+            .map(|_| rand::RngExt::random_range(self.noise.rng(), -1.0..=1.0))
+            .collect();
+        Some(scale.to_action(&uniform))
+    }
+
+    /// Stores a transition; returns whether an update is due (one per step after the warm-up,
+    /// once a batch is stored).
+    pub fn record(&mut self, t: &Transition<'_>) -> bool {
+        self.replay.push(
+            t.observation,
+            t.action,
+            t.reward,
+            t.next_observation,
+            t.terminated,
+        );
+        self.steps += 1;
+        self.steps >= self.learning_starts && self.replay.len() >= self.batch_size
+    }
+
+    /// Writes the buffer into `dir` and returns the sidecar state, with the networks' ids.
+    pub fn save(&self, dir: &Path, ids: Vec<(String, Vec<u64>)>) -> Result<serde_json::Value> {
+        self.replay.save(&dir.join("replay.safetensors"))?;
+        let state = ExperienceState {
+            steps: self.steps,
+            updates: self.updates,
+            noise: self.noise.clone(),
+            ids,
+        };
+        serde_json::to_value(state).map_err(|e| Error::Output(e.to_string()))
+    }
+
+    /// Restores the buffer, noise and counters of a checkpoint; returns the networks' ids.
+    pub fn restore(
+        &mut self,
+        dir: &Path,
+        state: serde_json::Value,
+    ) -> Result<Vec<(String, Vec<u64>)>> {
+        let state = ExperienceState::parse(state, dir)?;
+        self.replay = Replay::load(&dir.join("replay.safetensors"))?;
+        self.noise = state.noise;
+        self.steps = state.steps;
+        self.updates = state.updates;
+        Ok(state.ids)
+    }
+
+    /// The networks' ids in an off-policy agent's sidecar state.
+    pub fn saved_ids(dir: &Path, state: serde_json::Value) -> Result<Vec<(String, Vec<u64>)>> {
+        Ok(ExperienceState::parse(state, dir)?.ids)
+    }
 }

@@ -22,16 +22,18 @@ fn io(path: &Path, e: impl std::fmt::Display) -> Error {
     Error::Output(format!("{}: {e}", path.display()))
 }
 
-/// Writes `network` to `dir/name.safetensors`; returns its parameter ids (for the sidecar).
+/// Writes `network` to `dir/name.safetensors`; returns its name and parameter ids (for the
+/// sidecar).
 pub fn save_network<M: Module + ModuleSnapshot>(
     network: &M,
     dir: &Path,
     name: &str,
-) -> Result<Vec<u64>> {
+) -> Result<(String, Vec<u64>)> {
     let path = dir.join(format!("{name}.safetensors"));
     let mut store = SafetensorsStore::from_file(&path);
     network.save_into(&mut store).map_err(|e| io(&path, e))?;
-    Ok(parameter_ids(network).iter().map(|id| id.val()).collect())
+    let ids = parameter_ids(network).iter().map(|id| id.val()).collect();
+    Ok((name.to_string(), ids))
 }
 
 /// Loads `dir/name.safetensors` into `network` (built with the same shape) and gives its

@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 use crate::control::Controller;
 use crate::error::{Error, Result};
 use crate::learn::agent::{
-    Actor, Agent, NoiseStream, PolicyController, Transition, UpdateStats, critic_input,
+    Actor, Agent, Experience, PolicyController, Transition, UpdateStats, critic_input,
 };
 use crate::learn::checkpoint::{
     load_network, load_optimizer, named_ids, save_network, save_optimizer,
@@ -22,7 +22,7 @@ use crate::learn::checkpoint::{
 use crate::learn::mlp::{Mlp, MlpConfig};
 use crate::learn::optim::adam;
 use crate::learn::policy::{ActionScale, DeterministicPolicy};
-use crate::learn::replay::{PrioritizedConfig, Replay};
+use crate::learn::replay::PrioritizedConfig;
 use crate::learn::target::{fresh_copy, polyak_update};
 use crate::learn::{autodiff, batch, cpu, scalar, values};
 use crate::plant::PlantSpec;
@@ -127,15 +127,6 @@ impl Actor for DeterministicPolicy {
     }
 }
 
-/// What the sidecar keeps of a DDPG agent.
-#[derive(Serialize, Deserialize)]
-struct DdpgState {
-    steps: u64,
-    updates: u64,
-    noise: NoiseStream,
-    ids: Vec<(String, Vec<u64>)>,
-}
-
 /// A DDPG agent.
 pub struct Ddpg {
     config: DdpgConfig,
@@ -148,10 +139,7 @@ pub struct Ddpg {
     critic_target: QNetwork,
     actor_optimizer: ModuleOptimizer,
     critic_optimizer: ModuleOptimizer,
-    replay: Replay,
-    noise: NoiseStream,
-    steps: u64,
-    updates: u64,
+    experience: Experience,
 }
 
 impl Ddpg {
@@ -165,24 +153,24 @@ impl Ddpg {
         let critic = QNetwork {
             net: config.critic.init(obs_dim + action_dim, 1, &device),
         };
-        let replay = match &config.prioritized {
-            Some(p) => Replay::prioritized(obs_dim, action_dim, config.buffer_size, p.clone()),
-            None => Replay::uniform(obs_dim, action_dim, config.buffer_size),
-        };
         Ok(Self {
             scale: ActionScale::of(&spec.action_space)?,
             actor_target: fresh_copy(&actor, &cpu()),
             critic_target: fresh_copy(&critic, &cpu()),
             actor_optimizer: adam(config.grad_clip_norm),
             critic_optimizer: adam(config.grad_clip_norm),
-            noise: NoiseStream::new(seed ^ 0xDD96_DD96),
-            steps: 0,
-            updates: 0,
+            experience: Experience::new(
+                (obs_dim, action_dim),
+                config.buffer_size,
+                config.prioritized.as_ref(),
+                config.learning_starts,
+                config.batch_size,
+                seed ^ 0xDD96_DD96,
+            ),
             obs_dim,
             action_dim,
             actor,
             critic,
-            replay,
             config,
         })
     }
@@ -195,9 +183,8 @@ impl Ddpg {
         state: serde_json::Value,
     ) -> Result<Self> {
         let mut agent = Self::new(config, spec, 0)?;
-        let state: DdpgState = serde_json::from_value(state)
-            .map_err(|e| Error::Output(format!("{}: DDPG state: {e}", dir.display())))?;
-        let ids = |name: &str| named_ids(&state.ids, name, dir);
+        let saved = agent.experience.restore(dir, state)?;
+        let ids = |name: &str| named_ids(&saved, name, dir);
         agent.actor = load_network(agent.actor, dir, "actor", ids("actor")?)?;
         agent.actor_target = load_network(
             agent.actor_target,
@@ -214,10 +201,6 @@ impl Ddpg {
         )?;
         agent.actor_optimizer = load_optimizer(agent.actor_optimizer, dir, "actor")?;
         agent.critic_optimizer = load_optimizer(agent.critic_optimizer, dir, "critic")?;
-        agent.replay = Replay::load(&dir.join("replay.safetensors"))?;
-        agent.noise = state.noise;
-        agent.steps = state.steps;
-        agent.updates = state.updates;
         Ok(agent)
     }
 
@@ -230,9 +213,8 @@ impl Ddpg {
     ) -> Result<Box<dyn Controller>> {
         let (obs_dim, action_dim) = (spec.observation_space.dim(), spec.action_space.dim());
         let actor = DeterministicPolicy::new(&config.actor, obs_dim, action_dim, &cpu());
-        let state: DdpgState = serde_json::from_value(state)
-            .map_err(|e| Error::Output(format!("{}: DDPG state: {e}", dir.display())))?;
-        let actor = load_network(actor, dir, "actor", named_ids(&state.ids, "actor", dir)?)?;
+        let saved = Experience::saved_ids(dir, state)?;
+        let actor = load_network(actor, dir, "actor", named_ids(&saved, "actor", dir)?)?;
         Ok(Box::new(PolicyController::new(
             &actor,
             ActionScale::of(&spec.action_space)?,
@@ -242,7 +224,10 @@ impl Ddpg {
 
     fn update(&mut self, progress: f64) -> Result<UpdateStats> {
         let (n, o, m) = (self.config.batch_size, self.obs_dim, self.action_dim);
-        let sample = self.replay.sample(n, progress, self.noise.rng());
+        let sample = self
+            .experience
+            .replay
+            .sample(n, progress, self.experience.noise.rng());
         let (device, plain) = (autodiff(), cpu());
 
         // Critic targets from the target networks, without gradients.
@@ -269,11 +254,17 @@ impl Ddpg {
         self.critic = self
             .critic_optimizer
             .step(self.config.critic_lr, self.critic.clone(), grads);
-        self.replay.update_priorities(&sample.indices, &priorities);
-        self.updates += 1;
+        self.experience
+            .replay
+            .update_priorities(&sample.indices, &priorities);
+        self.experience.updates += 1;
 
         let mut actor_loss_value = f64::NAN;
-        if self.updates.is_multiple_of(self.config.policy_frequency) {
+        if self
+            .experience
+            .updates
+            .is_multiple_of(self.config.policy_frequency)
+        {
             let q = self
                 .critic
                 .forward(critic_input(obs.clone(), self.actor.forward(obs)));
@@ -305,17 +296,17 @@ impl Ddpg {
 impl Agent for Ddpg {
     fn act(&mut self, observation: &[f64], explore: bool) -> Result<Vec<f64>> {
         crate::error::check_vector("observation", observation, self.obs_dim)?;
-        if explore && self.steps < self.config.learning_starts {
-            let uniform: Vec<f64> = (0..self.action_dim)
-                .map(|_| rand::RngExt::random_range(self.noise.rng(), -1.0..=1.0))
-                .collect();
-            return Ok(self.scale.to_action(&uniform));
+        if let Some(action) = self.experience.warm_up_action(explore, &self.scale) {
+            return Ok(action);
         }
         let obs = batch(observation, 1, self.obs_dim, &cpu());
         let mut squashed = values(self.actor.valid().forward(obs))?;
         if explore {
             let sd = self.config.exploration_noise;
-            for (y, z) in squashed.iter_mut().zip(self.noise.normals(self.action_dim)) {
+            for (y, z) in squashed
+                .iter_mut()
+                .zip(self.experience.noise.normals(self.action_dim))
+            {
                 *y = (*y + sd * z).clamp(-1.0, 1.0);
             }
         }
@@ -323,15 +314,7 @@ impl Agent for Ddpg {
     }
 
     fn observe(&mut self, t: &Transition<'_>, progress: f64) -> Result<Option<UpdateStats>> {
-        self.replay.push(
-            t.observation,
-            t.action,
-            t.reward,
-            t.next_observation,
-            t.terminated,
-        );
-        self.steps += 1;
-        if self.steps < self.config.learning_starts || self.replay.len() < self.config.batch_size {
+        if !self.experience.record(t) {
             return Ok(None);
         }
         self.update(progress).map(Some)
@@ -339,33 +322,14 @@ impl Agent for Ddpg {
 
     fn save(&self, dir: &Path) -> Result<serde_json::Value> {
         let ids = vec![
-            (
-                "actor".to_string(),
-                save_network(&self.actor, dir, "actor")?,
-            ),
-            (
-                "actor_target".to_string(),
-                save_network(&self.actor_target, dir, "actor_target")?,
-            ),
-            (
-                "critic".to_string(),
-                save_network(&self.critic, dir, "critic")?,
-            ),
-            (
-                "critic_target".to_string(),
-                save_network(&self.critic_target, dir, "critic_target")?,
-            ),
+            save_network(&self.actor, dir, "actor")?,
+            save_network(&self.actor_target, dir, "actor_target")?,
+            save_network(&self.critic, dir, "critic")?,
+            save_network(&self.critic_target, dir, "critic_target")?,
         ];
         save_optimizer(&self.actor_optimizer, dir, "actor")?;
         save_optimizer(&self.critic_optimizer, dir, "critic")?;
-        self.replay.save(&dir.join("replay.safetensors"))?;
-        let state = DdpgState {
-            steps: self.steps,
-            updates: self.updates,
-            noise: self.noise.clone(),
-            ids,
-        };
-        serde_json::to_value(state).map_err(|e| Error::Output(e.to_string()))
+        self.experience.save(dir, ids)
     }
 
     fn policy(&self) -> Result<Box<dyn Controller>> {
@@ -377,6 +341,6 @@ impl Agent for Ddpg {
     }
 
     fn updates(&self) -> u64 {
-        self.updates
+        self.experience.updates
     }
 }

@@ -484,10 +484,7 @@ impl Agent for Ppo {
     }
 
     fn save(&self, dir: &Path) -> Result<serde_json::Value> {
-        let ids = vec![(
-            "model".to_string(),
-            save_network(&self.model, dir, "model")?,
-        )];
+        let ids = vec![save_network(&self.model, dir, "model")?];
         save_optimizer(&self.optimizer, dir, "model")?;
         let state = PpoState {
             steps: self.steps,

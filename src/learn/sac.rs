@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 use crate::control::Controller;
 use crate::error::{Error, Result};
 use crate::learn::agent::{
-    Actor, Agent, NoiseStream, PolicyController, Transition, UpdateStats, critic_input,
+    Actor, Agent, Experience, PolicyController, Transition, UpdateStats, critic_input,
 };
 use crate::learn::checkpoint::{
     load_network, load_optimizer, named_ids, save_network, save_optimizer,
@@ -25,7 +25,7 @@ use crate::learn::checkpoint::{
 use crate::learn::mlp::{Mlp, MlpConfig};
 use crate::learn::optim::adam;
 use crate::learn::policy::{ActionScale, GaussianPolicy};
-use crate::learn::replay::{PrioritizedConfig, Replay};
+use crate::learn::replay::PrioritizedConfig;
 use crate::learn::target::{fresh_copy, polyak_update};
 use crate::learn::{autodiff, batch, cpu, scalar, values};
 use crate::plant::PlantSpec;
@@ -146,15 +146,6 @@ impl Actor for GaussianPolicy {
     }
 }
 
-/// What the sidecar keeps of a SAC agent.
-#[derive(Serialize, Deserialize)]
-struct SacState {
-    steps: u64,
-    updates: u64,
-    noise: NoiseStream,
-    ids: Vec<(String, Vec<u64>)>,
-}
-
 /// A SAC agent.
 pub struct Sac {
     config: SacConfig,
@@ -169,10 +160,7 @@ pub struct Sac {
     actor_optimizer: ModuleOptimizer,
     critic_optimizer: ModuleOptimizer,
     alpha_optimizer: ModuleOptimizer,
-    replay: Replay,
-    noise: NoiseStream,
-    steps: u64,
-    updates: u64,
+    experience: Experience,
 }
 
 impl Sac {
@@ -190,18 +178,19 @@ impl Sac {
         let temperature = Temperature {
             log_alpha: Param::from_tensor(log_alpha),
         };
-        let replay = match &config.prioritized {
-            Some(p) => Replay::prioritized(obs_dim, action_dim, config.buffer_size, p.clone()),
-            None => Replay::uniform(obs_dim, action_dim, config.buffer_size),
-        };
         Ok(Self {
             target_entropy: config.target_entropy.unwrap_or(-(action_dim as f64)),
             actor_optimizer: adam(config.grad_clip_norm),
             critic_optimizer: adam(config.grad_clip_norm),
             alpha_optimizer: adam(None),
-            noise: NoiseStream::new(seed ^ 0x5AC0_5AC0),
-            steps: 0,
-            updates: 0,
+            experience: Experience::new(
+                (obs_dim, action_dim),
+                config.buffer_size,
+                config.prioritized.as_ref(),
+                config.learning_starts,
+                config.batch_size,
+                seed ^ 0x5AC0_5AC0,
+            ),
             obs_dim,
             action_dim,
             scale,
@@ -209,7 +198,6 @@ impl Sac {
             critic,
             critic_target,
             temperature,
-            replay,
             config,
         })
     }
@@ -222,9 +210,8 @@ impl Sac {
         state: serde_json::Value,
     ) -> Result<Self> {
         let mut agent = Self::new(config, spec, 0)?;
-        let state: SacState = serde_json::from_value(state)
-            .map_err(|e| Error::Output(format!("{}: SAC state: {e}", dir.display())))?;
-        let ids = |name: &str| named_ids(&state.ids, name, dir);
+        let saved = agent.experience.restore(dir, state)?;
+        let ids = |name: &str| named_ids(&saved, name, dir);
         agent.actor = load_network(agent.actor, dir, "actor", ids("actor")?)?;
         agent.critic = load_network(agent.critic, dir, "critic", ids("critic")?)?;
         agent.critic_target = load_network(
@@ -238,10 +225,6 @@ impl Sac {
         agent.actor_optimizer = load_optimizer(agent.actor_optimizer, dir, "actor")?;
         agent.critic_optimizer = load_optimizer(agent.critic_optimizer, dir, "critic")?;
         agent.alpha_optimizer = load_optimizer(agent.alpha_optimizer, dir, "temperature")?;
-        agent.replay = Replay::load(&dir.join("replay.safetensors"))?;
-        agent.noise = state.noise;
-        agent.steps = state.steps;
-        agent.updates = state.updates;
         Ok(agent)
     }
 
@@ -254,9 +237,8 @@ impl Sac {
     ) -> Result<Box<dyn Controller>> {
         let (obs_dim, action_dim) = (spec.observation_space.dim(), spec.action_space.dim());
         let actor = GaussianPolicy::new(&config.actor, obs_dim, action_dim, &cpu());
-        let state: SacState = serde_json::from_value(state)
-            .map_err(|e| Error::Output(format!("{}: SAC state: {e}", dir.display())))?;
-        let ids = named_ids(&state.ids, "actor", dir)?;
+        let saved = Experience::saved_ids(dir, state)?;
+        let ids = named_ids(&saved, "actor", dir)?;
         let actor = load_network(actor, dir, "actor", ids)?;
         Ok(Box::new(PolicyController::new(
             &actor,
@@ -271,7 +253,10 @@ impl Sac {
 
     fn update(&mut self, progress: f64) -> Result<UpdateStats> {
         let (n, o, m) = (self.config.batch_size, self.obs_dim, self.action_dim);
-        let sample = self.replay.sample(n, progress, self.noise.rng());
+        let sample = self
+            .experience
+            .replay
+            .sample(n, progress, self.experience.noise.rng());
         let (device, plain) = (autodiff(), cpu());
         let alpha = self.alpha()?;
 
@@ -280,7 +265,7 @@ impl Sac {
         let next = self
             .actor
             .valid()
-            .sample(next_obs.clone(), self.noise.tensor(n, m, &plain));
+            .sample(next_obs.clone(), self.experience.noise.tensor(n, m, &plain));
         let (tq1, tq2) = self
             .critic_target
             .forward(critic_input(next_obs, next.squashed));
@@ -306,12 +291,14 @@ impl Sac {
         self.critic = self
             .critic_optimizer
             .step(self.config.critic_lr, self.critic.clone(), grads);
-        self.replay.update_priorities(&sample.indices, &priorities);
+        self.experience
+            .replay
+            .update_priorities(&sample.indices, &priorities);
 
         // Actor step: minimize alpha log pi(a|s) - min Q(s, a) with a reparameterized sample.
         let policy_sample = self
             .actor
-            .sample(obs.clone(), self.noise.tensor(n, m, &device));
+            .sample(obs.clone(), self.experience.noise.tensor(n, m, &device));
         let (q1, q2) = self
             .critic
             .forward(critic_input(obs, policy_sample.squashed));
@@ -342,7 +329,7 @@ impl Sac {
             self.config.tau,
             &plain,
         );
-        self.updates += 1;
+        self.experience.updates += 1;
         Ok(UpdateStats {
             updates: 1,
             critic_loss: critic_loss_value,
@@ -355,18 +342,18 @@ impl Sac {
 impl Agent for Sac {
     fn act(&mut self, observation: &[f64], explore: bool) -> Result<Vec<f64>> {
         crate::error::check_vector("observation", observation, self.obs_dim)?;
-        if explore && self.steps < self.config.learning_starts {
-            let uniform: Vec<f64> = (0..self.action_dim)
-                .map(|_| rand::RngExt::random_range(self.noise.rng(), -1.0..=1.0))
-                .collect();
-            return Ok(self.scale.to_action(&uniform));
+        if let Some(action) = self.experience.warm_up_action(explore, &self.scale) {
+            return Ok(action);
         }
         let plain = cpu();
         let obs = batch(observation, 1, self.obs_dim, &plain);
         let actor = self.actor.valid();
         let squashed = if explore {
             actor
-                .sample(obs, self.noise.tensor(1, self.action_dim, &plain))
+                .sample(
+                    obs,
+                    self.experience.noise.tensor(1, self.action_dim, &plain),
+                )
                 .squashed
         } else {
             actor.greedy(obs)
@@ -375,15 +362,7 @@ impl Agent for Sac {
     }
 
     fn observe(&mut self, t: &Transition<'_>, progress: f64) -> Result<Option<UpdateStats>> {
-        self.replay.push(
-            t.observation,
-            t.action,
-            t.reward,
-            t.next_observation,
-            t.terminated,
-        );
-        self.steps += 1;
-        if self.steps < self.config.learning_starts || self.replay.len() < self.config.batch_size {
+        if !self.experience.record(t) {
             return Ok(None);
         }
         self.update(progress).map(Some)
@@ -391,34 +370,15 @@ impl Agent for Sac {
 
     fn save(&self, dir: &Path) -> Result<serde_json::Value> {
         let ids = vec![
-            (
-                "actor".to_string(),
-                save_network(&self.actor, dir, "actor")?,
-            ),
-            (
-                "critic".to_string(),
-                save_network(&self.critic, dir, "critic")?,
-            ),
-            (
-                "critic_target".to_string(),
-                save_network(&self.critic_target, dir, "critic_target")?,
-            ),
-            (
-                "temperature".to_string(),
-                save_network(&self.temperature, dir, "temperature")?,
-            ),
+            save_network(&self.actor, dir, "actor")?,
+            save_network(&self.critic, dir, "critic")?,
+            save_network(&self.critic_target, dir, "critic_target")?,
+            save_network(&self.temperature, dir, "temperature")?,
         ];
         save_optimizer(&self.actor_optimizer, dir, "actor")?;
         save_optimizer(&self.critic_optimizer, dir, "critic")?;
         save_optimizer(&self.alpha_optimizer, dir, "temperature")?;
-        self.replay.save(&dir.join("replay.safetensors"))?;
-        let state = SacState {
-            steps: self.steps,
-            updates: self.updates,
-            noise: self.noise.clone(),
-            ids,
-        };
-        serde_json::to_value(state).map_err(|e| Error::Output(e.to_string()))
+        self.experience.save(dir, ids)
     }
 
     fn policy(&self) -> Result<Box<dyn Controller>> {
@@ -430,6 +390,6 @@ impl Agent for Sac {
     }
 
     fn updates(&self) -> u64 {
-        self.updates
+        self.experience.updates
     }
 }
