@@ -68,7 +68,13 @@ fn small(algo: &str) -> Vec<String> {
             "critic.width=32",
         ]
     };
-    for key in keys {
+    // DDPG runs on prioritized replay, so its priorities go through the checkpoint too.
+    let prioritized: &[&str] = if algo == "ddpg" {
+        &["prioritized.alpha=0.6"]
+    } else {
+        &[]
+    };
+    for key in keys.iter().chain(prioritized) {
         args.push("--set".into());
         args.push(format!("{algo}.{key}"));
     }
