@@ -30,6 +30,25 @@ impl Activation {
             Self::Softplus => activation::softplus(x, 1.0),
         }
     }
+
+    /// The activation with its first and second derivatives at `z`; `None` for ReLU, whose
+    /// second derivative does not exist where it matters.
+    pub fn with_derivatives(self, z: Tensor<2>) -> Option<(Tensor<2>, Tensor<2>, Tensor<2>)> {
+        match self {
+            Self::Relu => None,
+            Self::Tanh => {
+                let a = z.tanh();
+                let first = a.clone().square().neg().add_scalar(1.0);
+                let second = a.clone().mul_scalar(-2.0) * first.clone();
+                Some((a, first, second))
+            }
+            Self::Softplus => {
+                let s = activation::sigmoid(z.clone());
+                let second = s.clone() * s.clone().neg().add_scalar(1.0);
+                Some((activation::softplus(z, 1.0), s, second))
+            }
+        }
+    }
 }
 
 /// The shape of an MLP's hidden part.
@@ -90,7 +109,55 @@ pub struct Mlp {
     activation: Activation,
 }
 
+/// The output of an MLP with its first and second directional derivatives along each of a set
+/// of input directions.
+pub struct Tangents {
+    /// The output, `batch x outputs`.
+    pub value: Tensor<2>,
+    /// Per direction d: (D_d out, D_d^2 out), each `batch x outputs`.
+    pub along: Vec<(Tensor<2>, Tensor<2>)>,
+}
+
 impl Mlp {
+    /// The output and its first and second derivatives along `directions` (each `batch x
+    /// inputs`, one direction per row), by forward-mode tangent propagation written as
+    /// ordinary tensor ops: through `z = x W + b`, `z' = x' W` and `z'' = x'' W`; through
+    /// `a = act(z)`, `a' = act'(z) z'` and `a'' = act''(z) z'^2 + act'(z) z''`. So reverse-mode
+    /// autodiff differentiates the derivatives for the parameters. `None` for ReLU.
+    pub fn forward_tangents(&self, mut x: Tensor<2>, directions: &[Tensor<2>]) -> Option<Tangents> {
+        let mut along: Vec<(Tensor<2>, Option<Tensor<2>>)> =
+            directions.iter().map(|d| (d.clone(), None)).collect();
+        let last = self.layers.len() - 1;
+        for (k, layer) in self.layers.iter().enumerate() {
+            let weight = layer.weight.val();
+            x = layer.forward(x);
+            for (first, second) in along.iter_mut() {
+                *first = first.clone().matmul(weight.clone());
+                *second = second.take().map(|s| s.matmul(weight.clone()));
+            }
+            if k < last {
+                let (a, d1, d2) = self.activation.with_derivatives(x)?;
+                x = a;
+                for (first, second) in along.iter_mut() {
+                    let curvature = d2.clone() * first.clone().square();
+                    *second = Some(match second.take() {
+                        Some(s) => curvature + d1.clone() * s,
+                        None => curvature,
+                    });
+                    *first = d1.clone() * first.clone();
+                }
+            }
+        }
+        let along = along
+            .into_iter()
+            .map(|(first, second)| {
+                let second = second.unwrap_or_else(|| first.zeros_like());
+                (first, second)
+            })
+            .collect();
+        Some(Tangents { value: x, along })
+    }
+
     /// The output for a batch of inputs (`batch x inputs` -> `batch x outputs`).
     pub fn forward(&self, mut x: Tensor<2>) -> Tensor<2> {
         let last = self.layers.len() - 1;

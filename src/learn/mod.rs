@@ -8,6 +8,7 @@ pub mod agent;
 pub mod checkpoint;
 pub mod ddpg;
 pub mod gae;
+pub mod lyapunov;
 pub mod mlp;
 pub mod normalize;
 pub mod optim;
@@ -40,20 +41,20 @@ pub fn seed_backend(seed: u64) {
     cpu().seed(seed);
 }
 
-/// A `rows x cols` tensor from row-major f64 values (cast to the network's f32).
+/// A `rows x cols` tensor from row-major f64 values, in the device's float type (f32 unless a
+/// process configured f64).
 pub fn batch(values: &[f64], rows: usize, cols: usize, device: &Device) -> Tensor<2> {
     debug_assert_eq!(values.len(), rows * cols);
-    let data: Vec<f32> = values.iter().map(|v| *v as f32).collect();
-    Tensor::from_data(TensorData::new(data, [rows, cols]), device)
+    Tensor::from_data(TensorData::new(values.to_vec(), [rows, cols]), device)
 }
 
 /// A tensor's values, row-major, as f64.
 pub fn values<const D: usize>(tensor: Tensor<D>) -> Result<Vec<f64>> {
-    let data = tensor.into_data();
-    let values: Vec<f32> = data
+    tensor
+        .into_data()
+        .convert::<f64>()
         .try_into_vec()
-        .map_err(|e| Error::Numerical(format!("reading a tensor: {e:?}")))?;
-    Ok(values.into_iter().map(f64::from).collect())
+        .map_err(|e| Error::Numerical(format!("reading a tensor: {e:?}")))
 }
 
 /// A scalar tensor's value.

@@ -84,8 +84,7 @@ pub fn parameter_ids<M: Module>(module: &M) -> Vec<ParamId> {
 pub fn flat_parameters<M: Module>(module: &M) -> Vec<f64> {
     parameter_values(module)
         .into_iter()
-        .flat_map(|d| d.convert::<f32>().try_into_vec::<f32>().unwrap_or_default())
-        .map(f64::from)
+        .flat_map(|d| d.convert::<f64>().try_into_vec::<f64>().unwrap_or_default())
         .collect()
 }
 

@@ -1,0 +1,238 @@
+//! The neural Lyapunov function and its generator against finite differences, in f64 (this test
+//! process configures burn's float type once, before any tensor exists): V(0) = 0 < V(e), the
+//! first directional derivative (grad V . f), the trace term 1/2 Tr(sigma^T Hess V sigma), and the
+//! gradients of the Lyapunov loss E[max(0, LV + alpha V - beta)^2] with respect to V's parameters.
+
+use std::sync::Once;
+
+use burn::module::{Module, ModuleMapper, ModuleVisitor, Param};
+use burn::tensor::{Device, FloatDType, Tensor, TensorData};
+use mtlhrl::learn::lyapunov::{LyapunovConfig, NeuralLyapunov};
+use mtlhrl::learn::{autodiff, batch, cpu, seed_backend, values};
+use mtlhrl::model::Dynamics;
+use mtlhrl::plant::hyperchaos::{Hyperchaos8dConfig, Hyperchaos8dModel};
+use rand::SeedableRng;
+use rand_distr::{Distribution, Normal};
+use rand_xoshiro::Xoshiro256PlusPlus;
+
+const N: usize = 8;
+const BATCH: usize = 6;
+
+fn f64_backend() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        let mut device = Device::flex();
+        device
+            .configure(FloatDType::F64)
+            .expect("f64 before any tensor");
+    });
+}
+
+/// Random error states and the hyperchaos8d model's drift and diffusion columns there.
+fn points() -> (Vec<f64>, Vec<f64>, Vec<Vec<f64>>) {
+    let model = Hyperchaos8dModel::new(&Hyperchaos8dConfig::default());
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(11);
+    let normal = Normal::new(0.0, 0.7).unwrap();
+    let (mut e, mut f) = (Vec::new(), Vec::new());
+    let mut sigma = vec![Vec::new(); N];
+    for _ in 0..BATCH {
+        let point: Vec<f64> = (0..N).map(|_| normal.sample(&mut rng)).collect();
+        let u: Vec<f64> = (0..N).map(|_| normal.sample(&mut rng)).collect();
+        f.extend(model.drift(0.0, &point, &u).unwrap().iter());
+        let s = model.diffusion(0.0, &point, &u).unwrap();
+        for (j, column) in sigma.iter_mut().enumerate() {
+            column.extend(s.column(j).iter());
+        }
+        e.extend(point);
+    }
+    (e, f, sigma)
+}
+
+fn lyapunov(device: &Device) -> NeuralLyapunov {
+    seed_backend(4);
+    let config = LyapunovConfig {
+        feature_dim: 6,
+        ..Default::default()
+    };
+    NeuralLyapunov::new(&config, N, device).unwrap()
+}
+
+fn v(net: &NeuralLyapunov, e: &[f64]) -> Vec<f64> {
+    values(net.value(batch(e, BATCH, N, &cpu()))).unwrap()
+}
+
+fn shifted(e: &[f64], d: &[f64], h: f64) -> Vec<f64> {
+    e.iter().zip(d).map(|(a, b)| a + h * b).collect()
+}
+
+#[test]
+fn v_vanishes_at_zero_and_is_positive_elsewhere() {
+    f64_backend();
+    let net = lyapunov(&cpu());
+    let (e, _, _) = points();
+    assert!(v(&net, &e).iter().all(|x| *x > 0.0));
+    let zero = values(net.value(batch(&[0.0; N], 1, N, &cpu()))).unwrap();
+    assert_eq!(zero, vec![0.0]);
+}
+
+#[test]
+fn the_generator_matches_finite_differences() {
+    f64_backend();
+    let net = lyapunov(&cpu());
+    let (e, f, sigma) = points();
+    let columns: Vec<Tensor<2>> = sigma.iter().map(|c| batch(c, BATCH, N, &cpu())).collect();
+    let generator = net
+        .generator(
+            batch(&e, BATCH, N, &cpu()),
+            batch(&f, BATCH, N, &cpu()),
+            &columns,
+        )
+        .unwrap();
+    assert_eq!(values(generator.value.clone()).unwrap(), v(&net, &e));
+    let drift_term = values(generator.drift_term.clone()).unwrap();
+    let diffusion_term = values(generator.diffusion_term.clone()).unwrap();
+
+    // grad V . f by central differences along f scaled to unit length per point (|f| reaches
+    // ~100 here, and the O(h^2) error grows with |f|^3): truncation ~1e-11, rounding ~1e-11.
+    let h = 1e-5;
+    let norms: Vec<f64> = f
+        .chunks(N)
+        .map(|r| r.iter().map(|x| x * x).sum::<f64>().sqrt())
+        .collect();
+    let unit: Vec<f64> = f
+        .iter()
+        .enumerate()
+        .map(|(i, x)| x / norms[i / N])
+        .collect();
+    let (plus, minus) = (
+        v(&net, &shifted(&e, &unit, h)),
+        v(&net, &shifted(&e, &unit, -h)),
+    );
+    for k in 0..BATCH {
+        let fd = norms[k] * (plus[k] - minus[k]) / (2.0 * h);
+        assert!(
+            (fd - drift_term[k]).abs() <= 1e-8 * (1.0 + fd.abs()),
+            "{k}: {fd} vs {}",
+            drift_term[k]
+        );
+    }
+    // 1/2 sum_j D^2_{sigma_j} V by second differences: O(h^2) truncation plus O(eps/h^2) rounding,
+    // ~1e-8 at h = 1e-4.
+    let h = 1e-4;
+    let center = v(&net, &e);
+    let mut fd = [0.0; BATCH];
+    for column in &sigma {
+        let (plus, minus) = (
+            v(&net, &shifted(&e, column, h)),
+            v(&net, &shifted(&e, column, -h)),
+        );
+        for k in 0..BATCH {
+            fd[k] += 0.5 * (plus[k] - 2.0 * center[k] + minus[k]) / (h * h);
+        }
+    }
+    for k in 0..BATCH {
+        assert!(
+            (fd[k] - diffusion_term[k]).abs() <= 1e-6 * (1.0 + fd[k].abs()),
+            "{k}: {} vs {}",
+            fd[k],
+            diffusion_term[k]
+        );
+    }
+}
+
+/// Adds `h` to entry `index` of the `which`-th float parameter (in visiting order).
+struct Nudge {
+    which: usize,
+    index: usize,
+    h: f64,
+    seen: usize,
+}
+
+impl ModuleMapper for Nudge {
+    fn map_float<const D: usize>(&mut self, param: Param<Tensor<D>>) -> Param<Tensor<D>> {
+        let hit = self.seen == self.which;
+        self.seen += 1;
+        if !hit {
+            return param;
+        }
+        let (index, h) = (self.index, self.h);
+        param.map(|t| {
+            let (shape, device) = (t.shape(), t.device());
+            let mut flat: Vec<f64> = t.into_data().convert::<f64>().try_into_vec().unwrap();
+            flat[index] += h;
+            Tensor::from_data(TensorData::new(flat, shape), &device)
+        })
+    }
+}
+
+/// Each float parameter's gradient, flattened, in visiting order.
+struct Grads<'a>(&'a burn::tensor::Gradients, Vec<Vec<f64>>);
+
+impl ModuleVisitor for Grads<'_> {
+    fn visit_float<const D: usize>(&mut self, param: &Param<Tensor<D>>) {
+        let g = param
+            .val()
+            .grad(self.0)
+            .map(|g| values(g).unwrap())
+            .unwrap_or_default();
+        self.1.push(g);
+    }
+}
+
+#[test]
+fn the_lyapunov_loss_gradients_match_finite_differences() {
+    f64_backend();
+    // beta < 0 puts every point in the hinge's active part, where it is smooth.
+    let (alpha, beta) = (0.5, -10.0);
+    let (e, f, sigma) = points();
+    let loss = |net: &NeuralLyapunov, device: &Device| -> Tensor<1> {
+        let columns: Vec<Tensor<2>> = sigma.iter().map(|c| batch(c, BATCH, N, device)).collect();
+        let g = net
+            .generator(
+                batch(&e, BATCH, N, device),
+                batch(&f, BATCH, N, device),
+                &columns,
+            )
+            .unwrap();
+        let violation = (g.lv() + g.value.mul_scalar(alpha))
+            .sub_scalar(beta)
+            .clamp_min(0.0);
+        violation.square().mean()
+    };
+    let net = lyapunov(&autodiff());
+    let grads = loss(&net, &autodiff()).backward();
+    let mut analytic = Grads(&grads, Vec::new());
+    net.visit(&mut analytic);
+    let count = analytic.1.len();
+    // The finite differences perturb plain copies of this very network (a second network drawn
+    // from the same seed is initialized lazily, so its values depend on what else drew first).
+    let h = 1e-6;
+    // Parameters in visiting order: each feature layer's weight and bias, then the Cholesky factor.
+    for (which, index) in [
+        (0, 0),
+        (0, 13),
+        (1, 3),
+        (3, 5),
+        (count - 2, 1),
+        (count - 1, 0),
+        (count - 1, 7),
+    ] {
+        let at = |sign: f64| {
+            let nudged = net.valid().map(&mut Nudge {
+                which,
+                index,
+                h: sign * h,
+                seen: 0,
+            });
+            values(loss(&nudged, &cpu())).unwrap()[0]
+        };
+        let fd = (at(1.0) - at(-1.0)) / (2.0 * h);
+        let got = analytic.1[which][index];
+        // Central differences of the f64 loss at h = 1e-6: truncation ~1e-12, rounding ~1e-10
+        // relative to the loss.
+        assert!(
+            (fd - got).abs() <= 1e-6 * (1.0 + fd.abs()),
+            "param {which}[{index}]: {fd} vs {got}"
+        );
+    }
+}
