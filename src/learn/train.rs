@@ -528,7 +528,10 @@ pub fn train(
                 progress.next_eval += spec.train.eval_every;
             }
             if progress.env_steps == total && !ended {
-                // The budget ends mid-episode: the run is over, nothing to resume.
+                // The budget ends mid-episode: the final checkpoint is taken here. (Extending
+                // the budget on --resume then starts a new episode: the plant's state is not
+                // saved.)
+                write_checkpoint(agent.as_ref(), &progress)?;
                 break 'episodes;
             }
             if ended {
@@ -544,9 +547,6 @@ pub fn train(
             }
             write_checkpoint(agent.as_ref(), &progress)?;
         }
-    }
-    if progress.env_steps >= total {
-        write_checkpoint(agent.as_ref(), &progress)?;
     }
     Ok(TrainOutcome {
         finished: progress.env_steps >= total,
