@@ -15,7 +15,16 @@ use serde::de::DeserializeOwned;
 use crate::error::{Error, Result};
 
 /// The sections a run config may have.
-pub const SECTIONS: &[&str] = &["plant", "controller", "eval", "train", "sac", "ddpg", "ppo"];
+pub const SECTIONS: &[&str] = &[
+    "plant",
+    "controller",
+    "eval",
+    "train",
+    "sac",
+    "ddpg",
+    "ppo",
+    "mtlhrl",
+];
 
 /// Deserializes a typed config from a table, with an error that names the bad key.
 pub fn from_table<T: DeserializeOwned>(table: &toml::Table) -> Result<T> {

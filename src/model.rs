@@ -35,6 +35,13 @@ pub trait Dynamics: Send + Sync {
         Ok(self.jacobians(t, e, u)?.1)
     }
 
+    /// The error state an observation of the plant measures (through its sensor noise), for
+    /// learners that work in error coordinates; `None` when the observation does not reveal it.
+    fn observed_error(&self, observation: &[f64]) -> Option<Vec<f64>> {
+        let _ = observation;
+        None
+    }
+
     /// The concrete model, for controllers that need more than the SDE (in process only).
     fn as_any(&self) -> &dyn std::any::Any;
 
@@ -43,4 +50,17 @@ pub trait Dynamics: Send + Sync {
         check_vector("state", e, self.state_dim())?;
         check_vector("action", u, self.action_dim())
     }
+}
+
+/// The action that best holds `e = 0` at time `t`: `u = -B^+ f(0, 0, t)` with `B = df/du` (exact
+/// for a control-affine model whose drift at rest lies in B's range, as for every plant here).
+pub fn equilibrium_action(model: &dyn Dynamics, t: f64) -> Result<Vec<f64>> {
+    let (n, m) = (model.state_dim(), model.action_dim());
+    let (zero_e, zero_u) = (vec![0.0; n], vec![0.0; m]);
+    let drift = model.drift(t, &zero_e, &zero_u)?;
+    let pseudo_inverse = model
+        .input_matrix(t, &zero_e, &zero_u)?
+        .pseudo_inverse(1e-12)
+        .map_err(|e| crate::error::Error::Numerical(format!("df/du: {e}")))?;
+    Ok((-(pseudo_inverse * drift)).iter().copied().collect())
 }

@@ -236,3 +236,125 @@ fn the_lyapunov_loss_gradients_match_finite_differences() {
         );
     }
 }
+
+#[test]
+fn the_hutchinson_estimate_is_unbiased_for_the_trace() {
+    f64_backend();
+    let net = lyapunov(&cpu());
+    let (e, f, _) = points();
+    // A dense random diffusion (a diagonal one would make Rademacher probes exact).
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(5);
+    let normal = Normal::new(0.0, 0.5).unwrap();
+    let columns: Vec<Tensor<2>> = (0..N)
+        .map(|_| {
+            let c: Vec<f64> = (0..BATCH * N).map(|_| normal.sample(&mut rng)).collect();
+            batch(&c, BATCH, N, &cpu())
+        })
+        .collect();
+    let (e, f) = (batch(&e, BATCH, N, &cpu()), batch(&f, BATCH, N, &cpu()));
+    let exact = values(
+        net.generator(e.clone(), f.clone(), &columns)
+            .unwrap()
+            .diffusion_term,
+    )
+    .unwrap();
+    let mut noise = mtlhrl::learn::agent::NoiseStream::new(9);
+    let draws = 400;
+    let mut samples = vec![Vec::new(); BATCH];
+    for _ in 0..draws {
+        let one = net
+            .generator_estimated(e.clone(), f.clone(), &columns, 1, &mut noise)
+            .unwrap();
+        for (k, v) in values(one.diffusion_term).unwrap().into_iter().enumerate() {
+            samples[k].push(v);
+        }
+    }
+    for k in 0..BATCH {
+        let mean = samples[k].iter().sum::<f64>() / draws as f64;
+        let var = samples[k].iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (draws - 1) as f64;
+        // One probe per draw: the mean of 400 i.i.d. unbiased estimates is within 5 standard
+        // errors of the exact trace unless the estimator is biased (or the trace term is wrong).
+        let se = (var / draws as f64).sqrt();
+        assert!(
+            (mean - exact[k]).abs() < 5.0 * se + 1e-12,
+            "{k}: mean {mean} exact {} se {se}",
+            exact[k]
+        );
+        assert!(se > 0.0, "a dense sigma must make single probes noisy");
+    }
+}
+
+#[test]
+fn pretraining_fits_the_lqr_quadratic_and_decreases_along_the_closed_loop() {
+    use mtlhrl::learn::lyapunov::{LinearDesign, PretrainConfig, sample_ball};
+    f64_backend();
+    let model = Hyperchaos8dModel::new(&Hyperchaos8dConfig::default());
+    let config = PretrainConfig {
+        steps: 1500,
+        ..Default::default()
+    };
+    let design = LinearDesign::of(&model, &config).unwrap();
+    // The design itself: A_cl^T P + P A_cl = -I, P symmetric positive definite.
+    let (a, p) = (&design.closed_loop, &design.lyapunov);
+    let residual = a.transpose() * p + p * a + nalgebra::DMatrix::<f64>::identity(N, N);
+    assert!(
+        residual.amax() < 1e-9,
+        "Lyapunov residual {}",
+        residual.amax()
+    );
+    assert!(
+        p.clone().cholesky().is_some(),
+        "P must be positive definite"
+    );
+
+    seed_backend(3);
+    let net = NeuralLyapunov::new(&LyapunovConfig::default(), N, &autodiff()).unwrap();
+    let mut noise = mtlhrl::learn::agent::NoiseStream::new(1);
+    let (net, report) = net.pretrain(&design, &config, &mut noise).unwrap();
+    let net = net.valid();
+    assert_eq!(report.steps, 1500);
+
+    // Fresh points: V within 10 % of e^T P e (RMS), and dV/dt along de = A_cl e negative at
+    // every point with |e| >= 0.05 (the linear closed loop's e^T P e decreases at rate |e|^2).
+    let rows = 1000;
+    let points = sample_ball(
+        &mut mtlhrl::learn::agent::NoiseStream::new(77),
+        rows,
+        N,
+        1.0,
+    );
+    let e = nalgebra::DMatrix::from_row_slice(rows, N, &points);
+    let f = &e * a.transpose();
+    let f_rows: Vec<f64> = f.transpose().iter().copied().collect();
+    let generator = net
+        .generator(
+            batch(&points, rows, N, &cpu()),
+            batch(&f_rows, rows, N, &cpu()),
+            &[],
+        )
+        .unwrap();
+    let value = values(generator.value).unwrap();
+    let decrease = values(generator.drift_term).unwrap();
+    let mut squared_error = 0.0;
+    for k in 0..rows {
+        let point = &points[k * N..(k + 1) * N];
+        let q = design.quadratic(point);
+        squared_error += ((value[k] - q) / q).powi(2);
+        let norm = point.iter().map(|x| x * x).sum::<f64>().sqrt();
+        if norm >= 0.05 {
+            assert!(
+                decrease[k] < 0.0,
+                "LV = {} >= 0 at |e| = {norm}",
+                decrease[k]
+            );
+        }
+    }
+    let rms = (squared_error / rows as f64).sqrt();
+    // The fit reaches < 1 % on these settings; 5 % leaves room for other seeds and platforms
+    // while still failing a fit that only gets the scale right.
+    assert!(rms < 0.05, "relative RMS error of V vs e^T P e: {rms}");
+    eprintln!(
+        "pretraining: train value error {:.4}, decrease error {:.4}; test value error {rms:.4}",
+        report.value_error, report.decrease_error
+    );
+}

@@ -52,7 +52,17 @@ fn small(algo: &str) -> Vec<String> {
     .iter()
     .map(|s| s.to_string())
     .collect();
-    let keys: &[&str] = if algo == "ppo" {
+    let keys: &[&str] = if algo == "mtlhrl" {
+        &[
+            "learning_starts=300",
+            "batch_size=32",
+            "high_batch_size=8",
+            "actor.width=32",
+            "critic.width=32",
+            "lyapunov.features.width=16",
+            "pretrain.steps=50",
+        ]
+    } else if algo == "ppo" {
         &[
             "rollout_steps=256",
             "minibatches=4",
@@ -91,12 +101,19 @@ fn read(path: &Path) -> Vec<u8> {
     std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
+/// Column of `wall_seconds` in curve.csv.
+const WALL_COLUMN: usize = 8;
+
 /// The learning curve without its wall-time column (the one figure that may differ).
 fn curve_without_wall_time(dir: &Path) -> Vec<String> {
     String::from_utf8(read(&dir.join("curve.csv")))
         .unwrap()
         .lines()
-        .map(|l| l.rsplit_once(',').unwrap().0.to_string())
+        .map(|l| {
+            let mut cells: Vec<&str> = l.split(',').collect();
+            cells.remove(WALL_COLUMN);
+            cells.join(",")
+        })
         .collect()
 }
 
@@ -122,12 +139,11 @@ fn tensors(path: &Path) -> Vec<(String, String, Vec<usize>, Vec<u8>)> {
 }
 
 fn assert_same_run(a: &Path, b: &Path, networks: &[&str]) {
-    let buffers: &[&str] = if a.join("checkpoint/replay.safetensors").exists() {
-        &["replay"]
-    } else {
-        &[]
-    };
-    for name in networks.iter().chain(buffers) {
+    let buffers: Vec<&str> = ["replay", "high_replay"]
+        .into_iter()
+        .filter(|b| a.join(format!("checkpoint/{b}.safetensors")).exists())
+        .collect();
+    for name in networks.iter().chain(&buffers) {
         let file = format!("checkpoint/{name}.safetensors");
         let (ta, tb) = (tensors(&a.join(&file)), tensors(&b.join(&file)));
         assert!(!ta.is_empty());
@@ -149,6 +165,20 @@ fn an_interrupted_and_resumed_run_is_bit_identical_to_an_uninterrupted_one() {
             &["actor", "actor_target", "critic", "critic_target"][..],
         ),
         ("ppo", &["model"][..]),
+        (
+            "mtlhrl",
+            &[
+                "low_actor",
+                "low_critic",
+                "low_critic_target",
+                "low_temperature",
+                "high_actor",
+                "high_critic",
+                "high_critic_target",
+                "high_temperature",
+                "lyapunov",
+            ][..],
+        ),
     ] {
         let whole = scratch(&format!("{algo}-whole"));
         let parts = scratch(&format!("{algo}-parts"));
@@ -168,7 +198,7 @@ fn an_interrupted_and_resumed_run_is_bit_identical_to_an_uninterrupted_one() {
         let curve = curve_without_wall_time(&whole);
         assert_eq!(
             curve[0],
-            "env_steps,episodes,updates,eval_return,normalized_return,iae,ise,diverged"
+            "env_steps,episodes,updates,eval_return,normalized_return,iae,ise,diverged,lyapunov_satisfied,multiplier,mean_lyapunov"
         );
         assert_eq!(curve.len(), 3, "{curve:?}");
         // Updates: SAC and DDPG one per step from step 300; PPO 4 rollouts of 256 steps, 2
@@ -241,5 +271,132 @@ fn bad_training_invocations_fail_clearly_and_leave_runs_alone() {
             .contains("only train.total_steps")
     );
     assert_eq!(read(&dir.join("checkpoint/actor.safetensors")), before);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A quick MTLHRL budget on `plant`: 400 env steps, learning from step 200, tiny networks.
+fn quick_mtlhrl(algo: &str, plant: &str, out: &Path, extra: &[&str]) -> Vec<String> {
+    let mut args: Vec<String> = [
+        "train", "--algo", algo, "--plant", plant, "--seed", "3", "--out",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    args.push(out.to_str().unwrap().into());
+    let keys = [
+        "total_steps=400",
+        "eval_every=400",
+        "eval_seeds=1",
+        "mtlhrl.learning_starts=200",
+        "mtlhrl.batch_size=32",
+        "mtlhrl.high_batch_size=8",
+        "mtlhrl.actor.width=32",
+        "mtlhrl.critic.width=32",
+        "mtlhrl.lyapunov.features.width=16",
+        "mtlhrl.pretrain.steps=20",
+    ];
+    for key in keys.iter().chain(extra) {
+        args.push("--set".into());
+        args.push(key.to_string());
+    }
+    args
+}
+
+#[test]
+fn every_mtlhrl_variant_trains_on_both_plants_with_stability_figures() {
+    let variants = [
+        ("mtlhrl", &[][..]),
+        ("stlhrl", &[][..]),
+        ("mtlhrl-no-hierarchy", &[][..]),
+        ("mtlhrl-no-lyapunov", &[][..]),
+        ("mtlhrl-no-multiscale", &[][..]),
+        // The paper-literal hierarchy: the high level sets the first two torques.
+        (
+            "mtlhrl",
+            &["mtlhrl.hierarchy=split", "mtlhrl.split_high_dims=2"][..],
+        ),
+        // Hutchinson's trace instead of the exact one.
+        ("mtlhrl", &["mtlhrl.hutchinson_probes=2"][..]),
+    ];
+    for plant in ["hyperchaos8d", "arm5dof"] {
+        for (k, (algo, extra)) in variants.iter().enumerate() {
+            let dir = scratch(&format!("variant-{plant}-{k}"));
+            run(&quick_mtlhrl(algo, plant, &dir, extra), &[]);
+            let config = String::from_utf8(read(&dir.join("config.toml"))).unwrap();
+            // The variant's switches are part of the effective config.
+            let switch = |key: &str, value: &str| config.contains(&format!("{key} = {value}"));
+            match *algo {
+                "stlhrl" => {
+                    assert!(switch("multiscale", "false") && switch("high_every_step", "true"))
+                }
+                "mtlhrl-no-hierarchy" => assert!(switch("hierarchy", "\"none\"")),
+                "mtlhrl-no-lyapunov" => assert!(switch("lyapunov_constraint", "false")),
+                "mtlhrl-no-multiscale" => assert!(switch("multiscale", "false")),
+                _ => assert!(switch("multiscale", "true") && switch("lyapunov_constraint", "true")),
+            }
+            let curve = String::from_utf8(read(&dir.join("curve.csv"))).unwrap();
+            let row: Vec<&str> = curve
+                .lines()
+                .nth(1)
+                .expect("one evaluation")
+                .split(',')
+                .collect();
+            assert!(
+                row[0] == "400" && row[2] == "201",
+                "{plant} {algo}: {curve}"
+            );
+            let stability = &row[9..12];
+            if *algo == "mtlhrl-no-lyapunov" {
+                assert!(stability.iter().all(|c| c.is_empty()), "{curve}");
+            } else {
+                let satisfied: f64 = stability[0].parse().unwrap();
+                let multiplier: f64 = stability[1].parse().unwrap();
+                let mean_v: f64 = stability[2].parse().unwrap();
+                assert!((0.0..=1.0).contains(&satisfied), "{curve}");
+                assert!(
+                    multiplier >= 0.0 && mean_v > 0.0 && mean_v.is_finite(),
+                    "{curve}"
+                );
+            }
+            // The checkpoint evaluates through the common protocol.
+            let report = ok(&[
+                "eval",
+                "--plant",
+                plant,
+                "--controller",
+                &format!("checkpoint:{}", dir.display()),
+                "--seeds",
+                "1",
+                "--format",
+                "json",
+            ]);
+            let report: serde_json::Value = serde_json::from_str(&report).unwrap();
+            assert!(report["mean"]["iae"].as_f64().is_some(), "{report}");
+            let _ = std::fs::remove_dir_all(&dir);
+        }
+    }
+}
+
+#[test]
+fn mtlhrl_refuses_bad_configs_without_starting_a_run() {
+    let dir = scratch("mtlhrl-bad");
+    for (set, message) in [
+        ("mtlhrl.high_period=0", "high_period"),
+        ("mtlhrl.hierarchy=sideways", "hierarchy"),
+        ("mtlhrl.split_high_dims=8", "split_high_dims"),
+        ("mtlhrl.lyapunov.features.activation=relu", "smooth"),
+        ("mtlhrl.kl_limit=-1", "kl_limit"),
+        ("mtlhrl.hutchinson_probes=0", "hutchinson_probes"),
+    ] {
+        let mut args = quick_mtlhrl("mtlhrl", "hyperchaos8d", &dir, &[set]);
+        if set.starts_with("mtlhrl.split") {
+            args.extend(["--set".into(), "mtlhrl.hierarchy=split".into()]);
+        }
+        let out = mtlhrl(&args.iter().map(String::as_str).collect::<Vec<_>>());
+        assert!(!out.status.success(), "{set} was accepted");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(stderr.contains(message), "{set}: {stderr}");
+        assert!(!dir.join("checkpoint").exists(), "{set} started a run");
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -33,7 +33,7 @@ pub const SIZES: [(&str, usize, usize); 2] = [("2x64", 2, 64), ("3x256", 3, 256)
 /// The spec of the update benchmark: networks `depth x width`, batch (PPO: minibatch) 256,
 /// learning from the first full batch, DDPG's actor updated every step (as the PyTorch script).
 fn bench_spec(algo: Algo, depth: usize, width: usize) -> Result<TrainSpec> {
-    let name = algo.name();
+    let name = algo.section();
     let mut table = toml::Table::new();
     let mut overrides = vec![];
     for net in ["actor", "critic"] {
@@ -41,14 +41,18 @@ fn bench_spec(algo: Algo, depth: usize, width: usize) -> Result<TrainSpec> {
         overrides.push(format!("{name}.{net}.depth={depth}"));
     }
     match algo {
-        Algo::Sac | Algo::Ddpg => {
-            overrides.push(format!("{name}.batch_size=256"));
-            overrides.push(format!("{name}.learning_starts=256"));
-        }
         Algo::Ppo => {
             overrides.push("ppo.rollout_steps=2048".into());
             overrides.push("ppo.minibatches=8".into());
         }
+        _ => {
+            overrides.push(format!("{name}.batch_size=256"));
+            overrides.push(format!("{name}.learning_starts=256"));
+        }
+    }
+    if algo.is_mtlhrl() {
+        // Pretraining V happens once, before learning: not part of an update's cost.
+        overrides.push("mtlhrl.pretrain.steps=0".into());
     }
     if algo == Algo::Ddpg {
         overrides.push("ddpg.policy_frequency=1".into());
@@ -79,6 +83,7 @@ pub fn update_rate(algo: Algo, depth: usize, width: usize, updates: u64) -> Resu
             next_observation: &next,
             terminated: false,
             truncated: false,
+            time: 0.0,
         };
         let before = agent.updates();
         let start = Instant::now();
@@ -113,7 +118,7 @@ impl Observer for Quiet {
 /// `algo` with its default networks on hyperchaos8d for `steps` env steps, learning from the
 /// first full batch. Returns (env steps/s, updates/s).
 pub fn loop_rate(algo: Algo, steps: u64) -> Result<(f64, f64)> {
-    let name = algo.name();
+    let name = algo.section();
     let mut table = toml::Table::new();
     let mut overrides = vec![
         format!("train.total_steps={steps}"),

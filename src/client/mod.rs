@@ -139,6 +139,7 @@ impl RemotePlant {
             state_dim: about.model.state_dim,
             action_dim: about.model.action_dim,
             noise_dim: about.model.noise_dim,
+            local: crate::plant::build_model(plant, &toml::Table::new()).ok(),
         });
         Ok(Self {
             connection,
@@ -201,6 +202,8 @@ pub struct RemoteModel {
     state_dim: usize,
     action_dim: usize,
     noise_dim: usize,
+    /// The same plant's model built here, for what needs no query (the observation's layout).
+    local: Option<Arc<dyn Dynamics>>,
 }
 
 impl RemoteModel {
@@ -259,6 +262,10 @@ impl Dynamics for RemoteModel {
     fn input_matrix(&self, t: f64, e: &[f64], u: &[f64]) -> Result<DMatrix<f64>> {
         // Its own query: the server has a closed form where the full Jacobians need differences.
         matrix(&self.query(t, e, u, "input_matrix")?[0])
+    }
+
+    fn observed_error(&self, observation: &[f64]) -> Option<Vec<f64>> {
+        self.local.as_ref()?.observed_error(observation)
     }
 
     fn as_any(&self) -> &dyn std::any::Any {

@@ -34,6 +34,8 @@ pub struct Transition<'a> {
     pub terminated: bool,
     /// The episode was truncated at its horizon.
     pub truncated: bool,
+    /// Simulated time of `observation` (the model's drift may depend on it).
+    pub time: f64,
 }
 
 /// Figures of the updates an `observe` call made (averaged when it made several).
@@ -47,6 +49,17 @@ pub struct UpdateStats {
     pub actor_loss: f64,
     /// Algorithm-specific extra figure (SAC: the temperature; PPO: the approximate KL).
     pub extra: f64,
+}
+
+/// The stability figures of an evaluation (DESIGN §6), for agents with a Lyapunov function.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct StabilityDiagnostics {
+    /// Fraction of sampled visited states with LV + decay_rate V <= bound at the greedy action.
+    pub satisfied: f64,
+    /// The Lagrange multiplier lambda.
+    pub multiplier: f64,
+    /// Mean V over the sampled states.
+    pub mean_value: f64,
 }
 
 /// A learning algorithm, driven by the training loop one environment step at a time.
@@ -71,6 +84,11 @@ pub trait Agent {
 
     /// Gradient updates made so far.
     fn updates(&self) -> u64;
+
+    /// Stability figures at an evaluation; `None` for agents without a Lyapunov function.
+    fn diagnostics(&mut self) -> Result<Option<StabilityDiagnostics>> {
+        Ok(None)
+    }
 }
 
 /// A seeded standard-normal stream whose state a checkpoint can save.

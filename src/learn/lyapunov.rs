@@ -6,17 +6,26 @@
 //! for V's parameters (and, through f, for a policy's).
 
 use burn::module::{Module, Param};
+use burn::optim::GradientsParams;
 use burn::tensor::{Device, Tensor, TensorData};
+use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+use crate::learn::agent::NoiseStream;
 use crate::learn::mlp::{Activation, Mlp, MlpConfig};
+use crate::learn::optim::adam;
+use crate::learn::{autodiff, batch, scalar};
+use crate::linalg::{lqr, solve_continuous_lyapunov};
+use crate::model::{Dynamics, equilibrium_action};
 
 /// The shape of a neural Lyapunov function.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct LyapunovConfig {
-    /// The feature network psi (its activation must be smooth: softplus or tanh).
+    /// The feature network psi (its activation must be smooth: softplus or tanh); keys left
+    /// out keep this section's defaults (softplus, 64 x 2), not a generic MLP's.
+    #[serde(deserialize_with = "features_over_defaults")]
     pub features: MlpConfig,
     /// Dimension of psi(e).
     pub feature_dim: usize,
@@ -36,6 +45,26 @@ impl Default for LyapunovConfig {
             eps: 1e-3,
         }
     }
+}
+
+/// Reads `[lyapunov.features]` over the section's own defaults.
+fn features_over_defaults<'de, D: serde::Deserializer<'de>>(
+    d: D,
+) -> std::result::Result<MlpConfig, D::Error> {
+    #[derive(Deserialize)]
+    #[serde(deny_unknown_fields)]
+    struct Given {
+        width: Option<usize>,
+        depth: Option<usize>,
+        activation: Option<Activation>,
+    }
+    let given = Given::deserialize(d)?;
+    let base = LyapunovConfig::default().features;
+    Ok(MlpConfig {
+        width: given.width.unwrap_or(base.width),
+        depth: given.depth.unwrap_or(base.depth),
+        activation: given.activation.unwrap_or(base.activation),
+    })
 }
 
 /// `V(e) = psi(e)^T L L^T psi(e) + eps |e|^2`.
@@ -102,6 +131,11 @@ impl NeuralLyapunov {
         l.clone().matmul(l.transpose())
     }
 
+    /// Dimension of the error state.
+    pub fn state_dim(&self) -> usize {
+        self.state_dim
+    }
+
     /// V at a batch of error states (`batch x n` -> `batch x 1`).
     pub fn value(&self, e: Tensor<2>) -> Tensor<2> {
         let psi = self.features.forward(e.clone()) - self.features.forward(e.zeros_like());
@@ -112,6 +146,49 @@ impl NeuralLyapunov {
     /// drift `f` (`batch x n`) and the diffusion's columns `sigma[j]` (each `batch x n`); the
     /// trace is exact (one second directional derivative per column).
     pub fn generator(&self, e: Tensor<2>, f: Tensor<2>, sigma: &[Tensor<2>]) -> Result<Generator> {
+        self.generator_along(e, f, sigma, 1.0)
+    }
+
+    /// As [`Self::generator`] with Hutchinson's estimate of the trace: `probes` Rademacher
+    /// vectors z (drawn from `noise`, one per row and probe), `Tr(sigma^T H sigma) ~ mean_z
+    /// (sigma z)^T H (sigma z)`, so the cost grows with `probes`, not with the noise dimension.
+    pub fn generator_estimated(
+        &self,
+        e: Tensor<2>,
+        f: Tensor<2>,
+        sigma: &[Tensor<2>],
+        probes: usize,
+        noise: &mut NoiseStream,
+    ) -> Result<Generator> {
+        let [rows, _] = e.dims();
+        let device = e.device();
+        let directions: Vec<Tensor<2>> = (0..probes)
+            .map(|_| {
+                sigma.iter().fold(e.zeros_like(), |sum, column| {
+                    let signs: Vec<f64> = (0..rows)
+                        .map(|_| {
+                            if rand::RngExt::random::<bool>(noise.rng()) {
+                                1.0
+                            } else {
+                                -1.0
+                            }
+                        })
+                        .collect();
+                    sum + column.clone() * batch(&signs, rows, 1, &device)
+                })
+            })
+            .collect();
+        self.generator_along(e, f, &directions, 1.0 / probes.max(1) as f64)
+    }
+
+    /// The generator with the trace as `weight * sum_d D_d^2 V` over `directions`.
+    fn generator_along(
+        &self,
+        e: Tensor<2>,
+        f: Tensor<2>,
+        sigma: &[Tensor<2>],
+        weight: f64,
+    ) -> Result<Generator> {
         let [rows, _] = e.dims();
         let mut directions = vec![f.clone()];
         directions.extend(sigma.iter().cloned());
@@ -147,7 +224,185 @@ impl NeuralLyapunov {
         Ok(Generator {
             value,
             drift_term,
-            diffusion_term: trace.mul_scalar(0.5),
+            diffusion_term: trace.mul_scalar(0.5 * weight),
         })
     }
+}
+
+/// How V is pretrained on the linearization (DESIGN §5, the paper's Algorithm 1 line 3).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PretrainConfig {
+    /// Adam steps of the fit (0: no pretraining).
+    pub steps: usize,
+    /// Points per step.
+    pub batch_size: usize,
+    /// Adam learning rate.
+    pub lr: f64,
+    /// Points are drawn with |e| uniform in [0, radius] (uniform directions).
+    pub radius: f64,
+    /// LQR state weight: Q = state_weight I.
+    pub state_weight: f64,
+    /// LQR action weight: R = action_weight I.
+    pub action_weight: f64,
+}
+
+impl Default for PretrainConfig {
+    fn default() -> Self {
+        Self {
+            steps: 2000,
+            batch_size: 256,
+            lr: 1e-3,
+            radius: 1.0,
+            state_weight: 1.0,
+            action_weight: 0.01,
+        }
+    }
+}
+
+impl PretrainConfig {
+    /// Checks every field.
+    pub fn validate(&self) -> Result<()> {
+        let positive = [self.lr, self.radius, self.state_weight, self.action_weight];
+        if self.batch_size == 0 || positive.iter().any(|v| !(v.is_finite() && *v > 0.0)) {
+            return Err(Error::Config(
+                "pretrain: batch_size >= 1 and lr, radius, state_weight, action_weight > 0".into(),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The linear design at the target: `de = (A e + B (u - u_eq)) dt`, the LQR gain K, the closed
+/// loop `A - B K` and the P solving `(A - BK)^T P + P (A - BK) = -I`, so that `e^T P e` is a
+/// Lyapunov function of the linear closed loop with `L(e^T P e) = -|e|^2` (noise aside).
+#[derive(Clone, Debug)]
+pub struct LinearDesign {
+    /// The action holding e = 0 at t = 0.
+    pub equilibrium_action: Vec<f64>,
+    /// df/de at (0, u_eq).
+    pub drift_jacobian: DMatrix<f64>,
+    /// df/du at (0, u_eq).
+    pub input_matrix: DMatrix<f64>,
+    /// The LQR gain K of `u = u_eq - K e`.
+    pub gain: DMatrix<f64>,
+    /// A - B K.
+    pub closed_loop: DMatrix<f64>,
+    /// P of the closed loop's Lyapunov equation.
+    pub lyapunov: DMatrix<f64>,
+}
+
+impl LinearDesign {
+    /// The design of `model` linearized at e = 0, t = 0.
+    pub fn of(model: &dyn Dynamics, config: &PretrainConfig) -> Result<Self> {
+        let (n, m) = (model.state_dim(), model.action_dim());
+        let equilibrium_action = equilibrium_action(model, 0.0)?;
+        let (a, b) = model.jacobians(0.0, &vec![0.0; n], &equilibrium_action)?;
+        let design = lqr(
+            &a,
+            &b,
+            &(DMatrix::identity(n, n) * config.state_weight),
+            &(DMatrix::identity(m, m) * config.action_weight),
+        )?;
+        // solve_continuous_lyapunov solves M X + X M^T + Q = 0; M = A_cl^T gives A_cl^T P + P A_cl + I = 0.
+        let lyapunov =
+            solve_continuous_lyapunov(&design.closed_loop.transpose(), &DMatrix::identity(n, n))?;
+        Ok(Self {
+            equilibrium_action,
+            drift_jacobian: a,
+            input_matrix: b,
+            gain: design.gain,
+            closed_loop: design.closed_loop,
+            lyapunov,
+        })
+    }
+
+    /// `e^T P e` for one point.
+    pub fn quadratic(&self, e: &[f64]) -> f64 {
+        let e = nalgebra::DVector::from_column_slice(e);
+        (e.transpose() * &self.lyapunov * &e)[0]
+    }
+}
+
+/// The fit of a pretraining, on its last batch.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PretrainReport {
+    /// Adam steps taken.
+    pub steps: usize,
+    /// Root-mean-square of (V - e^T P e) / e^T P e.
+    pub value_error: f64,
+    /// Root-mean-square of (grad V . A_cl e + |e|^2) / |e|^2.
+    pub decrease_error: f64,
+}
+
+impl NeuralLyapunov {
+    /// Fits V (on the autodiff device) to `e^T P e` of `design`, and its derivative along the
+    /// linear closed loop to `-|e|^2` (a Sobolev fit: matching values alone leaves the gradient,
+    /// and so LV, loose), both relative so small errors count as much as large ones.
+    pub fn pretrain(
+        mut self,
+        design: &LinearDesign,
+        config: &PretrainConfig,
+        noise: &mut NoiseStream,
+    ) -> Result<(Self, PretrainReport)> {
+        config.validate()?;
+        let (n, rows) = (self.state_dim, config.batch_size);
+        let device = autodiff();
+        let mut optimizer = adam(Some(1.0));
+        let closed_loop_t = design.closed_loop.transpose();
+        let mut report = PretrainReport {
+            steps: 0,
+            value_error: f64::NAN,
+            decrease_error: f64::NAN,
+        };
+        for step in 0..config.steps {
+            let points = sample_ball(noise, rows, n, config.radius);
+            let e = DMatrix::from_row_slice(rows, n, &points);
+            let f = &e * &closed_loop_t;
+            let targets: Vec<f64> = (0..rows)
+                .map(|k| design.quadratic(&points[k * n..(k + 1) * n]))
+                .collect();
+            let squared: Vec<f64> = (0..rows)
+                .map(|k| points[k * n..(k + 1) * n].iter().map(|v| v * v).sum())
+                .collect();
+            let f_rows: Vec<f64> = f.transpose().iter().copied().collect();
+            let generator = self.generator(
+                batch(&points, rows, n, &device),
+                batch(&f_rows, rows, n, &device),
+                &[],
+            )?;
+            let q = batch(&targets, rows, 1, &device);
+            let s = batch(&squared, rows, 1, &device);
+            let value_error = (generator.value - q.clone()) / q;
+            let decrease_error = (generator.drift_term + s.clone()) / s;
+            let value_loss = value_error.square().mean();
+            let decrease_loss = decrease_error.square().mean();
+            report = PretrainReport {
+                steps: step + 1,
+                value_error: scalar(value_loss.clone().detach())?.sqrt(),
+                decrease_error: scalar(decrease_loss.clone().detach())?.sqrt(),
+            };
+            let grads = GradientsParams::from_grads((value_loss + decrease_loss).backward(), &self);
+            self = optimizer.step(config.lr, self, grads);
+        }
+        Ok((self, report))
+    }
+}
+
+/// `rows` points in R^n, row-major: uniform directions, norms uniform in `[radius/100, radius]`
+/// (not at 0, where the relative errors are 0/0).
+pub fn sample_ball(noise: &mut NoiseStream, rows: usize, n: usize, radius: f64) -> Vec<f64> {
+    let mut points = Vec::with_capacity(rows * n);
+    for _ in 0..rows {
+        let direction = noise.normals(n);
+        let norm = direction
+            .iter()
+            .map(|v| v * v)
+            .sum::<f64>()
+            .sqrt()
+            .max(1e-12);
+        let r = radius * rand::RngExt::random_range(noise.rng(), 0.01..=1.0);
+        points.extend(direction.iter().map(|v| v * r / norm));
+    }
+    points
 }

@@ -10,6 +10,7 @@ pub mod ddpg;
 pub mod gae;
 pub mod lyapunov;
 pub mod mlp;
+pub mod mtlhrl;
 pub mod normalize;
 pub mod optim;
 pub mod policy;
@@ -17,6 +18,7 @@ pub mod ppo;
 pub mod replay;
 pub mod sac;
 pub mod schedule;
+pub mod soft;
 pub mod target;
 pub mod train;
 

@@ -129,6 +129,18 @@ impl GaussianPolicy {
         (mean, log_std)
     }
 
+    /// KL(self || other) of the pre-squash Gaussians per row, `n x 1` (the squash is a
+    /// bijection, so this is also the KL of the squashed policies).
+    pub fn kl_divergence(&self, other: &Self, observations: Tensor<2>) -> Tensor<2> {
+        let (mean, log_std) = self.distribution(observations.clone());
+        let (other_mean, other_log_std) = other.distribution(observations);
+        let variance_ratio = (log_std.clone() - other_log_std.clone())
+            .mul_scalar(2.0)
+            .exp();
+        let shift = (mean - other_mean).square() / other_log_std.clone().mul_scalar(2.0).exp();
+        ((other_log_std - log_std) + (variance_ratio + shift).mul_scalar(0.5) - 0.5).sum_dim(1)
+    }
+
     /// `u = mu + sigma * noise` squashed, with its log-density; `noise` is standard normal,
     /// `n x m`.
     pub fn sample(&self, observations: Tensor<2>, noise: Tensor<2>) -> Sample {

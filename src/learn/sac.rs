@@ -9,25 +9,19 @@
 
 use std::path::Path;
 
-use burn::module::{Module, Param};
-use burn::optim::{GradientsParams, ModuleOptimizer};
+use burn::module::Module;
 use burn::tensor::Tensor;
 use serde::{Deserialize, Serialize};
 
 use crate::control::Controller;
 use crate::error::{Error, Result};
-use crate::learn::agent::{
-    Actor, Agent, Experience, PolicyController, Transition, UpdateStats, critic_input,
-};
-use crate::learn::checkpoint::{
-    load_network, load_optimizer, named_ids, save_network, save_optimizer,
-};
-use crate::learn::mlp::{Mlp, MlpConfig};
-use crate::learn::optim::adam;
+use crate::learn::agent::{Actor, Agent, Experience, PolicyController, Transition, UpdateStats};
+use crate::learn::checkpoint::{load_network, named_ids};
+use crate::learn::mlp::MlpConfig;
 use crate::learn::policy::{ActionScale, GaussianPolicy};
 use crate::learn::replay::PrioritizedConfig;
-use crate::learn::target::{fresh_copy, polyak_update};
-use crate::learn::{autodiff, batch, cpu, scalar, values};
+use crate::learn::soft::{SoftActorCritic, SoftShape};
+use crate::learn::{autodiff, batch, cpu, values};
 use crate::plant::PlantSpec;
 
 /// The `[sac]` section of a training config.
@@ -113,33 +107,6 @@ impl SacConfig {
     }
 }
 
-/// Two Q networks over (observation, squashed action).
-#[derive(Module, Debug)]
-pub struct TwinQ {
-    q1: Mlp,
-    q2: Mlp,
-}
-
-impl TwinQ {
-    fn new(config: &MlpConfig, inputs: usize, device: &burn::tensor::Device) -> Self {
-        Self {
-            q1: config.init(inputs, 1, device),
-            q2: config.init(inputs, 1, device),
-        }
-    }
-
-    /// Both critics' values, `n x 1` each.
-    pub fn forward(&self, input: Tensor<2>) -> (Tensor<2>, Tensor<2>) {
-        (self.q1.forward(input.clone()), self.q2.forward(input))
-    }
-}
-
-/// The learned temperature, as log alpha.
-#[derive(Module, Debug)]
-pub struct Temperature {
-    log_alpha: Param<Tensor<1>>,
-}
-
 impl Actor for GaussianPolicy {
     fn greedy(&self, observations: Tensor<2>) -> Tensor<2> {
         self.distribution(observations).0.tanh()
@@ -150,16 +117,9 @@ impl Actor for GaussianPolicy {
 pub struct Sac {
     config: SacConfig,
     obs_dim: usize,
-    action_dim: usize,
     scale: ActionScale,
     target_entropy: f64,
-    actor: GaussianPolicy,
-    critic: TwinQ,
-    critic_target: TwinQ,
-    temperature: Temperature,
-    actor_optimizer: ModuleOptimizer,
-    critic_optimizer: ModuleOptimizer,
-    alpha_optimizer: ModuleOptimizer,
+    learner: SoftActorCritic,
     experience: Experience,
 }
 
@@ -170,19 +130,16 @@ impl Sac {
         let (obs_dim, action_dim) = (spec.observation_space.dim(), spec.action_space.dim());
         let scale = ActionScale::of(&spec.action_space)?;
         crate::learn::seed_backend(seed);
-        let device = autodiff();
-        let actor = GaussianPolicy::new(&config.actor, obs_dim, action_dim, &device);
-        let critic = TwinQ::new(&config.critic, obs_dim + action_dim, &device);
-        let critic_target = fresh_copy(&critic, &cpu());
-        let log_alpha = Tensor::<1>::from_floats([config.initial_alpha.ln() as f32], &device);
-        let temperature = Temperature {
-            log_alpha: Param::from_tensor(log_alpha),
-        };
+        let learner = SoftActorCritic::new(&SoftShape {
+            actor: &config.actor,
+            critic: &config.critic,
+            inputs: obs_dim,
+            actions: action_dim,
+            initial_alpha: config.initial_alpha,
+            grad_clip_norm: config.grad_clip_norm,
+        });
         Ok(Self {
             target_entropy: config.target_entropy.unwrap_or(-(action_dim as f64)),
-            actor_optimizer: adam(config.grad_clip_norm),
-            critic_optimizer: adam(config.grad_clip_norm),
-            alpha_optimizer: adam(None),
             experience: Experience::new(
                 (obs_dim, action_dim),
                 config.buffer_size,
@@ -192,12 +149,8 @@ impl Sac {
                 seed ^ 0x5AC0_5AC0,
             ),
             obs_dim,
-            action_dim,
             scale,
-            actor,
-            critic,
-            critic_target,
-            temperature,
+            learner,
             config,
         })
     }
@@ -211,20 +164,7 @@ impl Sac {
     ) -> Result<Self> {
         let mut agent = Self::new(config, spec, 0)?;
         let saved = agent.experience.restore(dir, state)?;
-        let ids = |name: &str| named_ids(&saved, name, dir);
-        agent.actor = load_network(agent.actor, dir, "actor", ids("actor")?)?;
-        agent.critic = load_network(agent.critic, dir, "critic", ids("critic")?)?;
-        agent.critic_target = load_network(
-            agent.critic_target,
-            dir,
-            "critic_target",
-            ids("critic_target")?,
-        )?;
-        agent.temperature =
-            load_network(agent.temperature, dir, "temperature", ids("temperature")?)?;
-        agent.actor_optimizer = load_optimizer(agent.actor_optimizer, dir, "actor")?;
-        agent.critic_optimizer = load_optimizer(agent.critic_optimizer, dir, "critic")?;
-        agent.alpha_optimizer = load_optimizer(agent.alpha_optimizer, dir, "temperature")?;
+        agent.learner = agent.learner.load(dir, "", &saved)?;
         Ok(agent)
     }
 
@@ -247,29 +187,19 @@ impl Sac {
         )))
     }
 
-    fn alpha(&self) -> Result<f64> {
-        Ok(scalar(self.temperature.log_alpha.val().detach())?.exp())
-    }
-
     fn update(&mut self, progress: f64) -> Result<UpdateStats> {
-        let (n, o, m) = (self.config.batch_size, self.obs_dim, self.action_dim);
+        let (n, o, m) = (self.config.batch_size, self.obs_dim, self.learner.actions);
         let sample = self
             .experience
             .replay
             .sample(n, progress, self.experience.noise.rng());
         let (device, plain) = (autodiff(), cpu());
-        let alpha = self.alpha()?;
 
         // Critic targets, without gradients: r + gamma (1 - done) (min Q'(s', a') - alpha log pi(a'|s')).
         let next_obs = batch(&sample.next_observations, n, o, &plain);
-        let next = self
-            .actor
-            .valid()
-            .sample(next_obs.clone(), self.experience.noise.tensor(n, m, &plain));
-        let (tq1, tq2) = self
-            .critic_target
-            .forward(critic_input(next_obs, next.squashed));
-        let soft_next = values(tq1.min_pair(tq2) - next.log_prob.mul_scalar(alpha))?;
+        let soft_next = self
+            .learner
+            .soft_next_value(next_obs, self.experience.noise.tensor(n, m, &plain))?;
         let targets: Vec<f64> = (0..n)
             .map(|k| {
                 sample.rewards[k] + self.config.gamma * (1.0 - sample.terminals[k]) * soft_next[k]
@@ -279,61 +209,36 @@ impl Sac {
         // Critic step on the importance-weighted squared TD errors of both critics.
         let obs = batch(&sample.observations, n, o, &device);
         let actions = batch(&self.scale.to_squashed(&sample.actions), n, m, &device);
-        let (q1, q2) = self.critic.forward(critic_input(obs.clone(), actions));
-        let targets = batch(&targets, n, 1, &device);
-        let weights = batch(&sample.weights, n, 1, &device);
-        let td1 = q1 - targets.clone();
-        let td2 = q2 - targets;
-        let priorities = values(td1.clone().abs().detach())?;
-        let critic_loss = (weights * (td1.square() + td2.square())).mean();
-        let critic_loss_value = scalar(critic_loss.clone().detach())?;
-        let grads = GradientsParams::from_grads(critic_loss.backward(), &self.critic);
-        self.critic = self
-            .critic_optimizer
-            .step(self.config.critic_lr, self.critic.clone(), grads);
+        let critic = self.learner.critic_step(
+            obs.clone(),
+            actions,
+            batch(&targets, n, 1, &device),
+            batch(&sample.weights, n, 1, &device),
+            self.config.critic_lr,
+        )?;
         self.experience
             .replay
-            .update_priorities(&sample.indices, &priorities);
+            .update_priorities(&sample.indices, &critic.td);
 
         // Actor step: minimize alpha log pi(a|s) - min Q(s, a) with a reparameterized sample.
-        let policy_sample = self
-            .actor
-            .sample(obs.clone(), self.experience.noise.tensor(n, m, &device));
-        let (q1, q2) = self
-            .critic
-            .forward(critic_input(obs, policy_sample.squashed));
-        let actor_loss =
-            (policy_sample.log_prob.clone().mul_scalar(alpha) - q1.min_pair(q2)).mean();
-        let actor_loss_value = scalar(actor_loss.clone().detach())?;
-        let grads = GradientsParams::from_grads(actor_loss.backward(), &self.actor);
-        self.actor = self
-            .actor_optimizer
-            .step(self.config.actor_lr, self.actor.clone(), grads);
+        let (policy_sample, q) = self
+            .learner
+            .policy_value(obs, self.experience.noise.tensor(n, m, &device));
+        let actor_loss = self.learner.soft_actor_terms(&policy_sample, q)?.mean();
+        let actor_loss = self.learner.actor_step(actor_loss, self.config.actor_lr)?;
 
         // Temperature step: minimize -log alpha (log pi + target entropy).
         let mean_log_prob = values(policy_sample.log_prob.detach())?.iter().sum::<f64>() / n as f64;
-        let alpha_loss = self
-            .temperature
-            .log_alpha
-            .val()
-            .mul_scalar(-(mean_log_prob + self.target_entropy))
-            .sum();
-        let grads = GradientsParams::from_grads(alpha_loss.backward(), &self.temperature);
-        self.temperature =
-            self.alpha_optimizer
-                .step(self.config.alpha_lr, self.temperature.clone(), grads);
+        let alpha = self.learner.alpha()?;
+        self.learner
+            .temperature_step(mean_log_prob, self.target_entropy, self.config.alpha_lr)?;
 
-        self.critic_target = polyak_update(
-            self.critic_target.clone(),
-            &self.critic,
-            self.config.tau,
-            &plain,
-        );
+        self.learner.polyak(self.config.tau);
         self.experience.updates += 1;
         Ok(UpdateStats {
             updates: 1,
-            critic_loss: critic_loss_value,
-            actor_loss: actor_loss_value,
+            critic_loss: critic.loss,
+            actor_loss,
             extra: alpha,
         })
     }
@@ -347,12 +252,14 @@ impl Agent for Sac {
         }
         let plain = cpu();
         let obs = batch(observation, 1, self.obs_dim, &plain);
-        let actor = self.actor.valid();
+        let actor = self.learner.actor.valid();
         let squashed = if explore {
             actor
                 .sample(
                     obs,
-                    self.experience.noise.tensor(1, self.action_dim, &plain),
+                    self.experience
+                        .noise
+                        .tensor(1, self.learner.actions, &plain),
                 )
                 .squashed
         } else {
@@ -369,21 +276,13 @@ impl Agent for Sac {
     }
 
     fn save(&self, dir: &Path) -> Result<serde_json::Value> {
-        let ids = vec![
-            save_network(&self.actor, dir, "actor")?,
-            save_network(&self.critic, dir, "critic")?,
-            save_network(&self.critic_target, dir, "critic_target")?,
-            save_network(&self.temperature, dir, "temperature")?,
-        ];
-        save_optimizer(&self.actor_optimizer, dir, "actor")?;
-        save_optimizer(&self.critic_optimizer, dir, "critic")?;
-        save_optimizer(&self.alpha_optimizer, dir, "temperature")?;
+        let ids = self.learner.save(dir, "")?;
         self.experience.save(dir, ids)
     }
 
     fn policy(&self) -> Result<Box<dyn Controller>> {
         Ok(Box::new(PolicyController::new(
-            &self.actor,
+            &self.learner.actor,
             self.scale.clone(),
             self.obs_dim,
         )))

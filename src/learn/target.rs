@@ -25,6 +25,8 @@ struct Blend<'a> {
     online: std::vec::IntoIter<TensorData>,
     device: &'a Device,
     tau: Option<f64>,
+    /// Blended parameters require gradients (an online network's, on the autodiff device).
+    trainable: bool,
 }
 
 impl ModuleMapper for Blend<'_> {
@@ -40,6 +42,11 @@ impl ModuleMapper for Blend<'_> {
             Some(tau) => {
                 let old = Tensor::<D>::from_data(old.into_data(), self.device);
                 let blended = old.mul_scalar(1.0 - tau) + online.mul_scalar(tau);
+                let blended = if self.trainable {
+                    blended.require_grad()
+                } else {
+                    blended
+                };
                 Param::initialized(id, blended)
             }
         }
@@ -53,6 +60,7 @@ pub fn fresh_copy<M: Module + Clone>(online: &M, device: &Device) -> M {
         online: parameter_values(online).into_iter(),
         device,
         tau: None,
+        trainable: false,
     };
     online.clone().map(&mut mapper)
 }
@@ -63,8 +71,22 @@ pub fn polyak_update<M: Module>(target: M, online: &M, tau: f64, device: &Device
         online: parameter_values(online).into_iter(),
         device,
         tau: Some(tau),
+        trainable: false,
     };
     target.map(&mut mapper)
+}
+
+/// A point on the segment of an online network's update: `start + fraction (stepped - start)`,
+/// under `stepped`'s parameter ids (so its optimizer state still applies), trainable on
+/// `device` (a trust region's backtracking line search).
+pub fn interpolate<M: Module>(stepped: M, start: &M, fraction: f64, device: &Device) -> M {
+    let mut mapper = Blend {
+        online: parameter_values(start).into_iter(),
+        device,
+        tau: Some(1.0 - fraction),
+        trainable: true,
+    };
+    stepped.map(&mut mapper)
 }
 
 /// The float parameters' ids of `module`, in visiting order.

@@ -17,9 +17,10 @@ use serde::{Deserialize, Serialize};
 use crate::control::{self, Controller, ControllerConfig};
 use crate::error::{Error, Result};
 use crate::eval::protocol::{EvalConfig, evaluate};
-use crate::learn::agent::{Agent, Transition};
+use crate::learn::agent::{Agent, StabilityDiagnostics, Transition};
 use crate::learn::checkpoint::{load_state, save_state, write_atomically};
 use crate::learn::ddpg::{Ddpg, DdpgConfig};
+use crate::learn::mtlhrl::{Hierarchy, Mtlhrl, MtlhrlConfig};
 use crate::learn::ppo::{Ppo, PpoConfig};
 use crate::learn::sac::{Sac, SacConfig};
 use crate::plant::{Plant, ResetOptions};
@@ -34,15 +35,57 @@ pub enum Algo {
     Ddpg,
     /// Proximal policy optimization.
     Ppo,
+    /// MTLHRL: hierarchical, multi-timescale, Lyapunov-constrained (the `[mtlhrl]` defaults).
+    Mtlhrl,
+    /// Single-timescale variant: every learner on one schedule, the high level updated every step.
+    Stlhrl,
+    /// Ablation: one level (no hierarchy).
+    MtlhrlNoHierarchy,
+    /// Ablation: no Lyapunov constraint.
+    MtlhrlNoLyapunov,
+    /// Ablation: one timescale (the high level still updated every T_h steps).
+    MtlhrlNoMultiscale,
 }
 
 impl Algo {
-    /// The algorithm's config section name.
+    /// The algorithm's name on the command line and in reports.
     pub fn name(self) -> &'static str {
         match self {
             Self::Sac => "sac",
             Self::Ddpg => "ddpg",
             Self::Ppo => "ppo",
+            Self::Mtlhrl => "mtlhrl",
+            Self::Stlhrl => "stlhrl",
+            Self::MtlhrlNoHierarchy => "mtlhrl-no-hierarchy",
+            Self::MtlhrlNoLyapunov => "mtlhrl-no-lyapunov",
+            Self::MtlhrlNoMultiscale => "mtlhrl-no-multiscale",
+        }
+    }
+
+    /// The algorithm's config section (the MTLHRL variants share `[mtlhrl]`).
+    pub fn section(self) -> &'static str {
+        match self {
+            Self::Sac | Self::Ddpg | Self::Ppo => self.name(),
+            _ => "mtlhrl",
+        }
+    }
+
+    /// Whether this is MTLHRL or one of its variants.
+    pub fn is_mtlhrl(self) -> bool {
+        self.section() == "mtlhrl"
+    }
+
+    /// The switches a variant fixes in `[mtlhrl]` (whatever the config says).
+    pub fn apply_variant(self, config: &mut MtlhrlConfig) {
+        match self {
+            Self::Stlhrl => {
+                config.multiscale = false;
+                config.high_every_step = true;
+            }
+            Self::MtlhrlNoHierarchy => config.hierarchy = Hierarchy::None,
+            Self::MtlhrlNoLyapunov => config.lyapunov_constraint = false,
+            Self::MtlhrlNoMultiscale => config.multiscale = false,
+            Self::Sac | Self::Ddpg | Self::Ppo | Self::Mtlhrl => {}
         }
     }
 }
@@ -113,6 +156,8 @@ pub struct TrainSpec {
     pub ddpg: DdpgConfig,
     /// `[ppo]`.
     pub ppo: PpoConfig,
+    /// `[mtlhrl]`, with the variant's switches applied.
+    pub mtlhrl: MtlhrlConfig,
 }
 
 impl TrainSpec {
@@ -129,12 +174,16 @@ impl TrainSpec {
             sac: from_table(&section(table, "sac")?)?,
             ddpg: from_table(&section(table, "ddpg")?)?,
             ppo: from_table(&section(table, "ppo")?)?,
+            mtlhrl: from_table(&section(table, "mtlhrl")?)?,
         };
+        let mut spec = spec;
+        algo.apply_variant(&mut spec.mtlhrl);
         spec.train.validate()?;
         spec.eval.validate()?;
         spec.sac.validate()?;
         spec.ddpg.validate()?;
         spec.ppo.validate()?;
+        spec.mtlhrl.validate()?;
         Ok(spec)
     }
 
@@ -151,8 +200,9 @@ impl TrainSpec {
             Algo::Sac => to_table(&self.sac)?,
             Algo::Ddpg => to_table(&self.ddpg)?,
             Algo::Ppo => to_table(&self.ppo)?,
+            _ => to_table(&self.mtlhrl)?,
         };
-        table.insert(self.algo.name().into(), algo.into());
+        table.insert(self.algo.section().into(), algo.into());
         Ok(table)
     }
 
@@ -163,6 +213,12 @@ impl TrainSpec {
             Algo::Sac => Box::new(Sac::new(self.sac.clone(), spec, self.train.seed)?),
             Algo::Ddpg => Box::new(Ddpg::new(self.ddpg.clone(), spec, self.train.seed)?),
             Algo::Ppo => Box::new(Ppo::new(self.ppo.clone(), spec, self.train.seed)?),
+            _ => Box::new(Mtlhrl::new(
+                self.mtlhrl.clone(),
+                spec,
+                plant.dynamics(),
+                self.train.seed,
+            )?),
         })
     }
 
@@ -177,6 +233,13 @@ impl TrainSpec {
             Algo::Sac => Box::new(Sac::load(self.sac.clone(), spec, dir, state)?),
             Algo::Ddpg => Box::new(Ddpg::load(self.ddpg.clone(), spec, dir, state)?),
             Algo::Ppo => Box::new(Ppo::load(self.ppo.clone(), spec, dir, state)?),
+            _ => Box::new(Mtlhrl::load(
+                self.mtlhrl.clone(),
+                spec,
+                plant.dynamics(),
+                dir,
+                state,
+            )?),
         })
     }
 
@@ -239,6 +302,8 @@ pub struct CurvePoint {
     pub ise: f64,
     /// Evaluation episodes that diverged.
     pub diverged: usize,
+    /// Stability figures (agents with a Lyapunov function).
+    pub stability: Option<StabilityDiagnostics>,
     /// Wall time in seconds since the run began (over all its sessions).
     pub wall_seconds: f64,
 }
@@ -260,8 +325,7 @@ pub struct RunDir {
     pub root: PathBuf,
 }
 
-const CURVE_HEADER: &str =
-    "env_steps,episodes,updates,eval_return,normalized_return,iae,ise,diverged,wall_seconds";
+const CURVE_HEADER: &str = "env_steps,episodes,updates,eval_return,normalized_return,iae,ise,diverged,wall_seconds,lyapunov_satisfied,multiplier,mean_lyapunov";
 const EPISODE_HEADER: &str = "episode,env_steps,return,length";
 
 impl RunDir {
@@ -435,7 +499,7 @@ pub fn train(
             save_state(&state, staging)
         })
     };
-    let evaluate_now = |agent: &dyn Agent,
+    let evaluate_now = |agent: &mut dyn Agent,
                         progress: &ProgressState,
                         eval_plant: &mut dyn Plant|
      -> Result<CurvePoint> {
@@ -459,11 +523,13 @@ pub fn train(
             ise: report.mean.ise,
             diverged: report.diverged,
             wall_seconds: progress.wall_seconds,
+            stability: agent.diagnostics()?,
         };
+        let stability = point.stability.as_ref();
         dir.append(
             "curve.csv",
             &format!(
-                "{},{},{},{},{},{},{},{},{:.3}",
+                "{},{},{},{},{},{},{},{},{:.3},{},{},{}",
                 point.env_steps,
                 point.episodes,
                 point.updates,
@@ -472,7 +538,10 @@ pub fn train(
                 point.iae,
                 point.ise,
                 point.diverged,
-                point.wall_seconds
+                point.wall_seconds,
+                cell(stability.map(|s| s.satisfied)),
+                cell(stability.map(|s| s.multiplier)),
+                cell(stability.map(|s| s.mean_value)),
             ),
         )?;
         Ok(point)
@@ -487,6 +556,7 @@ pub fn train(
             &ResetOptions::default(),
         )?;
         let (mut observation, mut episode_return, mut length) = (reset.observation, 0.0, 0u64);
+        let mut time = reset.info.time;
         loop {
             let action = agent.act(&observation, true)?;
             let step = plant.step(&action)?;
@@ -500,6 +570,7 @@ pub fn train(
                     next_observation: &step.observation,
                     terminated: step.terminated,
                     truncated: step.truncated,
+                    time,
                 },
                 fraction,
             )?;
@@ -522,7 +593,7 @@ pub fn train(
             }
             observer.step(&progress, ended.then_some(episode_return), rate);
             if progress.env_steps >= progress.next_eval || progress.env_steps == total {
-                let point = evaluate_now(agent.as_ref(), &progress, eval_plant)?;
+                let point = evaluate_now(agent.as_mut(), &progress, eval_plant)?;
                 observer.evaluated(&point);
                 last = Some(point);
                 progress.next_eval += spec.train.eval_every;
@@ -538,6 +609,7 @@ pub fn train(
                 break;
             }
             observation = step.observation;
+            time = step.info.time;
         }
         let stopping =
             progress.env_steps >= total || until.is_some_and(|u| progress.env_steps >= u);
@@ -574,6 +646,16 @@ pub fn load_policy(dir: &Path) -> Result<(TrainSpec, Box<dyn Controller>)> {
         Algo::Sac => Sac::load_policy(spec.sac.clone(), plant.spec(), &dir, state.agent)?,
         Algo::Ddpg => Ddpg::load_policy(spec.ddpg.clone(), plant.spec(), &dir, state.agent)?,
         Algo::Ppo => Ppo::load_policy(spec.ppo.clone(), plant.spec(), &dir, state.agent)?,
+        _ => {
+            Mtlhrl::load_policy(
+                spec.mtlhrl.clone(),
+                plant.spec(),
+                plant.dynamics(),
+                &dir,
+                state.agent,
+            )?
+            .0
+        }
     };
     Ok((spec, policy))
 }
@@ -604,5 +686,6 @@ mod tests {
         check::<SacConfig>(&file, "sac");
         check::<DdpgConfig>(&file, "ddpg");
         check::<PpoConfig>(&file, "ppo");
+        check::<MtlhrlConfig>(&file, "mtlhrl");
     }
 }

@@ -219,6 +219,11 @@ impl Dynamics for Hyperchaos8dModel {
         self
     }
 
+    fn observed_error(&self, observation: &[f64]) -> Option<Vec<f64>> {
+        // The observation is e itself.
+        observation.get(..N).map(<[f64]>::to_vec)
+    }
+
     fn jacobians(&self, _t: f64, e: &[f64], u: &[f64]) -> Result<(DMatrix<f64>, DMatrix<f64>)> {
         self.check_point(e, u)?;
         // de/dt = -f(x_d - e) - u: d/de = +J(x), d/du = -I.

@@ -119,6 +119,14 @@ impl Dynamics for PendulumModel {
     fn as_any(&self) -> &dyn std::any::Any {
         self
     }
+
+    fn observed_error(&self, observation: &[f64]) -> Option<Vec<f64>> {
+        // [cos th, sin th, thdot] -> e = -(th, thdot), th in (-pi, pi].
+        match observation {
+            [c, s, thdot] => Some(vec![-s.atan2(*c), -thdot]),
+            _ => None,
+        }
+    }
 }
 
 /// The `pendulum` plant.

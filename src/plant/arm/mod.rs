@@ -366,6 +366,11 @@ impl Dynamics for ArmModel {
     fn as_any(&self) -> &dyn std::any::Any {
         self
     }
+
+    fn observed_error(&self, observation: &[f64]) -> Option<Vec<f64>> {
+        // [q_d - q + v, q_d' - q' + v, q_d, q_d']: the error state leads.
+        observation.get(..2 * DOF).map(<[f64]>::to_vec)
+    }
 }
 
 /// The noise streams of an episode.

@@ -1,0 +1,1177 @@
+//! MTLHRL (the paper's §3 and Algorithm 1; DESIGN §5 for the choices where the paper is vague):
+//! a two-level hierarchy of soft actor-critics, constrained by a neural Lyapunov function V of
+//! the error state through a Lagrangian, with two-timescale step sizes.
+//!
+//! * **Hierarchy** (`hierarchy`): every `high_period` steps (T_h) the high level picks an output
+//!   h in `[-1, 1]^k` on the observation. `subgoal` (default, HIRO-style): h is an error-space
+//!   displacement, the subgoal `g = e + subgoal_range h` stays fixed for the segment, the low
+//!   level sees `g - e` and is rewarded `r - subgoal_weight |e' - g|^2 dt` besides the task
+//!   reward, and outputs the whole action. `split` (the paper's `u = [pi_h, pi_l]`): h is the
+//!   first `split_high_dims` action components, held for the segment, and the low level outputs
+//!   the rest. `none`: no high level. The high level learns from SMDP transitions: the
+//!   discounted task reward of the segment, bootstrapped with the high-level discount Gamma.
+//! * **Lyapunov constraint** (`lyapunov_constraint`): with LV the generator along the model's
+//!   drift f and diffusion sigma, the low actor minimizes its soft loss plus
+//!   `lambda E[max(0, LV + decay_rate V - bound)]`, V minimizes `E[max(0, ...)^2]` (plus a
+//!   scale term keeping V on the pretrained `e^T P e` scale, so `bound` keeps its meaning), and
+//!   lambda follows projected dual ascent on the mean hinge. The drift at the policy's action is
+//!   `f(e, u_s) + B(e, u_s) (u - u_s)` from the stored action u_s: exact for control-affine
+//!   plants (both here), and differentiable in the policy's action; sigma is taken at u_s.
+//!   V is pretrained on the linearization before learning starts.
+//! * **Timescales** (`multiscale`): the low actor-critic, V and lambda are updated every step
+//!   on the fast schedules, the high level on the slow one, every T_h steps (or every step with
+//!   `high_every_step`). Without `multiscale` every learner shares the low level's schedule.
+//! * **Trust region**: after each actor step the mean KL to the pre-step policy is kept
+//!   `<= kl_limit` by a backtracking line search on the step.
+//! * **Prioritized replay** on |TD error| + `violation_priority` times the hinge.
+//!
+//! The error state is what the model reads off an observation ([`Dynamics::observed_error`]);
+//! the low replay stores, per row, the observation, the low level's goal input, the error state
+//! and the time (the model's drift depends on it through the reference).
+
+use std::path::Path;
+use std::sync::Arc;
+
+use burn::module::Module;
+use burn::optim::{GradientsParams, ModuleOptimizer};
+use burn::tensor::{Device, Tensor, TensorData};
+use serde::{Deserialize, Serialize};
+
+use crate::control::Controller;
+use crate::error::{Error, Result};
+use crate::learn::agent::{
+    Agent, Experience, NoiseStream, StabilityDiagnostics, Transition, UpdateStats,
+};
+use crate::learn::checkpoint::{
+    load_network, load_optimizer, named_ids, save_network, save_optimizer,
+};
+use crate::learn::lyapunov::{
+    LinearDesign, LyapunovConfig, NeuralLyapunov, PretrainConfig, PretrainReport,
+};
+use crate::learn::mlp::MlpConfig;
+use crate::learn::optim::adam;
+use crate::learn::policy::{ActionScale, GaussianPolicy};
+use crate::learn::replay::{PrioritizedConfig, Replay};
+use crate::learn::schedule::Schedule;
+use crate::learn::soft::{SoftActorCritic, SoftShape};
+use crate::learn::target::interpolate;
+use crate::learn::{autodiff, batch, cpu, scalar, values};
+use crate::model::Dynamics;
+use crate::plant::PlantSpec;
+
+/// How the levels share the control.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Hierarchy {
+    /// HIRO-style error-space subgoals.
+    Subgoal,
+    /// The paper-literal split of the action vector.
+    Split,
+    /// One level.
+    None,
+}
+
+/// The `[mtlhrl]` section of a training config.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct MtlhrlConfig {
+    /// How the levels share the control.
+    pub hierarchy: Hierarchy,
+    /// T_h: control steps per high-level decision.
+    pub high_period: usize,
+    /// Subgoals are `e + subgoal_range h`, h in [-1, 1]^n.
+    pub subgoal_range: f64,
+    /// Weight of the low level's subgoal penalty `|e' - g|^2 dt`.
+    pub subgoal_weight: f64,
+    /// With `split`: how many leading action components the high level sets.
+    pub split_high_dims: usize,
+    /// The Lyapunov constraint (off: no V, no lambda).
+    pub lyapunov_constraint: bool,
+    /// Two timescales (off: every learner on the low level's schedule).
+    pub multiscale: bool,
+    /// Update the high level every step instead of every T_h steps.
+    pub high_every_step: bool,
+    /// Each actor network (both levels).
+    pub actor: MlpConfig,
+    /// Each critic network (both levels).
+    pub critic: MlpConfig,
+    /// The Lyapunov function's shape.
+    pub lyapunov: LyapunovConfig,
+    /// Pretraining of V on the linearization.
+    pub pretrain: PretrainConfig,
+    /// Hutchinson probes for the generator's trace; the exact trace when absent.
+    pub hutchinson_probes: Option<usize>,
+    /// The constraint's decay rate (the paper's alpha in LV + alpha V <= beta).
+    pub decay_rate: f64,
+    /// The constraint's bound (the paper's beta).
+    pub bound: f64,
+    /// Step sizes of the low actor and critic (the paper's alpha_k).
+    pub low_lr: Schedule,
+    /// Step sizes of V (the paper's beta_k).
+    pub lyapunov_lr: Schedule,
+    /// Step sizes of the high actor and critic (the paper's gamma_k).
+    pub high_lr: Schedule,
+    /// Step sizes of the dual ascent on lambda (the paper's alpha_k^lambda).
+    pub dual_lr: Schedule,
+    /// lambda at the start.
+    pub initial_multiplier: f64,
+    /// The dual ascent projects lambda onto [0, max_multiplier] (the hinge is unbounded while a
+    /// run diverges; an unbounded lambda then swamps the actor's loss for good).
+    pub max_multiplier: f64,
+    /// The paper's rule: halve lambda when more than 10 % of a batch violates the constraint.
+    pub halve_multiplier_on_violation: bool,
+    /// Weight of the term holding mean V at the mean of the pretrained e^T P e.
+    pub scale_weight: f64,
+    /// Trust region: the largest mean KL of an actor step; none when absent.
+    pub kl_limit: Option<f64>,
+    /// Halvings of the backtracking line search before the step is dropped.
+    pub line_search_steps: usize,
+    /// Discount of the low level (per step).
+    pub gamma: f64,
+    /// Discount of the high level (per segment, the paper's Gamma).
+    pub high_gamma: f64,
+    /// Polyak rate of the target critics.
+    pub tau: f64,
+    /// Initial temperature of both levels.
+    pub initial_alpha: f64,
+    /// Temperature learning rate (Adam on log alpha).
+    pub alpha_lr: f64,
+    /// Low-level replay batch.
+    pub batch_size: usize,
+    /// High-level replay batch.
+    pub high_batch_size: usize,
+    /// Replay capacity per level.
+    pub buffer_size: usize,
+    /// Steps of uniform random outputs before learning starts.
+    pub learning_starts: u64,
+    /// Per-parameter gradient norm clip of every network.
+    pub grad_clip_norm: Option<f64>,
+    /// Prioritized replay; uniform when absent.
+    pub prioritized: Option<PrioritizedConfig>,
+    /// Weight of the constraint violation in the low level's priorities.
+    pub violation_priority: f64,
+}
+
+impl Default for MtlhrlConfig {
+    fn default() -> Self {
+        // The paper's rates, with k counted in blocks of 1000 updates (DESIGN §5).
+        let blocks = |initial, power| Schedule::Blocks {
+            initial,
+            block: 1000,
+            power,
+        };
+        Self {
+            hierarchy: Hierarchy::Subgoal,
+            high_period: 10,
+            subgoal_range: 1.0,
+            subgoal_weight: 1.0,
+            split_high_dims: 1,
+            lyapunov_constraint: true,
+            multiscale: true,
+            high_every_step: false,
+            actor: MlpConfig::default(),
+            critic: MlpConfig::default(),
+            lyapunov: LyapunovConfig::default(),
+            pretrain: PretrainConfig::default(),
+            hutchinson_probes: None,
+            decay_rate: 0.1,
+            bound: 0.01,
+            low_lr: blocks(1e-3, 0.8),
+            lyapunov_lr: blocks(5e-4, 0.9),
+            high_lr: blocks(1e-4, 1.0),
+            dual_lr: blocks(0.1, 0.6),
+            initial_multiplier: 1.0,
+            max_multiplier: 100.0,
+            halve_multiplier_on_violation: false,
+            scale_weight: 1.0,
+            kl_limit: Some(0.01),
+            line_search_steps: 10,
+            gamma: 0.99,
+            high_gamma: 0.9,
+            tau: 0.005,
+            initial_alpha: 0.1,
+            alpha_lr: 1e-3,
+            batch_size: 256,
+            high_batch_size: 64,
+            buffer_size: 100_000,
+            learning_starts: 1000,
+            grad_clip_norm: Some(1.0),
+            prioritized: Some(PrioritizedConfig::default()),
+            violation_priority: 1.0,
+        }
+    }
+}
+
+impl MtlhrlConfig {
+    /// Checks every field.
+    pub fn validate(&self) -> Result<()> {
+        self.actor.validate("mtlhrl.actor")?;
+        self.critic.validate("mtlhrl.critic")?;
+        self.pretrain.validate()?;
+        for (name, s) in [
+            ("low_lr", &self.low_lr),
+            ("lyapunov_lr", &self.lyapunov_lr),
+            ("high_lr", &self.high_lr),
+            ("dual_lr", &self.dual_lr),
+        ] {
+            s.validate(&format!("mtlhrl.{name}"))?;
+        }
+        let fail = |what: &str| Err(Error::Config(format!("mtlhrl: {what}")));
+        if self.high_period == 0 || self.high_period > 100_000 {
+            return fail("high_period must be in 1..=100000");
+        }
+        let positive = [
+            self.subgoal_range,
+            self.decay_rate,
+            self.initial_alpha,
+            self.alpha_lr,
+        ];
+        if positive.iter().any(|v| !(v.is_finite() && *v > 0.0)) {
+            return fail("subgoal_range, decay_rate, initial_alpha and alpha_lr must be > 0");
+        }
+        let non_negative = [
+            self.subgoal_weight,
+            self.bound,
+            self.initial_multiplier,
+            self.max_multiplier,
+            self.scale_weight,
+            self.violation_priority,
+        ];
+        if non_negative.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
+            return fail(
+                "subgoal_weight, bound, initial_multiplier, max_multiplier, scale_weight and violation_priority must be >= 0",
+            );
+        }
+        if self.kl_limit.is_some_and(|d| !(d.is_finite() && d > 0.0)) {
+            return fail("kl_limit must be > 0");
+        }
+        if !(0.0..=1.0).contains(&self.gamma)
+            || !(0.0..=1.0).contains(&self.high_gamma)
+            || !(0.0..=1.0).contains(&self.tau)
+        {
+            return fail("gamma, high_gamma and tau must be in [0, 1]");
+        }
+        if self.batch_size == 0
+            || self.high_batch_size == 0
+            || self.buffer_size < self.batch_size.max(self.high_batch_size)
+        {
+            return fail("need 1 <= batch_size, high_batch_size <= buffer_size");
+        }
+        if self.hutchinson_probes == Some(0) {
+            return fail("hutchinson_probes must be >= 1 (or absent for the exact trace)");
+        }
+        Ok(())
+    }
+}
+
+/// The high level's open segment.
+struct Segment {
+    observation: Vec<f64>,
+    output: Vec<f64>,
+    /// Subgoal mode: the absolute error-space subgoal.
+    subgoal: Vec<f64>,
+    reward: f64,
+    discount: f64,
+    steps: usize,
+}
+
+/// What a checkpoint's sidecar holds besides the low level's [`Experience`].
+#[derive(Serialize, Deserialize)]
+struct SavedState {
+    experience: serde_json::Value,
+    multiplier: f64,
+    high_updates: u64,
+    lyapunov_ids: Option<(String, Vec<u64>)>,
+    pretrain: Option<PretrainReport>,
+}
+
+/// The shapes the two levels work in.
+#[derive(Clone, Debug)]
+struct Layout {
+    obs_dim: usize,
+    /// Dimension of the error state (the observation's leading components).
+    state_dim: usize,
+    action_dim: usize,
+    /// Dimension of the high level's output (0 without a hierarchy).
+    high_dim: usize,
+    /// Dimension of the low level's output.
+    low_dim: usize,
+    hierarchy: Hierarchy,
+    subgoal_range: f64,
+    high_period: usize,
+}
+
+impl Layout {
+    fn of(config: &MtlhrlConfig, spec: &PlantSpec, model: &dyn Dynamics) -> Result<Self> {
+        let (obs_dim, action_dim) = (spec.observation_space.dim(), spec.action_space.dim());
+        let state_dim = model.state_dim();
+        let observed = model.observed_error(&vec![0.0; obs_dim]);
+        if observed.is_none_or(|e| e.len() != state_dim) || model.action_dim() != action_dim {
+            return Err(Error::Config(format!(
+                "mtlhrl needs a plant whose observations reveal the model's error state; {} does not",
+                spec.id
+            )));
+        }
+        let (high_dim, low_dim) = match config.hierarchy {
+            Hierarchy::Subgoal => (state_dim, action_dim),
+            Hierarchy::Split => {
+                let k = config.split_high_dims;
+                if k == 0 || k >= action_dim {
+                    return Err(Error::Config(format!(
+                        "mtlhrl.split_high_dims must be in 1..{action_dim} for {}",
+                        spec.id
+                    )));
+                }
+                (k, action_dim - k)
+            }
+            Hierarchy::None => (0, action_dim),
+        };
+        Ok(Self {
+            obs_dim,
+            state_dim,
+            action_dim,
+            high_dim,
+            low_dim,
+            hierarchy: config.hierarchy,
+            subgoal_range: config.subgoal_range,
+            high_period: config.high_period,
+        })
+    }
+
+    /// The low level's network input: observation and goal input.
+    fn low_inputs(&self) -> usize {
+        self.obs_dim + self.high_dim
+    }
+
+    /// A low replay row: network input, error state, time.
+    fn row(&self) -> usize {
+        self.low_inputs() + self.state_dim + 1
+    }
+
+    /// Columns `from..from + width` of every row of `rows`, row-major.
+    fn columns(&self, rows: &[f64], from: usize, width: usize) -> Vec<f64> {
+        rows.chunks(self.row())
+            .flat_map(|r| r[from..from + width].iter().copied())
+            .collect()
+    }
+
+    /// The network inputs, error states and times of a batch of rows.
+    fn split_rows(&self, rows: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let inputs = self.low_inputs();
+        (
+            self.columns(rows, 0, inputs),
+            self.columns(rows, inputs, self.state_dim),
+            self.columns(rows, inputs + self.state_dim, 1),
+        )
+    }
+
+    /// The goal input of the low level at error `e`: `g - e` (subgoal) or the high output
+    /// (split).
+    fn goal_input(&self, e: &[f64], segment: Option<&Segment>) -> Vec<f64> {
+        match (self.hierarchy, segment) {
+            (Hierarchy::Subgoal, Some(s)) => s.subgoal.iter().zip(e).map(|(g, e)| g - e).collect(),
+            (Hierarchy::Split, Some(s)) => s.output.clone(),
+            _ => Vec::new(),
+        }
+    }
+
+    /// The subgoal of a high output taken at error `e`.
+    fn subgoal(&self, e: &[f64], output: &[f64]) -> Vec<f64> {
+        match self.hierarchy {
+            Hierarchy::Subgoal => output
+                .iter()
+                .zip(e)
+                .map(|(h, e)| e + self.subgoal_range * h)
+                .collect(),
+            _ => Vec::new(),
+        }
+    }
+
+    /// The whole squashed action from the levels' squashed outputs.
+    fn compose(&self, high: &[f64], low: &[f64]) -> Vec<f64> {
+        match self.hierarchy {
+            Hierarchy::Split => high.iter().chain(low).copied().collect(),
+            _ => low.to_vec(),
+        }
+    }
+}
+
+/// A new high output is due: no segment open, or it has run T_h steps.
+fn segment_due(segment: Option<&Segment>, period: usize) -> bool {
+    segment.is_none_or(|s| s.steps >= period)
+}
+
+/// An MTLHRL agent; see the module docs.
+pub struct Mtlhrl {
+    config: MtlhrlConfig,
+    layout: Layout,
+    scale: ActionScale,
+    dt: f64,
+    model: Arc<dyn Dynamics>,
+    low: SoftActorCritic,
+    high: Option<SoftActorCritic>,
+    lyapunov: Option<(NeuralLyapunov, ModuleOptimizer)>,
+    design: LinearDesign,
+    pretrain: Option<PretrainReport>,
+    multiplier: f64,
+    experience: Experience,
+    high_replay: Replay,
+    high_updates: u64,
+    segment: Option<Segment>,
+    /// The constraint's hinge on the last low-level batch (diagnostics of the progress bar).
+    last_violation: f64,
+}
+
+impl Mtlhrl {
+    /// A fresh agent for `spec` with `model`'s f and sigma; V is pretrained (when the
+    /// constraint is on) before the first step.
+    pub fn new(
+        config: MtlhrlConfig,
+        spec: &PlantSpec,
+        model: Arc<dyn Dynamics>,
+        seed: u64,
+    ) -> Result<Self> {
+        let mut agent = Self::build(config, spec, model, seed)?;
+        if let Some((v, _)) = agent.lyapunov.take() {
+            let (v, report) = v.pretrain(
+                &agent.design,
+                &agent.config.pretrain,
+                &mut agent.experience.noise,
+            )?;
+            agent.pretrain = Some(report);
+            agent.lyapunov = Some((v, adam(agent.config.grad_clip_norm)));
+        }
+        Ok(agent)
+    }
+
+    /// The networks in their initial state, V not pretrained.
+    fn build(
+        config: MtlhrlConfig,
+        spec: &PlantSpec,
+        model: Arc<dyn Dynamics>,
+        seed: u64,
+    ) -> Result<Self> {
+        config.validate()?;
+        let layout = Layout::of(&config, spec, model.as_ref())?;
+        let design = LinearDesign::of(model.as_ref(), &config.pretrain)?;
+        crate::learn::seed_backend(seed);
+        let shape = |inputs, actions| SoftShape {
+            actor: &config.actor,
+            critic: &config.critic,
+            inputs,
+            actions,
+            initial_alpha: config.initial_alpha,
+            grad_clip_norm: config.grad_clip_norm,
+        };
+        let low = SoftActorCritic::new(&shape(layout.low_inputs(), layout.low_dim));
+        let high = (layout.hierarchy != Hierarchy::None)
+            .then(|| SoftActorCritic::new(&shape(layout.obs_dim, layout.high_dim)));
+        let lyapunov = if config.lyapunov_constraint {
+            let v = NeuralLyapunov::new(&config.lyapunov, layout.state_dim, &autodiff())?;
+            Some((v, adam(config.grad_clip_norm)))
+        } else {
+            None
+        };
+        let low_row = layout.row();
+        let high_replay = match &config.prioritized {
+            Some(p) => Replay::prioritized(
+                layout.obs_dim,
+                layout.high_dim.max(1),
+                config.buffer_size,
+                p.clone(),
+            ),
+            None => Replay::uniform(layout.obs_dim, layout.high_dim.max(1), config.buffer_size),
+        };
+        Ok(Self {
+            scale: ActionScale::of(&spec.action_space)?,
+            dt: spec.dt,
+            experience: Experience::new(
+                (low_row, layout.low_dim),
+                config.buffer_size,
+                config.prioritized.as_ref(),
+                config.learning_starts,
+                config.batch_size,
+                seed ^ 0x4D71_4831,
+            ),
+            multiplier: config.initial_multiplier,
+            model,
+            low,
+            high,
+            lyapunov,
+            design,
+            pretrain: None,
+            high_replay,
+            high_updates: 0,
+            segment: None,
+            last_violation: 0.0,
+            layout,
+            config,
+        })
+    }
+
+    /// An agent restored from a checkpoint directory written by [`Agent::save`].
+    pub fn load(
+        config: MtlhrlConfig,
+        spec: &PlantSpec,
+        model: Arc<dyn Dynamics>,
+        dir: &Path,
+        state: serde_json::Value,
+    ) -> Result<Self> {
+        let mut agent = Self::build(config, spec, model, 0)?;
+        let state: SavedState = serde_json::from_value(state)
+            .map_err(|e| Error::Output(format!("{}: agent state: {e}", dir.display())))?;
+        let ids = agent.experience.restore(dir, state.experience)?;
+        agent.low = agent.low.load(dir, "low_", &ids)?;
+        if let Some(high) = agent.high.take() {
+            agent.high = Some(high.load(dir, "high_", &ids)?);
+            agent.high_replay = Replay::load(&dir.join("high_replay.safetensors"))?;
+        }
+        if let Some((v, optimizer)) = agent.lyapunov.take() {
+            let v = load_network(v, dir, "lyapunov", named_ids(&ids, "lyapunov", dir)?)?;
+            agent.lyapunov = Some((v, load_optimizer(optimizer, dir, "lyapunov")?));
+        }
+        agent.multiplier = state.multiplier;
+        agent.high_updates = state.high_updates;
+        agent.pretrain = state.pretrain;
+        Ok(agent)
+    }
+
+    /// The greedy hierarchical policy of a checkpoint, and its Lyapunov function (when it has
+    /// one), for evaluation and `mtlhrl stability`.
+    pub fn load_policy(
+        config: MtlhrlConfig,
+        spec: &PlantSpec,
+        model: Arc<dyn Dynamics>,
+        dir: &Path,
+        state: serde_json::Value,
+    ) -> Result<(Box<dyn Controller>, Option<NeuralLyapunov>)> {
+        let agent = Self::load(config, spec, model, dir, state)?;
+        let v = agent.lyapunov.as_ref().map(|(v, _)| v.valid());
+        Ok((agent.policy()?, v))
+    }
+
+    /// The report of V's pretraining (`None` without the constraint).
+    pub fn pretrain_report(&self) -> Option<&PretrainReport> {
+        self.pretrain.as_ref()
+    }
+
+    fn error_of(&self, observation: &[f64]) -> Result<Vec<f64>> {
+        observed_error(self.model.as_ref(), observation)
+    }
+
+    /// Uniform squashed values in `[-1, 1]^k`.
+    fn uniform(&mut self, k: usize) -> Vec<f64> {
+        (0..k)
+            .map(|_| rand::RngExt::random_range(self.experience.noise.rng(), -1.0..=1.0))
+            .collect()
+    }
+
+    /// A squashed output of `learner` at `input`: sampled or greedy.
+    fn output(
+        learner: &SoftActorCritic,
+        input: &[f64],
+        noise: Option<&mut NoiseStream>,
+    ) -> Result<Vec<f64>> {
+        let plain = cpu();
+        let actor = learner.actor.valid();
+        let x = batch(input, 1, input.len(), &plain);
+        let y = match noise {
+            Some(noise) => {
+                actor
+                    .sample(x, noise.tensor(1, learner.actions, &plain))
+                    .squashed
+            }
+            None => crate::learn::agent::Actor::greedy(&actor, x),
+        };
+        values(y)
+    }
+
+    /// f, B^T and sigma's columns at the stored rows (the model queried in f64), as tensors on
+    /// `device`: `batch x n`, `batch x m x n`, and `noise_dim` tensors `batch x n`.
+    fn model_terms(
+        &self,
+        errors: &[f64],
+        actions: &[f64],
+        times: &[f64],
+        device: &Device,
+    ) -> Result<(Tensor<2>, Tensor<3>, Vec<Tensor<2>>)> {
+        let (n, m) = (self.layout.state_dim, self.layout.action_dim);
+        let rows = times.len();
+        let d = self.model.noise_dim();
+        let (mut f, mut b_t, mut sigma): (Vec<f64>, Vec<f64>, Vec<Vec<f64>>) = (
+            Vec::with_capacity(rows * n),
+            Vec::with_capacity(rows * m * n),
+            vec![Vec::with_capacity(rows * n); d],
+        );
+        for k in 0..rows {
+            let (e, u, t) = (
+                &errors[k * n..(k + 1) * n],
+                &actions[k * m..(k + 1) * m],
+                times[k],
+            );
+            f.extend(self.model.drift(t, e, u)?.iter());
+            let b = self.model.input_matrix(t, e, u)?;
+            // Row-major B^T: entry (j, i) = B[i, j]; nalgebra is column-major, so B's storage is B^T row-major.
+            b_t.extend(b.iter());
+            let s = self.model.diffusion(t, e, u)?;
+            for (j, column) in sigma.iter_mut().enumerate() {
+                column.extend(s.column(j).iter());
+            }
+        }
+        if f.iter().chain(&b_t).any(|v| !v.is_finite()) {
+            return Err(Error::Numerical(
+                "the model's drift is not finite at a replayed state".into(),
+            ));
+        }
+        let sigma = sigma.iter().map(|c| batch(c, rows, n, device)).collect();
+        let b_t = Tensor::<3>::from_data(TensorData::new(b_t, [rows, m, n]), device);
+        Ok((batch(&f, rows, n, device), b_t, sigma))
+    }
+
+    /// The generator of V at a batch (exact trace, or Hutchinson's estimate).
+    fn generator(
+        &mut self,
+        e: Tensor<2>,
+        f: Tensor<2>,
+        sigma: &[Tensor<2>],
+    ) -> Result<crate::learn::lyapunov::Generator> {
+        let (v, _) = self
+            .lyapunov
+            .as_ref()
+            .expect("called with the constraint on");
+        match self.config.hutchinson_probes {
+            None => v.generator(e, f, sigma),
+            Some(probes) => v.generator_estimated(e, f, sigma, probes, &mut self.experience.noise),
+        }
+    }
+
+    /// The constraint's hinge `max(0, LV + decay_rate V - bound)` per row.
+    fn hinge(&self, generator: &crate::learn::lyapunov::Generator) -> Tensor<2> {
+        (generator.lv() + generator.value.clone().mul_scalar(self.config.decay_rate))
+            .sub_scalar(self.config.bound)
+            .clamp_min(0.0)
+    }
+
+    /// One low-level update (critic, actor with the Lagrangian term and the trust region,
+    /// temperature, V, lambda, targets).
+    fn low_update(&mut self, progress: f64) -> Result<UpdateStats> {
+        let l = self.layout.clone();
+        let (rows, inputs) = (self.config.batch_size, l.low_inputs());
+        let k = self.experience.updates;
+        let (low_lr, lyapunov_lr) = if self.config.multiscale {
+            (self.config.low_lr.at(k), self.config.lyapunov_lr.at(k))
+        } else {
+            (self.config.low_lr.at(k), self.config.low_lr.at(k))
+        };
+        let sample = self
+            .experience
+            .replay
+            .sample(rows, progress, self.experience.noise.rng());
+        let (device, plain) = (autodiff(), cpu());
+        let (input_rows, errors, times) = l.split_rows(&sample.observations);
+
+        // Critic.
+        let next_inputs = batch(
+            &l.columns(&sample.next_observations, 0, inputs),
+            rows,
+            inputs,
+            &plain,
+        );
+        let soft_next = self.low.soft_next_value(
+            next_inputs,
+            self.experience.noise.tensor(rows, l.low_dim, &plain),
+        )?;
+        let targets: Vec<f64> = (0..rows)
+            .map(|k| {
+                sample.rewards[k] + self.config.gamma * (1.0 - sample.terminals[k]) * soft_next[k]
+            })
+            .collect();
+        let low_inputs = batch(&input_rows, rows, inputs, &device);
+        let low_scale = self.low_scale();
+        let stored_low = batch(
+            &low_scale.to_squashed(&sample.actions),
+            rows,
+            l.low_dim,
+            &device,
+        );
+        let critic = self.low.critic_step(
+            low_inputs.clone(),
+            stored_low,
+            batch(&targets, rows, 1, &device),
+            batch(&sample.weights, rows, 1, &device),
+            low_lr,
+        )?;
+
+        // Actor: soft loss + lambda E[hinge] through the model's drift at the policy's action.
+        let before = self.low.actor.valid();
+        let (policy_sample, q) = self.low.policy_value(
+            low_inputs.clone(),
+            self.experience.noise.tensor(rows, l.low_dim, &device),
+        );
+        let mut actor_loss = self.low.soft_actor_terms(&policy_sample, q)?.mean();
+        let mut lyapunov_terms = None;
+        if self.lyapunov.is_some() {
+            let stored = self.stored_actions(&sample.observations, &sample.actions);
+            let (f_stored, b_t, sigma) = self.model_terms(&errors, &stored, &times, &device)?;
+            let policy_action = self.policy_action(
+                &sample.observations,
+                policy_sample.squashed.clone(),
+                &device,
+            );
+            let du = policy_action - batch(&stored, rows, l.action_dim, &device);
+            let f = f_stored
+                + du.reshape([rows, 1, l.action_dim])
+                    .matmul(b_t)
+                    .reshape([rows, l.state_dim]);
+            let e = batch(&errors, rows, l.state_dim, &device);
+            let generator = self.generator(e.clone(), f.clone(), &sigma)?;
+            let hinge = self.hinge(&generator);
+            actor_loss = actor_loss + hinge.clone().mean().mul_scalar(self.multiplier);
+            lyapunov_terms = Some((e, f.detach(), sigma, values(hinge.detach())?));
+        }
+        let actor_loss = self.low.actor_step(actor_loss, low_lr)?;
+        let kl = self.trust_region(&before, &input_rows, inputs, false)?;
+
+        let mean_log_prob =
+            values(policy_sample.log_prob.detach())?.iter().sum::<f64>() / rows as f64;
+        self.low
+            .temperature_step(mean_log_prob, -(l.low_dim as f64), self.config.alpha_lr)?;
+
+        // V and lambda.
+        let mut priorities = critic.td.clone();
+        if let Some((e, f, sigma, hinge)) = lyapunov_terms {
+            let generator = self.generator(e, f, &sigma)?;
+            let quadratic: Vec<f64> = errors
+                .chunks(l.state_dim)
+                .map(|e| self.design.quadratic(e))
+                .collect();
+            let scale = quadratic.iter().sum::<f64>() / rows as f64;
+            let v_loss = self.hinge(&generator).square().mean()
+                + (generator
+                    .value
+                    .mean()
+                    .div_scalar(scale.max(1e-12))
+                    .sub_scalar(1.0))
+                .square()
+                .mul_scalar(self.config.scale_weight);
+            let (v, mut optimizer) = self.lyapunov.take().expect("the constraint is on");
+            let grads = GradientsParams::from_grads(v_loss.backward(), &v);
+            let v = optimizer.step(lyapunov_lr, v, grads);
+            self.lyapunov = Some((v, optimizer));
+
+            let mean_hinge = hinge.iter().sum::<f64>() / rows as f64;
+            let violating = hinge.iter().filter(|h| **h > 0.0).count() as f64 / rows as f64;
+            self.multiplier = (self.multiplier + self.config.dual_lr.at(k) * mean_hinge)
+                .clamp(0.0, self.config.max_multiplier);
+            if self.config.halve_multiplier_on_violation && violating > 0.1 {
+                self.multiplier *= 0.5;
+            }
+            self.last_violation = violating;
+            for (p, h) in priorities.iter_mut().zip(&hinge) {
+                *p += self.config.violation_priority * h;
+            }
+        }
+        self.experience
+            .replay
+            .update_priorities(&sample.indices, &priorities);
+        self.low.polyak(self.config.tau);
+        self.experience.updates += 1;
+        Ok(UpdateStats {
+            updates: 1,
+            critic_loss: critic.loss,
+            actor_loss,
+            extra: kl,
+        })
+    }
+
+    /// The stored rows' whole actions (split: the high part is in the goal input).
+    fn stored_actions(&self, rows: &[f64], low_actions: &[f64]) -> Vec<f64> {
+        let l = &self.layout;
+        match l.hierarchy {
+            Hierarchy::Split => {
+                let low_scale = self.low_scale();
+                rows.chunks(l.row())
+                    .zip(low_actions.chunks(l.low_dim))
+                    .flat_map(|(row, low)| {
+                        let squashed: Vec<f64> = row[l.obs_dim..l.obs_dim + l.high_dim]
+                            .iter()
+                            .copied()
+                            .chain(low_scale.to_squashed(low))
+                            .collect();
+                        self.scale.to_action(&squashed)
+                    })
+                    .collect()
+            }
+            _ => low_actions.to_vec(),
+        }
+    }
+
+    /// The whole action (plant units) with the low level's part from `low_squashed`, a tensor
+    /// on `device` that keeps the policy's graph.
+    fn policy_action(&self, rows: &[f64], low_squashed: Tensor<2>, device: &Device) -> Tensor<2> {
+        let l = &self.layout;
+        let n = low_squashed.dims()[0];
+        let squashed = match l.hierarchy {
+            Hierarchy::Split => {
+                let high = l.columns(rows, l.obs_dim, l.high_dim);
+                Tensor::cat(vec![batch(&high, n, l.high_dim, device), low_squashed], 1)
+            }
+            _ => low_squashed,
+        };
+        squashed * batch(&repeat(&self.scale.half_width, n), n, l.action_dim, device)
+            + batch(&repeat(&self.scale.center, n), n, l.action_dim, device)
+    }
+
+    /// The action scale of the low level's components.
+    fn low_scale(&self) -> ActionScale {
+        let skip = self.layout.action_dim - self.layout.low_dim;
+        ActionScale {
+            center: self.scale.center[skip..].to_vec(),
+            half_width: self.scale.half_width[skip..].to_vec(),
+        }
+    }
+
+    /// Keeps the last actor step's mean KL to `before` within `kl_limit` by halving the step;
+    /// returns the KL of the step kept.
+    fn trust_region(
+        &mut self,
+        before: &GaussianPolicy,
+        inputs: &[f64],
+        width: usize,
+        high: bool,
+    ) -> Result<f64> {
+        let learner = if high {
+            self.high.as_mut().expect("a high level")
+        } else {
+            &mut self.low
+        };
+        let x = batch(inputs, inputs.len() / width, width, &cpu());
+        let kl = |actor: &GaussianPolicy| -> Result<f64> {
+            scalar(actor.valid().kl_divergence(before, x.clone()).mean())
+        };
+        let mut divergence = kl(&learner.actor)?;
+        let Some(limit) = self.config.kl_limit else {
+            return Ok(divergence);
+        };
+        let device = autodiff();
+        let stepped = learner.actor.clone();
+        let mut fraction = 1.0;
+        for _ in 0..self.config.line_search_steps {
+            if divergence <= limit {
+                return Ok(divergence);
+            }
+            fraction *= 0.5;
+            learner.actor = interpolate(stepped.clone(), before, fraction, &device);
+            divergence = kl(&learner.actor)?;
+        }
+        if divergence > limit {
+            learner.actor = interpolate(stepped, before, 0.0, &device);
+            divergence = 0.0;
+        }
+        Ok(divergence)
+    }
+
+    /// One high-level update on SMDP segments.
+    fn high_update(&mut self, progress: f64) -> Result<()> {
+        let (rows, o, h) = (
+            self.config.high_batch_size,
+            self.layout.obs_dim,
+            self.layout.high_dim,
+        );
+        let lr = if self.config.multiscale {
+            self.config.high_lr.at(self.high_updates)
+        } else {
+            self.config.low_lr.at(self.experience.updates)
+        };
+        let sample = self
+            .high_replay
+            .sample(rows, progress, self.experience.noise.rng());
+        let (device, plain) = (autodiff(), cpu());
+        let high = self.high.as_mut().expect("a high level");
+        let soft_next = high.soft_next_value(
+            batch(&sample.next_observations, rows, o, &plain),
+            self.experience.noise.tensor(rows, h, &plain),
+        )?;
+        let targets: Vec<f64> = (0..rows)
+            .map(|k| {
+                sample.rewards[k]
+                    + self.config.high_gamma * (1.0 - sample.terminals[k]) * soft_next[k]
+            })
+            .collect();
+        let obs = batch(&sample.observations, rows, o, &device);
+        let critic = high.critic_step(
+            obs.clone(),
+            batch(&sample.actions, rows, h, &device),
+            batch(&targets, rows, 1, &device),
+            batch(&sample.weights, rows, 1, &device),
+            lr,
+        )?;
+        let before = high.actor.valid();
+        let (policy_sample, q) =
+            high.policy_value(obs, self.experience.noise.tensor(rows, h, &device));
+        let loss = high.soft_actor_terms(&policy_sample, q)?.mean();
+        high.actor_step(loss, lr)?;
+        let mean_log_prob =
+            values(policy_sample.log_prob.detach())?.iter().sum::<f64>() / rows as f64;
+        high.temperature_step(mean_log_prob, -(h as f64), self.config.alpha_lr)?;
+        high.polyak(self.config.tau);
+        self.high_replay
+            .update_priorities(&sample.indices, &critic.td);
+        self.trust_region(&before, &sample.observations, o, true)?;
+        self.high_updates += 1;
+        Ok(())
+    }
+
+    /// The stability figures on `rows` replayed states at the greedy policy's actions.
+    pub fn diagnostics(&mut self, rows: usize) -> Result<Option<StabilityDiagnostics>> {
+        if self.lyapunov.is_none() || self.experience.replay.is_empty() {
+            return Ok(None);
+        }
+        let l = self.layout.clone();
+        let inputs = l.low_inputs();
+        // A generator of its own, so evaluating leaves the training's streams alone.
+        let mut rng = <rand_xoshiro::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(
+            self.experience.updates,
+        );
+        let sample = self
+            .experience
+            .replay
+            .transitions
+            .sample_uniform(rows, &mut rng);
+        let plain = cpu();
+        let (input_rows, errors, times) = l.split_rows(&sample.observations);
+        let low = crate::learn::agent::Actor::greedy(
+            &self.low.actor.valid(),
+            batch(&input_rows, rows, inputs, &plain),
+        );
+        let action = values(self.policy_action(&sample.observations, low, &plain))?;
+        let (f, _, sigma) = self.model_terms(&errors, &action, &times, &plain)?;
+        let (v, _) = self.lyapunov.as_ref().expect("checked");
+        let generator =
+            v.valid()
+                .generator(batch(&errors, rows, l.state_dim, &plain), f, &sigma)?;
+        let hinge = values(self.hinge(&generator))?;
+        let value = values(generator.value)?;
+        Ok(Some(StabilityDiagnostics {
+            satisfied: hinge.iter().filter(|h| **h <= 0.0).count() as f64 / rows as f64,
+            multiplier: self.multiplier,
+            mean_value: value.iter().sum::<f64>() / rows as f64,
+        }))
+    }
+}
+
+/// The error state an observation reveals (checked by [`Layout::of`] for the plant).
+fn observed_error(model: &dyn Dynamics, observation: &[f64]) -> Result<Vec<f64>> {
+    model
+        .observed_error(observation)
+        .ok_or_else(|| Error::Config("the observation does not reveal the error state".into()))
+}
+
+fn repeat(row: &[f64], n: usize) -> Vec<f64> {
+    row.iter().copied().cycle().take(row.len() * n).collect()
+}
+
+impl Agent for Mtlhrl {
+    fn act(&mut self, observation: &[f64], explore: bool) -> Result<Vec<f64>> {
+        crate::error::check_vector("observation", observation, self.layout.obs_dim)?;
+        let e = self.error_of(observation)?;
+        let warming = explore && self.experience.steps < self.config.learning_starts;
+        if self.high.is_some() && segment_due(self.segment.as_ref(), self.layout.high_period) {
+            let output = if warming {
+                self.uniform(self.layout.high_dim)
+            } else {
+                let noise = explore.then_some(&mut self.experience.noise);
+                Self::output(self.high.as_ref().expect("checked"), observation, noise)?
+            };
+            self.segment = Some(Segment {
+                observation: observation.to_vec(),
+                subgoal: self.layout.subgoal(&e, &output),
+                output,
+                reward: 0.0,
+                discount: 1.0,
+                steps: 0,
+            });
+        }
+        let mut input = observation.to_vec();
+        input.extend(self.layout.goal_input(&e, self.segment.as_ref()));
+        let low = if warming {
+            self.uniform(self.layout.low_dim)
+        } else {
+            let noise = explore.then_some(&mut self.experience.noise);
+            Self::output(&self.low, &input, noise)?
+        };
+        let high = self
+            .segment
+            .as_ref()
+            .map(|s| s.output.clone())
+            .unwrap_or_default();
+        Ok(self.scale.to_action(&self.layout.compose(&high, &low)))
+    }
+
+    fn observe(&mut self, t: &Transition<'_>, progress: f64) -> Result<Option<UpdateStats>> {
+        let l = self.layout.clone();
+        let ended = t.terminated || t.truncated;
+        let (e, next_e) = (
+            self.error_of(t.observation)?,
+            self.error_of(t.next_observation)?,
+        );
+        // The low level's transition, its goal fixed over the step.
+        let row_of = |observation: &[f64], e: &[f64], time: f64| -> Vec<f64> {
+            let mut row = observation.to_vec();
+            row.extend(l.goal_input(e, self.segment.as_ref()));
+            row.extend_from_slice(e);
+            row.push(time);
+            row
+        };
+        let row = row_of(t.observation, &e, t.time);
+        let next_row = row_of(t.next_observation, &next_e, t.time + self.dt);
+        let mut reward = t.reward;
+        if let (Hierarchy::Subgoal, Some(segment)) = (l.hierarchy, self.segment.as_ref()) {
+            let miss: f64 = segment
+                .subgoal
+                .iter()
+                .zip(&next_e)
+                .map(|(g, e)| (g - e) * (g - e))
+                .sum();
+            reward -= self.config.subgoal_weight * miss * self.dt;
+        }
+        let low_action = t.action[l.action_dim - l.low_dim..].to_vec();
+        let due = self.experience.record(&Transition {
+            observation: &row,
+            action: &low_action,
+            reward,
+            next_observation: &next_row,
+            terminated: t.terminated,
+            truncated: t.truncated,
+            time: t.time,
+        });
+
+        // The high level's SMDP transition closes after T_h steps or at the episode's end.
+        let mut segment_closed = false;
+        if let Some(segment) = self.segment.as_mut() {
+            segment.reward += segment.discount * t.reward;
+            segment.discount *= self.config.gamma;
+            segment.steps += 1;
+            if segment.steps >= l.high_period || ended {
+                self.high_replay.push(
+                    &segment.observation,
+                    &segment.output,
+                    segment.reward,
+                    t.next_observation,
+                    t.terminated,
+                );
+                segment_closed = true;
+                if ended {
+                    self.segment = None;
+                }
+            }
+        }
+        if !due {
+            return Ok(None);
+        }
+        let stats = self.low_update(progress)?;
+        let high_due = if self.config.high_every_step {
+            true
+        } else {
+            segment_closed
+        };
+        if self.high.is_some() && high_due && self.high_replay.len() >= self.config.high_batch_size
+        {
+            self.high_update(progress)?;
+        }
+        Ok(Some(stats))
+    }
+
+    fn save(&self, dir: &Path) -> Result<serde_json::Value> {
+        let mut ids = self.low.save(dir, "low_")?;
+        if let Some(high) = &self.high {
+            ids.extend(high.save(dir, "high_")?);
+            self.high_replay
+                .save(&dir.join("high_replay.safetensors"))?;
+        }
+        let mut lyapunov_ids = None;
+        if let Some((v, optimizer)) = &self.lyapunov {
+            let named = save_network(v, dir, "lyapunov")?;
+            ids.push(named.clone());
+            lyapunov_ids = Some(named);
+            save_optimizer(optimizer, dir, "lyapunov")?;
+        }
+        let state = SavedState {
+            experience: self.experience.save(dir, ids)?,
+            multiplier: self.multiplier,
+            high_updates: self.high_updates,
+            lyapunov_ids,
+            pretrain: self.pretrain.clone(),
+        };
+        serde_json::to_value(state).map_err(|e| Error::Output(e.to_string()))
+    }
+
+    fn policy(&self) -> Result<Box<dyn Controller>> {
+        Ok(Box::new(HierarchicalController {
+            model: self.model.clone(),
+            layout: self.layout.clone(),
+            scale: self.scale.clone(),
+            low: self.low.actor.valid(),
+            high: self.high.as_ref().map(|h| h.actor.valid()),
+            segment: None,
+        }))
+    }
+
+    fn updates(&self) -> u64 {
+        self.experience.updates
+    }
+
+    fn diagnostics(&mut self) -> Result<Option<StabilityDiagnostics>> {
+        Mtlhrl::diagnostics(self, 1024)
+    }
+}
+
+/// The greedy hierarchical policy: a new high output every T_h steps, the low level every step.
+pub struct HierarchicalController {
+    model: Arc<dyn Dynamics>,
+    layout: Layout,
+    scale: ActionScale,
+    low: GaussianPolicy,
+    high: Option<GaussianPolicy>,
+    segment: Option<Segment>,
+}
+
+impl Controller for HierarchicalController {
+    fn reset(&mut self, _seed: u64) {
+        self.segment = None;
+    }
+
+    fn act(&mut self, observation: &[f64], _time: f64) -> Result<Vec<f64>> {
+        use crate::learn::agent::Actor;
+        crate::error::check_vector("observation", observation, self.layout.obs_dim)?;
+        let e = observed_error(self.model.as_ref(), observation)?;
+        let plain = cpu();
+        if let Some(high) = &self.high {
+            if segment_due(self.segment.as_ref(), self.layout.high_period) {
+                let x = batch(observation, 1, self.layout.obs_dim, &plain);
+                let output = values(high.greedy(x))?;
+                self.segment = Some(Segment {
+                    observation: Vec::new(),
+                    subgoal: self.layout.subgoal(&e, &output),
+                    output,
+                    reward: 0.0,
+                    discount: 1.0,
+                    steps: 0,
+                });
+            }
+        }
+        let mut input = observation.to_vec();
+        input.extend(self.layout.goal_input(&e, self.segment.as_ref()));
+        let low = values(self.low.greedy(batch(&input, 1, input.len(), &plain)))?;
+        let high_output = match self.segment.as_mut() {
+            Some(segment) => {
+                segment.steps += 1;
+                segment.output.clone()
+            }
+            None => Vec::new(),
+        };
+        Ok(self
+            .scale
+            .to_action(&self.layout.compose(&high_output, &low)))
+    }
+}
