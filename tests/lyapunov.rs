@@ -358,3 +358,61 @@ fn pretraining_fits_the_lqr_quadratic_and_decreases_along_the_closed_loop() {
         report.value_error, report.decrease_error
     );
 }
+
+#[test]
+fn directional_derivatives_compose_the_drift_term_of_a_shifted_action() {
+    // The MTLHRL actor's constraint uses LV(u_s + du) = LV(u_s) + sum_j du_j D_{b_j} V for
+    // drifts affine in u (B's columns b_j): check it against the generator at the shifted drift.
+    f64_backend();
+    let net = lyapunov(&cpu());
+    let model = Hyperchaos8dModel::new(&Hyperchaos8dConfig::default());
+    let (e, f, _) = points();
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(8);
+    let normal = Normal::new(0.0, 1.0).unwrap();
+    let b = model.input_matrix(0.0, &e[..N], &[0.0; N]).unwrap();
+    let columns: Vec<Vec<f64>> = (0..N)
+        .map(|j| {
+            (0..BATCH)
+                .flat_map(|_| b.column(j).iter().copied().collect::<Vec<_>>())
+                .collect()
+        })
+        .collect();
+    let du: Vec<f64> = (0..BATCH * N).map(|_| normal.sample(&mut rng)).collect();
+    let mut shifted = f.clone();
+    for k in 0..BATCH {
+        for j in 0..N {
+            for i in 0..N {
+                shifted[k * N + i] += b[(i, j)] * du[k * N + j];
+            }
+        }
+    }
+    let at = |drift: &[f64]| {
+        values(
+            net.generator(
+                batch(&e, BATCH, N, &cpu()),
+                batch(drift, BATCH, N, &cpu()),
+                &[],
+            )
+            .unwrap()
+            .drift_term,
+        )
+        .unwrap()
+    };
+    let (base, want) = (at(&f), at(&shifted));
+    let tensors: Vec<Tensor<2>> = columns.iter().map(|c| batch(c, BATCH, N, &cpu())).collect();
+    let along: Vec<Vec<f64>> = net
+        .directional(batch(&e, BATCH, N, &cpu()), &tensors)
+        .unwrap()
+        .into_iter()
+        .map(|t| values(t).unwrap())
+        .collect();
+    for k in 0..BATCH {
+        let got = base[k] + (0..N).map(|j| du[k * N + j] * along[j][k]).sum::<f64>();
+        // f64 throughout: agreement to rounding.
+        assert!(
+            (got - want[k]).abs() <= 1e-9 * (1.0 + want[k].abs()),
+            "{k}: {got} vs {}",
+            want[k]
+        );
+    }
+}

@@ -142,6 +142,29 @@ impl NeuralLyapunov {
         (psi.clone().matmul(self.p()) * psi).sum_dim(1) + e.square().sum_dim(1).mul_scalar(self.eps)
     }
 
+    /// `grad V(e) . d` for each of `directions` (each `batch x n`), `batch x 1` each.
+    pub fn directional(&self, e: Tensor<2>, directions: &[Tensor<2>]) -> Result<Vec<Tensor<2>>> {
+        let tangents = self
+            .features
+            .forward_tangents(e.clone(), directions)
+            .ok_or_else(|| {
+                Error::Config("the Lyapunov features need a smooth activation".into())
+            })?;
+        let psi = tangents.value - self.features.forward(e.zeros_like());
+        let p_psi = psi.matmul(self.p());
+        Ok(tangents
+            .along
+            .iter()
+            .zip(directions)
+            .map(|((first, _), d)| {
+                (p_psi.clone() * first.clone()).sum_dim(1).mul_scalar(2.0)
+                    + (e.clone() * d.clone())
+                        .sum_dim(1)
+                        .mul_scalar(2.0 * self.eps)
+            })
+            .collect())
+    }
+
     /// V, grad V . f and 1/2 Tr(sigma^T Hess V sigma) at a batch of error states `e`, with the
     /// drift `f` (`batch x n`) and the diffusion's columns `sigma[j]` (each `batch x n`); the
     /// trace is exact (one second directional derivative per column).

@@ -123,38 +123,49 @@ impl Mlp {
     /// inputs`, one direction per row), by forward-mode tangent propagation written as
     /// ordinary tensor ops: through `z = x W + b`, `z' = x' W` and `z'' = x'' W`; through
     /// `a = act(z)`, `a' = act'(z) z'` and `a'' = act''(z) z'^2 + act'(z) z''`. So reverse-mode
-    /// autodiff differentiates the derivatives for the parameters. `None` for ReLU.
+    /// autodiff differentiates the derivatives for the parameters. The directions travel
+    /// stacked as one `(k batch) x width` tensor, so each layer costs one matmul per order
+    /// whatever their number (an autodiff graph node per op is the dominant cost at these
+    /// sizes). `None` for ReLU.
     pub fn forward_tangents(&self, mut x: Tensor<2>, directions: &[Tensor<2>]) -> Option<Tangents> {
-        let mut along: Vec<(Tensor<2>, Option<Tensor<2>>)> =
-            directions.iter().map(|d| (d.clone(), None)).collect();
+        let k = directions.len();
+        let rows = x.dims()[0];
+        let mut first = (k > 0).then(|| Tensor::cat(directions.to_vec(), 0));
+        let mut second: Option<Tensor<2>> = None;
         let last = self.layers.len() - 1;
-        for (k, layer) in self.layers.iter().enumerate() {
+        for (index, layer) in self.layers.iter().enumerate() {
             let weight = layer.weight.val();
             x = layer.forward(x);
-            for (first, second) in along.iter_mut() {
-                *first = first.clone().matmul(weight.clone());
-                *second = second.take().map(|s| s.matmul(weight.clone()));
-            }
-            if k < last {
+            first = first.map(|f| f.matmul(weight.clone()));
+            second = second.map(|s| s.matmul(weight.clone()));
+            if index < last {
                 let (a, d1, d2) = self.activation.with_derivatives(x)?;
                 x = a;
-                for (first, second) in along.iter_mut() {
-                    let curvature = d2.clone() * first.clone().square();
-                    *second = Some(match second.take() {
+                if let Some(f) = first.take() {
+                    let (d1, d2) = (d1.repeat_dim(0, k), d2.repeat_dim(0, k));
+                    let curvature = d2 * f.clone().square();
+                    second = Some(match second.take() {
                         Some(s) => curvature + d1.clone() * s,
                         None => curvature,
                     });
-                    *first = d1.clone() * first.clone();
+                    first = Some(d1 * f);
                 }
             }
         }
-        let along = along
-            .into_iter()
-            .map(|(first, second)| {
+        let along = match first {
+            None => Vec::new(),
+            Some(first) => {
                 let second = second.unwrap_or_else(|| first.zeros_like());
-                (first, second)
-            })
-            .collect();
+                (0..k)
+                    .map(|j| {
+                        (
+                            first.clone().narrow(0, j * rows, rows),
+                            second.clone().narrow(0, j * rows, rows),
+                        )
+                    })
+                    .collect()
+            }
+        };
         Some(Tangents { value: x, along })
     }
 

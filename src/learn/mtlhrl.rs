@@ -34,7 +34,7 @@ use std::sync::Arc;
 
 use burn::module::Module;
 use burn::optim::{GradientsParams, ModuleOptimizer};
-use burn::tensor::{Device, Tensor, TensorData};
+use burn::tensor::{Device, Tensor};
 use serde::{Deserialize, Serialize};
 
 use crate::control::Controller;
@@ -261,6 +261,61 @@ impl MtlhrlConfig {
             return fail("hutchinson_probes must be >= 1 (or absent for the exact trace)");
         }
         Ok(())
+    }
+}
+
+/// The model's f, B^T and sigma at a batch of points, row-major.
+struct ModelTerms {
+    rows: usize,
+    state_dim: usize,
+    action_dim: usize,
+    drift: Vec<f64>,
+    /// `rows x m x n`.
+    input_t: Vec<f64>,
+    /// One `rows x n` array per noise dimension.
+    sigma: Vec<Vec<f64>>,
+}
+
+impl ModelTerms {
+    fn drift(&self, device: &Device) -> Tensor<2> {
+        batch(&self.drift, self.rows, self.state_dim, device)
+    }
+
+    fn sigma(&self, device: &Device) -> Vec<Tensor<2>> {
+        self.sigma
+            .iter()
+            .map(|c| batch(c, self.rows, self.state_dim, device))
+            .collect()
+    }
+
+    /// The columns of B, each `rows x n`.
+    fn input_columns(&self, device: &Device) -> Vec<Tensor<2>> {
+        let (m, n) = (self.action_dim, self.state_dim);
+        (0..m)
+            .map(|j| {
+                let column: Vec<f64> = self
+                    .input_t
+                    .chunks(m * n)
+                    .flat_map(|b_t| b_t[j * n..(j + 1) * n].iter().copied())
+                    .collect();
+                batch(&column, self.rows, n, device)
+            })
+            .collect()
+    }
+
+    /// `f + B du` per row for actions shifted by `du` (`rows x m`, row-major).
+    fn drift_shifted(&self, du: &[f64]) -> Vec<f64> {
+        let (m, n) = (self.action_dim, self.state_dim);
+        let mut f = self.drift.clone();
+        for k in 0..self.rows {
+            let b_t = &self.input_t[k * m * n..(k + 1) * m * n];
+            for j in 0..m {
+                for i in 0..n {
+                    f[k * n + i] += b_t[j * n + i] * du[k * m + j];
+                }
+            }
+        }
+        f
     }
 }
 
@@ -586,63 +641,47 @@ impl Mtlhrl {
         values(y)
     }
 
-    /// f, B^T and sigma's columns at the stored rows (the model queried in f64), as tensors on
-    /// `device`: `batch x n`, `batch x m x n`, and `noise_dim` tensors `batch x n`.
-    fn model_terms(
-        &self,
-        errors: &[f64],
-        actions: &[f64],
-        times: &[f64],
-        device: &Device,
-    ) -> Result<(Tensor<2>, Tensor<3>, Vec<Tensor<2>>)> {
+    /// f, B^T and sigma's columns at a batch of (error, action, time) points, the model
+    /// queried in f64.
+    fn model_terms(&self, errors: &[f64], actions: &[f64], times: &[f64]) -> Result<ModelTerms> {
         let (n, m) = (self.layout.state_dim, self.layout.action_dim);
         let rows = times.len();
         let d = self.model.noise_dim();
-        let (mut f, mut b_t, mut sigma): (Vec<f64>, Vec<f64>, Vec<Vec<f64>>) = (
-            Vec::with_capacity(rows * n),
-            Vec::with_capacity(rows * m * n),
-            vec![Vec::with_capacity(rows * n); d],
-        );
+        let mut terms = ModelTerms {
+            rows,
+            state_dim: n,
+            action_dim: m,
+            drift: Vec::with_capacity(rows * n),
+            input_t: Vec::with_capacity(rows * m * n),
+            sigma: vec![Vec::with_capacity(rows * n); d],
+        };
         for k in 0..rows {
             let (e, u, t) = (
                 &errors[k * n..(k + 1) * n],
                 &actions[k * m..(k + 1) * m],
                 times[k],
             );
-            f.extend(self.model.drift(t, e, u)?.iter());
-            let b = self.model.input_matrix(t, e, u)?;
-            // Row-major B^T: entry (j, i) = B[i, j]; nalgebra is column-major, so B's storage is B^T row-major.
-            b_t.extend(b.iter());
+            terms.drift.extend(self.model.drift(t, e, u)?.iter());
+            // nalgebra stores B column-major, which is B^T row-major: entry (j, i) = B[i, j].
+            terms
+                .input_t
+                .extend(self.model.input_matrix(t, e, u)?.iter());
             let s = self.model.diffusion(t, e, u)?;
-            for (j, column) in sigma.iter_mut().enumerate() {
+            for (j, column) in terms.sigma.iter_mut().enumerate() {
                 column.extend(s.column(j).iter());
             }
         }
-        if f.iter().chain(&b_t).any(|v| !v.is_finite()) {
+        let mut all = terms
+            .drift
+            .iter()
+            .chain(&terms.input_t)
+            .chain(terms.sigma.iter().flatten());
+        if all.any(|v| !v.is_finite()) {
             return Err(Error::Numerical(
-                "the model's drift is not finite at a replayed state".into(),
+                "the model's drift or diffusion is not finite at a replayed state".into(),
             ));
         }
-        let sigma = sigma.iter().map(|c| batch(c, rows, n, device)).collect();
-        let b_t = Tensor::<3>::from_data(TensorData::new(b_t, [rows, m, n]), device);
-        Ok((batch(&f, rows, n, device), b_t, sigma))
-    }
-
-    /// The generator of V at a batch (exact trace, or Hutchinson's estimate).
-    fn generator(
-        &mut self,
-        e: Tensor<2>,
-        f: Tensor<2>,
-        sigma: &[Tensor<2>],
-    ) -> Result<crate::learn::lyapunov::Generator> {
-        let (v, _) = self
-            .lyapunov
-            .as_ref()
-            .expect("called with the constraint on");
-        match self.config.hutchinson_probes {
-            None => v.generator(e, f, sigma),
-            Some(probes) => v.generator_estimated(e, f, sigma, probes, &mut self.experience.noise),
-        }
+        Ok(terms)
     }
 
     /// The constraint's hinge `max(0, LV + decay_rate V - bound)` per row.
@@ -709,25 +748,39 @@ impl Mtlhrl {
             self.experience.noise.tensor(rows, l.low_dim, &device),
         );
         let mut actor_loss = self.low.soft_actor_terms(&policy_sample, q)?.mean();
+        // f is affine in u and sigma is taken at the stored action u_s, so the hinge at the
+        // policy's action u_s + du is max(0, c + g . du), c = LV + decay V - bound at u_s and
+        // g = grad V^T B: only g . du needs autodiff (first order, cheap).
         let mut lyapunov_terms = None;
-        if self.lyapunov.is_some() {
+        if let Some((v, _)) = self.lyapunov.as_ref() {
+            let v = v.valid();
             let stored = self.stored_actions(&sample.observations, &sample.actions);
-            let (f_stored, b_t, sigma) = self.model_terms(&errors, &stored, &times, &device)?;
+            let terms = self.model_terms(&errors, &stored, &times)?;
+            let e = batch(&errors, rows, l.state_dim, &plain);
+            let at_stored = lyapunov_generator(
+                &v,
+                (e.clone(), terms.drift(&plain), &terms.sigma(&plain)),
+                self.config.hutchinson_probes,
+                &mut self.experience.noise,
+            )?;
+            let slack = at_stored.lv()
+                + at_stored
+                    .value
+                    .mul_scalar(self.config.decay_rate)
+                    .sub_scalar(self.config.bound);
+            let along_b = Tensor::cat(v.directional(e, &terms.input_columns(&plain))?, 1);
             let policy_action = self.policy_action(
                 &sample.observations,
                 policy_sample.squashed.clone(),
                 &device,
             );
             let du = policy_action - batch(&stored, rows, l.action_dim, &device);
-            let f = f_stored
-                + du.reshape([rows, 1, l.action_dim])
-                    .matmul(b_t)
-                    .reshape([rows, l.state_dim]);
-            let e = batch(&errors, rows, l.state_dim, &device);
-            let generator = self.generator(e.clone(), f.clone(), &sigma)?;
-            let hinge = self.hinge(&generator);
+            let gain = batch(&values(along_b)?, rows, l.action_dim, &device);
+            let hinge = (batch(&values(slack)?, rows, 1, &device) + (du.clone() * gain).sum_dim(1))
+                .clamp_min(0.0);
             actor_loss = actor_loss + hinge.clone().mean().mul_scalar(self.multiplier);
-            lyapunov_terms = Some((e, f.detach(), sigma, values(hinge.detach())?));
+            let f_policy = terms.drift_shifted(&values(du.detach())?);
+            lyapunov_terms = Some((terms, f_policy, values(hinge.detach())?));
         }
         let actor_loss = self.low.actor_step(actor_loss, low_lr)?;
         let kl = self.trust_region(&before, &input_rows, inputs, false)?;
@@ -739,8 +792,25 @@ impl Mtlhrl {
 
         // V and lambda.
         let mut priorities = critic.td.clone();
-        if let Some((e, f, sigma, hinge)) = lyapunov_terms {
-            let generator = self.generator(e, f, &sigma)?;
+        if let Some((terms, f_policy, hinge)) = lyapunov_terms {
+            let (v, mut optimizer) = self.lyapunov.take().expect("the constraint is on");
+            let generator = lyapunov_generator(
+                &v,
+                (
+                    batch(&errors, rows, l.state_dim, &device),
+                    batch(&f_policy, rows, l.state_dim, &device),
+                    &terms.sigma(&device),
+                ),
+                self.config.hutchinson_probes,
+                &mut self.experience.noise,
+            );
+            let generator = match generator {
+                Ok(g) => g,
+                Err(e) => {
+                    self.lyapunov = Some((v, optimizer));
+                    return Err(e);
+                }
+            };
             let quadratic: Vec<f64> = errors
                 .chunks(l.state_dim)
                 .map(|e| self.design.quadratic(e))
@@ -754,7 +824,6 @@ impl Mtlhrl {
                     .sub_scalar(1.0))
                 .square()
                 .mul_scalar(self.config.scale_weight);
-            let (v, mut optimizer) = self.lyapunov.take().expect("the constraint is on");
             let grads = GradientsParams::from_grads(v_loss.backward(), &v);
             let v = optimizer.step(lyapunov_lr, v, grads);
             self.lyapunov = Some((v, optimizer));
@@ -945,11 +1014,13 @@ impl Mtlhrl {
             batch(&input_rows, rows, inputs, &plain),
         );
         let action = values(self.policy_action(&sample.observations, low, &plain))?;
-        let (f, _, sigma) = self.model_terms(&errors, &action, &times, &plain)?;
+        let terms = self.model_terms(&errors, &action, &times)?;
         let (v, _) = self.lyapunov.as_ref().expect("checked");
-        let generator =
-            v.valid()
-                .generator(batch(&errors, rows, l.state_dim, &plain), f, &sigma)?;
+        let generator = v.valid().generator(
+            batch(&errors, rows, l.state_dim, &plain),
+            terms.drift(&plain),
+            &terms.sigma(&plain),
+        )?;
         let hinge = values(self.hinge(&generator))?;
         let value = values(generator.value)?;
         Ok(Some(StabilityDiagnostics {
@@ -957,6 +1028,19 @@ impl Mtlhrl {
             multiplier: self.multiplier,
             mean_value: value.iter().sum::<f64>() / rows as f64,
         }))
+    }
+}
+
+/// The generator of `v` at a batch: the exact trace, or Hutchinson's estimate with `probes`.
+fn lyapunov_generator(
+    v: &NeuralLyapunov,
+    (e, f, sigma): (Tensor<2>, Tensor<2>, &[Tensor<2>]),
+    probes: Option<usize>,
+    noise: &mut NoiseStream,
+) -> Result<crate::learn::lyapunov::Generator> {
+    match probes {
+        None => v.generator(e, f, sigma),
+        Some(probes) => v.generator_estimated(e, f, sigma, probes, noise),
     }
 }
 
