@@ -69,6 +69,9 @@ enum Commands {
     Train(TrainArgs),
     /// Evaluate a controller over K seeds: IAE, ISE, energy, peak |u|, settling time, steady error.
     Eval(EvalArgs),
+    /// Stability evidence: Monte-Carlo E[V(e_t)] with a 95 % band against V(e0) exp(-alpha t) +
+    /// beta / alpha, and the fraction of visited states with LV + alpha V <= beta.
+    Stability(StabilityArgs),
     /// Benchmarks.
     Bench {
         #[command(subcommand)]
@@ -98,6 +101,32 @@ struct ConfigArgs {
     /// Print the effective config (every default filled in) as TOML and exit.
     #[arg(long)]
     print_config: bool,
+}
+
+/// Options of `mtlhrl stability`.
+#[derive(clap::Args)]
+struct StabilityArgs {
+    #[command(flatten)]
+    config: ConfigArgs,
+    /// Controller: checkpoint:DIR (V from the checkpoint when it has one), or reference, zero,
+    /// random (V = the LQR quadratic e^T P e).
+    #[arg(long, default_value = "reference")]
+    controller: String,
+    /// Monte-Carlo paths (seeds 0..N-1).
+    #[arg(long, default_value_t = 200)]
+    paths: usize,
+    /// Check LV + alpha V <= beta at every this-many-th visited state.
+    #[arg(long, default_value_t = 10)]
+    stride: usize,
+    /// alpha of the bound; default: the checkpoint's mtlhrl.decay_rate (0.1).
+    #[arg(long)]
+    decay_rate: Option<f64>,
+    /// beta of the bound; default: the checkpoint's mtlhrl.bound (0.01).
+    #[arg(long)]
+    bound: Option<f64>,
+    /// Output directory (stability.csv, stability.json, stability.png, stability.svg).
+    #[arg(long)]
+    out: PathBuf,
 }
 
 #[derive(clap::Args)]
@@ -580,6 +609,75 @@ fn plants(format: Format) -> Result<()> {
     Ok(())
 }
 
+/// A trained policy's spec and Lyapunov function (when it has one).
+type Trained = (TrainSpec, Option<mtlhrl::learn::lyapunov::NeuralLyapunov>);
+
+/// A controller by name (`reference`, `zero`, `random`) or a trained policy
+/// (`checkpoint:DIR`, with what it was trained with).
+fn load_controller(
+    name: &str,
+    plant: &dyn plant::Plant,
+    run: &Run,
+) -> Result<(Box<dyn control::Controller>, Option<Trained>)> {
+    match name.strip_prefix("checkpoint:") {
+        Some(dir) => {
+            let loaded = mtlhrl::learn::train::load_policy(std::path::Path::new(dir))
+                .with_context(|| format!("loading the policy in {dir}"))?;
+            let id = &plant.spec().id;
+            if &loaded.spec.plant != id {
+                bail!("{dir} was trained on {}, not {id}", loaded.spec.plant);
+            }
+            Ok((loaded.policy, Some((loaded.spec, loaded.lyapunov))))
+        }
+        None => Ok((
+            control::build_controller(name, plant, &run.controller)?,
+            None,
+        )),
+    }
+}
+
+fn stability(args: StabilityArgs) -> Result<()> {
+    use mtlhrl::learn::lyapunov::LinearDesign;
+    use mtlhrl::learn::mtlhrl::MtlhrlConfig;
+    use mtlhrl::learn::stability::{Certificate, stability, write_stability};
+    let run = load_run(&args.config, None)?;
+    if args.config.print_config {
+        return print_config(&run);
+    }
+    let mut plant = plant::build_plant(&args.config.plant, &run.plant_table)?;
+    let (mut controller, loaded) = load_controller(&args.controller, plant.as_ref(), &run)?;
+    let constraint = loaded
+        .as_ref()
+        .map(|(spec, _)| spec.mtlhrl.clone())
+        .unwrap_or_default();
+    let certificate = match loaded.and_then(|(_, v)| v) {
+        Some(v) => Certificate::Neural(v),
+        None => Certificate::Quadratic(LinearDesign::of(
+            plant.dynamics().as_ref(),
+            &MtlhrlConfig::default().pretrain,
+        )?),
+    };
+    let rates = (
+        args.decay_rate.unwrap_or(constraint.decay_rate),
+        args.bound.unwrap_or(constraint.bound),
+    );
+    let (points, mut summary) = stability(
+        plant.as_mut(),
+        controller.as_mut(),
+        &certificate,
+        rates,
+        args.paths,
+        args.stride,
+    )?;
+    summary.controller = args.controller.clone();
+    let written = write_stability(&args.out, &points, &summary)?;
+    println!("{}", serde_json::to_string_pretty(&summary)?);
+    for path in written {
+        eprintln!("wrote {path}");
+    }
+    Ok(())
+}
+
 fn eval(args: EvalArgs) -> Result<()> {
     let run = load_run(&args.config, args.seeds)?;
     if args.config.print_config {
@@ -594,21 +692,7 @@ fn eval(args: EvalArgs) -> Result<()> {
         )?),
         None => plant::build_plant(&args.config.plant, &run.plant_table)?,
     };
-    let mut controller = match args.controller.strip_prefix("checkpoint:") {
-        Some(dir) => {
-            let (spec, policy) = mtlhrl::learn::train::load_policy(std::path::Path::new(dir))
-                .with_context(|| format!("loading the policy in {dir}"))?;
-            if spec.plant != args.config.plant {
-                bail!(
-                    "{dir} was trained on {}, not {}",
-                    spec.plant,
-                    args.config.plant
-                );
-            }
-            policy
-        }
-        None => control::build_controller(&args.controller, plant.as_ref(), &run.controller)?,
-    };
+    let (mut controller, _) = load_controller(&args.controller, plant.as_ref(), &run)?;
     let (report, trajectories) = evaluate(
         plant.as_mut(),
         controller.as_mut(),
@@ -798,6 +882,7 @@ fn run(cli: Cli) -> Result<()> {
             Ok(())
         }
         Commands::Eval(args) => eval(args),
+        Commands::Stability(args) => stability(args),
         Commands::Train(args) => train(args),
         Commands::Bench {
             what: BenchCommand::Plant(args),

@@ -42,6 +42,13 @@ pub trait Dynamics: Send + Sync {
         None
     }
 
+    /// The true error state at time `t` of the true state `state` (as `info.state` reports it),
+    /// for evaluations in error coordinates; `None` when the shapes do not fit.
+    fn error_state(&self, t: f64, state: &[f64]) -> Option<Vec<f64>> {
+        let _ = (t, state);
+        None
+    }
+
     /// The concrete model, for controllers that need more than the SDE (in process only).
     fn as_any(&self) -> &dyn std::any::Any;
 

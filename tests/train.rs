@@ -400,3 +400,72 @@ fn mtlhrl_refuses_bad_configs_without_starting_a_run() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn the_stability_command_compares_the_mean_of_v_with_its_bound() {
+    let dir = scratch("stability-run");
+    run(&quick_mtlhrl("mtlhrl", "hyperchaos8d", &dir, &[]), &[]);
+    let out = scratch("stability-out");
+    let summary = ok(&[
+        "stability",
+        "--plant",
+        "hyperchaos8d",
+        "--controller",
+        &format!("checkpoint:{}", dir.display()),
+        "--paths",
+        "5",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let summary: serde_json::Value = serde_json::from_str(&summary).unwrap();
+    assert_eq!(summary["lyapunov"], "neural (from the checkpoint)");
+    assert_eq!(summary["paths"], 5);
+    let v0 = summary["initial_value"].as_f64().unwrap();
+    assert!(v0 > 0.0 && v0.is_finite());
+    // The curve: one row per control step while >= 2 paths run, the bound exactly
+    // V(e0) exp(-0.1 t) + 0.01 / 0.1, the band around the mean.
+    let csv = String::from_utf8(read(&out.join("stability.csv"))).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some("t,paths,mean_v,ci_low,ci_high,bound"));
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|c| c.parse().unwrap()).collect())
+        .collect();
+    assert!(rows.len() >= 2 && rows.len() <= 1001, "{}", rows.len());
+    for r in &rows {
+        let bound = v0 * (-0.1 * r[0]).exp() + 0.1;
+        assert!((r[5] - bound).abs() <= 1e-12 * bound, "{r:?}");
+        assert!(r[3] <= r[2] && r[2] <= r[4], "{r:?}");
+    }
+    assert!(read(&out.join("stability.png")).starts_with(b"\x89PNG"));
+
+    // The reference controller with the LQR quadratic: its closed loop is the LQR's, so the mean
+    // of e^T P e decays below the bound at every step (the stationary noise floor, about
+    // 0.1 tr(P) / 2, lies well under beta / alpha = 0.1).
+    let summary = ok(&[
+        "stability",
+        "--plant",
+        "hyperchaos8d",
+        "--paths",
+        "20",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let summary: serde_json::Value = serde_json::from_str(&summary).unwrap();
+    assert_eq!(summary["lyapunov"], "LQR quadratic e^T P e");
+    assert_eq!(summary["diverged"], 0);
+    assert_eq!(summary["band_below_bound"], 1.0, "{summary}");
+
+    let bad = mtlhrl(&[
+        "stability",
+        "--plant",
+        "hyperchaos8d",
+        "--paths",
+        "1",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!bad.status.success());
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("paths >= 2"));
+    let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_dir_all(&out);
+}

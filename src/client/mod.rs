@@ -264,6 +264,10 @@ impl Dynamics for RemoteModel {
         matrix(&self.query(t, e, u, "input_matrix")?[0])
     }
 
+    fn error_state(&self, t: f64, state: &[f64]) -> Option<Vec<f64>> {
+        self.local.as_ref()?.error_state(t, state)
+    }
+
     fn observed_error(&self, observation: &[f64]) -> Option<Vec<f64>> {
         self.local.as_ref()?.observed_error(observation)
     }

@@ -271,3 +271,33 @@ pub fn plot_evaluation(
         })
         .collect())
 }
+
+/// Writes `dir/name.png` and `.svg`: a mean curve with its band (dashed) against a bound.
+pub fn plot_band(
+    dir: &Path,
+    name: &str,
+    title: &str,
+    y_label: &str,
+    (mean, low, high): (Vec<(f64, f64)>, Vec<(f64, f64)>, Vec<(f64, f64)>),
+    bound: Vec<(f64, f64)>,
+) -> Result<()> {
+    let (blue, red) = (BLUE.to_rgba(), RED.to_rgba());
+    let dashed = |points, color, width, label: Option<&str>| Line {
+        points,
+        color,
+        width,
+        dashed: true,
+        label: label.map(String::from),
+    };
+    let panel = Panel {
+        title: title.into(),
+        y_label: y_label.into(),
+        lines: vec![
+            solid(mean, blue, 2, Some("mean over paths".into())),
+            dashed(low, blue.mix(0.5), 1, Some("95 % band")),
+            dashed(high, blue.mix(0.5), 1, None),
+            dashed(bound, red, 2, Some("V(e0) exp(-alpha t) + beta / alpha")),
+        ],
+    };
+    render(dir, name, title, &[panel], 1)
+}

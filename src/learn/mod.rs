@@ -19,6 +19,7 @@ pub mod replay;
 pub mod sac;
 pub mod schedule;
 pub mod soft;
+pub mod stability;
 pub mod target;
 pub mod train;
 

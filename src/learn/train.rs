@@ -627,9 +627,19 @@ pub fn train(
     })
 }
 
+/// A trained policy as a checkpoint holds it.
+pub struct LoadedPolicy {
+    /// The spec it was trained with.
+    pub spec: TrainSpec,
+    /// Its greedy policy.
+    pub policy: Box<dyn Controller>,
+    /// Its Lyapunov function (MTLHRL variants with the constraint).
+    pub lyapunov: Option<crate::learn::lyapunov::NeuralLyapunov>,
+}
+
 /// The greedy policy of a checkpoint directory (a run's `checkpoint/`, or the run directory
-/// holding one), with the spec it was trained with.
-pub fn load_policy(dir: &Path) -> Result<(TrainSpec, Box<dyn Controller>)> {
+/// holding one), with the spec it was trained with and its Lyapunov function if it has one.
+pub fn load_policy(dir: &Path) -> Result<LoadedPolicy> {
     let dir = if dir.join(crate::learn::checkpoint::STATE_FILE).is_file() {
         dir.to_path_buf()
     } else {
@@ -642,22 +652,32 @@ pub fn load_policy(dir: &Path) -> Result<(TrainSpec, Box<dyn Controller>)> {
         .map_err(|e| Error::Config(format!("{}: config: {e}", dir.display())))?;
     let spec = TrainSpec::from_table(state.algo, &state.plant, &table)?;
     let plant = crate::plant::build_plant(&spec.plant, &spec.plant_table)?;
-    let policy = match state.algo {
-        Algo::Sac => Sac::load_policy(spec.sac.clone(), plant.spec(), &dir, state.agent)?,
-        Algo::Ddpg => Ddpg::load_policy(spec.ddpg.clone(), plant.spec(), &dir, state.agent)?,
-        Algo::Ppo => Ppo::load_policy(spec.ppo.clone(), plant.spec(), &dir, state.agent)?,
-        _ => {
-            Mtlhrl::load_policy(
-                spec.mtlhrl.clone(),
-                plant.spec(),
-                plant.dynamics(),
-                &dir,
-                state.agent,
-            )?
-            .0
-        }
+    let (policy, lyapunov) = match state.algo {
+        Algo::Sac => (
+            Sac::load_policy(spec.sac.clone(), plant.spec(), &dir, state.agent)?,
+            None,
+        ),
+        Algo::Ddpg => (
+            Ddpg::load_policy(spec.ddpg.clone(), plant.spec(), &dir, state.agent)?,
+            None,
+        ),
+        Algo::Ppo => (
+            Ppo::load_policy(spec.ppo.clone(), plant.spec(), &dir, state.agent)?,
+            None,
+        ),
+        _ => Mtlhrl::load_policy(
+            spec.mtlhrl.clone(),
+            plant.spec(),
+            plant.dynamics(),
+            &dir,
+            state.agent,
+        )?,
     };
-    Ok((spec, policy))
+    Ok(LoadedPolicy {
+        spec,
+        policy,
+        lyapunov,
+    })
 }
 
 #[cfg(test)]

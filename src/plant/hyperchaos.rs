@@ -219,6 +219,10 @@ impl Dynamics for Hyperchaos8dModel {
         self
     }
 
+    fn error_state(&self, _t: f64, state: &[f64]) -> Option<Vec<f64>> {
+        (state.len() == N).then(|| (0..N).map(|i| self.target[i] - state[i]).collect())
+    }
+
     fn observed_error(&self, observation: &[f64]) -> Option<Vec<f64>> {
         // The observation is e itself.
         observation.get(..N).map(<[f64]>::to_vec)

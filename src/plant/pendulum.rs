@@ -120,6 +120,14 @@ impl Dynamics for PendulumModel {
         self
     }
 
+    fn error_state(&self, _t: f64, state: &[f64]) -> Option<Vec<f64>> {
+        // state = (th, thdot), e = -(th, thdot) with th wrapped to [-pi, pi).
+        match state {
+            [th, thdot] => Some(vec![-angle_normalize(*th), -thdot]),
+            _ => None,
+        }
+    }
+
     fn observed_error(&self, observation: &[f64]) -> Option<Vec<f64>> {
         // [cos th, sin th, thdot] -> e = -(th, thdot), th in (-pi, pi].
         match observation {

@@ -367,6 +367,21 @@ impl Dynamics for ArmModel {
         self
     }
 
+    fn error_state(&self, t: f64, state: &[f64]) -> Option<Vec<f64>> {
+        // state = [q, q']: e = [q_d - q, q_d' - q'].
+        if state.len() != 2 * DOF {
+            return None;
+        }
+        let [qd, vd, _] = self.config.reference(t);
+        Some(
+            qd.iter()
+                .chain(&vd)
+                .zip(state)
+                .map(|(r, x)| r - x)
+                .collect(),
+        )
+    }
+
     fn observed_error(&self, observation: &[f64]) -> Option<Vec<f64>> {
         // [q_d - q + v, q_d' - q' + v, q_d, q_d']: the error state leads.
         observation.get(..2 * DOF).map(<[f64]>::to_vec)
