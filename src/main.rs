@@ -208,6 +208,65 @@ enum BenchCommand {
     /// Gradient updates/s of each agent at 2x64 and 3x256 (batch 256), optionally next to
     /// PyTorch on one thread, and env-steps/s of the whole training loop.
     Learn(BenchLearnArgs),
+    /// Cost of one Lyapunov-loss step (V, LV, backward) per batch against the state dimension,
+    /// exact trace and Hutchinson's estimate.
+    Generator(BenchGeneratorArgs),
+}
+
+/// Options of `mtlhrl bench generator`.
+#[derive(clap::Args)]
+struct BenchGeneratorArgs {
+    /// State dimensions (comma-separated).
+    #[arg(long, value_delimiter = ',', default_value = "8,10,64,256")]
+    dims: Vec<usize>,
+    /// Hutchinson probes.
+    #[arg(long, default_value_t = 4)]
+    probes: usize,
+    /// Batch rows.
+    #[arg(long, default_value_t = 256)]
+    batch: usize,
+    /// Timed repetitions per figure (the median is reported).
+    #[arg(long, default_value_t = 5)]
+    reps: usize,
+    /// Output format (table or json).
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+}
+
+fn bench_generator(args: &BenchGeneratorArgs) -> Result<()> {
+    use mtlhrl::bench::generator::generator_cost;
+    if args.dims.is_empty() || args.dims.contains(&0) || args.probes == 0 || args.reps == 0 {
+        bail!("--dims must be >= 1 each, --probes and --reps >= 1");
+    }
+    let mut rows = Vec::new();
+    for &n in &args.dims {
+        for probes in [None, Some(args.probes)] {
+            rows.push(generator_cost(n, args.batch, probes, args.reps)?);
+        }
+    }
+    if args.format == Format::Json {
+        println!("{}", serde_json::to_string_pretty(&rows)?);
+        return Ok(());
+    }
+    println!("| n | trace | batch | ms per loss step | growth vs previous n |");
+    println!("| --- | --- | --- | --- | --- |");
+    for (k, row) in rows.iter().enumerate() {
+        // Log-log slope against the same trace at the previous dimension.
+        let growth = (k >= 2).then(|| {
+            let prev = &rows[k - 2];
+            (row.milliseconds / prev.milliseconds).ln()
+                / (row.state_dim as f64 / prev.state_dim as f64).ln()
+        });
+        println!(
+            "| {} | {} | {} | {:.2} | {} |",
+            row.state_dim,
+            row.trace,
+            row.batch,
+            row.milliseconds,
+            growth.map_or_else(|| "—".into(), |g| format!("n^{g:.2}"))
+        );
+    }
+    Ok(())
 }
 
 /// Options of `mtlhrl bench learn`.
@@ -893,5 +952,8 @@ fn run(cli: Cli) -> Result<()> {
         Commands::Bench {
             what: BenchCommand::Learn(args),
         } => bench_learn(&args),
+        Commands::Bench {
+            what: BenchCommand::Generator(args),
+        } => bench_generator(&args),
     }
 }

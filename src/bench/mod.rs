@@ -2,6 +2,7 @@
 //! the straightforward NumPy implementation in `benches/`, run on the same machine in the same
 //! command so that the ratio compares like with like.
 
+pub mod generator;
 pub mod learn;
 pub mod service;
 
