@@ -7,7 +7,7 @@ use std::sync::Once;
 
 use burn::module::{Module, ModuleMapper, ModuleVisitor, Param};
 use burn::tensor::{Device, FloatDType, Tensor, TensorData};
-use mtlhrl::learn::lyapunov::{LyapunovConfig, NeuralLyapunov};
+use mtlhrl::learn::lyapunov::{LyapunovConfig, LyapunovForm, NeuralLyapunov};
 use mtlhrl::learn::{autodiff, batch, cpu, seed_backend, values};
 use mtlhrl::model::Dynamics;
 use mtlhrl::plant::hyperchaos::{Hyperchaos8dConfig, Hyperchaos8dModel};
@@ -49,9 +49,16 @@ fn points() -> (Vec<f64>, Vec<f64>, Vec<Vec<f64>>) {
 }
 
 fn lyapunov(device: &Device) -> NeuralLyapunov {
+    lyapunov_of(LyapunovForm::Mlp, device)
+}
+
+/// A small V of either form: 6 MLP features, or 6 RBF centres.
+fn lyapunov_of(form: LyapunovForm, device: &Device) -> NeuralLyapunov {
     seed_backend(4);
     let config = LyapunovConfig {
         feature_dim: 6,
+        centres: 6,
+        form,
         ..Default::default()
     };
     NeuralLyapunov::new(&config, N, device).unwrap()
@@ -68,17 +75,69 @@ fn shifted(e: &[f64], d: &[f64], h: f64) -> Vec<f64> {
 #[test]
 fn v_vanishes_at_zero_and_is_positive_elsewhere() {
     f64_backend();
-    let net = lyapunov(&cpu());
-    let (e, _, _) = points();
-    assert!(v(&net, &e).iter().all(|x| *x > 0.0));
-    let zero = values(net.value(batch(&[0.0; N], 1, N, &cpu()))).unwrap();
-    assert_eq!(zero, vec![0.0]);
+    for form in [LyapunovForm::Mlp, LyapunovForm::Rbf] {
+        let net = lyapunov_of(form, &cpu());
+        let (e, _, _) = points();
+        assert!(v(&net, &e).iter().all(|x| *x > 0.0), "{form:?}");
+        let zero = values(net.value(batch(&[0.0; N], 1, N, &cpu()))).unwrap();
+        assert_eq!(zero, vec![0.0], "{form:?}");
+    }
+}
+
+#[test]
+fn rbf_pretraining_fits_the_quadratic() {
+    use mtlhrl::learn::lyapunov::{LinearDesign, PretrainConfig, sample_ball};
+    f64_backend();
+    let model = Hyperchaos8dModel::new(&Hyperchaos8dConfig::default());
+    let config = PretrainConfig {
+        steps: 1500,
+        ..Default::default()
+    };
+    let design = LinearDesign::of(&model, &config).unwrap();
+    seed_backend(3);
+    let rbf = LyapunovConfig {
+        form: LyapunovForm::Rbf,
+        ..Default::default()
+    };
+    let net = NeuralLyapunov::new(&rbf, N, &autodiff()).unwrap();
+    let mut noise = mtlhrl::learn::agent::NoiseStream::new(1);
+    let (net, report) = net.pretrain(&design, &config, &mut noise).unwrap();
+    let net = net.valid();
+    let rows = 500;
+    let points = sample_ball(
+        &mut mtlhrl::learn::agent::NoiseStream::new(77),
+        rows,
+        N,
+        1.0,
+    );
+    let value = values(net.value(batch(&points, rows, N, &cpu()))).unwrap();
+    let rms = (points
+        .chunks(N)
+        .zip(&value)
+        .map(|(e, v)| ((v - design.quadratic(e)) / design.quadratic(e)).powi(2))
+        .sum::<f64>()
+        / rows as f64)
+        .sqrt();
+    eprintln!(
+        "rbf pretraining: train {:.4}, test {rms:.4}",
+        report.value_error
+    );
+    assert!(
+        rms < 0.05,
+        "relative RMS error of the RBF V vs e^T P e: {rms}"
+    );
 }
 
 #[test]
 fn the_generator_matches_finite_differences() {
+    for form in [LyapunovForm::Mlp, LyapunovForm::Rbf] {
+        generator_matches_finite_differences(form);
+    }
+}
+
+fn generator_matches_finite_differences(form: LyapunovForm) {
     f64_backend();
-    let net = lyapunov(&cpu());
+    let net = lyapunov_of(form, &cpu());
     let (e, f, sigma) = points();
     let columns: Vec<Tensor<2>> = sigma.iter().map(|c| batch(c, BATCH, N, &cpu())).collect();
     let generator = net
@@ -181,6 +240,37 @@ impl ModuleVisitor for Grads<'_> {
 
 #[test]
 fn the_lyapunov_loss_gradients_match_finite_differences() {
+    // Parameters in visiting order. MLP: each feature layer's weight and bias, then the
+    // Cholesky factor; RBF: the centres (6 x 8), the log widths (1 x 6), the Cholesky factor.
+    loss_gradients_match_finite_differences(LyapunovForm::Mlp, |count| {
+        vec![
+            (0, 0),
+            (0, 13),
+            (1, 3),
+            (3, 5),
+            (count - 2, 1),
+            (count - 1, 0),
+            (count - 1, 7),
+        ]
+    });
+    loss_gradients_match_finite_differences(LyapunovForm::Rbf, |_| {
+        vec![
+            (0, 0),
+            (0, 13),
+            (0, 47),
+            (1, 2),
+            (1, 5),
+            (2, 0),
+            (2, 7),
+            (2, 35),
+        ]
+    });
+}
+
+fn loss_gradients_match_finite_differences(
+    form: LyapunovForm,
+    parameters: impl Fn(usize) -> Vec<(usize, usize)>,
+) {
     f64_backend();
     // beta < 0 puts every point in the hinge's active part, where it is smooth.
     let (alpha, beta) = (0.5, -10.0);
@@ -199,7 +289,7 @@ fn the_lyapunov_loss_gradients_match_finite_differences() {
             .clamp_min(0.0);
         violation.square().mean()
     };
-    let net = lyapunov(&autodiff());
+    let net = lyapunov_of(form, &autodiff());
     let grads = loss(&net, &autodiff()).backward();
     let mut analytic = Grads(&grads, Vec::new());
     net.visit(&mut analytic);
@@ -207,16 +297,7 @@ fn the_lyapunov_loss_gradients_match_finite_differences() {
     // The finite differences perturb plain copies of this very network (a second network drawn
     // from the same seed is initialized lazily, so its values depend on what else drew first).
     let h = 1e-6;
-    // Parameters in visiting order: each feature layer's weight and bias, then the Cholesky factor.
-    for (which, index) in [
-        (0, 0),
-        (0, 13),
-        (1, 3),
-        (3, 5),
-        (count - 2, 1),
-        (count - 1, 0),
-        (count - 1, 7),
-    ] {
+    for (which, index) in parameters(count) {
         let at = |sign: f64| {
             let nudged = net.valid().map(&mut Nudge {
                 which,
@@ -232,7 +313,7 @@ fn the_lyapunov_loss_gradients_match_finite_differences() {
         // relative to the loss.
         assert!(
             (fd - got).abs() <= 1e-6 * (1.0 + fd.abs()),
-            "param {which}[{index}]: {fd} vs {got}"
+            "{form:?} param {which}[{index}]: {fd} vs {got}"
         );
     }
 }

@@ -317,6 +317,11 @@ fn every_mtlhrl_variant_trains_on_both_plants_with_stability_figures() {
         ),
         // Hutchinson's trace instead of the exact one.
         ("mtlhrl", &["mtlhrl.hutchinson_probes=2"][..]),
+        // The RBF form of V.
+        (
+            "mtlhrl",
+            &["mtlhrl.lyapunov.form=rbf", "mtlhrl.lyapunov.centres=8"][..],
+        ),
     ];
     for plant in ["hyperchaos8d", "arm5dof"] {
         for (k, (algo, extra)) in variants.iter().enumerate() {

@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::learn::agent::NoiseStream;
-use crate::learn::mlp::{Activation, Mlp, MlpConfig};
+use crate::learn::mlp::{Activation, Mlp, MlpConfig, Tangents};
 use crate::learn::optim::adam;
 use crate::learn::{autodiff, batch, scalar};
 use crate::linalg::{lqr, solve_continuous_lyapunov};
@@ -27,10 +27,28 @@ pub struct LyapunovConfig {
     /// out keep this section's defaults (softplus, 64 x 2), not a generic MLP's.
     #[serde(deserialize_with = "features_over_defaults")]
     pub features: MlpConfig,
-    /// Dimension of psi(e).
+    /// Dimension of psi(e) (the MLP form).
     pub feature_dim: usize,
     /// Weight of the quadratic floor eps |e|^2.
     pub eps: f64,
+    /// The features' form: an MLP, or Gaussian radial basis functions.
+    pub form: LyapunovForm,
+    /// Number of RBF centres M (the RBF form; the paper's 50-100).
+    pub centres: usize,
+}
+
+/// The form of V's features psi.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LyapunovForm {
+    /// psi = MLP(e) - MLP(0).
+    #[default]
+    Mlp,
+    /// psi_j = phi_j(e) - phi_j(0), phi_j = exp(-|e - mu_j|^2 / (2 s_j^2)): the paper's RBF
+    /// expansion, squared through P so that V(0) = 0 <= V (the literal sum of bumps is
+    /// neither); centres by k-means on the pretraining states, widths s_j ~ U(0.5, 2), P
+    /// initialized to diag(w_j), w_j ~ U(0.1, 1).
+    Rbf,
 }
 
 impl Default for LyapunovConfig {
@@ -43,6 +61,8 @@ impl Default for LyapunovConfig {
             },
             feature_dim: 16,
             eps: 1e-3,
+            form: LyapunovForm::Mlp,
+            centres: 64,
         }
     }
 }
@@ -67,10 +87,91 @@ fn features_over_defaults<'de, D: serde::Deserializer<'de>>(
     })
 }
 
+/// Gaussian radial basis functions `phi_j(e) = exp(-|e - mu_j|^2 / (2 s_j^2))`.
+#[derive(Module, Debug)]
+pub struct RbfFeatures {
+    /// mu, `M x n`.
+    centres: Param<Tensor<2>>,
+    /// log s, `1 x M`.
+    log_width: Param<Tensor<2>>,
+}
+
+impl RbfFeatures {
+    fn new(centres: usize, n: usize, device: &Device) -> Self {
+        use burn::tensor::Distribution;
+        let widths = Tensor::<2>::random([1, centres], Distribution::Uniform(0.5, 2.0), device);
+        Self {
+            centres: Param::from_tensor(Tensor::random(
+                [centres, n],
+                Distribution::Uniform(-1.0, 1.0),
+                device,
+            )),
+            log_width: Param::from_tensor(widths.log()),
+        }
+    }
+
+    /// `(e - mu_j) . d` for every row and centre, `batch x M`.
+    fn offsets(&self, e: Tensor<2>, d: Tensor<2>) -> Tensor<2> {
+        (e * d.clone()).sum_dim(1) - d.matmul(self.centres.val().transpose())
+    }
+
+    /// phi and 1 / s^2 (`1 x M`).
+    fn phi(&self, e: Tensor<2>) -> (Tensor<2>, Tensor<2>) {
+        let mu = self.centres.val();
+        let squared = e.clone().square().sum_dim(1)
+            - e.matmul(mu.clone().transpose()).mul_scalar(2.0)
+            + mu.square().sum_dim(1).transpose();
+        let inverse = self.log_width.val().mul_scalar(-2.0).exp();
+        ((squared * inverse.clone()).mul_scalar(-0.5).exp(), inverse)
+    }
+
+    /// phi with its first and second derivatives along `directions`:
+    /// `D_d phi = -phi a / s^2` and `D_d^2 phi = phi (a^2 / s^4 - |d|^2 / s^2)`, `a = (e - mu) . d`.
+    fn forward_tangents(&self, e: Tensor<2>, directions: &[Tensor<2>]) -> Tangents {
+        let (phi, inverse) = self.phi(e.clone());
+        let along = directions
+            .iter()
+            .map(|d| {
+                let a = self.offsets(e.clone(), d.clone()) * inverse.clone();
+                let first = -(phi.clone() * a.clone());
+                let second =
+                    phi.clone() * (a.square() - d.clone().square().sum_dim(1) * inverse.clone());
+                (first, second)
+            })
+            .collect();
+        Tangents { value: phi, along }
+    }
+}
+
+/// V's feature map: one of the two forms.
+#[derive(Module, Debug)]
+struct Features {
+    mlp: Option<Mlp>,
+    rbf: Option<RbfFeatures>,
+}
+
+impl Features {
+    fn forward(&self, e: Tensor<2>) -> Tensor<2> {
+        match (&self.mlp, &self.rbf) {
+            (Some(mlp), _) => mlp.forward(e),
+            (None, Some(rbf)) => rbf.phi(e).0,
+            (None, None) => unreachable!("built with one form"),
+        }
+    }
+
+    fn forward_tangents(&self, e: Tensor<2>, directions: &[Tensor<2>]) -> Option<Tangents> {
+        match (&self.mlp, &self.rbf) {
+            (Some(mlp), _) => mlp.forward_tangents(e, directions),
+            (None, Some(rbf)) => Some(rbf.forward_tangents(e, directions)),
+            (None, None) => unreachable!("built with one form"),
+        }
+    }
+}
+
 /// `V(e) = psi(e)^T L L^T psi(e) + eps |e|^2`.
 #[derive(Module, Debug)]
 pub struct NeuralLyapunov {
-    features: Mlp,
+    features: Features,
     /// Only its lower triangle is used.
     cholesky: Param<Tensor<2>>,
     #[module(skip)]
@@ -110,16 +211,40 @@ impl NeuralLyapunov {
                 "lyapunov: feature_dim >= 1 and eps > 0".into(),
             ));
         }
-        let k = config.feature_dim;
-        let identity: Vec<f64> = (0..k * k)
-            .map(|i| if i % (k + 1) == 0 { 1.0 } else { 0.0 })
-            .collect();
+        let (features, cholesky) = match config.form {
+            LyapunovForm::Mlp => {
+                let k = config.feature_dim;
+                let identity: Vec<f64> = (0..k * k)
+                    .map(|i| if i % (k + 1) == 0 { 1.0 } else { 0.0 })
+                    .collect();
+                let features = Features {
+                    mlp: Some(config.features.init(state_dim, k, device)),
+                    rbf: None,
+                };
+                (
+                    features,
+                    Tensor::from_data(TensorData::new(identity, [k, k]), device),
+                )
+            }
+            LyapunovForm::Rbf => {
+                use burn::tensor::Distribution;
+                let m = config.centres;
+                if m == 0 || m > 4096 {
+                    return Err(Error::Config("lyapunov.centres must be in 1..=4096".into()));
+                }
+                let features = Features {
+                    mlp: None,
+                    rbf: Some(RbfFeatures::new(m, state_dim, device)),
+                };
+                // L = diag(sqrt(w)), w ~ U(0.1, 1).
+                let w = Tensor::<2>::random([1, m], Distribution::Uniform(0.1, 1.0), device);
+                let diagonal = Tensor::<2>::eye(m, device) * w.sqrt();
+                (features, diagonal)
+            }
+        };
         Ok(Self {
-            features: config.features.init(state_dim, k, device),
-            cholesky: Param::from_tensor(Tensor::from_data(
-                TensorData::new(identity, [k, k]),
-                device,
-            )),
+            features,
+            cholesky: Param::from_tensor(cholesky),
             eps: config.eps,
             state_dim,
         })
@@ -371,6 +496,12 @@ impl NeuralLyapunov {
         config.validate()?;
         let (n, rows) = (self.state_dim, config.batch_size);
         let device = autodiff();
+        if let Some(rbf) = self.features.rbf.as_mut() {
+            let m = rbf.centres.val().dims()[0];
+            let points = sample_ball(noise, (8 * m).max(4096), n, config.radius);
+            let centres = k_means(&points, n, m, 25);
+            rbf.centres = Param::from_tensor(batch(&centres, m, n, &device));
+        }
         let mut optimizer = adam(Some(1.0));
         let closed_loop_t = design.closed_loop.transpose();
         let mut report = PretrainReport {
@@ -428,4 +559,61 @@ pub fn sample_ball(noise: &mut NoiseStream, rows: usize, n: usize, radius: f64) 
         points.extend(direction.iter().map(|v| v * r / norm));
     }
     points
+}
+
+/// `k` centres of `points` (row-major, dimension `n`) by Lloyd's algorithm from the first `k`
+/// points, `iterations` rounds (an empty cluster keeps its centre). A few dozen lines do not
+/// justify a clustering crate and its array stack.
+pub fn k_means(points: &[f64], n: usize, k: usize, iterations: usize) -> Vec<f64> {
+    let rows = points.len() / n;
+    let mut centres: Vec<f64> = points[..k.min(rows) * n].to_vec();
+    let mut nearest = vec![0usize; rows];
+    for _ in 0..iterations {
+        for (r, slot) in nearest.iter_mut().enumerate() {
+            let p = &points[r * n..(r + 1) * n];
+            let distance = |c: usize| -> f64 {
+                centres[c * n..(c + 1) * n]
+                    .iter()
+                    .zip(p)
+                    .map(|(a, b)| (a - b) * (a - b))
+                    .sum()
+            };
+            *slot = (0..centres.len() / n)
+                .min_by(|&a, &b| distance(a).total_cmp(&distance(b)))
+                .unwrap_or(0);
+        }
+        let mut sums = vec![0.0; centres.len()];
+        let mut counts = vec![0usize; centres.len() / n];
+        for (r, &c) in nearest.iter().enumerate() {
+            counts[c] += 1;
+            for i in 0..n {
+                sums[c * n + i] += points[r * n + i];
+            }
+        }
+        for (c, &count) in counts.iter().enumerate() {
+            if count > 0 {
+                for i in 0..n {
+                    centres[c * n + i] = sums[c * n + i] / count as f64;
+                }
+            }
+        }
+    }
+    centres
+}
+
+#[cfg(test)]
+mod tests {
+    use super::k_means;
+
+    #[test]
+    fn k_means_finds_two_separated_clusters() {
+        // 1-D points around -5 and +5; the first two points start in the same cluster.
+        let points = [-5.1, -4.9, 4.8, 5.2, -5.0, 5.0];
+        let mut centres = k_means(&points, 1, 2, 10);
+        centres.sort_by(f64::total_cmp);
+        assert!(
+            (centres[0] + 5.0).abs() < 1e-12 && (centres[1] - 5.0).abs() < 1e-12,
+            "{centres:?}"
+        );
+    }
 }
