@@ -330,6 +330,20 @@ struct Segment {
     steps: usize,
 }
 
+impl Segment {
+    /// A segment starting at `observation` (error `e`) with the high level's `output`.
+    fn open(layout: &Layout, observation: &[f64], e: &[f64], output: Vec<f64>) -> Self {
+        Self {
+            observation: observation.to_vec(),
+            subgoal: layout.subgoal(e, &output),
+            output,
+            reward: 0.0,
+            discount: 1.0,
+            steps: 0,
+        }
+    }
+}
+
 /// What a checkpoint's sidecar holds besides the low level's [`Experience`].
 #[derive(Serialize, Deserialize)]
 struct SavedState {
@@ -1067,14 +1081,7 @@ impl Agent for Mtlhrl {
                 let noise = explore.then_some(&mut self.experience.noise);
                 Self::output(self.high.as_ref().expect("checked"), observation, noise)?
             };
-            self.segment = Some(Segment {
-                observation: observation.to_vec(),
-                subgoal: self.layout.subgoal(&e, &output),
-                output,
-                reward: 0.0,
-                discount: 1.0,
-                steps: 0,
-            });
+            self.segment = Some(Segment::open(&self.layout, observation, &e, output));
         }
         let mut input = observation.to_vec();
         input.extend(self.layout.goal_input(&e, self.segment.as_ref()));
@@ -1234,14 +1241,7 @@ impl Controller for HierarchicalController {
             if segment_due(self.segment.as_ref(), self.layout.high_period) {
                 let x = batch(observation, 1, self.layout.obs_dim, &plain);
                 let output = values(high.greedy(x))?;
-                self.segment = Some(Segment {
-                    observation: Vec::new(),
-                    subgoal: self.layout.subgoal(&e, &output),
-                    output,
-                    reward: 0.0,
-                    discount: 1.0,
-                    steps: 0,
-                });
+                self.segment = Some(Segment::open(&self.layout, observation, &e, output));
             }
         }
         let mut input = observation.to_vec();
