@@ -102,43 +102,62 @@ fn remote_training_equals_in_process_training_bit_for_bit() {
     let server = Server::start(&[]);
     let dir = std::env::temp_dir().join(format!("mtlhrl-remote-train-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
-    let train = |out: &std::path::Path, remote: Option<&str>| {
-        let mut args = vec![
-            "train",
-            "--algo",
-            "ddpg",
-            "--plant",
-            "pendulum",
-            "--seed",
-            "2",
-            "--set",
-            "total_steps=400",
-            "--set",
-            "eval_every=400",
-            "--set",
-            "eval_seeds=1",
-            "--set",
-            "ddpg.learning_starts=200",
-            "--set",
-            "ddpg.batch_size=16",
-            "--set",
-            "ddpg.actor.width=16",
-            "--set",
-            "ddpg.critic.width=16",
-            "--out",
-            out.to_str().unwrap(),
-        ];
-        if let Some(url) = remote {
-            args.extend(["--remote", url]);
-        }
-        let (ok, _, err) = eval(&args);
-        assert!(ok, "{err}");
-        std::fs::read_to_string(out.join("episodes.csv")).unwrap()
-    };
-    let local = train(&dir.join("local"), None);
-    let remote = train(&dir.join("remote"), Some(&server.url));
-    // Episode returns are sums of every reward: equal text means every step agreed.
-    assert_eq!(local, remote);
-    assert_eq!(local.lines().count(), 3, "{local}");
+    // DDPG sees the plant only through reset/step; MTLHRL also queries the model (f, B, sigma at
+    // every replayed point, over HTTP when remote).
+    for (algo, section, extra) in [
+        ("ddpg", "ddpg", &[][..]),
+        (
+            "mtlhrl",
+            "mtlhrl",
+            &["mtlhrl.high_batch_size=8", "mtlhrl.pretrain.steps=20"][..],
+        ),
+    ] {
+        let train = |out: &std::path::Path, remote: Option<&str>| {
+            let settings = [
+                "total_steps=400".to_string(),
+                "eval_every=400".into(),
+                "eval_seeds=1".into(),
+                format!("{section}.learning_starts=200"),
+                format!("{section}.batch_size=16"),
+                format!("{section}.actor.width=16"),
+                format!("{section}.critic.width=16"),
+            ];
+            let mut args = vec![
+                "train", "--algo", algo, "--plant", "pendulum", "--seed", "2",
+            ];
+            for s in settings
+                .iter()
+                .map(String::as_str)
+                .chain(extra.iter().copied())
+            {
+                args.extend(["--set", s]);
+            }
+            args.extend(["--out", out.to_str().unwrap()]);
+            if let Some(url) = remote {
+                args.extend(["--remote", url]);
+            }
+            let (ok, _, err) = eval(&args);
+            assert!(ok, "{algo}: {err}");
+            let curve = std::fs::read_to_string(out.join("curve.csv")).unwrap();
+            // Every column but wall_seconds (the 9th).
+            let curve: Vec<String> = curve
+                .lines()
+                .map(|l| {
+                    let mut cells: Vec<&str> = l.split(',').collect();
+                    cells.remove(8);
+                    cells.join(",")
+                })
+                .collect();
+            (
+                std::fs::read_to_string(out.join("episodes.csv")).unwrap(),
+                curve,
+            )
+        };
+        let local = train(&dir.join(format!("{algo}-local")), None);
+        let remote = train(&dir.join(format!("{algo}-remote")), Some(&server.url));
+        // Episode returns are sums of every reward: equal text means every step agreed.
+        assert_eq!(local, remote, "{algo}");
+        assert_eq!(local.0.lines().count(), 3, "{}", local.0);
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }
