@@ -289,6 +289,7 @@ pub fn plot_band(
         dashed: true,
         label: label.map(String::from),
     };
+    // One panel: its caption carries the title (the figure's own title would repeat it).
     let panel = Panel {
         title: title.into(),
         y_label: y_label.into(),
@@ -299,5 +300,5 @@ pub fn plot_band(
             dashed(bound, red, 2, Some("V(e0) exp(-alpha t) + beta / alpha")),
         ],
     };
-    render(dir, name, title, &[panel], 1)
+    render(dir, name, "", &[panel], 1)
 }

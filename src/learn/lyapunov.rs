@@ -143,35 +143,13 @@ impl RbfFeatures {
     }
 }
 
-/// V's feature map: one of the two forms.
-#[derive(Module, Debug)]
-struct Features {
-    mlp: Option<Mlp>,
-    rbf: Option<RbfFeatures>,
-}
-
-impl Features {
-    fn forward(&self, e: Tensor<2>) -> Tensor<2> {
-        match (&self.mlp, &self.rbf) {
-            (Some(mlp), _) => mlp.forward(e),
-            (None, Some(rbf)) => rbf.phi(e).0,
-            (None, None) => unreachable!("built with one form"),
-        }
-    }
-
-    fn forward_tangents(&self, e: Tensor<2>, directions: &[Tensor<2>]) -> Option<Tangents> {
-        match (&self.mlp, &self.rbf) {
-            (Some(mlp), _) => mlp.forward_tangents(e, directions),
-            (None, Some(rbf)) => Some(rbf.forward_tangents(e, directions)),
-            (None, None) => unreachable!("built with one form"),
-        }
-    }
-}
-
 /// `V(e) = psi(e)^T L L^T psi(e) + eps |e|^2`.
 #[derive(Module, Debug)]
 pub struct NeuralLyapunov {
-    features: Features,
+    /// The MLP form's features (named as before the RBF form existed, so its checkpoints load).
+    features: Option<Mlp>,
+    /// The RBF form's features.
+    rbf: Option<RbfFeatures>,
     /// Only its lower triangle is used.
     cholesky: Param<Tensor<2>>,
     #[module(skip)]
@@ -217,10 +195,7 @@ impl NeuralLyapunov {
                 let identity: Vec<f64> = (0..k * k)
                     .map(|i| if i % (k + 1) == 0 { 1.0 } else { 0.0 })
                     .collect();
-                let features = Features {
-                    mlp: Some(config.features.init(state_dim, k, device)),
-                    rbf: None,
-                };
+                let features = (Some(config.features.init(state_dim, k, device)), None);
                 (
                     features,
                     Tensor::from_data(TensorData::new(identity, [k, k]), device),
@@ -232,10 +207,7 @@ impl NeuralLyapunov {
                 if m == 0 || m > 4096 {
                     return Err(Error::Config("lyapunov.centres must be in 1..=4096".into()));
                 }
-                let features = Features {
-                    mlp: None,
-                    rbf: Some(RbfFeatures::new(m, state_dim, device)),
-                };
+                let features = (None, Some(RbfFeatures::new(m, state_dim, device)));
                 // L = diag(sqrt(w)), w ~ U(0.1, 1).
                 let w = Tensor::<2>::random([1, m], Distribution::Uniform(0.1, 1.0), device);
                 let diagonal = Tensor::<2>::eye(m, device) * w.sqrt();
@@ -243,7 +215,8 @@ impl NeuralLyapunov {
             }
         };
         Ok(Self {
-            features,
+            features: features.0,
+            rbf: features.1,
             cholesky: Param::from_tensor(cholesky),
             eps: config.eps,
             state_dim,
@@ -256,6 +229,24 @@ impl NeuralLyapunov {
         l.clone().matmul(l.transpose())
     }
 
+    /// psi before the shift: MLP(e) or phi(e).
+    fn raw_features(&self, e: Tensor<2>) -> Tensor<2> {
+        match (&self.features, &self.rbf) {
+            (Some(mlp), _) => mlp.forward(e),
+            (None, Some(rbf)) => rbf.phi(e).0,
+            (None, None) => unreachable!("built with one form"),
+        }
+    }
+
+    /// The raw features with their tangents along `directions`.
+    fn feature_tangents(&self, e: Tensor<2>, directions: &[Tensor<2>]) -> Option<Tangents> {
+        match (&self.features, &self.rbf) {
+            (Some(mlp), _) => mlp.forward_tangents(e, directions),
+            (None, Some(rbf)) => Some(rbf.forward_tangents(e, directions)),
+            (None, None) => unreachable!("built with one form"),
+        }
+    }
+
     /// Dimension of the error state.
     pub fn state_dim(&self) -> usize {
         self.state_dim
@@ -263,19 +254,18 @@ impl NeuralLyapunov {
 
     /// V at a batch of error states (`batch x n` -> `batch x 1`).
     pub fn value(&self, e: Tensor<2>) -> Tensor<2> {
-        let psi = self.features.forward(e.clone()) - self.features.forward(e.zeros_like());
+        let psi = self.raw_features(e.clone()) - self.raw_features(e.zeros_like());
         (psi.clone().matmul(self.p()) * psi).sum_dim(1) + e.square().sum_dim(1).mul_scalar(self.eps)
     }
 
     /// `grad V(e) . d` for each of `directions` (each `batch x n`), `batch x 1` each.
     pub fn directional(&self, e: Tensor<2>, directions: &[Tensor<2>]) -> Result<Vec<Tensor<2>>> {
         let tangents = self
-            .features
-            .forward_tangents(e.clone(), directions)
+            .feature_tangents(e.clone(), directions)
             .ok_or_else(|| {
                 Error::Config("the Lyapunov features need a smooth activation".into())
             })?;
-        let psi = tangents.value - self.features.forward(e.zeros_like());
+        let psi = tangents.value - self.raw_features(e.zeros_like());
         let p_psi = psi.matmul(self.p());
         Ok(tangents
             .along
@@ -341,12 +331,11 @@ impl NeuralLyapunov {
         let mut directions = vec![f.clone()];
         directions.extend(sigma.iter().cloned());
         let tangents = self
-            .features
-            .forward_tangents(e.clone(), &directions)
+            .feature_tangents(e.clone(), &directions)
             .ok_or_else(|| {
                 Error::Config("the Lyapunov features need a smooth activation".into())
             })?;
-        let psi = tangents.value - self.features.forward(e.zeros_like());
+        let psi = tangents.value - self.raw_features(e.zeros_like());
         let p = self.p();
         let p_psi = psi.clone().matmul(p.clone());
         let value =
@@ -496,7 +485,7 @@ impl NeuralLyapunov {
         config.validate()?;
         let (n, rows) = (self.state_dim, config.batch_size);
         let device = autodiff();
-        if let Some(rbf) = self.features.rbf.as_mut() {
+        if let Some(rbf) = self.rbf.as_mut() {
             let m = rbf.centres.val().dims()[0];
             let points = sample_ball(noise, (8 * m).max(4096), n, config.radius);
             let centres = k_means(&points, n, m, 25);
