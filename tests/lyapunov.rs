@@ -84,16 +84,25 @@ fn v_vanishes_at_zero_and_is_positive_elsewhere() {
     }
 }
 
-#[test]
-fn rbf_pretraining_fits_the_quadratic() {
-    use mtlhrl::learn::lyapunov::{LinearDesign, PretrainConfig, sample_ball};
+/// hyperchaos8d's linear design and a 1500-step pretraining config (f64 backend on).
+fn hyperchaos_design() -> (
+    mtlhrl::learn::lyapunov::LinearDesign,
+    mtlhrl::learn::lyapunov::PretrainConfig,
+) {
+    use mtlhrl::learn::lyapunov::{LinearDesign, PretrainConfig};
     f64_backend();
     let model = Hyperchaos8dModel::new(&Hyperchaos8dConfig::default());
     let config = PretrainConfig {
         steps: 1500,
         ..Default::default()
     };
-    let design = LinearDesign::of(&model, &config).unwrap();
+    (LinearDesign::of(&model, &config).unwrap(), config)
+}
+
+#[test]
+fn rbf_pretraining_fits_the_quadratic() {
+    use mtlhrl::learn::lyapunov::sample_ball;
+    let (design, config) = hyperchaos_design();
     seed_backend(3);
     let rbf = LyapunovConfig {
         form: LyapunovForm::Rbf,
@@ -367,14 +376,8 @@ fn the_hutchinson_estimate_is_unbiased_for_the_trace() {
 
 #[test]
 fn pretraining_fits_the_lqr_quadratic_and_decreases_along_the_closed_loop() {
-    use mtlhrl::learn::lyapunov::{LinearDesign, PretrainConfig, sample_ball};
-    f64_backend();
-    let model = Hyperchaos8dModel::new(&Hyperchaos8dConfig::default());
-    let config = PretrainConfig {
-        steps: 1500,
-        ..Default::default()
-    };
-    let design = LinearDesign::of(&model, &config).unwrap();
+    use mtlhrl::learn::lyapunov::sample_ball;
+    let (design, config) = hyperchaos_design();
     // The design itself: A_cl^T P + P A_cl = -I, P symmetric positive definite.
     let (a, p) = (&design.closed_loop, &design.lyapunov);
     let residual = a.transpose() * p + p * a + nalgebra::DMatrix::<f64>::identity(N, N);
