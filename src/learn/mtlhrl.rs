@@ -350,8 +350,14 @@ struct SavedState {
     experience: serde_json::Value,
     multiplier: f64,
     high_updates: u64,
-    lyapunov_ids: Option<(String, Vec<u64>)>,
     pretrain: Option<PretrainReport>,
+}
+
+impl SavedState {
+    fn parse(state: serde_json::Value, dir: &Path) -> Result<Self> {
+        serde_json::from_value(state)
+            .map_err(|e| Error::Output(format!("{}: agent state: {e}", dir.display())))
+    }
 }
 
 /// The shapes the two levels work in.
@@ -587,8 +593,7 @@ impl Mtlhrl {
         state: serde_json::Value,
     ) -> Result<Self> {
         let mut agent = Self::build(config, spec, model, 0)?;
-        let state: SavedState = serde_json::from_value(state)
-            .map_err(|e| Error::Output(format!("{}: agent state: {e}", dir.display())))?;
+        let state = SavedState::parse(state, dir)?;
         let ids = agent.experience.restore(dir, state.experience)?;
         agent.low = agent.low.load(dir, "low_", &ids)?;
         if let Some(high) = agent.high.take() {
@@ -606,7 +611,7 @@ impl Mtlhrl {
     }
 
     /// The greedy hierarchical policy of a checkpoint, and its Lyapunov function (when it has
-    /// one), for evaluation and `mtlhrl stability`.
+    /// one), for evaluation and `mtlhrl stability`: the actors and V only, not the replay.
     pub fn load_policy(
         config: MtlhrlConfig,
         spec: &PlantSpec,
@@ -614,8 +619,23 @@ impl Mtlhrl {
         dir: &Path,
         state: serde_json::Value,
     ) -> Result<(Box<dyn Controller>, Option<NeuralLyapunov>)> {
-        let agent = Self::load(config, spec, model, dir, state)?;
-        let v = agent.lyapunov.as_ref().map(|(v, _)| v.valid());
+        let mut agent = Self::build(config, spec, model, 0)?;
+        let state = SavedState::parse(state, dir)?;
+        let ids = Experience::saved_ids(dir, state.experience)?;
+        let actor = |net: &GaussianPolicy, name: &str| {
+            load_network(net.clone(), dir, name, named_ids(&ids, name, dir)?)
+        };
+        agent.low.actor = actor(&agent.low.actor, "low_actor")?;
+        if let Some(high) = agent.high.as_mut() {
+            high.actor = actor(&high.actor, "high_actor")?;
+        }
+        let v = match agent.lyapunov.take() {
+            Some((v, _)) => {
+                let v = load_network(v, dir, "lyapunov", named_ids(&ids, "lyapunov", dir)?)?;
+                Some(v.valid())
+            }
+            None => None,
+        };
         Ok((agent.policy()?, v))
     }
 
@@ -1180,18 +1200,14 @@ impl Agent for Mtlhrl {
             self.high_replay
                 .save(&dir.join("high_replay.safetensors"))?;
         }
-        let mut lyapunov_ids = None;
         if let Some((v, optimizer)) = &self.lyapunov {
-            let named = save_network(v, dir, "lyapunov")?;
-            ids.push(named.clone());
-            lyapunov_ids = Some(named);
+            ids.push(save_network(v, dir, "lyapunov")?);
             save_optimizer(optimizer, dir, "lyapunov")?;
         }
         let state = SavedState {
             experience: self.experience.save(dir, ids)?,
             multiplier: self.multiplier,
             high_updates: self.high_updates,
-            lyapunov_ids,
             pretrain: self.pretrain.clone(),
         };
         serde_json::to_value(state).map_err(|e| Error::Output(e.to_string()))
