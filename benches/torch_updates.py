@@ -1,17 +1,24 @@
 """The same gradient updates as `mtlhrl bench learn`, in PyTorch on one thread: the reference
-for the trainer's updates/s (DESIGN §7). Prints one JSON object: updates/s per algorithm and size.
+for the trainer's updates/s (DESIGN §7). Prints one JSON object: per algorithm and size, updates/s
+over the total time and one over the median time of one update.
 
 Each update mirrors src/learn/{sac,ddpg,ppo}.rs at equal sizes (obs 8, action 8 as hyperchaos8d,
 batch 256): SAC = twin-critic step + actor step + temperature step + Polyak; DDPG = critic step +
 actor step + Polyak (the actor every update here, policy_frequency 1, as the bench sets); PPO =
 one clipped-surrogate minibatch step of 256 with the value loss and a global norm clip.
 
-    python benches/torch_updates.py --updates 300
+SAC and DDPG are written as CleanRL and Stable-Baselines3 write them: the actor loss's backward
+pass also computes the critics' weight gradients, which the actor step then ignores. The keys
+"sac-frozen/..." and "ddpg-frozen/..." time the same updates with the critics' parameters
+frozen during the actor step (as mtlhrl does): the stricter reference.
+
+    python benches/torch_updates.py --updates 300 [--algos sac,ddpg]
 """
 import argparse
 import copy
 import json
 import math
+import statistics
 import time
 
 import torch
@@ -45,7 +52,13 @@ def batch():
             torch.randn(BATCH, OBS), torch.zeros(BATCH, 1))
 
 
-def sac(width, depth):
+def frozen(net, flag):
+    """Stops (or restarts) gradients to `net`'s parameters."""
+    for p in net.parameters():
+        p.requires_grad_(not flag)
+
+
+def sac(width, depth, freeze=False):
     actor = mlp(OBS, 2 * ACT, width, depth)
     q1, q2 = mlp(OBS + ACT, 1, width, depth), mlp(OBS + ACT, 1, width, depth)
     t1, t2 = copy.deepcopy(q1), copy.deepcopy(q2)
@@ -73,17 +86,21 @@ def sac(width, depth):
         x = torch.cat([obs, a], 1)
         loss_q = ((q1(x) - target).pow(2) + (q2(x) - target).pow(2)).mean()
         opt_q.zero_grad(); loss_q.backward(); opt_q.step()
+        if freeze:
+            frozen(q1, True); frozen(q2, True)
         y, logp = sample(obs)
         x = torch.cat([obs, y], 1)
         loss_a = (alpha * logp - torch.min(q1(x), q2(x))).mean()
         opt_a.zero_grad(); loss_a.backward(); opt_a.step()
+        if freeze:
+            frozen(q1, False); frozen(q2, False)
         loss_t = -(log_alpha * (logp.detach().mean() - ACT)).sum()
         opt_t.zero_grad(); loss_t.backward(); opt_t.step()
         polyak(t1, q1); polyak(t2, q2)
     return update
 
 
-def ddpg(width, depth):
+def ddpg(width, depth, freeze=False):
     actor, critic = mlp(OBS, ACT, width, depth), mlp(OBS + ACT, 1, width, depth)
     ta, tc = copy.deepcopy(actor), copy.deepcopy(critic)
     opt_a, opt_c = adam(actor.parameters()), adam(critic.parameters())
@@ -94,8 +111,12 @@ def ddpg(width, depth):
             target = r + 0.99 * (1 - d) * tc(torch.cat([nobs, torch.tanh(ta(nobs))], 1))
         loss_c = (critic(torch.cat([obs, a], 1)) - target).pow(2).mean()
         opt_c.zero_grad(); loss_c.backward(); opt_c.step()
+        if freeze:
+            frozen(critic, True)
         loss_a = -critic(torch.cat([obs, torch.tanh(actor(obs))], 1)).mean()
         opt_a.zero_grad(); loss_a.backward(); opt_a.step()
+        if freeze:
+            frozen(critic, False)
         polyak(ta, actor); polyak(tc, critic)
     return update
 
@@ -126,24 +147,38 @@ def ppo(width, depth):
 
 
 def rate(make, width, depth, updates):
+    """(updates over their total time, one over the median time of one update), per second."""
     torch.manual_seed(0)
     update = make(width, depth)
     for _ in range(max(updates // 10, 3)):
         update()
-    start = time.perf_counter()
+    times = []
     for _ in range(updates):
+        start = time.perf_counter()
         update()
-    return updates / (time.perf_counter() - start)
+        times.append(time.perf_counter() - start)
+    return updates / sum(times), 1 / statistics.median(times)
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--updates", type=int, default=300)
+    parser.add_argument("--algos", default="sac,ddpg,ppo", help="comma-separated subset of sac,ddpg,ppo")
     args = parser.parse_args()
-    out = {"torch": torch.__version__, "threads": torch.get_num_threads(), "updates_per_second": {}}
-    for name, make in [("sac", sac), ("ddpg", ddpg), ("ppo", ppo)]:
+    makers = {"sac": [("sac", sac), ("sac-frozen", lambda w, d: sac(w, d, freeze=True))],
+              "ddpg": [("ddpg", ddpg), ("ddpg-frozen", lambda w, d: ddpg(w, d, freeze=True))],
+              "ppo": [("ppo", ppo)]}
+    wanted = args.algos.split(",")
+    unknown = [a for a in wanted if a not in makers]
+    if unknown:
+        parser.error(f"unknown --algos {unknown}: choose from {sorted(makers)}")
+    out = {"torch": torch.__version__, "threads": torch.get_num_threads(),
+           "updates_per_second": {}, "median_updates_per_second": {}}
+    for name, make in [m for a in wanted for m in makers[a]]:
         for label, (width, depth) in [("2x64", (64, 2)), ("3x256", (256, 3))]:
-            out["updates_per_second"][f"{name}/{label}"] = rate(make, width, depth, args.updates)
+            key = f"{name}/{label}"
+            out["updates_per_second"][key], out["median_updates_per_second"][key] = rate(
+                make, width, depth, args.updates)
     print(json.dumps(out))
 
 

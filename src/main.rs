@@ -281,6 +281,10 @@ struct BenchLearnArgs {
     /// Also run benches/torch_updates.py (needs torch) and report the ratios.
     #[arg(long)]
     compare: bool,
+    /// Rounds, each PyTorch then mtlhrl back to back: figures are medians over the rounds and a
+    /// ratio the median of the rounds' ratios (this VM's speed drifts by tens of percent).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=100))]
+    rounds: u64,
     /// Python interpreter for --compare.
     #[arg(long, default_value = "python3")]
     python: String,
@@ -299,22 +303,12 @@ fn bench_learn(args: &BenchLearnArgs) -> Result<()> {
     } else {
         args.algo.clone()
     };
-    let torch = if args.compare {
-        Some(learn::torch_rates(&args.python, args.updates)?)
-    } else {
-        None
-    };
-    let mut rows = Vec::new();
-    for &algo in &algos {
-        for (label, depth, width) in learn::SIZES {
-            let ours = learn::update_rate(algo, depth, width, args.updates)?;
-            let key = format!("{}/{label}", algo.name());
-            let theirs = torch
-                .as_ref()
-                .and_then(|t| t["updates_per_second"][&key].as_f64());
-            rows.push((ours, theirs));
+    let python = args.compare.then_some(args.python.as_str());
+    let rows = learn::compare(&algos, args.updates, args.rounds, python, |round| {
+        if args.rounds > 1 {
+            eprintln!("round {}/{}", round + 1, args.rounds);
         }
-    }
+    })?;
     let mut loops = Vec::new();
     if args.loop_steps > 0 {
         for &algo in &algos {
@@ -323,28 +317,45 @@ fn bench_learn(args: &BenchLearnArgs) -> Result<()> {
     }
     if args.format == Format::Json {
         let out = serde_json::json!({
-            "updates": rows.iter().map(|(o, t)| serde_json::json!({"mtlhrl": o, "torch_updates_per_second": t})).collect::<Vec<_>>(),
-            "torch": torch,
+            "updates_timed": args.updates,
+            "rounds": rows,
             "training_loop": loops.iter().map(|(a, (s, u))| serde_json::json!({"algo": a, "env_steps_per_second": s, "updates_per_second": u})).collect::<Vec<_>>(),
         });
         println!("{}", serde_json::to_string_pretty(&out)?);
         return Ok(());
     }
+    // Medians over the rounds; a ratio is the median of the rounds' ratios, with its range.
+    let ratio = |row: &learn::Comparison, reference: &[f64]| -> (String, String) {
+        let ratios = row.ratios(reference);
+        match (learn::median(reference), learn::median(&ratios)) {
+            (Some(theirs), Some(mid)) => {
+                let (lo, hi) = ratios.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), r| {
+                    (lo.min(*r), hi.max(*r))
+                });
+                (
+                    format!("{theirs:.1}"),
+                    format!("{mid:.2}x [{lo:.2}-{hi:.2}]"),
+                )
+            }
+            _ => ("-".into(), "-".into()),
+        }
+    };
     println!(
-        "{:<6} {:>6} {:>14} {:>14} {:>7}",
-        "algo", "size", "updates/s", "torch upd/s", "ratio"
+        "{:<6} {:>6} {:>10} {:>10} {:>20} {:>10} {:>20}",
+        "algo", "size", "updates/s", "torch", "ratio [range]", "frozen", "ratio [range]"
     );
-    for (ours, theirs) in &rows {
-        let (t, r) = match theirs {
-            Some(t) => (
-                format!("{t:.1}"),
-                format!("{:.2}x", ours.updates_per_second / t),
-            ),
-            None => ("-".into(), "-".into()),
-        };
+    for row in &rows {
+        let (torch, vs_torch) = ratio(row, &row.torch);
+        let (frozen, vs_frozen) = ratio(row, &row.torch_frozen);
         println!(
-            "{:<6} {:>6} {:>14.1} {:>14} {:>7}",
-            ours.algo, ours.size, ours.updates_per_second, t, r
+            "{:<6} {:>6} {:>10.1} {:>10} {:>20} {:>10} {:>20}",
+            row.algo,
+            row.size,
+            learn::median(&row.mtlhrl).unwrap_or(f64::NAN),
+            torch,
+            vs_torch,
+            frozen,
+            vs_frozen
         );
     }
     for (algo, (steps, updates)) in &loops {
@@ -894,6 +905,11 @@ fn bench_plant(args: &BenchPlantArgs) -> Result<()> {
     }
     Ok(())
 }
+
+/// mimalloc: the trainer frees and reallocates tensors of hundreds of kB every update, which
+/// glibc's allocator keeps returning to the kernel and faulting back in.
+#[global_allocator]
+static ALLOCATOR: mimalloc::MiMalloc = mimalloc::MiMalloc;
 
 fn main() -> std::process::ExitCode {
     tracing_subscriber::fmt()

@@ -23,8 +23,12 @@ pub struct UpdateRate {
     pub size: String,
     /// Gradient updates timed.
     pub updates: u64,
-    /// Updates per second.
+    /// Updates per second: updates over the time they took together.
     pub updates_per_second: f64,
+    /// One over the median time of one update: what the update costs when nothing else on the
+    /// machine interferes (a shared VM's hiccups only ever slow an update down, and they would
+    /// move the mean by tens of percent from run to run).
+    pub median_updates_per_second: f64,
 }
 
 /// The sizes benchmarked: (label, depth, width).
@@ -72,6 +76,7 @@ pub fn update_rate(algo: Algo, depth: usize, width: usize, updates: u64) -> Resu
     let mut draw =
         |k: usize| -> Vec<f64> { (0..k).map(|_| StandardNormal.sample(&mut rng)).collect() };
     let (mut timed, mut counted, mut warm) = (0.0, 0u64, true);
+    let mut per_update = Vec::new();
     while counted < updates {
         let observation = draw(n);
         let next = draw(n);
@@ -95,6 +100,8 @@ pub fn update_rate(algo: Algo, depth: usize, width: usize, updates: u64) -> Resu
             if !warm {
                 timed += elapsed;
                 counted += made;
+                // A PPO call runs a whole update phase: its updates share the call's time.
+                per_update.push(elapsed / made as f64);
             }
             warm = false;
         }
@@ -104,6 +111,7 @@ pub fn update_rate(algo: Algo, depth: usize, width: usize, updates: u64) -> Resu
         size: format!("{depth}x{width}"),
         updates: counted,
         updates_per_second: counted as f64 / timed,
+        median_updates_per_second: median(&per_update).map_or(f64::NAN, |t| 1.0 / t),
     })
 }
 
@@ -156,12 +164,108 @@ pub fn loop_rate(algo: Algo, steps: u64) -> Result<(f64, f64)> {
     ))
 }
 
-/// Runs `benches/torch_updates.py` with `python` and returns its figures by "algo/size".
-pub fn torch_rates(python: &str, updates: u64) -> Result<serde_json::Value> {
+/// The algorithms `benches/torch_updates.py` writes.
+const TORCH_ALGOS: [Algo; 3] = [Algo::Sac, Algo::Ddpg, Algo::Ppo];
+
+/// Every round's figures of one algorithm at one size.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Comparison {
+    /// Algorithm.
+    pub algo: String,
+    /// Hidden layers, "depth x width".
+    pub size: String,
+    /// mtlhrl's median updates/s (see [`UpdateRate`]), one per round.
+    pub mtlhrl: Vec<f64>,
+    /// PyTorch's median updates/s of the same update, written as CleanRL writes it, one per
+    /// round (empty without a Python to run).
+    pub torch: Vec<f64>,
+    /// PyTorch's median updates/s with the critics frozen during the actor step (SAC, DDPG),
+    /// one per round: the stricter reference.
+    pub torch_frozen: Vec<f64>,
+}
+
+impl Comparison {
+    /// mtlhrl over `reference`, round by round (each pair measured back to back, so the
+    /// machine's slow and fast phases cancel in the ratio).
+    pub fn ratios(&self, reference: &[f64]) -> Vec<f64> {
+        self.mtlhrl
+            .iter()
+            .zip(reference)
+            .map(|(ours, theirs)| ours / theirs)
+            .collect()
+    }
+}
+
+/// The median of `values` (the upper one of an even count); None when empty.
+pub fn median(values: &[f64]) -> Option<f64> {
+    let mut sorted = values.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    sorted.get(sorted.len() / 2).copied()
+}
+
+/// `rounds` rounds, each PyTorch's updates (when `python` is given, for the algorithms it
+/// writes) and then mtlhrl's, `updates` timed per algorithm and size; `progress` hears each
+/// round's start.
+pub fn compare(
+    algos: &[Algo],
+    updates: u64,
+    rounds: u64,
+    python: Option<&str>,
+    mut progress: impl FnMut(u64),
+) -> Result<Vec<Comparison>> {
+    let mut rows: Vec<Comparison> = algos
+        .iter()
+        .flat_map(|algo| {
+            SIZES.iter().map(|(label, _, _)| Comparison {
+                algo: algo.name().into(),
+                size: (*label).into(),
+                mtlhrl: vec![],
+                torch: vec![],
+                torch_frozen: vec![],
+            })
+        })
+        .collect();
+    let torch_algos: Vec<&str> = algos
+        .iter()
+        .filter(|a| TORCH_ALGOS.contains(a))
+        .map(|a| a.name())
+        .collect();
+    for round in 0..rounds.max(1) {
+        progress(round);
+        let torch = match python {
+            Some(python) if !torch_algos.is_empty() => {
+                Some(torch_rates(python, updates, &torch_algos)?)
+            }
+            _ => None,
+        };
+        let mut row = rows.iter_mut();
+        for &algo in algos {
+            for (label, depth, width) in SIZES {
+                let row = row.next().expect("a row per algorithm and size");
+                row.mtlhrl
+                    .push(update_rate(algo, depth, width, updates)?.median_updates_per_second);
+                let figure = |name: &str| {
+                    torch.as_ref().and_then(|t| {
+                        t["median_updates_per_second"][format!("{name}/{label}")].as_f64()
+                    })
+                };
+                row.torch.extend(figure(algo.name()));
+                row.torch_frozen
+                    .extend(figure(&format!("{}-frozen", algo.name())));
+            }
+        }
+    }
+    Ok(rows)
+}
+
+/// Runs `benches/torch_updates.py` with `python` for `algos` and returns its figures by
+/// "algo/size".
+pub fn torch_rates(python: &str, updates: u64, algos: &[&str]) -> Result<serde_json::Value> {
     let script = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("benches/torch_updates.py");
     let out = std::process::Command::new(python)
         .arg(&script)
         .args(["--updates", &updates.to_string()])
+        .args(["--algos", &algos.join(",")])
         .output()
         .map_err(|e| {
             crate::Error::Output(format!("cannot run {python} {}: {e}", script.display()))

@@ -23,7 +23,7 @@ use crate::learn::mlp::{Mlp, MlpConfig};
 use crate::learn::optim::adam;
 use crate::learn::policy::{ActionScale, DeterministicPolicy};
 use crate::learn::replay::PrioritizedConfig;
-use crate::learn::target::{fresh_copy, polyak_update};
+use crate::learn::target::{fresh_copy, frozen, polyak_update};
 use crate::learn::{autodiff, batch, cpu, scalar, values};
 use crate::plant::PlantSpec;
 
@@ -265,9 +265,8 @@ impl Ddpg {
             .updates
             .is_multiple_of(self.config.policy_frequency)
         {
-            let q = self
-                .critic
-                .forward(critic_input(obs.clone(), self.actor.forward(obs)));
+            let q =
+                frozen(&self.critic).forward(critic_input(obs.clone(), self.actor.forward(obs)));
             let actor_loss = q.neg().mean();
             actor_loss_value = scalar(actor_loss.clone().detach())?;
             let grads = GradientsParams::from_grads(actor_loss.backward(), &self.actor);

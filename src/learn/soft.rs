@@ -17,7 +17,7 @@ use crate::learn::checkpoint::{
 use crate::learn::mlp::{Mlp, MlpConfig};
 use crate::learn::optim::adam;
 use crate::learn::policy::{GaussianPolicy, Sample};
-use crate::learn::target::{fresh_copy, polyak_update};
+use crate::learn::target::{fresh_copy, frozen, polyak_update};
 use crate::learn::{autodiff, cpu, scalar, values};
 
 /// Two Q networks over (input, squashed action).
@@ -151,9 +151,8 @@ impl SoftActorCritic {
     /// current critics: the pieces of an actor loss.
     pub fn policy_value(&self, inputs: Tensor<2>, noise: Tensor<2>) -> (Sample, Tensor<2>) {
         let sample = self.actor.sample(inputs.clone(), noise);
-        let (q1, q2) = self
-            .critic
-            .forward(critic_input(inputs, sample.squashed.clone()));
+        // Frozen critics: their weight gradients would be a third of this backward pass.
+        let (q1, q2) = frozen(&self.critic).forward(critic_input(inputs, sample.squashed.clone()));
         (sample, q1.min_pair(q2))
     }
 

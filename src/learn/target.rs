@@ -1,7 +1,8 @@
 //! Target networks done right (DESIGN §8): a target is a *fresh* module with its own parameter
 //! ids and copied values on the non-autodiff device, and a Polyak update reads detached values,
 //! so the target never shares optimizer state with the online network and never grows an
-//! autodiff graph. Both traps are pinned by the tests below.
+//! autodiff graph. Both traps are pinned by the tests below. And a frozen view: a network a
+//! loss differentiates through without training it.
 
 use burn::module::{Module, ModuleMapper, ModuleVisitor, Param, ParamId};
 use burn::tensor::{Device, Tensor, TensorData};
@@ -89,6 +90,14 @@ pub fn interpolate<M: Module>(stepped: M, start: &M, fraction: f64, device: &Dev
     stepped.map(&mut mapper)
 }
 
+/// `network` with its parameters untracked (same values, same ids): gradients still flow
+/// through it to its inputs, but none is computed for its weights. An actor's loss through the
+/// critic needs only the critic's input gradient; tracking the critic's parameters would cost a
+/// weight-gradient matmul per layer that the actor step then discards.
+pub fn frozen<M: Module + Clone>(network: &M) -> M {
+    network.clone().no_grad()
+}
+
 /// The float parameters' ids of `module`, in visiting order.
 pub fn parameter_ids<M: Module>(module: &M) -> Vec<ParamId> {
     struct Ids(Vec<ParamId>);
@@ -151,6 +160,35 @@ mod tests {
             "training moved the online net"
         );
         assert_eq!(flat_parameters(&target), before);
+    }
+
+    #[test]
+    fn a_frozen_network_passes_input_gradients_but_computes_none_for_itself() {
+        let net = online();
+        let x = || batch(&[0.1, -0.2, 0.3, 1.0, 0.5, -0.5], 2, 3, &autodiff()).require_grad();
+        let (x_tracked, x_frozen) = (x(), x());
+        let tracked = net.forward(x_tracked.clone()).square().sum().backward();
+        let through_frozen = frozen(&net)
+            .forward(x_frozen.clone())
+            .square()
+            .sum()
+            .backward();
+        // The same input gradient, bit for bit: the actor's update does not change.
+        let input_gradient = |x: &Tensor<2>, grads| {
+            crate::learn::values(x.grad(grads).expect("the input is tracked")).unwrap()
+        };
+        assert_eq!(
+            input_gradient(&x_frozen, &through_frozen),
+            input_gradient(&x_tracked, &tracked)
+        );
+        assert!(!GradientsParams::from_grads(tracked, &net).is_empty());
+        assert!(
+            GradientsParams::from_grads(through_frozen, &net).is_empty(),
+            "a frozen network's weights got gradients"
+        );
+        // The online network itself still trains: freezing works on a copy.
+        let loss = net.forward(x()).square().sum();
+        assert!(!GradientsParams::from_grads(loss.backward(), &net).is_empty());
     }
 
     #[test]
