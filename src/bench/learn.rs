@@ -186,7 +186,7 @@ pub struct Comparison {
 
 impl Comparison {
     /// mtlhrl over `reference`, round by round (each pair measured back to back, so the
-    /// machine's slow and fast phases cancel in the ratio).
+    /// machine's slower and faster minutes largely cancel in the ratio).
     pub fn ratios(&self, reference: &[f64]) -> Vec<f64> {
         self.mtlhrl
             .iter()
