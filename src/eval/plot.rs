@@ -272,14 +272,17 @@ pub fn plot_evaluation(
         .collect())
 }
 
+/// A curve's (x, y) points.
+pub type Curve = Vec<(f64, f64)>;
+
 /// Writes `dir/name.png` and `.svg`: a mean curve with its band (dashed) against a bound.
 pub fn plot_band(
     dir: &Path,
     name: &str,
     title: &str,
     y_label: &str,
-    (mean, low, high): (Vec<(f64, f64)>, Vec<(f64, f64)>, Vec<(f64, f64)>),
-    bound: Vec<(f64, f64)>,
+    (mean, low, high): (Curve, Curve, Curve),
+    bound: Curve,
 ) -> Result<()> {
     let (blue, red) = (BLUE.to_rgba(), RED.to_rgba());
     let dashed = |points, color, width, label: Option<&str>| Line {

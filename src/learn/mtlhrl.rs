@@ -1253,12 +1253,12 @@ impl Controller for HierarchicalController {
         crate::error::check_vector("observation", observation, self.layout.obs_dim)?;
         let e = observed_error(self.model.as_ref(), observation)?;
         let plain = cpu();
-        if let Some(high) = &self.high {
-            if segment_due(self.segment.as_ref(), self.layout.high_period) {
-                let x = batch(observation, 1, self.layout.obs_dim, &plain);
-                let output = values(high.greedy(x))?;
-                self.segment = Some(Segment::open(&self.layout, observation, &e, output));
-            }
+        if let Some(high) = &self.high
+            && segment_due(self.segment.as_ref(), self.layout.high_period)
+        {
+            let x = batch(observation, 1, self.layout.obs_dim, &plain);
+            let output = values(high.greedy(x))?;
+            self.segment = Some(Segment::open(&self.layout, observation, &e, output));
         }
         let mut input = observation.to_vec();
         input.extend(self.layout.goal_input(&e, self.segment.as_ref()));

@@ -178,9 +178,10 @@ pub fn stability(
             .into_iter()
             .take_while(|v| v.is_finite())
             .collect();
-        let (e, f, sigma) = visited(model.as_ref(), &trajectory, &errors, stride)?;
-        if !e.is_empty() {
-            let (v, lv) = certificate.generator(&e, &f, &sigma, n)?;
+        let states = visited(model.as_ref(), &trajectory, &errors, stride)?;
+        if !states.errors.is_empty() {
+            let (v, lv) =
+                certificate.generator(&states.errors, &states.drifts, &states.sigma, n)?;
             for (v, lv) in v.iter().zip(&lv) {
                 checked += 1;
                 satisfied += usize::from(lv + decay_rate * v <= bound);
@@ -235,14 +236,22 @@ pub fn stability(
     Ok((points, summary))
 }
 
-/// Every `stride`-th visited state of a trajectory with the action applied there: errors,
-/// drifts and sigma's columns, row-major (non-finite points left out).
+/// Visited states and the model there, row-major.
+struct Visited {
+    errors: Vec<f64>,
+    drifts: Vec<f64>,
+    /// One row-major block per column of sigma.
+    sigma: Vec<Vec<f64>>,
+}
+
+/// Every `stride`-th visited state of a trajectory with the action applied there (non-finite
+/// points left out).
 fn visited(
     model: &dyn Dynamics,
     trajectory: &crate::eval::metrics::Trajectory,
     errors: &[f64],
     stride: usize,
-) -> Result<(Vec<f64>, Vec<f64>, Vec<Vec<f64>>)> {
+) -> Result<Visited> {
     let n = model.state_dim();
     let (mut e, mut f) = (Vec::new(), Vec::new());
     let mut sigma = vec![Vec::new(); model.noise_dim()];
@@ -264,7 +273,11 @@ fn visited(
             column.extend(s.column(j).iter());
         }
     }
-    Ok((e, f, sigma))
+    Ok(Visited {
+        errors: e,
+        drifts: f,
+        sigma,
+    })
 }
 
 /// Writes `stability.csv`, `stability.json` and the plot (`stability.png`, `.svg`) into `dir`.
