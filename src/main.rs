@@ -325,20 +325,12 @@ fn bench_learn(args: &BenchLearnArgs) -> Result<()> {
         return Ok(());
     }
     // Medians over the rounds; a ratio is the median of the rounds' ratios, with its range.
-    let ratio = |row: &learn::Comparison, reference: &[f64]| -> (String, String) {
-        let ratios = row.ratios(reference);
-        match (learn::median(reference), learn::median(&ratios)) {
-            (Some(theirs), Some(mid)) => {
-                let (lo, hi) = ratios.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), r| {
-                    (lo.min(*r), hi.max(*r))
-                });
-                (
-                    format!("{theirs:.1}"),
-                    format!("{mid:.2}x [{lo:.2}-{hi:.2}]"),
-                )
-            }
-            _ => ("-".into(), "-".into()),
-        }
+    let ratio = |row: &learn::Comparison, reference: &[f64]| match row.ratio_summary(reference) {
+        Some(r) => (
+            format!("{:.1}", r.reference),
+            format!("{:.2}x [{:.2}-{:.2}]", r.median, r.range.0, r.range.1),
+        ),
+        None => ("-".into(), "-".into()),
     };
     println!(
         "{:<6} {:>6} {:>10} {:>10} {:>20} {:>10} {:>20}",

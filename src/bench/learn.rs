@@ -184,6 +184,17 @@ pub struct Comparison {
     pub torch_frozen: Vec<f64>,
 }
 
+/// A reference's figure and mtlhrl's ratio to it over the rounds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RatioSummary {
+    /// The reference's median updates/s.
+    pub reference: f64,
+    /// The median of the rounds' ratios.
+    pub median: f64,
+    /// The smallest and largest of the rounds' ratios.
+    pub range: (f64, f64),
+}
+
 impl Comparison {
     /// mtlhrl over `reference`, round by round (each pair measured back to back, so the
     /// machine's slower and faster minutes largely cancel in the ratio).
@@ -193,6 +204,21 @@ impl Comparison {
             .zip(reference)
             .map(|(ours, theirs)| ours / theirs)
             .collect()
+    }
+
+    /// The summary of [`Self::ratios`] against `reference`; None without reference figures.
+    pub fn ratio_summary(&self, reference: &[f64]) -> Option<RatioSummary> {
+        let ratios = self.ratios(reference);
+        let range = ratios
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
+                (lo.min(*r), hi.max(*r))
+            });
+        Some(RatioSummary {
+            reference: median(reference)?,
+            median: median(&ratios)?,
+            range,
+        })
     }
 }
 
@@ -279,4 +305,30 @@ pub fn torch_rates(python: &str, updates: u64, algos: &[&str]) -> Result<serde_j
     }
     serde_json::from_slice(&out.stdout)
         .map_err(|e| crate::Error::Output(format!("{}: {e}", script.display())))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ratios_pair_rounds_and_summaries_take_medians() {
+        let row = Comparison {
+            algo: "sac".into(),
+            size: "3x256".into(),
+            mtlhrl: vec![60.0, 40.0, 66.0],
+            torch: vec![50.0, 32.0, 44.0],
+            torch_frozen: vec![],
+        };
+        // Round by round: 1.2, 1.25, 1.5 — not the ratio of the medians (60 / 44 = 1.36).
+        assert_eq!(row.ratios(&row.torch), vec![1.2, 1.25, 1.5]);
+        let summary = row.ratio_summary(&row.torch).unwrap();
+        assert_eq!(summary.reference, 44.0);
+        assert_eq!(summary.median, 1.25);
+        assert_eq!(summary.range, (1.2, 1.5));
+        assert_eq!(row.ratio_summary(&row.torch_frozen), None);
+        // An even count takes the upper middle value.
+        assert_eq!(median(&[3.0, 1.0, 4.0, 2.0]), Some(3.0));
+        assert_eq!(median(&[]), None);
+    }
 }
