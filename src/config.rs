@@ -37,17 +37,18 @@ pub fn to_table<T: Serialize>(config: &T) -> Result<toml::Table> {
     toml::Table::try_from(config).map_err(|e| Error::Config(e.to_string()))
 }
 
-/// Reads a run config: `path` if given, else the plant's built-in default file.
-pub fn load(plant: &str, path: Option<&Path>) -> Result<toml::Table> {
-    let text = match path {
-        Some(path) => std::fs::read_to_string(path)
-            .map_err(|e| Error::Config(format!("cannot read {}: {e}", path.display())))?,
-        None => crate::plant::default_config_text(plant)?.to_string(),
+/// Reads a run config: `path` if given, else `default_text` (a built-in file, named
+/// `default_name` in messages); the caller picks the default (a plant's config file), so this
+/// module knows no plant.
+pub fn load(path: Option<&Path>, default_name: &str, default_text: &str) -> Result<toml::Table> {
+    let (text, where_) = match path {
+        Some(path) => (
+            std::fs::read_to_string(path)
+                .map_err(|e| Error::Config(format!("cannot read {}: {e}", path.display())))?,
+            path.display().to_string(),
+        ),
+        None => (default_text.to_string(), default_name.to_string()),
     };
-    let where_ = path.map_or_else(
-        || format!("built-in {plant} config"),
-        |p| p.display().to_string(),
-    );
     let table: toml::Table = text
         .parse()
         .map_err(|e: toml::de::Error| Error::Config(format!("{where_}: {e}")))?;
@@ -116,42 +117,9 @@ mod tests {
     use super::*;
     use crate::plant::hyperchaos::Hyperchaos8dConfig;
 
-    fn check_file<T: DeserializeOwned + Serialize + Default + PartialEq + std::fmt::Debug>(
-        plant: &str,
-    ) {
-        let table = load(plant, None).unwrap();
-        let from_file: T = from_table(&section(&table, "plant").unwrap()).unwrap();
-        assert_eq!(
-            from_file,
-            T::default(),
-            "{plant}: the file must say what the code does"
-        );
-        let file_keys: Vec<_> = section(&table, "plant").unwrap().keys().cloned().collect();
-        let all_keys: Vec<_> = to_table(&T::default()).unwrap().keys().cloned().collect();
-        assert_eq!(
-            file_keys, all_keys,
-            "{plant}: the file must list every plant parameter"
-        );
-        let controllers: crate::control::ControllerConfig =
-            from_table(&section(&table, "controller").unwrap()).unwrap();
-        assert_eq!(
-            controllers,
-            Default::default(),
-            "{plant}: controller defaults"
-        );
-    }
-
-    #[test]
-    fn the_documented_files_are_the_defaults() {
-        // configs/*.toml document every field; they must say what the code does.
-        check_file::<Hyperchaos8dConfig>("hyperchaos8d");
-        check_file::<crate::plant::arm::Arm5dofConfig>("arm5dof");
-        check_file::<crate::plant::pendulum::PendulumConfig>("pendulum");
-    }
-
     #[test]
     fn overrides_are_typed_and_unknown_keys_named() {
-        let mut table = load("hyperchaos8d", None).unwrap();
+        let mut table = crate::plant::load_config("hyperchaos8d", None).unwrap();
         apply_overrides(
             &mut table,
             &["plant.dt=0.02".into(), "plant.action_bounds=reject".into()],

@@ -13,7 +13,7 @@ use mtlhrl::eval::prediction::predict_hyperchaos_reference;
 use mtlhrl::eval::protocol::{EvalConfig, evaluate};
 use mtlhrl::eval::report::{self, EvalOutput};
 use mtlhrl::learn::train::{Algo, CurvePoint, Observer, ProgressState, RunDir, TrainSpec};
-use mtlhrl::plant::{self, PLANTS, hyperchaos};
+use mtlhrl::plant::{self, hyperchaos};
 
 /// Simulation, control and evaluation of the MTLHRL paper's stochastic plants.
 #[derive(Parser)]
@@ -56,6 +56,15 @@ enum Commands {
         /// Largest request body, bytes.
         #[arg(long, default_value_t = 8 << 20)]
         max_body_bytes: usize,
+        /// Nominal physics one request may cost, milliseconds: one step of an env (all its
+        /// sub-envs) or one slice of a model query; envs that would cost more are refused.
+        #[arg(long, default_value_t = mtlhrl::api::limits::DEFAULT_MAX_STEP_MS)]
+        max_step_ms: f64,
+        /// Serve the URDF files in DIR: clients then name one by a relative name in
+        /// `config.urdf` (no `..`, no absolute paths, symlinks must stay inside DIR). Without it
+        /// the service opens no file a client names.
+        #[arg(long, value_name = "DIR")]
+        urdf_dir: Option<std::path::PathBuf>,
     },
     /// List the plants and their specs.
     Plants {
@@ -522,7 +531,7 @@ fn train(args: TrainArgs) -> Result<()> {
                 args.algo.context("--algo")?,
                 args.plant.clone().context("--plant")?,
             );
-            let table = config::load(&plant_id, args.config.as_deref())?;
+            let table = plant::load_config(&plant_id, args.config.as_deref())?;
             let out = args.out.clone().unwrap_or_else(|| {
                 PathBuf::from(format!(
                     "runs/{}-{plant_id}-{}",
@@ -609,7 +618,7 @@ struct Run {
 }
 
 fn load_run(args: &ConfigArgs, seeds: Option<usize>) -> Result<Run> {
-    let mut table = config::load(&args.plant, args.config.as_deref())?;
+    let mut table = plant::load_config(&args.plant, args.config.as_deref())?;
     config::apply_overrides(&mut table, &args.overrides)?;
     let plant_table = plant::effective_config(&args.plant, &config::section(&table, "plant")?)?;
     let controller: ControllerConfig = config::from_table(&config::section(&table, "controller")?)?;
@@ -639,10 +648,7 @@ fn print_config(run: &Run) -> Result<()> {
 }
 
 fn plants(format: Format) -> Result<()> {
-    let specs = PLANTS
-        .iter()
-        .map(|(id, _)| plant::build_plant(id, &toml::Table::new()).map(|p| p.spec().clone()))
-        .collect::<mtlhrl::Result<Vec<_>>>()?;
+    let specs = plant::default_specs()?;
     match format {
         Format::Json => println!("{}", serde_json::to_string_pretty(&specs)?),
         Format::Table | Format::Csv => {
@@ -927,6 +933,8 @@ fn run(cli: Cli) -> Result<()> {
             max_envs,
             idle_timeout,
             max_body_bytes,
+            max_step_ms,
+            urdf_dir,
         } => {
             let config = mtlhrl::api::ServeConfig {
                 bind,
@@ -934,6 +942,7 @@ fn run(cli: Cli) -> Result<()> {
                 max_plants: max_envs,
                 idle_timeout: std::time::Duration::from_secs(idle_timeout),
                 max_body_bytes,
+                limits: mtlhrl::api::limits::Limits::new(max_step_ms, urdf_dir.as_deref())?,
             };
             let runtime = tokio::runtime::Runtime::new().context("starting the runtime")?;
             runtime

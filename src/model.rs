@@ -8,8 +8,9 @@
 //! `state_dim × noise_dim`, the Jacobians are `state_dim × state_dim` and `state_dim × action_dim`.
 
 use nalgebra::{DMatrix, DVector};
+use serde::Deserialize;
 
-use crate::error::{Result, check_vector};
+use crate::error::{Error, Result, check_vector};
 
 /// The drift and diffusion of a plant's error state, with their Jacobians.
 ///
@@ -70,4 +71,141 @@ pub fn equilibrium_action(model: &dyn Dynamics, t: f64) -> Result<Vec<f64>> {
         .pseudo_inverse(1e-12)
         .map_err(|e| crate::error::Error::Numerical(format!("df/du: {e}")))?;
     Ok((-(pseudo_inverse * drift)).iter().copied().collect())
+}
+
+/// A quantity a batched model evaluation can produce.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, utoipa::ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Quantity {
+    /// f(t, e, u), n values per point.
+    Drift,
+    /// sigma(t, e, u), n x d per point.
+    Diffusion,
+    /// df/de (n x n) and df/du (n x m) per point.
+    Jacobians,
+    /// df/du in closed form where the model has one (n x m per point).
+    InputMatrix,
+}
+
+/// The quantities of a batched evaluation, each one entry per point (`None`: not asked for).
+#[derive(Debug, Default, PartialEq)]
+pub struct Evaluation {
+    /// f(t, e, u) per point.
+    pub drift: Option<Vec<DVector<f64>>>,
+    /// sigma(t, e, u) per point.
+    pub diffusion: Option<Vec<DMatrix<f64>>>,
+    /// (df/de, df/du) per point.
+    pub jacobians: Option<Vec<(DMatrix<f64>, DMatrix<f64>)>>,
+    /// df/du per point.
+    pub input_matrix: Option<Vec<DMatrix<f64>>>,
+}
+
+impl Evaluation {
+    /// Appends the points of `later` (evaluated for the same quantities) after these.
+    pub fn extend(&mut self, later: Evaluation) {
+        fn join<T>(into: &mut Option<Vec<T>>, from: Option<Vec<T>>) {
+            match (into.as_mut(), from) {
+                (Some(into), Some(from)) => into.extend(from),
+                (None, from) => *into = from,
+                (Some(_), None) => {}
+            }
+        }
+        join(&mut self.drift, later.drift);
+        join(&mut self.diffusion, later.diffusion);
+        join(&mut self.jacobians, later.jacobians);
+        join(&mut self.input_matrix, later.input_matrix);
+    }
+}
+
+/// A batch of points (t, e, u) at which to evaluate a model.
+#[derive(Clone, Copy, Debug)]
+pub struct Points<'a> {
+    /// Times.
+    pub times: &'a [f64],
+    /// Error states.
+    pub states: &'a [Vec<f64>],
+    /// Actions.
+    pub actions: &'a [Vec<f64>],
+}
+
+impl<'a> Points<'a> {
+    /// The batch, checked: as many times and actions as states, every time finite (each point's
+    /// state and action are checked by the model itself).
+    pub fn new(times: &'a [f64], states: &'a [Vec<f64>], actions: &'a [Vec<f64>]) -> Result<Self> {
+        for (what, got) in [("actions", actions.len()), ("t", times.len())] {
+            if got != states.len() {
+                return Err(Error::Shape {
+                    what,
+                    got,
+                    want: states.len(),
+                });
+            }
+        }
+        if let Some(index) = times.iter().position(|t| !t.is_finite()) {
+            return Err(Error::NonFinite {
+                what: "t",
+                index,
+                value: times[index].to_string(),
+            });
+        }
+        Ok(Self {
+            times,
+            states,
+            actions,
+        })
+    }
+
+    /// Number of points.
+    pub fn len(&self) -> usize {
+        self.states.len()
+    }
+
+    /// Whether the batch is empty.
+    pub fn is_empty(&self) -> bool {
+        self.states.is_empty()
+    }
+
+    /// The points in `range`.
+    pub fn slice(&self, range: std::ops::Range<usize>) -> Self {
+        Self {
+            times: &self.times[range.clone()],
+            states: &self.states[range.clone()],
+            actions: &self.actions[range],
+        }
+    }
+
+    /// Evaluates `quantities` of `model` at every point.
+    pub fn evaluate(&self, model: &dyn Dynamics, quantities: &[Quantity]) -> Result<Evaluation> {
+        let points = || {
+            self.times
+                .iter()
+                .zip(self.states)
+                .zip(self.actions)
+                .map(|((t, e), u)| (*t, e.as_slice(), u.as_slice()))
+        };
+        let mut out = Evaluation::default();
+        for quantity in quantities {
+            match quantity {
+                Quantity::Drift => {
+                    out.drift = Some(points().map(|(t, e, u)| model.drift(t, e, u)).collect::<Result<_>>()?);
+                }
+                Quantity::Diffusion => {
+                    out.diffusion =
+                        Some(points().map(|(t, e, u)| model.diffusion(t, e, u)).collect::<Result<_>>()?);
+                }
+                Quantity::Jacobians => {
+                    out.jacobians =
+                        Some(points().map(|(t, e, u)| model.jacobians(t, e, u)).collect::<Result<_>>()?);
+                }
+                Quantity::InputMatrix => {
+                    out.input_matrix = Some(
+                        points()
+                            .map(|(t, e, u)| model.input_matrix(t, e, u))
+                            .collect::<Result<_>>()?,
+                    );
+                }
+            }
+        }
+        Ok(out)
+    }
 }

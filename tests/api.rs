@@ -5,177 +5,18 @@
 //! must validate against the documented schema, and every accepted request body must validate
 //! against the documented request schema.
 
-use std::sync::LazyLock;
+mod common;
 
 use axum::Router;
 use axum::body::Body;
 use axum::http::{Request, StatusCode};
+use common::api::*;
 use http_body_util::BodyExt;
-use mtlhrl::api::{AppState, ServeConfig, app};
+use mtlhrl::api::ServeConfig;
 use mtlhrl::plant::hyperchaos::{Hyperchaos8d, Hyperchaos8dConfig};
 use mtlhrl::plant::{Plant, ResetOptions};
 use serde_json::{Value, json};
 use tower::ServiceExt;
-
-fn router_with(config: ServeConfig) -> Router {
-    let body_limit = config.max_body_bytes;
-    app(AppState::new(&config), body_limit)
-}
-
-fn router() -> Router {
-    router_with(ServeConfig::default())
-}
-
-async fn call(
-    router: &Router,
-    method: &str,
-    path: &str,
-    body: Option<String>,
-    token: Option<&str>,
-) -> (StatusCode, Value) {
-    let mut request = Request::builder().method(method).uri(path);
-    if body.is_some() {
-        request = request.header("content-type", "application/json");
-    }
-    if let Some(token) = token {
-        request = request.header("authorization", format!("Bearer {token}"));
-    }
-    let request_body = body.as_deref().and_then(|b| serde_json::from_str(b).ok());
-    let request = request
-        .body(body.map_or_else(Body::empty, Body::from))
-        .unwrap();
-    let response = router.clone().oneshot(request).await.unwrap();
-    let status = response.status();
-    let json_reply = response
-        .headers()
-        .get("content-type")
-        .is_some_and(|v| v.as_bytes().starts_with(b"application/json"));
-    let bytes = response.into_body().collect().await.unwrap().to_bytes();
-    let value = if bytes.is_empty() {
-        Value::Null
-    } else {
-        serde_json::from_slice(&bytes)
-            .unwrap_or_else(|_| Value::String(String::from_utf8_lossy(&bytes).into()))
-    };
-    conforms(
-        method,
-        path,
-        request_body.as_ref(),
-        status,
-        json_reply.then_some(&value),
-    );
-    (status, value)
-}
-
-/// The document the server serves (a test below checks that `/openapi.json` is this one).
-static OPENAPI: LazyLock<Value> =
-    LazyLock::new(|| serde_json::to_value(mtlhrl::api::openapi()).unwrap());
-
-/// The documented path template `path` falls under, if any (`/v1/envs/abc/step` ->
-/// `/v1/envs/{env_id}/step`).
-fn template_of(path: &str) -> Option<String> {
-    let path = path.split('?').next().unwrap();
-    let parts: Vec<&str> = path.split('/').collect();
-    OPENAPI["paths"]
-        .as_object()
-        .unwrap()
-        .keys()
-        .find(|template| {
-            let t: Vec<&str> = template.split('/').collect();
-            t.len() == parts.len()
-                && t.iter()
-                    .zip(&parts)
-                    .all(|(t, p)| t == p || (t.starts_with('{') && !p.is_empty()))
-        })
-        .cloned()
-}
-
-/// Where `instance` fails `schema`, resolving `$ref`s in the document's components.
-fn schema_errors(schema: &Value, instance: &Value) -> Vec<String> {
-    let wrapped = json!({
-        "$schema": "https://json-schema.org/draft/2020-12/schema",
-        "components": OPENAPI["components"],
-        "allOf": [schema],
-    });
-    let validator = jsonschema::validator_for(&wrapped).unwrap();
-    validator
-        .iter_errors(instance)
-        .map(|e| format!("{e} at {}", e.instance_path))
-        .collect()
-}
-
-/// Asserts that `instance` matches `schema`.
-fn validate(schema: &Value, instance: &Value, what: &str) {
-    let errors = schema_errors(schema, instance);
-    assert!(
-        errors.is_empty(),
-        "{what} does not match the OpenAPI document: {errors:?}\n{instance}"
-    );
-}
-
-/// Checks one exchange against the document (see the module doc).
-fn conforms(
-    method: &str,
-    path: &str,
-    request: Option<&Value>,
-    status: StatusCode,
-    reply: Option<&Value>,
-) {
-    let error_schema = json!({"$ref": "#/components/schemas/ErrorReply"});
-    let Some(template) = template_of(path) else {
-        // The fallback: a JSON 404 for any undocumented path.
-        assert_eq!(status, StatusCode::NOT_FOUND, "{method} {path}");
-        validate(&error_schema, reply.unwrap(), "the 404 of an unknown path");
-        return;
-    };
-    let operation = &OPENAPI["paths"][&template][method.to_lowercase()];
-    if operation.is_null() {
-        // axum answers a known path with an undocumented method 405, without a body.
-        assert_eq!(status, StatusCode::METHOD_NOT_ALLOWED, "{method} {path}");
-        return;
-    }
-    let what = format!("{method} {template} -> {}", status.as_u16());
-    let response = &operation["responses"][status.as_str()];
-    assert!(!response.is_null(), "{what}: status not documented");
-    if let Some(reply) = reply {
-        let schema = &response["content"]["application/json"]["schema"];
-        assert!(
-            !schema.is_null(),
-            "{what}: a JSON reply with no documented schema"
-        );
-        validate(schema, reply, &format!("{what} reply"));
-    }
-    if status.is_success()
-        && let Some(request) = request
-    {
-        let schema = &operation["requestBody"]["content"]["application/json"]["schema"];
-        validate(schema, request, &format!("{what} request"));
-    }
-}
-
-async fn post(router: &Router, path: &str, body: Value) -> (StatusCode, Value) {
-    call(router, "POST", path, Some(body.to_string()), None).await
-}
-
-async fn get(router: &Router, path: &str) -> (StatusCode, Value) {
-    call(router, "GET", path, None, None).await
-}
-
-async fn create(router: &Router, body: Value) -> String {
-    let (status, reply) = post(router, "/v1/envs", body).await;
-    assert_eq!(status, StatusCode::CREATED, "{reply}");
-    reply["env_id"].as_str().unwrap().to_string()
-}
-
-fn assert_error(status: StatusCode, reply: &Value, want: StatusCode, code: &str) {
-    assert_eq!(status, want, "{reply}");
-    assert_eq!(reply["error"]["code"], code, "{reply}");
-    assert!(
-        reply["error"]["message"]
-            .as_str()
-            .is_some_and(|m| !m.is_empty())
-    );
-}
 
 #[tokio::test]
 async fn health_plants_and_specs() {
@@ -624,12 +465,15 @@ async fn metrics_count_requests_steps_and_envs() {
             .to_vec(),
     )
     .unwrap();
-    assert!(
-        text.contains("mtlhrl_requests_total{route=\"/v1/envs/{env_id}/step\",status=\"200\"} 3"),
-        "{text}"
-    );
-    assert!(text.contains("mtlhrl_env_steps_total 3"));
-    assert!(text.contains("mtlhrl_live_envs 1"));
+    // Whole lines: `steps_total 3` must not pass for 30.
+    let lines: Vec<&str> = text.lines().collect();
+    for line in [
+        "mtlhrl_requests_total{route=\"/v1/envs/{env_id}/step\",status=\"200\"} 3",
+        "mtlhrl_env_steps_total 3",
+        "mtlhrl_live_envs 1",
+    ] {
+        assert!(lines.contains(&line), "{line} in\n{text}");
+    }
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 4)]
@@ -660,13 +504,65 @@ async fn concurrent_steps_on_one_env_are_serialized_and_none_is_lost() {
     for task in tasks {
         task.await.unwrap();
     }
-    assert_eq!(
-        get(&r, &format!("/v1/envs/{shared}/state")).await.1["step"],
-        200,
-        "4 clients x 50 steps, none lost or doubled"
-    );
-    let total: u64 = total_steps(&r, &own).await;
-    assert_eq!(total, 200);
+    // Every client sends the zero action, so any interleaving is the same episode: the final
+    // states equal sequential in-process runs bit for bit (none lost, doubled or torn).
+    let sequential = |seed: u64, steps: usize| {
+        let mut plant = Hyperchaos8d::new(Hyperchaos8dConfig {
+            horizon: 100.0,
+            ..Hyperchaos8dConfig::default()
+        })
+        .unwrap();
+        plant.reset(Some(seed), &ResetOptions::default()).unwrap();
+        for _ in 0..steps {
+            plant.step(&[0.0; 8]).unwrap();
+        }
+        serde_json::to_value(plant.info().unwrap()).unwrap()
+    };
+    let state = get(&r, &format!("/v1/envs/{shared}/state")).await.1;
+    assert_eq!(state["step"], 200, "4 clients x 50 steps");
+    assert_eq!(state, sequential(0, 200));
+    for (seed, id) in own.iter().enumerate() {
+        let state = get(&r, &format!("/v1/envs/{id}/state")).await.1;
+        assert_eq!(state, sequential(seed as u64, 50), "1 client x 50 steps on env {seed}");
+    }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 4)]
+async fn resets_and_deletes_racing_steps_leave_whole_states() {
+    let r = router();
+    let id = create(&r, json!({"plant": "hyperchaos8d", "seed": 5})).await;
+    let (_, first) = post(&r, &format!("/v1/envs/{id}/reset"), json!({"seed": 5})).await;
+    let stepper = {
+        let (r, id) = (r.clone(), id.clone());
+        tokio::spawn(async move {
+            let mut codes = Vec::new();
+            for _ in 0..200 {
+                let (status, reply) =
+                    post(&r, &format!("/v1/envs/{id}/step"), json!({"action": vec![0.0; 8]})).await;
+                assert!(
+                    status == StatusCode::OK || status == StatusCode::NOT_FOUND,
+                    "{status}: {reply}"
+                );
+                codes.push(status);
+            }
+            codes
+        })
+    };
+    for _ in 0..20 {
+        // A reset is whole: never a half-stepped state, always the seed's first observation.
+        let (status, reset) = post(&r, &format!("/v1/envs/{id}/reset"), json!({"seed": 5})).await;
+        assert_eq!(status, StatusCode::OK);
+        assert_eq!(reset, first);
+        tokio::task::yield_now().await;
+    }
+    let (status, _) = call(&r, "DELETE", &format!("/v1/envs/{id}"), None, None).await;
+    assert_eq!(status, StatusCode::NO_CONTENT);
+    let codes = stepper.await.unwrap();
+    // Once deleted, gone for good: no step succeeds after the first 404.
+    let gone = codes.iter().position(|c| *c == StatusCode::NOT_FOUND).unwrap_or(codes.len());
+    assert!(codes[gone..].iter().all(|c| *c == StatusCode::NOT_FOUND), "{codes:?}");
+    let (status, reply) = get(&r, &format!("/v1/envs/{id}/state")).await;
+    assert_error(status, &reply, StatusCode::NOT_FOUND, "unknown_env");
 }
 
 async fn create_many(r: &Router, n: usize) -> Vec<String> {
@@ -683,15 +579,6 @@ async fn create_many(r: &Router, n: usize) -> Vec<String> {
     ids
 }
 
-async fn total_steps(r: &Router, ids: &[String]) -> u64 {
-    let mut total = 0;
-    for id in ids {
-        total += get(r, &format!("/v1/envs/{id}/state")).await.1["step"]
-            .as_u64()
-            .unwrap();
-    }
-    total
-}
 
 #[tokio::test]
 async fn the_openapi_document_is_served_and_its_schemas_can_fail() {

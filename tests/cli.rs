@@ -1,31 +1,13 @@
 //! The `mtlhrl` binary as a user runs it: the eval JSON schema of the README, determinism,
 //! the effective config round trip, figures, and clear errors for bad input.
 
-use std::process::{Command, Output};
+mod common;
 
+use common::{failure, mtlhrl};
 use serde_json::Value;
 
-fn mtlhrl(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mtlhrl"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
 fn ok_json(args: &[&str]) -> Value {
-    let out = mtlhrl(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("JSON on stdout")
-}
-
-fn failure(args: &[&str]) -> String {
-    let out = mtlhrl(args);
-    assert!(!out.status.success(), "{args:?} should fail");
-    String::from_utf8_lossy(&out.stderr).into_owned()
+    serde_json::from_str(&common::ok(args)).expect("JSON on stdout")
 }
 
 const EVAL: &[&str] = &[
@@ -100,7 +82,8 @@ fn eval_is_reproducible_and_its_printed_config_replays_it() {
     print.extend(["--set", "plant.horizon=2.0", "--print-config"]);
     let printed = mtlhrl(&print);
     assert!(printed.status.success());
-    let dir = tempdir();
+    let dir = common::scratch("cli-config");
+    std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join("effective.toml");
     std::fs::write(&file, &printed.stdout).unwrap();
 
@@ -113,19 +96,9 @@ fn eval_is_reproducible_and_its_printed_config_replays_it() {
     assert_eq!(a["config"]["plant"]["horizon"], 2.0);
 }
 
-fn tempdir() -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!(
-        "mtlhrl-cli-{}-{:?}",
-        std::process::id(),
-        std::thread::current().id()
-    ));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
 #[test]
 fn plot_writes_labelled_png_and_svg_figures() {
-    let dir = tempdir().join("figures");
+    let dir = common::scratch("cli-figures").join("figures");
     let out = mtlhrl(&[
         "eval",
         "--plant",

@@ -1,43 +1,12 @@
 //! The remote client: `mtlhrl eval --remote URL` against a running `mtlhrl serve` prints the
 //! same report as the in-process evaluation, bit for bit, for both plants.
 
-use std::io::{BufRead, BufReader};
-use std::process::{Child, Command, Stdio};
+mod common;
 
-struct Server {
-    child: Child,
-    url: String,
-}
-
-impl Server {
-    fn start(extra: &[&str]) -> Self {
-        let mut child = Command::new(env!("CARGO_BIN_EXE_mtlhrl"))
-            .args(["serve", "--bind", "127.0.0.1:0"])
-            .args(extra)
-            .stderr(Stdio::piped())
-            .spawn()
-            .unwrap();
-        let mut line = String::new();
-        BufReader::new(child.stderr.take().unwrap())
-            .read_line(&mut line)
-            .unwrap();
-        let url = format!("http://{}", line.trim().rsplit("http://").next().unwrap());
-        Self { child, url }
-    }
-}
-
-impl Drop for Server {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
+use common::Server;
 
 fn eval(args: &[&str]) -> (bool, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_mtlhrl"))
-        .args(args)
-        .output()
-        .unwrap();
+    let out = common::mtlhrl(args);
     (
         out.status.success(),
         String::from_utf8(out.stdout).unwrap(),

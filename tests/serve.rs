@@ -1,9 +1,11 @@
 //! `mtlhrl serve` as a process: it binds an ephemeral loopback port, answers HTTP/1.1 with
 //! keep-alive, and shuts down cleanly on SIGTERM.
 
+mod common;
+
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::TcpStream;
-use std::process::{Command, Stdio};
+use std::process::Command;
 
 fn request(stream: &mut TcpStream, method: &str, path: &str, body: &str) -> (u16, String) {
     write!(
@@ -39,15 +41,9 @@ fn request(stream: &mut TcpStream, method: &str, path: &str, body: &str) -> (u16
 
 #[test]
 fn serve_binds_answers_and_stops_on_sigterm() {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_mtlhrl"))
-        .args(["serve", "--bind", "127.0.0.1:0"])
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let mut stderr = BufReader::new(child.stderr.take().unwrap());
-    let mut line = String::new();
-    stderr.read_line(&mut line).unwrap();
-    let addr = line.trim().rsplit("http://").next().unwrap().to_string();
+    // With tracing at info, log lines come before the readiness line: `start` waits past them.
+    let mut server = common::Server::start_with_env(&["--max-envs", "8"], &[("RUST_LOG", "info")]);
+    let addr = server.url.trim_start_matches("http://").to_string();
     let mut stream = TcpStream::connect(&addr).unwrap();
     let (status, body) = request(&mut stream, "GET", "/v1/health", "");
     assert_eq!(status, 200, "{body}");
@@ -73,9 +69,40 @@ fn serve_binds_answers_and_stops_on_sigterm() {
     assert!(body.starts_with("{\"error\""), "JSON, never HTML: {body}");
     drop(stream);
     Command::new("kill")
-        .args(["-TERM", &child.id().to_string()])
+        .args(["-TERM", &server.pid().to_string()])
         .status()
         .unwrap();
-    let exit = child.wait().unwrap();
+    let exit = server.wait();
     assert!(exit.success(), "graceful shutdown exits 0, got {exit:?}");
+}
+
+#[test]
+fn idle_envs_are_reaped_by_the_server_and_used_ones_kept() {
+    let server = common::Server::start(&["--idle-timeout", "1"]);
+    let addr = server.url.trim_start_matches("http://").to_string();
+    let mut stream = TcpStream::connect(&addr).unwrap();
+    let create = |stream: &mut TcpStream, body: &str| {
+        let (status, body) = request(stream, "POST", "/v1/envs", body);
+        assert_eq!(status, 201, "{body}");
+        let reply: serde_json::Value = serde_json::from_str(&body).unwrap();
+        reply["env_id"].as_str().unwrap().to_string()
+    };
+    let used = create(&mut stream, r#"{"plant": "pendulum", "seed": 0}"#);
+    let unused = create(&mut stream, r#"{"plant": "pendulum", "num_envs": 3}"#);
+    let plants = |stream: &mut TcpStream| {
+        let (_, body) = request(stream, "GET", "/v1/health", "");
+        serde_json::from_str::<serde_json::Value>(&body).unwrap()["plants"].clone()
+    };
+    assert_eq!(plants(&mut stream), 4, "a vector env counts by its size");
+    // The reaper runs once a second and removes envs idle for over 1 s: an env used every
+    // 0.5 s for 3 s survives, one left alone is gone by then.
+    for _ in 0..6 {
+        std::thread::sleep(std::time::Duration::from_millis(500));
+        let (status, body) = request(&mut stream, "GET", &format!("/v1/envs/{used}/state"), "");
+        assert_eq!(status, 200, "{body}");
+    }
+    let (status, body) = request(&mut stream, "GET", &format!("/v1/envs/{unused}/state"), "");
+    assert_eq!(status, 404, "{body}");
+    assert!(body.contains("unknown_env"), "{body}");
+    assert_eq!(plants(&mut stream), 1);
 }

@@ -3,31 +3,10 @@
 //! curve and checkpoints have their documented shape, `eval --controller checkpoint:DIR`
 //! evaluates the trained policy, and bad invocations fail clearly without touching a run.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
+mod common;
 
-fn mtlhrl(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mtlhrl"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn ok(args: &[&str]) -> String {
-    let out = mtlhrl(args);
-    assert!(
-        out.status.success(),
-        "mtlhrl {args:?} failed:\n{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).into()
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("mtlhrl-train-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    dir
-}
+use common::{mtlhrl, ok, scratch};
 
 /// A small, quick budget: 1200 env steps (6 pendulum episodes), learning from step 300, narrow
 /// networks, small batches.

@@ -31,6 +31,15 @@ impl ApiError {
         }
     }
 
+    /// 500: a bug on the server's side (its details go to the log, not to the client).
+    pub fn internal() -> Self {
+        Self::new(
+            StatusCode::INTERNAL_SERVER_ERROR,
+            "internal",
+            "internal error",
+        )
+    }
+
     /// 404 for an env id that does not exist (or was deleted or reaped).
     pub fn unknown_env(id: &str) -> Self {
         Self::new(

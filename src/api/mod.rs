@@ -3,6 +3,7 @@
 //! errors; physics runs in the blocking pool.
 
 pub mod error;
+pub mod limits;
 pub mod metrics;
 pub mod routes;
 pub mod store;
@@ -16,6 +17,7 @@ use axum::extract::{DefaultBodyLimit, MatchedPath, Request, State};
 use axum::http::{StatusCode, header};
 use axum::middleware::{self, Next};
 use axum::response::{IntoResponse, Response};
+use tower_http::catch_panic::CatchPanicLayer;
 use utoipa::OpenApi;
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
@@ -37,6 +39,8 @@ pub struct ServeConfig {
     pub idle_timeout: Duration,
     /// Largest request body, bytes.
     pub max_body_bytes: usize,
+    /// What one request may ask for: work budget, URDF directory.
+    pub limits: limits::Limits,
 }
 
 impl Default for ServeConfig {
@@ -47,6 +51,7 @@ impl Default for ServeConfig {
             max_plants: 4096,
             idle_timeout: Duration::from_secs(600),
             max_body_bytes: 8 << 20,
+            limits: limits::Limits::default(),
         }
     }
 }
@@ -60,6 +65,8 @@ pub struct AppState {
     pub metrics: Arc<Metrics>,
     /// Models for model queries.
     pub models: Arc<store::ModelCache>,
+    /// What one request may ask for.
+    pub limits: Arc<limits::Limits>,
     token: Option<Arc<str>>,
 }
 
@@ -70,6 +77,7 @@ impl AppState {
             store: Arc::new(EnvStore::new(config.max_plants)),
             metrics: Arc::new(Metrics::default()),
             models: Arc::new(store::ModelCache::default()),
+            limits: Arc::new(config.limits.clone()),
             token: config.token.as_deref().map(Arc::from),
         }
     }
@@ -174,12 +182,37 @@ pub fn app(state: AppState, max_body_bytes: usize) -> Router {
     let (router, document) = documented_routes(&state).split_for_parts();
     // The document is plain data: serializing it cannot fail, and an empty one would show.
     let json = serde_json::to_string(&document).unwrap_or_default();
+    with_service_layers(
+        router.layer(axum::Extension(routes::OpenApiDocument(json.into()))),
+        state,
+        max_body_bytes,
+    )
+}
+
+/// What every route runs behind: the JSON 404 for unknown paths, request metrics, the body
+/// limit, and a panic guard that answers a JSON 500 `internal` and keeps the service up.
+pub fn with_service_layers(
+    router: Router<AppState>,
+    state: AppState,
+    max_body_bytes: usize,
+) -> Router {
     router
-        .layer(axum::Extension(routes::OpenApiDocument(json.into())))
         .fallback(routes::not_found)
         .layer(middleware::from_fn_with_state(state.clone(), measure))
         .layer(DefaultBodyLimit::max(max_body_bytes))
+        .layer(CatchPanicLayer::custom(panicked))
         .with_state(state)
+}
+
+/// The reply to a request whose handler panicked (the panic's text goes to the log only).
+fn panicked(panic: Box<dyn std::any::Any + Send + 'static>) -> Response {
+    let what = panic
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| panic.downcast_ref::<String>().cloned())
+        .unwrap_or_default();
+    tracing::error!(panic = %what, "a handler panicked");
+    ApiError::internal().into_response()
 }
 
 /// Serves until SIGINT or SIGTERM, reaping idle sessions once a second.
@@ -227,4 +260,48 @@ async fn shutdown_signal() {
         () = terminate => {},
     }
     eprintln!("mtlhrl serve: shutting down");
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use axum::body::Body;
+    use axum::routing::get;
+    use http_body_util::BodyExt;
+    use tower::ServiceExt;
+
+    async fn get_json(router: &Router, path: &str) -> (StatusCode, serde_json::Value) {
+        let request = Request::builder().uri(path).body(Body::empty()).unwrap();
+        let response = router.clone().oneshot(request).await.unwrap();
+        let status = response.status();
+        let bytes = response.into_body().collect().await.unwrap().to_bytes();
+        (status, serde_json::from_slice(&bytes).unwrap())
+    }
+
+    async fn boom() -> &'static str {
+        panic!("a bug in a handler")
+    }
+
+    #[tokio::test]
+    async fn a_panicking_handler_answers_a_json_500_and_the_service_goes_on() {
+        let state = AppState::new(&ServeConfig::default());
+        let router = with_service_layers(
+            Router::new()
+                .route("/boom", get(boom))
+                .route("/v1/health", get(routes::health)),
+            state,
+            1024,
+        );
+        for _ in 0..2 {
+            let (status, body) = get_json(&router, "/boom").await;
+            assert_eq!(status, StatusCode::INTERNAL_SERVER_ERROR);
+            assert_eq!(body["error"]["code"], "internal", "{body}");
+            assert!(
+                !body.to_string().contains("a bug in a handler"),
+                "the panic's text stays in the log: {body}"
+            );
+            let (status, body) = get_json(&router, "/v1/health").await;
+            assert_eq!((status, &body["status"]), (StatusCode::OK, &"ok".into()));
+        }
+    }
 }

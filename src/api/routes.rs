@@ -1,5 +1,6 @@
 //! The handlers: extract, call the library (physics in `spawn_blocking`), map the result.
 
+use std::sync::Arc;
 use std::sync::atomic::Ordering;
 use std::time::Instant;
 
@@ -13,14 +14,11 @@ use utoipa::ToSchema;
 
 use crate::api::AppState;
 use crate::api::error::{ApiError, ApiJson, ErrorReply};
+use crate::api::limits::{MAX_MODEL_BATCH, MAX_VECTOR, step_cost_ns, steps_inline};
 use crate::api::store::{Env, SessionHandle, lock};
+use crate::model::{Evaluation, Points, Quantity};
 use crate::plant::vector::{AutoresetMode, SubStep, VectorEnv};
-use crate::plant::{self, PLANTS, Plant, PlantSpec, Reset, ResetOptions, Step, StepInfo};
-
-/// Most sub-envs in one vector env.
-pub const MAX_VECTOR: usize = 4096;
-/// Most points in one model query.
-pub const MAX_MODEL_BATCH: usize = 4096;
+use crate::plant::{self, PLANTS, PlantSpec, Reset, ResetOptions, Step, StepInfo};
 
 /// The OpenAPI tag of the env routes.
 const ENVS: &str = "envs";
@@ -33,24 +31,22 @@ const SERVICE: &str = "service";
 async fn blocking<T: Send + 'static>(
     work: impl FnOnce() -> Result<T, ApiError> + Send + 'static,
 ) -> Result<T, ApiError> {
-    tokio::task::spawn_blocking(work).await.map_err(|_| {
-        ApiError::new(
-            StatusCode::INTERNAL_SERVER_ERROR,
-            "internal",
-            "internal error",
-        )
-    })?
+    tokio::task::spawn_blocking(work)
+        .await
+        .map_err(|_| ApiError::internal())?
 }
 
-/// Runs `work` on a session, touching its idle clock. A single env steps in microseconds (30 at
-/// most, the arm), so it runs inline and saves the blocking pool's hand-off; a vector env, or a
-/// session another request holds right now, goes to the blocking pool.
+/// Runs `work` on a session, touching its idle clock. A single env at the default configs steps
+/// in microseconds (30 at most, the arm), so it runs inline and saves the blocking pool's
+/// hand-off; a vector env, a single env whose nominal step is costly, or a session another
+/// request holds right now, goes to the blocking pool.
 async fn with_session<T: Send + 'static>(
     session: SessionHandle,
     work: impl FnOnce(&mut Env) -> Result<T, ApiError> + Send + 'static,
 ) -> Result<T, ApiError> {
     if let Ok(mut guard) = session.try_lock()
         && matches!(guard.env, Env::Single(_))
+        && steps_inline(guard.step_cost_ns)
     {
         guard.last_used = Instant::now();
         return work(&mut guard.env);
@@ -63,22 +59,62 @@ async fn with_session<T: Send + 'static>(
     .await
 }
 
-fn json_config(config: Option<serde_json::Map<String, Value>>) -> Result<toml::Table, ApiError> {
-    let Some(config) = config else {
-        return Ok(toml::Table::new());
+/// Deserializes an optional non-negative integer as JSON Schema counts integers: `4095` and
+/// `4095.0` alike (a float with no fractional part within the type's range).
+fn integer<'de, D, T>(deserializer: D) -> Result<Option<T>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: TryFrom<u64>,
+{
+    use serde::de::Error;
+    let Some(number) = Option::<serde_json::Number>::deserialize(deserializer)? else {
+        return Ok(None);
     };
-    toml::Table::deserialize(Value::Object(config)).map_err(|e| {
-        ApiError::new(
-            StatusCode::UNPROCESSABLE_ENTITY,
-            "invalid_config",
-            format!("config: {e}"),
-        )
-    })
+    // 2^64 as f64: every integral f64 below it is a u64.
+    const U64_END: f64 = 18_446_744_073_709_551_616.0;
+    let value = number.as_u64().or_else(|| {
+        number
+            .as_f64()
+            .filter(|f| f.fract() == 0.0 && (0.0..U64_END).contains(f))
+            .map(|f| f as u64)
+    });
+    value
+        .and_then(|v| T::try_from(v).ok())
+        .map(Some)
+        .ok_or_else(|| D::Error::custom(format!("{number} is not a non-negative integer in range")))
 }
 
-fn build(plant_id: &str, config: &toml::Table) -> Result<Box<dyn Plant>, ApiError> {
-    Ok(plant::build_plant(plant_id, config)?)
+/// The plant ids, as the document's enum for a plant field or path parameter.
+pub struct PlantId;
+
+impl utoipa::PartialSchema for PlantId {
+    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+        utoipa::openapi::schema::ObjectBuilder::new()
+            .schema_type(utoipa::openapi::schema::Type::String)
+            .enum_values(Some(PLANTS.iter().map(|p| p.id)))
+            .description(Some("Plant id"))
+            .into()
+    }
 }
+
+impl ToSchema for PlantId {}
+
+/// A seed's schema: the integers of u64's range (JSON Schema counts `3.0` among them, and so does
+/// the server).
+pub struct Seed;
+
+impl utoipa::PartialSchema for Seed {
+    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+        use utoipa::Number;
+        utoipa::openapi::schema::ObjectBuilder::new()
+            .schema_type(utoipa::openapi::schema::Type::Integer)
+            .minimum(Some(Number::UInt(0)))
+            .maximum(Some(Number::UInt(u64::MAX as usize)))
+            .into()
+    }
+}
+
+impl ToSchema for Seed {}
 
 /// Reply of `GET /v1/health`.
 #[derive(Serialize, ToSchema)]
@@ -119,11 +155,9 @@ pub struct PlantList {
         (status = 401, description = "Missing or wrong bearer token", body = ErrorReply),
     ))]
 pub async fn plants() -> Result<Json<PlantList>, ApiError> {
-    let plants = PLANTS
-        .iter()
-        .map(|(id, _)| build(id, &toml::Table::new()).map(|p| p.spec().clone()))
-        .collect::<Result<Vec<_>, _>>()?;
-    Ok(Json(PlantList { plants }))
+    Ok(Json(PlantList {
+        plants: plant::default_specs()?,
+    }))
 }
 
 /// Dimensions of a plant's error-state SDE.
@@ -151,14 +185,14 @@ pub struct PlantDetail {
 
 /// `GET /v1/plants/{plant}`: the spec, the default config, and the model's dimensions.
 #[utoipa::path(get, path = "/v1/plants/{plant}", tag = PLANTS_TAG, security(("bearer" = [])),
-    params(("plant" = String, Path, description = "Plant id (`hyperchaos8d`, `arm5dof`, `pendulum`)")),
+    params(("plant" = PlantId, Path, description = "Plant id")),
     responses(
         (status = 200, description = "The plant", body = PlantDetail),
         (status = 401, description = "Missing or wrong bearer token", body = ErrorReply),
         (status = 404, description = "Unknown plant (`unknown_plant`)", body = ErrorReply),
     ))]
 pub async fn plant_spec(Path(id): Path<String>) -> Result<Json<PlantDetail>, ApiError> {
-    let plant = build(&id, &toml::Table::new())?;
+    let plant = plant::build_plant(&id, &toml::Table::new())?;
     let model = plant.dynamics();
     Ok(Json(PlantDetail {
         spec: plant.spec().clone(),
@@ -176,10 +210,14 @@ pub async fn plant_spec(Path(id): Path<String>) -> Result<Json<PlantDetail>, Api
 #[serde(deny_unknown_fields)]
 pub struct CreateEnv {
     /// Plant id.
+    #[schema(value_type = PlantId)]
     plant: String,
     /// When given, the env is reset with it at once and the reply carries the first observation.
+    #[serde(default, deserialize_with = "integer")]
+    #[schema(value_type = Option<Seed>)]
     seed: Option<u64>,
     /// When given, a vector env of this many sub-envs (1..=4096); sub-env i is seeded seed + i.
+    #[serde(default, deserialize_with = "integer")]
     #[schema(minimum = 1, maximum = 4096)]
     num_envs: Option<usize>,
     /// Vector envs only: when ended sub-envs restart (default `next_step`).
@@ -276,7 +314,17 @@ pub struct Created {
 #[utoipa::path(post, path = "/v1/envs", tag = ENVS, security(("bearer" = [])),
     request_body = CreateEnv,
     responses(
-        (status = 201, description = "The env; with a seed, reset and its first observation", body = Created),
+        (status = 201, description = "The env; with a seed, reset and its first observation", body = Created,
+            links(
+                ("reset" = (operation_id = "reset_env", parameters(("env_id" = "$response.body#/env_id")),
+                    description = "Reset the new env")),
+                ("step" = (operation_id = "step_env", parameters(("env_id" = "$response.body#/env_id")),
+                    description = "Step the new env (after a reset)")),
+                ("state" = (operation_id = "env_state", parameters(("env_id" = "$response.body#/env_id")),
+                    description = "The new env's true state")),
+                ("delete" = (operation_id = "delete_env", parameters(("env_id" = "$response.body#/env_id")),
+                    description = "Delete the new env")),
+            )),
         (status = 400, description = "Malformed JSON (`malformed_json`)", body = ErrorReply),
         (status = 401, description = "Missing or wrong bearer token", body = ErrorReply),
         (status = 404, description = "Unknown plant (`unknown_plant`)", body = ErrorReply),
@@ -289,7 +337,8 @@ pub async fn create_env(
     State(state): State<AppState>,
     ApiJson(body): ApiJson<CreateEnv>,
 ) -> Result<Response, ApiError> {
-    let config = json_config(body.config)?;
+    let entry = plant::entry(&body.plant)?;
+    let config = state.limits.config(entry, body.config)?;
     if body.num_envs.is_none() && body.autoreset_mode.is_some() {
         return Err(ApiError::new(
             StatusCode::UNPROCESSABLE_ENTITY,
@@ -297,50 +346,55 @@ pub async fn create_env(
             "autoreset_mode needs num_envs (a vector env)",
         ));
     }
-    let (plant_id, seed, num_envs, mode) = (
-        body.plant,
+    let n = body.num_envs.unwrap_or(1);
+    if !(1..=MAX_VECTOR).contains(&n) {
+        return Err(ApiError::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "invalid_body",
+            format!("num_envs must be in 1..={MAX_VECTOR}"),
+        ));
+    }
+    let (seed, vector, mode) = (
         body.seed,
-        body.num_envs,
+        body.num_envs.is_some(),
         body.autoreset_mode.unwrap_or_default(),
     );
-    let (env, first) = blocking(move || -> Result<(Env, Option<ResetReply>), ApiError> {
-        match num_envs {
-            None => {
-                let mut plant = build(&plant_id, &config)?;
-                let first = match seed {
-                    Some(seed) => Some(plant.reset(Some(seed), &ResetOptions::default())?.into()),
-                    None => None,
-                };
-                Ok((Env::Single(plant), first))
-            }
-            Some(n) if n == 0 || n > MAX_VECTOR => Err(ApiError::new(
-                StatusCode::UNPROCESSABLE_ENTITY,
-                "invalid_body",
-                format!("num_envs must be in 1..={MAX_VECTOR}"),
-            )),
-            Some(n) => {
-                let plants = (0..n)
-                    .map(|_| build(&plant_id, &config))
-                    .collect::<Result<Vec<_>, _>>()?;
-                let mut vector = VectorEnv::new(plants, mode)?;
-                let first = match seed {
-                    Some(seed) => Some(
-                        vector
-                            .reset(Some(seed), &ResetOptions::default(), None)?
-                            .into(),
-                    ),
-                    None => None,
-                };
-                Ok((Env::Vector(vector), first))
-            }
+    let limits = state.limits.clone();
+    let built = blocking(move || -> Result<(Env, f64, Option<ResetReply>), ApiError> {
+        let build = || (entry.build)(&config.table).map_err(|e| config.in_client_terms(e.into()));
+        // One plant first: its spec says whether n of them fit the limits before n are built.
+        let first = build()?;
+        limits.check_env(entry, first.spec(), n)?;
+        let cost = step_cost_ns(entry, first.spec(), n);
+        if !vector {
+            let mut plant = first;
+            let reply = match seed {
+                Some(seed) => Some(plant.reset(Some(seed), &ResetOptions::default())?.into()),
+                None => None,
+            };
+            return Ok((Env::Single(plant), cost, reply));
         }
+        let plants = std::iter::once(Ok(first))
+            .chain((1..n).map(|_| build()))
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut vector = VectorEnv::new(plants, mode)?;
+        let reply = match seed {
+            Some(seed) => Some(
+                vector
+                    .reset(Some(seed), &ResetOptions::default(), None)?
+                    .into(),
+            ),
+            None => None,
+        };
+        Ok((Env::Vector(vector), cost, reply))
     })
     .await?;
+    let (env, step_cost_ns, first) = built;
     let (spec, num_envs, autoreset_mode) = match &env {
         Env::Single(p) => (p.spec().clone(), None, None),
         Env::Vector(v) => (v.spec().clone(), Some(v.len()), Some(v.mode())),
     };
-    let env_id = state.store.insert(env)?;
+    let env_id = state.store.insert(env, step_cost_ns)?;
     let (observation, info, indices) = match first {
         Some(first) => (Some(first.observation), Some(first.info), first.indices),
         None => (None, None, None),
@@ -373,6 +427,8 @@ pub struct ApiResetOptions {
 pub struct ResetBody {
     /// Reseeds every noise stream (sub-env i of a vector env: seed + i); without it the streams
     /// continue.
+    #[serde(default, deserialize_with = "integer")]
+    #[schema(value_type = Option<Seed>)]
     seed: Option<u64>,
     /// Reset options.
     options: Option<ApiResetOptions>,
@@ -638,29 +694,18 @@ pub async fn delete_env(
     Ok(StatusCode::NO_CONTENT)
 }
 
-/// A quantity a model query can ask for.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize, ToSchema)]
-#[serde(rename_all = "snake_case")]
-pub enum Quantity {
-    /// f(t, e, u), n values per point.
-    Drift,
-    /// sigma(t, e, u), n x d per point.
-    Diffusion,
-    /// df/de (n x n) and df/du (n x m) per point.
-    Jacobians,
-    /// df/du in closed form where the model has one (n x m per point).
-    InputMatrix,
-}
-
 /// Body of `POST /v1/plants/{plant}/model`.
 #[derive(Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ModelQuery {
     /// Error states e, one per point (1..=4096 points).
+    #[schema(min_items = 1, max_items = 4096)]
     states: Vec<Vec<f64>>,
     /// Actions u, one per point.
+    #[schema(min_items = 1, max_items = 4096)]
     actions: Vec<Vec<f64>>,
     /// Times, one per point (0 when absent).
+    #[schema(min_items = 1, max_items = 4096)]
     t: Option<Vec<f64>>,
     /// What to evaluate (default drift, diffusion and jacobians).
     quantities: Option<Vec<Quantity>>,
@@ -700,10 +745,29 @@ pub struct ModelReply {
     input_matrix: Option<Vec<Matrix>>,
 }
 
+impl From<Evaluation> for ModelReply {
+    fn from(evaluation: Evaluation) -> Self {
+        let rows = |m: &nalgebra::DMatrix<f64>| {
+            Matrix(m.row_iter().map(|r| r.iter().copied().collect()).collect())
+        };
+        Self {
+            drift: evaluation
+                .drift
+                .map(|d| d.iter().map(|v| v.as_slice().to_vec()).collect()),
+            diffusion: evaluation.diffusion.map(|d| d.iter().map(rows).collect()),
+            jacobians: evaluation.jacobians.map(|j| Jacobians {
+                state: j.iter().map(|(a, _)| rows(a)).collect(),
+                action: j.iter().map(|(_, b)| rows(b)).collect(),
+            }),
+            input_matrix: evaluation.input_matrix.map(|m| m.iter().map(rows).collect()),
+        }
+    }
+}
+
 /// `POST /v1/plants/{plant}/model`: drift, diffusion and Jacobians of the error-state SDE at a
 /// batch of (state, action, time) points.
 #[utoipa::path(post, path = "/v1/plants/{plant}/model", tag = PLANTS_TAG, security(("bearer" = [])),
-    params(("plant" = String, Path, description = "Plant id")), request_body = ModelQuery,
+    params(("plant" = PlantId, Path, description = "Plant id")), request_body = ModelQuery,
     responses(
         (status = 200, description = "The quantities at every point", body = ModelReply),
         (status = 400, description = "Malformed JSON (`malformed_json`)", body = ErrorReply),
@@ -718,76 +782,47 @@ pub async fn model_query(
     Path(id): Path<String>,
     ApiJson(query): ApiJson<ModelQuery>,
 ) -> Result<Json<ModelReply>, ApiError> {
-    let config = json_config(query.config)?;
-    let models = state.models.clone();
+    let entry = plant::entry(&id)?;
+    let config = state.limits.config(entry, query.config)?;
     let n = query.states.len();
-    let invalid = |msg: String| ApiError::new(StatusCode::UNPROCESSABLE_ENTITY, "wrong_shape", msg);
-    if n == 0 || n > MAX_MODEL_BATCH {
-        return Err(invalid(format!(
-            "states must hold 1..={MAX_MODEL_BATCH} points"
-        )));
+    if !(1..=MAX_MODEL_BATCH).contains(&n) {
+        return Err(ApiError::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "wrong_shape",
+            format!("states must hold 1..={MAX_MODEL_BATCH} points"),
+        ));
     }
-    if query.actions.len() != n || query.t.as_ref().is_some_and(|t| t.len() != n) {
-        return Err(invalid(format!(
-            "states has {n} points: actions (and t) must have as many"
-        )));
-    }
-    let quantities = query
+    let times = query.t.unwrap_or_else(|| vec![0.0; n]);
+    Points::new(&times, &query.states, &query.actions)?;
+    let quantities: Arc<[Quantity]> = query
         .quantities
-        .unwrap_or_else(|| vec![Quantity::Drift, Quantity::Diffusion, Quantity::Jacobians]);
-    let reply = blocking(move || -> Result<ModelReply, ApiError> {
-        let model = models.get(&id, &config)?;
-        let times = query.t.unwrap_or_else(|| vec![0.0; n]);
-        if let Some(k) = times.iter().position(|t| !t.is_finite()) {
-            return Err(ApiError::from(crate::Error::NonFinite {
-                what: "t",
-                index: k,
-                value: times[k].to_string(),
-            }));
-        }
-        let rows = |m: &nalgebra::DMatrix<f64>| {
-            Matrix(m.row_iter().map(|r| r.iter().copied().collect()).collect())
-        };
-        let points = || times.iter().zip(&query.states).zip(&query.actions);
-        let mut reply = ModelReply::default();
-        for quantity in quantities {
-            match quantity {
-                Quantity::Drift => {
-                    reply.drift = Some(
-                        points()
-                            .map(|((t, e), u)| Ok(model.drift(*t, e, u)?.as_slice().to_vec()))
-                            .collect::<crate::Result<_>>()?,
-                    );
-                }
-                Quantity::Diffusion => {
-                    reply.diffusion = Some(
-                        points()
-                            .map(|((t, e), u)| Ok(rows(&model.diffusion(*t, e, u)?)))
-                            .collect::<crate::Result<_>>()?,
-                    );
-                }
-                Quantity::InputMatrix => {
-                    reply.input_matrix = Some(
-                        points()
-                            .map(|((t, e), u)| Ok(rows(&model.input_matrix(*t, e, u)?)))
-                            .collect::<crate::Result<_>>()?,
-                    );
-                }
-                Quantity::Jacobians => {
-                    let mut jacobians = Jacobians::default();
-                    for ((t, e), u) in points() {
-                        let (a, b) = model.jacobians(*t, e, u)?;
-                        jacobians.state.push(rows(&a));
-                        jacobians.action.push(rows(&b));
-                    }
-                    reply.jacobians = Some(jacobians);
-                }
-            }
-        }
-        Ok(reply)
+        .unwrap_or_else(|| vec![Quantity::Drift, Quantity::Diffusion, Quantity::Jacobians])
+        .into();
+    let batch = Arc::new((times, query.states, query.actions));
+    let models = state.models.clone();
+    let model = blocking(move || {
+        models
+            .get(entry.id, &config.table)
+            .map_err(|e| config.in_client_terms(e.into()))
     })
     .await?;
-    Ok(Json(reply))
+    // The batch in slices of the work budget, each its own blocking task: no request holds a
+    // blocking thread longer than a budget's worth of model evaluations.
+    let slice = state.limits.model_slice(entry);
+    let mut evaluation = Evaluation::default();
+    for start in (0..n).step_by(slice) {
+        let (batch, model, quantities) = (batch.clone(), model.clone(), quantities.clone());
+        let part = blocking(move || {
+            let (times, states, actions) = &*batch;
+            let points = Points::new(times, states, actions)?;
+            Ok(points
+                .slice(start..(start + slice).min(n))
+                .evaluate(model.as_ref(), &quantities)?)
+        })
+        .await?;
+        evaluation.extend(part);
+    }
+    Ok(Json(evaluation.into()))
 }
 
 /// `GET /metrics`: Prometheus text.

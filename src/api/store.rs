@@ -36,6 +36,8 @@ pub struct Session {
     pub env: Env,
     /// When a request last used it.
     pub last_used: Instant,
+    /// Nominal physics cost of one step, nanoseconds (where it runs: see `limits`).
+    pub step_cost_ns: f64,
 }
 
 /// A shared handle to one session.
@@ -83,8 +85,9 @@ impl EnvStore {
         self.len() == 0
     }
 
-    /// Adds an env and returns its new id; 429 when it would exceed the limit.
-    pub fn insert(&self, env: Env) -> Result<String, ApiError> {
+    /// Adds an env whose step costs `step_cost_ns` nominally and returns its new id; 429 when
+    /// it would exceed the limit.
+    pub fn insert(&self, env: Env, step_cost_ns: f64) -> Result<String, ApiError> {
         let mut sessions = lock(&self.sessions);
         let live: usize = sessions.values().map(|(plants, _)| plants).sum();
         let plants = env.plants();
@@ -107,6 +110,7 @@ impl EnvStore {
         let session = Arc::new(Mutex::new(Session {
             env,
             last_used: Instant::now(),
+            step_cost_ns,
         }));
         sessions.insert(id.clone(), (plants, session));
         Ok(id)
@@ -186,8 +190,8 @@ mod tests {
     fn idle_sessions_are_reaped_and_busy_ones_kept() {
         let store = EnvStore::new(10);
         let (idle, busy) = (
-            store.insert(env()).expect("in the store"),
-            store.insert(env()).expect("in the store"),
+            store.insert(env(), 0.0).expect("in the store"),
+            store.insert(env(), 0.0).expect("in the store"),
         );
         assert_eq!(
             store.reap(Duration::from_secs(60)),
@@ -209,9 +213,9 @@ mod tests {
     #[test]
     fn the_plant_limit_counts_vector_envs_by_size() {
         let store = EnvStore::new(2);
-        store.insert(env()).expect("in the store");
-        store.insert(env()).expect("in the store");
-        let err = store.insert(env()).expect_err("refused");
+        store.insert(env(), 0.0).expect("in the store");
+        store.insert(env(), 0.0).expect("in the store");
+        let err = store.insert(env(), 0.0).expect_err("refused");
         assert_eq!(
             (err.status, err.code),
             (StatusCode::TOO_MANY_REQUESTS, "too_many_envs")

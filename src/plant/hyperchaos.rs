@@ -35,6 +35,28 @@ pub const DESCRIPTION: &str =
 /// State (and action) dimension.
 pub const N: usize = 8;
 
+/// The registry entry.
+pub const ENTRY: super::PlantEntry = super::PlantEntry {
+    id: ID,
+    description: DESCRIPTION,
+    default_config: include_str!("../../configs/hyperchaos8d.toml"),
+    path_keys: &[],
+    episode_keys: "horizon / dt",
+    substep_ns: 60.0,
+    model_point_ns: 1_000.0,
+    build: |config| Ok(Box::new(Hyperchaos8d::new(crate::config::from_table(config)?)?)),
+    model: |config| {
+        let config: Hyperchaos8dConfig = crate::config::from_table(config)?;
+        config.validate()?;
+        Ok(Arc::new(Hyperchaos8dModel::new(&config)))
+    },
+    effective_config: |config| {
+        let typed: Hyperchaos8dConfig = crate::config::from_table(config)?;
+        typed.validate()?;
+        crate::config::to_table(&typed)
+    },
+};
+
 /// Every parameter of the plant; `configs/hyperchaos8d.toml` documents each one.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -116,8 +138,12 @@ impl Hyperchaos8dConfig {
         if !within_bound(&self.initial_state, self.divergence_bound) {
             return bad("initial_state", "lies beyond divergence_bound");
         }
-        if !(self.action_cost.is_finite() && self.action_cost >= 0.0) {
-            return bad("action_cost", "must be >= 0");
+        if !within_bound(&self.target, self.divergence_bound) {
+            return bad("target", "lies beyond divergence_bound");
+        }
+        // Bounded so that the action term of the reward stays finite.
+        if !(self.action_cost.is_finite() && (0.0..=1e6).contains(&self.action_cost)) {
+            return bad("action_cost", "must be in [0, 1e6]");
         }
         Ok(())
     }

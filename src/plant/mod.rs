@@ -258,79 +258,205 @@ pub fn tracking_reward(
     -(error_sq + action_cost * action_sq) * dt
 }
 
-/// The plants this build knows, with one line on each.
-pub const PLANTS: &[(&str, &str)] = &[
-    (hyperchaos::ID, hyperchaos::DESCRIPTION),
-    (arm::ID, arm::DESCRIPTION),
-    (pendulum::ID, pendulum::DESCRIPTION),
-];
+/// One plant this build knows: what listing, configuring, building and serving it needs. A new
+/// plant is one entry here plus its own module.
+pub struct PlantEntry {
+    /// Plant id, as used on the command line and in the API.
+    pub id: &'static str,
+    /// One line on what the plant is.
+    pub description: &'static str,
+    /// The plant's config file (`configs/ID.toml`), every parameter documented.
+    pub default_config: &'static str,
+    /// `[plant]` keys whose values name files on this machine (the service never opens such a
+    /// path as a client spells it).
+    pub path_keys: &'static [&'static str],
+    /// The `[plant]` keys that set the episode's length, as error messages name them.
+    pub episode_keys: &'static str,
+    /// Nominal single-core cost of one integrator substep of one env, nanoseconds (measured with
+    /// `mtlhrl bench plant`, rounded up): what the service's per-request work budget counts.
+    pub substep_ns: f64,
+    /// Nominal cost of one point of a model query (drift, diffusion and Jacobians), nanoseconds.
+    pub model_point_ns: f64,
+    /// Builds the plant from its `[plant]` table (missing keys take their defaults, unknown
+    /// keys are an error).
+    pub build: fn(&toml::Table) -> Result<Box<dyn Plant>>,
+    /// Builds only the analytic model (no simulation), for model queries.
+    pub model: fn(&toml::Table) -> Result<Arc<dyn Dynamics>>,
+    /// The effective `[plant]` section: every default filled in, validated.
+    pub effective_config: fn(&toml::Table) -> Result<toml::Table>,
+}
+
+/// The plants this build knows.
+pub const PLANTS: &[PlantEntry] = &[hyperchaos::ENTRY, arm::ENTRY, pendulum::ENTRY];
+
+/// The registry entry of plant `id`.
+pub fn entry(id: &str) -> Result<&'static PlantEntry> {
+    PLANTS
+        .iter()
+        .find(|p| p.id == id)
+        .ok_or_else(|| Error::UnknownPlant(id.to_string()))
+}
 
 /// Builds a plant by id from its config table (the `[plant]` section of a config file;
 /// missing keys take their defaults, unknown keys are an error).
 pub fn build_plant(id: &str, config: &toml::Table) -> Result<Box<dyn Plant>> {
-    match id {
-        hyperchaos::ID => Ok(Box::new(hyperchaos::Hyperchaos8d::new(
-            crate::config::from_table(config)?,
-        )?)),
-        arm::ID => Ok(Box::new(arm::Arm5dof::new(crate::config::from_table(
-            config,
-        )?)?)),
-        pendulum::ID => Ok(Box::new(pendulum::Pendulum::new(
-            crate::config::from_table(config)?,
-        )?)),
-        other => Err(Error::UnknownPlant(other.to_string())),
-    }
+    (entry(id)?.build)(config)
 }
 
 /// Builds only a plant's analytic model (no simulation), for model queries.
 pub fn build_model(id: &str, config: &toml::Table) -> Result<Arc<dyn Dynamics>> {
-    match id {
-        hyperchaos::ID => {
-            let config: hyperchaos::Hyperchaos8dConfig = crate::config::from_table(config)?;
-            config.validate()?;
-            Ok(Arc::new(hyperchaos::Hyperchaos8dModel::new(&config)))
-        }
-        arm::ID => Ok(Arc::new(arm::ArmModel::new(&crate::config::from_table(
-            config,
-        )?)?)),
-        pendulum::ID => {
-            let config: pendulum::PendulumConfig = crate::config::from_table(config)?;
-            config.validate()?;
-            Ok(Arc::new(pendulum::PendulumModel))
-        }
-        other => Err(Error::UnknownPlant(other.to_string())),
-    }
+    (entry(id)?.model)(config)
 }
 
 /// The effective `[plant]` section: `config` with every default filled in (validated).
 pub fn effective_config(id: &str, config: &toml::Table) -> Result<toml::Table> {
-    match id {
-        hyperchaos::ID => {
-            let typed: hyperchaos::Hyperchaos8dConfig = crate::config::from_table(config)?;
-            typed.validate()?;
-            crate::config::to_table(&typed)
-        }
-        arm::ID => {
-            let typed: arm::Arm5dofConfig = crate::config::from_table(config)?;
-            typed.description()?;
-            typed.validate()?;
-            crate::config::to_table(&typed)
-        }
-        pendulum::ID => {
-            let typed: pendulum::PendulumConfig = crate::config::from_table(config)?;
-            typed.validate()?;
-            crate::config::to_table(&typed)
-        }
-        other => Err(Error::UnknownPlant(other.to_string())),
-    }
+    (entry(id)?.effective_config)(config)
 }
 
 /// The default config file of a plant, with every parameter documented.
 pub fn default_config_text(id: &str) -> Result<&'static str> {
-    match id {
-        hyperchaos::ID => Ok(include_str!("../../configs/hyperchaos8d.toml")),
-        arm::ID => Ok(include_str!("../../configs/arm5dof.toml")),
-        pendulum::ID => Ok(include_str!("../../configs/pendulum.toml")),
-        other => Err(Error::UnknownPlant(other.to_string())),
+    Ok(entry(id)?.default_config)
+}
+
+/// The specs of every plant at its default config.
+pub fn default_specs() -> Result<Vec<PlantSpec>> {
+    PLANTS
+        .iter()
+        .map(|p| (p.build)(&toml::Table::new()).map(|plant| plant.spec().clone()))
+        .collect()
+}
+
+/// Reads a run config: the file at `path`, else the plant's built-in config file.
+pub fn load_config(id: &str, path: Option<&std::path::Path>) -> Result<toml::Table> {
+    let entry = entry(id)?;
+    crate::config::load(path, &format!("built-in {id} config"), entry.default_config)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::{from_table, section, to_table};
+    use serde::de::DeserializeOwned;
+
+    fn check_file<T: DeserializeOwned + Serialize + Default + PartialEq + std::fmt::Debug>(
+        plant: &str,
+    ) {
+        let table = load_config(plant, None).unwrap();
+        let from_file: T = from_table(&section(&table, "plant").unwrap()).unwrap();
+        assert_eq!(
+            from_file,
+            T::default(),
+            "{plant}: the file must say what the code does"
+        );
+        let file_keys: Vec<_> = section(&table, "plant").unwrap().keys().cloned().collect();
+        let all_keys: Vec<_> = to_table(&T::default()).unwrap().keys().cloned().collect();
+        assert_eq!(
+            file_keys, all_keys,
+            "{plant}: the file must list every plant parameter"
+        );
+        let controllers: crate::control::ControllerConfig =
+            from_table(&section(&table, "controller").unwrap()).unwrap();
+        assert_eq!(
+            controllers,
+            Default::default(),
+            "{plant}: controller defaults"
+        );
+    }
+
+    /// Values for a key whose default is `default`: mostly of its type, near it or at the
+    /// extremes that break code (0, NaN, infinities, huge), sometimes of another type or length.
+    fn toml_value(default: &toml::Value) -> proptest::strategy::BoxedStrategy<toml::Value> {
+        use proptest::prelude::*;
+        use toml::Value as V;
+        let float = |x: f64| {
+            prop_oneof![
+                3 => (-3.0..3.0f64).prop_map(move |k| V::Float(x * k)),
+                1 => prop::sample::select(vec![0.0, -0.0, 1e-300, 1e300, -1e300, f64::NAN, f64::INFINITY])
+                    .prop_map(V::Float),
+                1 => any::<f64>().prop_map(V::Float),
+            ]
+        };
+        let other = prop_oneof![
+            any::<i64>().prop_map(V::Integer),
+            any::<bool>().prop_map(V::Boolean),
+            Just(V::String("/etc/passwd".into())),
+            prop::collection::vec(any::<f64>().prop_map(V::Float), 0..12).prop_map(V::Array),
+        ];
+        let typed = match default {
+            V::Float(x) => float(*x).boxed(),
+            V::Integer(i) => {
+                let i = *i;
+                prop_oneof![3 => (0..=2 * i + 10).prop_map(V::Integer), 1 => any::<i64>().prop_map(V::Integer)]
+                    .boxed()
+            }
+            V::Array(items) => {
+                let x = items.first().and_then(toml::Value::as_float).unwrap_or(1.0);
+                prop::collection::vec(float(x), items.len()).prop_map(V::Array).boxed()
+            }
+            V::String(_) => prop::sample::select(vec!["clip", "reject", "", "urdf/arm5dof.urdf"])
+                .prop_map(|s| V::String(s.into()))
+                .boxed(),
+            _ => other.clone().boxed(),
+        };
+        prop_oneof![6 => typed, 1 => other].boxed()
+    }
+
+    #[test]
+    fn arbitrary_configs_build_a_plant_or_name_the_problem_and_never_yield_nan() {
+        use proptest::prelude::*;
+        use proptest::test_runner::{Config, RngSeed, TestRunner};
+        let mut runner = TestRunner::new(Config {
+            cases: 300,
+            rng_seed: RngSeed::Fixed(7),
+            failure_persistence: None,
+            ..Config::default()
+        });
+        let plants = prop::sample::select(PLANTS.iter().map(|p| p.id).collect::<Vec<_>>());
+        let built = std::cell::Cell::new(0);
+        let stepped = std::cell::Cell::new(0);
+        let cases = plants.prop_flat_map(|id| {
+            let defaults = effective_config(id, &toml::Table::new()).expect("defaults");
+            let keys: Vec<(String, toml::Value)> = defaults.into_iter().collect();
+            let entry = prop::sample::select(keys)
+                .prop_flat_map(|(key, default)| (Just(key), toml_value(&default)));
+            (Just(id), prop::collection::vec(entry, 1..4))
+        });
+        runner
+            .run(&cases, |(id, overrides)| {
+                let table: toml::Table = overrides.into_iter().collect();
+                let mut plant = match build_plant(id, &table) {
+                    Ok(plant) => plant,
+                    Err(Error::Config(_) | Error::Urdf(_)) => return Ok(()),
+                    Err(other) => panic!("{id} {table}: not a config error: {other:?}"),
+                };
+                built.set(built.get() + 1);
+                // Step only what is cheap: the command line allows any work.
+                if plant.spec().substeps > 10_000 {
+                    return Ok(());
+                }
+                let reset = plant.reset(Some(0), &ResetOptions::default());
+                let Ok(reset) = reset else { return Ok(()) };
+                assert!(reset.observation.iter().all(|v| v.is_finite()), "{id} {table}");
+                let action = vec![1.0; plant.spec().action_space.dim()];
+                if let Ok(step) = plant.step(&action) {
+                    stepped.set(stepped.get() + 1);
+                    prop_assert!(
+                        step.observation.iter().all(|v| v.is_finite()) && step.reward.is_finite(),
+                        "{id} {table}: {step:?}"
+                    );
+                }
+                Ok(())
+            })
+            .unwrap();
+        // Both sides are reached: plants built and stepped from odd configs, not only refusals.
+        assert!(built.get() >= 30 && stepped.get() >= 20, "{} built, {} stepped", built.get(), stepped.get());
+    }
+
+    #[test]
+    fn the_documented_files_are_the_defaults() {
+        // configs/*.toml document every field; they must say what the code does.
+        check_file::<hyperchaos::Hyperchaos8dConfig>("hyperchaos8d");
+        check_file::<arm::Arm5dofConfig>("arm5dof");
+        check_file::<pendulum::PendulumConfig>("pendulum");
     }
 }

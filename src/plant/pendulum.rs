@@ -31,6 +31,28 @@ pub const ID: &str = "pendulum";
 pub const DESCRIPTION: &str =
     "Gymnasium's Pendulum-v1 (swing-up), the learning code's sanity anchor";
 
+/// The registry entry.
+pub const ENTRY: super::PlantEntry = super::PlantEntry {
+    id: ID,
+    description: DESCRIPTION,
+    default_config: include_str!("../../configs/pendulum.toml"),
+    path_keys: &[],
+    episode_keys: "max_steps",
+    substep_ns: 100.0,
+    model_point_ns: 1_000.0,
+    build: |config| Ok(Box::new(Pendulum::new(crate::config::from_table(config)?)?)),
+    model: |config| {
+        let config: PendulumConfig = crate::config::from_table(config)?;
+        config.validate()?;
+        Ok(Arc::new(PendulumModel))
+    },
+    effective_config: |config| {
+        let typed: PendulumConfig = crate::config::from_table(config)?;
+        typed.validate()?;
+        crate::config::to_table(&typed)
+    },
+};
+
 /// Gymnasium's constants; only the episode length and bounds handling are configurable.
 const G: f64 = 10.0;
 const MASS: f64 = 1.0;

@@ -38,6 +38,25 @@ use sim::RapierArm;
 pub const ID: &str = "arm5dof";
 /// One line on the plant.
 pub const DESCRIPTION: &str = "5-DOF URDF arm in rapier3d (paper §5-DOF), torque control, actuator/process/sensor noise, windowed disturbance";
+
+/// The registry entry.
+pub const ENTRY: super::PlantEntry = super::PlantEntry {
+    id: ID,
+    description: DESCRIPTION,
+    default_config: include_str!("../../../configs/arm5dof.toml"),
+    path_keys: &["urdf"],
+    episode_keys: "horizon / dt",
+    substep_ns: 8_000.0,
+    model_point_ns: 70_000.0,
+    build: |config| Ok(Box::new(Arm5dof::new(crate::config::from_table(config)?)?)),
+    model: |config| Ok(Arc::new(ArmModel::new(&crate::config::from_table(config)?)?)),
+    effective_config: |config| {
+        let typed: Arm5dofConfig = crate::config::from_table(config)?;
+        typed.description()?;
+        typed.validate()?;
+        crate::config::to_table(&typed)
+    },
+};
 /// Joints.
 pub const DOF: usize = 5;
 
@@ -197,6 +216,25 @@ impl Arm5dofConfig {
         }
         if !(self.divergence_velocity > 0.0 && self.divergence_velocity <= 1e6) {
             return bad("divergence_velocity", "must be in (0, 1e6]");
+        }
+        // Bounded so that squared errors, and so rewards, stay finite (the velocity bound does
+        // that for the state; these do it for the reference and the start).
+        for (name, v) in [
+            ("reference_amplitude", self.reference_amplitude),
+            ("reference_frequency", self.reference_frequency),
+        ] {
+            if v.abs() > 1e3 {
+                return bad(name, "must be in [-1e3, 1e3]");
+            }
+        }
+        if self.initial_position.iter().any(|q| q.abs() > 1e3) {
+            return bad("initial_position", "must be in [-1e3, 1e3] rad");
+        }
+        if self.initial_velocity.iter().any(|v| v.abs() >= self.divergence_velocity) {
+            return bad("initial_velocity", "lies beyond divergence_velocity");
+        }
+        if self.action_cost > 1e6 {
+            return bad("action_cost", "must be in [0, 1e6]");
         }
         Ok(())
     }
