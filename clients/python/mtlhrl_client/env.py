@@ -19,7 +19,19 @@ def _box(space: dict) -> gym.spaces.Box:
 
 
 def _info(info: dict) -> dict:
-    return {k: (np.asarray(v, dtype=np.float64) if isinstance(v, list) else v) for k, v in info.items()}
+    # A null (`applied_action` after a reset, `episode_seed` after a reset without a seed) is a
+    # key without a value: left out, as Gymnasium's vector envs expect (their `_key` masks mark
+    # the sub-envs that carry a key; a None among ints breaks SyncVectorEnv's info batching).
+    return {
+        k: (np.asarray(v, dtype=np.float64) if isinstance(v, list) else v) for k, v in info.items() if v is not None
+    }
+
+
+def _jsonable(options: Optional[dict]) -> Optional[dict]:
+    # Gymnasium passes reset options as numpy arrays (`reset_mask` must be one); JSON needs lists.
+    if not options:
+        return options
+    return {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in options.items()}
 
 
 class MtlhrlEnv(gym.Env):
@@ -39,7 +51,7 @@ class MtlhrlEnv(gym.Env):
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
         super().reset(seed=seed)
-        reply = self.client.reset(self.env_id, seed=seed, options=options)
+        reply = self.client.reset(self.env_id, seed=seed, options=_jsonable(options))
         return np.asarray(reply["observation"], dtype=np.float64), _info(reply["info"])
 
     def step(self, action):
@@ -79,49 +91,46 @@ class MtlhrlVectorEnv(VectorEnv):
         self.observation_space = gym.vector.utils.batch_space(self.single_observation_space, num_envs)
         self.action_space = gym.vector.utils.batch_space(self.single_action_space, num_envs)
         self.metadata = {"autoreset_mode": _MODES[autoreset_mode]}
+        # The last observation of every sub-env (zeros before the first reset, as in SyncVectorEnv).
+        self._observations = np.zeros(self.observation_space.shape, dtype=np.float64)
 
-    def _infos(self, infos: list) -> dict:
-        """Gymnasium's vector info layout: every key of the sub-envs' infos as an array over
-        sub-envs, with a boolean `_key` mask of the sub-envs that have a value (`applied_action`
-        is null after a reset, `episode_seed` without a seed). Episode-end fields are added by
-        `step` as `final_obs` / `final_info`."""
+    def _infos(self, infos: list, indices=None) -> dict:
+        """Gymnasium's vector info layout, built by its own `VectorEnv._add_info` (as
+        SyncVectorEnv does): every key as an array over all sub-envs with a boolean `_key` mask of
+        the sub-envs that carry it (keys whose value is null are left out, see `_info`); in
+        `same_step` mode `final_obs` (an object array) and `final_info` (a dict of such arrays)
+        for the sub-envs whose episode ended. `indices`: the sub-envs `infos` belong to (a masked
+        reset), all of them by default."""
         out: dict[str, Any] = {}
-        keys = [k for k in infos[0] if k not in ("final_observation", "final_info")] if infos else []
-        for key in keys:
-            values = [info.get(key) for info in infos]
-            mask = np.array([v is not None for v in values])
-            if mask.all():
-                out[key] = np.asarray(values)
-            else:
-                out[key] = np.array(
-                    [np.asarray(v) if isinstance(v, list) else v for v in values], dtype=object
-                )
-            out["_" + key] = mask
+        for i, info in zip(range(len(infos)) if indices is None else indices, infos):
+            if info.get("final_observation") is not None:
+                final = {
+                    "final_obs": np.asarray(info["final_observation"], dtype=np.float64),
+                    "final_info": _info(info["final_info"]),
+                }
+                out = self._add_info(out, final, i)
+            step_info = {k: v for k, v in info.items() if k not in ("final_observation", "final_info")}
+            out = self._add_info(out, _info(step_info), i)
         return out
 
     def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
         super().reset(seed=seed)
-        reply = self.client.reset(self.env_id, seed=seed, options=options)
-        return np.asarray(reply["observation"], dtype=np.float64), self._infos(reply["info"])
+        reply = self.client.reset(self.env_id, seed=seed, options=_jsonable(options))
+        # A masked reset replies for the reset sub-envs only (`indices`); the others keep their
+        # last observation, as in SyncVectorEnv.
+        indices = reply.get("indices", list(range(self.num_envs)))
+        self._observations[indices] = np.asarray(reply["observation"], dtype=np.float64)
+        return self._observations.copy(), self._infos(reply["info"], indices)
 
     def step(self, actions):
         reply = self.client.step(self.env_id, np.asarray(actions, dtype=np.float64).tolist())
-        infos = self._infos(reply["info"])
-        finals = [info.get("final_observation") for info in reply["info"]]
-        if any(f is not None for f in finals):
-            infos["final_obs"] = np.array([np.asarray(f) if f is not None else None for f in finals], dtype=object)
-            infos["_final_obs"] = np.array([f is not None for f in finals])
-            infos["final_info"] = np.array(
-                [_info(info["final_info"]) if "final_info" in info else None for info in reply["info"]],
-                dtype=object,
-            )
-            infos["_final_info"] = infos["_final_obs"]
+        self._observations = np.asarray(reply["observation"], dtype=np.float64)
         return (
-            np.asarray(reply["observation"], dtype=np.float64),
+            self._observations.copy(),
             np.asarray(reply["reward"], dtype=np.float64),
             np.asarray(reply["terminated"], dtype=bool),
             np.asarray(reply["truncated"], dtype=bool),
-            infos,
+            self._infos(reply["info"]),
         )
 
     def close_extras(self, **kwargs):

@@ -1,12 +1,39 @@
 """Starts `mtlhrl serve` on an ephemeral loopback port for the tests."""
 
+import collections
 import os
 import pathlib
+import re
 import subprocess
+import threading
 
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[3]
+# A debug build on a loaded machine can take a while to bind; the wait ends as soon as it does.
+READY_TIMEOUT_S = 60.0
+LISTENING = re.compile(r"listening on (\S+)")
+
+
+class _Stderr:
+    """Reads the server's stderr for its whole life, in a thread: with RUST_LOG set, tracing
+    lines come before the "listening on" line and keep coming after it, and a pipe nobody reads
+    fills up and blocks the server."""
+
+    def __init__(self, stream):
+        self.url = None
+        self.ready = threading.Event()  # set on "listening on", or when the stream ends
+        self.printed = collections.deque(maxlen=200)  # the tail, for the failure message
+        self.thread = threading.Thread(target=self._run, args=(stream,), daemon=True)
+        self.thread.start()
+
+    def _run(self, stream):
+        for line in stream:
+            self.printed.append(line)
+            if self.url is None and (match := LISTENING.search(line)):
+                self.url = match.group(1)
+                self.ready.set()
+        self.ready.set()
 
 
 @pytest.fixture(scope="session")
@@ -14,11 +41,25 @@ def server():
     binary = os.environ.get("MTLHRL_BIN", str(ROOT / "target" / "debug" / "mtlhrl"))
     if not pathlib.Path(binary).exists():
         pytest.fail(f"no mtlhrl binary at {binary}: run `cargo build` or set MTLHRL_BIN")
-    process = subprocess.Popen([binary, "serve", "--bind", "127.0.0.1:0"], stderr=subprocess.PIPE, text=True)
-    line = process.stderr.readline()
-    if "listening on" not in line:
-        process.kill()
-        pytest.fail(f"the server did not start: {line!r}")
-    yield line.strip().rsplit(" ", 1)[-1]
+    process = subprocess.Popen(
+        [binary, "serve", "--bind", "127.0.0.1:0"], stderr=subprocess.PIPE, text=True, errors="replace"
+    )
+    stderr = _Stderr(process.stderr)
+    stderr.ready.wait(READY_TIMEOUT_S)
+    if stderr.url is None:
+        stderr.thread.join(timeout=1)  # ended with stderr closed, i.e. the server exited?
+        if stderr.thread.is_alive():
+            why = f"no 'listening on' in {READY_TIMEOUT_S:.0f} s"
+            process.kill()
+            process.wait(timeout=10)
+        else:
+            try:
+                why = f"exited with status {process.wait(timeout=10)}"
+            except subprocess.TimeoutExpired:  # closed stderr but kept running
+                why = "closed stderr without 'listening on'"
+                process.kill()
+                process.wait(timeout=10)
+        pytest.fail(f"the server did not start ({why}); its stderr:\n{''.join(stderr.printed)}")
+    yield stderr.url
     process.terminate()
     assert process.wait(timeout=10) == 0, "graceful shutdown exits 0"

@@ -59,9 +59,10 @@ def test_vector_env_steps_all_sub_envs_and_autoresets(server):
     envs = MtlhrlVectorEnv("hyperchaos8d", num_envs=4, base_url=server, config={"horizon": 0.02})
     obs, infos = envs.reset(seed=1)
     assert obs.shape == (4, 8) and infos["time"].tolist() == [0.0] * 4
-    # Every info key arrives, with Gymnasium's masks: no action applied yet after a reset.
+    # Every info key arrives, with Gymnasium's masks; no action applied yet after a reset, so
+    # that key is absent (as SyncVectorEnv leaves out a key no sub-env has).
     assert infos["state"].shape == (4, 8) and infos["episode_seed"].tolist() == [1, 2, 3, 4]
-    assert not infos["_applied_action"].any() and infos["_state"].all()
+    assert "applied_action" not in infos and infos["_state"].all()
     actions = np.zeros((4, 8))
     _, _, _, _, infos = envs.step(actions)
     assert infos["applied_action"].shape == (4, 8) and infos["_applied_action"].all()
@@ -86,7 +87,7 @@ def test_same_step_vector_env_reports_final_observation_and_info(server):
     assert truncated.all() and infos["_final_obs"].all()
     # The new episode's first observation is returned; the ended one's is in final_obs.
     assert infos["time"].tolist() == [0.0, 0.0]
-    assert [f["time"] for f in infos["final_info"]] == [0.02, 0.02]
+    assert infos["final_info"]["time"].tolist() == [0.02, 0.02] and infos["final_info"]["_time"].all()
     assert not np.allclose(infos["final_obs"][0], obs[0])
     envs.close()
 
