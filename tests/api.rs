@@ -127,6 +127,14 @@ async fn every_bad_request_gets_its_status_and_changes_nothing() {
             StatusCode::UNPROCESSABLE_ENTITY,
             "invalid_body",
         ),
+        // serde would fill the body's struct from an array; the document says object.
+        (
+            Some(json!([vec![0.0; 8]]).to_string()),
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "invalid_body",
+        ),
+        (Some("  [oops".into()), StatusCode::BAD_REQUEST, "malformed_json"),
+        (Some(String::new()), StatusCode::BAD_REQUEST, "malformed_json"),
     ];
     for (body, want, code) in bad {
         let (status, reply) = call(&r, "POST", &step, body.clone(), None).await;

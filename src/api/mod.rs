@@ -2,10 +2,14 @@
 //! Gymnasium semantics. A thin adapter: handlers extract, call the library, and map results and
 //! errors; physics runs in the blocking pool.
 
+pub mod dto;
+pub mod envs;
 pub mod error;
 pub mod limits;
 pub mod metrics;
-pub mod routes;
+pub mod model;
+pub mod plants;
+pub mod service;
 pub mod store;
 
 use std::net::SocketAddr;
@@ -25,6 +29,22 @@ use utoipa_axum::routes;
 use error::ApiError;
 use metrics::Metrics;
 use store::EnvStore;
+
+/// The OpenAPI tag of the env routes.
+pub(crate) const ENVS: &str = "envs";
+/// The OpenAPI tag of the plant and model routes.
+pub(crate) const PLANTS_TAG: &str = "plants";
+/// The OpenAPI tag of health, metrics and the document itself.
+pub(crate) const SERVICE: &str = "service";
+
+/// Runs `work` in the blocking pool (physics and model evaluations are CPU work).
+pub(crate) async fn blocking<T: Send + 'static>(
+    work: impl FnOnce() -> Result<T, ApiError> + Send + 'static,
+) -> Result<T, ApiError> {
+    tokio::task::spawn_blocking(work)
+        .await
+        .map_err(|_| ApiError::internal())?
+}
 
 /// Settings of `mtlhrl serve`.
 #[derive(Clone, Debug)]
@@ -152,38 +172,76 @@ impl utoipa::Modify for BearerScheme {
     }
 }
 
+/// Rules of the bodies that the types alone do not say.
+struct BodyRules;
+
+impl utoipa::Modify for BodyRules {
+    fn modify(&self, openapi: &mut utoipa::openapi::OpenApi) {
+        use utoipa::openapi::RefOr;
+        use utoipa::openapi::schema::{ArrayItems, Schema};
+        let Some(components) = openapi.components.as_mut() else {
+            return;
+        };
+        // `autoreset_mode` needs `num_envs` (a single env has no autoreset). One extension key
+        // (`allOf`), so that the document serializes the same every time.
+        if let Some(RefOr::T(Schema::Object(create))) = components.schemas.get_mut("CreateEnv") {
+            let rule = serde_json::json!([{
+                "if": {"required": ["autoreset_mode"], "properties": {"autoreset_mode": {"type": "string"}}},
+                "then": {"required": ["num_envs"], "properties": {"num_envs": {"type": "integer"}}},
+            }]);
+            create.extensions = Some(std::iter::once(("allOf", rule)).collect());
+        }
+        // A single env's vector is never empty; `[]` is a vector env's reply for no sub-env, and
+        // the two branches of the `oneOf` must not both match it.
+        if let Some(RefOr::T(Schema::OneOf(vectors))) = components.schemas.get_mut("EnvVectors")
+            && let Some(RefOr::T(Schema::Array(single))) = vectors.items.first_mut()
+            && matches!(single.items, ArrayItems::RefOrSchema(_))
+        {
+            single.min_items = Some(1);
+        }
+    }
+}
+
 /// The routes with their OpenAPI paths, one source for both.
 fn documented_routes(state: &AppState) -> OpenApiRouter<AppState> {
     let protected = OpenApiRouter::new()
-        .routes(routes!(routes::plants))
-        .routes(routes!(routes::plant_spec))
-        .routes(routes!(routes::model_query))
-        .routes(routes!(routes::create_env))
-        .routes(routes!(routes::delete_env))
-        .routes(routes!(routes::reset_env))
-        .routes(routes!(routes::step_env))
-        .routes(routes!(routes::env_state))
-        .routes(routes!(routes::metrics))
+        .routes(routes!(plants::plants))
+        .routes(routes!(plants::plant_spec))
+        .routes(routes!(model::model_query))
+        .routes(routes!(envs::create_env))
+        .routes(routes!(envs::delete_env))
+        .routes(routes!(envs::reset_env))
+        .routes(routes!(envs::step_env))
+        .routes(routes!(envs::env_state))
+        .routes(routes!(service::metrics))
         .route_layer(middleware::from_fn_with_state(state.clone(), authorize));
     OpenApiRouter::with_openapi(ApiDoc::openapi())
-        .routes(routes!(routes::health))
-        .routes(routes!(routes::openapi_document))
+        .routes(routes!(service::health))
+        .routes(routes!(service::openapi_document))
         .merge(protected)
 }
 
 /// The OpenAPI document of the service, as `GET /openapi.json` serves it.
 pub fn openapi() -> utoipa::openapi::OpenApi {
     let state = AppState::new(&ServeConfig::default());
-    documented_routes(&state).into_openapi()
+    split(documented_routes(&state)).1
+}
+
+/// The router and its finished document (the body rules apply to the handlers' schemas, so
+/// they come after the routes are merged).
+fn split(routes: OpenApiRouter<AppState>) -> (Router<AppState>, utoipa::openapi::OpenApi) {
+    let (router, mut document) = routes.split_for_parts();
+    utoipa::Modify::modify(&BodyRules, &mut document);
+    (router, document)
 }
 
 /// The router, for `serve` and for tests that drive it directly.
 pub fn app(state: AppState, max_body_bytes: usize) -> Router {
-    let (router, document) = documented_routes(&state).split_for_parts();
+    let (router, document) = split(documented_routes(&state));
     // The document is plain data: serializing it cannot fail, and an empty one would show.
     let json = serde_json::to_string(&document).unwrap_or_default();
     with_service_layers(
-        router.layer(axum::Extension(routes::OpenApiDocument(json.into()))),
+        router.layer(axum::Extension(service::OpenApiDocument(json.into()))),
         state,
         max_body_bytes,
     )
@@ -197,7 +255,7 @@ pub fn with_service_layers(
     max_body_bytes: usize,
 ) -> Router {
     router
-        .fallback(routes::not_found)
+        .fallback(service::not_found)
         .layer(middleware::from_fn_with_state(state.clone(), measure))
         .layer(DefaultBodyLimit::max(max_body_bytes))
         .layer(CatchPanicLayer::custom(panicked))
@@ -288,7 +346,7 @@ mod tests {
         let router = with_service_layers(
             Router::new()
                 .route("/boom", get(boom))
-                .route("/v1/health", get(routes::health)),
+                .route("/v1/health", get(service::health)),
             state,
             1024,
         );

@@ -1,6 +1,7 @@
 """Starts `mtlhrl serve` on an ephemeral loopback port for the tests."""
 
 import collections
+import contextlib
 import os
 import pathlib
 import re
@@ -36,13 +37,19 @@ class _Stderr:
         self.ready.set()
 
 
-@pytest.fixture(scope="session")
-def server():
+@contextlib.contextmanager
+def running_server(*args, env=None):
+    """`mtlhrl serve --bind 127.0.0.1:0 ARGS` with `env` added to the environment: yields its
+    URL once it listens; stops it gracefully afterwards (and checks that it exits 0)."""
     binary = os.environ.get("MTLHRL_BIN", str(ROOT / "target" / "debug" / "mtlhrl"))
     if not pathlib.Path(binary).exists():
         pytest.fail(f"no mtlhrl binary at {binary}: run `cargo build` or set MTLHRL_BIN")
     process = subprocess.Popen(
-        [binary, "serve", "--bind", "127.0.0.1:0"], stderr=subprocess.PIPE, text=True, errors="replace"
+        [binary, "serve", "--bind", "127.0.0.1:0", *args],
+        env={**os.environ, **(env or {})},
+        stderr=subprocess.PIPE,
+        text=True,
+        errors="replace",
     )
     stderr = _Stderr(process.stderr)
     stderr.ready.wait(READY_TIMEOUT_S)
@@ -60,6 +67,15 @@ def server():
                 process.kill()
                 process.wait(timeout=10)
         pytest.fail(f"the server did not start ({why}); its stderr:\n{''.join(stderr.printed)}")
-    yield stderr.url
-    process.terminate()
-    assert process.wait(timeout=10) == 0, "graceful shutdown exits 0"
+    try:
+        yield stderr.url
+    finally:
+        process.terminate()
+        status = process.wait(timeout=10)
+    assert status == 0, "graceful shutdown exits 0"
+
+
+@pytest.fixture(scope="session")
+def server():
+    with running_server() as url:
+        yield url

@@ -1,0 +1,406 @@
+//! The API's request and reply bodies, as the OpenAPI document describes them.
+
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use utoipa::ToSchema;
+
+use crate::model::{Evaluation, Quantity};
+use crate::plant::vector::{AutoresetMode, SubStep};
+use crate::plant::{PLANTS, PlantSpec, Reset, Step, StepInfo};
+
+/// Deserializes an optional non-negative integer as JSON Schema counts integers: `4095` and
+/// `4095.0` alike (a float with no fractional part within the type's range).
+pub(crate) fn integer<'de, D, T>(deserializer: D) -> Result<Option<T>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: TryFrom<u64>,
+{
+    use serde::de::Error;
+    let Some(number) = Option::<serde_json::Number>::deserialize(deserializer)? else {
+        return Ok(None);
+    };
+    // 2^64 as f64: every integral f64 below it is a u64.
+    const U64_END: f64 = 18_446_744_073_709_551_616.0;
+    let value = number.as_u64().or_else(|| {
+        number
+            .as_f64()
+            .filter(|f| f.fract() == 0.0 && (0.0..U64_END).contains(f))
+            .map(|f| f as u64)
+    });
+    value
+        .and_then(|v| T::try_from(v).ok())
+        .map(Some)
+        .ok_or_else(|| D::Error::custom(format!("{number} is not a non-negative integer in range")))
+}
+
+/// The plant ids, as the document's enum for a plant field or path parameter.
+pub struct PlantId;
+
+impl utoipa::PartialSchema for PlantId {
+    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+        utoipa::openapi::schema::ObjectBuilder::new()
+            .schema_type(utoipa::openapi::schema::Type::String)
+            .enum_values(Some(PLANTS.iter().map(|p| p.id)))
+            .description(Some("Plant id"))
+            .into()
+    }
+}
+
+impl ToSchema for PlantId {}
+
+/// A seed's schema: the integers of u64's range (JSON Schema counts `3.0` among them, and so does
+/// the server).
+pub struct Seed;
+
+impl utoipa::PartialSchema for Seed {
+    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+        use utoipa::Number;
+        utoipa::openapi::schema::ObjectBuilder::new()
+            .schema_type(utoipa::openapi::schema::Type::Integer)
+            .minimum(Some(Number::UInt(0)))
+            .maximum(Some(Number::UInt(u64::MAX as usize)))
+            .into()
+    }
+}
+
+impl ToSchema for Seed {}
+
+/// Reply of `GET /v1/health`.
+#[derive(Serialize, ToSchema)]
+pub struct Health {
+    /// Always `"ok"`.
+    pub status: &'static str,
+    /// The server's version.
+    pub version: &'static str,
+    /// Live envs (a vector env counts once).
+    pub envs: usize,
+    /// Live plants (a vector env of n counts n).
+    pub plants: usize,
+}
+
+/// Reply of `GET /v1/plants`.
+#[derive(Serialize, ToSchema)]
+pub struct PlantList {
+    /// Every plant's spec at its default config.
+    pub plants: Vec<PlantSpec>,
+}
+
+/// Dimensions of a plant's error-state SDE.
+#[derive(Serialize, ToSchema)]
+pub struct ModelDims {
+    /// Dimension of the error state e.
+    pub state_dim: usize,
+    /// Dimension of the action u.
+    pub action_dim: usize,
+    /// Dimension of the Brownian motion (columns of the diffusion).
+    pub noise_dim: usize,
+}
+
+/// Reply of `GET /v1/plants/{plant}`.
+#[derive(Serialize, ToSchema)]
+pub struct PlantDetail {
+    /// The spec at the default config.
+    pub spec: PlantSpec,
+    /// The default `[plant]` config, every key filled in.
+    #[schema(value_type = Object)]
+    pub config: toml::Table,
+    /// The model's dimensions.
+    pub model: ModelDims,
+}
+
+/// Body of `POST /v1/envs`.
+#[derive(Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CreateEnv {
+    /// Plant id.
+    #[schema(value_type = PlantId)]
+    pub plant: String,
+    /// When given, the env is reset with it at once and the reply carries the first observation.
+    #[serde(default, deserialize_with = "integer")]
+    #[schema(value_type = Option<Seed>)]
+    pub seed: Option<u64>,
+    /// When given, a vector env of this many sub-envs (1..=4096); sub-env i is seeded seed + i.
+    #[serde(default, deserialize_with = "integer")]
+    #[schema(minimum = 1, maximum = 4096)]
+    pub num_envs: Option<usize>,
+    /// Vector envs only: when ended sub-envs restart (default `next_step`).
+    pub autoreset_mode: Option<AutoresetMode>,
+    /// Overrides of the plant's config (the `[plant]` keys of its config file).
+    #[schema(value_type = Option<Object>)]
+    pub config: Option<serde_json::Map<String, Value>>,
+}
+
+/// An observation or an action: one vector for a single env, one per sub-env (in sub-env
+/// order) for a vector env.
+#[derive(Serialize, ToSchema)]
+#[serde(untagged)]
+pub enum EnvVectors {
+    /// A single env's vector.
+    Single(Vec<f64>),
+    /// A vector env's vectors, in sub-env order.
+    Vector(Vec<Vec<f64>>),
+}
+
+/// Infos: one for a single env, one per sub-env for a vector env.
+#[derive(Serialize, ToSchema)]
+#[serde(untagged)]
+pub enum Infos {
+    /// A single env's info.
+    Single(StepInfo),
+    /// A vector env's infos, in sub-env order.
+    Vector(Vec<StepInfo>),
+}
+
+/// Reply of a reset: a single env's `Reset`, or a vector env's reset sub-envs.
+#[derive(Serialize, ToSchema)]
+pub struct ResetReply {
+    /// First observation(s).
+    pub observation: EnvVectors,
+    /// Info(s) at time zero.
+    pub info: Infos,
+    /// Vector envs: the sub-envs that were reset, in the order of `observation`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub indices: Option<Vec<usize>>,
+}
+
+impl From<Reset> for ResetReply {
+    fn from(reset: Reset) -> Self {
+        Self {
+            observation: EnvVectors::Single(reset.observation),
+            info: Infos::Single(reset.info),
+            indices: None,
+        }
+    }
+}
+
+impl From<Vec<(usize, Vec<f64>, StepInfo)>> for ResetReply {
+    fn from(resets: Vec<(usize, Vec<f64>, StepInfo)>) -> Self {
+        let mut indices = Vec::with_capacity(resets.len());
+        let mut observations = Vec::with_capacity(resets.len());
+        let mut infos = Vec::with_capacity(resets.len());
+        for (index, observation, info) in resets {
+            indices.push(index);
+            observations.push(observation);
+            infos.push(info);
+        }
+        Self {
+            observation: EnvVectors::Vector(observations),
+            info: Infos::Vector(infos),
+            indices: Some(indices),
+        }
+    }
+}
+
+/// Reply of `POST /v1/envs`.
+#[derive(Serialize, ToSchema)]
+pub struct Created {
+    /// The new env's id.
+    pub env_id: String,
+    /// The plant's spec at the env's config.
+    pub spec: PlantSpec,
+    /// Vector envs: the number of sub-envs (`null` for a single env).
+    pub num_envs: Option<usize>,
+    /// Vector envs: the autoreset mode (`null` for a single env).
+    pub autoreset_mode: Option<AutoresetMode>,
+    /// With a seed: the first observation(s), as a reset replies.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub observation: Option<EnvVectors>,
+    /// With a seed: the info(s) at time zero.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub info: Option<Infos>,
+    /// With a seed and a vector env: the sub-envs reset (all of them).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub indices: Option<Vec<usize>>,
+}
+
+/// Options of a reset.
+#[derive(Deserialize, Default, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ApiResetOptions {
+    /// Start from this true state instead of the configured initial state.
+    pub initial_state: Option<Vec<f64>>,
+    /// Vector envs: which sub-envs to reset (all when absent).
+    pub reset_mask: Option<Vec<bool>>,
+}
+
+/// Body of `POST /v1/envs/{id}/reset`.
+#[derive(Deserialize, Default, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ResetBody {
+    /// Reseeds every noise stream (sub-env i of a vector env: seed + i); without it the streams
+    /// continue.
+    #[serde(default, deserialize_with = "integer")]
+    #[schema(value_type = Option<Seed>)]
+    pub seed: Option<u64>,
+    /// Reset options.
+    pub options: Option<ApiResetOptions>,
+}
+
+/// The env-id path parameter.
+#[derive(Deserialize, utoipa::IntoParams)]
+#[into_params(parameter_in = Path)]
+pub struct EnvId {
+    /// The id `POST /v1/envs` returned.
+    pub env_id: String,
+}
+
+/// Body of `POST /v1/envs/{id}/step`.
+#[derive(Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct StepBody {
+    /// The action: an array of numbers, or for a vector env one such array per sub-env. Kept
+    /// raw and parsed once the env's kind (single or vector) says into what.
+    #[schema(value_type = EnvVectors)]
+    pub action: Box<serde_json::value::RawValue>,
+}
+
+/// Reply of a step: a single env's `Step`, or a vector env's columns.
+#[derive(Serialize, ToSchema)]
+#[serde(untagged)]
+pub enum StepReply {
+    /// A single env's transition.
+    Single(Step),
+    /// A vector env's transitions.
+    Vector(VectorStepReply),
+}
+
+/// The reply of a vector step: one column per field, in sub-env order.
+#[derive(Serialize, ToSchema)]
+pub struct VectorStepReply {
+    /// Observations (after an automatic reset: the new episode's first).
+    pub observation: Vec<Vec<f64>>,
+    /// Rewards (0 for a `next_step` reset step).
+    pub reward: Vec<f64>,
+    /// Whether each episode diverged in this step.
+    pub terminated: Vec<bool>,
+    /// Whether each episode reached its horizon in this step.
+    pub truncated: Vec<bool>,
+    /// Infos.
+    pub info: Vec<VectorInfo>,
+}
+
+impl From<Vec<SubStep>> for VectorStepReply {
+    fn from(steps: Vec<SubStep>) -> Self {
+        let n = steps.len();
+        let mut reply = Self {
+            observation: Vec::with_capacity(n),
+            reward: Vec::with_capacity(n),
+            terminated: Vec::with_capacity(n),
+            truncated: Vec::with_capacity(n),
+            info: Vec::with_capacity(n),
+        };
+        for step in steps {
+            reply.observation.push(step.observation);
+            reply.reward.push(step.reward);
+            reply.terminated.push(step.terminated);
+            reply.truncated.push(step.truncated);
+            reply.info.push(VectorInfo {
+                info: step.info,
+                autoreset: step.autoreset,
+                final_observation: step.final_observation,
+                final_info: step.final_info,
+            });
+        }
+        reply
+    }
+}
+
+/// One sub-env's info in a vector step: its `StepInfo`, whether it was reset automatically, and
+/// in `same_step` mode the episode's final observation and info.
+#[derive(Serialize, ToSchema)]
+pub struct VectorInfo {
+    /// The sub-env's info.
+    #[serde(flatten)]
+    pub info: StepInfo,
+    /// This step was an automatic reset.
+    pub autoreset: bool,
+    /// `same_step`: the observation the episode ended with.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub final_observation: Option<Vec<f64>>,
+    /// `same_step`: the info the episode ended with.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub final_info: Option<StepInfo>,
+}
+
+/// Reply of `GET /v1/envs/{id}/state`.
+#[derive(Serialize, ToSchema)]
+#[serde(untagged)]
+pub enum StateReply {
+    /// A single env's current info.
+    Single(StepInfo),
+    /// A vector env's current infos, in sub-env order.
+    Vector {
+        /// One info per sub-env.
+        envs: Vec<StepInfo>,
+    },
+}
+
+/// Body of `POST /v1/plants/{plant}/model`.
+#[derive(Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ModelQuery {
+    /// Error states e, one per point (1..=4096 points).
+    #[schema(min_items = 1, max_items = 4096)]
+    pub states: Vec<Vec<f64>>,
+    /// Actions u, one per point.
+    #[schema(min_items = 1, max_items = 4096)]
+    pub actions: Vec<Vec<f64>>,
+    /// Times, one per point (0 when absent).
+    #[schema(min_items = 1, max_items = 4096)]
+    pub t: Option<Vec<f64>>,
+    /// What to evaluate (default drift, diffusion and jacobians).
+    pub quantities: Option<Vec<Quantity>>,
+    /// Overrides of the plant's config, as in `POST /v1/envs`.
+    #[schema(value_type = Option<Object>)]
+    pub config: Option<serde_json::Map<String, Value>>,
+}
+
+/// A matrix, as its rows.
+#[derive(Serialize, ToSchema)]
+#[serde(transparent)]
+pub struct Matrix(Vec<Vec<f64>>);
+
+/// The Jacobians of the drift at each point.
+#[derive(Serialize, ToSchema, Default)]
+pub struct Jacobians {
+    /// df/de, n x n per point.
+    pub state: Vec<Matrix>,
+    /// df/du, n x m per point.
+    pub action: Vec<Matrix>,
+}
+
+/// Reply of a model query: the asked quantities, one entry per point.
+#[derive(Serialize, ToSchema, Default)]
+pub struct ModelReply {
+    /// f(t, e, u) per point.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub drift: Option<Vec<Vec<f64>>>,
+    /// sigma(t, e, u) per point.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub diffusion: Option<Vec<Matrix>>,
+    /// df/de and df/du per point.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub jacobians: Option<Jacobians>,
+    /// df/du per point, in closed form.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub input_matrix: Option<Vec<Matrix>>,
+}
+
+impl From<Evaluation> for ModelReply {
+    fn from(evaluation: Evaluation) -> Self {
+        let rows = |m: &nalgebra::DMatrix<f64>| {
+            Matrix(m.row_iter().map(|r| r.iter().copied().collect()).collect())
+        };
+        Self {
+            drift: evaluation
+                .drift
+                .map(|d| d.iter().map(|v| v.as_slice().to_vec()).collect()),
+            diffusion: evaluation.diffusion.map(|d| d.iter().map(rows).collect()),
+            jacobians: evaluation.jacobians.map(|j| Jacobians {
+                state: j.iter().map(|(a, _)| rows(a)).collect(),
+                action: j.iter().map(|(_, b)| rows(b)).collect(),
+            }),
+            input_matrix: evaluation.input_matrix.map(|m| m.iter().map(rows).collect()),
+        }
+    }
+}

@@ -1,0 +1,43 @@
+//! The plant routes: the plants this server runs, their specs and default configs.
+
+use axum::Json;
+use axum::extract::Path;
+
+use crate::api::PLANTS_TAG;
+use crate::api::dto::{ModelDims, PlantDetail, PlantId, PlantList};
+use crate::api::error::{ApiError, ErrorReply, TokenErrors};
+use crate::plant;
+
+/// `GET /v1/plants`.
+#[utoipa::path(get, path = "/v1/plants", tag = PLANTS_TAG, security(("bearer" = [])),
+    responses(
+        (status = 200, description = "The plants this server runs", body = PlantList),
+        TokenErrors,
+    ))]
+pub async fn plants() -> Result<Json<PlantList>, ApiError> {
+    Ok(Json(PlantList {
+        plants: plant::default_specs()?,
+    }))
+}
+
+/// `GET /v1/plants/{plant}`: the spec, the default config, and the model's dimensions.
+#[utoipa::path(get, path = "/v1/plants/{plant}", tag = PLANTS_TAG, security(("bearer" = [])),
+    params(("plant" = PlantId, Path, description = "Plant id")),
+    responses(
+        (status = 200, description = "The plant", body = PlantDetail),
+        TokenErrors,
+        (status = 404, description = "Unknown plant (`unknown_plant`)", body = ErrorReply),
+    ))]
+pub async fn plant_spec(Path(id): Path<String>) -> Result<Json<PlantDetail>, ApiError> {
+    let plant = plant::build_plant(&id, &toml::Table::new())?;
+    let model = plant.dynamics();
+    Ok(Json(PlantDetail {
+        spec: plant.spec().clone(),
+        config: plant::effective_config(&id, &toml::Table::new())?,
+        model: ModelDims {
+            state_dim: model.state_dim(),
+            action_dim: model.action_dim(),
+            noise_dim: model.noise_dim(),
+        },
+    }))
+}
