@@ -78,9 +78,13 @@ pub enum Error {
         /// The service's message.
         message: String,
     },
-    /// Writing an output (plot, report) failed.
-    #[error("output error: {0}")]
-    Output(String),
+    /// Reading or writing a file (checkpoint, replay buffer, plot, report, run log) failed.
+    #[error("I/O error: {0}")]
+    Io(String),
+    /// A reset's `initial_state` lies outside what the plant admits (joint limits, the
+    /// divergence bound).
+    #[error("initial_state: {0}")]
+    InitialState(String),
 }
 
 /// Shorthand for results with the library's error.

@@ -187,15 +187,25 @@ impl<'a> Points<'a> {
         for quantity in quantities {
             match quantity {
                 Quantity::Drift => {
-                    out.drift = Some(points().map(|(t, e, u)| model.drift(t, e, u)).collect::<Result<_>>()?);
+                    out.drift = Some(
+                        points()
+                            .map(|(t, e, u)| model.drift(t, e, u))
+                            .collect::<Result<_>>()?,
+                    );
                 }
                 Quantity::Diffusion => {
-                    out.diffusion =
-                        Some(points().map(|(t, e, u)| model.diffusion(t, e, u)).collect::<Result<_>>()?);
+                    out.diffusion = Some(
+                        points()
+                            .map(|(t, e, u)| model.diffusion(t, e, u))
+                            .collect::<Result<_>>()?,
+                    );
                 }
                 Quantity::Jacobians => {
-                    out.jacobians =
-                        Some(points().map(|(t, e, u)| model.jacobians(t, e, u)).collect::<Result<_>>()?);
+                    out.jacobians = Some(
+                        points()
+                            .map(|(t, e, u)| model.jacobians(t, e, u))
+                            .collect::<Result<_>>()?,
+                    );
                 }
                 Quantity::InputMatrix => {
                     out.input_matrix = Some(

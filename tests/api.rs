@@ -133,8 +133,16 @@ async fn every_bad_request_gets_its_status_and_changes_nothing() {
             StatusCode::UNPROCESSABLE_ENTITY,
             "invalid_body",
         ),
-        (Some("  [oops".into()), StatusCode::BAD_REQUEST, "malformed_json"),
-        (Some(String::new()), StatusCode::BAD_REQUEST, "malformed_json"),
+        (
+            Some("  [oops".into()),
+            StatusCode::BAD_REQUEST,
+            "malformed_json",
+        ),
+        (
+            Some(String::new()),
+            StatusCode::BAD_REQUEST,
+            "malformed_json",
+        ),
     ];
     for (body, want, code) in bad {
         let (status, reply) = call(&r, "POST", &step, body.clone(), None).await;
@@ -531,7 +539,11 @@ async fn concurrent_steps_on_one_env_are_serialized_and_none_is_lost() {
     assert_eq!(state, sequential(0, 200));
     for (seed, id) in own.iter().enumerate() {
         let state = get(&r, &format!("/v1/envs/{id}/state")).await.1;
-        assert_eq!(state, sequential(seed as u64, 50), "1 client x 50 steps on env {seed}");
+        assert_eq!(
+            state,
+            sequential(seed as u64, 50),
+            "1 client x 50 steps on env {seed}"
+        );
     }
 }
 
@@ -545,8 +557,12 @@ async fn resets_and_deletes_racing_steps_leave_whole_states() {
         tokio::spawn(async move {
             let mut codes = Vec::new();
             for _ in 0..200 {
-                let (status, reply) =
-                    post(&r, &format!("/v1/envs/{id}/step"), json!({"action": vec![0.0; 8]})).await;
+                let (status, reply) = post(
+                    &r,
+                    &format!("/v1/envs/{id}/step"),
+                    json!({"action": vec![0.0; 8]}),
+                )
+                .await;
                 assert!(
                     status == StatusCode::OK || status == StatusCode::NOT_FOUND,
                     "{status}: {reply}"
@@ -567,8 +583,14 @@ async fn resets_and_deletes_racing_steps_leave_whole_states() {
     assert_eq!(status, StatusCode::NO_CONTENT);
     let codes = stepper.await.unwrap();
     // Once deleted, gone for good: no step succeeds after the first 404.
-    let gone = codes.iter().position(|c| *c == StatusCode::NOT_FOUND).unwrap_or(codes.len());
-    assert!(codes[gone..].iter().all(|c| *c == StatusCode::NOT_FOUND), "{codes:?}");
+    let gone = codes
+        .iter()
+        .position(|c| *c == StatusCode::NOT_FOUND)
+        .unwrap_or(codes.len());
+    assert!(
+        codes[gone..].iter().all(|c| *c == StatusCode::NOT_FOUND),
+        "{codes:?}"
+    );
     let (status, reply) = get(&r, &format!("/v1/envs/{id}/state")).await;
     assert_error(status, &reply, StatusCode::NOT_FOUND, "unknown_env");
 }
@@ -586,7 +608,6 @@ async fn create_many(r: &Router, n: usize) -> Vec<String> {
     }
     ids
 }
-
 
 #[tokio::test]
 async fn the_openapi_document_is_served_and_its_schemas_can_fail() {

@@ -33,12 +33,28 @@ fn json_value() -> impl Strategy<Value = Value> {
         any::<bool>().prop_map(Value::from),
         any::<i64>().prop_map(Value::from),
         any::<u64>().prop_map(Value::from),
-        any::<f64>().prop_filter("JSON has no NaN or infinity", |f| f.is_finite()).prop_map(Value::from),
-        prop::sample::select(vec![0.0, -0.0, 1.0, 3.0, 0.5, 1e-300, 1e300, -1e300, 4096.0, 4097.0, 1e9])
+        any::<f64>()
+            .prop_filter("JSON has no NaN or infinity", |f| f.is_finite())
             .prop_map(Value::from),
-        prop::sample::select(vec!["hyperchaos8d", "arm5dof", "pendulum", "next_step", "same_step",
-            "disabled", "drift", "jacobians", "reject", "clip", "", "../etc/passwd"])
-            .prop_map(Value::from),
+        prop::sample::select(vec![
+            0.0, -0.0, 1.0, 3.0, 0.5, 1e-300, 1e300, -1e300, 4096.0, 4097.0, 1e9
+        ])
+        .prop_map(Value::from),
+        prop::sample::select(vec![
+            "hyperchaos8d",
+            "arm5dof",
+            "pendulum",
+            "next_step",
+            "same_step",
+            "disabled",
+            "drift",
+            "jacobians",
+            "reject",
+            "clip",
+            "",
+            "../etc/passwd"
+        ])
+        .prop_map(Value::from),
         "\\PC{0,12}".prop_map(Value::from),
     ];
     leaf.prop_recursive(3, 48, 10, |inner| {
@@ -116,14 +132,21 @@ impl Outcomes {
 
     fn assert_both(&self, route: &str) {
         let (ok, refused) = (self.ok.get(), self.refused.get());
-        assert!(ok >= 5 && refused >= 5, "{route}: {ok} accepted, {refused} refused");
+        assert!(
+            ok >= 5 && refused >= 5,
+            "{route}: {ok} accepted, {refused} refused"
+        );
     }
 }
 
 /// Sends `body` to `path` and checks the answer; returns whether it succeeded.
 async fn exchange(r: &Router, path: &str, body: &Value) -> bool {
     let (status, reply) = call(r, "POST", path, Some(body.to_string()), None).await;
-    assert_ne!(status, StatusCode::INTERNAL_SERVER_ERROR, "{path} {body}: {reply}");
+    assert_ne!(
+        status,
+        StatusCode::INTERNAL_SERVER_ERROR,
+        "{path} {body}: {reply}"
+    );
     status.is_success()
 }
 
@@ -137,8 +160,14 @@ fn arbitrary_bodies_get_documented_answers_and_errors_change_nothing() {
         (single, vector)
     });
     let routes = [
-        (format!("/v1/envs/{single}/step"), json!({"action": vec![0.5; 8]})),
-        (format!("/v1/envs/{vector}/step"), json!({"action": vec![vec![0.5]; 3]})),
+        (
+            format!("/v1/envs/{single}/step"),
+            json!({"action": vec![0.5; 8]}),
+        ),
+        (
+            format!("/v1/envs/{vector}/step"),
+            json!({"action": vec![vec![0.5]; 3]}),
+        ),
         (
             format!("/v1/envs/{single}/reset"),
             json!({"seed": 2, "options": {"initial_state": vec![0.1; 8]}}),
@@ -149,7 +178,11 @@ fn arbitrary_bodies_get_documented_answers_and_errors_change_nothing() {
         ),
     ];
     for (path, valid) in routes {
-        let id = if path.contains(&single) { &single } else { &vector };
+        let id = if path.contains(&single) {
+            &single
+        } else {
+            &vector
+        };
         let outcomes = Outcomes::default();
         runner(96)
             .run(&body(valid), |body| {
@@ -160,20 +193,29 @@ fn arbitrary_bodies_get_documented_answers_and_errors_change_nothing() {
                         assert_eq!(snapshot(&r, id).await, before, "{path} {body}");
                     }
                     // Keep the env steppable for the next case.
-                    call(&r, "POST", &format!("/v1/envs/{id}/reset"), Some("{}".into()), None).await;
+                    call(
+                        &r,
+                        "POST",
+                        &format!("/v1/envs/{id}/reset"),
+                        Some("{}".into()),
+                        None,
+                    )
+                    .await;
                 });
                 Ok(())
             })
             .unwrap();
         outcomes.assert_both(&path);
     }
-    let creates = json!({"plant": "hyperchaos8d", "seed": 0, "num_envs": 2, "config": {"horizon": 1.0}});
+    let creates =
+        json!({"plant": "hyperchaos8d", "seed": 0, "num_envs": 2, "config": {"horizon": 1.0}});
     let outcomes = Outcomes::default();
     runner(160)
         .run(&body(creates), |body| {
             rt.block_on(async {
                 let before = get(&r, "/v1/health").await.1["plants"].clone();
-                let (status, reply) = call(&r, "POST", "/v1/envs", Some(body.to_string()), None).await;
+                let (status, reply) =
+                    call(&r, "POST", "/v1/envs", Some(body.to_string()), None).await;
                 assert_ne!(status, StatusCode::INTERNAL_SERVER_ERROR, "{body}: {reply}");
                 let after = get(&r, "/v1/health").await.1["plants"].clone();
                 if outcomes.count(status.is_success()) {
@@ -213,7 +255,8 @@ fn arbitrary_configs_over_the_network_get_documented_answers() {
             rt.block_on(async {
                 let config: Map<String, Value> = config.into_iter().collect();
                 let body = json!({"plant": plant, "seed": 0, "config": config});
-                let (status, reply) = call(&r, "POST", "/v1/envs", Some(body.to_string()), None).await;
+                let (status, reply) =
+                    call(&r, "POST", "/v1/envs", Some(body.to_string()), None).await;
                 assert_ne!(status, StatusCode::INTERNAL_SERVER_ERROR, "{body}: {reply}");
                 if outcomes.count(status.is_success()) {
                     let id = reply["env_id"].as_str().unwrap();
@@ -221,11 +264,18 @@ fn arbitrary_configs_over_the_network_get_documented_answers() {
                     let path = format!("/v1/envs/{id}/step");
                     let (status, step) = post(&r, &path, json!({"action": vec![1.0; dim]})).await;
                     // 422 for a reject-bounds config whose box excludes 1.0; never a 500.
-                    assert!(status == StatusCode::OK || status == StatusCode::UNPROCESSABLE_ENTITY,
-                        "{body}: {step}");
+                    assert!(
+                        status == StatusCode::OK || status == StatusCode::UNPROCESSABLE_ENTITY,
+                        "{body}: {step}"
+                    );
                     call(&r, "DELETE", &format!("/v1/envs/{id}"), None, None).await;
                 } else {
-                    assert_error(status, &reply, StatusCode::UNPROCESSABLE_ENTITY, "invalid_config");
+                    assert_error(
+                        status,
+                        &reply,
+                        StatusCode::UNPROCESSABLE_ENTITY,
+                        "invalid_config",
+                    );
                 }
             });
             Ok(())

@@ -26,16 +26,29 @@ async fn live_plants(r: &axum::Router) -> u64 {
 #[tokio::test]
 async fn no_config_key_names_a_server_path_unless_served_from_the_urdf_dir() {
     let r = router();
-    for urdf in ["/etc/passwd", "urdf/arm5dof.urdf", "../../etc/hosts", "/nonexistent"] {
+    for urdf in [
+        "/etc/passwd",
+        "urdf/arm5dof.urdf",
+        "../../etc/hosts",
+        "/nonexistent",
+    ] {
         for (path, body) in [
-            ("/v1/envs", json!({"plant": "arm5dof", "seed": 0, "config": {"urdf": urdf}})),
+            (
+                "/v1/envs",
+                json!({"plant": "arm5dof", "seed": 0, "config": {"urdf": urdf}}),
+            ),
             (
                 "/v1/plants/arm5dof/model",
                 json!({"states": [vec![0.0; 10]], "actions": [vec![0.0; 5]], "config": {"urdf": urdf}}),
             ),
         ] {
             let (status, reply) = post(&r, path, body).await;
-            assert_error(status, &reply, StatusCode::UNPROCESSABLE_ENTITY, "invalid_config");
+            assert_error(
+                status,
+                &reply,
+                StatusCode::UNPROCESSABLE_ENTITY,
+                "invalid_config",
+            );
             let message = reply["error"]["message"].as_str().unwrap();
             // The same answer whether or not the file exists: no existence or content oracle.
             assert!(
@@ -85,8 +98,16 @@ async fn no_config_key_names_a_server_path_unless_served_from_the_urdf_dir() {
             json!({"plant": "arm5dof", "config": {"urdf": name}}),
         )
         .await;
-        assert_error(status, &reply, StatusCode::UNPROCESSABLE_ENTITY, "invalid_config");
-        assert!(reply["error"]["message"].as_str().unwrap().contains(says), "{name}: {reply}");
+        assert_error(
+            status,
+            &reply,
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "invalid_config",
+        );
+        assert!(
+            reply["error"]["message"].as_str().unwrap().contains(says),
+            "{name}: {reply}"
+        );
     }
     // A file inside that does not parse is named as the client named it, not by its server path.
     let (status, reply) = post(
@@ -95,7 +116,12 @@ async fn no_config_key_names_a_server_path_unless_served_from_the_urdf_dir() {
         json!({"plant": "arm5dof", "config": {"urdf": "broken.urdf"}}),
     )
     .await;
-    assert_error(status, &reply, StatusCode::UNPROCESSABLE_ENTITY, "invalid_config");
+    assert_error(
+        status,
+        &reply,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        "invalid_config",
+    );
     let message = reply["error"]["message"].as_str().unwrap();
     assert!(message.contains("broken.urdf"), "{message}");
     assert!(!message.contains(dir.to_str().unwrap()), "{message}");
@@ -106,21 +132,58 @@ async fn no_config_key_names_a_server_path_unless_served_from_the_urdf_dir() {
 async fn work_per_request_is_bounded_and_the_refusal_names_the_key_and_the_limit() {
     let r = router();
     for (config, num_envs, key, limit) in [
-        (json!({"substeps": 100_000_000u64}), None, "config.substeps:", "10 ms (--max-step-ms)"),
-        (json!({"substeps": 4_000_000_000u64}), None, "config.substeps:", "at most"),
-        (json!({"horizon": 1e300}), None, "horizon / dt", "limit of 10000000"),
-        (json!({"horizon": 200_000.0}), None, "horizon / dt", "limit of 10000000"),
-        (json!({}), Some(4096), "config.substeps / num_envs:", "at most"),
+        (
+            json!({"substeps": 100_000_000u64}),
+            None,
+            "config.substeps:",
+            "10 ms (--max-step-ms)",
+        ),
+        (
+            json!({"substeps": 4_000_000_000u64}),
+            None,
+            "config.substeps:",
+            "at most",
+        ),
+        (
+            json!({"horizon": 1e300}),
+            None,
+            "horizon / dt",
+            "limit of 10000000",
+        ),
+        (
+            json!({"horizon": 200_000.0}),
+            None,
+            "horizon / dt",
+            "limit of 10000000",
+        ),
+        (
+            json!({}),
+            Some(4096),
+            "config.substeps / num_envs:",
+            "at most",
+        ),
     ] {
-        let plant = if num_envs.is_some() { "arm5dof" } else { "hyperchaos8d" };
+        let plant = if num_envs.is_some() {
+            "arm5dof"
+        } else {
+            "hyperchaos8d"
+        };
         let mut body = json!({"plant": plant, "seed": 0, "config": config});
         if let Some(n) = num_envs {
             body["num_envs"] = n.into();
         }
         let (status, reply) = post(&r, "/v1/envs", body.clone()).await;
-        assert_error(status, &reply, StatusCode::UNPROCESSABLE_ENTITY, "invalid_config");
+        assert_error(
+            status,
+            &reply,
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "invalid_config",
+        );
         let message = reply["error"]["message"].as_str().unwrap();
-        assert!(message.contains(key) && message.contains(limit), "{body}: {message}");
+        assert!(
+            message.contains(key) && message.contains(limit),
+            "{body}: {message}"
+        );
     }
     assert_eq!(live_plants(&r).await, 0, "nothing was kept");
     // The defaults fit with room: a 256-arm vector env (the benchmark's size) and 4096
@@ -143,8 +206,17 @@ async fn a_costly_single_env_within_the_budget_still_steps_correctly() {
     // `limits::steps_inline`) and still gives the in-process result.
     let r = router();
     let config = json!({"substeps": 20_000});
-    let id = create(&r, json!({"plant": "hyperchaos8d", "seed": 5, "config": config})).await;
-    let (status, reply) = post(&r, &format!("/v1/envs/{id}/step"), json!({"action": vec![1.0; 8]})).await;
+    let id = create(
+        &r,
+        json!({"plant": "hyperchaos8d", "seed": 5, "config": config}),
+    )
+    .await;
+    let (status, reply) = post(
+        &r,
+        &format!("/v1/envs/{id}/step"),
+        json!({"action": vec![1.0; 8]}),
+    )
+    .await;
     assert_eq!(status, StatusCode::OK, "{reply}");
     let table: toml::Table = toml::from_str("substeps = 20000").unwrap();
     let mut plant = mtlhrl::plant::build_plant("hyperchaos8d", &table).unwrap();
@@ -156,43 +228,113 @@ async fn a_costly_single_env_within_the_budget_still_steps_correctly() {
 #[tokio::test]
 async fn integers_are_integers_as_json_schema_counts_them() {
     let r = router();
-    let (status, a) = post(&r, "/v1/envs", json!({"plant": "pendulum", "seed": 1_152_613.0})).await;
+    let (status, a) = post(
+        &r,
+        "/v1/envs",
+        json!({"plant": "pendulum", "seed": 1_152_613.0}),
+    )
+    .await;
     assert_eq!(status, StatusCode::CREATED, "{a}");
-    let (_, b) = post(&r, "/v1/envs", json!({"plant": "pendulum", "seed": 1_152_613})).await;
-    assert_eq!(a["observation"], b["observation"], "3.0 and 3 are the same seed");
-    let (status, v) = post(&r, "/v1/envs", json!({"plant": "pendulum", "num_envs": 3.0, "seed": 0})).await;
-    assert_eq!((status, v["num_envs"].as_u64()), (StatusCode::CREATED, Some(3)), "{v}");
+    let (_, b) = post(
+        &r,
+        "/v1/envs",
+        json!({"plant": "pendulum", "seed": 1_152_613}),
+    )
+    .await;
+    assert_eq!(
+        a["observation"], b["observation"],
+        "3.0 and 3 are the same seed"
+    );
+    let (status, v) = post(
+        &r,
+        "/v1/envs",
+        json!({"plant": "pendulum", "num_envs": 3.0, "seed": 0}),
+    )
+    .await;
+    assert_eq!(
+        (status, v["num_envs"].as_u64()),
+        (StatusCode::CREATED, Some(3)),
+        "{v}"
+    );
     let id = a["env_id"].as_str().unwrap();
     let (status, reply) = post(&r, &format!("/v1/envs/{id}/reset"), json!({"seed": 7.0})).await;
     assert_eq!(status, StatusCode::OK, "{reply}");
     let largest = json!(u64::MAX);
-    let (status, _) = post(&r, "/v1/envs", json!({"plant": "pendulum", "seed": largest})).await;
-    assert_eq!(status, StatusCode::CREATED, "the document's maximum is accepted");
+    let (status, _) = post(
+        &r,
+        "/v1/envs",
+        json!({"plant": "pendulum", "seed": largest}),
+    )
+    .await;
+    assert_eq!(
+        status,
+        StatusCode::CREATED,
+        "the document's maximum is accepted"
+    );
     let before = live_plants(&r).await;
-    for bad in [json!(3.5), json!(-1), json!(-1.0), json!(1.8446744073709552e19), json!("3"), json!(1e300)] {
+    for bad in [
+        json!(3.5),
+        json!(-1),
+        json!(-1.0),
+        json!(1.8446744073709552e19),
+        json!("3"),
+        json!(1e300),
+    ] {
         let (status, reply) = post(&r, "/v1/envs", json!({"plant": "pendulum", "seed": bad})).await;
-        assert_error(status, &reply, StatusCode::UNPROCESSABLE_ENTITY, "invalid_body");
-        let (status, reply) = post(&r, "/v1/envs", json!({"plant": "pendulum", "num_envs": bad})).await;
-        assert_error(status, &reply, StatusCode::UNPROCESSABLE_ENTITY, "invalid_body");
+        assert_error(
+            status,
+            &reply,
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "invalid_body",
+        );
+        let (status, reply) = post(
+            &r,
+            "/v1/envs",
+            json!({"plant": "pendulum", "num_envs": bad}),
+        )
+        .await;
+        assert_error(
+            status,
+            &reply,
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "invalid_body",
+        );
     }
     for n in [0, 4097] {
-        let (status, reply) = post(&r, "/v1/envs", json!({"plant": "pendulum", "num_envs": n})).await;
-        assert_error(status, &reply, StatusCode::UNPROCESSABLE_ENTITY, "invalid_body");
+        let (status, reply) =
+            post(&r, "/v1/envs", json!({"plant": "pendulum", "num_envs": n})).await;
+        assert_error(
+            status,
+            &reply,
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "invalid_body",
+        );
     }
     assert_eq!(live_plants(&r).await, before);
     // The document says the same bounds.
     let schemas = &OPENAPI["components"]["schemas"];
-    assert_eq!(schemas["CreateEnv"]["properties"]["num_envs"]["maximum"], 4096);
+    assert_eq!(
+        schemas["CreateEnv"]["properties"]["num_envs"]["maximum"],
+        4096
+    );
     assert_eq!(schemas["Seed"]["maximum"], largest);
     assert_eq!(schemas["ModelQuery"]["properties"]["states"]["minItems"], 1);
-    assert_eq!(schemas["ModelQuery"]["properties"]["states"]["maxItems"], 4096);
+    assert_eq!(
+        schemas["ModelQuery"]["properties"]["states"]["maxItems"],
+        4096
+    );
     let (status, reply) = post(
         &r,
         "/v1/plants/pendulum/model",
         json!({"states": [], "actions": []}),
     )
     .await;
-    assert_error(status, &reply, StatusCode::UNPROCESSABLE_ENTITY, "wrong_shape");
+    assert_error(
+        status,
+        &reply,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        "wrong_shape",
+    );
 }
 
 /// Every documented operation, with its path filled in (an existing env, a real plant).
@@ -241,8 +383,23 @@ async fn every_route_but_health_and_the_document_needs_the_token() {
         }
     }
     open.dedup();
-    assert_eq!(open, ["GET /openapi.json", "GET /v1/health"], "the public routes, and no other");
+    assert_eq!(
+        open,
+        ["GET /openapi.json", "GET /v1/health"],
+        "the public routes, and no other"
+    );
     // Nothing the refused requests asked for happened.
-    let (status, state) = call(&r, "GET", &format!("/v1/envs/{id}/state"), None, Some("s3cret")).await;
-    assert_eq!((status, &state["step"]), (StatusCode::OK, &Value::from(0)), "{state}");
+    let (status, state) = call(
+        &r,
+        "GET",
+        &format!("/v1/envs/{id}/state"),
+        None,
+        Some("s3cret"),
+    )
+    .await;
+    assert_eq!(
+        (status, &state["step"]),
+        (StatusCode::OK, &Value::from(0)),
+        "{state}"
+    );
 }

@@ -60,7 +60,9 @@ const DT: f64 = 0.01;
 static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
 fn alone() -> std::sync::MutexGuard<'static, ()> {
-    ONE_AT_A_TIME.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+    ONE_AT_A_TIME
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
 #[test]
@@ -82,7 +84,8 @@ fn no_step_is_lost_or_doubled_under_load() {
             let mut ok = 0;
             for i in 0..300 {
                 let action = vec![(k as f64 + i as f64 * 0.01).sin(); 8];
-                let (status, reply) = api.post(&format!("/v1/envs/{id}/step"), json!({"action": action}));
+                let (status, reply) =
+                    api.post(&format!("/v1/envs/{id}/step"), json!({"action": action}));
                 assert_eq!(status, 200, "{reply}");
                 ok += 1;
             }
@@ -93,7 +96,10 @@ fn no_step_is_lost_or_doubled_under_load() {
         let (api, id, count) = (api.clone(), shared.clone(), shared_ok.clone());
         clients.push(std::thread::spawn(move || {
             for _ in 0..300 {
-                let (status, reply) = api.post(&format!("/v1/envs/{id}/step"), json!({"action": vec![0.0; 8]}));
+                let (status, reply) = api.post(
+                    &format!("/v1/envs/{id}/step"),
+                    json!({"action": vec![0.0; 8]}),
+                );
                 assert_eq!(status, 200, "{reply}");
                 count.fetch_add(1, Ordering::Relaxed);
             }
@@ -106,13 +112,25 @@ fn no_step_is_lost_or_doubled_under_load() {
         assert_eq!(state["step"], *ok, "{state}");
         // The clock is the step count times dt (to its rounding): nothing lost or doubled.
         let time = state["time"].as_f64().unwrap();
-        assert!((time - *ok as f64 * DT).abs() < 1e-9, "{time} after {ok} steps");
+        assert!(
+            (time - *ok as f64 * DT).abs() < 1e-9,
+            "{time} after {ok} steps"
+        );
     }
     let (_, state) = api.get(&format!("/v1/envs/{shared}/state"));
     assert_eq!(state["step"], shared_ok.load(Ordering::Relaxed), "{state}");
     assert_eq!(state["step"], 1200);
-    let text = api.http.get(format!("{}/metrics", api.url)).send().unwrap().text().unwrap();
-    assert!(text.lines().any(|l| l == "mtlhrl_env_steps_total 3600"), "{text}");
+    let text = api
+        .http
+        .get(format!("{}/metrics", api.url))
+        .send()
+        .unwrap()
+        .text()
+        .unwrap();
+    assert!(
+        text.lines().any(|l| l == "mtlhrl_env_steps_total 3600"),
+        "{text}"
+    );
 }
 
 #[test]
@@ -122,14 +140,18 @@ fn health_answers_while_a_long_step_runs_and_the_env_limit_leaks_nothing() {
     // the blocking pool, so the async workers keep answering.
     let server = common::Server::start(&["--max-step-ms", "1000", "--max-envs", "6"]);
     let api = Arc::new(Api::new(&server));
-    let long = api.create(json!({"plant": "hyperchaos8d", "seed": 0, "config": {"substeps": 2_000_000}}));
+    let long =
+        api.create(json!({"plant": "hyperchaos8d", "seed": 0, "config": {"substeps": 2_000_000}}));
     let stepping = {
         let (api, long) = (api.clone(), long.clone());
         std::thread::spawn(move || {
             let start = Instant::now();
             let mut steps = 0;
             while start.elapsed() < Duration::from_secs(2) {
-                let (status, reply) = api.post(&format!("/v1/envs/{long}/step"), json!({"action": vec![0.0; 8]}));
+                let (status, reply) = api.post(
+                    &format!("/v1/envs/{long}/step"),
+                    json!({"action": vec![0.0; 8]}),
+                );
                 assert_eq!(status, 200, "{reply}");
                 steps += 1;
             }
@@ -147,22 +169,40 @@ fn health_answers_while_a_long_step_runs_and_the_env_limit_leaks_nothing() {
     }
     let (steps, took) = stepping.join().unwrap();
     let per_step = took / steps;
-    assert!(per_step > Duration::from_millis(20), "the step was long ({per_step:?})");
+    assert!(
+        per_step > Duration::from_millis(20),
+        "the step was long ({per_step:?})"
+    );
     // 50 ms: the bound; a health reply over loopback takes well under 1 ms otherwise.
-    assert!(slowest < Duration::from_millis(50), "health took {slowest:?} during {per_step:?} steps");
+    assert!(
+        slowest < Duration::from_millis(50),
+        "health took {slowest:?} during {per_step:?} steps"
+    );
 
     // The limit counts plants (a vector env of n counts n): 1 + 3 + 2 = 6, then 429.
     let vector = api.create(json!({"plant": "pendulum", "num_envs": 3}));
     let two = api.create(json!({"plant": "pendulum", "num_envs": 2}));
     let (status, reply) = api.post("/v1/envs", json!({"plant": "pendulum"}));
-    assert_eq!((status, &reply["error"]["code"]), (429, &json!("too_many_envs")), "{reply}");
+    assert_eq!(
+        (status, &reply["error"]["code"]),
+        (429, &json!("too_many_envs")),
+        "{reply}"
+    );
     assert_eq!(api.get("/v1/health").1["plants"], 6);
     for id in [&long, &vector, &two] {
-        let response = api.http.delete(format!("{}/v1/envs/{id}", api.url)).send().unwrap();
+        let response = api
+            .http
+            .delete(format!("{}/v1/envs/{id}", api.url))
+            .send()
+            .unwrap();
         assert_eq!(response.status().as_u16(), 204);
     }
     let (_, health) = api.get("/v1/health");
-    assert_eq!((health["envs"].as_u64(), health["plants"].as_u64()), (Some(0), Some(0)), "{health}");
+    assert_eq!(
+        (health["envs"].as_u64(), health["plants"].as_u64()),
+        (Some(0), Some(0)),
+        "{health}"
+    );
     // All six slots are free again.
     let again = api.create(json!({"plant": "pendulum", "num_envs": 6}));
     assert_eq!(api.get("/v1/health").1["plants"], 6, "{again}");

@@ -400,7 +400,9 @@ impl From<Evaluation> for ModelReply {
                 state: j.iter().map(|(a, _)| rows(a)).collect(),
                 action: j.iter().map(|(_, b)| rows(b)).collect(),
             }),
-            input_matrix: evaluation.input_matrix.map(|m| m.iter().map(rows).collect()),
+            input_matrix: evaluation
+                .input_matrix
+                .map(|m| m.iter().map(rows).collect()),
         }
     }
 }

@@ -87,34 +87,37 @@ pub async fn create_env(
         body.autoreset_mode.unwrap_or_default(),
     );
     let limits = state.limits.clone();
-    let built = blocking(move || -> Result<(Env, f64, Option<ResetReply>), ApiError> {
-        let build = || (entry.build)(&config.table).map_err(|e| config.in_client_terms(e.into()));
-        // One plant first: its spec says whether n of them fit the limits before n are built.
-        let first = build()?;
-        limits.check_env(entry, first.spec(), n)?;
-        let cost = step_cost_ns(entry, first.spec(), n);
-        if !vector {
-            let mut plant = first;
+    let built = blocking(
+        move || -> Result<(Env, f64, Option<ResetReply>), ApiError> {
+            let build =
+                || (entry.build)(&config.table).map_err(|e| config.in_client_terms(e.into()));
+            // One plant first: its spec says whether n of them fit the limits before n are built.
+            let first = build()?;
+            limits.check_env(entry, first.spec(), n)?;
+            let cost = step_cost_ns(entry, first.spec(), n);
+            if !vector {
+                let mut plant = first;
+                let reply = match seed {
+                    Some(seed) => Some(plant.reset(Some(seed), &ResetOptions::default())?.into()),
+                    None => None,
+                };
+                return Ok((Env::Single(plant), cost, reply));
+            }
+            let plants = std::iter::once(Ok(first))
+                .chain((1..n).map(|_| build()))
+                .collect::<Result<Vec<_>, _>>()?;
+            let mut vector = VectorEnv::new(plants, mode)?;
             let reply = match seed {
-                Some(seed) => Some(plant.reset(Some(seed), &ResetOptions::default())?.into()),
+                Some(seed) => Some(
+                    vector
+                        .reset(Some(seed), &ResetOptions::default(), None)?
+                        .into(),
+                ),
                 None => None,
             };
-            return Ok((Env::Single(plant), cost, reply));
-        }
-        let plants = std::iter::once(Ok(first))
-            .chain((1..n).map(|_| build()))
-            .collect::<Result<Vec<_>, _>>()?;
-        let mut vector = VectorEnv::new(plants, mode)?;
-        let reply = match seed {
-            Some(seed) => Some(
-                vector
-                    .reset(Some(seed), &ResetOptions::default(), None)?
-                    .into(),
-            ),
-            None => None,
-        };
-        Ok((Env::Vector(vector), cost, reply))
-    })
+            Ok((Env::Vector(vector), cost, reply))
+        },
+    )
     .await?;
     let (env, step_cost_ns, first) = built;
     let (spec, num_envs, autoreset_mode) = match &env {
@@ -150,7 +153,7 @@ pub async fn create_env(
         BodyErrors,
         TokenErrors,
         (status = 404, description = "Unknown env (`unknown_env`)", body = ErrorReply),
-        (status = 422, description = "Bad body: wrong shape or non-finite initial state, a reset mask on a single env (`wrong_shape`, `non_finite`, `invalid_body`)", body = ErrorReply),
+        (status = 422, description = "Bad body: wrong shape or non-finite initial state, an initial state outside the plant's bounds, a reset mask on a single env (`wrong_shape`, `non_finite`, `out_of_bounds`, `invalid_body`)", body = ErrorReply),
     ))]
 pub async fn reset_env(
     State(state): State<AppState>,

@@ -1,8 +1,8 @@
 //! The service's one error type: every failure is JSON `{"error": {"code", "message"}}` with the
 //! status of DESIGN §4, and a request that fails changes no state.
 
-use axum::extract::rejection::JsonRejection;
 use axum::body::Bytes;
+use axum::extract::rejection::JsonRejection;
 use axum::extract::{FromRequest, Request};
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
@@ -56,7 +56,9 @@ impl From<Error> for ApiError {
         let (status, code) = match &e {
             Error::Shape { .. } => (StatusCode::UNPROCESSABLE_ENTITY, "wrong_shape"),
             Error::NonFinite { .. } => (StatusCode::UNPROCESSABLE_ENTITY, "non_finite"),
-            Error::ActionOutOfBounds { .. } => (StatusCode::UNPROCESSABLE_ENTITY, "out_of_bounds"),
+            Error::ActionOutOfBounds { .. } | Error::InitialState(_) => {
+                (StatusCode::UNPROCESSABLE_ENTITY, "out_of_bounds")
+            }
             Error::NeedsReset { .. } => (StatusCode::CONFLICT, "needs_reset"),
             Error::Config(_) | Error::Urdf(_) => {
                 (StatusCode::UNPROCESSABLE_ENTITY, "invalid_config")
@@ -134,7 +136,12 @@ fn is_json(content_type: Option<&axum::http::HeaderValue>) -> bool {
     let Some(mime) = content_type.and_then(|v| v.to_str().ok()) else {
         return false;
     };
-    let essence = mime.split(';').next().unwrap_or_default().trim().to_ascii_lowercase();
+    let essence = mime
+        .split(';')
+        .next()
+        .unwrap_or_default()
+        .trim()
+        .to_ascii_lowercase();
     essence == "application/json"
         || (essence.starts_with("application/") && essence.ends_with("+json"))
 }
@@ -158,7 +165,11 @@ impl<S: Send + Sync, T: DeserializeOwned> FromRequest<S> for ApiJson<T> {
                     "the request body exceeds the size limit",
                 )
             } else {
-                ApiError::new(StatusCode::BAD_REQUEST, "bad_request", rejection.body_text())
+                ApiError::new(
+                    StatusCode::BAD_REQUEST,
+                    "bad_request",
+                    rejection.body_text(),
+                )
             }
         })?;
         // serde fills a struct from a JSON array too (`["pendulum", 1]`); every body here is an
@@ -167,7 +178,11 @@ impl<S: Send + Sync, T: DeserializeOwned> FromRequest<S> for ApiJson<T> {
         if first != Some(&b'{') {
             let malformed = serde_json::from_slice::<serde::de::IgnoredAny>(&bytes).is_err();
             return Err(if malformed {
-                ApiError::new(StatusCode::BAD_REQUEST, "malformed_json", "the body is not JSON")
+                ApiError::new(
+                    StatusCode::BAD_REQUEST,
+                    "malformed_json",
+                    "the body is not JSON",
+                )
             } else {
                 ApiError::new(
                     StatusCode::UNPROCESSABLE_ENTITY,

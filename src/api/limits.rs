@@ -143,7 +143,11 @@ impl Limits {
                  without '..', '.' or a leading '/'"
             )));
         }
-        let missing = || invalid_config(format!("config.{key}: no file '{name}' in the URDF directory"));
+        let missing = || {
+            invalid_config(format!(
+                "config.{key}: no file '{name}' in the URDF directory"
+            ))
+        };
         let resolved = dir.join(relative).canonicalize().map_err(|_| missing())?;
         if !resolved.starts_with(dir) {
             return Err(invalid_config(format!(

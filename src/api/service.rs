@@ -66,4 +66,3 @@ pub async fn not_found() -> ApiError {
         "no such route (see /v1/health, /v1/plants, /v1/envs)",
     )
 }
-

@@ -81,3 +81,49 @@ pub fn generator_cost(
         milliseconds: times[times.len() / 2],
     })
 }
+
+/// The generator benchmark at every dimension of `dims`, exact trace then Hutchinson's with
+/// `probes`, `reps` timed repetitions each.
+pub fn costs(
+    dims: &[usize],
+    rows: usize,
+    probes: usize,
+    reps: usize,
+) -> Result<Vec<GeneratorCost>> {
+    if dims.is_empty() || dims.contains(&0) || probes == 0 || reps == 0 {
+        return Err(crate::Error::Config(
+            "--dims must be >= 1 each, --probes and --reps >= 1".into(),
+        ));
+    }
+    let mut out = Vec::new();
+    for &n in dims {
+        for trace in [None, Some(probes)] {
+            out.push(generator_cost(n, rows, trace, reps)?);
+        }
+    }
+    Ok(out)
+}
+
+/// `costs`'s rows as a Markdown table, with the log-log growth against the same trace at the
+/// previous dimension.
+pub fn table(rows: &[GeneratorCost]) -> String {
+    let mut out = String::from(
+        "| n | trace | batch | ms per loss step | growth vs previous n |\n| --- | --- | --- | --- | --- |\n",
+    );
+    for (k, row) in rows.iter().enumerate() {
+        let growth = (k >= 2).then(|| {
+            let prev = &rows[k - 2];
+            (row.milliseconds / prev.milliseconds).ln()
+                / (row.state_dim as f64 / prev.state_dim as f64).ln()
+        });
+        out += &format!(
+            "| {} | {} | {} | {:.2} | {} |\n",
+            row.state_dim,
+            row.trace,
+            row.batch,
+            row.milliseconds,
+            growth.map_or_else(|| "—".into(), |g| format!("n^{g:.2}"))
+        );
+    }
+    out
+}

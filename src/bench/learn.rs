@@ -293,18 +293,16 @@ pub fn torch_rates(python: &str, updates: u64, algos: &[&str]) -> Result<serde_j
         .args(["--updates", &updates.to_string()])
         .args(["--algos", &algos.join(",")])
         .output()
-        .map_err(|e| {
-            crate::Error::Output(format!("cannot run {python} {}: {e}", script.display()))
-        })?;
+        .map_err(|e| crate::Error::Io(format!("cannot run {python} {}: {e}", script.display())))?;
     if !out.status.success() {
-        return Err(crate::Error::Output(format!(
+        return Err(crate::Error::Io(format!(
             "{} failed: {}",
             script.display(),
             String::from_utf8_lossy(&out.stderr)
         )));
     }
     serde_json::from_slice(&out.stdout)
-        .map_err(|e| crate::Error::Output(format!("{}: {e}", script.display())))
+        .map_err(|e| crate::Error::Io(format!("{}: {e}", script.display())))
 }
 
 #[cfg(test)]
@@ -330,5 +328,85 @@ mod tests {
         // An even count takes the upper middle value.
         assert_eq!(median(&[3.0, 1.0, 4.0, 2.0]), Some(3.0));
         assert_eq!(median(&[]), None);
+    }
+}
+
+/// What `mtlhrl bench learn` measures: every round's update rates next to PyTorch, and the
+/// training loop's env-steps/s per algorithm.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LearnReport {
+    /// Updates timed per algorithm and size.
+    pub updates_timed: u64,
+    /// Every algorithm and size, every round.
+    pub rounds: Vec<Comparison>,
+    /// (algorithm, env-steps/s, updates/s) of the training loop.
+    pub training_loop: Vec<(&'static str, f64, f64)>,
+}
+
+/// `rounds` rounds of [`compare`] and the training loop's rate over `loop_steps` env steps
+/// (none for 0) for each of `algos`.
+pub fn report(
+    algos: &[Algo],
+    updates: u64,
+    rounds: u64,
+    python: Option<&str>,
+    loop_steps: u64,
+    progress: impl FnMut(u64),
+) -> Result<LearnReport> {
+    let comparisons = compare(algos, updates, rounds, python, progress)?;
+    let mut training_loop = Vec::new();
+    if loop_steps > 0 {
+        for &algo in algos {
+            let (steps, updates) = loop_rate(algo, loop_steps)?;
+            training_loop.push((algo.name(), steps, updates));
+        }
+    }
+    Ok(LearnReport {
+        updates_timed: updates,
+        rounds: comparisons,
+        training_loop,
+    })
+}
+
+impl LearnReport {
+    /// The report as JSON (every round's figures).
+    pub fn json(&self) -> serde_json::Value {
+        serde_json::json!({
+            "updates_timed": self.updates_timed,
+            "rounds": self.rounds,
+            "training_loop": self.training_loop.iter().map(|(a, s, u)| serde_json::json!(
+                {"algo": a, "env_steps_per_second": s, "updates_per_second": u})).collect::<Vec<_>>(),
+        })
+    }
+
+    /// The report as a table: medians over the rounds; a ratio is the median of the rounds'
+    /// ratios, with its range.
+    pub fn text(&self) -> String {
+        let ratio = |row: &Comparison, reference: &[f64]| match row.ratio_summary(reference) {
+            Some(r) => (
+                format!("{:.1}", r.reference),
+                format!("{:.2}x [{:.2}-{:.2}]", r.median, r.range.0, r.range.1),
+            ),
+            None => ("-".into(), "-".into()),
+        };
+        let mut out = format!(
+            "{:<6} {:>6} {:>10} {:>10} {:>20} {:>10} {:>20}\n",
+            "algo", "size", "updates/s", "torch", "ratio [range]", "frozen", "ratio [range]"
+        );
+        for row in &self.rounds {
+            let (torch, vs_torch) = ratio(row, &row.torch);
+            let (frozen, vs_frozen) = ratio(row, &row.torch_frozen);
+            let ours = median(&row.mtlhrl).map_or_else(|| "-".into(), |m| format!("{m:.1}"));
+            out += &format!(
+                "{:<6} {:>6} {:>10} {:>10} {:>20} {:>10} {:>20}\n",
+                row.algo, row.size, ours, torch, vs_torch, frozen, vs_frozen
+            );
+        }
+        for (algo, steps, updates) in &self.training_loop {
+            out += &format!(
+                "training loop {algo} (default networks, hyperchaos8d): {steps:.0} env-steps/s, {updates:.1} updates/s\n"
+            );
+        }
+        out
     }
 }

@@ -117,16 +117,16 @@ pub fn reference_throughput(
             &repetitions.to_string(),
         ])
         .output()
-        .map_err(|e| Error::Output(format!("cannot run {python} {}: {e}", script.display())))?;
+        .map_err(|e| Error::Io(format!("cannot run {python} {}: {e}", script.display())))?;
     if !output.status.success() {
-        return Err(Error::Output(format!(
+        return Err(Error::Io(format!(
             "{} failed: {}",
             script.display(),
             String::from_utf8_lossy(&output.stderr).trim()
         )));
     }
     serde_json::from_slice(&output.stdout)
-        .map_err(|e| Error::Output(format!("{}: bad JSON output: {e}", script.display())))
+        .map_err(|e| Error::Io(format!("{}: bad JSON output: {e}", script.display())))
 }
 
 /// Control steps per second of the arm's rapier physics alone (no noise, observation or
@@ -169,4 +169,126 @@ pub fn drift_cost_us(plant: &dyn Plant, evaluations: u32) -> Result<f64> {
     }
     std::hint::black_box(sink);
     Ok(start.elapsed().as_secs_f64() * 1e6 / f64::from(evaluations.max(1)))
+}
+
+/// What `mtlhrl bench plant` measures: this build's throughput, the arm's physics alone, the
+/// model's drift cost, and the reference implementation's figures with the ratios.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PlantReport {
+    /// Plant id.
+    pub plant: String,
+    /// Repetitions of each figure.
+    #[serde(skip)]
+    pub repetitions: usize,
+    /// This build's control steps.
+    pub rust: Throughput,
+    /// arm5dof: control steps/s of the rapier physics alone.
+    pub rust_physics_steps_per_second: Option<f64>,
+    /// One drift evaluation through `Dynamics`, microseconds.
+    pub drift_us: f64,
+    /// The reference implementation's run, with `--compare`.
+    pub reference: Option<ReferenceRun>,
+    /// What the reference is (NumPy, MuJoCo).
+    pub reference_name: &'static str,
+    /// rust / reference control steps per second.
+    pub ratio: Option<f64>,
+    /// rust / reference physics-only steps per second.
+    pub physics_ratio: Option<f64>,
+}
+
+/// The reference run of `mtlhrl bench plant --compare`: which interpreter, how many steps.
+pub struct CompareWith<'a> {
+    /// Python interpreter with the reference's packages.
+    pub python: &'a str,
+    /// Control steps per repetition of the reference.
+    pub steps: u64,
+}
+
+/// Measures plant `id` at its effective `[plant]` table: `steps` control steps, `repetitions`
+/// times, and the reference implementation with `compare`.
+pub fn plant_report(
+    id: &str,
+    plant_table: &toml::Table,
+    steps: u64,
+    repetitions: usize,
+    compare: Option<CompareWith<'_>>,
+) -> Result<PlantReport> {
+    let mut plant = crate::plant::build_plant(id, plant_table)?;
+    let action = holding_action(plant.as_ref())?;
+    let rust = plant_throughput(plant.as_mut(), &action, steps, repetitions)?;
+    let physics = match id {
+        crate::plant::arm::ID => Some(arm_physics_throughput(
+            &crate::config::from_table(plant_table)?,
+            steps / 10,
+            repetitions,
+        )?),
+        _ => None,
+    };
+    let drift_us = drift_cost_us(plant.as_ref(), 20_000)?;
+    let reference = match compare {
+        Some(with) => {
+            let (script, _) = reference_script(id)
+                .ok_or_else(|| Error::Config(format!("no reference implementation for {id}")))?;
+            let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("benches")
+                .join(script);
+            Some(reference_throughput(
+                with.python,
+                &path,
+                with.steps,
+                repetitions,
+            )?)
+        }
+        None => None,
+    };
+    let ratio = reference
+        .as_ref()
+        .map(|r| rust.steps_per_second / r.steps_per_second);
+    let physics_ratio = physics
+        .zip(reference.as_ref().and_then(|r| r.physics_steps_per_second))
+        .map(|(ours, theirs)| ours / theirs);
+    Ok(PlantReport {
+        plant: id.to_string(),
+        repetitions,
+        rust,
+        rust_physics_steps_per_second: physics,
+        drift_us,
+        reference,
+        reference_name: reference_script(id).map_or("reference", |(_, name)| name),
+        ratio,
+        physics_ratio,
+    })
+}
+
+impl PlantReport {
+    /// The report as lines of text.
+    pub fn text(&self) -> String {
+        let (id, name, rust) = (&self.plant, self.reference_name, &self.rust);
+        let mut out = format!(
+            "{id}: rust {:.0} control steps/s (best of {}; median {:.0}), {:.3} us/step\n",
+            rust.steps_per_second,
+            self.repetitions,
+            rust.median_steps_per_second,
+            1e6 / rust.steps_per_second
+        );
+        if let Some(physics) = self.rust_physics_steps_per_second {
+            out += &format!("{id}: rust physics alone {physics:.0} control steps/s\n");
+        }
+        out += &format!("{id}: model drift evaluation {:.3} us\n", self.drift_us);
+        if let (Some(r), Some(ratio)) = (&self.reference, self.ratio) {
+            out += &format!(
+                "{id}: {name} {:.0} control steps/s (best; median {:.0}) -> rust/{name} = {ratio:.2}x\n",
+                r.steps_per_second, r.median_steps_per_second
+            );
+            if let (Some(theirs), Some(ratio)) = (r.physics_steps_per_second, self.physics_ratio) {
+                out += &format!(
+                    "{id}: {name} physics alone {theirs:.0} control steps/s -> rust/{name} = {ratio:.2}x\n"
+                );
+            }
+            if let Some(us) = r.forward_dynamics_us {
+                out += &format!("{id}: {name} forward dynamics {us:.3} us (from Python)\n");
+            }
+        }
+        out
+    }
 }

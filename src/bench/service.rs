@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::{Error, Result};
 
 fn io_error(e: std::io::Error) -> Error {
-    Error::Output(format!("benchmark connection: {e}"))
+    Error::Io(format!("benchmark connection: {e}"))
 }
 
 /// One HTTP/1.1 connection, kept alive unless the server closes it (werkzeug's development
@@ -55,7 +55,7 @@ impl RawHttp {
             .split_whitespace()
             .nth(1)
             .and_then(|s| s.parse().ok())
-            .ok_or_else(|| Error::Output(format!("bad status line {line:?}")))?;
+            .ok_or_else(|| Error::Io(format!("bad status line {line:?}")))?;
         let (mut length, mut close) = (0usize, false);
         loop {
             line.clear();
@@ -80,12 +80,12 @@ impl RawHttp {
     fn json(&mut self, method: &str, path: &str, body: &str) -> Result<serde_json::Value> {
         let (status, reply) = self.request(method, path, body)?;
         if status >= 400 {
-            return Err(Error::Output(format!(
+            return Err(Error::Io(format!(
                 "{path}: HTTP {status}: {}",
                 String::from_utf8_lossy(&reply)
             )));
         }
-        serde_json::from_slice(&reply).map_err(|e| Error::Output(format!("{path}: {e}")))
+        serde_json::from_slice(&reply).map_err(|e| Error::Io(format!("{path}: {e}")))
     }
 }
 
@@ -149,8 +149,8 @@ pub fn start_server() -> Result<SocketAddr> {
     });
     receiver
         .recv()
-        .map_err(|e| Error::Output(e.to_string()))?
-        .map_err(Error::Output)
+        .map_err(|e| Error::Io(e.to_string()))?
+        .map_err(Error::Io)
 }
 
 /// Benchmarks `mtlhrl serve` at `addr` on hyperchaos8d.
@@ -179,7 +179,7 @@ pub fn bench_mtlhrl(
         let (status, reply) = http.request("POST", &path, &body)?;
         samples.push(start.elapsed().as_secs_f64() * 1e6);
         if status != 200 {
-            return Err(Error::Output(format!("step: HTTP {status}")));
+            return Err(Error::Io(format!("step: HTTP {status}")));
         }
         reply_bytes = reply.len();
     }
@@ -236,7 +236,7 @@ pub fn loopback_floor(steps: usize, request_bytes: usize, reply_bytes: usize) ->
     }
     drop(stream);
     echo.join()
-        .map_err(|_| Error::Output("the echo thread panicked".into()))?
+        .map_err(|_| Error::Io("the echo thread panicked".into()))?
         .map_err(io_error)?;
     Ok(latency(samples))
 }
@@ -267,7 +267,7 @@ pub fn start_flask(python: &str, script: &std::path::Path) -> Result<FlaskServer
         .stdout(Stdio::piped())
         .stderr(Stdio::null())
         .spawn()
-        .map_err(|e| Error::Output(format!("cannot run {python} {}: {e}", script.display())))?;
+        .map_err(|e| Error::Io(format!("cannot run {python} {}: {e}", script.display())))?;
     let mut line = String::new();
     BufReader::new(child.stdout.take().expect("piped"))
         .read_line(&mut line)
@@ -280,7 +280,7 @@ pub fn start_flask(python: &str, script: &std::path::Path) -> Result<FlaskServer
         }
         std::thread::sleep(std::time::Duration::from_millis(25));
     }
-    Err(Error::Output(format!(
+    Err(Error::Io(format!(
         "{} did not start ({line:?})",
         script.display()
     )))
@@ -313,7 +313,7 @@ pub fn bench_gym_http_api(
             samples.push(start.elapsed().as_secs_f64() * 1e6);
         }
         if status != 200 {
-            return Err(Error::Output(format!("step: HTTP {status}")));
+            return Err(Error::Io(format!("step: HTTP {status}")));
         }
         if reply.windows(12).any(|w| w == b"\"done\":true,") {
             http.json("POST", &format!("/v1/envs/{id}/reset/"), "{}")?;
@@ -335,4 +335,89 @@ pub fn bench_gym_http_api(
         num_envs,
         env_steps_per_second: rate,
     })
+}
+
+/// What `mtlhrl bench service` measures: this build's server and, with `--compare`, the Flask
+/// gym-http-api server on the same machine.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ServiceReport {
+    /// This build's figures.
+    pub mtlhrl: ServiceFigures,
+    /// The Flask server's figures, with `--compare`.
+    pub flask_gym_http_api: Option<ServiceFigures>,
+}
+
+/// The sizes of `mtlhrl bench service`.
+#[derive(Clone, Copy, Debug)]
+pub struct ServiceRun {
+    /// Single-env steps timed.
+    pub steps: usize,
+    /// Sub-envs of the vector figure.
+    pub num_envs: usize,
+    /// Vector steps timed.
+    pub vector_steps: usize,
+    /// Single-env steps (and env steps of the vector figure) of the slower Flask run.
+    pub compare_steps: usize,
+}
+
+/// Measures this build's server, and the Flask one with `python` (`benches/flask_gym_server.py`).
+pub fn report(run: ServiceRun, python: Option<&str>) -> Result<ServiceReport> {
+    let addr = start_server()?;
+    let mtlhrl = bench_mtlhrl(addr, run.steps, run.num_envs, run.vector_steps)?;
+    let flask = match python {
+        Some(python) => {
+            let script = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("benches")
+                .join("flask_gym_server.py");
+            let server = start_flask(python, &script)?;
+            let vector_steps = (run.compare_steps / run.num_envs).max(2);
+            Some(bench_gym_http_api(
+                server.addr,
+                run.compare_steps,
+                run.num_envs,
+                vector_steps,
+            )?)
+        }
+        None => None,
+    };
+    Ok(ServiceReport {
+        mtlhrl,
+        flask_gym_http_api: flask,
+    })
+}
+
+impl ServiceReport {
+    /// The report as lines of text.
+    pub fn text(&self) -> String {
+        let show = |name: &str, f: &ServiceFigures| {
+            format!(
+                "{name}: single-env step round trip p50 {:.1} us, p99 {:.1} us ({} requests); {} envs: {:.0} env-steps/s\n",
+                f.single.p50_us,
+                f.single.p99_us,
+                f.single.requests,
+                f.num_envs,
+                f.env_steps_per_second
+            )
+        };
+        let ours = &self.mtlhrl;
+        let mut out = show("mtlhrl serve", ours);
+        if let Some(floor) = &ours.loopback_floor {
+            out += &format!(
+                "loopback floor (bare TCP echo, same message sizes): p50 {:.1} us, p99 {:.1} us -> mtlhrl p50 is {:.2}x the floor\n",
+                floor.p50_us,
+                floor.p99_us,
+                ours.single.p50_us / floor.p50_us
+            );
+        }
+        if let Some(flask) = &self.flask_gym_http_api {
+            out += &show("flask gym-http-api", flask);
+            out += &format!(
+                "ratios: p50 {:.1}x lower, p99 {:.1}x lower, env-steps/s {:.0}x higher\n",
+                flask.single.p50_us / ours.single.p50_us,
+                flask.single.p99_us / ours.single.p99_us,
+                ours.env_steps_per_second / flask.env_steps_per_second
+            );
+        }
+        out
+    }
 }

@@ -106,6 +106,20 @@ struct Created {
     spec: PlantSpec,
 }
 
+/// Plant `id` with its effective `[plant]` table: on the service at `remote` (with `token`) when
+/// given, else in process — the same plant behind the same trait either way.
+pub fn plant_at(
+    remote: Option<&str>,
+    token: Option<String>,
+    id: &str,
+    plant_table: &toml::Table,
+) -> Result<Box<dyn crate::plant::Plant>> {
+    match remote {
+        Some(url) => Ok(Box::new(RemotePlant::connect(url, id, plant_table, token)?)),
+        None => crate::plant::build_plant(id, plant_table),
+    }
+}
+
 impl RemotePlant {
     /// Creates an env of `plant` with these config overrides on the service at `base_url`
     /// (e.g. `http://127.0.0.1:8000`).

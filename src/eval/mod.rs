@@ -7,3 +7,4 @@ pub mod plot;
 pub mod prediction;
 pub mod protocol;
 pub mod report;
+pub mod run;

@@ -41,7 +41,7 @@ fn register_font() {
 }
 
 fn output_error<E: std::fmt::Debug>(e: E) -> Error {
-    Error::Output(format!("{e:?}"))
+    Error::Io(format!("{e:?}"))
 }
 
 fn draw_panels<DB: DrawingBackend>(
@@ -173,9 +173,9 @@ pub fn plot_evaluation(
 ) -> Result<Vec<String>> {
     let first = trajectories
         .first()
-        .ok_or_else(|| Error::Output("nothing to plot".into()))?;
+        .ok_or_else(|| Error::Io("nothing to plot".into()))?;
     std::fs::create_dir_all(dir)
-        .map_err(|e| Error::Output(format!("cannot create {}: {e}", dir.display())))?;
+        .map_err(|e| Error::Io(format!("cannot create {}: {e}", dir.display())))?;
     let blue = BLUE.to_rgba();
     let red = RED.to_rgba();
     // One panel per tracked component (the arm's joint positions, the 8-D plant's states).

@@ -207,7 +207,7 @@ struct ExperienceState {
 impl ExperienceState {
     fn parse(state: serde_json::Value, dir: &Path) -> Result<Self> {
         serde_json::from_value(state)
-            .map_err(|e| Error::Output(format!("{}: agent state: {e}", dir.display())))
+            .map_err(|e| Error::Io(format!("{}: agent state: {e}", dir.display())))
     }
 }
 
@@ -269,7 +269,7 @@ impl Experience {
             noise: self.noise.clone(),
             ids,
         };
-        serde_json::to_value(state).map_err(|e| Error::Output(e.to_string()))
+        serde_json::to_value(state).map_err(|e| Error::Io(e.to_string()))
     }
 
     /// Restores the buffer, noise and counters of a checkpoint; returns the networks' ids.

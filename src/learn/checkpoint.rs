@@ -19,7 +19,7 @@ use crate::learn::target::parameter_ids;
 pub const STATE_FILE: &str = "state.json";
 
 fn io(path: &Path, e: impl std::fmt::Display) -> Error {
-    Error::Output(format!("{}: {e}", path.display()))
+    Error::Io(format!("{}: {e}", path.display()))
 }
 
 /// Writes `network` to `dir/name.safetensors`; returns its name and parameter ids (for the

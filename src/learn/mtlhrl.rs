@@ -356,7 +356,7 @@ struct SavedState {
 impl SavedState {
     fn parse(state: serde_json::Value, dir: &Path) -> Result<Self> {
         serde_json::from_value(state)
-            .map_err(|e| Error::Output(format!("{}: agent state: {e}", dir.display())))
+            .map_err(|e| Error::Io(format!("{}: agent state: {e}", dir.display())))
     }
 }
 
@@ -1210,7 +1210,7 @@ impl Agent for Mtlhrl {
             high_updates: self.high_updates,
             pretrain: self.pretrain.clone(),
         };
-        serde_json::to_value(state).map_err(|e| Error::Output(e.to_string()))
+        serde_json::to_value(state).map_err(|e| Error::Io(e.to_string()))
     }
 
     fn policy(&self) -> Result<Box<dyn Controller>> {

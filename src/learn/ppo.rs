@@ -279,7 +279,7 @@ impl Ppo {
     ) -> Result<Self> {
         let mut agent = Self::new(config, spec, 0)?;
         let state: PpoState = serde_json::from_value(state)
-            .map_err(|e| Error::Output(format!("{}: PPO state: {e}", dir.display())))?;
+            .map_err(|e| Error::Io(format!("{}: PPO state: {e}", dir.display())))?;
         agent.model = load_network(
             agent.model,
             dir,
@@ -306,7 +306,7 @@ impl Ppo {
         let (obs_dim, action_dim) = (spec.observation_space.dim(), spec.action_space.dim());
         let model = ActorCritic::new(&config, obs_dim, action_dim, &cpu());
         let state: PpoState = serde_json::from_value(state)
-            .map_err(|e| Error::Output(format!("{}: PPO state: {e}", dir.display())))?;
+            .map_err(|e| Error::Io(format!("{}: PPO state: {e}", dir.display())))?;
         let model = load_network(model, dir, "model", named_ids(&state.ids, "model", dir)?)?;
         let controller =
             PolicyController::new(&model, ActionScale::of(&spec.action_space)?, obs_dim)
@@ -495,7 +495,7 @@ impl Agent for Ppo {
             rollout: self.rollout.clone(),
             ids,
         };
-        serde_json::to_value(state).map_err(|e| Error::Output(e.to_string()))
+        serde_json::to_value(state).map_err(|e| Error::Io(e.to_string()))
     }
 
     fn policy(&self) -> Result<Box<dyn Controller>> {

@@ -351,7 +351,7 @@ impl Replay {
 
     /// Writes the buffer to `path` as SafeTensors (f64 arrays, the scalars in the metadata).
     pub fn save(&self, path: &std::path::Path) -> crate::Result<()> {
-        let io = |e: String| crate::Error::Output(format!("{}: {e}", path.display()));
+        let io = |e: String| crate::Error::Io(format!("{}: {e}", path.display()));
         let t = &self.transitions;
         let meta = SavedMeta {
             obs_dim: t.obs_dim,
@@ -388,7 +388,7 @@ impl Replay {
 
     /// Reads a buffer written by [`Replay::save`].
     pub fn load(path: &std::path::Path) -> crate::Result<Self> {
-        let io = |e: String| crate::Error::Output(format!("{}: {e}", path.display()));
+        let io = |e: String| crate::Error::Io(format!("{}: {e}", path.display()));
         let raw = std::fs::read(path).map_err(|e| io(e.to_string()))?;
         let (_, header) =
             safetensors::SafeTensors::read_metadata(&raw).map_err(|e| io(e.to_string()))?;

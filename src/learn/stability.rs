@@ -30,6 +30,24 @@ pub enum Certificate {
 }
 
 impl Certificate {
+    /// The certificate of a controller: a trained policy's own V when it has one, else the LQR
+    /// quadratic of `model`'s linearization; with the constraint the policy was trained under
+    /// (its decay rate and bound), or the defaults.
+    pub fn of(
+        trained: Option<crate::learn::train::Trained>,
+        model: &dyn Dynamics,
+    ) -> Result<(Self, crate::learn::mtlhrl::MtlhrlConfig)> {
+        let defaults = crate::learn::mtlhrl::MtlhrlConfig::default();
+        let constraint = trained
+            .as_ref()
+            .map_or_else(|| defaults.clone(), |t| t.spec.mtlhrl.clone());
+        let certificate = match trained.and_then(|t| t.lyapunov) {
+            Some(v) => Self::Neural(v),
+            None => Self::Quadratic(LinearDesign::of(model, &defaults.pretrain)?),
+        };
+        Ok((certificate, constraint))
+    }
+
     /// What V is, for reports.
     pub fn kind(&self) -> &'static str {
         match self {
@@ -286,8 +304,8 @@ pub fn write_stability(
     points: &[StabilityPoint],
     summary: &StabilitySummary,
 ) -> Result<Vec<String>> {
-    std::fs::create_dir_all(dir).map_err(|e| Error::Output(format!("{}: {e}", dir.display())))?;
-    let io = |e: std::io::Error| Error::Output(format!("{}: {e}", dir.display()));
+    std::fs::create_dir_all(dir).map_err(|e| Error::Io(format!("{}: {e}", dir.display())))?;
+    let io = |e: std::io::Error| Error::Io(format!("{}: {e}", dir.display()));
     let mut csv = String::from("t,paths,mean_v,ci_low,ci_high,bound\n");
     for p in points {
         csv.push_str(&format!(
@@ -296,7 +314,7 @@ pub fn write_stability(
         ));
     }
     std::fs::write(dir.join("stability.csv"), csv).map_err(io)?;
-    let json = serde_json::to_string_pretty(summary).map_err(|e| Error::Output(e.to_string()))?;
+    let json = serde_json::to_string_pretty(summary).map_err(|e| Error::Io(e.to_string()))?;
     std::fs::write(dir.join("stability.json"), json).map_err(io)?;
     let series = |f: &dyn Fn(&StabilityPoint) -> f64| -> Vec<(f64, f64)> {
         points.iter().map(|p| (p.t, f(p))).collect()

@@ -266,6 +266,22 @@ pub struct CheckpointState {
     pub agent: serde_json::Value,
 }
 
+impl CheckpointState {
+    /// Whether this checkpoint is a run of `algo` on `plant`; an error that says what it is
+    /// when not.
+    pub fn matches(&self, algo: Algo, plant: &str) -> Result<()> {
+        if self.algo == algo && self.plant == plant {
+            return Ok(());
+        }
+        Err(Error::Config(format!(
+            "the checkpoint is {} on {}, not {} on {plant}",
+            self.algo.name(),
+            self.plant,
+            algo.name()
+        )))
+    }
+}
+
 /// Counters of a run.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ProgressState {
@@ -351,7 +367,7 @@ impl RunDir {
                 out.push('\n');
             }
         }
-        std::fs::write(&path, out).map_err(|e| Error::Output(format!("{}: {e}", path.display())))
+        std::fs::write(&path, out).map_err(|e| Error::Io(format!("{}: {e}", path.display())))
     }
 
     fn append(&self, name: &str, line: &str) -> Result<()> {
@@ -360,8 +376,8 @@ impl RunDir {
             .append(true)
             .create(true)
             .open(&path)
-            .map_err(|e| Error::Output(format!("{}: {e}", path.display())))?;
-        writeln!(file, "{line}").map_err(|e| Error::Output(format!("{}: {e}", path.display())))
+            .map_err(|e| Error::Io(format!("{}: {e}", path.display())))?;
+        writeln!(file, "{line}").map_err(|e| Error::Io(format!("{}: {e}", path.display())))
     }
 }
 
@@ -438,26 +454,18 @@ pub fn train(
     observer: &mut dyn Observer,
 ) -> Result<TrainOutcome> {
     std::fs::create_dir_all(&dir.root)
-        .map_err(|e| Error::Output(format!("{}: {e}", dir.root.display())))?;
+        .map_err(|e| Error::Io(format!("{}: {e}", dir.root.display())))?;
     let config_text = toml::to_string(&spec.table()?).map_err(|e| Error::Config(e.to_string()))?;
     let (mut agent, mut progress) = if resume {
         let state: CheckpointState = load_state(&dir.checkpoint())?;
-        if state.algo != spec.algo || state.plant != spec.plant {
-            return Err(Error::Config(format!(
-                "the checkpoint is {} on {}, not {} on {}",
-                state.algo.name(),
-                state.plant,
-                spec.algo.name(),
-                spec.plant
-            )));
-        }
+        state.matches(spec.algo, &spec.plant)?;
         if without_budget(&state.config) != without_budget(&config_text) {
             return Err(Error::Config(
                 "the checkpoint's config differs from this run's; only train.total_steps may change on --resume".into(),
             ));
         }
         std::fs::write(dir.file("config.toml"), &config_text)
-            .map_err(|e| Error::Output(format!("{}: {e}", dir.root.display())))?;
+            .map_err(|e| Error::Io(format!("{}: {e}", dir.root.display())))?;
         let agent = spec.load_agent(plant, &dir.checkpoint(), state.agent)?;
         dir.trim_csv("curve.csv", CURVE_HEADER, 0, state.progress.env_steps)?;
         dir.trim_csv("episodes.csv", EPISODE_HEADER, 1, state.progress.env_steps)?;
@@ -470,7 +478,7 @@ pub fn train(
             )));
         }
         std::fs::write(dir.file("config.toml"), &config_text)
-            .map_err(|e| Error::Output(format!("{}: {e}", dir.root.display())))?;
+            .map_err(|e| Error::Io(format!("{}: {e}", dir.root.display())))?;
         dir.trim_csv("curve.csv", CURVE_HEADER, 0, 0)?;
         dir.trim_csv("episodes.csv", EPISODE_HEADER, 1, 0)?;
         let progress = ProgressState {
@@ -625,6 +633,108 @@ pub fn train(
         progress,
         last,
     })
+}
+
+/// What a `train` invocation asks for: a new run, or the continuation of one.
+#[derive(Clone, Debug, Default)]
+pub struct TrainRequest {
+    /// The algorithm (a resumed run's, when absent).
+    pub algo: Option<Algo>,
+    /// Plant id (a resumed run's, when absent).
+    pub plant: Option<String>,
+    /// Config file (new runs; default: the plant's built-in file and the training defaults).
+    pub config: Option<PathBuf>,
+    /// `section.key=value` overrides (`total_steps=N` alone may change on a resume).
+    pub overrides: Vec<String>,
+    /// `train.seed` (new runs).
+    pub seed: Option<u64>,
+    /// Output directory (new runs; default `runs/ALGO-PLANT-SEED`).
+    pub out: Option<PathBuf>,
+    /// The run directory to continue.
+    pub resume: Option<PathBuf>,
+}
+
+impl TrainRequest {
+    /// The spec and run directory this request means: a resumed run's from its checkpoint (the
+    /// algorithm and plant, if named, must be the run's; its config can take `--set` budget
+    /// changes only, which `train` checks), a new run's from its config file.
+    pub fn resolve(&self) -> Result<(TrainSpec, PathBuf)> {
+        let (algo, plant, mut table, out) = match &self.resume {
+            Some(dir) => {
+                let state: CheckpointState = load_state(&dir.join("checkpoint")).map_err(|e| {
+                    Error::Config(format!(
+                        "{} holds no checkpoint to resume: {e}",
+                        dir.display()
+                    ))
+                })?;
+                state.matches(
+                    self.algo.unwrap_or(state.algo),
+                    self.plant.as_deref().unwrap_or(&state.plant),
+                )?;
+                if self.config.is_some() || self.seed.is_some() || self.out.is_some() {
+                    return Err(Error::Config(
+                        "--resume takes its config and directory from the checkpoint (only --set total_steps=N may change)".into(),
+                    ));
+                }
+                let table: toml::Table = state
+                    .config
+                    .parse()
+                    .map_err(|e| Error::Config(format!("the checkpoint's config: {e}")))?;
+                (state.algo, state.plant, table, dir.clone())
+            }
+            None => {
+                let missing =
+                    |what: &str| Error::Config(format!("{what} is required (or --resume DIR)"));
+                let algo = self.algo.ok_or_else(|| missing("--algo"))?;
+                let plant = self.plant.clone().ok_or_else(|| missing("--plant"))?;
+                let table = crate::plant::load_config(&plant, self.config.as_deref())?;
+                let seed = self.seed.unwrap_or(0);
+                let out = self.out.clone().unwrap_or_else(|| {
+                    PathBuf::from(format!("runs/{}-{plant}-{seed}", algo.name()))
+                });
+                (algo, plant, table, out)
+            }
+        };
+        crate::config::apply_overrides(&mut table, &self.overrides)?;
+        if let Some(seed) = self.seed {
+            crate::config::apply_overrides(&mut table, &[format!("train.seed={seed}")])?;
+        }
+        Ok((TrainSpec::from_table(algo, &plant, &table)?, out))
+    }
+}
+
+/// A trained policy's spec and Lyapunov function, as `load_controller` found them.
+pub struct Trained {
+    /// The spec it was trained with.
+    pub spec: TrainSpec,
+    /// Its Lyapunov function (MTLHRL variants with the constraint).
+    pub lyapunov: Option<crate::learn::lyapunov::NeuralLyapunov>,
+}
+
+/// A controller by name for `plant`: a reference or baseline controller (`reference`, `pd`,
+/// `zero`, `random`, ...) or a trained policy (`checkpoint:DIR`, with what it was trained with;
+/// it must have been trained on this plant).
+pub fn load_controller(
+    name: &str,
+    plant: &dyn Plant,
+    controllers: &ControllerConfig,
+) -> Result<(Box<dyn Controller>, Option<Trained>)> {
+    let Some(dir) = name.strip_prefix("checkpoint:") else {
+        return Ok((control::build_controller(name, plant, controllers)?, None));
+    };
+    let loaded = load_policy(Path::new(dir))?;
+    let id = &plant.spec().id;
+    if &loaded.spec.plant != id {
+        return Err(Error::Config(format!(
+            "{dir} was trained on {}, not {id}",
+            loaded.spec.plant
+        )));
+    }
+    let trained = Trained {
+        spec: loaded.spec,
+        lyapunov: loaded.lyapunov,
+    };
+    Ok((loaded.policy, Some(trained)))
 }
 
 /// A trained policy as a checkpoint holds it.

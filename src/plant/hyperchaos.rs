@@ -44,7 +44,11 @@ pub const ENTRY: super::PlantEntry = super::PlantEntry {
     episode_keys: "horizon / dt",
     substep_ns: 60.0,
     model_point_ns: 1_000.0,
-    build: |config| Ok(Box::new(Hyperchaos8d::new(crate::config::from_table(config)?)?)),
+    build: |config| {
+        Ok(Box::new(Hyperchaos8d::new(crate::config::from_table(
+            config,
+        )?)?))
+    },
     model: |config| {
         let config: Hyperchaos8dConfig = crate::config::from_table(config)?;
         config.validate()?;
@@ -374,9 +378,7 @@ impl Plant for Hyperchaos8d {
             Some(x0) => {
                 check_vector("initial_state", x0, N)?;
                 if !within_bound(x0, self.config.divergence_bound) {
-                    return Err(Error::Config(
-                        "initial_state lies beyond divergence_bound".into(),
-                    ));
+                    return Err(Error::InitialState("lies beyond divergence_bound".into()));
                 }
                 std::array::from_fn(|i| x0[i])
             }

@@ -391,7 +391,9 @@ mod tests {
             }
             V::Array(items) => {
                 let x = items.first().and_then(toml::Value::as_float).unwrap_or(1.0);
-                prop::collection::vec(float(x), items.len()).prop_map(V::Array).boxed()
+                prop::collection::vec(float(x), items.len())
+                    .prop_map(V::Array)
+                    .boxed()
             }
             V::String(_) => prop::sample::select(vec!["clip", "reject", "", "urdf/arm5dof.urdf"])
                 .prop_map(|s| V::String(s.into()))
@@ -436,7 +438,10 @@ mod tests {
                 }
                 let reset = plant.reset(Some(0), &ResetOptions::default());
                 let Ok(reset) = reset else { return Ok(()) };
-                assert!(reset.observation.iter().all(|v| v.is_finite()), "{id} {table}");
+                assert!(
+                    reset.observation.iter().all(|v| v.is_finite()),
+                    "{id} {table}"
+                );
                 let action = vec![1.0; plant.spec().action_space.dim()];
                 if let Ok(step) = plant.step(&action) {
                     stepped.set(stepped.get() + 1);
@@ -449,7 +454,12 @@ mod tests {
             })
             .unwrap();
         // Both sides are reached: plants built and stepped from odd configs, not only refusals.
-        assert!(built.get() >= 30 && stepped.get() >= 20, "{} built, {} stepped", built.get(), stepped.get());
+        assert!(
+            built.get() >= 30 && stepped.get() >= 20,
+            "{} built, {} stepped",
+            built.get(),
+            stepped.get()
+        );
     }
 
     #[test]

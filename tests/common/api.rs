@@ -122,11 +122,9 @@ pub fn integral(value: &Value) -> Value {
             _ => value.clone(),
         },
         Value::Array(items) => Value::Array(items.iter().map(integral).collect()),
-        Value::Object(map) => Value::Object(
-            map.iter()
-                .map(|(k, v)| (k.clone(), integral(v)))
-                .collect(),
-        ),
+        Value::Object(map) => {
+            Value::Object(map.iter().map(|(k, v)| (k.clone(), integral(v))).collect())
+        }
         _ => value.clone(),
     }
 }
@@ -198,4 +196,3 @@ pub fn assert_error(status: StatusCode, reply: &Value, want: StatusCode, code: &
             .is_some_and(|m| !m.is_empty())
     );
 }
-

@@ -82,7 +82,10 @@ impl Server {
             for line in stderr.lines().map_while(Result::ok) {
                 match (&ready, line.split_once("listening on http://")) {
                     (Some(_), Some((_, addr))) => {
-                        let _ = ready.take().expect("once").send(Ok(addr.trim().to_string()));
+                        let _ = ready
+                            .take()
+                            .expect("once")
+                            .send(Ok(addr.trim().to_string()));
                     }
                     (Some(_), None) => before.push(line),
                     (None, _) => {

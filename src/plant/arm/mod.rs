@@ -49,7 +49,11 @@ pub const ENTRY: super::PlantEntry = super::PlantEntry {
     substep_ns: 8_000.0,
     model_point_ns: 70_000.0,
     build: |config| Ok(Box::new(Arm5dof::new(crate::config::from_table(config)?)?)),
-    model: |config| Ok(Arc::new(ArmModel::new(&crate::config::from_table(config)?)?)),
+    model: |config| {
+        Ok(Arc::new(ArmModel::new(&crate::config::from_table(
+            config,
+        )?)?))
+    },
     effective_config: |config| {
         let typed: Arm5dofConfig = crate::config::from_table(config)?;
         typed.description()?;
@@ -230,7 +234,11 @@ impl Arm5dofConfig {
         if self.initial_position.iter().any(|q| q.abs() > 1e3) {
             return bad("initial_position", "must be in [-1e3, 1e3] rad");
         }
-        if self.initial_velocity.iter().any(|v| v.abs() >= self.divergence_velocity) {
+        if self
+            .initial_velocity
+            .iter()
+            .any(|v| v.abs() >= self.divergence_velocity)
+        {
             return bad("initial_velocity", "lies beyond divergence_velocity");
         }
         if self.action_cost > 1e6 {
@@ -595,8 +603,8 @@ impl Plant for Arm5dof {
                 check_vector("initial_state", x0, 2 * DOF)?;
                 for (i, joint) in self.arm.joints.iter().enumerate() {
                     if x0[i] <= joint.lower || x0[i] >= joint.upper {
-                        return Err(Error::Config(format!(
-                            "initial_state: q of '{}' lies outside its limits",
+                        return Err(Error::InitialState(format!(
+                            "q of '{}' lies outside its limits",
                             joint.name
                         )));
                     }
@@ -605,8 +613,8 @@ impl Plant for Arm5dof {
                     .iter()
                     .any(|v| v.abs() > self.config.divergence_velocity)
                 {
-                    return Err(Error::Config(
-                        "initial_state: a velocity exceeds divergence_velocity".into(),
+                    return Err(Error::InitialState(
+                        "a velocity exceeds divergence_velocity".into(),
                     ));
                 }
                 (

@@ -1,0 +1,91 @@
+//! `mtlhrl eval`: a controller or a trained policy over K seeds, with the paper's indices.
+
+use std::path::PathBuf;
+
+use anyhow::{Result, bail};
+use mtlhrl::eval::plot::plot_evaluation;
+use mtlhrl::eval::prediction::{OuPrediction, predict_hyperchaos_reference};
+use mtlhrl::eval::protocol::evaluate;
+use mtlhrl::eval::report::{self, EvalOutput};
+use mtlhrl::eval::run::RunConfig;
+use mtlhrl::learn::train::load_controller;
+use mtlhrl::plant::hyperchaos;
+
+use super::{ConfigArgs, Format, RemoteArgs};
+
+/// Options of `mtlhrl eval`.
+#[derive(clap::Args)]
+pub struct EvalArgs {
+    #[command(flatten)]
+    config: ConfigArgs,
+    /// Controller: reference, feedback_lqr, computed_torque, pd, zero, random (see `mtlhrl
+    /// plants`), or checkpoint:DIR (a policy `mtlhrl train` wrote).
+    #[arg(long, default_value = "reference")]
+    controller: String,
+    /// Number of seeds (0..N-1); overrides eval.seeds.
+    #[arg(long)]
+    seeds: Option<usize>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+    /// Write figures (PNG and SVG) into this directory.
+    #[arg(long)]
+    plot: Option<PathBuf>,
+    #[command(flatten)]
+    remote: RemoteArgs,
+    /// Add the analytic Ornstein–Uhlenbeck prediction of IAE, ISE and the stationary spread
+    /// (reference controller on hyperchaos8d).
+    #[arg(long)]
+    predict: bool,
+}
+
+/// The OU prediction, with `--predict` (it exists for hyperchaos8d's reference controller).
+fn prediction(args: &EvalArgs, run: &RunConfig) -> Result<Option<OuPrediction>> {
+    if !args.predict {
+        return Ok(None);
+    }
+    if args.config.plant != hyperchaos::ID || args.controller != "reference" {
+        bail!("--predict applies to --plant hyperchaos8d --controller reference");
+    }
+    Ok(Some(predict_hyperchaos_reference(
+        &mtlhrl::config::from_table(&run.plant_table)?,
+        &run.controller.feedback_lqr,
+    )?))
+}
+
+/// Evaluates and prints the report; writes the figures with `--plot`.
+pub fn run(args: &EvalArgs) -> Result<()> {
+    let run = args.config.load(args.seeds)?;
+    if args.config.run.print_config {
+        print!("{}", run.toml()?);
+        return Ok(());
+    }
+    let id = &args.config.plant;
+    let mut plant = args.remote.plant(id, &run.plant_table)?;
+    let (mut controller, _) = load_controller(&args.controller, plant.as_ref(), &run.controller)?;
+    let (report, trajectories) = evaluate(
+        plant.as_mut(),
+        controller.as_mut(),
+        &args.controller,
+        &run.eval,
+    )?;
+    let prediction = prediction(args, &run)?;
+    match args.format {
+        Format::Table => print!("{}", report::table(&report, prediction.as_ref())),
+        Format::Csv => print!("{}", report::csv(&report)),
+        Format::Json => {
+            let output = EvalOutput {
+                report: &report,
+                prediction: prediction.as_ref(),
+                config: &run.table,
+            };
+            println!("{}", serde_json::to_string_pretty(&output)?);
+        }
+    }
+    if let Some(dir) = &args.plot {
+        for path in plot_evaluation(dir, &report.plant, &report.controller, &trajectories)? {
+            eprintln!("wrote {path}");
+        }
+    }
+    Ok(())
+}

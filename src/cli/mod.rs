@@ -1,0 +1,147 @@
+//! The `mtlhrl` command line: one file per subcommand, each its arguments and a call into the
+//! library; the flags several subcommands share are declared once here.
+
+mod bench;
+mod eval;
+mod plants;
+mod serve;
+mod stability;
+mod train;
+
+use std::path::PathBuf;
+
+use anyhow::Result;
+use clap::{Parser, Subcommand, ValueEnum};
+
+/// Simulation, control and evaluation of the MTLHRL paper's stochastic plants.
+#[derive(Parser)]
+#[command(name = "mtlhrl", version, about, after_help = EXAMPLES)]
+pub struct Cli {
+    #[command(subcommand)]
+    command: Commands,
+}
+
+const EXAMPLES: &str = "Examples:
+  mtlhrl serve --bind 127.0.0.1:8000
+  mtlhrl plants --format json
+  mtlhrl eval --plant hyperchaos8d --controller reference --seeds 20 --format json --predict
+  mtlhrl eval --plant hyperchaos8d --controller reference --set plant.process_noise_variance=0 --plot figures/
+  mtlhrl eval --plant hyperchaos8d --controller reference --print-config > my.toml
+  mtlhrl bench plant --plant hyperchaos8d --compare
+  mtlhrl bench plant --plant arm5dof --compare --steps 20000
+  mtlhrl bench service --compare
+  mtlhrl train --algo sac --plant pendulum --set total_steps=20000 --out runs/sac-pendulum
+  mtlhrl train --algo mtlhrl --plant arm5dof --until 10000 --out runs/mtlhrl-arm
+  mtlhrl train --resume runs/sac-pendulum
+  mtlhrl eval --plant pendulum --controller checkpoint:runs/sac-pendulum
+  mtlhrl stability --plant arm5dof --controller checkpoint:runs/mtlhrl-arm --out stability/";
+
+#[derive(Subcommand)]
+enum Commands {
+    /// Serve the plants over HTTP/JSON (the main job): /v1/plants, /v1/envs, /v1/health,
+    /// /metrics, /openapi.json.
+    Serve(serve::ServeArgs),
+    /// List the plants and their specs, and the controllers.
+    Plants(plants::PlantsArgs),
+    /// Print the service's OpenAPI document (what `GET /openapi.json` serves).
+    Openapi,
+    /// Train an agent (SAC, DDPG, PPO, MTLHRL, STLHRL or an MTLHRL ablation) on a plant:
+    /// learning curve, checkpoints, bit-identical --resume.
+    Train(train::TrainArgs),
+    /// Evaluate a controller or a trained policy (checkpoint:DIR) over K seeds: IAE, ISE,
+    /// energy, peak |u|, settling time, steady error.
+    Eval(eval::EvalArgs),
+    /// Stability evidence: Monte-Carlo E[V(e_t)] with a 95 % band against V(e0) exp(-alpha t) +
+    /// beta / alpha, and the fraction of visited states with LV + alpha V <= beta.
+    Stability(stability::StabilityArgs),
+    /// Benchmarks.
+    Bench {
+        #[command(subcommand)]
+        what: bench::BenchCommand,
+    },
+}
+
+/// How a subcommand prints its result.
+#[derive(Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Format {
+    Table,
+    Json,
+    Csv,
+}
+
+/// A run config's source and overrides.
+#[derive(clap::Args)]
+struct OverrideArgs {
+    /// Config file (TOML: [plant], [controller], [eval], and for training [train] and the
+    /// algorithm's section); default: the plant's built-in file and every default.
+    #[arg(long)]
+    config: Option<PathBuf>,
+    /// Override a config key, e.g. `--set plant.dt=0.02`, `--set sac.batch_size=128`, or a
+    /// bare [train] key `--set total_steps=20000` (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    overrides: Vec<String>,
+    /// Print the effective config (every default filled in) as TOML and exit.
+    #[arg(long)]
+    print_config: bool,
+}
+
+/// The plant and its run config.
+#[derive(clap::Args)]
+struct ConfigArgs {
+    /// Plant id (see `mtlhrl plants`).
+    #[arg(long)]
+    plant: String,
+    #[command(flatten)]
+    run: OverrideArgs,
+}
+
+impl ConfigArgs {
+    /// The effective config of an evaluation-style run.
+    fn load(&self, seeds: Option<usize>) -> Result<mtlhrl::eval::run::RunConfig> {
+        Ok(mtlhrl::eval::run::RunConfig::load(
+            &self.plant,
+            self.run.config.as_deref(),
+            &self.run.overrides,
+            seeds,
+        )?)
+    }
+}
+
+/// Where the plant runs: in process, or on a running `mtlhrl serve`.
+#[derive(clap::Args)]
+struct RemoteArgs {
+    /// Use the plant of a running `mtlhrl serve` at this URL instead of one in process.
+    #[arg(long, value_name = "URL")]
+    remote: Option<String>,
+    /// Bearer token for --remote.
+    #[arg(long, env = "MTLHRL_TOKEN")]
+    token: Option<String>,
+}
+
+impl RemoteArgs {
+    /// Plant `id` with this effective `[plant]` table, where these flags say.
+    fn plant(&self, id: &str, table: &toml::Table) -> Result<Box<dyn mtlhrl::plant::Plant>> {
+        Ok(mtlhrl::client::plant_at(
+            self.remote.as_deref(),
+            self.token.clone(),
+            id,
+            table,
+        )?)
+    }
+}
+
+/// Runs the subcommand.
+pub fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Commands::Serve(args) => serve::run(args),
+        Commands::Plants(args) => plants::run(&args),
+        Commands::Openapi => {
+            println!("{}", mtlhrl::api::openapi().to_pretty_json()?);
+            Ok(())
+        }
+        Commands::Train(args) => train::run(args),
+        Commands::Eval(args) => eval::run(&args),
+        Commands::Stability(args) => stability::run(&args),
+        Commands::Bench { what } => bench::run(&what),
+    }
+}

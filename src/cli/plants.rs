@@ -1,0 +1,43 @@
+//! `mtlhrl plants`: the plants, their specs, and the controllers.
+
+use anyhow::Result;
+
+use super::Format;
+
+/// Options of `mtlhrl plants`.
+#[derive(clap::Args)]
+pub struct PlantsArgs {
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    format: Format,
+}
+
+/// Prints every plant's spec at its default config.
+pub fn run(args: &PlantsArgs) -> Result<()> {
+    let specs = mtlhrl::plant::default_specs()?;
+    if args.format == Format::Json {
+        println!("{}", serde_json::to_string_pretty(&specs)?);
+        return Ok(());
+    }
+    println!(
+        "{:<14} {:>5} {:>6} {:>7} {:>8} {:>8}  description",
+        "plant", "obs", "action", "dt", "substeps", "horizon"
+    );
+    for s in &specs {
+        println!(
+            "{:<14} {:>5} {:>6} {:>7} {:>8} {:>8}  {}",
+            s.id,
+            s.observation_space.dim(),
+            s.action_space.dim(),
+            s.dt,
+            s.substeps,
+            s.horizon,
+            s.description
+        );
+    }
+    println!("\ncontrollers for `mtlhrl eval --controller`:");
+    for (name, what) in mtlhrl::control::CONTROLLERS {
+        println!("  {name:<10} {what}");
+    }
+    Ok(())
+}

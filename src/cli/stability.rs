@@ -1,0 +1,67 @@
+//! `mtlhrl stability`: Monte-Carlo E[V(e_t)] against the Lyapunov bound.
+
+use std::path::PathBuf;
+
+use anyhow::Result;
+use mtlhrl::learn::stability::{Certificate, stability, write_stability};
+use mtlhrl::learn::train::load_controller;
+
+use super::ConfigArgs;
+
+/// Options of `mtlhrl stability`.
+#[derive(clap::Args)]
+pub struct StabilityArgs {
+    #[command(flatten)]
+    config: ConfigArgs,
+    /// Controller: checkpoint:DIR (V from the checkpoint when it has one), or reference, zero,
+    /// random (V = the LQR quadratic e^T P e).
+    #[arg(long, default_value = "reference")]
+    controller: String,
+    /// Monte-Carlo paths (seeds 0..N-1).
+    #[arg(long, default_value_t = 200)]
+    paths: usize,
+    /// Check LV + alpha V <= beta at every this-many-th visited state.
+    #[arg(long, default_value_t = 10)]
+    stride: usize,
+    /// alpha of the bound; default: the checkpoint's mtlhrl.decay_rate (0.1).
+    #[arg(long)]
+    decay_rate: Option<f64>,
+    /// beta of the bound; default: the checkpoint's mtlhrl.bound (0.01).
+    #[arg(long)]
+    bound: Option<f64>,
+    /// Output directory (stability.csv, stability.json, stability.png, stability.svg).
+    #[arg(long)]
+    out: PathBuf,
+}
+
+/// Runs the paths, prints the summary, writes the files.
+pub fn run(args: &StabilityArgs) -> Result<()> {
+    let run = args.config.load(None)?;
+    if args.config.run.print_config {
+        print!("{}", run.toml()?);
+        return Ok(());
+    }
+    let mut plant = mtlhrl::plant::build_plant(&args.config.plant, &run.plant_table)?;
+    let (mut controller, trained) =
+        load_controller(&args.controller, plant.as_ref(), &run.controller)?;
+    let (certificate, constraint) = Certificate::of(trained, plant.dynamics().as_ref())?;
+    let rates = (
+        args.decay_rate.unwrap_or(constraint.decay_rate),
+        args.bound.unwrap_or(constraint.bound),
+    );
+    let (points, mut summary) = stability(
+        plant.as_mut(),
+        controller.as_mut(),
+        &certificate,
+        rates,
+        args.paths,
+        args.stride,
+    )?;
+    summary.controller = args.controller.clone();
+    let written = write_stability(&args.out, &points, &summary)?;
+    println!("{}", serde_json::to_string_pretty(&summary)?);
+    for path in written {
+        eprintln!("wrote {path}");
+    }
+    Ok(())
+}
