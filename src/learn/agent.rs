@@ -62,6 +62,50 @@ pub struct StabilityDiagnostics {
     pub mean_value: f64,
 }
 
+/// A policy restored from a checkpoint, with its Lyapunov function where it has one.
+pub type RestoredPolicy = (
+    Box<dyn Controller>,
+    Option<crate::learn::lyapunov::NeuralLyapunov>,
+);
+
+/// An algorithm's typed config section and what the training loop builds from it: a fresh
+/// agent, an agent continued from a checkpoint, or the greedy policy alone. Each algorithm's
+/// file implements it for its config; `train::ALGORITHMS` lists them.
+pub trait AlgoConfig: std::fmt::Debug + Send + Sync {
+    /// Checks every field.
+    fn validate(&self) -> Result<()>;
+    /// The section, every key present (the effective config).
+    fn table(&self) -> Result<toml::Table>;
+    /// A fresh agent for `plant`, seeded with `seed`.
+    fn agent(&self, plant: &dyn crate::plant::Plant, seed: u64) -> Result<Box<dyn Agent>>;
+    /// The agent saved in checkpoint `dir`, whose sidecar holds `state`.
+    fn load_agent(
+        &self,
+        plant: &dyn crate::plant::Plant,
+        dir: &Path,
+        state: serde_json::Value,
+    ) -> Result<Box<dyn Agent>>;
+    /// The greedy policy saved in checkpoint `dir`.
+    fn policy(
+        &self,
+        plant: &dyn crate::plant::Plant,
+        dir: &Path,
+        state: serde_json::Value,
+    ) -> Result<RestoredPolicy>;
+    /// The Lyapunov constraint it trains under, for the algorithms that have one.
+    fn constraint(&self) -> Option<&crate::learn::mtlhrl::MtlhrlConfig> {
+        None
+    }
+    /// A boxed copy.
+    fn clone_box(&self) -> Box<dyn AlgoConfig>;
+}
+
+impl Clone for Box<dyn AlgoConfig> {
+    fn clone(&self) -> Self {
+        self.clone_box()
+    }
+}
+
 /// A learning algorithm, driven by the training loop one environment step at a time.
 pub trait Agent {
     /// The action for `observation`: with the algorithm's exploration when `explore`.

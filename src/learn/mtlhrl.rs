@@ -40,7 +40,8 @@ use serde::{Deserialize, Serialize};
 use crate::control::Controller;
 use crate::error::{Error, Result};
 use crate::learn::agent::{
-    Agent, Experience, NoiseStream, StabilityDiagnostics, Transition, UpdateStats,
+    Agent, AlgoConfig, Experience, NoiseStream, RestoredPolicy, StabilityDiagnostics, Transition,
+    UpdateStats,
 };
 use crate::learn::checkpoint::{
     load_network, load_optimizer, named_ids, save_network, save_optimizer,
@@ -1273,5 +1274,47 @@ impl Controller for HierarchicalController {
         Ok(self
             .scale
             .to_action(&self.layout.compose(&high_output, &low)))
+    }
+}
+
+impl AlgoConfig for MtlhrlConfig {
+    fn validate(&self) -> Result<()> {
+        MtlhrlConfig::validate(self)
+    }
+
+    fn table(&self) -> Result<toml::Table> {
+        crate::config::to_table(self)
+    }
+
+    fn agent(&self, plant: &dyn crate::plant::Plant, seed: u64) -> Result<Box<dyn Agent>> {
+        let agent = Mtlhrl::new(self.clone(), plant.spec(), plant.dynamics(), seed)?;
+        Ok(Box::new(agent))
+    }
+
+    fn load_agent(
+        &self,
+        plant: &dyn crate::plant::Plant,
+        dir: &Path,
+        state: serde_json::Value,
+    ) -> Result<Box<dyn Agent>> {
+        let agent = Mtlhrl::load(self.clone(), plant.spec(), plant.dynamics(), dir, state)?;
+        Ok(Box::new(agent))
+    }
+
+    fn policy(
+        &self,
+        plant: &dyn crate::plant::Plant,
+        dir: &Path,
+        state: serde_json::Value,
+    ) -> Result<RestoredPolicy> {
+        Mtlhrl::load_policy(self.clone(), plant.spec(), plant.dynamics(), dir, state)
+    }
+
+    fn constraint(&self) -> Option<&MtlhrlConfig> {
+        Some(self)
+    }
+
+    fn clone_box(&self) -> Box<dyn AlgoConfig> {
+        Box::new(self.clone())
     }
 }

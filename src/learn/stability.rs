@@ -40,7 +40,8 @@ impl Certificate {
         let defaults = crate::learn::mtlhrl::MtlhrlConfig::default();
         let constraint = trained
             .as_ref()
-            .map_or_else(|| defaults.clone(), |t| t.spec.mtlhrl.clone());
+            .and_then(|t| t.spec.algorithm.constraint().cloned())
+            .unwrap_or_else(|| defaults.clone());
         let certificate = match trained.and_then(|t| t.lyapunov) {
             Some(v) => Self::Neural(v),
             None => Self::Quadratic(LinearDesign::of(model, &defaults.pretrain)?),

@@ -17,12 +17,12 @@ use serde::{Deserialize, Serialize};
 use crate::control::{self, Controller, ControllerConfig};
 use crate::error::{Error, Result};
 use crate::eval::protocol::{EvalConfig, evaluate};
-use crate::learn::agent::{Agent, StabilityDiagnostics, Transition};
+use crate::learn::agent::{Agent, AlgoConfig, StabilityDiagnostics, Transition};
 use crate::learn::checkpoint::{load_state, save_state, write_atomically};
-use crate::learn::ddpg::{Ddpg, DdpgConfig};
-use crate::learn::mtlhrl::{Hierarchy, Mtlhrl, MtlhrlConfig};
-use crate::learn::ppo::{Ppo, PpoConfig};
-use crate::learn::sac::{Sac, SacConfig};
+use crate::learn::ddpg::DdpgConfig;
+use crate::learn::mtlhrl::{Hierarchy, MtlhrlConfig};
+use crate::learn::ppo::PpoConfig;
+use crate::learn::sac::SacConfig;
 use crate::plant::{Plant, ResetOptions};
 
 /// The algorithms `mtlhrl train --algo` knows.
@@ -47,46 +47,120 @@ pub enum Algo {
     MtlhrlNoMultiscale,
 }
 
+/// One training algorithm: what `--algo` names, the config section it reads, and how that
+/// section becomes its typed config (which builds and restores its agents). A new algorithm is
+/// one entry here, a variant of `Algo`, and its own file implementing `AlgoConfig`.
+pub struct AlgoEntry {
+    /// The algorithm.
+    pub algo: Algo,
+    /// Its name on the command line and in reports.
+    pub name: &'static str,
+    /// Its config section (the MTLHRL variants share `[mtlhrl]`).
+    pub section: &'static str,
+    /// The typed config of its section (missing keys take their defaults; a variant's switches
+    /// applied), validated.
+    pub config: fn(&toml::Table) -> Result<Box<dyn AlgoConfig>>,
+}
+
+/// A config section as algorithm config `T`, validated.
+fn typed<T: AlgoConfig + serde::de::DeserializeOwned + 'static>(
+    table: &toml::Table,
+) -> Result<Box<dyn AlgoConfig>> {
+    let config: T = crate::config::from_table(table)?;
+    config.validate()?;
+    Ok(Box::new(config))
+}
+
+/// `[mtlhrl]` with a variant's switches fixed, whatever the section says.
+fn mtlhrl_variant(
+    table: &toml::Table,
+    switches: fn(&mut MtlhrlConfig),
+) -> Result<Box<dyn AlgoConfig>> {
+    let mut config: MtlhrlConfig = crate::config::from_table(table)?;
+    switches(&mut config);
+    config.validate()?;
+    Ok(Box::new(config))
+}
+
+/// The algorithms `mtlhrl train --algo` knows.
+pub const ALGORITHMS: &[AlgoEntry] = &[
+    AlgoEntry {
+        algo: Algo::Sac,
+        name: "sac",
+        section: "sac",
+        config: typed::<SacConfig>,
+    },
+    AlgoEntry {
+        algo: Algo::Ddpg,
+        name: "ddpg",
+        section: "ddpg",
+        config: typed::<DdpgConfig>,
+    },
+    AlgoEntry {
+        algo: Algo::Ppo,
+        name: "ppo",
+        section: "ppo",
+        config: typed::<PpoConfig>,
+    },
+    AlgoEntry {
+        algo: Algo::Mtlhrl,
+        name: "mtlhrl",
+        section: "mtlhrl",
+        config: typed::<MtlhrlConfig>,
+    },
+    AlgoEntry {
+        algo: Algo::Stlhrl,
+        name: "stlhrl",
+        section: "mtlhrl",
+        config: |t| {
+            mtlhrl_variant(t, |c| {
+                c.multiscale = false;
+                c.high_every_step = true;
+            })
+        },
+    },
+    AlgoEntry {
+        algo: Algo::MtlhrlNoHierarchy,
+        name: "mtlhrl-no-hierarchy",
+        section: "mtlhrl",
+        config: |t| mtlhrl_variant(t, |c| c.hierarchy = Hierarchy::None),
+    },
+    AlgoEntry {
+        algo: Algo::MtlhrlNoLyapunov,
+        name: "mtlhrl-no-lyapunov",
+        section: "mtlhrl",
+        config: |t| mtlhrl_variant(t, |c| c.lyapunov_constraint = false),
+    },
+    AlgoEntry {
+        algo: Algo::MtlhrlNoMultiscale,
+        name: "mtlhrl-no-multiscale",
+        section: "mtlhrl",
+        config: |t| mtlhrl_variant(t, |c| c.multiscale = false),
+    },
+];
+
 impl Algo {
+    /// Its registry entry.
+    pub fn entry(self) -> &'static AlgoEntry {
+        ALGORITHMS
+            .iter()
+            .find(|e| e.algo == self)
+            .expect("every algorithm has an entry")
+    }
+
     /// The algorithm's name on the command line and in reports.
     pub fn name(self) -> &'static str {
-        match self {
-            Self::Sac => "sac",
-            Self::Ddpg => "ddpg",
-            Self::Ppo => "ppo",
-            Self::Mtlhrl => "mtlhrl",
-            Self::Stlhrl => "stlhrl",
-            Self::MtlhrlNoHierarchy => "mtlhrl-no-hierarchy",
-            Self::MtlhrlNoLyapunov => "mtlhrl-no-lyapunov",
-            Self::MtlhrlNoMultiscale => "mtlhrl-no-multiscale",
-        }
+        self.entry().name
     }
 
     /// The algorithm's config section (the MTLHRL variants share `[mtlhrl]`).
     pub fn section(self) -> &'static str {
-        match self {
-            Self::Sac | Self::Ddpg | Self::Ppo => self.name(),
-            _ => "mtlhrl",
-        }
+        self.entry().section
     }
 
     /// Whether this is MTLHRL or one of its variants.
     pub fn is_mtlhrl(self) -> bool {
         self.section() == "mtlhrl"
-    }
-
-    /// The switches a variant fixes in `[mtlhrl]` (whatever the config says).
-    pub fn apply_variant(self, config: &mut MtlhrlConfig) {
-        match self {
-            Self::Stlhrl => {
-                config.multiscale = false;
-                config.high_every_step = true;
-            }
-            Self::MtlhrlNoHierarchy => config.hierarchy = Hierarchy::None,
-            Self::MtlhrlNoLyapunov => config.lyapunov_constraint = false,
-            Self::MtlhrlNoMultiscale => config.multiscale = false,
-            Self::Sac | Self::Ddpg | Self::Ppo | Self::Mtlhrl => {}
-        }
     }
 }
 
@@ -136,7 +210,7 @@ impl TrainConfig {
 }
 
 /// Everything a training run is configured by: the effective config, sections typed.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct TrainSpec {
     /// The algorithm.
     pub algo: Algo,
@@ -150,20 +224,26 @@ pub struct TrainSpec {
     pub eval: EvalConfig,
     /// `[controller]`: the reference controller that anchors normalized returns.
     pub controller: ControllerConfig,
-    /// `[sac]`.
-    pub sac: SacConfig,
-    /// `[ddpg]`.
-    pub ddpg: DdpgConfig,
-    /// `[ppo]`.
-    pub ppo: PpoConfig,
-    /// `[mtlhrl]`, with the variant's switches applied.
-    pub mtlhrl: MtlhrlConfig,
+    /// The algorithm's own section, typed (a variant's switches applied).
+    pub algorithm: Box<dyn AlgoConfig>,
 }
 
 impl TrainSpec {
-    /// The typed spec of a run config table (missing sections take their defaults).
+    /// The typed spec of a run config table (missing sections take their defaults). Only the
+    /// algorithm's own section is read; another algorithm's section is an error, not ignored.
     pub fn from_table(algo: Algo, plant: &str, table: &toml::Table) -> Result<Self> {
         use crate::config::{from_table, section};
+        let entry = algo.entry();
+        if let Some(other) = ALGORITHMS
+            .iter()
+            .map(|e| e.section)
+            .find(|s| *s != entry.section && table.contains_key(*s))
+        {
+            return Err(Error::Config(format!(
+                "[{other}] does not apply to --algo {} (its section is [{}])",
+                entry.name, entry.section
+            )));
+        }
         let spec = Self {
             algo,
             plant: plant.to_string(),
@@ -171,19 +251,10 @@ impl TrainSpec {
             train: from_table(&section(table, "train")?)?,
             eval: from_table(&section(table, "eval")?)?,
             controller: from_table(&section(table, "controller")?)?,
-            sac: from_table(&section(table, "sac")?)?,
-            ddpg: from_table(&section(table, "ddpg")?)?,
-            ppo: from_table(&section(table, "ppo")?)?,
-            mtlhrl: from_table(&section(table, "mtlhrl")?)?,
+            algorithm: (entry.config)(&section(table, entry.section)?)?,
         };
-        let mut spec = spec;
-        algo.apply_variant(&mut spec.mtlhrl);
         spec.train.validate()?;
         spec.eval.validate()?;
-        spec.sac.validate()?;
-        spec.ddpg.validate()?;
-        spec.ppo.validate()?;
-        spec.mtlhrl.validate()?;
         Ok(spec)
     }
 
@@ -196,51 +267,13 @@ impl TrainSpec {
         table.insert("train".into(), to_table(&self.train)?.into());
         table.insert("eval".into(), to_table(&self.eval)?.into());
         table.insert("controller".into(), to_table(&self.controller)?.into());
-        let algo = match self.algo {
-            Algo::Sac => to_table(&self.sac)?,
-            Algo::Ddpg => to_table(&self.ddpg)?,
-            Algo::Ppo => to_table(&self.ppo)?,
-            _ => to_table(&self.mtlhrl)?,
-        };
-        table.insert(self.algo.section().into(), algo.into());
+        table.insert(self.algo.section().into(), self.algorithm.table()?.into());
         Ok(table)
     }
 
     /// A fresh agent of this spec for `plant`.
     pub fn new_agent(&self, plant: &dyn Plant) -> Result<Box<dyn Agent>> {
-        let spec = plant.spec();
-        Ok(match self.algo {
-            Algo::Sac => Box::new(Sac::new(self.sac.clone(), spec, self.train.seed)?),
-            Algo::Ddpg => Box::new(Ddpg::new(self.ddpg.clone(), spec, self.train.seed)?),
-            Algo::Ppo => Box::new(Ppo::new(self.ppo.clone(), spec, self.train.seed)?),
-            _ => Box::new(Mtlhrl::new(
-                self.mtlhrl.clone(),
-                spec,
-                plant.dynamics(),
-                self.train.seed,
-            )?),
-        })
-    }
-
-    fn load_agent(
-        &self,
-        plant: &dyn Plant,
-        dir: &Path,
-        state: serde_json::Value,
-    ) -> Result<Box<dyn Agent>> {
-        let spec = plant.spec();
-        Ok(match self.algo {
-            Algo::Sac => Box::new(Sac::load(self.sac.clone(), spec, dir, state)?),
-            Algo::Ddpg => Box::new(Ddpg::load(self.ddpg.clone(), spec, dir, state)?),
-            Algo::Ppo => Box::new(Ppo::load(self.ppo.clone(), spec, dir, state)?),
-            _ => Box::new(Mtlhrl::load(
-                self.mtlhrl.clone(),
-                spec,
-                plant.dynamics(),
-                dir,
-                state,
-            )?),
-        })
+        self.algorithm.agent(plant, self.train.seed)
     }
 
     fn eval_config(&self) -> EvalConfig {
@@ -248,6 +281,15 @@ impl TrainSpec {
             seeds: self.train.eval_seeds,
             ..self.eval.clone()
         }
+    }
+}
+
+impl PartialEq for TrainSpec {
+    /// Two specs are equal when their effective configs are.
+    fn eq(&self, other: &Self) -> bool {
+        self.algo == other.algo
+            && self.plant == other.plant
+            && matches!((self.table(), other.table()), (Ok(a), Ok(b)) if a == b)
     }
 }
 
@@ -466,7 +508,9 @@ pub fn train(
         }
         std::fs::write(dir.file("config.toml"), &config_text)
             .map_err(|e| Error::Io(format!("{}: {e}", dir.root.display())))?;
-        let agent = spec.load_agent(plant, &dir.checkpoint(), state.agent)?;
+        let agent = spec
+            .algorithm
+            .load_agent(plant, &dir.checkpoint(), state.agent)?;
         dir.trim_csv("curve.csv", CURVE_HEADER, 0, state.progress.env_steps)?;
         dir.trim_csv("episodes.csv", EPISODE_HEADER, 1, state.progress.env_steps)?;
         (agent, state.progress)
@@ -762,27 +806,7 @@ pub fn load_policy(dir: &Path) -> Result<LoadedPolicy> {
         .map_err(|e| Error::Config(format!("{}: config: {e}", dir.display())))?;
     let spec = TrainSpec::from_table(state.algo, &state.plant, &table)?;
     let plant = crate::plant::build_plant(&spec.plant, &spec.plant_table)?;
-    let (policy, lyapunov) = match state.algo {
-        Algo::Sac => (
-            Sac::load_policy(spec.sac.clone(), plant.spec(), &dir, state.agent)?,
-            None,
-        ),
-        Algo::Ddpg => (
-            Ddpg::load_policy(spec.ddpg.clone(), plant.spec(), &dir, state.agent)?,
-            None,
-        ),
-        Algo::Ppo => (
-            Ppo::load_policy(spec.ppo.clone(), plant.spec(), &dir, state.agent)?,
-            None,
-        ),
-        _ => Mtlhrl::load_policy(
-            spec.mtlhrl.clone(),
-            plant.spec(),
-            plant.dynamics(),
-            &dir,
-            state.agent,
-        )?,
-    };
+    let (policy, lyapunov) = spec.algorithm.policy(plant.as_ref(), &dir, state.agent)?;
     Ok(LoadedPolicy {
         spec,
         policy,
