@@ -406,20 +406,26 @@ fn the_stability_command_compares_the_mean_of_v_with_its_bound() {
     assert_eq!(summary["paths"], 5);
     let v0 = summary["initial_value"].as_f64().unwrap();
     assert!(v0 > 0.0 && v0.is_finite());
-    // The curve: one row per control step while >= 2 paths run, the bound exactly
+    // The curve: one row per control instant of the whole horizon (diverged paths count with V
+    // held), the share of diverged paths rising to the summary's, the bound exactly
     // V(e0) exp(-0.1 t) + 0.01 / 0.1, the band around the mean.
     let csv = String::from_utf8(read(&out.join("stability.csv"))).unwrap();
     let mut lines = csv.lines();
-    assert_eq!(lines.next(), Some("t,paths,mean_v,ci_low,ci_high,bound"));
+    assert_eq!(lines.next(), Some("t,diverged,mean_v,ci_low,ci_high,bound"));
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|c| c.parse().unwrap()).collect())
         .collect();
-    assert!(rows.len() >= 2 && rows.len() <= 1001, "{}", rows.len());
+    assert_eq!(rows.len(), 1001);
     for r in &rows {
         let bound = v0 * (-0.1 * r[0]).exp() + 0.1;
         assert!((r[5] - bound).abs() <= 1e-12 * bound, "{r:?}");
         assert!(r[3] <= r[2] && r[2] <= r[4], "{r:?}");
+        assert!((0.0..=1.0).contains(&r[1]), "{r:?}");
     }
+    assert!(rows.windows(2).all(|w| w[0][1] <= w[1][1]));
+    let diverged = summary["diverged"].as_u64().unwrap() as f64;
+    assert_eq!(rows[1000][1], diverged / 5.0);
+    assert_eq!(summary["diverged_share"].as_f64().unwrap(), diverged / 5.0);
     assert!(read(&out.join("stability.png")).starts_with(b"\x89PNG"));
 
     // The reference controller with the LQR quadratic: its closed loop is the LQR's, so the mean

@@ -3,6 +3,15 @@
 //! energy ∫|u|_2^2 dt (exact for the piecewise-constant action), peak |u|_inf, settling time
 //! (the first time after which |e|_2 stays below a threshold) and steady error (mean |e|_2 over
 //! the final part of the episode).
+//!
+//! A diverged episode is charged for the whole horizon T: its last error (that of the last state
+//! within the divergence bound, which the plants report at the diverging step) and its last
+//! action are held from the divergence time t_div to T, so IAE gains |e_last|_1 (T - t_div),
+//! ISE |e_last|_2^2 (T - t_div) and energy |u_last|_2^2 (T - t_div); the steady error is the
+//! mean over the final window of that held sequence, and a diverged episode never settles.
+//! Integrated over its shortened trajectory alone, an early divergence would score better than
+//! staying bounded at the error it diverged from. Peak |u| and the return are those of the
+//! steps taken.
 
 use serde::{Deserialize, Serialize};
 
@@ -26,6 +35,9 @@ pub struct Trajectory {
     pub rewards: Vec<f64>,
     /// Whether the episode ended by divergence.
     pub diverged: bool,
+    /// Control periods of a full episode (the plant's `max_steps`): a diverged episode is
+    /// charged for those it did not run.
+    pub max_steps: usize,
 }
 
 /// Parameters of the indices (`[eval]` without the seed count).
@@ -38,7 +50,8 @@ pub struct MetricSettings {
 }
 
 /// The indices of one trajectory (or their mean or spread over seeds). A diverged trajectory's
-/// indices cover the part before divergence.
+/// IAE, ISE, energy and steady error hold its last error and action to the horizon, and its
+/// settling time is `None` (the module docs give the rule).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Metrics {
     /// ∫|e|_1 dt.
@@ -49,9 +62,10 @@ pub struct Metrics {
     pub energy: f64,
     /// max_k |u_k|_inf.
     pub peak_u: f64,
-    /// First time after which |e|_2 stays below the threshold; `None` if it never does.
+    /// First time after which |e|_2 stays below the threshold; `None` if it never does or the
+    /// episode diverged.
     pub settling_time: Option<f64>,
-    /// Mean |e|_2 over the final window.
+    /// Mean |e|_2 over the final window of the horizon.
     pub steady_error: f64,
     /// Sum of rewards.
     #[serde(rename = "return")]
@@ -71,34 +85,65 @@ fn norm2(v: &[f64]) -> f64 {
     v.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
 
+/// `values` with its last entry repeated `periods` more times.
+fn hold_last(mut values: Vec<f64>, periods: usize) -> Vec<f64> {
+    if let Some(&last) = values.last() {
+        values.resize(values.len() + periods, last);
+    }
+    values
+}
+
+/// `f` of the error at every instant of the horizon: the recorded instants, then `held` more at
+/// the last error.
+fn per_instant(errors: &[Vec<f64>], held: usize, f: impl Fn(&[f64]) -> f64) -> Vec<f64> {
+    hold_last(errors.iter().map(|e| f(e)).collect(), held)
+}
+
 impl Metrics {
     /// Computes the indices of `trajectory`.
     pub fn of(trajectory: &Trajectory, settings: &MetricSettings) -> Self {
         let dt = trajectory.dt;
         let errors = &trajectory.errors;
-        let iae = trapezoid(dt, errors.iter().map(|e| e.iter().map(|x| x.abs()).sum()));
-        let ise = trapezoid(dt, errors.iter().map(|e| e.iter().map(|x| x * x).sum()));
-        let energy = trajectory
-            .actions
-            .iter()
-            .map(|u| u.iter().map(|x| x * x).sum::<f64>())
-            .sum::<f64>()
+        // The periods a diverged episode did not run, charged at its last error and action.
+        let held = if trajectory.diverged {
+            trajectory
+                .max_steps
+                .saturating_sub(trajectory.actions.len())
+        } else {
+            0
+        };
+        let l1 = per_instant(errors, held, |e| e.iter().map(|x| x.abs()).sum());
+        let iae = trapezoid(dt, l1.into_iter());
+        let squares = per_instant(errors, held, |e| e.iter().map(|x| x * x).sum());
+        let ise = trapezoid(dt, squares.into_iter());
+        let energy = hold_last(
+            trajectory
+                .actions
+                .iter()
+                .map(|u| u.iter().map(|x| x * x).sum::<f64>())
+                .collect(),
+            held,
+        )
+        .iter()
+        .sum::<f64>()
             * dt;
         let peak_u = trajectory
             .actions
             .iter()
             .flatten()
             .fold(0.0f64, |m, u| m.max(u.abs()));
-        let norms: Vec<f64> = errors.iter().map(|e| norm2(e)).collect();
-        let settling_time = match norms
-            .iter()
-            .rposition(|n| *n >= settings.settling_threshold)
-        {
-            None => Some(trajectory.times.first().copied().unwrap_or(0.0)),
-            Some(last) if last + 1 < norms.len() && !trajectory.diverged => {
-                Some(trajectory.times[last + 1])
+        let norms = per_instant(errors, held, norm2);
+        let settling_time = if trajectory.diverged {
+            None
+        } else {
+            match norms
+                .iter()
+                .rposition(|n| *n >= settings.settling_threshold)
+            {
+                None => Some(trajectory.times.first().copied().unwrap_or(0.0)),
+                Some(last) if last + 1 < norms.len() => Some(trajectory.times[last + 1]),
+                Some(_) => None,
             }
-            Some(_) => None,
         };
         let window = ((norms.len() as f64 * settings.steady_window).ceil() as usize)
             .clamp(1, norms.len().max(1));
@@ -139,6 +184,72 @@ mod tests {
             rewards: vec![-0.5; n],
             times,
             diverged: false,
+            max_steps: n,
+        }
+    }
+
+    /// An episode of `max_steps` periods of `dt` that ran `errors.len() - 1` of them, the
+    /// action `[1, -1]` held; diverged when shorter.
+    fn episode(dt: f64, max_steps: usize, errors: Vec<Vec<f64>>) -> Trajectory {
+        let n = errors.len() - 1;
+        Trajectory {
+            dt,
+            times: (0..=n).map(|k| k as f64 * dt).collect(),
+            states: vec![vec![]; n + 1],
+            references: vec![vec![]; n + 1],
+            errors,
+            actions: vec![vec![1.0, -1.0]; n],
+            rewards: vec![-1.0; n],
+            diverged: n < max_steps,
+            max_steps,
+        }
+    }
+
+    /// The indices as they were computed before diverged episodes were charged for the whole
+    /// horizon: integrated over the recorded part only.
+    fn recorded_only(trajectory: &Trajectory, settings: &MetricSettings) -> Metrics {
+        let dt = trajectory.dt;
+        let errors = &trajectory.errors;
+        let iae = trapezoid(dt, errors.iter().map(|e| e.iter().map(|x| x.abs()).sum()));
+        let ise = trapezoid(dt, errors.iter().map(|e| e.iter().map(|x| x * x).sum()));
+        let energy = trajectory
+            .actions
+            .iter()
+            .map(|u| u.iter().map(|x| x * x).sum::<f64>())
+            .sum::<f64>()
+            * dt;
+        let peak_u = trajectory
+            .actions
+            .iter()
+            .flatten()
+            .fold(0.0f64, |m, u| m.max(u.abs()));
+        let norms: Vec<f64> = errors.iter().map(|e| norm2(e)).collect();
+        let settling_time = match norms
+            .iter()
+            .rposition(|n| *n >= settings.settling_threshold)
+        {
+            None => Some(trajectory.times.first().copied().unwrap_or(0.0)),
+            Some(last) if last + 1 < norms.len() && !trajectory.diverged => {
+                Some(trajectory.times[last + 1])
+            }
+            Some(_) => None,
+        };
+        let window = ((norms.len() as f64 * settings.steady_window).ceil() as usize)
+            .clamp(1, norms.len().max(1));
+        let tail = &norms[norms.len().saturating_sub(window)..];
+        let steady_error = if tail.is_empty() {
+            0.0
+        } else {
+            tail.iter().sum::<f64>() / tail.len() as f64
+        };
+        Metrics {
+            iae,
+            ise,
+            energy,
+            peak_u,
+            settling_time,
+            steady_error,
+            episode_return: trajectory.rewards.iter().sum(),
         }
     }
 
@@ -182,5 +293,103 @@ mod tests {
             },
         );
         assert_eq!(m.settling_time, None);
+    }
+
+    #[test]
+    fn a_bounded_episode_scores_as_before_bit_for_bit() {
+        // Charging diverged episodes for the horizon must leave every other one exactly as it
+        // was: the closed-form trajectory, and one whose error wanders and never settles.
+        let wandering = {
+            let errors = (0..=400)
+                .map(|k| {
+                    let t = k as f64 * 0.01;
+                    vec![(3.0 * t).sin() + 0.1 * t, -0.5 * (7.0 * t).cos()]
+                })
+                .collect();
+            let mut t = episode(0.01, 400, errors);
+            t.actions = (0..400)
+                .map(|k| vec![(k as f64 * 0.1).sin(), -2.0 + 0.01 * k as f64])
+                .collect();
+            t
+        };
+        for trajectory in [decaying(1000, 0.005), wandering] {
+            assert!(!trajectory.diverged);
+            for (settling_threshold, steady_window) in [(0.1, 0.1), (1e-3, 0.37), (10.0, 1.0)] {
+                let settings = MetricSettings {
+                    settling_threshold,
+                    steady_window,
+                };
+                assert_eq!(
+                    Metrics::of(&trajectory, &settings),
+                    recorded_only(&trajectory, &settings)
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn diverging_early_never_scores_better_than_staying_bounded() {
+        // The bounded episode holds |e| at `level` for the whole horizon; the diverging ones start
+        // there, grow geometrically to the divergence bound and stop after m periods. Integrated
+        // over their recorded part only, the early ones scored better than the bounded one; charged
+        // for the horizon at the error they diverged from, none does, in any index.
+        let (dt, n, level, bound) = (0.01, 200, 1.0, 3.0);
+        let settings = MetricSettings {
+            settling_threshold: 0.5,
+            steady_window: 0.1,
+        };
+        let bounded = Metrics::of(&episode(dt, n, vec![vec![level, -level]; n + 1]), &settings);
+        assert_eq!(bounded.settling_time, None);
+        let mut flattered = 0;
+        for m in 1..=n {
+            let errors = (0..=m)
+                .map(|k| {
+                    let e = level * (bound / level).powf(k as f64 / m as f64);
+                    vec![e, -e]
+                })
+                .collect();
+            let trajectory = episode(dt, n, errors);
+            let charged = Metrics::of(&trajectory, &settings);
+            assert!(charged.iae >= bounded.iae, "m = {m}: {charged:?}");
+            assert!(charged.ise >= bounded.ise, "m = {m}: {charged:?}");
+            assert!(
+                charged.steady_error >= bounded.steady_error,
+                "m = {m}: {charged:?}"
+            );
+            assert!(
+                charged.energy >= bounded.energy - 1e-12,
+                "m = {m}: {charged:?}"
+            );
+            assert_eq!(charged.settling_time, None);
+            if m < n {
+                // The held part alone: |e_last|_1 (T - t_div) = 2 bound (n - m) dt.
+                let held = 2.0 * bound * (n - m) as f64 * dt;
+                assert!(charged.iae >= held, "m = {m}: {charged:?}");
+            }
+            flattered += usize::from(recorded_only(&trajectory, &settings).iae < bounded.iae);
+        }
+        assert!(
+            flattered > 0,
+            "the old rule should have let early divergence win"
+        );
+    }
+
+    #[test]
+    fn a_diverged_episode_never_settles() {
+        // Every recorded error is below the threshold, but the episode stopped by divergence.
+        let m = Metrics::of(
+            &episode(0.1, 10, vec![vec![0.01]; 4]),
+            &MetricSettings {
+                settling_threshold: 1.0,
+                steady_window: 0.5,
+            },
+        );
+        assert_eq!(m.settling_time, None);
+        // Held to the horizon: 10 periods of |e| = 0.01, the action [1, -1] over all of them.
+        assert!(
+            (m.iae - 0.01).abs() < 1e-12 && (m.energy - 2.0).abs() < 1e-12,
+            "{m:?}"
+        );
+        assert!((m.steady_error - 0.01).abs() < 1e-15);
     }
 }

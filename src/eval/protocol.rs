@@ -1,4 +1,7 @@
-//! Rollouts and the K-seed protocol.
+//! Rollouts and the K-seed protocol. A rollout records the plant's full episode length, so a
+//! seed that diverges is charged for the whole horizon (its last error and action held from the
+//! divergence on, [`Metrics`]): diverging early never scores better than staying bounded at the
+//! error it diverged from.
 
 use serde::{Deserialize, Serialize};
 
@@ -54,7 +57,8 @@ impl EvalConfig {
 }
 
 /// Runs one episode of `controller` on `plant` from the reset with `seed`, to termination or
-/// truncation, recording everything the indices and the figures need.
+/// truncation, recording everything the indices and the figures need (with the plant's
+/// `max_steps`, what a diverged episode is charged up to).
 pub fn rollout(
     plant: &mut dyn Plant,
     controller: &mut dyn Controller,
@@ -66,6 +70,7 @@ pub fn rollout(
     let steps = plant.spec().max_steps;
     let mut trajectory = Trajectory {
         dt: plant.spec().dt,
+        max_steps: steps,
         ..Default::default()
     };
     let record = |t: &mut Trajectory, info: &crate::plant::StepInfo| {
@@ -118,13 +123,14 @@ pub struct EvalReport {
     pub seeds: Vec<u64>,
     /// Indices per seed.
     pub per_seed: Vec<SeedResult>,
-    /// Mean over seeds; the settling time is `None` when some seed never settled.
+    /// Mean over seeds (a diverged seed's indices charged for the whole horizon); the settling
+    /// time is `None` when some seed never settled.
     pub mean: Metrics,
     /// Sample standard deviation over seeds (0 for one seed).
     pub std: Metrics,
     /// Seeds whose episode diverged.
     pub diverged: usize,
-    /// Seeds that never settled.
+    /// Seeds that never settled (every diverged seed among them).
     pub unsettled: usize,
 }
 
@@ -204,4 +210,23 @@ pub fn evaluate(
         EvalReport::new(&id, controller_name, per_seed),
         trajectories,
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::control::{ControllerConfig, build_controller};
+
+    #[test]
+    fn a_rollout_records_the_horizon_a_divergence_is_charged_up_to() {
+        let mut plant = crate::plant::build_plant("pendulum", &toml::Table::new()).unwrap();
+        let mut zero =
+            build_controller("zero", plant.as_ref(), &ControllerConfig::default()).unwrap();
+        let trajectory =
+            rollout(plant.as_mut(), zero.as_mut(), 0, &ResetOptions::default()).unwrap();
+        assert_eq!(trajectory.max_steps, plant.spec().max_steps);
+        assert!(!trajectory.diverged);
+        assert_eq!(trajectory.actions.len(), trajectory.max_steps);
+        assert_eq!(trajectory.errors.len(), trajectory.max_steps + 1);
+    }
 }

@@ -14,7 +14,11 @@
 //!   drift f and diffusion sigma, the low actor minimizes its soft loss plus
 //!   `lambda E[max(0, LV + decay_rate V - bound)]`, V minimizes `E[max(0, ...)^2]` (plus a
 //!   scale term keeping V on the pretrained `e^T P e` scale, so `bound` keeps its meaning), and
-//!   lambda follows projected dual ascent on the mean hinge. The drift at the policy's action is
+//!   lambda follows projected dual ascent on [0, `max_multiplier`]: with `signed_dual_step` on
+//!   the mean normalized slack `s / (|LV| + decay_rate V + bound)`, `s = LV + decay_rate V -
+//!   bound`, which lies in [-1, 1] whatever V's units and is negative where the constraint
+//!   holds, so lambda falls again once it does; without, on the mean hinge, which never falls
+//!   (so lambda only climbs to its cap). The drift at the policy's action is
 //!   `f(e, u_s) + B(e, u_s) (u - u_s)` from the stored action u_s: exact for control-affine
 //!   plants (both here), and differentiable in the policy's action; sigma is taken at u_s.
 //!   V is pretrained on the linearization before learning starts.
@@ -121,6 +125,9 @@ pub struct MtlhrlConfig {
     pub max_multiplier: f64,
     /// The paper's rule: halve lambda when more than 10 % of a batch violates the constraint.
     pub halve_multiplier_on_violation: bool,
+    /// The dual step follows the batch's mean normalized slack, signed (lambda falls where the
+    /// constraint holds), instead of its mean hinge (which can only raise lambda).
+    pub signed_dual_step: bool,
     /// Weight of the term holding mean V at the mean of the pretrained e^T P e.
     pub scale_weight: f64,
     /// Trust region: the largest mean KL of an actor step; none when absent.
@@ -184,6 +191,7 @@ impl Default for MtlhrlConfig {
             initial_multiplier: 1.0,
             max_multiplier: 100.0,
             halve_multiplier_on_violation: false,
+            signed_dual_step: true,
             scale_weight: 1.0,
             kl_limit: Some(0.01),
             line_search_steps: 10,
@@ -798,6 +806,7 @@ impl Mtlhrl {
                 self.config.hutchinson_probes,
                 &mut self.experience.noise,
             )?;
+            let value = values(at_stored.value.clone())?;
             let slack = at_stored.lv()
                 + at_stored
                     .value
@@ -811,11 +820,18 @@ impl Mtlhrl {
             );
             let du = policy_action - batch(&stored, rows, l.action_dim, &device);
             let gain = batch(&values(along_b)?, rows, l.action_dim, &device);
-            let hinge = (batch(&values(slack)?, rows, 1, &device) + (du.clone() * gain).sum_dim(1))
-                .clamp_min(0.0);
+            // The slack at the policy's action (the dual step reads its sign), and its hinge.
+            let slack = batch(&values(slack)?, rows, 1, &device) + (du.clone() * gain).sum_dim(1);
+            let hinge = slack.clone().clamp_min(0.0);
             actor_loss = actor_loss + hinge.clone().mean().mul_scalar(self.multiplier);
             let f_policy = terms.drift_shifted(&values(du.detach())?);
-            lyapunov_terms = Some((terms, f_policy, values(hinge.detach())?));
+            lyapunov_terms = Some((
+                terms,
+                f_policy,
+                values(hinge.detach())?,
+                values(slack.detach())?,
+                value,
+            ));
         }
         let actor_loss = self.low.actor_step(actor_loss, low_lr)?;
         let kl = self.trust_region(&before, &input_rows, inputs, false)?;
@@ -827,7 +843,7 @@ impl Mtlhrl {
 
         // V and lambda.
         let mut priorities = critic.td.clone();
-        if let Some((terms, f_policy, hinge)) = lyapunov_terms {
+        if let Some((terms, f_policy, hinge, slack, value)) = lyapunov_terms {
             let (v, mut optimizer) = self.lyapunov.take().expect("the constraint is on");
             let generator = lyapunov_generator(
                 &v,
@@ -863,14 +879,14 @@ impl Mtlhrl {
             let v = optimizer.step(lyapunov_lr, v, grads);
             self.lyapunov = Some((v, optimizer));
 
-            let mean_hinge = hinge.iter().sum::<f64>() / rows as f64;
-            let violating = hinge.iter().filter(|h| **h > 0.0).count() as f64 / rows as f64;
-            self.multiplier = (self.multiplier + self.config.dual_lr.at(k) * mean_hinge)
-                .clamp(0.0, self.config.max_multiplier);
-            if self.config.halve_multiplier_on_violation && violating > 0.1 {
-                self.multiplier *= 0.5;
-            }
-            self.last_violation = violating;
+            self.multiplier = dual_step(
+                &self.config,
+                self.multiplier,
+                self.config.dual_lr.at(k),
+                &slack,
+                &value,
+            );
+            self.last_violation = hinge.iter().filter(|h| **h > 0.0).count() as f64 / rows as f64;
             for (p, h) in priorities.iter_mut().zip(&hinge) {
                 *p += self.config.violation_priority * h;
             }
@@ -935,8 +951,8 @@ impl Mtlhrl {
         }
     }
 
-    /// Keeps the last actor step's mean KL to `before` within `kl_limit` by halving the step;
-    /// returns the KL of the step kept.
+    /// Keeps the last actor step's mean KL to `before` within `kl_limit` by halving the step
+    /// ([`line_search`]); returns the KL of the step kept.
     fn trust_region(
         &mut self,
         before: &GaussianPolicy,
@@ -950,28 +966,14 @@ impl Mtlhrl {
             &mut self.low
         };
         let x = batch(inputs, inputs.len() / width, width, &cpu());
-        let kl = |actor: &GaussianPolicy| -> Result<f64> {
-            scalar(actor.valid().kl_divergence(before, x.clone()).mean())
-        };
-        let mut divergence = kl(&learner.actor)?;
-        let Some(limit) = self.config.kl_limit else {
-            return Ok(divergence);
-        };
-        let device = autodiff();
-        let stepped = learner.actor.clone();
-        let mut fraction = 1.0;
-        for _ in 0..self.config.line_search_steps {
-            if divergence <= limit {
-                return Ok(divergence);
-            }
-            fraction *= 0.5;
-            learner.actor = interpolate(stepped.clone(), before, fraction, &device);
-            divergence = kl(&learner.actor)?;
-        }
-        if divergence > limit {
-            learner.actor = interpolate(stepped, before, 0.0, &device);
-            divergence = 0.0;
-        }
+        let (actor, divergence) = line_search(
+            learner.actor.clone(),
+            before,
+            &x,
+            self.config.kl_limit,
+            self.config.line_search_steps,
+        )?;
+        learner.actor = actor;
         Ok(divergence)
     }
 
@@ -1064,6 +1066,85 @@ impl Mtlhrl {
             mean_value: value.iter().sum::<f64>() / rows as f64,
         }))
     }
+}
+
+/// The trust region's backtracking line search on an actor step from `before` to `stepped`:
+/// `stepped` when its mean KL to `before` over the inputs `x` is within `limit` (or there is no
+/// limit), else the first of `before + 2^-j (stepped - before)`, j = 1..=`steps`, that is, else
+/// `before` itself; with the kept actor's mean KL, which is never above the limit.
+fn line_search(
+    stepped: GaussianPolicy,
+    before: &GaussianPolicy,
+    x: &Tensor<2>,
+    limit: Option<f64>,
+    steps: usize,
+) -> Result<(GaussianPolicy, f64)> {
+    let kl = |actor: &GaussianPolicy| -> Result<f64> {
+        scalar(actor.valid().kl_divergence(before, x.clone()).mean())
+    };
+    let divergence = kl(&stepped)?;
+    let Some(limit) = limit else {
+        return Ok((stepped, divergence));
+    };
+    if divergence <= limit {
+        return Ok((stepped, divergence));
+    }
+    let device = autodiff();
+    let mut fraction = 1.0;
+    for _ in 0..steps {
+        fraction *= 0.5;
+        let actor = interpolate(stepped.clone(), before, fraction, &device);
+        let divergence = kl(&actor)?;
+        if divergence <= limit {
+            return Ok((actor, divergence));
+        }
+    }
+    // No point of the search is within the limit (or its KL is not a number): no step.
+    Ok((interpolate(stepped, before, 0.0, &device), 0.0))
+}
+
+/// One projected dual step on lambda from a batch's slacks `s = LV + decay_rate V - bound` at
+/// the policy's actions and V at the same rows. With `signed_dual_step` the step follows the
+/// mean of `s / (|LV| + decay_rate |V| + bound)`: each term in [-1, 1] (0 where LV, V and bound
+/// all vanish or s is not a number, the sign of s where LV overflowed), so a violation in V's
+/// units of thousands moves lambda no further than one in units, and lambda falls where the
+/// constraint holds. Without, it follows the mean hinge `max(0, s)`, which never lowers lambda.
+/// Then lambda is projected onto [0, max_multiplier] and, with `halve_multiplier_on_violation`,
+/// halved when more than 10 % of the rows violate.
+fn dual_step(
+    config: &MtlhrlConfig,
+    multiplier: f64,
+    step_size: f64,
+    slack: &[f64],
+    value: &[f64],
+) -> f64 {
+    let rows = slack.len() as f64;
+    let direction = if config.signed_dual_step {
+        slack
+            .iter()
+            .zip(value)
+            .map(|(s, v)| {
+                let lv = s + config.bound - config.decay_rate * v;
+                let scale = lv.abs() + config.decay_rate * v.abs() + config.bound;
+                if scale.is_infinite() {
+                    s.signum()
+                } else if scale > 0.0 {
+                    s / scale
+                } else {
+                    0.0
+                }
+            })
+            .sum::<f64>()
+            / rows
+    } else {
+        slack.iter().map(|s| s.max(0.0)).sum::<f64>() / rows
+    };
+    let mut multiplier = (multiplier + step_size * direction).clamp(0.0, config.max_multiplier);
+    let violating = slack.iter().filter(|s| **s > 0.0).count() as f64 / rows;
+    if config.halve_multiplier_on_violation && violating > 0.1 {
+        multiplier *= 0.5;
+    }
+    multiplier
 }
 
 /// The generator of `v` at a batch: the exact trace, or Hutchinson's estimate with `probes`.
@@ -1316,5 +1397,246 @@ impl AlgoConfig for MtlhrlConfig {
 
     fn clone_box(&self) -> Box<dyn AlgoConfig> {
         Box::new(self.clone())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::learn::seed_backend;
+    use crate::learn::target::flat_parameters;
+    use crate::plant::{Plant, ResetOptions};
+
+    /// Slacks of a batch that violates the constraint everywhere (one row by a million, in V's
+    /// units), the same batch holding it everywhere, and V there.
+    const VIOLATED: [f64; 4] = [0.5, 3.0, 0.2, 1e6];
+    const HELD: [f64; 4] = [-0.5, -3.0, -0.2, -1e6];
+    const VALUE: [f64; 4] = [1.0, 2.0, 0.5, 4.0];
+
+    #[test]
+    fn the_signed_dual_step_rises_falls_and_stays_in_its_box() {
+        // Lambda rises under violation, falls where the constraint holds, stays in
+        // [0, max_multiplier].
+        let config = MtlhrlConfig {
+            max_multiplier: 2.0,
+            ..Default::default()
+        };
+        assert!(config.signed_dual_step, "the signed step is the default");
+        let rise = dual_step(&config, 1.0, 0.1, &VIOLATED, &VALUE);
+        let fall = dual_step(&config, 1.0, 0.1, &HELD, &VALUE);
+        // Each row's normalized slack lies in [-1, 1]: a step moves lambda by at most its size,
+        // however large the violation is in V's units.
+        assert!(1.0 < rise && rise <= 1.1 + 1e-12, "{rise}");
+        assert!(0.9 - 1e-12 <= fall && fall < 1.0, "{fall}");
+        // Projected onto [0, max_multiplier]: long runs of either end exactly at a bound.
+        let (mut up, mut down) = (1.0, 1.0);
+        for _ in 0..100 {
+            up = dual_step(&config, up, 0.5, &VIOLATED, &VALUE);
+            down = dual_step(&config, down, 0.5, &HELD, &VALUE);
+            assert!((0.0..=2.0).contains(&up) && (0.0..=2.0).contains(&down));
+        }
+        assert_eq!((up, down), (2.0, 0.0));
+        // The normalization has no units: with bound = 0, V and LV a thousand times larger give
+        // the same step.
+        let unitless = MtlhrlConfig {
+            bound: 0.0,
+            ..config.clone()
+        };
+        let scaled = |x: &[f64]| x.iter().map(|v| 1000.0 * v).collect::<Vec<_>>();
+        let mixed = [0.5, -3.0, 0.2, -1.0];
+        let a = dual_step(&unitless, 1.0, 0.1, &mixed, &VALUE);
+        let b = dual_step(
+            &unitless,
+            1.0,
+            0.1,
+            &scaled(&mixed[..]),
+            &scaled(&VALUE[..]),
+        );
+        assert!((a - b).abs() <= 1e-12, "{a} {b}");
+        // The paper's halving applies after the projection.
+        let halving = MtlhrlConfig {
+            halve_multiplier_on_violation: true,
+            ..config.clone()
+        };
+        assert_eq!(dual_step(&halving, 1.0, 0.1, &VIOLATED, &VALUE), rise / 2.0);
+        // Slacks that are not numbers, or infinite, move lambda by at most the step either way.
+        let broken = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 0.0];
+        let step = dual_step(&config, 1.0, 0.1, &broken, &VALUE);
+        assert!((0.9..=1.1).contains(&step), "{step}");
+    }
+
+    #[test]
+    fn the_hinge_dual_step_never_lowers_lambda() {
+        // Why the signed step exists: on the hinge, lambda can only climb, and one large
+        // violation in V's units sends it to the cap in a single step.
+        let config = MtlhrlConfig {
+            signed_dual_step: false,
+            max_multiplier: 2.0,
+            ..Default::default()
+        };
+        assert_eq!(dual_step(&config, 1.0, 0.1, &HELD, &VALUE), 1.0);
+        assert_eq!(dual_step(&config, 1.0, 0.1, &VIOLATED, &VALUE), 2.0);
+    }
+
+    fn small_policy(seed: u64, device: &Device) -> GaussianPolicy {
+        seed_backend(seed);
+        let config = MlpConfig {
+            width: 16,
+            depth: 2,
+            ..Default::default()
+        };
+        GaussianPolicy::new(&config, 3, 2, device)
+    }
+
+    /// The fraction f with `actor = before + f (stepped - before)`, checked on every parameter.
+    fn fraction_on_segment(
+        actor: &GaussianPolicy,
+        before: &GaussianPolicy,
+        stepped: &GaussianPolicy,
+    ) -> f64 {
+        let (a, b, s) = (
+            flat_parameters(actor),
+            flat_parameters(before),
+            flat_parameters(stepped),
+        );
+        let widest = (0..b.len())
+            .max_by(|&i, &j| (s[i] - b[i]).abs().total_cmp(&(s[j] - b[j]).abs()))
+            .expect("parameters");
+        let f = (a[widest] - b[widest]) / (s[widest] - b[widest]);
+        for (k, ((a, b), s)) in a.iter().zip(&b).zip(&s).enumerate() {
+            let on_segment = b + f * (s - b);
+            assert!(
+                (a - on_segment).abs() <= 1e-5 * (1.0 + b.abs() + s.abs()),
+                "parameter {k}: {a} is not on the segment at {f}"
+            );
+        }
+        f
+    }
+
+    #[test]
+    fn the_line_search_keeps_every_step_within_the_kl_limit() {
+        let before = small_policy(21, &cpu());
+        let inputs: Vec<f64> = (0..24).map(|k| (0.37 * k as f64).sin()).collect();
+        let x = batch(&inputs, 8, 3, &cpu());
+        let kl = |actor: &GaussianPolicy| {
+            scalar(actor.valid().kl_divergence(&before, x.clone()).mean()).unwrap()
+        };
+        // A long step (to another network) and a short one (a thousandth of the way).
+        let stepped = small_policy(22, &autodiff());
+        let full = kl(&stepped);
+        assert!(full > 0.0, "{full}");
+        let point = |fraction: f64| interpolate(stepped.clone(), &before, fraction, &autodiff());
+
+        // Without a limit the step stands, with its KL.
+        let (kept, divergence) = line_search(stepped.clone(), &before, &x, None, 10).unwrap();
+        assert_eq!(flat_parameters(&kept), flat_parameters(&stepped));
+        assert_eq!(divergence, full);
+        // A step within the limit stands unchanged.
+        let short = point(1e-3);
+        let (kept, divergence) =
+            line_search(short.clone(), &before, &x, Some(full / 100.0), 10).unwrap();
+        assert_eq!(flat_parameters(&kept), flat_parameters(&short));
+        assert!(divergence <= full / 100.0);
+
+        for limit in [2.0 * full, full / 3.0, full / 100.0, full / 1e4, full / 1e8] {
+            for steps in [0, 3, 10] {
+                let (kept, divergence) =
+                    line_search(stepped.clone(), &before, &x, Some(limit), steps).unwrap();
+                let case = format!("limit {limit:e}, {steps} halvings");
+                assert!(divergence <= limit, "{case}: KL {divergence}");
+                // The KL it reports is the kept actor's.
+                let actual = kl(&kept);
+                assert!(
+                    (divergence - actual).abs() <= 1e-6 * actual.max(1e-12),
+                    "{case}: reported {divergence}, actual {actual}"
+                );
+                // The kept actor is a point the search tries (2^-j of the step, or no step) ...
+                let f = fraction_on_segment(&kept, &before, &stepped);
+                let tried: Vec<f64> = (0..=steps).map(|j| 0.5f64.powi(j as i32)).collect();
+                let nearest = tried
+                    .iter()
+                    .chain(&[0.0])
+                    .copied()
+                    .min_by(|a, b| (a - f).abs().total_cmp(&(b - f).abs()))
+                    .expect("candidates");
+                assert!(
+                    (f - nearest).abs() <= 1e-3 * nearest + 1e-6,
+                    "{case}: at {f}"
+                );
+                // ... and the longest within the limit: the one before it was beyond.
+                if nearest == 0.0 {
+                    let shortest = *tried.last().expect("the step itself");
+                    assert!(kl(&point(shortest)) > limit, "{case}: gave up too soon");
+                } else if nearest < 1.0 {
+                    assert!(kl(&point(2.0 * nearest)) > limit, "{case}: halved too far");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn training_keeps_every_actor_step_within_the_kl_limit_and_lambda_in_its_box() {
+        let limit = 1e-4;
+        let network = MlpConfig {
+            width: 16,
+            depth: 2,
+            ..Default::default()
+        };
+        let config = MtlhrlConfig {
+            actor: network.clone(),
+            critic: network,
+            lyapunov: LyapunovConfig {
+                features: MlpConfig {
+                    width: 8,
+                    ..LyapunovConfig::default().features
+                },
+                feature_dim: 4,
+                ..Default::default()
+            },
+            pretrain: PretrainConfig {
+                steps: 10,
+                batch_size: 32,
+                ..Default::default()
+            },
+            kl_limit: Some(limit),
+            max_multiplier: 2.0,
+            batch_size: 16,
+            high_batch_size: 4,
+            buffer_size: 1000,
+            learning_starts: 32,
+            ..Default::default()
+        };
+        let mut plant: Box<dyn Plant> =
+            crate::plant::build_plant("pendulum", &toml::Table::new()).unwrap();
+        let mut agent = Mtlhrl::new(config, plant.spec(), plant.dynamics(), 3).unwrap();
+        let reset = plant.reset(Some(0), &ResetOptions::default()).unwrap();
+        let (mut observation, mut time) = (reset.observation, reset.info.time);
+        let mut updates = 0;
+        for _ in 0..96 {
+            let action = agent.act(&observation, true).unwrap();
+            let step = plant.step(&action).unwrap();
+            let applied = step.info.applied_action.clone().unwrap_or(action);
+            let transition = Transition {
+                observation: &observation,
+                action: &applied,
+                reward: step.reward,
+                next_observation: &step.observation,
+                terminated: step.terminated,
+                truncated: step.truncated,
+                time,
+            };
+            if let Some(stats) = agent.observe(&transition, 0.5).unwrap() {
+                updates += 1;
+                // The low actor's step: UpdateStats::extra is the KL of the step kept.
+                assert!(stats.extra <= limit, "update {updates}: KL {}", stats.extra);
+            }
+            assert!(
+                (0.0..=2.0).contains(&agent.multiplier),
+                "{}",
+                agent.multiplier
+            );
+            (observation, time) = (step.observation, step.info.time);
+        }
+        assert!(updates >= 60, "{updates} updates");
     }
 }

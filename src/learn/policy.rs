@@ -164,6 +164,7 @@ impl GaussianPolicy {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::learn::agent::NoiseStream;
     use crate::learn::{batch, cpu, seed_backend, values};
 
     #[test]
@@ -187,6 +188,62 @@ mod tests {
         // The tails beyond 6 sigma hold 2e-9 of the mass; the 1e-6 in the correction and f32
         // arithmetic cost a few 1e-4 at most.
         assert!((integral - 1.0).abs() < 2e-3, "{integral}");
+    }
+
+    #[test]
+    fn the_analytic_kl_matches_a_monte_carlo_estimate() {
+        // KL(p || q) = E_p[log p(u) - log q(u)] for the pre-squash Gaussians of two networks,
+        // sampled in f64 from their means and standard deviations at a few observations: the
+        // formula, its sum over action dimensions and its direction (the samples are p's).
+        let config = MlpConfig {
+            width: 16,
+            depth: 2,
+            ..Default::default()
+        };
+        seed_backend(5);
+        let p = GaussianPolicy::new(&config, 3, 2, &cpu());
+        seed_backend(6);
+        let q = GaussianPolicy::new(&config, 3, 2, &cpu());
+        let (rows, m, draws) = (4, 2, 200_000);
+        let obs: Vec<f64> = (0..rows * 3).map(|k| (0.7 * k as f64).cos()).collect();
+        let x = || batch(&obs, rows, 3, &cpu());
+        let analytic = values(p.kl_divergence(&q, x())).unwrap();
+        let (mean_p, log_std_p) = p.distribution(x());
+        let (mean_q, log_std_q) = q.distribution(x());
+        let [mu_p, ls_p, mu_q, ls_q] =
+            [mean_p, log_std_p, mean_q, log_std_q].map(|t| values(t).unwrap());
+        let mut noise = NoiseStream::new(9);
+        for r in 0..rows {
+            let z = noise.normals(draws * m);
+            let log_ratios: Vec<f64> = z
+                .chunks(m)
+                .map(|z| {
+                    (0..m)
+                        .map(|j| {
+                            let i = r * m + j;
+                            let u = mu_p[i] + ls_p[i].exp() * z[j];
+                            let w = (u - mu_q[i]) / ls_q[i].exp();
+                            -0.5 * z[j] * z[j] - ls_p[i] + 0.5 * w * w + ls_q[i]
+                        })
+                        .sum::<f64>()
+                })
+                .collect();
+            let n = draws as f64;
+            let estimate = log_ratios.iter().sum::<f64>() / n;
+            let variance = log_ratios
+                .iter()
+                .map(|l| (l - estimate).powi(2))
+                .sum::<f64>()
+                / (n - 1.0);
+            let standard_error = (variance / n).sqrt();
+            // Five standard errors, plus f32 rounding of the analytic value.
+            let tolerance = 5.0 * standard_error + 1e-4 * (1.0 + estimate.abs());
+            assert!(
+                (analytic[r] - estimate).abs() <= tolerance,
+                "row {r}: analytic {} against Monte Carlo {estimate} +- {standard_error}",
+                analytic[r]
+            );
+        }
     }
 
     #[test]

@@ -4,6 +4,16 @@
 //! (Dynkin's formula and Gronwall), and the fraction of visited states where that inequality
 //! holds at the controller's actions.
 //!
+//! Every path counts at every time point of the horizon. A path ends where the plant diverges
+//! (at its last recorded state, the last one within the divergence bound) or where V first stops
+//! being finite; from there on its V is held at the largest value it reached, which is at least
+//! its V where it met the bound. Dropping such paths would leave the mean to the paths that stay
+//! small, so the bound could look held while paths blow up. The bound's own V is not used: the
+//! divergence bound is a set of states (hyperchaos8d bounds |x_i|, arm5dof only the velocities),
+//! V is not one number on it, and a neural V is not known there. The held value stands in for
+//! V past the bound, where the plant stops (for a V that grows with |e|, a floor on it there);
+//! the share of diverged paths is reported beside the mean.
+//!
 //! V is a checkpoint's neural Lyapunov function when it has one, otherwise the LQR quadratic
 //! `e^T P e` of the plant's linearization (so baselines and reference controllers can be
 //! examined with the same yardstick).
@@ -114,9 +124,9 @@ impl Certificate {
 pub struct StabilityPoint {
     /// Time in seconds.
     pub t: f64,
-    /// Paths still running at t (diverged ones end).
-    pub paths: usize,
-    /// Mean V(e_t) over them.
+    /// Share of the paths that have diverged by t (they count in the mean with V held).
+    pub diverged: f64,
+    /// Mean V(e_t) over every path.
     pub mean: f64,
     /// Lower end of the 95 % confidence band of the mean.
     pub low: f64,
@@ -137,15 +147,17 @@ pub struct StabilitySummary {
     pub lyapunov: String,
     /// Paths simulated (seeds 0..paths-1).
     pub paths: usize,
-    /// Paths that diverged.
+    /// Paths that diverged (or whose V stopped being finite, which ends a path the same way).
     pub diverged: usize,
+    /// `diverged / paths`: each counts to the horizon with V held.
+    pub diverged_share: f64,
     /// The constraint's decay rate (alpha).
     pub decay_rate: f64,
     /// The constraint's bound (beta).
     pub bound: f64,
     /// Mean V(e_0).
     pub initial_value: f64,
-    /// Fraction of time points where the mean is at or below the bound curve.
+    /// Fraction of the horizon's time points where the mean is at or below the bound curve.
     pub mean_below_bound: f64,
     /// Fraction of time points where the band's upper end is at or below the bound curve.
     pub band_below_bound: f64,
@@ -158,8 +170,9 @@ pub struct StabilitySummary {
     pub max_mean: f64,
 }
 
-/// Simulates `paths` closed-loop paths of `controller` on `plant` and computes the curve and
-/// the summary; LV is checked at every `stride`-th visited state.
+/// Simulates `paths` closed-loop paths of `controller` on `plant` and computes the curve over
+/// the plant's horizon and the summary; LV is checked at every `stride`-th visited state. A
+/// diverged path counts to the horizon with V held (the module docs give the rule).
 pub fn stability(
     plant: &mut dyn Plant,
     controller: &mut dyn Controller,
@@ -175,12 +188,13 @@ pub fn stability(
     }
     let model = plant.dynamics();
     let n = model.state_dim();
-    let mut per_path: Vec<Vec<f64>> = Vec::with_capacity(paths);
-    let (mut times, mut diverged) = (Vec::new(), 0);
+    // The horizon's time points: t_k = k dt, k = 0..=max_steps, as the plants count them.
+    let instants = plant.spec().max_steps + 1;
+    let mut per_path: Vec<HeldPath> = Vec::with_capacity(paths);
+    let mut times = Vec::new();
     let (mut checked, mut satisfied) = (0usize, 0usize);
     for seed in 0..paths as u64 {
         let trajectory = rollout(plant, controller, seed, &ResetOptions::default())?;
-        diverged += usize::from(trajectory.diverged);
         let mut errors = Vec::with_capacity(trajectory.states.len() * n);
         for (t, x) in trajectory.times.iter().zip(&trajectory.states) {
             let e = model.error_state(*t, x).ok_or_else(|| {
@@ -191,12 +205,6 @@ pub fn stability(
             })?;
             errors.extend(e);
         }
-        // Diverged paths end with their last finite state; a non-finite V ends them too.
-        let value: Vec<f64> = certificate
-            .value(&errors, n)?
-            .into_iter()
-            .take_while(|v| v.is_finite())
-            .collect();
         let states = visited(model.as_ref(), &trajectory, &errors, stride)?;
         if !states.errors.is_empty() {
             let (v, lv) =
@@ -209,28 +217,23 @@ pub fn stability(
         if trajectory.times.len() > times.len() {
             times = trajectory.times.clone();
         }
-        per_path.push(value);
+        per_path.push(held_path(
+            certificate.value(&errors, n)?,
+            trajectory.diverged,
+            instants,
+        )?);
     }
-    let initial_value = per_path.iter().map(|v| v[0]).sum::<f64>() / paths as f64;
-    let mut points = Vec::with_capacity(times.len());
-    for (k, t) in times.iter().enumerate() {
-        let live: Vec<f64> = per_path.iter().filter_map(|v| v.get(k).copied()).collect();
-        if live.len() < 2 {
-            break;
-        }
-        let m = live.len() as f64;
-        let mean = live.iter().sum::<f64>() / m;
-        let sd = (live.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (m - 1.0)).sqrt();
-        let half = 1.96 * sd / m.sqrt();
-        points.push(StabilityPoint {
-            t: *t,
-            paths: live.len(),
-            mean,
-            low: mean - half,
-            high: mean + half,
-            bound: initial_value * (-decay_rate * t).exp() + bound / decay_rate,
-        });
+    // When every path diverged, no recorded path spans the horizon.
+    let dt = plant.spec().dt;
+    for k in times.len()..instants {
+        times.push(k as f64 * dt);
     }
+    let initial_value = per_path.iter().map(|p| p.values[0]).sum::<f64>() / paths as f64;
+    let points = curve(&per_path, &times, initial_value, (decay_rate, bound));
+    let diverged = per_path
+        .iter()
+        .filter(|p| p.diverged_from < instants)
+        .count();
     let share = |f: &dyn Fn(&StabilityPoint) -> bool| {
         points.iter().filter(|p| f(p)).count() as f64 / points.len().max(1) as f64
     };
@@ -240,6 +243,7 @@ pub fn stability(
         lyapunov: certificate.kind().into(),
         paths,
         diverged,
+        diverged_share: diverged as f64 / paths as f64,
         decay_rate,
         bound,
         initial_value,
@@ -253,6 +257,74 @@ pub fn stability(
             .fold(f64::NEG_INFINITY, f64::max),
     };
     Ok((points, summary))
+}
+
+/// V along one path at the horizon's time points.
+struct HeldPath {
+    /// V while the path runs and V is finite, then held.
+    values: Vec<f64>,
+    /// The first time index at which the path counts as diverged (the horizon's length when it
+    /// never does).
+    diverged_from: usize,
+}
+
+/// A path's V over the horizon's `points` time points from V at its recorded states: the path
+/// ends at its last recorded state when the plant diverged there, or where V first is not
+/// finite; from there on V is held at the largest value it reached.
+fn held_path(mut values: Vec<f64>, diverged: bool, points: usize) -> Result<HeldPath> {
+    let finite = values.iter().take_while(|v| v.is_finite()).count();
+    if finite == 0 {
+        return Err(Error::Numerical(
+            "stability: V is not finite at the initial state".into(),
+        ));
+    }
+    let diverged_from = if finite < values.len() {
+        finite
+    } else if diverged {
+        finite - 1
+    } else {
+        points
+    };
+    values.truncate(finite);
+    let held = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    values.resize(points.max(finite), held);
+    Ok(HeldPath {
+        values,
+        diverged_from,
+    })
+}
+
+/// The mean of V over every path at each of `times` with its 95 % band, the bound curve
+/// `initial_value exp(-decay_rate t) + bound / decay_rate`, and the share of diverged paths.
+fn curve(
+    per_path: &[HeldPath],
+    times: &[f64],
+    initial_value: f64,
+    (decay_rate, bound): (f64, f64),
+) -> Vec<StabilityPoint> {
+    let m = per_path.len() as f64;
+    times
+        .iter()
+        .enumerate()
+        .map(|(k, t)| {
+            let mean = per_path.iter().map(|p| p.values[k]).sum::<f64>() / m;
+            let sd = (per_path
+                .iter()
+                .map(|p| (p.values[k] - mean).powi(2))
+                .sum::<f64>()
+                / (m - 1.0))
+                .sqrt();
+            let half = 1.96 * sd / m.sqrt();
+            StabilityPoint {
+                t: *t,
+                diverged: per_path.iter().filter(|p| p.diverged_from <= k).count() as f64 / m,
+                mean,
+                low: mean - half,
+                high: mean + half,
+                bound: initial_value * (-decay_rate * t).exp() + bound / decay_rate,
+            }
+        })
+        .collect()
 }
 
 /// Visited states and the model there, row-major.
@@ -307,11 +379,11 @@ pub fn write_stability(
 ) -> Result<Vec<String>> {
     std::fs::create_dir_all(dir).map_err(|e| Error::Io(format!("{}: {e}", dir.display())))?;
     let io = |e: std::io::Error| Error::Io(format!("{}: {e}", dir.display()));
-    let mut csv = String::from("t,paths,mean_v,ci_low,ci_high,bound\n");
+    let mut csv = String::from("t,diverged,mean_v,ci_low,ci_high,bound\n");
     for p in points {
         csv.push_str(&format!(
             "{},{},{},{},{},{}\n",
-            p.t, p.paths, p.mean, p.low, p.high, p.bound
+            p.t, p.diverged, p.mean, p.low, p.high, p.bound
         ));
     }
     std::fs::write(dir.join("stability.csv"), csv).map_err(io)?;
@@ -324,8 +396,8 @@ pub fn write_stability(
         dir,
         "stability",
         &format!(
-            "E[V(e_t)] of {} on {} ({} paths, V: {})",
-            summary.controller, summary.plant, summary.paths, summary.lyapunov
+            "E[V(e_t)] of {} on {} ({} paths, {} diverged and held at their largest V; V: {})",
+            summary.controller, summary.plant, summary.paths, summary.diverged, summary.lyapunov
         ),
         "V",
         (series(&|p| p.mean), series(&|p| p.low), series(&|p| p.high)),
@@ -340,4 +412,48 @@ pub fn write_stability(
     .iter()
     .map(|f| dir.join(f).display().to_string())
     .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_diverged_path_counts_to_the_horizon_with_v_held() {
+        // Two paths over five time points: one decays; the other blows up and diverges at t_2.
+        // Dropped after its divergence, it would leave the mean to the decaying path (or, with
+        // fewer than two paths left, end the curve at t_2), and the bound would look held.
+        let decaying = held_path(vec![1.0, 0.5, 0.25, 0.125, 0.0625], false, 5).unwrap();
+        let diverging = held_path(vec![1.0, 4.0, 16.0], true, 5).unwrap();
+        assert_eq!(diverging.values, vec![1.0, 4.0, 16.0, 16.0, 16.0]);
+        assert_eq!((decaying.diverged_from, diverging.diverged_from), (5, 2));
+        let times = [0.0, 1.0, 2.0, 3.0, 4.0];
+        let points = curve(&[decaying, diverging], &times, 1.0, (0.1, 0.01));
+        assert_eq!(points.len(), times.len());
+        let shares: Vec<f64> = points.iter().map(|p| p.diverged).collect();
+        assert_eq!(shares, vec![0.0, 0.0, 0.5, 0.5, 0.5]);
+        assert_eq!(points[4].mean, (0.0625 + 16.0) / 2.0);
+        for p in &points[1..] {
+            assert!(p.mean > p.bound, "{p:?}");
+        }
+    }
+
+    #[test]
+    fn a_path_is_held_at_the_largest_v_it_reached_and_ends_where_v_stops_being_finite() {
+        // V rose and fell before the divergence: held at its peak, never below where it ended.
+        let dipped = held_path(vec![1.0, 8.0, 2.0], true, 5).unwrap();
+        assert_eq!(dipped.values, vec![1.0, 8.0, 2.0, 8.0, 8.0]);
+        assert_eq!(dipped.diverged_from, 2);
+        // A non-finite V ends a path that the plant did not stop.
+        let overflowed = held_path(vec![1.0, 3.0, f64::INFINITY, 2.0, 1.0], false, 5).unwrap();
+        assert_eq!(overflowed.values, vec![1.0, 3.0, 3.0, 3.0, 3.0]);
+        assert_eq!(overflowed.diverged_from, 2);
+        // A path that ran to the horizon is unchanged.
+        let bounded = held_path(vec![2.0, 1.0, 0.5], false, 3).unwrap();
+        assert_eq!(
+            (bounded.values, bounded.diverged_from),
+            (vec![2.0, 1.0, 0.5], 3)
+        );
+        assert!(held_path(vec![f64::NAN, 1.0], false, 2).is_err());
+    }
 }
