@@ -165,7 +165,7 @@ fn energy_drift_of_free_motion_stays_under_the_documented_bound() {
         "relative energy drift over 10 s: {:.3e} at 4 substeps, {:.3e} at 8",
         drifts[0], drifts[1]
     );
-    // Documented bound (README): under 1 % over 10 s at the default 4 substeps (measured
+    // Documented bound (docs/plants.md): under 1 % over 10 s at the default 4 substeps (measured
     // 0.55 %), and halving the step must reduce it (measured: halved; first-order integrator).
     assert!(drifts[0] < 0.01, "{drifts:?}");
     assert!(drifts[1] < drifts[0], "{drifts:?}");

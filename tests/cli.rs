@@ -1,4 +1,4 @@
-//! The `mtlhrl` binary as a user runs it: the eval JSON schema of the README, determinism,
+//! The `mtlhrl` binary as a user runs it: the eval JSON schema of docs/cli.md, determinism,
 //! the effective config round trip, figures, and clear errors for bad input.
 
 mod common;

@@ -120,6 +120,7 @@ fn no_step_is_lost_or_doubled_under_load() {
     let (_, state) = api.get(&format!("/v1/envs/{shared}/state"));
     assert_eq!(state["step"], shared_ok.load(Ordering::Relaxed), "{state}");
     assert_eq!(state["step"], 1200);
+    eprintln!("3600 steps by 12 clients: every env's step count and clock equal its successes");
     let text = api
         .http
         .get(format!("{}/metrics", api.url))
@@ -169,6 +170,7 @@ fn health_answers_while_a_long_step_runs_and_the_env_limit_leaks_nothing() {
     }
     let (steps, took) = stepping.join().unwrap();
     let per_step = took / steps;
+    eprintln!("health: slowest {slowest:?} of 20 replies during {steps} steps of {per_step:?}");
     assert!(
         per_step > Duration::from_millis(20),
         "the step was long ({per_step:?})"

@@ -102,7 +102,7 @@ fn mean_iae_and_ise_over_seeds_match_the_prediction() {
     ] {
         // Sampling error of the mean over K seeds is std/sqrt(K); 5 of those bound it. The
         // prediction's own approximations (the first two clipped steps, the quadratic terms
-        // near the target) are far smaller: 0.1 % of IAE in the 20-seed run of the README.
+        // near the target) are far smaller: 0.1 % of IAE in the 20-seed run of docs/plants.md.
         let tolerance = 5.0 * std / k.sqrt();
         eprintln!(
             "{name}: measured {mean:.4} ± {:.4} (std of mean), predicted {predicted:.4}",

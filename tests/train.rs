@@ -1,5 +1,5 @@
 //! `mtlhrl train` end to end on the pendulum: a run interrupted with `--until` and continued with
-//! `--resume` ends bit-identical to the same run uninterrupted (both algorithms), the learning
+//! `--resume` ends bit-identical to the same run uninterrupted (SAC, DDPG, PPO and MTLHRL), the learning
 //! curve and checkpoints have their documented shape, `eval --controller checkpoint:DIR`
 //! evaluates the trained policy, and bad invocations fail clearly without touching a run.
 

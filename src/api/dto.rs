@@ -5,7 +5,7 @@ use serde_json::Value;
 use utoipa::ToSchema;
 
 use crate::model::{Evaluation, Quantity};
-use crate::plant::vector::{AutoresetMode, SubStep};
+use crate::plant::vector::{AutoresetMode, SubStep, VectorInfo};
 use crate::plant::{PLANTS, PlantSpec, Reset, Step, StepInfo};
 
 /// Deserializes an optional non-negative integer as JSON Schema counts integers: `4095` and
@@ -294,32 +294,10 @@ impl From<Vec<SubStep>> for VectorStepReply {
             reply.reward.push(step.reward);
             reply.terminated.push(step.terminated);
             reply.truncated.push(step.truncated);
-            reply.info.push(VectorInfo {
-                info: step.info,
-                autoreset: step.autoreset,
-                final_observation: step.final_observation,
-                final_info: step.final_info,
-            });
+            reply.info.push(step.info);
         }
         reply
     }
-}
-
-/// One sub-env's info in a vector step: its `StepInfo`, whether it was reset automatically, and
-/// in `same_step` mode the episode's final observation and info.
-#[derive(Serialize, ToSchema)]
-pub struct VectorInfo {
-    /// The sub-env's info.
-    #[serde(flatten)]
-    pub info: StepInfo,
-    /// This step was an automatic reset.
-    pub autoreset: bool,
-    /// `same_step`: the observation the episode ended with.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub final_observation: Option<Vec<f64>>,
-    /// `same_step`: the info the episode ended with.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub final_info: Option<StepInfo>,
 }
 
 /// Reply of `GET /v1/envs/{id}/state`.

@@ -100,6 +100,61 @@ pub trait AlgoConfig: std::fmt::Debug + Send + Sync {
     fn clone_box(&self) -> Box<dyn AlgoConfig>;
 }
 
+/// `AlgoConfig` for an algorithm whose agent is built from the plant's spec alone:
+/// `$agent::{new, load, load_policy}` take `($config, &PlantSpec, ...)` and it has no Lyapunov
+/// function (SAC, DDPG, PPO).
+macro_rules! spec_only_algo_config {
+    ($config:ty, $agent:ident) => {
+        impl $crate::learn::agent::AlgoConfig for $config {
+            fn validate(&self) -> $crate::error::Result<()> {
+                <$config>::validate(self)
+            }
+
+            fn table(&self) -> $crate::error::Result<toml::Table> {
+                $crate::config::to_table(self)
+            }
+
+            fn agent(
+                &self,
+                plant: &dyn $crate::plant::Plant,
+                seed: u64,
+            ) -> $crate::error::Result<Box<dyn $crate::learn::agent::Agent>> {
+                Ok(Box::new($agent::new(self.clone(), plant.spec(), seed)?))
+            }
+
+            fn load_agent(
+                &self,
+                plant: &dyn $crate::plant::Plant,
+                dir: &std::path::Path,
+                state: serde_json::Value,
+            ) -> $crate::error::Result<Box<dyn $crate::learn::agent::Agent>> {
+                Ok(Box::new($agent::load(
+                    self.clone(),
+                    plant.spec(),
+                    dir,
+                    state,
+                )?))
+            }
+
+            fn policy(
+                &self,
+                plant: &dyn $crate::plant::Plant,
+                dir: &std::path::Path,
+                state: serde_json::Value,
+            ) -> $crate::error::Result<$crate::learn::agent::RestoredPolicy> {
+                let policy = $agent::load_policy(self.clone(), plant.spec(), dir, state)?;
+                Ok((policy, None))
+            }
+
+            fn clone_box(&self) -> Box<dyn $crate::learn::agent::AlgoConfig> {
+                Box::new(self.clone())
+            }
+        }
+    };
+}
+
+pub(crate) use spec_only_algo_config;
+
 impl Clone for Box<dyn AlgoConfig> {
     fn clone(&self) -> Self {
         self.clone_box()

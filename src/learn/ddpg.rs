@@ -14,8 +14,7 @@ use serde::{Deserialize, Serialize};
 use crate::control::Controller;
 use crate::error::{Error, Result};
 use crate::learn::agent::{
-    Actor, Agent, AlgoConfig, Experience, PolicyController, RestoredPolicy, Transition,
-    UpdateStats, critic_input,
+    Actor, Agent, Experience, PolicyController, Transition, UpdateStats, critic_input,
 };
 use crate::learn::checkpoint::{
     load_network, load_optimizer, named_ids, save_network, save_optimizer,
@@ -345,46 +344,4 @@ impl Agent for Ddpg {
     }
 }
 
-impl AlgoConfig for DdpgConfig {
-    fn validate(&self) -> Result<()> {
-        DdpgConfig::validate(self)
-    }
-
-    fn table(&self) -> Result<toml::Table> {
-        crate::config::to_table(self)
-    }
-
-    fn agent(&self, plant: &dyn crate::plant::Plant, seed: u64) -> Result<Box<dyn Agent>> {
-        Ok(Box::new(Ddpg::new(self.clone(), plant.spec(), seed)?))
-    }
-
-    fn load_agent(
-        &self,
-        plant: &dyn crate::plant::Plant,
-        dir: &Path,
-        state: serde_json::Value,
-    ) -> Result<Box<dyn Agent>> {
-        Ok(Box::new(Ddpg::load(
-            self.clone(),
-            plant.spec(),
-            dir,
-            state,
-        )?))
-    }
-
-    fn policy(
-        &self,
-        plant: &dyn crate::plant::Plant,
-        dir: &Path,
-        state: serde_json::Value,
-    ) -> Result<RestoredPolicy> {
-        Ok((
-            Ddpg::load_policy(self.clone(), plant.spec(), dir, state)?,
-            None,
-        ))
-    }
-
-    fn clone_box(&self) -> Box<dyn AlgoConfig> {
-        Box::new(self.clone())
-    }
-}
+crate::learn::agent::spec_only_algo_config!(DdpgConfig, Ddpg);

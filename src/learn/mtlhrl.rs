@@ -1427,7 +1427,7 @@ mod tests {
         // Each row's normalized slack lies in [-1, 1]: a step moves lambda by at most its size,
         // however large the violation is in V's units.
         assert!(1.0 < rise && rise <= 1.1 + 1e-12, "{rise}");
-        assert!(0.9 - 1e-12 <= fall && fall < 1.0, "{fall}");
+        assert!((0.9 - 1e-12..1.0).contains(&fall), "{fall}");
         // Projected onto [0, max_multiplier]: long runs of either end exactly at a bound.
         let (mut up, mut down) = (1.0, 1.0);
         for _ in 0..100 {

@@ -213,7 +213,7 @@ mod tests {
         let [mu_p, ls_p, mu_q, ls_q] =
             [mean_p, log_std_p, mean_q, log_std_q].map(|t| values(t).unwrap());
         let mut noise = NoiseStream::new(9);
-        for r in 0..rows {
+        for (r, analytic) in analytic.iter().enumerate() {
             let z = noise.normals(draws * m);
             let log_ratios: Vec<f64> = z
                 .chunks(m)
@@ -239,9 +239,8 @@ mod tests {
             // Five standard errors, plus f32 rounding of the analytic value.
             let tolerance = 5.0 * standard_error + 1e-4 * (1.0 + estimate.abs());
             assert!(
-                (analytic[r] - estimate).abs() <= tolerance,
-                "row {r}: analytic {} against Monte Carlo {estimate} +- {standard_error}",
-                analytic[r]
+                (analytic - estimate).abs() <= tolerance,
+                "row {r}: analytic {analytic} against Monte Carlo {estimate} +- {standard_error}"
             );
         }
     }

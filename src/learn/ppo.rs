@@ -19,10 +19,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::Controller;
 use crate::error::{Error, Result};
-use crate::learn::agent::{
-    Actor, Agent, AlgoConfig, NoiseStream, PolicyController, RestoredPolicy, Transition,
-    UpdateStats,
-};
+use crate::learn::agent::{Actor, Agent, NoiseStream, PolicyController, Transition, UpdateStats};
 use crate::learn::checkpoint::{
     load_network, load_optimizer, named_ids, save_network, save_optimizer,
 };
@@ -512,41 +509,4 @@ impl Agent for Ppo {
     }
 }
 
-impl AlgoConfig for PpoConfig {
-    fn validate(&self) -> Result<()> {
-        PpoConfig::validate(self)
-    }
-
-    fn table(&self) -> Result<toml::Table> {
-        crate::config::to_table(self)
-    }
-
-    fn agent(&self, plant: &dyn crate::plant::Plant, seed: u64) -> Result<Box<dyn Agent>> {
-        Ok(Box::new(Ppo::new(self.clone(), plant.spec(), seed)?))
-    }
-
-    fn load_agent(
-        &self,
-        plant: &dyn crate::plant::Plant,
-        dir: &Path,
-        state: serde_json::Value,
-    ) -> Result<Box<dyn Agent>> {
-        Ok(Box::new(Ppo::load(self.clone(), plant.spec(), dir, state)?))
-    }
-
-    fn policy(
-        &self,
-        plant: &dyn crate::plant::Plant,
-        dir: &Path,
-        state: serde_json::Value,
-    ) -> Result<RestoredPolicy> {
-        Ok((
-            Ppo::load_policy(self.clone(), plant.spec(), dir, state)?,
-            None,
-        ))
-    }
-
-    fn clone_box(&self) -> Box<dyn AlgoConfig> {
-        Box::new(self.clone())
-    }
-}
+crate::learn::agent::spec_only_algo_config!(PpoConfig, Ppo);

@@ -15,9 +15,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::Controller;
 use crate::error::{Error, Result};
-use crate::learn::agent::{
-    Actor, Agent, AlgoConfig, Experience, PolicyController, RestoredPolicy, Transition, UpdateStats,
-};
+use crate::learn::agent::{Actor, Agent, Experience, PolicyController, Transition, UpdateStats};
 use crate::learn::checkpoint::{load_network, named_ids};
 use crate::learn::mlp::MlpConfig;
 use crate::learn::policy::{ActionScale, GaussianPolicy};
@@ -295,41 +293,4 @@ impl Agent for Sac {
     }
 }
 
-impl AlgoConfig for SacConfig {
-    fn validate(&self) -> Result<()> {
-        SacConfig::validate(self)
-    }
-
-    fn table(&self) -> Result<toml::Table> {
-        crate::config::to_table(self)
-    }
-
-    fn agent(&self, plant: &dyn crate::plant::Plant, seed: u64) -> Result<Box<dyn Agent>> {
-        Ok(Box::new(Sac::new(self.clone(), plant.spec(), seed)?))
-    }
-
-    fn load_agent(
-        &self,
-        plant: &dyn crate::plant::Plant,
-        dir: &Path,
-        state: serde_json::Value,
-    ) -> Result<Box<dyn Agent>> {
-        Ok(Box::new(Sac::load(self.clone(), plant.spec(), dir, state)?))
-    }
-
-    fn policy(
-        &self,
-        plant: &dyn crate::plant::Plant,
-        dir: &Path,
-        state: serde_json::Value,
-    ) -> Result<RestoredPolicy> {
-        Ok((
-            Sac::load_policy(self.clone(), plant.spec(), dir, state)?,
-            None,
-        ))
-    }
-
-    fn clone_box(&self) -> Box<dyn AlgoConfig> {
-        Box::new(self.clone())
-    }
-}
+crate::learn::agent::spec_only_algo_config!(SacConfig, Sac);

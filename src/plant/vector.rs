@@ -40,7 +40,16 @@ pub struct SubStep {
     pub terminated: bool,
     /// The episode reached its horizon in this step.
     pub truncated: bool,
-    /// Info (after an automatic reset: the new episode's).
+    /// Info, with the autoreset fields.
+    pub info: VectorInfo,
+}
+
+/// One sub-env's info in a vector step: its `StepInfo`, whether it was reset automatically, and
+/// in `same_step` mode the episode's final observation and info.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
+pub struct VectorInfo {
+    /// The sub-env's info.
+    #[serde(flatten)]
     pub info: StepInfo,
     /// This step was an automatic reset.
     pub autoreset: bool,
@@ -50,6 +59,18 @@ pub struct SubStep {
     /// `same_step`: the info the episode ended with.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub final_info: Option<StepInfo>,
+}
+
+impl VectorInfo {
+    /// The info of a step that did not reset.
+    fn plain(info: StepInfo) -> Self {
+        Self {
+            info,
+            autoreset: false,
+            final_observation: None,
+            final_info: None,
+        }
+    }
 }
 
 /// A vector of plants of one kind.
@@ -176,10 +197,10 @@ impl VectorEnv {
                     reward: 0.0,
                     terminated: false,
                     truncated: false,
-                    info: reset.info,
-                    autoreset: true,
-                    final_observation: None,
-                    final_info: None,
+                    info: VectorInfo {
+                        autoreset: true,
+                        ..VectorInfo::plain(reset.info)
+                    },
                 });
                 continue;
             }
@@ -192,10 +213,12 @@ impl VectorEnv {
                     reward: step.reward,
                     terminated: step.terminated,
                     truncated: step.truncated,
-                    info: reset.info,
-                    autoreset: true,
-                    final_observation: Some(step.observation),
-                    final_info: Some(step.info),
+                    info: VectorInfo {
+                        info: reset.info,
+                        autoreset: true,
+                        final_observation: Some(step.observation),
+                        final_info: Some(step.info),
+                    },
                 });
                 continue;
             }
@@ -205,10 +228,7 @@ impl VectorEnv {
                 reward: step.reward,
                 terminated: step.terminated,
                 truncated: step.truncated,
-                info: step.info,
-                autoreset: false,
-                final_observation: None,
-                final_info: None,
+                info: VectorInfo::plain(step.info),
             });
         }
         Ok(out)

@@ -7,7 +7,7 @@
 
 The observation is the 8-D error; actions are scaled from [-1, 1] to the plant's +-100 bounds
 (PPO's Gaussian policy wants a normalized box). Prints the evaluation's mean episode return and
-IAE over a few seeds next to the reference controller's (see the repository README).
+IAE over a few seeds next to the reference controller's (see docs/plants.md in the repository).
 """
 
 import argparse
