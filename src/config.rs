@@ -32,6 +32,27 @@ pub fn from_table<T: DeserializeOwned>(table: &toml::Table) -> Result<T> {
         .map_err(|e| Error::Config(e.to_string().trim().to_string()))
 }
 
+/// A section typed as `T` whose missing keys take `T::default()`'s values, those of a flattened
+/// struct too (serde's container `default` does not reach into `#[serde(flatten)]`, which would
+/// take the flattened struct's own defaults), and whose every key must be one of `T`'s (serde's
+/// `deny_unknown_fields` does not work with `flatten`).
+pub fn from_section<T: Default + Serialize + DeserializeOwned>(table: &toml::Table) -> Result<T> {
+    let mut merged = to_table(&T::default())?;
+    for (key, value) in table {
+        merged.insert(key.clone(), value.clone());
+    }
+    let typed: T = from_table(&merged)?;
+    let known = to_table(&typed)?;
+    if let Some(unknown) = table.keys().find(|k| !known.contains_key(*k)) {
+        let keys: Vec<&str> = known.keys().map(String::as_str).collect();
+        return Err(Error::Config(format!(
+            "unknown key `{unknown}`; the keys are {}",
+            keys.join(", ")
+        )));
+    }
+    Ok(typed)
+}
+
 /// A typed config as a table, every field present (the effective config).
 pub fn to_table<T: Serialize>(config: &T) -> Result<toml::Table> {
     toml::Table::try_from(config).map_err(|e| Error::Config(e.to_string()))
@@ -116,6 +137,42 @@ pub fn section(table: &toml::Table, name: &str) -> Result<toml::Table> {
 mod tests {
     use super::*;
     use crate::plant::hyperchaos::Hyperchaos8dConfig;
+
+    #[test]
+    fn a_flattened_section_takes_its_own_defaults_and_refuses_unknown_keys() {
+        use crate::learn::mtlhrl::MtlhrlConfig;
+        use crate::learn::sac::SacConfig;
+        // MTLHRL's replay defaults differ from the shared struct's: a section that sets one
+        // replay key keeps MTLHRL's others.
+        let table: toml::Table = toml::from_str("batch_size = 64").unwrap();
+        let typed: MtlhrlConfig = from_section(&table).unwrap();
+        let defaults = MtlhrlConfig::default();
+        assert_eq!(typed.off_policy.batch_size, 64);
+        assert_eq!(
+            typed.off_policy.buffer_size,
+            defaults.off_policy.buffer_size
+        );
+        assert_eq!(
+            typed.off_policy.prioritized,
+            defaults.off_policy.prioritized
+        );
+        assert_ne!(
+            typed.off_policy.buffer_size,
+            SacConfig::default().off_policy.buffer_size
+        );
+        // An empty section is the defaults, and a key of no struct is named.
+        assert_eq!(
+            from_section::<SacConfig>(&toml::Table::new()).unwrap(),
+            SacConfig::default()
+        );
+        let bad: toml::Table = toml::from_str("batch_sise = 64").unwrap();
+        let err = from_section::<SacConfig>(&bad).unwrap_err().to_string();
+        assert!(err.contains("batch_sise"), "{err}");
+        // Nested tables keep their own checks.
+        let nested: toml::Table = toml::from_str("[actor]\nwidht = 3").unwrap();
+        let err = from_section::<SacConfig>(&nested).unwrap_err().to_string();
+        assert!(err.contains("widht"), "{err}");
+    }
 
     #[test]
     fn overrides_are_typed_and_unknown_keys_named() {

@@ -310,6 +310,61 @@ impl ExperienceState {
     }
 }
 
+/// The hyperparameters every off-policy agent shares (SAC, DDPG, each MTLHRL level): discount,
+/// target rate, and the replay. Flattened into each algorithm's section, so the keys stay where
+/// they were (`sac.gamma`, `mtlhrl.buffer_size`); each algorithm's `Default` says its own values.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct OffPolicyConfig {
+    /// Discount.
+    pub gamma: f64,
+    /// Polyak rate of the targets.
+    pub tau: f64,
+    /// Replay batch size.
+    pub batch_size: usize,
+    /// Replay capacity in transitions.
+    pub buffer_size: usize,
+    /// Steps of uniform random actions before learning starts.
+    pub learning_starts: u64,
+    /// Per-parameter gradient norm clip (burn's `GradientClipping::Norm`); none when absent.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub grad_clip_norm: Option<f64>,
+    /// Prioritized replay; uniform when absent.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub prioritized: Option<PrioritizedConfig>,
+}
+
+impl OffPolicyConfig {
+    /// Checks every field; errors name `section`.
+    pub fn validate(&self, section: &str) -> Result<()> {
+        let fail = |what: &str| Err(Error::Config(format!("{section}: {what}")));
+        if !(0.0..=1.0).contains(&self.gamma) || !(0.0..=1.0).contains(&self.tau) {
+            return fail("gamma and tau must be in [0, 1]");
+        }
+        if self.batch_size == 0 || self.buffer_size < self.batch_size {
+            return fail("need 1 <= batch_size <= buffer_size");
+        }
+        if self
+            .grad_clip_norm
+            .is_some_and(|c| !(c.is_finite() && c > 0.0))
+        {
+            return fail("grad_clip_norm must be > 0");
+        }
+        Ok(())
+    }
+
+    /// An empty replay and experience counters for `dims` (observation, action) from `seed`.
+    pub fn experience(&self, dims: (usize, usize), seed: u64) -> Experience {
+        Experience::new(
+            dims,
+            self.buffer_size,
+            self.prioritized.as_ref(),
+            self.learning_starts,
+            self.batch_size,
+            seed,
+        )
+    }
+}
+
 impl Experience {
     /// An empty buffer (prioritized when `prioritized` is given) and a noise stream from `seed`.
     pub fn new(

@@ -14,7 +14,8 @@ use serde::{Deserialize, Serialize};
 use crate::control::Controller;
 use crate::error::{Error, Result};
 use crate::learn::agent::{
-    Actor, Agent, Experience, PolicyController, Transition, UpdateStats, critic_input,
+    Actor, Agent, Experience, OffPolicyConfig, PolicyController, Transition, UpdateStats,
+    critic_input,
 };
 use crate::learn::checkpoint::{
     load_network, load_optimizer, named_ids, save_network, save_optimizer,
@@ -22,14 +23,13 @@ use crate::learn::checkpoint::{
 use crate::learn::mlp::{Mlp, MlpConfig};
 use crate::learn::optim::adam;
 use crate::learn::policy::{ActionScale, DeterministicPolicy};
-use crate::learn::replay::PrioritizedConfig;
 use crate::learn::target::{fresh_copy, frozen, polyak_update};
 use crate::learn::{autodiff, batch, cpu, scalar, values};
 use crate::plant::PlantSpec;
 
 /// The `[ddpg]` section of a training config.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(default)]
 pub struct DdpgConfig {
     /// Actor network.
     pub actor: MlpConfig,
@@ -39,24 +39,13 @@ pub struct DdpgConfig {
     pub actor_lr: f64,
     /// Critic learning rate (Adam).
     pub critic_lr: f64,
-    /// Discount.
-    pub gamma: f64,
-    /// Polyak rate of the targets.
-    pub tau: f64,
+    /// Discount, target rate and replay (the keys every off-policy agent has).
+    #[serde(flatten)]
+    pub off_policy: OffPolicyConfig,
     /// Exploration noise: standard deviation in units of the action box's half width.
     pub exploration_noise: f64,
-    /// Replay batch size.
-    pub batch_size: usize,
-    /// Replay capacity in transitions.
-    pub buffer_size: usize,
-    /// Steps of uniform random actions before learning starts.
-    pub learning_starts: u64,
     /// Critic updates per actor (and target) update.
     pub policy_frequency: u64,
-    /// Per-parameter gradient norm clip; none when absent.
-    pub grad_clip_norm: Option<f64>,
-    /// Prioritized replay on |TD error|; uniform when absent.
-    pub prioritized: Option<PrioritizedConfig>,
 }
 
 impl Default for DdpgConfig {
@@ -66,15 +55,17 @@ impl Default for DdpgConfig {
             critic: MlpConfig::default(),
             actor_lr: 1e-3,
             critic_lr: 1e-3,
-            gamma: 0.99,
-            tau: 0.005,
+            off_policy: OffPolicyConfig {
+                gamma: 0.99,
+                tau: 0.005,
+                batch_size: 256,
+                buffer_size: 1_000_000,
+                learning_starts: 1000,
+                grad_clip_norm: None,
+                prioritized: None,
+            },
             exploration_noise: 0.1,
-            batch_size: 256,
-            buffer_size: 1_000_000,
-            learning_starts: 1000,
             policy_frequency: 2,
-            grad_clip_norm: None,
-            prioritized: None,
         }
     }
 }
@@ -90,21 +81,13 @@ impl DdpgConfig {
         {
             return Err(Error::Config("ddpg: learning rates must be > 0".into()));
         }
-        if !(0.0..=1.0).contains(&self.gamma) || !(0.0..=1.0).contains(&self.tau) {
-            return Err(Error::Config(
-                "ddpg: gamma and tau must be in [0, 1]".into(),
-            ));
-        }
         if !(self.exploration_noise.is_finite() && self.exploration_noise >= 0.0) {
             return Err(Error::Config("ddpg: exploration_noise must be >= 0".into()));
         }
-        if self.batch_size == 0 || self.buffer_size < self.batch_size || self.policy_frequency == 0
-        {
-            return Err(Error::Config(
-                "ddpg: need 1 <= batch_size <= buffer_size and policy_frequency >= 1".into(),
-            ));
+        if self.policy_frequency == 0 {
+            return Err(Error::Config("ddpg: policy_frequency must be >= 1".into()));
         }
-        Ok(())
+        self.off_policy.validate("ddpg")
     }
 }
 
@@ -157,16 +140,11 @@ impl Ddpg {
             scale: ActionScale::of(&spec.action_space)?,
             actor_target: fresh_copy(&actor, &cpu()),
             critic_target: fresh_copy(&critic, &cpu()),
-            actor_optimizer: adam(config.grad_clip_norm),
-            critic_optimizer: adam(config.grad_clip_norm),
-            experience: Experience::new(
-                (obs_dim, action_dim),
-                config.buffer_size,
-                config.prioritized.as_ref(),
-                config.learning_starts,
-                config.batch_size,
-                seed ^ 0xDD96_DD96,
-            ),
+            actor_optimizer: adam(config.off_policy.grad_clip_norm),
+            critic_optimizer: adam(config.off_policy.grad_clip_norm),
+            experience: config
+                .off_policy
+                .experience((obs_dim, action_dim), seed ^ 0xDD96_DD96),
             obs_dim,
             action_dim,
             actor,
@@ -223,7 +201,11 @@ impl Ddpg {
     }
 
     fn update(&mut self, progress: f64) -> Result<UpdateStats> {
-        let (n, o, m) = (self.config.batch_size, self.obs_dim, self.action_dim);
+        let (n, o, m) = (
+            self.config.off_policy.batch_size,
+            self.obs_dim,
+            self.action_dim,
+        );
         let sample = self
             .experience
             .replay
@@ -239,7 +221,8 @@ impl Ddpg {
         )?;
         let targets: Vec<f64> = (0..n)
             .map(|k| {
-                sample.rewards[k] + self.config.gamma * (1.0 - sample.terminals[k]) * next_q[k]
+                sample.rewards[k]
+                    + self.config.off_policy.gamma * (1.0 - sample.terminals[k]) * next_q[k]
             })
             .collect();
 
@@ -273,7 +256,7 @@ impl Ddpg {
             self.actor = self
                 .actor_optimizer
                 .step(self.config.actor_lr, self.actor.clone(), grads);
-            let tau = self.config.tau;
+            let tau = self.config.off_policy.tau;
             self.actor_target = polyak_update(self.actor_target.clone(), &self.actor, tau, &plain);
             self.critic_target =
                 polyak_update(self.critic_target.clone(), &self.critic, tau, &plain);

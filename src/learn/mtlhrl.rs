@@ -44,8 +44,8 @@ use serde::{Deserialize, Serialize};
 use crate::control::Controller;
 use crate::error::{Error, Result};
 use crate::learn::agent::{
-    Agent, AlgoConfig, Experience, NoiseStream, RestoredPolicy, StabilityDiagnostics, Transition,
-    UpdateStats,
+    Agent, AlgoConfig, Experience, NoiseStream, OffPolicyConfig, RestoredPolicy,
+    StabilityDiagnostics, Transition, UpdateStats,
 };
 use crate::learn::checkpoint::{
     load_network, load_optimizer, named_ids, save_network, save_optimizer,
@@ -78,7 +78,7 @@ pub enum Hierarchy {
 
 /// The `[mtlhrl]` section of a training config.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(default)]
 pub struct MtlhrlConfig {
     /// How the levels share the control.
     pub hierarchy: Hierarchy,
@@ -134,28 +134,17 @@ pub struct MtlhrlConfig {
     pub kl_limit: Option<f64>,
     /// Halvings of the backtracking line search before the step is dropped.
     pub line_search_steps: usize,
-    /// Discount of the low level (per step).
-    pub gamma: f64,
+    /// Discount, target rate and replay (the keys every off-policy agent has).
+    #[serde(flatten)]
+    pub off_policy: OffPolicyConfig,
     /// Discount of the high level (per segment, the paper's Gamma).
     pub high_gamma: f64,
-    /// Polyak rate of the target critics.
-    pub tau: f64,
     /// Initial temperature of both levels.
     pub initial_alpha: f64,
     /// Temperature learning rate (Adam on log alpha).
     pub alpha_lr: f64,
-    /// Low-level replay batch.
-    pub batch_size: usize,
     /// High-level replay batch.
     pub high_batch_size: usize,
-    /// Replay capacity per level.
-    pub buffer_size: usize,
-    /// Steps of uniform random outputs before learning starts.
-    pub learning_starts: u64,
-    /// Per-parameter gradient norm clip of every network.
-    pub grad_clip_norm: Option<f64>,
-    /// Prioritized replay; uniform when absent.
-    pub prioritized: Option<PrioritizedConfig>,
     /// Weight of the constraint violation in the low level's priorities.
     pub violation_priority: f64,
 }
@@ -195,17 +184,19 @@ impl Default for MtlhrlConfig {
             scale_weight: 1.0,
             kl_limit: Some(0.01),
             line_search_steps: 10,
-            gamma: 0.99,
+            off_policy: OffPolicyConfig {
+                gamma: 0.99,
+                tau: 0.005,
+                batch_size: 256,
+                buffer_size: 100_000,
+                learning_starts: 1000,
+                grad_clip_norm: Some(1.0),
+                prioritized: Some(PrioritizedConfig::default()),
+            },
             high_gamma: 0.9,
-            tau: 0.005,
             initial_alpha: 0.1,
             alpha_lr: 1e-3,
-            batch_size: 256,
             high_batch_size: 64,
-            buffer_size: 100_000,
-            learning_starts: 1000,
-            grad_clip_norm: Some(1.0),
-            prioritized: Some(PrioritizedConfig::default()),
             violation_priority: 1.0,
         }
     }
@@ -254,22 +245,16 @@ impl MtlhrlConfig {
         if self.kl_limit.is_some_and(|d| !(d.is_finite() && d > 0.0)) {
             return fail("kl_limit must be > 0");
         }
-        if !(0.0..=1.0).contains(&self.gamma)
-            || !(0.0..=1.0).contains(&self.high_gamma)
-            || !(0.0..=1.0).contains(&self.tau)
-        {
-            return fail("gamma, high_gamma and tau must be in [0, 1]");
+        if !(0.0..=1.0).contains(&self.high_gamma) {
+            return fail("high_gamma must be in [0, 1]");
         }
-        if self.batch_size == 0
-            || self.high_batch_size == 0
-            || self.buffer_size < self.batch_size.max(self.high_batch_size)
-        {
-            return fail("need 1 <= batch_size, high_batch_size <= buffer_size");
+        if self.high_batch_size == 0 || self.off_policy.buffer_size < self.high_batch_size {
+            return fail("need 1 <= high_batch_size <= buffer_size");
         }
         if self.hutchinson_probes == Some(0) {
             return fail("hutchinson_probes must be >= 1 (or absent for the exact trace)");
         }
-        Ok(())
+        self.off_policy.validate("mtlhrl")
     }
 }
 
@@ -523,7 +508,7 @@ impl Mtlhrl {
                 &mut agent.experience.noise,
             )?;
             agent.pretrain = Some(report);
-            agent.lyapunov = Some((v, adam(agent.config.grad_clip_norm)));
+            agent.lyapunov = Some((v, adam(agent.config.off_policy.grad_clip_norm)));
         }
         Ok(agent)
     }
@@ -545,38 +530,37 @@ impl Mtlhrl {
             inputs,
             actions,
             initial_alpha: config.initial_alpha,
-            grad_clip_norm: config.grad_clip_norm,
+            grad_clip_norm: config.off_policy.grad_clip_norm,
         };
         let low = SoftActorCritic::new(&shape(layout.low_inputs(), layout.low_dim));
         let high = (layout.hierarchy != Hierarchy::None)
             .then(|| SoftActorCritic::new(&shape(layout.obs_dim, layout.high_dim)));
         let lyapunov = if config.lyapunov_constraint {
             let v = NeuralLyapunov::new(&config.lyapunov, layout.state_dim, &autodiff())?;
-            Some((v, adam(config.grad_clip_norm)))
+            Some((v, adam(config.off_policy.grad_clip_norm)))
         } else {
             None
         };
         let low_row = layout.row();
-        let high_replay = match &config.prioritized {
+        let high_replay = match &config.off_policy.prioritized {
             Some(p) => Replay::prioritized(
                 layout.obs_dim,
                 layout.high_dim.max(1),
-                config.buffer_size,
+                config.off_policy.buffer_size,
                 p.clone(),
             ),
-            None => Replay::uniform(layout.obs_dim, layout.high_dim.max(1), config.buffer_size),
+            None => Replay::uniform(
+                layout.obs_dim,
+                layout.high_dim.max(1),
+                config.off_policy.buffer_size,
+            ),
         };
         Ok(Self {
             scale: ActionScale::of(&spec.action_space)?,
             dt: spec.dt,
-            experience: Experience::new(
-                (low_row, layout.low_dim),
-                config.buffer_size,
-                config.prioritized.as_ref(),
-                config.learning_starts,
-                config.batch_size,
-                seed ^ 0x4D71_4831,
-            ),
+            experience: config
+                .off_policy
+                .experience((low_row, layout.low_dim), seed ^ 0x4D71_4831),
             multiplier: config.initial_multiplier,
             model,
             low,
@@ -738,7 +722,7 @@ impl Mtlhrl {
     /// temperature, V, lambda, targets).
     fn low_update(&mut self, progress: f64) -> Result<UpdateStats> {
         let l = self.layout.clone();
-        let (rows, inputs) = (self.config.batch_size, l.low_inputs());
+        let (rows, inputs) = (self.config.off_policy.batch_size, l.low_inputs());
         let k = self.experience.updates;
         let (low_lr, lyapunov_lr) = if self.config.multiscale {
             (self.config.low_lr.at(k), self.config.lyapunov_lr.at(k))
@@ -765,7 +749,8 @@ impl Mtlhrl {
         )?;
         let targets: Vec<f64> = (0..rows)
             .map(|k| {
-                sample.rewards[k] + self.config.gamma * (1.0 - sample.terminals[k]) * soft_next[k]
+                sample.rewards[k]
+                    + self.config.off_policy.gamma * (1.0 - sample.terminals[k]) * soft_next[k]
             })
             .collect();
         let low_inputs = batch(&input_rows, rows, inputs, &device);
@@ -894,7 +879,7 @@ impl Mtlhrl {
         self.experience
             .replay
             .update_priorities(&sample.indices, &priorities);
-        self.low.polyak(self.config.tau);
+        self.low.polyak(self.config.off_policy.tau);
         self.experience.updates += 1;
         Ok(UpdateStats {
             updates: 1,
@@ -1020,7 +1005,7 @@ impl Mtlhrl {
         let mean_log_prob =
             values(policy_sample.log_prob.detach())?.iter().sum::<f64>() / rows as f64;
         high.temperature_step(mean_log_prob, -(h as f64), self.config.alpha_lr)?;
-        high.polyak(self.config.tau);
+        high.polyak(self.config.off_policy.tau);
         self.high_replay
             .update_priorities(&sample.indices, &critic.td);
         self.trust_region(&before, &sample.observations, o, true)?;
@@ -1175,7 +1160,7 @@ impl Agent for Mtlhrl {
     fn act(&mut self, observation: &[f64], explore: bool) -> Result<Vec<f64>> {
         crate::error::check_vector("observation", observation, self.layout.obs_dim)?;
         let e = self.error_of(observation)?;
-        let warming = explore && self.experience.steps < self.config.learning_starts;
+        let warming = explore && self.experience.steps < self.config.off_policy.learning_starts;
         if self.high.is_some() && segment_due(self.segment.as_ref(), self.layout.high_period) {
             let output = if warming {
                 self.uniform(self.layout.high_dim)
@@ -1243,7 +1228,7 @@ impl Agent for Mtlhrl {
         let mut segment_closed = false;
         if let Some(segment) = self.segment.as_mut() {
             segment.reward += segment.discount * t.reward;
-            segment.discount *= self.config.gamma;
+            segment.discount *= self.config.off_policy.gamma;
             segment.steps += 1;
             if segment.steps >= l.high_period || ended {
                 self.high_replay.push(
@@ -1600,10 +1585,13 @@ mod tests {
             },
             kl_limit: Some(limit),
             max_multiplier: 2.0,
-            batch_size: 16,
             high_batch_size: 4,
-            buffer_size: 1000,
-            learning_starts: 32,
+            off_policy: OffPolicyConfig {
+                batch_size: 16,
+                buffer_size: 1000,
+                learning_starts: 32,
+                ..MtlhrlConfig::default().off_policy
+            },
             ..Default::default()
         };
         let mut plant: Box<dyn Plant> =

@@ -15,18 +15,19 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::Controller;
 use crate::error::{Error, Result};
-use crate::learn::agent::{Actor, Agent, Experience, PolicyController, Transition, UpdateStats};
+use crate::learn::agent::{
+    Actor, Agent, Experience, OffPolicyConfig, PolicyController, Transition, UpdateStats,
+};
 use crate::learn::checkpoint::{load_network, named_ids};
 use crate::learn::mlp::MlpConfig;
 use crate::learn::policy::{ActionScale, GaussianPolicy};
-use crate::learn::replay::PrioritizedConfig;
 use crate::learn::soft::{SoftActorCritic, SoftShape};
 use crate::learn::{autodiff, batch, cpu, values};
 use crate::plant::PlantSpec;
 
 /// The `[sac]` section of a training config.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(default)]
 pub struct SacConfig {
     /// Actor network.
     pub actor: MlpConfig,
@@ -42,20 +43,9 @@ pub struct SacConfig {
     pub initial_alpha: f64,
     /// Target entropy; `-action_dim` when absent.
     pub target_entropy: Option<f64>,
-    /// Discount.
-    pub gamma: f64,
-    /// Polyak rate of the target critics.
-    pub tau: f64,
-    /// Replay batch size.
-    pub batch_size: usize,
-    /// Replay capacity in transitions.
-    pub buffer_size: usize,
-    /// Steps of uniform random actions before learning starts.
-    pub learning_starts: u64,
-    /// Per-parameter gradient norm clip (burn's `GradientClipping::Norm`); none when absent.
-    pub grad_clip_norm: Option<f64>,
-    /// Prioritized replay on |TD error|; uniform when absent.
-    pub prioritized: Option<PrioritizedConfig>,
+    /// Discount, target rate and replay (the keys every off-policy agent has).
+    #[serde(flatten)]
+    pub off_policy: OffPolicyConfig,
 }
 
 impl Default for SacConfig {
@@ -68,13 +58,15 @@ impl Default for SacConfig {
             alpha_lr: 1e-3,
             initial_alpha: 1.0,
             target_entropy: None,
-            gamma: 0.99,
-            tau: 0.005,
-            batch_size: 256,
-            buffer_size: 1_000_000,
-            learning_starts: 1000,
-            grad_clip_norm: None,
-            prioritized: None,
+            off_policy: OffPolicyConfig {
+                gamma: 0.99,
+                tau: 0.005,
+                batch_size: 256,
+                buffer_size: 1_000_000,
+                learning_starts: 1000,
+                grad_clip_norm: None,
+                prioritized: None,
+            },
         }
     }
 }
@@ -95,15 +87,7 @@ impl SacConfig {
                 "sac: learning rates and initial_alpha must be > 0".into(),
             ));
         }
-        if !(0.0..=1.0).contains(&self.gamma) || !(0.0..=1.0).contains(&self.tau) {
-            return Err(Error::Config("sac: gamma and tau must be in [0, 1]".into()));
-        }
-        if self.batch_size == 0 || self.buffer_size < self.batch_size {
-            return Err(Error::Config(
-                "sac: need 1 <= batch_size <= buffer_size".into(),
-            ));
-        }
-        Ok(())
+        self.off_policy.validate("sac")
     }
 }
 
@@ -136,18 +120,13 @@ impl Sac {
             inputs: obs_dim,
             actions: action_dim,
             initial_alpha: config.initial_alpha,
-            grad_clip_norm: config.grad_clip_norm,
+            grad_clip_norm: config.off_policy.grad_clip_norm,
         });
         Ok(Self {
             target_entropy: config.target_entropy.unwrap_or(-(action_dim as f64)),
-            experience: Experience::new(
-                (obs_dim, action_dim),
-                config.buffer_size,
-                config.prioritized.as_ref(),
-                config.learning_starts,
-                config.batch_size,
-                seed ^ 0x5AC0_5AC0,
-            ),
+            experience: config
+                .off_policy
+                .experience((obs_dim, action_dim), seed ^ 0x5AC0_5AC0),
             obs_dim,
             scale,
             learner,
@@ -188,7 +167,11 @@ impl Sac {
     }
 
     fn update(&mut self, progress: f64) -> Result<UpdateStats> {
-        let (n, o, m) = (self.config.batch_size, self.obs_dim, self.learner.actions);
+        let (n, o, m) = (
+            self.config.off_policy.batch_size,
+            self.obs_dim,
+            self.learner.actions,
+        );
         let sample = self
             .experience
             .replay
@@ -202,7 +185,8 @@ impl Sac {
             .soft_next_value(next_obs, self.experience.noise.tensor(n, m, &plain))?;
         let targets: Vec<f64> = (0..n)
             .map(|k| {
-                sample.rewards[k] + self.config.gamma * (1.0 - sample.terminals[k]) * soft_next[k]
+                sample.rewards[k]
+                    + self.config.off_policy.gamma * (1.0 - sample.terminals[k]) * soft_next[k]
             })
             .collect();
 
@@ -233,7 +217,7 @@ impl Sac {
         self.learner
             .temperature_step(mean_log_prob, self.target_entropy, self.config.alpha_lr)?;
 
-        self.learner.polyak(self.config.tau);
+        self.learner.polyak(self.config.off_policy.tau);
         self.experience.updates += 1;
         Ok(UpdateStats {
             updates: 1,

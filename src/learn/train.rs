@@ -63,10 +63,10 @@ pub struct AlgoEntry {
 }
 
 /// A config section as algorithm config `T`, validated.
-fn typed<T: AlgoConfig + serde::de::DeserializeOwned + 'static>(
+fn typed<T: AlgoConfig + Default + Serialize + serde::de::DeserializeOwned + 'static>(
     table: &toml::Table,
 ) -> Result<Box<dyn AlgoConfig>> {
-    let config: T = crate::config::from_table(table)?;
+    let config: T = crate::config::from_section(table)?;
     config.validate()?;
     Ok(Box::new(config))
 }
@@ -76,7 +76,7 @@ fn mtlhrl_variant(
     table: &toml::Table,
     switches: fn(&mut MtlhrlConfig),
 ) -> Result<Box<dyn AlgoConfig>> {
-    let mut config: MtlhrlConfig = crate::config::from_table(table)?;
+    let mut config: MtlhrlConfig = crate::config::from_section(table)?;
     switches(&mut config);
     config.validate()?;
     Ok(Box::new(config))
