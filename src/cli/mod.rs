@@ -130,8 +130,25 @@ impl RemoteArgs {
     }
 }
 
+/// Lets a closed stdout end the process quietly, as it does any Unix filter (`mtlhrl plants |
+/// head`), instead of a panic in `println!`. Only for the commands whose work is their output:
+/// the service and the runs that write files keep Rust's default (a write error, not a signal).
+fn quiet_on_closed_pipe() {
+    #[cfg(unix)]
+    // SAFETY: restoring a signal's default disposition at start-up, before any thread exists.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}
+
 /// Runs the subcommand.
 pub fn run(cli: Cli) -> Result<()> {
+    if matches!(
+        cli.command,
+        Commands::Plants(_) | Commands::Openapi | Commands::Eval(_) | Commands::Stability(_)
+    ) {
+        quiet_on_closed_pipe();
+    }
     match cli.command {
         Commands::Serve(args) => serve::run(args),
         Commands::Plants(args) => plants::run(&args),

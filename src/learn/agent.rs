@@ -333,6 +333,21 @@ pub struct OffPolicyConfig {
     pub prioritized: Option<PrioritizedConfig>,
 }
 
+impl Default for OffPolicyConfig {
+    /// SAC's and DDPG's defaults (MTLHRL's `Default` says its own).
+    fn default() -> Self {
+        Self {
+            gamma: 0.99,
+            tau: 0.005,
+            batch_size: 256,
+            buffer_size: 1_000_000,
+            learning_starts: 1000,
+            grad_clip_norm: None,
+            prioritized: None,
+        }
+    }
+}
+
 impl OffPolicyConfig {
     /// Checks every field; errors name `section`.
     pub fn validate(&self, section: &str) -> Result<()> {

@@ -55,15 +55,7 @@ impl Default for DdpgConfig {
             critic: MlpConfig::default(),
             actor_lr: 1e-3,
             critic_lr: 1e-3,
-            off_policy: OffPolicyConfig {
-                gamma: 0.99,
-                tau: 0.005,
-                batch_size: 256,
-                buffer_size: 1_000_000,
-                learning_starts: 1000,
-                grad_clip_norm: None,
-                prioritized: None,
-            },
+            off_policy: OffPolicyConfig::default(),
             exploration_noise: 0.1,
             policy_frequency: 2,
         }

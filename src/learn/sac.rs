@@ -58,15 +58,7 @@ impl Default for SacConfig {
             alpha_lr: 1e-3,
             initial_alpha: 1.0,
             target_entropy: None,
-            off_policy: OffPolicyConfig {
-                gamma: 0.99,
-                tau: 0.005,
-                batch_size: 256,
-                buffer_size: 1_000_000,
-                learning_starts: 1000,
-                grad_clip_norm: None,
-                prioritized: None,
-            },
+            off_policy: OffPolicyConfig::default(),
         }
     }
 }
