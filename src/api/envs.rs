@@ -41,7 +41,8 @@ async fn with_session<T: Send + 'static>(
 
 /// `POST /v1/envs`.
 #[utoipa::path(post, path = "/v1/envs", tag = ENVS, security(("bearer" = [])),
-    request_body = CreateEnv,
+    request_body(content = CreateEnv,
+        example = json!({"plant": "hyperchaos8d", "seed": 0, "config": {"horizon": 2.0}})),
     responses(
         (status = 201, description = "The env; with a seed, reset and its first observation", body = Created,
             links(
@@ -143,7 +144,7 @@ pub async fn create_env(
 
 /// `POST /v1/envs/{id}/reset`.
 #[utoipa::path(post, path = "/v1/envs/{env_id}/reset", tag = ENVS, security(("bearer" = [])),
-    params(EnvId), request_body = ResetBody,
+    params(EnvId), request_body(content = ResetBody, example = json!({"seed": 1})),
     responses(
         (status = 200, description = "The first observation and info", body = ResetReply,
             links(
@@ -206,7 +207,8 @@ fn parse_action<T: serde::de::DeserializeOwned>(
 
 /// `POST /v1/envs/{id}/step`.
 #[utoipa::path(post, path = "/v1/envs/{env_id}/step", tag = ENVS, security(("bearer" = [])),
-    params(EnvId), request_body = StepBody,
+    params(EnvId),
+    request_body(content = StepBody, example = json!({"action": [-1.0, -76.0, 1.0, 6.0, 1.2, 0.1, 0.1, 0.0]})),
     responses(
         (status = 200, description = "The transition", body = StepReply,
             links(

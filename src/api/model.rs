@@ -16,7 +16,11 @@ use crate::plant;
 /// `POST /v1/plants/{plant}/model`: drift, diffusion and Jacobians of the error-state SDE at a
 /// batch of (state, action, time) points.
 #[utoipa::path(post, path = "/v1/plants/{plant}/model", tag = PLANTS_TAG, security(("bearer" = [])),
-    params(("plant" = PlantId, Path, description = "Plant id")), request_body = ModelQuery,
+    params(("plant" = PlantId, Path, description = "Plant id")),
+    request_body(content = ModelQuery, example = json!({
+        "states": [[0.1, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]],
+        "actions": [[-1.0, -76.0, 1.0, 6.0, 1.2, 0.1, 0.1, 0.0]],
+        "quantities": ["drift", "jacobians"]})),
     responses(
         (status = 200, description = "The quantities at every point", body = ModelReply),
         BodyErrors,

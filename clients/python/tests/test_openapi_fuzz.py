@@ -90,8 +90,8 @@ def test_schemathesis_finds_nothing(fuzz_server, tmp_path):
     assert status == 0, f"schemathesis exited {status}: {summary}\n{detail}"
     result = json.loads(report.read_text())
     assert result["failures"] == [] and result["errors"] == [], f"{summary}\n{detail}"
-    # Every phase ran (examples has none to run: the document has no examples), stateful included.
-    for phase in ("coverage", "fuzzing", "stateful"):
+    # Every phase ran and passed: the document's request examples, coverage, fuzzing, stateful.
+    for phase in ("examples", "coverage", "fuzzing", "stateful"):
         assert result["phases"][phase]["status"] == "success", f"{phase}: {result['phases'][phase]}\n{detail}"
     # ... and followed the document's links from POST /v1/envs to the env routes.
     links = re.search(r"API Links:\s+(\d+) covered", output)
