@@ -82,6 +82,7 @@ pub async fn create_env(
             format!("num_envs must be in 1..={MAX_VECTOR}"),
         ));
     }
+    state.store.check_room(n)?;
     let (seed, vector, mode) = (
         body.seed,
         body.num_envs.is_some(),

@@ -85,12 +85,14 @@ impl EnvStore {
         self.len() == 0
     }
 
-    /// Adds an env whose step costs `step_cost_ns` nominally and returns its new id; 429 when
-    /// it would exceed the limit.
-    pub fn insert(&self, env: Env, step_cost_ns: f64) -> Result<String, ApiError> {
-        let mut sessions = lock(&self.sessions);
-        let live: usize = sessions.values().map(|(plants, _)| plants).sum();
-        let plants = env.plants();
+    /// 429 when `plants` more would exceed the limit now: checked before an env is built, so a
+    /// request at the limit costs no physics set-up (`insert` checks again, atomically).
+    pub fn check_room(&self, plants: usize) -> Result<(), ApiError> {
+        let live = self.live_plants();
+        self.room(live, plants)
+    }
+
+    fn room(&self, live: usize, plants: usize) -> Result<(), ApiError> {
         if live + plants > self.max_plants {
             return Err(ApiError::new(
                 StatusCode::TOO_MANY_REQUESTS,
@@ -101,6 +103,16 @@ impl EnvStore {
                 ),
             ));
         }
+        Ok(())
+    }
+
+    /// Adds an env whose step costs `step_cost_ns` nominally and returns its new id; 429 when
+    /// it would exceed the limit.
+    pub fn insert(&self, env: Env, step_cost_ns: f64) -> Result<String, ApiError> {
+        let mut sessions = lock(&self.sessions);
+        let live: usize = sessions.values().map(|(plants, _)| plants).sum();
+        let plants = env.plants();
+        self.room(live, plants)?;
         let id = loop {
             let candidate = format!("{:016x}", rand::random::<u64>());
             if !sessions.contains_key(&candidate) {
@@ -221,5 +233,8 @@ mod tests {
             (StatusCode::TOO_MANY_REQUESTS, "too_many_envs")
         );
         assert_eq!(store.len(), 2);
+        let err = store.check_room(1).expect_err("no room");
+        assert_eq!(err.code, "too_many_envs");
+        assert!(EnvStore::new(3).check_room(3).is_ok());
     }
 }
