@@ -155,25 +155,6 @@ impl<'a> Points<'a> {
         })
     }
 
-    /// Number of points.
-    pub fn len(&self) -> usize {
-        self.states.len()
-    }
-
-    /// Whether the batch is empty.
-    pub fn is_empty(&self) -> bool {
-        self.states.is_empty()
-    }
-
-    /// The points in `range`.
-    pub fn slice(&self, range: std::ops::Range<usize>) -> Self {
-        Self {
-            times: &self.times[range.clone()],
-            states: &self.states[range.clone()],
-            actions: &self.actions[range],
-        }
-    }
-
     /// Evaluates `quantities` of `model` at every point.
     pub fn evaluate(&self, model: &dyn Dynamics, quantities: &[Quantity]) -> Result<Evaluation> {
         let points = || {

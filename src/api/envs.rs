@@ -10,7 +10,7 @@ use axum::response::{IntoResponse, Response};
 
 use crate::api::dto::*;
 use crate::api::error::{ApiError, ApiJson, BodyErrors, ErrorReply, TokenErrors};
-use crate::api::limits::{MAX_VECTOR, step_cost_ns, steps_inline};
+use crate::api::limits::{MAX_VECTOR, steps_inline};
 use crate::api::store::{Env, SessionHandle, lock};
 use crate::api::{AppState, ENVS, blocking};
 use crate::plant::vector::VectorEnv;
@@ -95,8 +95,7 @@ pub async fn create_env(
                 || (entry.build)(&config.table).map_err(|e| config.in_client_terms(e.into()));
             // One plant first: its spec says whether n of them fit the limits before n are built.
             let first = build()?;
-            limits.check_env(entry, first.spec(), n)?;
-            let cost = step_cost_ns(entry, first.spec(), n);
+            let cost = limits.check_env(entry, first.spec(), n)?;
             if !vector {
                 let mut plant = first;
                 let reply = match seed {

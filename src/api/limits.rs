@@ -161,13 +161,14 @@ impl Limits {
     }
 
     /// Checks that an env of `plants` sub-envs with this spec stays within the limits: the
-    /// episode length, and the nominal cost of one step against `max_step_ms`.
+    /// episode length, and the nominal cost of one step against `max_step_ms`; the cost, in
+    /// nanoseconds, when it does.
     pub fn check_env(
         &self,
         plant: &PlantEntry,
         spec: &PlantSpec,
         plants: usize,
-    ) -> Result<(), ApiError> {
+    ) -> Result<f64, ApiError> {
         if spec.max_steps > MAX_EPISODE_STEPS {
             return Err(invalid_config(format!(
                 "config: an episode of {} control steps ({}) exceeds the service's limit of \
@@ -176,7 +177,7 @@ impl Limits {
             )));
         }
         let budget_ns = self.max_step_ms * 1e6;
-        let cost_ns = step_cost_ns(plant, spec, plants);
+        let cost_ns = plants as f64 * spec.substeps as f64 * plant.substep_ns;
         if cost_ns > budget_ns {
             let per_env = spec.substeps as f64 * plant.substep_ns;
             let max_substeps = (budget_ns / (plants as f64 * plant.substep_ns)).floor();
@@ -199,18 +200,13 @@ impl Limits {
                 spec.substeps,
             )));
         }
-        Ok(())
+        Ok(cost_ns)
     }
 
     /// How many model-query points one blocking slice evaluates: the budget's worth, at least 1.
     pub fn model_slice(&self, plant: &PlantEntry) -> usize {
         ((self.max_step_ms * 1e6 / plant.model_point_ns).floor() as usize).clamp(1, MAX_MODEL_BATCH)
     }
-}
-
-/// The nominal cost of one step of an env of `plants` sub-envs, nanoseconds.
-pub fn step_cost_ns(plant: &PlantEntry, spec: &PlantSpec, plants: usize) -> f64 {
-    plants as f64 * spec.substeps as f64 * plant.substep_ns
 }
 
 /// Whether a single env with this nominal step cost steps on the request's own thread.

@@ -65,10 +65,13 @@ pub async fn model_query(
         let (batch, model, quantities) = (batch.clone(), model.clone(), quantities.clone());
         let part = blocking(move || {
             let (times, states, actions) = &*batch;
-            let points = Points::new(times, states, actions)?;
-            Ok(points
-                .slice(start..(start + slice).min(n))
-                .evaluate(model.as_ref(), &quantities)?)
+            let range = start..(start + slice).min(n);
+            let points = Points::new(
+                &times[range.clone()],
+                &states[range.clone()],
+                &actions[range],
+            )?;
+            Ok(points.evaluate(model.as_ref(), &quantities)?)
         })
         .await?;
         evaluation.extend(part);

@@ -313,11 +313,6 @@ pub fn effective_config(id: &str, config: &toml::Table) -> Result<toml::Table> {
     (entry(id)?.effective_config)(config)
 }
 
-/// The default config file of a plant, with every parameter documented.
-pub fn default_config_text(id: &str) -> Result<&'static str> {
-    Ok(entry(id)?.default_config)
-}
-
 /// The specs of every plant at its default config.
 pub fn default_specs() -> Result<Vec<PlantSpec>> {
     PLANTS
