@@ -747,7 +747,7 @@ impl TrainRequest {
     }
 }
 
-/// A trained policy's spec and Lyapunov function, as `load_controller` found them.
+/// A trained policy's spec and Lyapunov function, as its checkpoint holds them.
 pub struct Trained {
     /// The spec it was trained with.
     pub spec: TrainSpec,
@@ -766,34 +766,20 @@ pub fn load_controller(
     let Some(dir) = name.strip_prefix("checkpoint:") else {
         return Ok((control::build_controller(name, plant, controllers)?, None));
     };
-    let loaded = load_policy(Path::new(dir))?;
+    let (policy, trained) = load_policy(Path::new(dir))?;
     let id = &plant.spec().id;
-    if &loaded.spec.plant != id {
+    if &trained.spec.plant != id {
         return Err(Error::Config(format!(
             "{dir} was trained on {}, not {id}",
-            loaded.spec.plant
+            trained.spec.plant
         )));
     }
-    let trained = Trained {
-        spec: loaded.spec,
-        lyapunov: loaded.lyapunov,
-    };
-    Ok((loaded.policy, Some(trained)))
-}
-
-/// A trained policy as a checkpoint holds it.
-pub struct LoadedPolicy {
-    /// The spec it was trained with.
-    pub spec: TrainSpec,
-    /// Its greedy policy.
-    pub policy: Box<dyn Controller>,
-    /// Its Lyapunov function (MTLHRL variants with the constraint).
-    pub lyapunov: Option<crate::learn::lyapunov::NeuralLyapunov>,
+    Ok((policy, Some(trained)))
 }
 
 /// The greedy policy of a checkpoint directory (a run's `checkpoint/`, or the run directory
 /// holding one), with the spec it was trained with and its Lyapunov function if it has one.
-pub fn load_policy(dir: &Path) -> Result<LoadedPolicy> {
+pub fn load_policy(dir: &Path) -> Result<(Box<dyn Controller>, Trained)> {
     let dir = if dir.join(crate::learn::checkpoint::STATE_FILE).is_file() {
         dir.to_path_buf()
     } else {
@@ -807,11 +793,7 @@ pub fn load_policy(dir: &Path) -> Result<LoadedPolicy> {
     let spec = TrainSpec::from_table(state.algo, &state.plant, &table)?;
     let plant = crate::plant::build_plant(&spec.plant, &spec.plant_table)?;
     let (policy, lyapunov) = spec.algorithm.policy(plant.as_ref(), &dir, state.agent)?;
-    Ok(LoadedPolicy {
-        spec,
-        policy,
-        lyapunov,
-    })
+    Ok((policy, Trained { spec, lyapunov }))
 }
 
 #[cfg(test)]
