@@ -80,7 +80,7 @@ pub fn update_rate(algo: Algo, depth: usize, width: usize, updates: u64) -> Resu
     while counted < updates {
         let observation = draw(n);
         let next = draw(n);
-        let action = agent.act(&observation, true)?;
+        let action = agent.act(&observation, 0.0, true)?;
         let transition = Transition {
             observation: &observation,
             action: &action,

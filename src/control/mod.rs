@@ -64,22 +64,10 @@ pub fn build_controller(
 ) -> Result<Box<dyn Controller>> {
     let space = plant.spec().action_space.clone();
     let model = plant.dynamics();
-    let name = match name {
-        "reference" if model.state_dim() == model.action_dim() => "feedback_lqr",
-        "reference" => "computed_torque",
-        other => other,
-    };
     match name {
-        "feedback_lqr" => Ok(Box::new(feedback_lqr::FeedbackLinearizingLqr::new(
-            model,
-            &space,
-            &config.feedback_lqr,
-        )?)),
-        "computed_torque" => Ok(Box::new(computed_torque::ComputedTorque::new(
-            model,
-            &space,
-            &config.computed_torque,
-        )?)),
+        "reference" | "feedback_lqr" | "computed_torque" => {
+            build_model_based(name, model, &space, config)
+        }
         "pd" => Ok(Box::new(computed_torque::PdGravity::new(
             model, &space, &config.pd,
         )?)),
@@ -97,6 +85,35 @@ pub fn build_controller(
                 .collect::<Vec<_>>()
                 .join(", "),
         }),
+    }
+}
+
+/// The model-based controller `name` (`reference`, `feedback_lqr` or `computed_torque`) for a
+/// plant's `model` with actions clipped into `space`: what a learner needs to warm-start on
+/// the reference without holding the plant. `reference` picks by the model's shape.
+pub fn build_model_based(
+    name: &str,
+    model: std::sync::Arc<dyn crate::model::Dynamics>,
+    space: &BoxSpace,
+    config: &ControllerConfig,
+) -> Result<Box<dyn Controller>> {
+    let name = match name {
+        "reference" if model.state_dim() == model.action_dim() => "feedback_lqr",
+        "reference" => "computed_torque",
+        other => other,
+    };
+    if name == "feedback_lqr" {
+        Ok(Box::new(feedback_lqr::FeedbackLinearizingLqr::new(
+            model,
+            space,
+            &config.feedback_lqr,
+        )?))
+    } else {
+        Ok(Box::new(computed_torque::ComputedTorque::new(
+            model,
+            space,
+            &config.computed_torque,
+        )?))
     }
 }
 

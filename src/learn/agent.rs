@@ -12,7 +12,7 @@ use rand_distr::{Distribution, StandardNormal};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
 
-use crate::control::Controller;
+use crate::control::{Controller, ControllerConfig};
 use crate::error::{Error, Result};
 use crate::learn::normalize::RunningNorm;
 use crate::learn::policy::ActionScale;
@@ -76,12 +76,19 @@ pub trait AlgoConfig: std::fmt::Debug + Send + Sync {
     fn validate(&self) -> Result<()>;
     /// The section, every key present (the effective config).
     fn table(&self) -> Result<toml::Table>;
-    /// A fresh agent for `plant`, seeded with `seed`.
-    fn agent(&self, plant: &dyn crate::plant::Plant, seed: u64) -> Result<Box<dyn Agent>>;
+    /// A fresh agent for `plant`, seeded with `seed`; `controllers` configures the reference
+    /// law a warm-started policy builds on.
+    fn agent(
+        &self,
+        plant: &dyn crate::plant::Plant,
+        controllers: &ControllerConfig,
+        seed: u64,
+    ) -> Result<Box<dyn Agent>>;
     /// The agent saved in checkpoint `dir`, whose sidecar holds `state`.
     fn load_agent(
         &self,
         plant: &dyn crate::plant::Plant,
+        controllers: &ControllerConfig,
         dir: &Path,
         state: serde_json::Value,
     ) -> Result<Box<dyn Agent>>;
@@ -89,6 +96,7 @@ pub trait AlgoConfig: std::fmt::Debug + Send + Sync {
     fn policy(
         &self,
         plant: &dyn crate::plant::Plant,
+        controllers: &ControllerConfig,
         dir: &Path,
         state: serde_json::Value,
     ) -> Result<RestoredPolicy>;
@@ -117,6 +125,7 @@ macro_rules! spec_only_algo_config {
             fn agent(
                 &self,
                 plant: &dyn $crate::plant::Plant,
+                _controllers: &$crate::control::ControllerConfig,
                 seed: u64,
             ) -> $crate::error::Result<Box<dyn $crate::learn::agent::Agent>> {
                 Ok(Box::new($agent::new(self.clone(), plant.spec(), seed)?))
@@ -125,6 +134,7 @@ macro_rules! spec_only_algo_config {
             fn load_agent(
                 &self,
                 plant: &dyn $crate::plant::Plant,
+                _controllers: &$crate::control::ControllerConfig,
                 dir: &std::path::Path,
                 state: serde_json::Value,
             ) -> $crate::error::Result<Box<dyn $crate::learn::agent::Agent>> {
@@ -139,6 +149,7 @@ macro_rules! spec_only_algo_config {
             fn policy(
                 &self,
                 plant: &dyn $crate::plant::Plant,
+                _controllers: &$crate::control::ControllerConfig,
                 dir: &std::path::Path,
                 state: serde_json::Value,
             ) -> $crate::error::Result<$crate::learn::agent::RestoredPolicy> {
@@ -163,8 +174,9 @@ impl Clone for Box<dyn AlgoConfig> {
 
 /// A learning algorithm, driven by the training loop one environment step at a time.
 pub trait Agent {
-    /// The action for `observation`: with the algorithm's exploration when `explore`.
-    fn act(&mut self, observation: &[f64], explore: bool) -> Result<Vec<f64>>;
+    /// The action for `observation` at simulated time `time`: with the algorithm's
+    /// exploration when `explore`.
+    fn act(&mut self, observation: &[f64], time: f64, explore: bool) -> Result<Vec<f64>>;
 
     /// Records a transition and learns when the algorithm's schedule says; `progress` in [0, 1]
     /// is the fraction of the training budget spent.

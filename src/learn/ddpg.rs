@@ -268,7 +268,7 @@ impl Ddpg {
 }
 
 impl Agent for Ddpg {
-    fn act(&mut self, observation: &[f64], explore: bool) -> Result<Vec<f64>> {
+    fn act(&mut self, observation: &[f64], _time: f64, explore: bool) -> Result<Vec<f64>> {
         crate::error::check_vector("observation", observation, self.obs_dim)?;
         if let Some(action) = self.experience.warm_up_action(explore, &self.scale) {
             return Ok(action);

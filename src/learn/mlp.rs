@@ -109,6 +109,26 @@ pub struct Mlp {
     activation: Activation,
 }
 
+impl Mlp {
+    /// The same network with its output layer's weights and biases zero (parameter ids kept):
+    /// its output is 0 everywhere until it learns, while the hidden layers stay random so that
+    /// the output layer's gradients are not zero.
+    pub fn zero_output(mut self) -> Self {
+        if let Some(last) = self.layers.pop() {
+            let weight = last.weight.map(zeroed);
+            let bias = last.bias.map(|b| b.map(zeroed));
+            self.layers.push(Linear { weight, bias });
+        }
+        self
+    }
+}
+
+/// Zeros of `t`'s shape, tracked for gradients as `t` was (a fresh tensor is not).
+fn zeroed<const D: usize>(t: Tensor<D>) -> Tensor<D> {
+    let tracked = t.is_require_grad();
+    t.zeros_like().set_require_grad(tracked)
+}
+
 /// The output of an MLP with its first and second directional derivatives along each of a set
 /// of input directions.
 pub struct Tangents {
@@ -179,5 +199,34 @@ impl Mlp {
             }
         }
         x
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::learn::optim::adam;
+    use crate::learn::{autodiff, batch, seed_backend, values};
+    use burn::optim::GradientsParams;
+
+    #[test]
+    fn a_zeroed_output_layer_outputs_zero_and_still_learns() {
+        seed_backend(2);
+        let device = autodiff();
+        let net = MlpConfig {
+            width: 8,
+            ..Default::default()
+        }
+        .init(3, 2, &device)
+        .zero_output();
+        let x = || batch(&[0.5, -1.0, 2.0, 0.1, 0.2, -0.3], 2, 3, &device);
+        assert_eq!(values(net.forward(x())).unwrap(), vec![0.0; 4]);
+        // One Adam step on |out - 1|^2 must move the output: the zeroed layer's parameters
+        // are still trainable (a fresh zero tensor is not tracked unless marked).
+        let loss = net.forward(x()).sub_scalar(1.0).square().mean();
+        let grads = GradientsParams::from_grads(loss.backward(), &net);
+        let net = adam(None).step(1e-2, net, grads);
+        let out = values(net.forward(x())).unwrap();
+        assert!(out.iter().all(|y| *y > 1e-3), "{out:?}");
     }
 }

@@ -16,6 +16,7 @@ pub mod optim;
 pub mod policy;
 pub mod ppo;
 pub mod replay;
+pub mod residual;
 pub mod sac;
 pub mod schedule;
 pub mod soft;

@@ -41,7 +41,7 @@ use burn::optim::{GradientsParams, ModuleOptimizer};
 use burn::tensor::{Device, Tensor};
 use serde::{Deserialize, Serialize};
 
-use crate::control::Controller;
+use crate::control::{Controller, ControllerConfig};
 use crate::error::{Error, Result};
 use crate::learn::agent::{
     Agent, AlgoConfig, Experience, NoiseStream, OffPolicyConfig, RestoredPolicy,
@@ -54,9 +54,11 @@ use crate::learn::lyapunov::{
     LinearDesign, LyapunovConfig, NeuralLyapunov, PretrainConfig, PretrainReport,
 };
 use crate::learn::mlp::MlpConfig;
+use crate::learn::normalize::RunningNorm;
 use crate::learn::optim::adam;
-use crate::learn::policy::{ActionScale, GaussianPolicy};
+use crate::learn::policy::GaussianPolicy;
 use crate::learn::replay::{PrioritizedConfig, Replay};
+use crate::learn::residual::{ActionMap, PolicyBase};
 use crate::learn::schedule::Schedule;
 use crate::learn::soft::{SoftActorCritic, SoftShape};
 use crate::learn::target::interpolate;
@@ -82,9 +84,14 @@ pub enum Hierarchy {
 pub struct MtlhrlConfig {
     /// How the levels share the control.
     pub hierarchy: Hierarchy,
+    /// What the policy's output is added to: the plant's reference law (a residual policy,
+    /// warm-started on it: the first greedy policy is the reference) or nothing.
+    pub policy_base: PolicyBase,
+    /// With a base: the residual spans this fraction of the action box's half widths.
+    pub residual_scale: f64,
     /// T_h: control steps per high-level decision.
     pub high_period: usize,
-    /// Subgoals are `e + subgoal_range h`, h in [-1, 1]^n.
+    /// Subgoals are the error-space points `subgoal_range h`, h in [-1, 1]^n (h = 0: converge).
     pub subgoal_range: f64,
     /// Weight of the low level's subgoal penalty `|e' - g|^2 dt`.
     pub subgoal_weight: f64,
@@ -130,6 +137,12 @@ pub struct MtlhrlConfig {
     pub signed_dual_step: bool,
     /// Weight of the term holding mean V at the mean of the pretrained e^T P e.
     pub scale_weight: f64,
+    /// Running observation normalization of both levels' network inputs (the statistics are
+    /// saved in checkpoints and frozen into the greedy policy).
+    pub normalize_observations: bool,
+    /// Critic burn-in: low-level updates before either actor takes a step (the critics first
+    /// learn the values of the warm-start policy they will improve on).
+    pub actor_delay: u64,
     /// Trust region: the largest mean KL of an actor step; none when absent.
     pub kl_limit: Option<f64>,
     /// Halvings of the backtracking line search before the step is dropped.
@@ -159,9 +172,11 @@ impl Default for MtlhrlConfig {
         };
         Self {
             hierarchy: Hierarchy::Subgoal,
+            policy_base: PolicyBase::Reference,
+            residual_scale: 0.2,
             high_period: 10,
-            subgoal_range: 1.0,
-            subgoal_weight: 1.0,
+            subgoal_range: 0.5,
+            subgoal_weight: 0.1,
             split_high_dims: 1,
             lyapunov_constraint: true,
             multiscale: true,
@@ -182,6 +197,8 @@ impl Default for MtlhrlConfig {
             halve_multiplier_on_violation: false,
             signed_dual_step: true,
             scale_weight: 1.0,
+            normalize_observations: true,
+            actor_delay: 2000,
             kl_limit: Some(0.01),
             line_search_steps: 10,
             off_policy: OffPolicyConfig {
@@ -221,13 +238,16 @@ impl MtlhrlConfig {
             return fail("high_period must be in 1..=100000");
         }
         let positive = [
+            self.residual_scale,
             self.subgoal_range,
             self.decay_rate,
             self.initial_alpha,
             self.alpha_lr,
         ];
         if positive.iter().any(|v| !(v.is_finite() && *v > 0.0)) {
-            return fail("subgoal_range, decay_rate, initial_alpha and alpha_lr must be > 0");
+            return fail(
+                "residual_scale, subgoal_range, decay_rate, initial_alpha and alpha_lr must be > 0",
+            );
         }
         let non_negative = [
             self.subgoal_weight,
@@ -326,10 +346,10 @@ struct Segment {
 
 impl Segment {
     /// A segment starting at `observation` (error `e`) with the high level's `output`.
-    fn open(layout: &Layout, observation: &[f64], e: &[f64], output: Vec<f64>) -> Self {
+    fn open(layout: &Layout, observation: &[f64], output: Vec<f64>) -> Self {
         Self {
             observation: observation.to_vec(),
-            subgoal: layout.subgoal(e, &output),
+            subgoal: layout.subgoal(&output),
             output,
             reward: 0.0,
             discount: 1.0,
@@ -345,6 +365,7 @@ struct SavedState {
     multiplier: f64,
     high_updates: u64,
     pretrain: Option<PretrainReport>,
+    observation_norm: Option<RunningNorm>,
 }
 
 impl SavedState {
@@ -412,9 +433,9 @@ impl Layout {
         self.obs_dim + self.high_dim
     }
 
-    /// A low replay row: network input, error state, time.
+    /// A low replay row: network input, error state, time, base action.
     fn row(&self) -> usize {
-        self.low_inputs() + self.state_dim + 1
+        self.low_inputs() + self.state_dim + 1 + self.action_dim
     }
 
     /// Columns `from..from + width` of every row of `rows`, row-major.
@@ -424,14 +445,15 @@ impl Layout {
             .collect()
     }
 
-    /// The network inputs, error states and times of a batch of rows.
-    fn split_rows(&self, rows: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    /// The network inputs, error states, times and base actions of a batch of rows.
+    fn split_rows(&self, rows: &[f64]) -> Rows {
         let inputs = self.low_inputs();
-        (
-            self.columns(rows, 0, inputs),
-            self.columns(rows, inputs, self.state_dim),
-            self.columns(rows, inputs + self.state_dim, 1),
-        )
+        Rows {
+            inputs: self.columns(rows, 0, inputs),
+            errors: self.columns(rows, inputs, self.state_dim),
+            times: self.columns(rows, inputs + self.state_dim, 1),
+            bases: self.columns(rows, inputs + self.state_dim + 1, self.action_dim),
+        }
     }
 
     /// The goal input of the low level at error `e`: `g - e` (subgoal) or the high output
@@ -444,14 +466,10 @@ impl Layout {
         }
     }
 
-    /// The subgoal of a high output taken at error `e`.
-    fn subgoal(&self, e: &[f64], output: &[f64]) -> Vec<f64> {
+    /// The subgoal of a high output.
+    fn subgoal(&self, output: &[f64]) -> Vec<f64> {
         match self.hierarchy {
-            Hierarchy::Subgoal => output
-                .iter()
-                .zip(e)
-                .map(|(h, e)| e + self.subgoal_range * h)
-                .collect(),
+            Hierarchy::Subgoal => output.iter().map(|h| self.subgoal_range * h).collect(),
             _ => Vec::new(),
         }
     }
@@ -465,6 +483,14 @@ impl Layout {
     }
 }
 
+/// The columns of a batch of low replay rows.
+struct Rows {
+    inputs: Vec<f64>,
+    errors: Vec<f64>,
+    times: Vec<f64>,
+    bases: Vec<f64>,
+}
+
 /// A new high output is due: no segment open, or it has run T_h steps.
 fn segment_due(segment: Option<&Segment>, period: usize) -> bool {
     segment.is_none_or(|s| s.steps >= period)
@@ -474,7 +500,7 @@ fn segment_due(segment: Option<&Segment>, period: usize) -> bool {
 pub struct Mtlhrl {
     config: MtlhrlConfig,
     layout: Layout,
-    scale: ActionScale,
+    actions: ActionMap,
     dt: f64,
     model: Arc<dyn Dynamics>,
     low: SoftActorCritic,
@@ -487,6 +513,7 @@ pub struct Mtlhrl {
     high_replay: Replay,
     high_updates: u64,
     segment: Option<Segment>,
+    observation_norm: Option<RunningNorm>,
     /// The constraint's hinge on the last low-level batch (diagnostics of the progress bar).
     last_violation: f64,
 }
@@ -498,9 +525,10 @@ impl Mtlhrl {
         config: MtlhrlConfig,
         spec: &PlantSpec,
         model: Arc<dyn Dynamics>,
+        controllers: &ControllerConfig,
         seed: u64,
     ) -> Result<Self> {
-        let mut agent = Self::build(config, spec, model, seed)?;
+        let mut agent = Self::build(config, spec, model, controllers, seed)?;
         if let Some((v, _)) = agent.lyapunov.take() {
             let (v, report) = v.pretrain(
                 &agent.design,
@@ -518,6 +546,7 @@ impl Mtlhrl {
         config: MtlhrlConfig,
         spec: &PlantSpec,
         model: Arc<dyn Dynamics>,
+        controllers: &ControllerConfig,
         seed: u64,
     ) -> Result<Self> {
         config.validate()?;
@@ -532,9 +561,30 @@ impl Mtlhrl {
             initial_alpha: config.initial_alpha,
             grad_clip_norm: config.off_policy.grad_clip_norm,
         };
-        let low = SoftActorCritic::new(&shape(layout.low_inputs(), layout.low_dim));
-        let high = (layout.hierarchy != Hierarchy::None)
-            .then(|| SoftActorCritic::new(&shape(layout.obs_dim, layout.high_dim)));
+        let actions = ActionMap::new(
+            config.policy_base,
+            config.residual_scale,
+            model.clone(),
+            &spec.action_space,
+            controllers,
+        )?;
+        // Residual policies start at y = 0: the reference law, and subgoals of 0 (converge).
+        let start = |mut learner: SoftActorCritic| {
+            if actions.is_residual() {
+                learner.actor = learner.actor.zero_output();
+            }
+            learner
+        };
+        let low = start(SoftActorCritic::new(&shape(
+            layout.low_inputs(),
+            layout.low_dim,
+        )));
+        let high = (layout.hierarchy != Hierarchy::None).then(|| {
+            start(SoftActorCritic::new(&shape(
+                layout.obs_dim,
+                layout.high_dim,
+            )))
+        });
         let lyapunov = if config.lyapunov_constraint {
             let v = NeuralLyapunov::new(&config.lyapunov, layout.state_dim, &autodiff())?;
             Some((v, adam(config.off_policy.grad_clip_norm)))
@@ -556,7 +606,7 @@ impl Mtlhrl {
             ),
         };
         Ok(Self {
-            scale: ActionScale::of(&spec.action_space)?,
+            actions,
             dt: spec.dt,
             experience: config
                 .off_policy
@@ -571,6 +621,9 @@ impl Mtlhrl {
             high_replay,
             high_updates: 0,
             segment: None,
+            observation_norm: config
+                .normalize_observations
+                .then(|| RunningNorm::new(layout.obs_dim, 10.0)),
             last_violation: 0.0,
             layout,
             config,
@@ -582,10 +635,11 @@ impl Mtlhrl {
         config: MtlhrlConfig,
         spec: &PlantSpec,
         model: Arc<dyn Dynamics>,
+        controllers: &ControllerConfig,
         dir: &Path,
         state: serde_json::Value,
     ) -> Result<Self> {
-        let mut agent = Self::build(config, spec, model, 0)?;
+        let mut agent = Self::build(config, spec, model, controllers, 0)?;
         let state = SavedState::parse(state, dir)?;
         let ids = agent.experience.restore(dir, state.experience)?;
         agent.low = agent.low.load(dir, "low_", &ids)?;
@@ -600,6 +654,7 @@ impl Mtlhrl {
         agent.multiplier = state.multiplier;
         agent.high_updates = state.high_updates;
         agent.pretrain = state.pretrain;
+        agent.observation_norm = state.observation_norm;
         Ok(agent)
     }
 
@@ -609,10 +664,11 @@ impl Mtlhrl {
         config: MtlhrlConfig,
         spec: &PlantSpec,
         model: Arc<dyn Dynamics>,
+        controllers: &ControllerConfig,
         dir: &Path,
         state: serde_json::Value,
     ) -> Result<(Box<dyn Controller>, Option<NeuralLyapunov>)> {
-        let mut agent = Self::build(config, spec, model, 0)?;
+        let mut agent = Self::build(config, spec, model, controllers, 0)?;
         let state = SavedState::parse(state, dir)?;
         let ids = Experience::saved_ids(dir, state.experience)?;
         let actor = |net: &GaussianPolicy, name: &str| {
@@ -622,6 +678,7 @@ impl Mtlhrl {
         if let Some(high) = agent.high.as_mut() {
             high.actor = actor(&high.actor, "high_actor")?;
         }
+        agent.observation_norm = state.observation_norm;
         let v = match agent.lyapunov.take() {
             Some((v, _)) => {
                 let v = load_network(v, dir, "lyapunov", named_ids(&ids, "lyapunov", dir)?)?;
@@ -734,11 +791,17 @@ impl Mtlhrl {
             .replay
             .sample(rows, progress, self.experience.noise.rng());
         let (device, plain) = (autodiff(), cpu());
-        let (input_rows, errors, times) = l.split_rows(&sample.observations);
+        let Rows {
+            inputs: input_rows,
+            errors,
+            times,
+            bases,
+        } = l.split_rows(&sample.observations);
+        let input_rows = self.inputs(input_rows, inputs);
 
         // Critic.
         let next_inputs = batch(
-            &l.columns(&sample.next_observations, 0, inputs),
+            &self.inputs(l.columns(&sample.next_observations, 0, inputs), inputs),
             rows,
             inputs,
             &plain,
@@ -754,13 +817,8 @@ impl Mtlhrl {
             })
             .collect();
         let low_inputs = batch(&input_rows, rows, inputs, &device);
-        let low_scale = self.low_scale();
-        let stored_low = batch(
-            &low_scale.to_squashed(&sample.actions),
-            rows,
-            l.low_dim,
-            &device,
-        );
+        // The replay stores the low level's squashed outputs.
+        let stored_low = batch(&sample.actions, rows, l.low_dim, &device);
         let critic = self.low.critic_step(
             low_inputs.clone(),
             stored_low,
@@ -770,19 +828,28 @@ impl Mtlhrl {
         )?;
 
         // Actor: soft loss + lambda E[hinge] through the model's drift at the policy's action.
+        // During the critics' burn-in the actor does not step, and no actor graph is built: a
+        // graph never backpropagated stays in burn's graph store and slows every later
+        // backward pass.
+        let moves = self.actors_move();
         let before = self.low.actor.valid();
-        let (policy_sample, q) = self.low.policy_value(
-            low_inputs.clone(),
-            self.experience.noise.tensor(rows, l.low_dim, &device),
-        );
-        let mut actor_loss = self.low.soft_actor_terms(&policy_sample, q)?.mean();
+        let actor_device = if moves { device.clone() } else { plain.clone() };
+        let noise = self.experience.noise.tensor(rows, l.low_dim, &actor_device);
+        let (policy_sample, mut actor_loss) = if moves {
+            let (sample, q) = self.low.policy_value(low_inputs.clone(), noise);
+            let loss = self.low.soft_actor_terms(&sample, q)?.mean();
+            (sample, Some(loss))
+        } else {
+            let x = batch(&input_rows, rows, inputs, &plain);
+            (before.sample(x, noise), None)
+        };
         // f is affine in u and sigma is taken at the stored action u_s, so the hinge at the
         // policy's action u_s + du is max(0, c + g . du), c = LV + decay V - bound at u_s and
         // g = grad V^T B: only g . du needs autodiff (first order, cheap).
         let mut lyapunov_terms = None;
         if let Some((v, _)) = self.lyapunov.as_ref() {
             let v = v.valid();
-            let stored = self.stored_actions(&sample.observations, &sample.actions);
+            let stored = self.stored_actions(&sample.observations, &bases, &sample.actions);
             let terms = self.model_terms(&errors, &stored, &times)?;
             let e = batch(&errors, rows, l.state_dim, &plain);
             let at_stored = lyapunov_generator(
@@ -800,15 +867,18 @@ impl Mtlhrl {
             let along_b = Tensor::cat(v.directional(e, &terms.input_columns(&plain))?, 1);
             let policy_action = self.policy_action(
                 &sample.observations,
+                &bases,
                 policy_sample.squashed.clone(),
-                &device,
+                &actor_device,
             );
-            let du = policy_action - batch(&stored, rows, l.action_dim, &device);
-            let gain = batch(&values(along_b)?, rows, l.action_dim, &device);
+            let du = policy_action - batch(&stored, rows, l.action_dim, &actor_device);
+            let gain = batch(&values(along_b)?, rows, l.action_dim, &actor_device);
             // The slack at the policy's action (the dual step reads its sign), and its hinge.
-            let slack = batch(&values(slack)?, rows, 1, &device) + (du.clone() * gain).sum_dim(1);
+            let slack =
+                batch(&values(slack)?, rows, 1, &actor_device) + (du.clone() * gain).sum_dim(1);
             let hinge = slack.clone().clamp_min(0.0);
-            actor_loss = actor_loss + hinge.clone().mean().mul_scalar(self.multiplier);
+            actor_loss =
+                actor_loss.map(|loss| loss + hinge.clone().mean().mul_scalar(self.multiplier));
             let f_policy = terms.drift_shifted(&values(du.detach())?);
             lyapunov_terms = Some((
                 terms,
@@ -818,13 +888,23 @@ impl Mtlhrl {
                 value,
             ));
         }
-        let actor_loss = self.low.actor_step(actor_loss, low_lr)?;
-        let kl = self.trust_region(&before, &input_rows, inputs, false)?;
-
-        let mean_log_prob =
-            values(policy_sample.log_prob.detach())?.iter().sum::<f64>() / rows as f64;
-        self.low
-            .temperature_step(mean_log_prob, -(l.low_dim as f64), self.config.alpha_lr)?;
+        // The actors wait for the critics to learn the warm-start policy's values first (the
+        // loss and KL figures are 0 until then).
+        let (actor_loss, kl) = match actor_loss {
+            Some(loss) => {
+                let loss = self.low.actor_step(loss, low_lr)?;
+                let kl = self.trust_region(&before, &input_rows, inputs, false)?;
+                let mean_log_prob =
+                    values(policy_sample.log_prob.detach())?.iter().sum::<f64>() / rows as f64;
+                self.low.temperature_step(
+                    mean_log_prob,
+                    -(l.low_dim as f64),
+                    self.config.alpha_lr,
+                )?;
+                (loss, kl)
+            }
+            None => (0.0, 0.0),
+        };
 
         // V and lambda.
         let mut priorities = critic.td.clone();
@@ -889,31 +969,43 @@ impl Mtlhrl {
         })
     }
 
-    /// The stored rows' whole actions (split: the high part is in the goal input).
-    fn stored_actions(&self, rows: &[f64], low_actions: &[f64]) -> Vec<f64> {
-        let l = &self.layout;
-        match l.hierarchy {
-            Hierarchy::Split => {
-                let low_scale = self.low_scale();
-                rows.chunks(l.row())
-                    .zip(low_actions.chunks(l.low_dim))
-                    .flat_map(|(row, low)| {
-                        let squashed: Vec<f64> = row[l.obs_dim..l.obs_dim + l.high_dim]
-                            .iter()
-                            .copied()
-                            .chain(low_scale.to_squashed(low))
-                            .collect();
-                        self.scale.to_action(&squashed)
-                    })
-                    .collect()
-            }
-            _ => low_actions.to_vec(),
-        }
+    /// Network inputs from rows whose leading components are observations: those normalized.
+    fn inputs(&self, rows: Vec<f64>, width: usize) -> Vec<f64> {
+        normalized(self.observation_norm.as_ref(), rows, width)
     }
 
-    /// The whole action (plant units) with the low level's part from `low_squashed`, a tensor
-    /// on `device` that keeps the policy's graph.
-    fn policy_action(&self, rows: &[f64], low_squashed: Tensor<2>, device: &Device) -> Tensor<2> {
+    /// Whether the critic burn-in is over (the actors step).
+    fn actors_move(&self) -> bool {
+        self.experience.updates >= self.config.actor_delay
+    }
+
+    /// The stored rows' whole actions in plant units, from their base actions and the low
+    /// level's squashed outputs (split: the high part is in the goal input), clipped into the
+    /// box as the plant applied them.
+    fn stored_actions(&self, rows: &[f64], bases: &[f64], low: &[f64]) -> Vec<f64> {
+        let l = &self.layout;
+        rows.chunks(l.row())
+            .zip(bases.chunks(l.action_dim))
+            .zip(low.chunks(l.low_dim))
+            .flat_map(|((row, base), low)| {
+                let high = match l.hierarchy {
+                    Hierarchy::Split => &row[l.obs_dim..l.obs_dim + l.high_dim],
+                    _ => &[],
+                };
+                self.actions.action(base, &l.compose(high, low))
+            })
+            .collect()
+    }
+
+    /// The whole action (plant units, before the box's clip) with the low level's part from
+    /// `low_squashed`, a tensor on `device` that keeps the policy's graph.
+    fn policy_action(
+        &self,
+        rows: &[f64],
+        bases: &[f64],
+        low_squashed: Tensor<2>,
+        device: &Device,
+    ) -> Tensor<2> {
         let l = &self.layout;
         let n = low_squashed.dims()[0];
         let squashed = match l.hierarchy {
@@ -923,17 +1015,8 @@ impl Mtlhrl {
             }
             _ => low_squashed,
         };
-        squashed * batch(&repeat(&self.scale.half_width, n), n, l.action_dim, device)
-            + batch(&repeat(&self.scale.center, n), n, l.action_dim, device)
-    }
-
-    /// The action scale of the low level's components.
-    fn low_scale(&self) -> ActionScale {
-        let skip = self.layout.action_dim - self.layout.low_dim;
-        ActionScale {
-            center: self.scale.center[skip..].to_vec(),
-            half_width: self.scale.half_width[skip..].to_vec(),
-        }
+        squashed * batch(&repeat(self.actions.width(), n), n, l.action_dim, device)
+            + batch(bases, n, l.action_dim, device)
     }
 
     /// Keeps the last actor step's mean KL to `before` within `kl_limit` by halving the step
@@ -978,9 +1061,12 @@ impl Mtlhrl {
             .high_replay
             .sample(rows, progress, self.experience.noise.rng());
         let (device, plain) = (autodiff(), cpu());
+        let moves = self.actors_move();
+        let observations = self.inputs(sample.observations.clone(), o);
+        let next_observations = self.inputs(sample.next_observations.clone(), o);
         let high = self.high.as_mut().expect("a high level");
         let soft_next = high.soft_next_value(
-            batch(&sample.next_observations, rows, o, &plain),
+            batch(&next_observations, rows, o, &plain),
             self.experience.noise.tensor(rows, h, &plain),
         )?;
         let targets: Vec<f64> = (0..rows)
@@ -989,7 +1075,7 @@ impl Mtlhrl {
                     + self.config.high_gamma * (1.0 - sample.terminals[k]) * soft_next[k]
             })
             .collect();
-        let obs = batch(&sample.observations, rows, o, &device);
+        let obs = batch(&observations, rows, o, &device);
         let critic = high.critic_step(
             obs.clone(),
             batch(&sample.actions, rows, h, &device),
@@ -998,17 +1084,21 @@ impl Mtlhrl {
             lr,
         )?;
         let before = high.actor.valid();
-        let (policy_sample, q) =
-            high.policy_value(obs, self.experience.noise.tensor(rows, h, &device));
-        let loss = high.soft_actor_terms(&policy_sample, q)?.mean();
-        high.actor_step(loss, lr)?;
-        let mean_log_prob =
-            values(policy_sample.log_prob.detach())?.iter().sum::<f64>() / rows as f64;
-        high.temperature_step(mean_log_prob, -(h as f64), self.config.alpha_lr)?;
+        if moves {
+            let (policy_sample, q) =
+                high.policy_value(obs, self.experience.noise.tensor(rows, h, &device));
+            let loss = high.soft_actor_terms(&policy_sample, q)?.mean();
+            high.actor_step(loss, lr)?;
+            let mean_log_prob =
+                values(policy_sample.log_prob.detach())?.iter().sum::<f64>() / rows as f64;
+            high.temperature_step(mean_log_prob, -(h as f64), self.config.alpha_lr)?;
+        }
         high.polyak(self.config.off_policy.tau);
         self.high_replay
             .update_priorities(&sample.indices, &critic.td);
-        self.trust_region(&before, &sample.observations, o, true)?;
+        if moves {
+            self.trust_region(&before, &observations, o, true)?;
+        }
         self.high_updates += 1;
         Ok(())
     }
@@ -1030,12 +1120,18 @@ impl Mtlhrl {
             .transitions
             .sample_uniform(rows, &mut rng);
         let plain = cpu();
-        let (input_rows, errors, times) = l.split_rows(&sample.observations);
+        let Rows {
+            inputs: input_rows,
+            errors,
+            times,
+            bases,
+        } = l.split_rows(&sample.observations);
+        let input_rows = self.inputs(input_rows, inputs);
         let low = crate::learn::agent::Actor::greedy(
             &self.low.actor.valid(),
             batch(&input_rows, rows, inputs, &plain),
         );
-        let action = values(self.policy_action(&sample.observations, low, &plain))?;
+        let action = values(self.policy_action(&sample.observations, &bases, low, &plain))?;
         let terms = self.model_terms(&errors, &action, &times)?;
         let (v, _) = self.lyapunov.as_ref().expect("checked");
         let generator = v.valid().generator(
@@ -1152,12 +1248,20 @@ fn observed_error(model: &dyn Dynamics, observation: &[f64]) -> Result<Vec<f64>>
         .ok_or_else(|| Error::Config("the observation does not reveal the error state".into()))
 }
 
+/// `rows` (each `width` wide, observations first) with the observations normalized by `norm`.
+fn normalized(norm: Option<&RunningNorm>, rows: Vec<f64>, width: usize) -> Vec<f64> {
+    match norm {
+        Some(norm) => norm.normalize_leading(&rows, width),
+        None => rows,
+    }
+}
+
 fn repeat(row: &[f64], n: usize) -> Vec<f64> {
     row.iter().copied().cycle().take(row.len() * n).collect()
 }
 
 impl Agent for Mtlhrl {
-    fn act(&mut self, observation: &[f64], explore: bool) -> Result<Vec<f64>> {
+    fn act(&mut self, observation: &[f64], time: f64, explore: bool) -> Result<Vec<f64>> {
         crate::error::check_vector("observation", observation, self.layout.obs_dim)?;
         let e = self.error_of(observation)?;
         let warming = explore && self.experience.steps < self.config.off_policy.learning_starts;
@@ -1165,12 +1269,13 @@ impl Agent for Mtlhrl {
             let output = if warming {
                 self.uniform(self.layout.high_dim)
             } else {
+                let input = self.inputs(observation.to_vec(), self.layout.obs_dim);
                 let noise = explore.then_some(&mut self.experience.noise);
-                Self::output(self.high.as_ref().expect("checked"), observation, noise)?
+                Self::output(self.high.as_ref().expect("checked"), &input, noise)?
             };
-            self.segment = Some(Segment::open(&self.layout, observation, &e, output));
+            self.segment = Some(Segment::open(&self.layout, observation, output));
         }
-        let mut input = observation.to_vec();
+        let mut input = self.inputs(observation.to_vec(), self.layout.obs_dim);
         input.extend(self.layout.goal_input(&e, self.segment.as_ref()));
         let low = if warming {
             self.uniform(self.layout.low_dim)
@@ -1183,7 +1288,10 @@ impl Agent for Mtlhrl {
             .as_ref()
             .map(|s| s.output.clone())
             .unwrap_or_default();
-        Ok(self.scale.to_action(&self.layout.compose(&high, &low)))
+        let base = self.actions.base(observation, time)?;
+        Ok(self
+            .actions
+            .action(&base, &self.layout.compose(&high, &low)))
     }
 
     fn observe(&mut self, t: &Transition<'_>, progress: f64) -> Result<Option<UpdateStats>> {
@@ -1193,16 +1301,24 @@ impl Agent for Mtlhrl {
             self.error_of(t.observation)?,
             self.error_of(t.next_observation)?,
         );
-        // The low level's transition, its goal fixed over the step.
-        let row_of = |observation: &[f64], e: &[f64], time: f64| -> Vec<f64> {
+        // The low level's transition, its goal fixed over the step. (The next row's base is
+        // never read: next rows feed only the critic's bootstrap input.)
+        let base = self.actions.base(t.observation, t.time)?;
+        let row_of = |observation: &[f64], e: &[f64], time: f64, base: &[f64]| -> Vec<f64> {
             let mut row = observation.to_vec();
             row.extend(l.goal_input(e, self.segment.as_ref()));
             row.extend_from_slice(e);
             row.push(time);
+            row.extend_from_slice(base);
             row
         };
-        let row = row_of(t.observation, &e, t.time);
-        let next_row = row_of(t.next_observation, &next_e, t.time + self.dt);
+        let row = row_of(t.observation, &e, t.time, &base);
+        let next_row = row_of(
+            t.next_observation,
+            &next_e,
+            t.time + self.dt,
+            &vec![0.0; l.action_dim],
+        );
         let mut reward = t.reward;
         if let (Hierarchy::Subgoal, Some(segment)) = (l.hierarchy, self.segment.as_ref()) {
             let miss: f64 = segment
@@ -1213,7 +1329,8 @@ impl Agent for Mtlhrl {
                 .sum();
             reward -= self.config.subgoal_weight * miss * self.dt;
         }
-        let low_action = t.action[l.action_dim - l.low_dim..].to_vec();
+        let low_action =
+            self.actions.squashed(&base, t.action)[l.action_dim - l.low_dim..].to_vec();
         let due = self.experience.record(&Transition {
             observation: &row,
             action: &low_action,
@@ -1243,6 +1360,9 @@ impl Agent for Mtlhrl {
                     self.segment = None;
                 }
             }
+        }
+        if let Some(norm) = self.observation_norm.as_mut() {
+            norm.update(t.observation, 1);
         }
         if !due {
             return Ok(None);
@@ -1276,6 +1396,7 @@ impl Agent for Mtlhrl {
             multiplier: self.multiplier,
             high_updates: self.high_updates,
             pretrain: self.pretrain.clone(),
+            observation_norm: self.observation_norm.clone(),
         };
         serde_json::to_value(state).map_err(|e| Error::Io(e.to_string()))
     }
@@ -1284,10 +1405,11 @@ impl Agent for Mtlhrl {
         Ok(Box::new(HierarchicalController {
             model: self.model.clone(),
             layout: self.layout.clone(),
-            scale: self.scale.clone(),
+            actions: self.actions.try_clone()?,
             low: self.low.actor.valid(),
             high: self.high.as_ref().map(|h| h.actor.valid()),
             segment: None,
+            observation_norm: self.observation_norm.clone(),
         }))
     }
 
@@ -1304,10 +1426,11 @@ impl Agent for Mtlhrl {
 pub struct HierarchicalController {
     model: Arc<dyn Dynamics>,
     layout: Layout,
-    scale: ActionScale,
+    actions: ActionMap,
     low: GaussianPolicy,
     high: Option<GaussianPolicy>,
     segment: Option<Segment>,
+    observation_norm: Option<RunningNorm>,
 }
 
 impl Controller for HierarchicalController {
@@ -1315,19 +1438,22 @@ impl Controller for HierarchicalController {
         self.segment = None;
     }
 
-    fn act(&mut self, observation: &[f64], _time: f64) -> Result<Vec<f64>> {
+    fn act(&mut self, observation: &[f64], time: f64) -> Result<Vec<f64>> {
         use crate::learn::agent::Actor;
         crate::error::check_vector("observation", observation, self.layout.obs_dim)?;
         let e = observed_error(self.model.as_ref(), observation)?;
         let plain = cpu();
+        let o = self.layout.obs_dim;
+        let normalized_observation =
+            normalized(self.observation_norm.as_ref(), observation.to_vec(), o);
         if let Some(high) = &self.high
             && segment_due(self.segment.as_ref(), self.layout.high_period)
         {
-            let x = batch(observation, 1, self.layout.obs_dim, &plain);
+            let x = batch(&normalized_observation, 1, o, &plain);
             let output = values(high.greedy(x))?;
-            self.segment = Some(Segment::open(&self.layout, observation, &e, output));
+            self.segment = Some(Segment::open(&self.layout, observation, output));
         }
-        let mut input = observation.to_vec();
+        let mut input = normalized_observation;
         input.extend(self.layout.goal_input(&e, self.segment.as_ref()));
         let low = values(self.low.greedy(batch(&input, 1, input.len(), &plain)))?;
         let high_output = match self.segment.as_mut() {
@@ -1337,9 +1463,10 @@ impl Controller for HierarchicalController {
             }
             None => Vec::new(),
         };
+        let base = self.actions.base(observation, time)?;
         Ok(self
-            .scale
-            .to_action(&self.layout.compose(&high_output, &low)))
+            .actions
+            .action(&base, &self.layout.compose(&high_output, &low)))
     }
 }
 
@@ -1352,28 +1479,43 @@ impl AlgoConfig for MtlhrlConfig {
         crate::config::to_table(self)
     }
 
-    fn agent(&self, plant: &dyn crate::plant::Plant, seed: u64) -> Result<Box<dyn Agent>> {
-        let agent = Mtlhrl::new(self.clone(), plant.spec(), plant.dynamics(), seed)?;
+    fn agent(
+        &self,
+        plant: &dyn crate::plant::Plant,
+        controllers: &ControllerConfig,
+        seed: u64,
+    ) -> Result<Box<dyn Agent>> {
+        let agent = Mtlhrl::new(
+            self.clone(),
+            plant.spec(),
+            plant.dynamics(),
+            controllers,
+            seed,
+        )?;
         Ok(Box::new(agent))
     }
 
     fn load_agent(
         &self,
         plant: &dyn crate::plant::Plant,
+        controllers: &ControllerConfig,
         dir: &Path,
         state: serde_json::Value,
     ) -> Result<Box<dyn Agent>> {
-        let agent = Mtlhrl::load(self.clone(), plant.spec(), plant.dynamics(), dir, state)?;
+        let (spec, model) = (plant.spec(), plant.dynamics());
+        let agent = Mtlhrl::load(self.clone(), spec, model, controllers, dir, state)?;
         Ok(Box::new(agent))
     }
 
     fn policy(
         &self,
         plant: &dyn crate::plant::Plant,
+        controllers: &ControllerConfig,
         dir: &Path,
         state: serde_json::Value,
     ) -> Result<RestoredPolicy> {
-        Mtlhrl::load_policy(self.clone(), plant.spec(), plant.dynamics(), dir, state)
+        let (spec, model) = (plant.spec(), plant.dynamics());
+        Mtlhrl::load_policy(self.clone(), spec, model, controllers, dir, state)
     }
 
     fn constraint(&self) -> Option<&MtlhrlConfig> {
@@ -1461,6 +1603,48 @@ mod tests {
         };
         assert_eq!(dual_step(&config, 1.0, 0.1, &HELD, &VALUE), 1.0);
         assert_eq!(dual_step(&config, 1.0, 0.1, &VIOLATED, &VALUE), 2.0);
+    }
+
+    #[test]
+    fn a_fresh_residual_agent_acts_as_the_reference_law() {
+        // The warm start: zero output layers make the first greedy policy the reference
+        // controller bit for bit, on both plants and with every hierarchy.
+        for (plant, hierarchy) in [
+            ("hyperchaos8d", Hierarchy::Subgoal),
+            ("hyperchaos8d", Hierarchy::None),
+            ("arm5dof", Hierarchy::Subgoal),
+            ("arm5dof", Hierarchy::Split),
+        ] {
+            let mut plant = crate::plant::build_plant(plant, &toml::Table::new()).unwrap();
+            let config = MtlhrlConfig {
+                hierarchy,
+                actor: MlpConfig {
+                    width: 16,
+                    ..Default::default()
+                },
+                critic: MlpConfig {
+                    width: 16,
+                    ..Default::default()
+                },
+                lyapunov_constraint: false,
+                ..Default::default()
+            };
+            let controllers = ControllerConfig::default();
+            let agent =
+                Mtlhrl::new(config, plant.spec(), plant.dynamics(), &controllers, 1).unwrap();
+            let mut policy = agent.policy().unwrap();
+            let mut reference =
+                crate::control::build_controller("reference", plant.as_ref(), &controllers)
+                    .unwrap();
+            let reset = plant.reset(Some(4), &ResetOptions::default()).unwrap();
+            let (mut observation, mut time) = (reset.observation, reset.info.time);
+            for _ in 0..30 {
+                let action = policy.act(&observation, time).unwrap();
+                assert_eq!(action, reference.act(&observation, time).unwrap());
+                let next = plant.step(&action).unwrap();
+                (observation, time) = (next.observation, next.info.time);
+            }
+        }
     }
 
     fn small_policy(seed: u64, device: &Device) -> GaussianPolicy {
@@ -1596,12 +1780,19 @@ mod tests {
         };
         let mut plant: Box<dyn Plant> =
             crate::plant::build_plant("pendulum", &toml::Table::new()).unwrap();
-        let mut agent = Mtlhrl::new(config, plant.spec(), plant.dynamics(), 3).unwrap();
+        let mut agent = Mtlhrl::new(
+            config,
+            plant.spec(),
+            plant.dynamics(),
+            &ControllerConfig::default(),
+            3,
+        )
+        .unwrap();
         let reset = plant.reset(Some(0), &ResetOptions::default()).unwrap();
         let (mut observation, mut time) = (reset.observation, reset.info.time);
         let mut updates = 0;
         for _ in 0..96 {
-            let action = agent.act(&observation, true).unwrap();
+            let action = agent.act(&observation, time, true).unwrap();
             let step = plant.step(&action).unwrap();
             let applied = step.info.applied_action.clone().unwrap_or(action);
             let transition = Transition {

@@ -55,6 +55,20 @@ impl RunningNorm {
             .collect()
     }
 
+    /// Normalizes the leading components of every `width`-wide row of `rows` (row-major),
+    /// leaving the rest of each row as it is.
+    pub fn normalize_leading(&self, rows: &[f64], width: usize) -> Vec<f64> {
+        let dim = self.mean.len();
+        rows.chunks(width)
+            .flat_map(|row| {
+                let mut row = row.to_vec();
+                let normalized = self.normalize(&row[..dim]);
+                row[..dim].copy_from_slice(&normalized);
+                row
+            })
+            .collect()
+    }
+
     /// The running mean.
     pub fn mean(&self) -> &[f64] {
         &self.mean

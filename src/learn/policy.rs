@@ -114,6 +114,15 @@ impl GaussianPolicy {
         }
     }
 
+    /// The same policy with a zero output layer: mean 0 (a greedy output of exactly 0) and log
+    /// standard deviation at the middle of its range (sigma = e^-1.5 ~ 0.22) at every input.
+    pub fn zero_output(self) -> Self {
+        Self {
+            net: self.net.zero_output(),
+            action_dim: self.action_dim,
+        }
+    }
+
     /// Mean and log standard deviation of the pre-squash Gaussian.
     pub fn distribution(&self, observations: Tensor<2>) -> (Tensor<2>, Tensor<2>) {
         let out = self.net.forward(observations);

@@ -414,7 +414,7 @@ impl Ppo {
 }
 
 impl Agent for Ppo {
-    fn act(&mut self, observation: &[f64], explore: bool) -> Result<Vec<f64>> {
+    fn act(&mut self, observation: &[f64], _time: f64, explore: bool) -> Result<Vec<f64>> {
         crate::error::check_vector("observation", observation, self.obs_dim)?;
         if explore && let Some(norm) = &mut self.observation_norm {
             norm.update(observation, 1);

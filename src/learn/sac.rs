@@ -221,7 +221,7 @@ impl Sac {
 }
 
 impl Agent for Sac {
-    fn act(&mut self, observation: &[f64], explore: bool) -> Result<Vec<f64>> {
+    fn act(&mut self, observation: &[f64], _time: f64, explore: bool) -> Result<Vec<f64>> {
         crate::error::check_vector("observation", observation, self.obs_dim)?;
         if let Some(action) = self.experience.warm_up_action(explore, &self.scale) {
             return Ok(action);

@@ -273,7 +273,8 @@ impl TrainSpec {
 
     /// A fresh agent of this spec for `plant`.
     pub fn new_agent(&self, plant: &dyn Plant) -> Result<Box<dyn Agent>> {
-        self.algorithm.agent(plant, self.train.seed)
+        self.algorithm
+            .agent(plant, &self.controller, self.train.seed)
     }
 
     fn eval_config(&self) -> EvalConfig {
@@ -508,9 +509,9 @@ pub fn train(
         }
         std::fs::write(dir.file("config.toml"), &config_text)
             .map_err(|e| Error::Io(format!("{}: {e}", dir.root.display())))?;
-        let agent = spec
-            .algorithm
-            .load_agent(plant, &dir.checkpoint(), state.agent)?;
+        let agent =
+            spec.algorithm
+                .load_agent(plant, &spec.controller, &dir.checkpoint(), state.agent)?;
         dir.trim_csv("curve.csv", CURVE_HEADER, 0, state.progress.env_steps)?;
         dir.trim_csv("episodes.csv", EPISODE_HEADER, 1, state.progress.env_steps)?;
         (agent, state.progress)
@@ -610,7 +611,7 @@ pub fn train(
         let (mut observation, mut episode_return, mut length) = (reset.observation, 0.0, 0u64);
         let mut time = reset.info.time;
         loop {
-            let action = agent.act(&observation, true)?;
+            let action = agent.act(&observation, time, true)?;
             let step = plant.step(&action)?;
             let applied = step.info.applied_action.clone().unwrap_or(action);
             let fraction = progress.env_steps as f64 / total as f64;
@@ -792,7 +793,9 @@ pub fn load_policy(dir: &Path) -> Result<(Box<dyn Controller>, Trained)> {
         .map_err(|e| Error::Config(format!("{}: config: {e}", dir.display())))?;
     let spec = TrainSpec::from_table(state.algo, &state.plant, &table)?;
     let plant = crate::plant::build_plant(&spec.plant, &spec.plant_table)?;
-    let (policy, lyapunov) = spec.algorithm.policy(plant.as_ref(), &dir, state.agent)?;
+    let (policy, lyapunov) =
+        spec.algorithm
+            .policy(plant.as_ref(), &spec.controller, &dir, state.agent)?;
     Ok((policy, Trained { spec, lyapunov }))
 }
 

@@ -1,0 +1,176 @@
+//! The warm start of a policy on the plant's model-based reference law (the paper, after its
+//! stability theorem: "warm-start the policy with a linear-quadratic regulator ... and refine"):
+//! a residual policy `u = clip(u_ref(o, t) + residual_scale * half_width * y)`, with y in
+//! `[-1, 1]^m` the actor's squashed output. With the actor's output layer zero-initialized,
+//! y = 0 at the start, so the first greedy policy *is* the reference law, and exploration is
+//! the reference plus bounded noise. Without a base it is the plain squashed policy
+//! `u = center + half_width * y`.
+
+use std::sync::Arc;
+
+use serde::{Deserialize, Serialize};
+
+use crate::control::{Controller, ControllerConfig, build_model_based, clip_to};
+use crate::error::{Error, Result};
+use crate::learn::policy::ActionScale;
+use crate::model::Dynamics;
+use crate::plant::BoxSpace;
+
+/// What a policy's squashed output is added to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PolicyBase {
+    /// Nothing: the output spans the action box.
+    None,
+    /// The plant's reference controller (`[controller]` section): the output is a residual.
+    Reference,
+}
+
+/// The map from squashed outputs to actions, with the base law it adds them to.
+pub struct ActionMap {
+    kind: PolicyBase,
+    residual_scale: f64,
+    model: Arc<dyn Dynamics>,
+    controllers: ControllerConfig,
+    base: Option<Box<dyn Controller>>,
+    space: BoxSpace,
+    center: Vec<f64>,
+    width: Vec<f64>,
+}
+
+impl ActionMap {
+    /// The map for actions in `space`: `kind`'s base, outputs scaled by `residual_scale` times
+    /// the box's half widths when there is a base (by the half widths alone when not).
+    pub fn new(
+        kind: PolicyBase,
+        residual_scale: f64,
+        model: Arc<dyn Dynamics>,
+        space: &BoxSpace,
+        controllers: &ControllerConfig,
+    ) -> Result<Self> {
+        let scale = ActionScale::of(space)?;
+        if !(residual_scale.is_finite() && residual_scale > 0.0) {
+            return Err(Error::Config("residual_scale must be > 0".into()));
+        }
+        let (base, factor) = match kind {
+            PolicyBase::None => (None, 1.0),
+            PolicyBase::Reference => (
+                Some(build_model_based(
+                    "reference",
+                    model.clone(),
+                    space,
+                    controllers,
+                )?),
+                residual_scale,
+            ),
+        };
+        Ok(Self {
+            kind,
+            residual_scale,
+            model,
+            controllers: controllers.clone(),
+            base,
+            space: space.clone(),
+            width: scale.half_width.iter().map(|w| factor * w).collect(),
+            center: scale.center,
+        })
+    }
+
+    /// An independent copy (its own base controller), for a greedy policy.
+    pub fn try_clone(&self) -> Result<Self> {
+        Self::new(
+            self.kind,
+            self.residual_scale,
+            self.model.clone(),
+            &self.space,
+            &self.controllers,
+        )
+    }
+
+    /// Whether the outputs are residuals on a base law.
+    pub fn is_residual(&self) -> bool {
+        self.base.is_some()
+    }
+
+    /// The base action at `observation` and `time`: the reference law's, or the box's center.
+    pub fn base(&mut self, observation: &[f64], time: f64) -> Result<Vec<f64>> {
+        match self.base.as_mut() {
+            Some(law) => law.act(observation, time),
+            None => Ok(self.center.clone()),
+        }
+    }
+
+    /// Per component, what one unit of squashed output moves the action by.
+    pub fn width(&self) -> &[f64] {
+        &self.width
+    }
+
+    /// The action of squashed output `y` on `base`, clipped into the box.
+    pub fn action(&self, base: &[f64], y: &[f64]) -> Vec<f64> {
+        let mut u: Vec<f64> = base
+            .iter()
+            .zip(y)
+            .zip(&self.width)
+            .map(|((b, y), w)| b + w * y)
+            .collect();
+        clip_to(&self.space, &mut u);
+        u
+    }
+
+    /// The squashed output (clamped into `[-1, 1]`) that gives `action` on `base`: what the
+    /// replay stores of an applied action.
+    pub fn squashed(&self, base: &[f64], action: &[f64]) -> Vec<f64> {
+        action
+            .iter()
+            .zip(base)
+            .zip(&self.width)
+            .map(|((u, b), w)| ((u - b) / w).clamp(-1.0, 1.0))
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_zero_residual_is_the_reference_law_and_outputs_round_trip() {
+        let plant = crate::plant::build_plant("hyperchaos8d", &toml::Table::new()).unwrap();
+        let space = plant.spec().action_space.clone();
+        let config = ControllerConfig::default();
+        let mut map = ActionMap::new(
+            PolicyBase::Reference,
+            0.2,
+            plant.dynamics(),
+            &space,
+            &config,
+        )
+        .unwrap();
+        let mut reference =
+            build_model_based("reference", plant.dynamics(), &space, &config).unwrap();
+        let observation = [0.3, -1.2, 2.0, 0.1, -0.4, 0.9, 1.5, -2.2];
+        let base = map.base(&observation, 0.0).unwrap();
+        assert_eq!(
+            map.action(&base, &[0.0; 8]),
+            reference.act(&observation, 0.0).unwrap(),
+            "zero output = the reference, bit for bit"
+        );
+        let y = [0.5, -0.25, 0.0, 1.0, -1.0, 0.125, 0.75, -0.5];
+        let u = map.action(&base, &y);
+        let back = map.squashed(&base, &u);
+        for (a, b) in back.iter().zip(&y) {
+            // Exact up to rounding, unless the box clipped the action.
+            assert!(
+                (a - b).abs() < 1e-12 || u.iter().any(|u| u.abs() >= 100.0),
+                "{a} {b}"
+            );
+        }
+        // A residual moves the action by at most residual_scale of the half width.
+        for (u, b) in u.iter().zip(&base) {
+            assert!((u - b).abs() <= 0.2 * 100.0 + 1e-9);
+        }
+        let plain =
+            ActionMap::new(PolicyBase::None, 0.2, plant.dynamics(), &space, &config).unwrap();
+        assert_eq!(plain.width(), &[100.0; 8][..], "no base: the whole box");
+    }
+}
