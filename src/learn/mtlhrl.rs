@@ -137,6 +137,11 @@ pub struct MtlhrlConfig {
     pub signed_dual_step: bool,
     /// Weight of the term holding mean V at the mean of the pretrained e^T P e.
     pub scale_weight: f64,
+    /// The low level holds each output for this many control steps (the reference law under it
+    /// still acts every step) and learns from the held steps as one transition: at a fine
+    /// control period one step's action barely moves the state, so its effect on Q is below
+    /// the critic's noise.
+    pub action_repeat: usize,
     /// Running observation normalization of both levels' network inputs (the statistics are
     /// saved in checkpoints and frozen into the greedy policy).
     pub normalize_observations: bool,
@@ -181,8 +186,16 @@ impl Default for MtlhrlConfig {
             lyapunov_constraint: true,
             multiscale: true,
             high_every_step: false,
-            actor: MlpConfig::default(),
-            critic: MlpConfig::default(),
+            // 2 x 64: the generator's cost per update leaves 2 x 256 networks ~25 env steps/s
+            // on two cores, too few for the budgets of docs/learning.md.
+            actor: MlpConfig {
+                width: 64,
+                ..Default::default()
+            },
+            critic: MlpConfig {
+                width: 64,
+                ..Default::default()
+            },
             lyapunov: LyapunovConfig::default(),
             pretrain: PretrainConfig::default(),
             hutchinson_probes: None,
@@ -197,6 +210,7 @@ impl Default for MtlhrlConfig {
             halve_multiplier_on_violation: false,
             signed_dual_step: true,
             scale_weight: 1.0,
+            action_repeat: 1,
             normalize_observations: true,
             actor_delay: 2000,
             kl_limit: Some(0.01),
@@ -236,6 +250,9 @@ impl MtlhrlConfig {
         let fail = |what: &str| Err(Error::Config(format!("mtlhrl: {what}")));
         if self.high_period == 0 || self.high_period > 100_000 {
             return fail("high_period must be in 1..=100000");
+        }
+        if self.action_repeat == 0 || self.action_repeat > 1000 {
+            return fail("action_repeat must be in 1..=1000");
         }
         let positive = [
             self.residual_scale,
@@ -356,6 +373,18 @@ impl Segment {
             steps: 0,
         }
     }
+}
+
+/// The low level's held output and the transition it accumulates.
+struct Hold {
+    /// The squashed output held.
+    output: Vec<f64>,
+    /// The replay row of the first held step and the output stored for it (the applied
+    /// action's, clipping included).
+    first: Option<(Vec<f64>, Vec<f64>, f64)>,
+    reward: f64,
+    discount: f64,
+    steps: usize,
 }
 
 /// What a checkpoint's sidecar holds besides the low level's [`Experience`].
@@ -513,6 +542,7 @@ pub struct Mtlhrl {
     high_replay: Replay,
     high_updates: u64,
     segment: Option<Segment>,
+    hold: Option<Hold>,
     observation_norm: Option<RunningNorm>,
     /// The constraint's hinge on the last low-level batch (diagnostics of the progress bar).
     last_violation: f64,
@@ -621,6 +651,7 @@ impl Mtlhrl {
             high_replay,
             high_updates: 0,
             segment: None,
+            hold: None,
             observation_norm: config
                 .normalize_observations
                 .then(|| RunningNorm::new(layout.obs_dim, 10.0)),
@@ -810,11 +841,15 @@ impl Mtlhrl {
             next_inputs,
             self.experience.noise.tensor(rows, l.low_dim, &plain),
         )?;
+        // A transition spans action_repeat steps (an episode's last one may be shorter; it is
+        // discounted as a whole one).
+        let discount = self
+            .config
+            .off_policy
+            .gamma
+            .powi(self.config.action_repeat as i32);
         let targets: Vec<f64> = (0..rows)
-            .map(|k| {
-                sample.rewards[k]
-                    + self.config.off_policy.gamma * (1.0 - sample.terminals[k]) * soft_next[k]
-            })
+            .map(|k| sample.rewards[k] + discount * (1.0 - sample.terminals[k]) * soft_next[k])
             .collect();
         let low_inputs = batch(&input_rows, rows, inputs, &device);
         // The replay stores the low level's squashed outputs.
@@ -1275,13 +1310,26 @@ impl Agent for Mtlhrl {
             };
             self.segment = Some(Segment::open(&self.layout, observation, output));
         }
-        let mut input = self.inputs(observation.to_vec(), self.layout.obs_dim);
-        input.extend(self.layout.goal_input(&e, self.segment.as_ref()));
-        let low = if warming {
-            self.uniform(self.layout.low_dim)
-        } else {
-            let noise = explore.then_some(&mut self.experience.noise);
-            Self::output(&self.low, &input, noise)?
+        let low = match self.hold.as_ref() {
+            Some(hold) if hold.steps < self.config.action_repeat => hold.output.clone(),
+            _ => {
+                let mut input = self.inputs(observation.to_vec(), self.layout.obs_dim);
+                input.extend(self.layout.goal_input(&e, self.segment.as_ref()));
+                let low = if warming {
+                    self.uniform(self.layout.low_dim)
+                } else {
+                    let noise = explore.then_some(&mut self.experience.noise);
+                    Self::output(&self.low, &input, noise)?
+                };
+                self.hold = Some(Hold {
+                    output: low.clone(),
+                    first: None,
+                    reward: 0.0,
+                    discount: 1.0,
+                    steps: 0,
+                });
+                low
+            }
         };
         let high = self
             .segment
@@ -1331,15 +1379,30 @@ impl Agent for Mtlhrl {
         }
         let low_action =
             self.actions.squashed(&base, t.action)[l.action_dim - l.low_dim..].to_vec();
-        let due = self.experience.record(&Transition {
-            observation: &row,
-            action: &low_action,
-            reward,
-            next_observation: &next_row,
-            terminated: t.terminated,
-            truncated: t.truncated,
-            time: t.time,
-        });
+        let hold = self.hold.as_mut().ok_or_else(|| {
+            Error::Config("MTLHRL observes only transitions it chose with act".into())
+        })?;
+        if hold.first.is_none() {
+            hold.first = Some((row, low_action, t.time));
+        }
+        hold.reward += hold.discount * reward;
+        hold.discount *= self.config.off_policy.gamma;
+        hold.steps += 1;
+        let due = if hold.steps >= self.config.action_repeat || ended {
+            let hold = self.hold.take().expect("checked");
+            let (row, low_action, time) = hold.first.expect("set at the first step");
+            self.experience.record(&Transition {
+                observation: &row,
+                action: &low_action,
+                reward: hold.reward,
+                next_observation: &next_row,
+                terminated: t.terminated,
+                truncated: t.truncated,
+                time,
+            })
+        } else {
+            false
+        };
 
         // The high level's SMDP transition closes after T_h steps or at the episode's end.
         let mut segment_closed = false;
@@ -1409,6 +1472,8 @@ impl Agent for Mtlhrl {
             low: self.low.actor.valid(),
             high: self.high.as_ref().map(|h| h.actor.valid()),
             segment: None,
+            held: None,
+            action_repeat: self.config.action_repeat,
             observation_norm: self.observation_norm.clone(),
         }))
     }
@@ -1430,12 +1495,16 @@ pub struct HierarchicalController {
     low: GaussianPolicy,
     high: Option<GaussianPolicy>,
     segment: Option<Segment>,
+    /// The low level's held output and the steps it has been held.
+    held: Option<(Vec<f64>, usize)>,
+    action_repeat: usize,
     observation_norm: Option<RunningNorm>,
 }
 
 impl Controller for HierarchicalController {
     fn reset(&mut self, _seed: u64) {
         self.segment = None;
+        self.held = None;
     }
 
     fn act(&mut self, observation: &[f64], time: f64) -> Result<Vec<f64>> {
@@ -1453,9 +1522,19 @@ impl Controller for HierarchicalController {
             let output = values(high.greedy(x))?;
             self.segment = Some(Segment::open(&self.layout, observation, output));
         }
-        let mut input = normalized_observation;
-        input.extend(self.layout.goal_input(&e, self.segment.as_ref()));
-        let low = values(self.low.greedy(batch(&input, 1, input.len(), &plain)))?;
+        let low = match self.held.as_mut() {
+            Some((low, steps)) if *steps < self.action_repeat => {
+                *steps += 1;
+                low.clone()
+            }
+            _ => {
+                let mut input = normalized_observation;
+                input.extend(self.layout.goal_input(&e, self.segment.as_ref()));
+                let low = values(self.low.greedy(batch(&input, 1, input.len(), &plain)))?;
+                self.held = Some((low.clone(), 1));
+                low
+            }
+        };
         let high_output = match self.segment.as_mut() {
             Some(segment) => {
                 segment.steps += 1;
@@ -1645,6 +1724,78 @@ mod tests {
                 (observation, time) = (next.observation, next.info.time);
             }
         }
+    }
+
+    #[test]
+    fn a_repeated_action_is_held_and_learned_from_as_one_transition() {
+        let repeat = 3;
+        let config = MtlhrlConfig {
+            hierarchy: Hierarchy::None,
+            policy_base: PolicyBase::None,
+            action_repeat: repeat,
+            lyapunov_constraint: false,
+            ..Default::default()
+        };
+        let mut plant = crate::plant::build_plant("pendulum", &toml::Table::new()).unwrap();
+        let controllers = ControllerConfig::default();
+        let mut agent =
+            Mtlhrl::new(config, plant.spec(), plant.dynamics(), &controllers, 2).unwrap();
+        // The greedy policy (random output layer, no base): one action per `repeat` steps,
+        // whatever the observations in between.
+        let mut policy = agent.policy().unwrap();
+        let actions: Vec<Vec<f64>> = (0..7)
+            .map(|k| {
+                let th = 0.4 * k as f64;
+                policy
+                    .act(&[th.cos(), th.sin(), 0.3 * k as f64], 0.0)
+                    .unwrap()
+            })
+            .collect();
+        for k in 0..7 {
+            let same = actions[k] == actions[k - k % repeat];
+            assert!(same, "step {k}");
+        }
+        assert_ne!(actions[0], actions[3]);
+        // Training: 200-step episodes record ceil(200 / 3) transitions each, the held action
+        // every step of a hold.
+        for episode in 0..2 {
+            let reset = plant
+                .reset(Some(episode), &ResetOptions::default())
+                .unwrap();
+            let (mut observation, mut time) = (reset.observation, reset.info.time);
+            let mut held = Vec::new();
+            for k in 0.. {
+                let action = agent.act(&observation, time, true).unwrap();
+                if k % repeat == 0 {
+                    held = action.clone();
+                }
+                assert_eq!(action, held, "step {k}");
+                let step = plant.step(&action).unwrap();
+                let applied = step.info.applied_action.clone().unwrap();
+                agent
+                    .observe(
+                        &Transition {
+                            observation: &observation,
+                            action: &applied,
+                            reward: step.reward,
+                            next_observation: &step.observation,
+                            terminated: step.terminated,
+                            truncated: step.truncated,
+                            time,
+                        },
+                        0.0,
+                    )
+                    .unwrap();
+                if step.truncated {
+                    break;
+                }
+                (observation, time) = (step.observation, step.info.time);
+            }
+        }
+        assert_eq!(
+            agent.experience.replay.len(),
+            2 * 200_usize.div_ceil(repeat)
+        );
     }
 
     fn small_policy(seed: u64, device: &Device) -> GaussianPolicy {
