@@ -44,348 +44,32 @@ use serde::{Deserialize, Serialize};
 use crate::control::{Controller, ControllerConfig};
 use crate::error::{Error, Result};
 use crate::learn::agent::{
-    Agent, AlgoConfig, Experience, NoiseStream, OffPolicyConfig, RestoredPolicy,
-    StabilityDiagnostics, Transition, UpdateStats,
+    Agent, AlgoConfig, Experience, NoiseStream, RestoredPolicy, StabilityDiagnostics, Transition,
+    UpdateStats,
 };
 use crate::learn::checkpoint::{
     load_network, load_optimizer, named_ids, save_network, save_optimizer,
 };
-use crate::learn::lyapunov::{
-    LinearDesign, LyapunovConfig, NeuralLyapunov, PretrainConfig, PretrainReport,
-};
-use crate::learn::mlp::MlpConfig;
+use crate::learn::lyapunov::{LinearDesign, NeuralLyapunov, PretrainReport};
 use crate::learn::normalize::RunningNorm;
 use crate::learn::optim::adam;
 use crate::learn::policy::GaussianPolicy;
-use crate::learn::replay::{PrioritizedConfig, Replay};
-use crate::learn::residual::{ActionMap, PolicyBase};
-use crate::learn::schedule::Schedule;
+use crate::learn::replay::Replay;
+use crate::learn::residual::ActionMap;
 use crate::learn::soft::{SoftActorCritic, SoftShape};
-use crate::learn::target::interpolate;
-use crate::learn::{autodiff, batch, cpu, scalar, values};
+use crate::learn::{autodiff, batch, cpu, values};
 use crate::model::Dynamics;
 use crate::plant::PlantSpec;
 
-/// How the levels share the control.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Hierarchy {
-    /// HIRO-style error-space subgoals.
-    Subgoal,
-    /// The paper-literal split of the action vector.
-    Split,
-    /// One level.
-    None,
-}
+mod config;
+mod constraint;
+mod controller;
+mod layout;
 
-/// The `[mtlhrl]` section of a training config.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default)]
-pub struct MtlhrlConfig {
-    /// How the levels share the control.
-    pub hierarchy: Hierarchy,
-    /// What the policy's output is added to: the plant's reference law (a residual policy,
-    /// warm-started on it: the first greedy policy is the reference) or nothing.
-    pub policy_base: PolicyBase,
-    /// With a base: the residual spans this fraction of the action box's half widths.
-    pub residual_scale: f64,
-    /// T_h: control steps per high-level decision.
-    pub high_period: usize,
-    /// Subgoals are the error-space points `subgoal_range h`, h in [-1, 1]^n (h = 0: converge).
-    pub subgoal_range: f64,
-    /// Weight of the low level's subgoal penalty `|e' - g|^2 dt`.
-    pub subgoal_weight: f64,
-    /// With `split`: how many leading action components the high level sets.
-    pub split_high_dims: usize,
-    /// The Lyapunov constraint (off: no V, no lambda).
-    pub lyapunov_constraint: bool,
-    /// Two timescales (off: every learner on the low level's schedule).
-    pub multiscale: bool,
-    /// Update the high level every step instead of every T_h steps.
-    pub high_every_step: bool,
-    /// Each actor network (both levels).
-    pub actor: MlpConfig,
-    /// Each critic network (both levels).
-    pub critic: MlpConfig,
-    /// The Lyapunov function's shape.
-    pub lyapunov: LyapunovConfig,
-    /// Pretraining of V on the linearization.
-    pub pretrain: PretrainConfig,
-    /// Hutchinson probes for the generator's trace; the exact trace when absent.
-    pub hutchinson_probes: Option<usize>,
-    /// The constraint's decay rate (the paper's alpha in LV + alpha V <= beta).
-    pub decay_rate: f64,
-    /// The constraint's bound (the paper's beta).
-    pub bound: f64,
-    /// Step sizes of the low actor and critic (the paper's alpha_k).
-    pub low_lr: Schedule,
-    /// Step sizes of V (the paper's beta_k).
-    pub lyapunov_lr: Schedule,
-    /// Step sizes of the high actor and critic (the paper's gamma_k).
-    pub high_lr: Schedule,
-    /// Step sizes of the dual ascent on lambda (the paper's alpha_k^lambda).
-    pub dual_lr: Schedule,
-    /// lambda at the start.
-    pub initial_multiplier: f64,
-    /// The dual ascent projects lambda onto [0, max_multiplier] (the hinge is unbounded while a
-    /// run diverges; an unbounded lambda then swamps the actor's loss for good).
-    pub max_multiplier: f64,
-    /// The paper's rule: halve lambda when more than 10 % of a batch violates the constraint.
-    pub halve_multiplier_on_violation: bool,
-    /// The dual step follows the batch's mean normalized slack, signed (lambda falls where the
-    /// constraint holds), instead of its mean hinge (which can only raise lambda).
-    pub signed_dual_step: bool,
-    /// Weight of the term holding mean V at the mean of the pretrained e^T P e.
-    pub scale_weight: f64,
-    /// The low level holds each output for this many control steps (the reference law under it
-    /// still acts every step) and learns from the held steps as one transition: at a fine
-    /// control period one step's action barely moves the state, so its effect on Q is below
-    /// the critic's noise.
-    pub action_repeat: usize,
-    /// Running observation normalization of both levels' network inputs (the statistics are
-    /// saved in checkpoints and frozen into the greedy policy).
-    pub normalize_observations: bool,
-    /// Critic burn-in: low-level updates before either actor takes a step (the critics first
-    /// learn the values of the warm-start policy they will improve on).
-    pub actor_delay: u64,
-    /// Trust region: the largest mean KL of an actor step; none when absent.
-    pub kl_limit: Option<f64>,
-    /// Halvings of the backtracking line search before the step is dropped.
-    pub line_search_steps: usize,
-    /// Discount, target rate and replay (the keys every off-policy agent has).
-    #[serde(flatten)]
-    pub off_policy: OffPolicyConfig,
-    /// Discount of the high level (per segment, the paper's Gamma).
-    pub high_gamma: f64,
-    /// Initial temperature of both levels.
-    pub initial_alpha: f64,
-    /// Temperature learning rate (Adam on log alpha).
-    pub alpha_lr: f64,
-    /// High-level replay batch.
-    pub high_batch_size: usize,
-    /// Weight of the constraint violation in the low level's priorities.
-    pub violation_priority: f64,
-}
-
-impl Default for MtlhrlConfig {
-    fn default() -> Self {
-        // The paper's rates, with k counted in blocks of 1000 updates (DESIGN §5).
-        let blocks = |initial, power| Schedule::Blocks {
-            initial,
-            block: 1000,
-            power,
-        };
-        Self {
-            hierarchy: Hierarchy::Subgoal,
-            policy_base: PolicyBase::Reference,
-            residual_scale: 0.2,
-            high_period: 10,
-            subgoal_range: 0.5,
-            subgoal_weight: 0.1,
-            split_high_dims: 1,
-            lyapunov_constraint: true,
-            multiscale: true,
-            high_every_step: false,
-            // 2 x 64: the generator's cost per update leaves 2 x 256 networks ~25 env steps/s
-            // on two cores, too few for the budgets of docs/learning.md.
-            actor: MlpConfig {
-                width: 64,
-                ..Default::default()
-            },
-            critic: MlpConfig {
-                width: 64,
-                ..Default::default()
-            },
-            lyapunov: LyapunovConfig::default(),
-            pretrain: PretrainConfig::default(),
-            hutchinson_probes: None,
-            decay_rate: 0.1,
-            bound: 0.01,
-            low_lr: blocks(1e-3, 0.8),
-            lyapunov_lr: blocks(5e-4, 0.9),
-            high_lr: blocks(1e-4, 1.0),
-            dual_lr: blocks(0.1, 0.6),
-            initial_multiplier: 1.0,
-            max_multiplier: 100.0,
-            halve_multiplier_on_violation: false,
-            signed_dual_step: true,
-            scale_weight: 1.0,
-            action_repeat: 1,
-            normalize_observations: true,
-            actor_delay: 2000,
-            kl_limit: Some(0.01),
-            line_search_steps: 10,
-            off_policy: OffPolicyConfig {
-                gamma: 0.99,
-                tau: 0.005,
-                batch_size: 256,
-                buffer_size: 100_000,
-                learning_starts: 1000,
-                grad_clip_norm: Some(1.0),
-                prioritized: Some(PrioritizedConfig::default()),
-            },
-            high_gamma: 0.9,
-            initial_alpha: 0.1,
-            alpha_lr: 1e-3,
-            high_batch_size: 64,
-            violation_priority: 1.0,
-        }
-    }
-}
-
-impl MtlhrlConfig {
-    /// Checks every field.
-    pub fn validate(&self) -> Result<()> {
-        self.actor.validate("mtlhrl.actor")?;
-        self.critic.validate("mtlhrl.critic")?;
-        self.pretrain.validate()?;
-        for (name, s) in [
-            ("low_lr", &self.low_lr),
-            ("lyapunov_lr", &self.lyapunov_lr),
-            ("high_lr", &self.high_lr),
-            ("dual_lr", &self.dual_lr),
-        ] {
-            s.validate(&format!("mtlhrl.{name}"))?;
-        }
-        let fail = |what: &str| Err(Error::Config(format!("mtlhrl: {what}")));
-        if self.high_period == 0 || self.high_period > 100_000 {
-            return fail("high_period must be in 1..=100000");
-        }
-        if self.action_repeat == 0 || self.action_repeat > 1000 {
-            return fail("action_repeat must be in 1..=1000");
-        }
-        let positive = [
-            self.residual_scale,
-            self.subgoal_range,
-            self.decay_rate,
-            self.initial_alpha,
-            self.alpha_lr,
-        ];
-        if positive.iter().any(|v| !(v.is_finite() && *v > 0.0)) {
-            return fail(
-                "residual_scale, subgoal_range, decay_rate, initial_alpha and alpha_lr must be > 0",
-            );
-        }
-        let non_negative = [
-            self.subgoal_weight,
-            self.bound,
-            self.initial_multiplier,
-            self.max_multiplier,
-            self.scale_weight,
-            self.violation_priority,
-        ];
-        if non_negative.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
-            return fail(
-                "subgoal_weight, bound, initial_multiplier, max_multiplier, scale_weight and violation_priority must be >= 0",
-            );
-        }
-        if self.kl_limit.is_some_and(|d| !(d.is_finite() && d > 0.0)) {
-            return fail("kl_limit must be > 0");
-        }
-        if !(0.0..=1.0).contains(&self.high_gamma) {
-            return fail("high_gamma must be in [0, 1]");
-        }
-        if self.high_batch_size == 0 || self.off_policy.buffer_size < self.high_batch_size {
-            return fail("need 1 <= high_batch_size <= buffer_size");
-        }
-        if self.hutchinson_probes == Some(0) {
-            return fail("hutchinson_probes must be >= 1 (or absent for the exact trace)");
-        }
-        self.off_policy.validate("mtlhrl")
-    }
-}
-
-/// The model's f, B^T and sigma at a batch of points, row-major.
-struct ModelTerms {
-    rows: usize,
-    state_dim: usize,
-    action_dim: usize,
-    drift: Vec<f64>,
-    /// `rows x m x n`.
-    input_t: Vec<f64>,
-    /// One `rows x n` array per noise dimension.
-    sigma: Vec<Vec<f64>>,
-}
-
-impl ModelTerms {
-    fn drift(&self, device: &Device) -> Tensor<2> {
-        batch(&self.drift, self.rows, self.state_dim, device)
-    }
-
-    fn sigma(&self, device: &Device) -> Vec<Tensor<2>> {
-        self.sigma
-            .iter()
-            .map(|c| batch(c, self.rows, self.state_dim, device))
-            .collect()
-    }
-
-    /// The columns of B, each `rows x n`.
-    fn input_columns(&self, device: &Device) -> Vec<Tensor<2>> {
-        let (m, n) = (self.action_dim, self.state_dim);
-        (0..m)
-            .map(|j| {
-                let column: Vec<f64> = self
-                    .input_t
-                    .chunks(m * n)
-                    .flat_map(|b_t| b_t[j * n..(j + 1) * n].iter().copied())
-                    .collect();
-                batch(&column, self.rows, n, device)
-            })
-            .collect()
-    }
-
-    /// `f + B du` per row for actions shifted by `du` (`rows x m`, row-major).
-    fn drift_shifted(&self, du: &[f64]) -> Vec<f64> {
-        let (m, n) = (self.action_dim, self.state_dim);
-        let mut f = self.drift.clone();
-        for k in 0..self.rows {
-            let b_t = &self.input_t[k * m * n..(k + 1) * m * n];
-            for j in 0..m {
-                for i in 0..n {
-                    f[k * n + i] += b_t[j * n + i] * du[k * m + j];
-                }
-            }
-        }
-        f
-    }
-}
-
-/// The high level's open segment.
-struct Segment {
-    observation: Vec<f64>,
-    output: Vec<f64>,
-    /// Subgoal mode: the absolute error-space subgoal.
-    subgoal: Vec<f64>,
-    reward: f64,
-    discount: f64,
-    steps: usize,
-}
-
-impl Segment {
-    /// A segment starting at `observation` (error `e`) with the high level's `output`.
-    fn open(layout: &Layout, observation: &[f64], output: Vec<f64>) -> Self {
-        Self {
-            observation: observation.to_vec(),
-            subgoal: layout.subgoal(&output),
-            output,
-            reward: 0.0,
-            discount: 1.0,
-            steps: 0,
-        }
-    }
-}
-
-/// The low level's held output and the transition it accumulates.
-struct Hold {
-    /// The squashed output held.
-    output: Vec<f64>,
-    /// The replay row of the first held step and the output stored for it (the applied
-    /// action's, clipping included).
-    first: Option<(Vec<f64>, Vec<f64>, f64)>,
-    reward: f64,
-    discount: f64,
-    steps: usize,
-}
+pub use config::{Hierarchy, MtlhrlConfig};
+use constraint::{ModelTerms, dual_step, line_search, lyapunov_generator};
+pub use controller::HierarchicalController;
+use layout::{Hold, Layout, Rows, Segment, normalized, observed_error, repeat, segment_due};
 
 /// What a checkpoint's sidecar holds besides the low level's [`Experience`].
 #[derive(Serialize, Deserialize)]
@@ -402,127 +86,6 @@ impl SavedState {
         serde_json::from_value(state)
             .map_err(|e| Error::Io(format!("{}: agent state: {e}", dir.display())))
     }
-}
-
-/// The shapes the two levels work in.
-#[derive(Clone, Debug)]
-struct Layout {
-    obs_dim: usize,
-    /// Dimension of the error state (the observation's leading components).
-    state_dim: usize,
-    action_dim: usize,
-    /// Dimension of the high level's output (0 without a hierarchy).
-    high_dim: usize,
-    /// Dimension of the low level's output.
-    low_dim: usize,
-    hierarchy: Hierarchy,
-    subgoal_range: f64,
-    high_period: usize,
-}
-
-impl Layout {
-    fn of(config: &MtlhrlConfig, spec: &PlantSpec, model: &dyn Dynamics) -> Result<Self> {
-        let (obs_dim, action_dim) = (spec.observation_space.dim(), spec.action_space.dim());
-        let state_dim = model.state_dim();
-        let observed = model.observed_error(&vec![0.0; obs_dim]);
-        if observed.is_none_or(|e| e.len() != state_dim) || model.action_dim() != action_dim {
-            return Err(Error::Config(format!(
-                "mtlhrl needs a plant whose observations reveal the model's error state; {} does not",
-                spec.id
-            )));
-        }
-        let (high_dim, low_dim) = match config.hierarchy {
-            Hierarchy::Subgoal => (state_dim, action_dim),
-            Hierarchy::Split => {
-                let k = config.split_high_dims;
-                if k == 0 || k >= action_dim {
-                    return Err(Error::Config(format!(
-                        "mtlhrl.split_high_dims must be in 1..{action_dim} for {}",
-                        spec.id
-                    )));
-                }
-                (k, action_dim - k)
-            }
-            Hierarchy::None => (0, action_dim),
-        };
-        Ok(Self {
-            obs_dim,
-            state_dim,
-            action_dim,
-            high_dim,
-            low_dim,
-            hierarchy: config.hierarchy,
-            subgoal_range: config.subgoal_range,
-            high_period: config.high_period,
-        })
-    }
-
-    /// The low level's network input: observation and goal input.
-    fn low_inputs(&self) -> usize {
-        self.obs_dim + self.high_dim
-    }
-
-    /// A low replay row: network input, error state, time, base action.
-    fn row(&self) -> usize {
-        self.low_inputs() + self.state_dim + 1 + self.action_dim
-    }
-
-    /// Columns `from..from + width` of every row of `rows`, row-major.
-    fn columns(&self, rows: &[f64], from: usize, width: usize) -> Vec<f64> {
-        rows.chunks(self.row())
-            .flat_map(|r| r[from..from + width].iter().copied())
-            .collect()
-    }
-
-    /// The network inputs, error states, times and base actions of a batch of rows.
-    fn split_rows(&self, rows: &[f64]) -> Rows {
-        let inputs = self.low_inputs();
-        Rows {
-            inputs: self.columns(rows, 0, inputs),
-            errors: self.columns(rows, inputs, self.state_dim),
-            times: self.columns(rows, inputs + self.state_dim, 1),
-            bases: self.columns(rows, inputs + self.state_dim + 1, self.action_dim),
-        }
-    }
-
-    /// The goal input of the low level at error `e`: `g - e` (subgoal) or the high output
-    /// (split).
-    fn goal_input(&self, e: &[f64], segment: Option<&Segment>) -> Vec<f64> {
-        match (self.hierarchy, segment) {
-            (Hierarchy::Subgoal, Some(s)) => s.subgoal.iter().zip(e).map(|(g, e)| g - e).collect(),
-            (Hierarchy::Split, Some(s)) => s.output.clone(),
-            _ => Vec::new(),
-        }
-    }
-
-    /// The subgoal of a high output.
-    fn subgoal(&self, output: &[f64]) -> Vec<f64> {
-        match self.hierarchy {
-            Hierarchy::Subgoal => output.iter().map(|h| self.subgoal_range * h).collect(),
-            _ => Vec::new(),
-        }
-    }
-
-    /// The whole squashed action from the levels' squashed outputs.
-    fn compose(&self, high: &[f64], low: &[f64]) -> Vec<f64> {
-        match self.hierarchy {
-            Hierarchy::Split => high.iter().chain(low).copied().collect(),
-            _ => low.to_vec(),
-        }
-    }
-}
-
-/// The columns of a batch of low replay rows.
-struct Rows {
-    inputs: Vec<f64>,
-    errors: Vec<f64>,
-    times: Vec<f64>,
-    bases: Vec<f64>,
-}
-
-/// A new high output is due: no segment open, or it has run T_h steps.
-fn segment_due(segment: Option<&Segment>, period: usize) -> bool {
-    segment.is_none_or(|s| s.steps >= period)
 }
 
 /// An MTLHRL agent; see the module docs.
@@ -544,8 +107,6 @@ pub struct Mtlhrl {
     segment: Option<Segment>,
     hold: Option<Hold>,
     observation_norm: Option<RunningNorm>,
-    /// The constraint's hinge on the last low-level batch (diagnostics of the progress bar).
-    last_violation: f64,
 }
 
 impl Mtlhrl {
@@ -654,8 +215,7 @@ impl Mtlhrl {
             hold: None,
             observation_norm: config
                 .normalize_observations
-                .then(|| RunningNorm::new(layout.obs_dim, 10.0)),
-            last_violation: 0.0,
+                .then(|| RunningNorm::new(layout.plant_obs_dim, 10.0)),
             layout,
             config,
         })
@@ -986,7 +546,6 @@ impl Mtlhrl {
                 &slack,
                 &value,
             );
-            self.last_violation = hinge.iter().filter(|h| **h > 0.0).count() as f64 / rows as f64;
             for (p, h) in priorities.iter_mut().zip(&hinge) {
                 *p += self.config.violation_priority * h;
             }
@@ -1184,121 +743,11 @@ impl Mtlhrl {
     }
 }
 
-/// The trust region's backtracking line search on an actor step from `before` to `stepped`:
-/// `stepped` when its mean KL to `before` over the inputs `x` is within `limit` (or there is no
-/// limit), else the first of `before + 2^-j (stepped - before)`, j = 1..=`steps`, that is, else
-/// `before` itself; with the kept actor's mean KL, which is never above the limit.
-fn line_search(
-    stepped: GaussianPolicy,
-    before: &GaussianPolicy,
-    x: &Tensor<2>,
-    limit: Option<f64>,
-    steps: usize,
-) -> Result<(GaussianPolicy, f64)> {
-    let kl = |actor: &GaussianPolicy| -> Result<f64> {
-        scalar(actor.valid().kl_divergence(before, x.clone()).mean())
-    };
-    let divergence = kl(&stepped)?;
-    let Some(limit) = limit else {
-        return Ok((stepped, divergence));
-    };
-    if divergence <= limit {
-        return Ok((stepped, divergence));
-    }
-    let device = autodiff();
-    let mut fraction = 1.0;
-    for _ in 0..steps {
-        fraction *= 0.5;
-        let actor = interpolate(stepped.clone(), before, fraction, &device);
-        let divergence = kl(&actor)?;
-        if divergence <= limit {
-            return Ok((actor, divergence));
-        }
-    }
-    // No point of the search is within the limit (or its KL is not a number): no step.
-    Ok((interpolate(stepped, before, 0.0, &device), 0.0))
-}
-
-/// One projected dual step on lambda from a batch's slacks `s = LV + decay_rate V - bound` at
-/// the policy's actions and V at the same rows. With `signed_dual_step` the step follows the
-/// mean of `s / (|LV| + decay_rate |V| + bound)`: each term in [-1, 1] (0 where LV, V and bound
-/// all vanish or s is not a number, the sign of s where LV overflowed), so a violation in V's
-/// units of thousands moves lambda no further than one in units, and lambda falls where the
-/// constraint holds. Without, it follows the mean hinge `max(0, s)`, which never lowers lambda.
-/// Then lambda is projected onto [0, max_multiplier] and, with `halve_multiplier_on_violation`,
-/// halved when more than 10 % of the rows violate.
-fn dual_step(
-    config: &MtlhrlConfig,
-    multiplier: f64,
-    step_size: f64,
-    slack: &[f64],
-    value: &[f64],
-) -> f64 {
-    let rows = slack.len() as f64;
-    let direction = if config.signed_dual_step {
-        slack
-            .iter()
-            .zip(value)
-            .map(|(s, v)| {
-                let lv = s + config.bound - config.decay_rate * v;
-                let scale = lv.abs() + config.decay_rate * v.abs() + config.bound;
-                if scale.is_infinite() {
-                    s.signum()
-                } else if scale > 0.0 {
-                    s / scale
-                } else {
-                    0.0
-                }
-            })
-            .sum::<f64>()
-            / rows
-    } else {
-        slack.iter().map(|s| s.max(0.0)).sum::<f64>() / rows
-    };
-    let mut multiplier = (multiplier + step_size * direction).clamp(0.0, config.max_multiplier);
-    let violating = slack.iter().filter(|s| **s > 0.0).count() as f64 / rows;
-    if config.halve_multiplier_on_violation && violating > 0.1 {
-        multiplier *= 0.5;
-    }
-    multiplier
-}
-
-/// The generator of `v` at a batch: the exact trace, or Hutchinson's estimate with `probes`.
-fn lyapunov_generator(
-    v: &NeuralLyapunov,
-    (e, f, sigma): (Tensor<2>, Tensor<2>, &[Tensor<2>]),
-    probes: Option<usize>,
-    noise: &mut NoiseStream,
-) -> Result<crate::learn::lyapunov::Generator> {
-    match probes {
-        None => v.generator(e, f, sigma),
-        Some(probes) => v.generator_estimated(e, f, sigma, probes, noise),
-    }
-}
-
-/// The error state an observation reveals (checked by [`Layout::of`] for the plant).
-fn observed_error(model: &dyn Dynamics, observation: &[f64]) -> Result<Vec<f64>> {
-    model
-        .observed_error(observation)
-        .ok_or_else(|| Error::Config("the observation does not reveal the error state".into()))
-}
-
-/// `rows` (each `width` wide, observations first) with the observations normalized by `norm`.
-fn normalized(norm: Option<&RunningNorm>, rows: Vec<f64>, width: usize) -> Vec<f64> {
-    match norm {
-        Some(norm) => norm.normalize_leading(&rows, width),
-        None => rows,
-    }
-}
-
-fn repeat(row: &[f64], n: usize) -> Vec<f64> {
-    row.iter().copied().cycle().take(row.len() * n).collect()
-}
-
 impl Agent for Mtlhrl {
-    fn act(&mut self, observation: &[f64], time: f64, explore: bool) -> Result<Vec<f64>> {
-        crate::error::check_vector("observation", observation, self.layout.obs_dim)?;
-        let e = self.error_of(observation)?;
+    fn act(&mut self, plant_observation: &[f64], time: f64, explore: bool) -> Result<Vec<f64>> {
+        crate::error::check_vector("observation", plant_observation, self.layout.plant_obs_dim)?;
+        let e = self.error_of(plant_observation)?;
+        let observation = &self.layout.observation_input(plant_observation, time);
         let warming = explore && self.experience.steps < self.config.off_policy.learning_starts;
         if self.high.is_some() && segment_due(self.segment.as_ref(), self.layout.high_period) {
             let output = if warming {
@@ -1336,7 +785,7 @@ impl Agent for Mtlhrl {
             .as_ref()
             .map(|s| s.output.clone())
             .unwrap_or_default();
-        let base = self.actions.base(observation, time)?;
+        let base = self.actions.base(plant_observation, time)?;
         Ok(self
             .actions
             .action(&base, &self.layout.compose(&high, &low)))
@@ -1360,11 +809,18 @@ impl Agent for Mtlhrl {
             row.extend_from_slice(base);
             row
         };
-        let row = row_of(t.observation, &e, t.time, &base);
+        let next_time = t.time + self.dt;
+        let next_observation = l.observation_input(t.next_observation, next_time);
+        let row = row_of(
+            &l.observation_input(t.observation, t.time),
+            &e,
+            t.time,
+            &base,
+        );
         let next_row = row_of(
-            t.next_observation,
+            &next_observation,
             &next_e,
-            t.time + self.dt,
+            next_time,
             &vec![0.0; l.action_dim],
         );
         let mut reward = t.reward;
@@ -1415,7 +871,7 @@ impl Agent for Mtlhrl {
                     &segment.observation,
                     &segment.output,
                     segment.reward,
-                    t.next_observation,
+                    &next_observation,
                     t.terminated,
                 );
                 segment_closed = true;
@@ -1487,68 +943,6 @@ impl Agent for Mtlhrl {
     }
 }
 
-/// The greedy hierarchical policy: a new high output every T_h steps, the low level every step.
-pub struct HierarchicalController {
-    model: Arc<dyn Dynamics>,
-    layout: Layout,
-    actions: ActionMap,
-    low: GaussianPolicy,
-    high: Option<GaussianPolicy>,
-    segment: Option<Segment>,
-    /// The low level's held output and the steps it has been held.
-    held: Option<(Vec<f64>, usize)>,
-    action_repeat: usize,
-    observation_norm: Option<RunningNorm>,
-}
-
-impl Controller for HierarchicalController {
-    fn reset(&mut self, _seed: u64) {
-        self.segment = None;
-        self.held = None;
-    }
-
-    fn act(&mut self, observation: &[f64], time: f64) -> Result<Vec<f64>> {
-        use crate::learn::agent::Actor;
-        crate::error::check_vector("observation", observation, self.layout.obs_dim)?;
-        let e = observed_error(self.model.as_ref(), observation)?;
-        let plain = cpu();
-        let o = self.layout.obs_dim;
-        let normalized_observation =
-            normalized(self.observation_norm.as_ref(), observation.to_vec(), o);
-        if let Some(high) = &self.high
-            && segment_due(self.segment.as_ref(), self.layout.high_period)
-        {
-            let x = batch(&normalized_observation, 1, o, &plain);
-            let output = values(high.greedy(x))?;
-            self.segment = Some(Segment::open(&self.layout, observation, output));
-        }
-        let low = match self.held.as_mut() {
-            Some((low, steps)) if *steps < self.action_repeat => {
-                *steps += 1;
-                low.clone()
-            }
-            _ => {
-                let mut input = normalized_observation;
-                input.extend(self.layout.goal_input(&e, self.segment.as_ref()));
-                let low = values(self.low.greedy(batch(&input, 1, input.len(), &plain)))?;
-                self.held = Some((low.clone(), 1));
-                low
-            }
-        };
-        let high_output = match self.segment.as_mut() {
-            Some(segment) => {
-                segment.steps += 1;
-                segment.output.clone()
-            }
-            None => Vec::new(),
-        };
-        let base = self.actions.base(observation, time)?;
-        Ok(self
-            .actions
-            .action(&base, &self.layout.compose(&high_output, &low)))
-    }
-}
-
 impl AlgoConfig for MtlhrlConfig {
     fn validate(&self) -> Result<()> {
         MtlhrlConfig::validate(self)
@@ -1609,8 +1003,13 @@ impl AlgoConfig for MtlhrlConfig {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::learn::agent::OffPolicyConfig;
+    use crate::learn::lyapunov::{LyapunovConfig, PretrainConfig};
+    use crate::learn::mlp::MlpConfig;
+    use crate::learn::residual::PolicyBase;
+    use crate::learn::scalar;
     use crate::learn::seed_backend;
-    use crate::learn::target::flat_parameters;
+    use crate::learn::target::{flat_parameters, interpolate};
     use crate::plant::{Plant, ResetOptions};
 
     /// Slacks of a batch that violates the constraint everywhere (one row by a million, in V's

@@ -1,0 +1,205 @@
+//! The shapes the two levels work in: network inputs, replay rows, the high level's segments
+//! and the low level's held outputs.
+
+use crate::error::{Error, Result};
+use crate::learn::normalize::RunningNorm;
+use crate::model::Dynamics;
+use crate::plant::PlantSpec;
+
+use super::{Hierarchy, MtlhrlConfig};
+
+/// The high level's open segment.
+pub(super) struct Segment {
+    pub(super) observation: Vec<f64>,
+    pub(super) output: Vec<f64>,
+    /// Subgoal mode: the absolute error-space subgoal.
+    pub(super) subgoal: Vec<f64>,
+    pub(super) reward: f64,
+    pub(super) discount: f64,
+    pub(super) steps: usize,
+}
+
+impl Segment {
+    /// A segment starting at `observation` (error `e`) with the high level's `output`.
+    pub(super) fn open(layout: &Layout, observation: &[f64], output: Vec<f64>) -> Self {
+        Self {
+            observation: observation.to_vec(),
+            subgoal: layout.subgoal(&output),
+            output,
+            reward: 0.0,
+            discount: 1.0,
+            steps: 0,
+        }
+    }
+}
+
+/// The low level's held output and the transition it accumulates.
+pub(super) struct Hold {
+    /// The squashed output held.
+    pub(super) output: Vec<f64>,
+    /// The replay row of the first held step and the output stored for it (the applied
+    /// action's, clipping included).
+    pub(super) first: Option<(Vec<f64>, Vec<f64>, f64)>,
+    pub(super) reward: f64,
+    pub(super) discount: f64,
+    pub(super) steps: usize,
+}
+
+/// The shapes the two levels work in.
+#[derive(Clone, Debug)]
+pub(super) struct Layout {
+    /// Dimension of the plant's observation.
+    pub(super) plant_obs_dim: usize,
+    /// Dimension of the networks' observation: the plant's, and `t / horizon` with
+    /// `time_input`.
+    pub(super) obs_dim: usize,
+    /// `1 / horizon` with `time_input`.
+    pub(super) time_scale: Option<f64>,
+    /// Dimension of the error state (the observation's leading components).
+    pub(super) state_dim: usize,
+    pub(super) action_dim: usize,
+    /// Dimension of the high level's output (0 without a hierarchy).
+    pub(super) high_dim: usize,
+    /// Dimension of the low level's output.
+    pub(super) low_dim: usize,
+    pub(super) hierarchy: Hierarchy,
+    pub(super) subgoal_range: f64,
+    pub(super) high_period: usize,
+}
+
+impl Layout {
+    pub(super) fn of(
+        config: &MtlhrlConfig,
+        spec: &PlantSpec,
+        model: &dyn Dynamics,
+    ) -> Result<Self> {
+        let (obs_dim, action_dim) = (spec.observation_space.dim(), spec.action_space.dim());
+        let state_dim = model.state_dim();
+        let observed = model.observed_error(&vec![0.0; obs_dim]);
+        if observed.is_none_or(|e| e.len() != state_dim) || model.action_dim() != action_dim {
+            return Err(Error::Config(format!(
+                "mtlhrl needs a plant whose observations reveal the model's error state; {} does not",
+                spec.id
+            )));
+        }
+        let (high_dim, low_dim) = match config.hierarchy {
+            Hierarchy::Subgoal => (state_dim, action_dim),
+            Hierarchy::Split => {
+                let k = config.split_high_dims;
+                if k == 0 || k >= action_dim {
+                    return Err(Error::Config(format!(
+                        "mtlhrl.split_high_dims must be in 1..{action_dim} for {}",
+                        spec.id
+                    )));
+                }
+                (k, action_dim - k)
+            }
+            Hierarchy::None => (0, action_dim),
+        };
+        Ok(Self {
+            plant_obs_dim: obs_dim,
+            obs_dim: obs_dim + usize::from(config.time_input),
+            time_scale: config.time_input.then(|| 1.0 / spec.horizon),
+            state_dim,
+            action_dim,
+            high_dim,
+            low_dim,
+            hierarchy: config.hierarchy,
+            subgoal_range: config.subgoal_range,
+            high_period: config.high_period,
+        })
+    }
+
+    /// The networks' observation of a plant observation at `time`.
+    pub(super) fn observation_input(&self, observation: &[f64], time: f64) -> Vec<f64> {
+        let mut input = observation.to_vec();
+        input.extend(self.time_scale.map(|s| time * s));
+        input
+    }
+
+    /// The low level's network input: observation and goal input.
+    pub(super) fn low_inputs(&self) -> usize {
+        self.obs_dim + self.high_dim
+    }
+
+    /// A low replay row: network input, error state, time, base action.
+    pub(super) fn row(&self) -> usize {
+        self.low_inputs() + self.state_dim + 1 + self.action_dim
+    }
+
+    /// Columns `from..from + width` of every row of `rows`, row-major.
+    pub(super) fn columns(&self, rows: &[f64], from: usize, width: usize) -> Vec<f64> {
+        rows.chunks(self.row())
+            .flat_map(|r| r[from..from + width].iter().copied())
+            .collect()
+    }
+
+    /// The network inputs, error states, times and base actions of a batch of rows.
+    pub(super) fn split_rows(&self, rows: &[f64]) -> Rows {
+        let inputs = self.low_inputs();
+        Rows {
+            inputs: self.columns(rows, 0, inputs),
+            errors: self.columns(rows, inputs, self.state_dim),
+            times: self.columns(rows, inputs + self.state_dim, 1),
+            bases: self.columns(rows, inputs + self.state_dim + 1, self.action_dim),
+        }
+    }
+
+    /// The goal input of the low level at error `e`: `g - e` (subgoal) or the high output
+    /// (split).
+    pub(super) fn goal_input(&self, e: &[f64], segment: Option<&Segment>) -> Vec<f64> {
+        match (self.hierarchy, segment) {
+            (Hierarchy::Subgoal, Some(s)) => s.subgoal.iter().zip(e).map(|(g, e)| g - e).collect(),
+            (Hierarchy::Split, Some(s)) => s.output.clone(),
+            _ => Vec::new(),
+        }
+    }
+
+    /// The subgoal of a high output.
+    pub(super) fn subgoal(&self, output: &[f64]) -> Vec<f64> {
+        match self.hierarchy {
+            Hierarchy::Subgoal => output.iter().map(|h| self.subgoal_range * h).collect(),
+            _ => Vec::new(),
+        }
+    }
+
+    /// The whole squashed action from the levels' squashed outputs.
+    pub(super) fn compose(&self, high: &[f64], low: &[f64]) -> Vec<f64> {
+        match self.hierarchy {
+            Hierarchy::Split => high.iter().chain(low).copied().collect(),
+            _ => low.to_vec(),
+        }
+    }
+}
+
+/// The columns of a batch of low replay rows.
+pub(super) struct Rows {
+    pub(super) inputs: Vec<f64>,
+    pub(super) errors: Vec<f64>,
+    pub(super) times: Vec<f64>,
+    pub(super) bases: Vec<f64>,
+}
+
+/// A new high output is due: no segment open, or it has run T_h steps.
+pub(super) fn segment_due(segment: Option<&Segment>, period: usize) -> bool {
+    segment.is_none_or(|s| s.steps >= period)
+}
+
+/// The error state an observation reveals (checked by [`Layout::of`] for the plant).
+pub(super) fn observed_error(model: &dyn Dynamics, observation: &[f64]) -> Result<Vec<f64>> {
+    model
+        .observed_error(observation)
+        .ok_or_else(|| Error::Config("the observation does not reveal the error state".into()))
+}
+
+/// `rows` (each `width` wide, observations first) with the observations normalized by `norm`.
+pub(super) fn normalized(norm: Option<&RunningNorm>, rows: Vec<f64>, width: usize) -> Vec<f64> {
+    match norm {
+        Some(norm) => norm.normalize_leading(&rows, width),
+        None => rows,
+    }
+}
+
+pub(super) fn repeat(row: &[f64], n: usize) -> Vec<f64> {
+    row.iter().copied().cycle().take(row.len() * n).collect()
+}
