@@ -34,6 +34,8 @@ pub struct MtlhrlConfig {
     pub policy_base: PolicyBase,
     /// With a base: the residual spans this fraction of the action box's half widths.
     pub residual_scale: f64,
+    /// Weight of `E|tanh(mu)|^2`, the greedy residual's size, in the low actor's loss.
+    pub residual_penalty: f64,
     /// T_h: control steps per high-level decision.
     pub high_period: usize,
     /// Subgoals are the error-space points `subgoal_range h`, h in [-1, 1]^n (h = 0: converge).
@@ -127,6 +129,7 @@ impl Default for MtlhrlConfig {
             hierarchy: Hierarchy::Subgoal,
             policy_base: PolicyBase::Reference,
             residual_scale: 0.2,
+            residual_penalty: 0.0,
             high_period: 10,
             subgoal_range: 0.5,
             subgoal_weight: 0.1,
@@ -216,6 +219,7 @@ impl MtlhrlConfig {
             );
         }
         let non_negative = [
+            self.residual_penalty,
             self.subgoal_weight,
             self.bound,
             self.initial_multiplier,
@@ -225,7 +229,7 @@ impl MtlhrlConfig {
         ];
         if non_negative.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
             return fail(
-                "subgoal_weight, bound, initial_multiplier, max_multiplier, scale_weight and violation_priority must be >= 0",
+                "residual_penalty, subgoal_weight, bound, initial_multiplier, max_multiplier, scale_weight and violation_priority must be >= 0",
             );
         }
         if self.kl_limit.is_some_and(|d| !(d.is_finite() && d > 0.0)) {
