@@ -11,7 +11,7 @@ use std::sync::Arc;
 
 use mtlhrl::Result;
 use mtlhrl::control::ControllerConfig;
-use mtlhrl::learn::agent::{Agent, Transition};
+use mtlhrl::learn::agent::{Agent, explore_step};
 use mtlhrl::learn::train::{ALGORITHMS, Algo};
 use mtlhrl::model::Dynamics;
 use mtlhrl::plant::episode::Episode;
@@ -173,23 +173,9 @@ fn learned_final_error(algo: Algo, overrides: &str, steps: usize) -> f64 {
         episode += 1;
         let (mut observation, mut time) = (reset.observation, reset.info.time);
         loop {
-            let action = agent.act(&observation, time, true).unwrap();
-            let step = plant.step(&action).unwrap();
-            let applied = step.info.applied_action.clone().unwrap();
-            agent
-                .observe(
-                    &Transition {
-                        observation: &observation,
-                        action: &applied,
-                        reward: step.reward,
-                        next_observation: &step.observation,
-                        terminated: step.terminated,
-                        truncated: step.truncated,
-                        time,
-                    },
-                    taken as f64 / steps as f64,
-                )
-                .unwrap();
+            let progress = taken as f64 / steps as f64;
+            let (step, _) =
+                explore_step(agent.as_mut(), &mut plant, &observation, time, progress).unwrap();
             taken += 1;
             if step.terminated || step.truncated {
                 break;

@@ -202,6 +202,34 @@ pub trait Agent {
     }
 }
 
+/// One step of training: `agent` acts on `observation` at `time` with its exploration, `plant`
+/// applies the action, and the agent observes the transition with the action as the plant
+/// applied it. Returns the plant's step and the updates the agent made.
+pub fn explore_step(
+    agent: &mut dyn Agent,
+    plant: &mut dyn crate::plant::Plant,
+    observation: &[f64],
+    time: f64,
+    progress: f64,
+) -> Result<(crate::plant::Step, Option<UpdateStats>)> {
+    let action = agent.act(observation, time, true)?;
+    let step = plant.step(&action)?;
+    let applied = step.info.applied_action.clone().unwrap_or(action);
+    let stats = agent.observe(
+        &Transition {
+            observation,
+            action: &applied,
+            reward: step.reward,
+            next_observation: &step.observation,
+            terminated: step.terminated,
+            truncated: step.truncated,
+            time,
+        },
+        progress,
+    )?;
+    Ok((step, stats))
+}
+
 /// A seeded standard-normal stream whose state a checkpoint can save.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct NoiseStream {

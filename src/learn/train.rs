@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 use crate::control::{self, Controller, ControllerConfig};
 use crate::error::{Error, Result};
 use crate::eval::protocol::{EvalConfig, evaluate};
-use crate::learn::agent::{Agent, AlgoConfig, StabilityDiagnostics, Transition};
+use crate::learn::agent::{Agent, AlgoConfig, StabilityDiagnostics, explore_step};
 use crate::learn::checkpoint::{load_state, save_state, write_atomically};
 use crate::learn::ddpg::DdpgConfig;
 use crate::learn::mtlhrl::{Hierarchy, MtlhrlConfig};
@@ -611,22 +611,8 @@ pub fn train(
         let (mut observation, mut episode_return, mut length) = (reset.observation, 0.0, 0u64);
         let mut time = reset.info.time;
         loop {
-            let action = agent.act(&observation, time, true)?;
-            let step = plant.step(&action)?;
-            let applied = step.info.applied_action.clone().unwrap_or(action);
             let fraction = progress.env_steps as f64 / total as f64;
-            agent.observe(
-                &Transition {
-                    observation: &observation,
-                    action: &applied,
-                    reward: step.reward,
-                    next_observation: &step.observation,
-                    terminated: step.terminated,
-                    truncated: step.truncated,
-                    time,
-                },
-                fraction,
-            )?;
+            let (step, _) = explore_step(agent.as_mut(), plant, &observation, time, fraction)?;
             progress.env_steps += 1;
             length += 1;
             episode_return += step.reward;

@@ -1009,7 +1009,7 @@ impl AlgoConfig for MtlhrlConfig {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::learn::agent::OffPolicyConfig;
+    use crate::learn::agent::{OffPolicyConfig, explore_step};
     use crate::learn::lyapunov::{LyapunovConfig, PretrainConfig};
     use crate::learn::mlp::MlpConfig;
     use crate::learn::residual::PolicyBase;
@@ -1170,27 +1170,14 @@ mod tests {
             let (mut observation, mut time) = (reset.observation, reset.info.time);
             let mut held = Vec::new();
             for k in 0.. {
-                let action = agent.act(&observation, time, true).unwrap();
+                let (step, _) =
+                    explore_step(&mut agent, plant.as_mut(), &observation, time, 0.0).unwrap();
+                // No base and a box the outputs never leave: applied = chosen.
+                let action = step.info.applied_action.clone().unwrap();
                 if k % repeat == 0 {
                     held = action.clone();
                 }
                 assert_eq!(action, held, "step {k}");
-                let step = plant.step(&action).unwrap();
-                let applied = step.info.applied_action.clone().unwrap();
-                agent
-                    .observe(
-                        &Transition {
-                            observation: &observation,
-                            action: &applied,
-                            reward: step.reward,
-                            next_observation: &step.observation,
-                            terminated: step.terminated,
-                            truncated: step.truncated,
-                            time,
-                        },
-                        0.0,
-                    )
-                    .unwrap();
                 if step.truncated {
                     break;
                 }
@@ -1348,19 +1335,9 @@ mod tests {
         let (mut observation, mut time) = (reset.observation, reset.info.time);
         let mut updates = 0;
         for _ in 0..96 {
-            let action = agent.act(&observation, time, true).unwrap();
-            let step = plant.step(&action).unwrap();
-            let applied = step.info.applied_action.clone().unwrap_or(action);
-            let transition = Transition {
-                observation: &observation,
-                action: &applied,
-                reward: step.reward,
-                next_observation: &step.observation,
-                terminated: step.terminated,
-                truncated: step.truncated,
-                time,
-            };
-            if let Some(stats) = agent.observe(&transition, 0.5).unwrap() {
+            let (step, stats) =
+                explore_step(&mut agent, plant.as_mut(), &observation, time, 0.5).unwrap();
+            if let Some(stats) = stats {
                 updates += 1;
                 // The low actor's step: UpdateStats::extra is the KL of the step kept.
                 assert!(stats.extra <= limit, "update {updates}: KL {}", stats.extra);
