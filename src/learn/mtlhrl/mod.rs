@@ -106,6 +106,8 @@ pub struct Mtlhrl {
     high_updates: u64,
     segment: Option<Segment>,
     hold: Option<Hold>,
+    /// The base action of the last `act`, for the `observe` of the same step.
+    chosen_base: Option<Vec<f64>>,
     observation_norm: Option<RunningNorm>,
 }
 
@@ -213,6 +215,7 @@ impl Mtlhrl {
             high_updates: 0,
             segment: None,
             hold: None,
+            chosen_base: None,
             observation_norm: config
                 .normalize_observations
                 .then(|| RunningNorm::new(layout.plant_obs_dim, 10.0)),
@@ -792,9 +795,11 @@ impl Agent for Mtlhrl {
             .map(|s| s.output.clone())
             .unwrap_or_default();
         let base = self.actions.base(plant_observation, time)?;
-        Ok(self
+        let action = self
             .actions
-            .action(&base, &self.layout.compose(&high, &low)))
+            .action(&base, &self.layout.compose(&high, &low));
+        self.chosen_base = Some(base);
+        Ok(action)
     }
 
     fn observe(&mut self, t: &Transition<'_>, progress: f64) -> Result<Option<UpdateStats>> {
@@ -806,7 +811,9 @@ impl Agent for Mtlhrl {
         );
         // The low level's transition, its goal fixed over the step. (The next row's base is
         // never read: next rows feed only the critic's bootstrap input.)
-        let base = self.actions.base(t.observation, t.time)?;
+        let base = self.chosen_base.take().ok_or_else(|| {
+            Error::Config("MTLHRL observes only transitions it chose with act".into())
+        })?;
         let row_of = |observation: &[f64], e: &[f64], time: f64, base: &[f64]| -> Vec<f64> {
             let mut row = observation.to_vec();
             row.extend(l.goal_input(e, self.segment.as_ref()));
@@ -841,9 +848,10 @@ impl Agent for Mtlhrl {
         }
         let low_action =
             self.actions.squashed(&base, t.action)[l.action_dim - l.low_dim..].to_vec();
-        let hold = self.hold.as_mut().ok_or_else(|| {
-            Error::Config("MTLHRL observes only transitions it chose with act".into())
-        })?;
+        let hold = self
+            .hold
+            .as_mut()
+            .expect("the act of this step holds an output");
         if hold.first.is_none() {
             hold.first = Some((row, low_action, t.time));
         }
