@@ -824,18 +824,6 @@ impl Agent for Mtlhrl {
         };
         let next_time = t.time + self.dt;
         let next_observation = l.observation_input(t.next_observation, next_time);
-        let row = row_of(
-            &l.observation_input(t.observation, t.time),
-            &e,
-            t.time,
-            &base,
-        );
-        let next_row = row_of(
-            &next_observation,
-            &next_e,
-            next_time,
-            &vec![0.0; l.action_dim],
-        );
         let mut reward = t.reward;
         if let (Hierarchy::Subgoal, Some(segment)) = (l.hierarchy, self.segment.as_ref()) {
             let miss: f64 = segment
@@ -846,14 +834,19 @@ impl Agent for Mtlhrl {
                 .sum();
             reward -= self.config.subgoal_weight * miss * self.dt;
         }
-        let low_action =
-            self.actions.squashed(&base, t.action)[l.action_dim - l.low_dim..].to_vec();
         let hold = self
             .hold
             .as_mut()
             .expect("the act of this step holds an output");
         if hold.first.is_none() {
-            hold.first = Some((row, low_action, t.time));
+            let row = row_of(
+                &l.observation_input(t.observation, t.time),
+                &e,
+                t.time,
+                &base,
+            );
+            let low = self.actions.squashed(&base, t.action)[l.action_dim - l.low_dim..].to_vec();
+            hold.first = Some((row, low, t.time));
         }
         hold.reward += hold.discount * reward;
         hold.discount *= self.config.off_policy.gamma;
@@ -861,6 +854,12 @@ impl Agent for Mtlhrl {
         let due = if hold.steps >= self.config.action_repeat || ended {
             let hold = self.hold.take().expect("checked");
             let (row, low_action, time) = hold.first.expect("set at the first step");
+            let next_row = row_of(
+                &next_observation,
+                &next_e,
+                next_time,
+                &vec![0.0; l.action_dim],
+            );
             self.experience.record(&Transition {
                 observation: &row,
                 action: &low_action,
