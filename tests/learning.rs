@@ -154,9 +154,15 @@ impl Plant for Unstable {
     }
 }
 
+/// Burn's seeded generator is global: agents built on parallel test threads would draw their
+/// initial weights in an order that varies from run to run. One at a time, each run is
+/// bit-reproducible.
+static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
 /// Trains `algo` with `overrides` (its section's keys) for `steps` env steps, then returns the
 /// mean |x| of the greedy policy over the last 10 steps of 10 fixed episodes.
 fn learned_final_error(algo: Algo, overrides: &str, steps: usize) -> f64 {
+    let _serial = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let entry = ALGORITHMS.iter().find(|e| e.algo == algo).unwrap();
     let table: toml::Table = overrides.parse().unwrap();
     let config = (entry.config)(&table).unwrap();
