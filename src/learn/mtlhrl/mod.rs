@@ -757,21 +757,23 @@ impl Agent for Mtlhrl {
         crate::error::check_vector("observation", plant_observation, self.layout.plant_obs_dim)?;
         let e = self.error_of(plant_observation)?;
         let observation = &self.layout.observation_input(plant_observation, time);
+        // Both levels' networks see the same normalized observation.
+        let network_observation = self.inputs(observation.to_vec(), self.layout.obs_dim);
         let warming = explore && self.experience.steps < self.config.off_policy.learning_starts;
         if self.high.is_some() && segment_due(self.segment.as_ref(), self.layout.high_period) {
             let output = if warming {
                 self.uniform(self.layout.high_dim)
             } else {
-                let input = self.inputs(observation.to_vec(), self.layout.obs_dim);
                 let noise = explore.then_some(&mut self.experience.noise);
-                Self::output(self.high.as_ref().expect("checked"), &input, noise)?
+                let high = self.high.as_ref().expect("checked");
+                Self::output(high, &network_observation, noise)?
             };
             self.segment = Some(Segment::open(&self.layout, observation, output));
         }
         let low = match self.hold.as_ref() {
             Some(hold) if hold.steps < self.config.action_repeat => hold.output.clone(),
             _ => {
-                let mut input = self.inputs(observation.to_vec(), self.layout.obs_dim);
+                let mut input = network_observation;
                 input.extend(self.layout.goal_input(&e, self.segment.as_ref()));
                 let low = if warming {
                     self.uniform(self.layout.low_dim)
