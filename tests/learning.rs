@@ -247,3 +247,51 @@ fn mtlhrl_stabilizes_an_unstable_linear_plant() {
     let error = learned_final_error(Algo::Mtlhrl, &config, 3000);
     assert!(error < LEARNED, "final |x| {error}");
 }
+
+#[test]
+fn every_baseline_can_start_as_a_residual_on_the_reference_law() {
+    // The baselines' warm start (the same as MTLHRL's, for a fair comparison): with
+    // `policy_base = "reference"` the output layer starts at zero, so the first greedy policy is
+    // the plant's reference controller bit for bit, and exploring moves the action by at most
+    // residual_scale half widths around it.
+    let _serial = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let controllers = ControllerConfig::default();
+    for algo in [Algo::Sac, Algo::Ddpg, Algo::Ppo] {
+        for name in ["hyperchaos8d", "arm5dof"] {
+            let entry = ALGORITHMS.iter().find(|e| e.algo == algo).unwrap();
+            let table: toml::Table =
+                format!("{SMALL_NETS}policy_base = \"reference\"\nresidual_scale = 0.1\n")
+                    .parse()
+                    .unwrap();
+            let config = (entry.config)(&table).unwrap();
+            let mut plant = mtlhrl::plant::build_plant(name, &toml::Table::new()).unwrap();
+            let mut agent = config.agent(plant.as_ref(), &controllers, 3).unwrap();
+            let mut policy = agent.policy().unwrap();
+            let mut reference =
+                mtlhrl::control::build_controller("reference", plant.as_ref(), &controllers)
+                    .unwrap();
+            let space = plant.spec().action_space.clone();
+            let reset = plant.reset(Some(4), &ResetOptions::default()).unwrap();
+            let (mut observation, mut time) = (reset.observation, reset.info.time);
+            for _ in 0..30 {
+                let base = reference.act(&observation, time).unwrap();
+                let action = policy.act(&observation, time).unwrap();
+                assert_eq!(action, base, "{algo:?} on {name}: greedy = reference");
+                let explored = agent.act(&observation, time, true).unwrap();
+                for k in 0..base.len() {
+                    let half_width = 0.5 * (space.high[k] - space.low[k]);
+                    assert!(
+                        (explored[k] - base[k]).abs() <= 0.1 * half_width * (1.0 + 1e-12),
+                        "{algo:?} on {name}: exploration {} from base {}",
+                        explored[k],
+                        base[k]
+                    );
+                }
+                let next = plant.step(&action).unwrap();
+                (observation, time) = (next.observation, next.info.time);
+            }
+        }
+    }
+}
+
+const SMALL_NETS: &str = "actor = { width = 16 }\ncritic = { width = 16 }\n";

@@ -15,8 +15,8 @@ use serde::{Deserialize, Serialize};
 use crate::control::{Controller, ControllerConfig};
 use crate::error::{Error, Result};
 use crate::learn::normalize::RunningNorm;
-use crate::learn::policy::ActionScale;
 use crate::learn::replay::{PrioritizedConfig, Replay};
+use crate::learn::residual::ActionMap;
 use crate::learn::{batch, cpu, values};
 
 /// One environment transition, as the loop hands it to the agent.
@@ -108,9 +108,8 @@ pub trait AlgoConfig: std::fmt::Debug + Send + Sync {
     fn clone_box(&self) -> Box<dyn AlgoConfig>;
 }
 
-/// `AlgoConfig` for an algorithm whose agent is built from the plant's spec alone:
-/// `$agent::{new, load, load_policy}` take `($config, &PlantSpec, ...)` and it has no Lyapunov
-/// function (SAC, DDPG, PPO).
+/// `AlgoConfig` for an algorithm without a Lyapunov function (SAC, DDPG, PPO):
+/// `$agent::{new, load, load_policy}` take `($config, &dyn Plant, &ControllerConfig, ...)`.
 macro_rules! spec_only_algo_config {
     ($config:ty, $agent:ident) => {
         impl $crate::learn::agent::AlgoConfig for $config {
@@ -125,22 +124,28 @@ macro_rules! spec_only_algo_config {
             fn agent(
                 &self,
                 plant: &dyn $crate::plant::Plant,
-                _controllers: &$crate::control::ControllerConfig,
+                controllers: &$crate::control::ControllerConfig,
                 seed: u64,
             ) -> $crate::error::Result<Box<dyn $crate::learn::agent::Agent>> {
-                Ok(Box::new($agent::new(self.clone(), plant.spec(), seed)?))
+                Ok(Box::new($agent::new(
+                    self.clone(),
+                    plant,
+                    controllers,
+                    seed,
+                )?))
             }
 
             fn load_agent(
                 &self,
                 plant: &dyn $crate::plant::Plant,
-                _controllers: &$crate::control::ControllerConfig,
+                controllers: &$crate::control::ControllerConfig,
                 dir: &std::path::Path,
                 state: serde_json::Value,
             ) -> $crate::error::Result<Box<dyn $crate::learn::agent::Agent>> {
                 Ok(Box::new($agent::load(
                     self.clone(),
-                    plant.spec(),
+                    plant,
+                    controllers,
                     dir,
                     state,
                 )?))
@@ -149,11 +154,11 @@ macro_rules! spec_only_algo_config {
             fn policy(
                 &self,
                 plant: &dyn $crate::plant::Plant,
-                _controllers: &$crate::control::ControllerConfig,
+                controllers: &$crate::control::ControllerConfig,
                 dir: &std::path::Path,
                 state: serde_json::Value,
             ) -> $crate::error::Result<$crate::learn::agent::RestoredPolicy> {
-                let policy = $agent::load_policy(self.clone(), plant.spec(), dir, state)?;
+                let policy = $agent::load_policy(self.clone(), plant, controllers, dir, state)?;
                 Ok((policy, None))
             }
 
@@ -271,21 +276,23 @@ pub trait Actor: Module + Send + 'static {
     fn greedy(&self, observations: Tensor<2>) -> Tensor<2>;
 }
 
-/// A trained actor as a controller: observation -> greedy action in the plant's box.
+/// A trained actor as a controller: observation -> greedy action in the plant's box (on the
+/// base law's action when the actor is a residual).
 pub struct PolicyController<A: Actor> {
     actor: A,
-    scale: ActionScale,
+    actions: ActionMap,
     obs_dim: usize,
     normalizer: Option<RunningNorm>,
     device: Device,
 }
 
 impl<A: Actor> PolicyController<A> {
-    /// A controller from an actor (on any device: it is copied to the plain CPU device).
-    pub fn new(actor: &A, scale: ActionScale, obs_dim: usize) -> Self {
+    /// A controller from an actor (on any device: it is copied to the plain CPU device) and the
+    /// map of its outputs to actions.
+    pub fn new(actor: &A, actions: ActionMap, obs_dim: usize) -> Self {
         Self {
             actor: actor.valid(),
-            scale,
+            actions,
             obs_dim,
             normalizer: None,
             device: cpu(),
@@ -302,7 +309,7 @@ impl<A: Actor> PolicyController<A> {
 impl<A: Actor> Controller for PolicyController<A> {
     fn reset(&mut self, _seed: u64) {}
 
-    fn act(&mut self, observation: &[f64], _time: f64) -> Result<Vec<f64>> {
+    fn act(&mut self, observation: &[f64], time: f64) -> Result<Vec<f64>> {
         crate::error::check_vector("observation", observation, self.obs_dim)?;
         let normalized = self.normalizer.as_ref().map(|n| n.normalize(observation));
         let input = normalized.as_deref().unwrap_or(observation);
@@ -310,7 +317,8 @@ impl<A: Actor> Controller for PolicyController<A> {
             self.actor
                 .greedy(batch(input, 1, self.obs_dim, &self.device)),
         )?;
-        Ok(self.scale.to_action(&squashed))
+        let base = self.actions.base(observation, time)?;
+        Ok(self.actions.action(&base, &squashed))
     }
 }
 
@@ -334,6 +342,11 @@ pub struct Experience {
     batch_size: usize,
 }
 
+/// The layout of the replay's action columns a checkpoint was written with: 2 = the squashed
+/// outputs (on the base law where there is one); absent (0) = applied actions, written by
+/// builds before warm-started baselines, whose replays this build would misread.
+const REPLAY_FORMAT: u32 = 2;
+
 /// The sidecar part of an [`Experience`], with the agent's network ids.
 #[derive(Serialize, Deserialize)]
 struct ExperienceState {
@@ -341,6 +354,8 @@ struct ExperienceState {
     updates: u64,
     noise: NoiseStream,
     ids: Vec<(String, Vec<u64>)>,
+    #[serde(default)]
+    replay_format: u32,
 }
 
 impl ExperienceState {
@@ -444,15 +459,17 @@ impl Experience {
         }
     }
 
-    /// While warming up and exploring: an action uniform in the box.
-    pub fn warm_up_action(&mut self, explore: bool, scale: &ActionScale) -> Option<Vec<f64>> {
+    /// While warming up and exploring: `dim` squashed outputs uniform in `[-1, 1]` (the whole
+    /// box, or the residual's range on a base law).
+    pub fn warm_up_output(&mut self, explore: bool, dim: usize) -> Option<Vec<f64>> {
         if !explore || self.steps >= self.learning_starts {
             return None;
         }
-        let uniform: Vec<f64> = (0..scale.center.len())
-            .map(|_| rand::RngExt::random_range(self.noise.rng(), -1.0..=1.0))
-            .collect();
-        Some(scale.to_action(&uniform))
+        Some(
+            (0..dim)
+                .map(|_| rand::RngExt::random_range(self.noise.rng(), -1.0..=1.0))
+                .collect(),
+        )
     }
 
     /// Stores a transition; returns whether an update is due (one per step after the warm-up,
@@ -469,6 +486,17 @@ impl Experience {
         self.steps >= self.learning_starts && self.replay.len() >= self.batch_size
     }
 
+    /// Stores a transition with its applied action as the squashed output that gives it on
+    /// `actions`' base law at the transition's observation; returns whether an update is due.
+    pub fn record_squashed(&mut self, t: &Transition<'_>, actions: &mut ActionMap) -> Result<bool> {
+        let base = actions.base(t.observation, t.time)?;
+        let squashed = actions.squashed(&base, t.action);
+        Ok(self.record(&Transition {
+            action: &squashed,
+            ..*t
+        }))
+    }
+
     /// Writes the buffer into `dir` and returns the sidecar state, with the networks' ids.
     pub fn save(&self, dir: &Path, ids: Vec<(String, Vec<u64>)>) -> Result<serde_json::Value> {
         self.replay.save(&dir.join("replay.safetensors"))?;
@@ -477,6 +505,7 @@ impl Experience {
             updates: self.updates,
             noise: self.noise.clone(),
             ids,
+            replay_format: REPLAY_FORMAT,
         };
         serde_json::to_value(state).map_err(|e| Error::Io(e.to_string()))
     }
@@ -488,6 +517,13 @@ impl Experience {
         state: serde_json::Value,
     ) -> Result<Vec<(String, Vec<u64>)>> {
         let state = ExperienceState::parse(state, dir)?;
+        if state.replay_format != REPLAY_FORMAT {
+            return Err(Error::Io(format!(
+                "{}: replay format {} (this build reads {REPLAY_FORMAT}): the checkpoint was written by an older build; its policy still evaluates, but training cannot resume from it",
+                dir.display(),
+                state.replay_format
+            )));
+        }
         self.replay = Replay::load(&dir.join("replay.safetensors"))?;
         self.noise = state.noise;
         self.steps = state.steps;

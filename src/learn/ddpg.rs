@@ -11,7 +11,7 @@ use burn::optim::{GradientsParams, ModuleOptimizer};
 use burn::tensor::Tensor;
 use serde::{Deserialize, Serialize};
 
-use crate::control::Controller;
+use crate::control::{Controller, ControllerConfig};
 use crate::error::{Error, Result};
 use crate::learn::agent::{
     Actor, Agent, Experience, OffPolicyConfig, PolicyController, Transition, UpdateStats,
@@ -22,10 +22,11 @@ use crate::learn::checkpoint::{
 };
 use crate::learn::mlp::{Mlp, MlpConfig};
 use crate::learn::optim::adam;
-use crate::learn::policy::{ActionScale, DeterministicPolicy};
+use crate::learn::policy::DeterministicPolicy;
+use crate::learn::residual::{ActionMap, WarmStart};
 use crate::learn::target::{fresh_copy, frozen, polyak_update};
 use crate::learn::{autodiff, batch, cpu, scalar, values};
-use crate::plant::PlantSpec;
+use crate::plant::Plant;
 
 /// The `[ddpg]` section of a training config.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -42,10 +43,14 @@ pub struct DdpgConfig {
     /// Discount, target rate and replay (the keys every off-policy agent has).
     #[serde(flatten)]
     pub off_policy: OffPolicyConfig,
-    /// Exploration noise: standard deviation in units of the action box's half width.
+    /// Exploration noise: standard deviation in units of the squashed output (the action box's
+    /// half width, or the residual's with a warm start).
     pub exploration_noise: f64,
     /// Critic updates per actor (and target) update.
     pub policy_frequency: u64,
+    /// The warm start (`policy_base`, `residual_scale`): none by default.
+    #[serde(flatten)]
+    pub warm_start: WarmStart,
 }
 
 impl Default for DdpgConfig {
@@ -58,6 +63,7 @@ impl Default for DdpgConfig {
             off_policy: OffPolicyConfig::default(),
             exploration_noise: 0.1,
             policy_frequency: 2,
+            warm_start: WarmStart::NONE,
         }
     }
 }
@@ -79,6 +85,7 @@ impl DdpgConfig {
         if self.policy_frequency == 0 {
             return Err(Error::Config("ddpg: policy_frequency must be >= 1".into()));
         }
+        self.warm_start.validate("ddpg")?;
         self.off_policy.validate("ddpg")
     }
 }
@@ -107,7 +114,7 @@ pub struct Ddpg {
     config: DdpgConfig,
     obs_dim: usize,
     action_dim: usize,
-    scale: ActionScale,
+    actions: ActionMap,
     actor: DeterministicPolicy,
     actor_target: DeterministicPolicy,
     critic: QNetwork,
@@ -118,18 +125,29 @@ pub struct Ddpg {
 }
 
 impl Ddpg {
-    /// A fresh agent for `spec`, its networks initialized from the backend seeded with `seed`.
-    pub fn new(config: DdpgConfig, spec: &PlantSpec, seed: u64) -> Result<Self> {
+    /// A fresh agent for `plant`, its networks initialized from the backend seeded with
+    /// `seed`; `controllers` configures the reference law of a warm start.
+    pub fn new(
+        config: DdpgConfig,
+        plant: &dyn Plant,
+        controllers: &ControllerConfig,
+        seed: u64,
+    ) -> Result<Self> {
         config.validate()?;
+        let spec = plant.spec();
         let (obs_dim, action_dim) = (spec.observation_space.dim(), spec.action_space.dim());
+        let actions = config.warm_start.action_map(plant, controllers)?;
         crate::learn::seed_backend(seed);
         let device = autodiff();
-        let actor = DeterministicPolicy::new(&config.actor, obs_dim, action_dim, &device);
+        let mut actor = DeterministicPolicy::new(&config.actor, obs_dim, action_dim, &device);
+        if actions.is_residual() {
+            actor = actor.zero_output();
+        }
         let critic = QNetwork {
             net: config.critic.init(obs_dim + action_dim, 1, &device),
         };
         Ok(Self {
-            scale: ActionScale::of(&spec.action_space)?,
+            actions,
             actor_target: fresh_copy(&actor, &cpu()),
             critic_target: fresh_copy(&critic, &cpu()),
             actor_optimizer: adam(config.off_policy.grad_clip_norm),
@@ -148,11 +166,12 @@ impl Ddpg {
     /// An agent restored from a checkpoint directory written by [`Agent::save`].
     pub fn load(
         config: DdpgConfig,
-        spec: &PlantSpec,
+        plant: &dyn Plant,
+        controllers: &ControllerConfig,
         dir: &Path,
         state: serde_json::Value,
     ) -> Result<Self> {
-        let mut agent = Self::new(config, spec, 0)?;
+        let mut agent = Self::new(config, plant, controllers, 0)?;
         let saved = agent.experience.restore(dir, state)?;
         let ids = |name: &str| named_ids(&saved, name, dir);
         agent.actor = load_network(agent.actor, dir, "actor", ids("actor")?)?;
@@ -177,17 +196,19 @@ impl Ddpg {
     /// The greedy policy of a checkpoint, for evaluation.
     pub fn load_policy(
         config: DdpgConfig,
-        spec: &PlantSpec,
+        plant: &dyn Plant,
+        controllers: &ControllerConfig,
         dir: &Path,
         state: serde_json::Value,
     ) -> Result<Box<dyn Controller>> {
+        let spec = plant.spec();
         let (obs_dim, action_dim) = (spec.observation_space.dim(), spec.action_space.dim());
         let actor = DeterministicPolicy::new(&config.actor, obs_dim, action_dim, &cpu());
         let saved = Experience::saved_ids(dir, state)?;
         let actor = load_network(actor, dir, "actor", named_ids(&saved, "actor", dir)?)?;
         Ok(Box::new(PolicyController::new(
             &actor,
-            ActionScale::of(&spec.action_space)?,
+            config.warm_start.action_map(plant, controllers)?,
             obs_dim,
         )))
     }
@@ -219,7 +240,7 @@ impl Ddpg {
             .collect();
 
         let obs = batch(&sample.observations, n, o, &device);
-        let actions = batch(&self.scale.to_squashed(&sample.actions), n, m, &device);
+        let actions = batch(&sample.actions, n, m, &device);
         let td = self.critic.forward(critic_input(obs.clone(), actions))
             - batch(&targets, n, 1, &device);
         let priorities = values(td.clone().abs().detach())?;
@@ -268,27 +289,31 @@ impl Ddpg {
 }
 
 impl Agent for Ddpg {
-    fn act(&mut self, observation: &[f64], _time: f64, explore: bool) -> Result<Vec<f64>> {
+    fn act(&mut self, observation: &[f64], time: f64, explore: bool) -> Result<Vec<f64>> {
         crate::error::check_vector("observation", observation, self.obs_dim)?;
-        if let Some(action) = self.experience.warm_up_action(explore, &self.scale) {
-            return Ok(action);
-        }
-        let obs = batch(observation, 1, self.obs_dim, &cpu());
-        let mut squashed = values(self.actor.valid().forward(obs))?;
-        if explore {
-            let sd = self.config.exploration_noise;
-            for (y, z) in squashed
-                .iter_mut()
-                .zip(self.experience.noise.normals(self.action_dim))
-            {
-                *y = (*y + sd * z).clamp(-1.0, 1.0);
+        let squashed = match self.experience.warm_up_output(explore, self.action_dim) {
+            Some(uniform) => uniform,
+            None => {
+                let obs = batch(observation, 1, self.obs_dim, &cpu());
+                let mut squashed = values(self.actor.valid().forward(obs))?;
+                if explore {
+                    let sd = self.config.exploration_noise;
+                    for (y, z) in squashed
+                        .iter_mut()
+                        .zip(self.experience.noise.normals(self.action_dim))
+                    {
+                        *y = (*y + sd * z).clamp(-1.0, 1.0);
+                    }
+                }
+                squashed
             }
-        }
-        Ok(self.scale.to_action(&squashed))
+        };
+        let base = self.actions.base(observation, time)?;
+        Ok(self.actions.action(&base, &squashed))
     }
 
     fn observe(&mut self, t: &Transition<'_>, progress: f64) -> Result<Option<UpdateStats>> {
-        if !self.experience.record(t) {
+        if !self.experience.record_squashed(t, &mut self.actions)? {
             return Ok(None);
         }
         self.update(progress).map(Some)
@@ -309,7 +334,7 @@ impl Agent for Ddpg {
     fn policy(&self) -> Result<Box<dyn Controller>> {
         Ok(Box::new(PolicyController::new(
             &self.actor,
-            self.scale.clone(),
+            self.actions.try_clone()?,
             self.obs_dim,
         )))
     }

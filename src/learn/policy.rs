@@ -81,6 +81,13 @@ impl DeterministicPolicy {
     pub fn forward(&self, observations: Tensor<2>) -> Tensor<2> {
         self.net.forward(observations).tanh()
     }
+
+    /// The same policy with its output layer zero: `y = 0` everywhere until it learns.
+    pub fn zero_output(self) -> Self {
+        Self {
+            net: self.net.zero_output(),
+        }
+    }
 }
 
 /// Bounds of the Gaussian's log standard deviation (CleanRL's SAC).

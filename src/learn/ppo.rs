@@ -17,7 +17,7 @@ use burn::tensor::{Device, Tensor};
 use rand::seq::SliceRandom;
 use serde::{Deserialize, Serialize};
 
-use crate::control::Controller;
+use crate::control::{Controller, ControllerConfig};
 use crate::error::{Error, Result};
 use crate::learn::agent::{Actor, Agent, NoiseStream, PolicyController, Transition, UpdateStats};
 use crate::learn::checkpoint::{
@@ -27,13 +27,13 @@ use crate::learn::gae::{GaeStep, gae};
 use crate::learn::mlp::{Activation, Mlp, MlpConfig};
 use crate::learn::normalize::RunningNorm;
 use crate::learn::optim::{adam, clip_global_norm};
-use crate::learn::policy::ActionScale;
+use crate::learn::residual::{ActionMap, WarmStart};
 use crate::learn::{autodiff, batch, cpu, scalar, values};
-use crate::plant::PlantSpec;
+use crate::plant::Plant;
 
 /// The `[ppo]` section of a training config.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(default)]
 pub struct PpoConfig {
     /// Policy mean network.
     pub actor: MlpConfig,
@@ -73,6 +73,9 @@ pub struct PpoConfig {
     pub normalize_rewards: bool,
     /// Initial log standard deviation of the policy (in normalized action units).
     pub initial_log_std: f64,
+    /// The warm start (`policy_base`, `residual_scale`): none by default.
+    #[serde(flatten)]
+    pub warm_start: WarmStart,
 }
 
 impl Default for PpoConfig {
@@ -102,6 +105,7 @@ impl Default for PpoConfig {
             normalize_observations: true,
             normalize_rewards: true,
             initial_log_std: 0.0,
+            warm_start: WarmStart::NONE,
         }
     }
 }
@@ -141,7 +145,7 @@ impl PpoConfig {
         if !self.initial_log_std.is_finite() {
             return bad("initial_log_std must be finite");
         }
-        Ok(())
+        self.warm_start.validate("ppo")
     }
 }
 
@@ -229,7 +233,7 @@ pub struct Ppo {
     config: PpoConfig,
     obs_dim: usize,
     action_dim: usize,
-    scale: ActionScale,
+    actions: ActionMap,
     model: ActorCritic,
     optimizer: ModuleOptimizer,
     observation_norm: Option<RunningNorm>,
@@ -244,14 +248,26 @@ pub struct Ppo {
 }
 
 impl Ppo {
-    /// A fresh agent for `spec`, its networks initialized from the backend seeded with `seed`.
-    pub fn new(config: PpoConfig, spec: &PlantSpec, seed: u64) -> Result<Self> {
+    /// A fresh agent for `plant`, its networks initialized from the backend seeded with
+    /// `seed`; `controllers` configures the reference law of a warm start.
+    pub fn new(
+        config: PpoConfig,
+        plant: &dyn Plant,
+        controllers: &ControllerConfig,
+        seed: u64,
+    ) -> Result<Self> {
         config.validate()?;
+        let spec = plant.spec();
         let (obs_dim, action_dim) = (spec.observation_space.dim(), spec.action_space.dim());
+        let actions = config.warm_start.action_map(plant, controllers)?;
         crate::learn::seed_backend(seed);
+        let mut model = ActorCritic::new(&config, obs_dim, action_dim, &autodiff());
+        if actions.is_residual() {
+            model.actor = model.actor.zero_output();
+        }
         Ok(Self {
-            scale: ActionScale::of(&spec.action_space)?,
-            model: ActorCritic::new(&config, obs_dim, action_dim, &autodiff()),
+            actions,
+            model,
             optimizer: adam(None),
             observation_norm: config
                 .normalize_observations
@@ -273,11 +289,12 @@ impl Ppo {
     /// An agent restored from a checkpoint directory written by [`Agent::save`].
     pub fn load(
         config: PpoConfig,
-        spec: &PlantSpec,
+        plant: &dyn Plant,
+        controllers: &ControllerConfig,
         dir: &Path,
         state: serde_json::Value,
     ) -> Result<Self> {
-        let mut agent = Self::new(config, spec, 0)?;
+        let mut agent = Self::new(config, plant, controllers, 0)?;
         let state: PpoState = serde_json::from_value(state)
             .map_err(|e| Error::Io(format!("{}: PPO state: {e}", dir.display())))?;
         agent.model = load_network(
@@ -299,18 +316,20 @@ impl Ppo {
     /// The greedy policy of a checkpoint, for evaluation.
     pub fn load_policy(
         config: PpoConfig,
-        spec: &PlantSpec,
+        plant: &dyn Plant,
+        controllers: &ControllerConfig,
         dir: &Path,
         state: serde_json::Value,
     ) -> Result<Box<dyn Controller>> {
+        let spec = plant.spec();
         let (obs_dim, action_dim) = (spec.observation_space.dim(), spec.action_space.dim());
         let model = ActorCritic::new(&config, obs_dim, action_dim, &cpu());
         let state: PpoState = serde_json::from_value(state)
             .map_err(|e| Error::Io(format!("{}: PPO state: {e}", dir.display())))?;
         let model = load_network(model, dir, "model", named_ids(&state.ids, "model", dir)?)?;
+        let actions = config.warm_start.action_map(plant, controllers)?;
         let controller =
-            PolicyController::new(&model, ActionScale::of(&spec.action_space)?, obs_dim)
-                .with_normalizer(state.observation_norm);
+            PolicyController::new(&model, actions, obs_dim).with_normalizer(state.observation_norm);
         Ok(Box::new(controller))
     }
 
@@ -414,7 +433,7 @@ impl Ppo {
 }
 
 impl Agent for Ppo {
-    fn act(&mut self, observation: &[f64], _time: f64, explore: bool) -> Result<Vec<f64>> {
+    fn act(&mut self, observation: &[f64], time: f64, explore: bool) -> Result<Vec<f64>> {
         crate::error::check_vector("observation", observation, self.obs_dim)?;
         if explore && let Some(norm) = &mut self.observation_norm {
             norm.update(observation, 1);
@@ -426,8 +445,9 @@ impl Agent for Ppo {
         let plain = cpu();
         let model = self.model.valid();
         let obs = batch(&normalized, 1, self.obs_dim, &plain);
+        let base = self.actions.base(observation, time)?;
         if !explore {
-            return Ok(self.scale.to_action(&values(model.greedy(obs))?));
+            return Ok(self.actions.action(&base, &values(model.greedy(obs))?));
         }
         let mean = values(model.actor.forward(obs))?;
         let log_std = values(model.log_std.val())?;
@@ -445,7 +465,7 @@ impl Agent for Ppo {
             sample,
             log_prob,
         });
-        Ok(self.scale.to_action(&clipped))
+        Ok(self.actions.action(&base, &clipped))
     }
 
     fn observe(&mut self, t: &Transition<'_>, progress: f64) -> Result<Option<UpdateStats>> {
@@ -499,8 +519,9 @@ impl Agent for Ppo {
     }
 
     fn policy(&self) -> Result<Box<dyn Controller>> {
-        let controller = PolicyController::new(&self.model, self.scale.clone(), self.obs_dim)
-            .with_normalizer(self.observation_norm.clone());
+        let controller =
+            PolicyController::new(&self.model, self.actions.try_clone()?, self.obs_dim)
+                .with_normalizer(self.observation_norm.clone());
         Ok(Box::new(controller))
     }
 

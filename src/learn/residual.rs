@@ -26,11 +26,62 @@ pub enum PolicyBase {
     Reference,
 }
 
+/// The warm-start keys of a policy's config section (flattened into it: `sac.policy_base`,
+/// `mtlhrl.residual_scale`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct WarmStart {
+    /// What the policy's output is added to: the plant's reference law (a residual policy,
+    /// warm-started on it: the first greedy policy is the reference) or nothing.
+    pub policy_base: PolicyBase,
+    /// With a base: the residual spans this fraction of the action box's half widths.
+    pub residual_scale: f64,
+}
+
+impl WarmStart {
+    /// No base: the policy spans the whole box (the baselines' default).
+    pub const NONE: Self = Self {
+        policy_base: PolicyBase::None,
+        residual_scale: 0.2,
+    };
+
+    /// A residual on the reference law spanning a fifth of the box (MTLHRL's default).
+    pub const REFERENCE: Self = Self {
+        policy_base: PolicyBase::Reference,
+        residual_scale: 0.2,
+    };
+
+    /// Checks the residual scale; errors name `section`.
+    pub fn validate(&self, section: &str) -> Result<()> {
+        if !(self.residual_scale.is_finite() && self.residual_scale > 0.0) {
+            return Err(Error::Config(format!(
+                "{section}: residual_scale must be > 0"
+            )));
+        }
+        Ok(())
+    }
+
+    /// The action map for `plant`, its base built from `controllers`.
+    pub fn action_map(
+        &self,
+        plant: &dyn crate::plant::Plant,
+        controllers: &ControllerConfig,
+    ) -> Result<ActionMap> {
+        ActionMap::new(
+            self.policy_base,
+            self.residual_scale,
+            plant.dynamics(),
+            &plant.spec().action_space,
+            controllers,
+        )
+    }
+}
+
 /// The map from squashed outputs to actions, with the base law it adds them to.
 pub struct ActionMap {
     kind: PolicyBase,
     residual_scale: f64,
-    model: Arc<dyn Dynamics>,
+    /// The model the base law is built on (none for a map without a base).
+    model: Option<Arc<dyn Dynamics>>,
     controllers: ControllerConfig,
     base: Option<Box<dyn Controller>>,
     space: BoxSpace,
@@ -49,9 +100,11 @@ impl ActionMap {
         controllers: &ControllerConfig,
     ) -> Result<Self> {
         let scale = ActionScale::of(space)?;
-        if !(residual_scale.is_finite() && residual_scale > 0.0) {
-            return Err(Error::Config("residual_scale must be > 0".into()));
+        WarmStart {
+            policy_base: kind,
+            residual_scale,
         }
+        .validate("policy")?;
         let (base, factor) = match kind {
             PolicyBase::None => (None, 1.0),
             PolicyBase::Reference => (
@@ -67,7 +120,7 @@ impl ActionMap {
         Ok(Self {
             kind,
             residual_scale,
-            model,
+            model: Some(model),
             controllers: controllers.clone(),
             base,
             space: space.clone(),
@@ -76,15 +129,33 @@ impl ActionMap {
         })
     }
 
+    /// The plain map of `space`, without a base: `u = center + half_width * y`.
+    pub fn plain(space: &BoxSpace) -> Result<Self> {
+        let scale = ActionScale::of(space)?;
+        Ok(Self {
+            kind: PolicyBase::None,
+            residual_scale: 1.0,
+            model: None,
+            controllers: ControllerConfig::default(),
+            base: None,
+            space: space.clone(),
+            width: scale.half_width,
+            center: scale.center,
+        })
+    }
+
     /// An independent copy (its own base controller), for a greedy policy.
     pub fn try_clone(&self) -> Result<Self> {
-        Self::new(
-            self.kind,
-            self.residual_scale,
-            self.model.clone(),
-            &self.space,
-            &self.controllers,
-        )
+        match &self.model {
+            Some(model) => Self::new(
+                self.kind,
+                self.residual_scale,
+                model.clone(),
+                &self.space,
+                &self.controllers,
+            ),
+            None => Self::plain(&self.space),
+        }
     }
 
     /// Whether the outputs are residuals on a base law.

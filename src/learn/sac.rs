@@ -13,17 +13,18 @@ use burn::module::Module;
 use burn::tensor::Tensor;
 use serde::{Deserialize, Serialize};
 
-use crate::control::Controller;
+use crate::control::{Controller, ControllerConfig};
 use crate::error::{Error, Result};
 use crate::learn::agent::{
     Actor, Agent, Experience, OffPolicyConfig, PolicyController, Transition, UpdateStats,
 };
 use crate::learn::checkpoint::{load_network, named_ids};
 use crate::learn::mlp::MlpConfig;
-use crate::learn::policy::{ActionScale, GaussianPolicy};
+use crate::learn::policy::GaussianPolicy;
+use crate::learn::residual::{ActionMap, WarmStart};
 use crate::learn::soft::{SoftActorCritic, SoftShape};
 use crate::learn::{autodiff, batch, cpu, values};
-use crate::plant::PlantSpec;
+use crate::plant::Plant;
 
 /// The `[sac]` section of a training config.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -43,6 +44,9 @@ pub struct SacConfig {
     pub initial_alpha: f64,
     /// Target entropy; `-action_dim` when absent.
     pub target_entropy: Option<f64>,
+    /// The warm start (`policy_base`, `residual_scale`): none by default.
+    #[serde(flatten)]
+    pub warm_start: WarmStart,
     /// Discount, target rate and replay (the keys every off-policy agent has).
     #[serde(flatten)]
     pub off_policy: OffPolicyConfig,
@@ -58,6 +62,7 @@ impl Default for SacConfig {
             alpha_lr: 1e-3,
             initial_alpha: 1.0,
             target_entropy: None,
+            warm_start: WarmStart::NONE,
             off_policy: OffPolicyConfig::default(),
         }
     }
@@ -79,6 +84,7 @@ impl SacConfig {
                 "sac: learning rates and initial_alpha must be > 0".into(),
             ));
         }
+        self.warm_start.validate("sac")?;
         self.off_policy.validate("sac")
     }
 }
@@ -93,20 +99,27 @@ impl Actor for GaussianPolicy {
 pub struct Sac {
     config: SacConfig,
     obs_dim: usize,
-    scale: ActionScale,
+    actions: ActionMap,
     target_entropy: f64,
     learner: SoftActorCritic,
     experience: Experience,
 }
 
 impl Sac {
-    /// A fresh agent for `spec`, its networks initialized from the backend seeded with `seed`.
-    pub fn new(config: SacConfig, spec: &PlantSpec, seed: u64) -> Result<Self> {
+    /// A fresh agent for `plant`, its networks initialized from the backend seeded with
+    /// `seed`; `controllers` configures the reference law of a warm start.
+    pub fn new(
+        config: SacConfig,
+        plant: &dyn Plant,
+        controllers: &ControllerConfig,
+        seed: u64,
+    ) -> Result<Self> {
         config.validate()?;
+        let spec = plant.spec();
         let (obs_dim, action_dim) = (spec.observation_space.dim(), spec.action_space.dim());
-        let scale = ActionScale::of(&spec.action_space)?;
+        let actions = config.warm_start.action_map(plant, controllers)?;
         crate::learn::seed_backend(seed);
-        let learner = SoftActorCritic::new(&SoftShape {
+        let mut learner = SoftActorCritic::new(&SoftShape {
             actor: &config.actor,
             critic: &config.critic,
             inputs: obs_dim,
@@ -114,13 +127,16 @@ impl Sac {
             initial_alpha: config.initial_alpha,
             grad_clip_norm: config.off_policy.grad_clip_norm,
         });
+        if actions.is_residual() {
+            learner.actor = learner.actor.zero_output();
+        }
         Ok(Self {
             target_entropy: config.target_entropy.unwrap_or(-(action_dim as f64)),
             experience: config
                 .off_policy
                 .experience((obs_dim, action_dim), seed ^ 0x5AC0_5AC0),
             obs_dim,
-            scale,
+            actions,
             learner,
             config,
         })
@@ -129,11 +145,12 @@ impl Sac {
     /// An agent restored from a checkpoint directory written by [`Agent::save`].
     pub fn load(
         config: SacConfig,
-        spec: &PlantSpec,
+        plant: &dyn Plant,
+        controllers: &ControllerConfig,
         dir: &Path,
         state: serde_json::Value,
     ) -> Result<Self> {
-        let mut agent = Self::new(config, spec, 0)?;
+        let mut agent = Self::new(config, plant, controllers, 0)?;
         let saved = agent.experience.restore(dir, state)?;
         agent.learner = agent.learner.load(dir, "", &saved)?;
         Ok(agent)
@@ -142,10 +159,12 @@ impl Sac {
     /// The greedy policy of a checkpoint, for evaluation.
     pub fn load_policy(
         config: SacConfig,
-        spec: &PlantSpec,
+        plant: &dyn Plant,
+        controllers: &ControllerConfig,
         dir: &Path,
         state: serde_json::Value,
     ) -> Result<Box<dyn Controller>> {
+        let spec = plant.spec();
         let (obs_dim, action_dim) = (spec.observation_space.dim(), spec.action_space.dim());
         let actor = GaussianPolicy::new(&config.actor, obs_dim, action_dim, &cpu());
         let saved = Experience::saved_ids(dir, state)?;
@@ -153,7 +172,7 @@ impl Sac {
         let actor = load_network(actor, dir, "actor", ids)?;
         Ok(Box::new(PolicyController::new(
             &actor,
-            ActionScale::of(&spec.action_space)?,
+            config.warm_start.action_map(plant, controllers)?,
             obs_dim,
         )))
     }
@@ -184,7 +203,7 @@ impl Sac {
 
         // Critic step on the importance-weighted squared TD errors of both critics.
         let obs = batch(&sample.observations, n, o, &device);
-        let actions = batch(&self.scale.to_squashed(&sample.actions), n, m, &device);
+        let actions = batch(&sample.actions, n, m, &device);
         let critic = self.learner.critic_step(
             obs.clone(),
             actions,
@@ -221,31 +240,29 @@ impl Sac {
 }
 
 impl Agent for Sac {
-    fn act(&mut self, observation: &[f64], _time: f64, explore: bool) -> Result<Vec<f64>> {
+    fn act(&mut self, observation: &[f64], time: f64, explore: bool) -> Result<Vec<f64>> {
         crate::error::check_vector("observation", observation, self.obs_dim)?;
-        if let Some(action) = self.experience.warm_up_action(explore, &self.scale) {
-            return Ok(action);
-        }
-        let plain = cpu();
-        let obs = batch(observation, 1, self.obs_dim, &plain);
-        let actor = self.learner.actor.valid();
-        let squashed = if explore {
-            actor
-                .sample(
-                    obs,
-                    self.experience
-                        .noise
-                        .tensor(1, self.learner.actions, &plain),
-                )
-                .squashed
-        } else {
-            actor.greedy(obs)
+        let m = self.learner.actions;
+        let squashed = match self.experience.warm_up_output(explore, m) {
+            Some(uniform) => uniform,
+            None => {
+                let plain = cpu();
+                let obs = batch(observation, 1, self.obs_dim, &plain);
+                let actor = self.learner.actor.valid();
+                values(if explore {
+                    let noise = self.experience.noise.tensor(1, m, &plain);
+                    actor.sample(obs, noise).squashed
+                } else {
+                    actor.greedy(obs)
+                })?
+            }
         };
-        Ok(self.scale.to_action(&values(squashed)?))
+        let base = self.actions.base(observation, time)?;
+        Ok(self.actions.action(&base, &squashed))
     }
 
     fn observe(&mut self, t: &Transition<'_>, progress: f64) -> Result<Option<UpdateStats>> {
-        if !self.experience.record(t) {
+        if !self.experience.record_squashed(t, &mut self.actions)? {
             return Ok(None);
         }
         self.update(progress).map(Some)
@@ -259,7 +276,7 @@ impl Agent for Sac {
     fn policy(&self) -> Result<Box<dyn Controller>> {
         Ok(Box::new(PolicyController::new(
             &self.learner.actor,
-            self.scale.clone(),
+            self.actions.try_clone()?,
             self.obs_dim,
         )))
     }

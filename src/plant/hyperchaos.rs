@@ -23,8 +23,8 @@ use crate::plant::episode::Episode;
 use crate::plant::noise::{GaussianStream, StreamId};
 use crate::plant::sde::{euler_maruyama_step, within_bound};
 use crate::plant::{
-    ActionBounds, BoxSpace, NoiseSource, Plant, PlantSpec, Reset, ResetOptions, Step, StepInfo,
-    apply_action_bounds, tracking_reward,
+    ActionBounds, BoxSpace, ErrorCost, NoiseSource, Plant, PlantSpec, Reset, ResetOptions, Step,
+    StepInfo, apply_action_bounds, tracking_reward,
 };
 
 /// Plant id.
@@ -85,7 +85,9 @@ pub struct Hyperchaos8dConfig {
     pub action_bounds: ActionBounds,
     /// The episode terminates as diverged when some |x_i| would exceed this.
     pub divergence_bound: f64,
-    /// Weight rho of the action term in the reward -(|e|^2 + rho |u/u_max|^2) dt.
+    /// How the reward charges the error: `squared` (-|e|^2 dt) or `absolute` (-|e|_1 dt).
+    pub error_cost: ErrorCost,
+    /// Weight rho of the action term in the reward -(c(e) + rho |u/u_max|^2) dt.
     pub action_cost: f64,
 }
 
@@ -102,6 +104,7 @@ impl Default for Hyperchaos8dConfig {
             action_limit: 100.0,
             action_bounds: ActionBounds::Clip,
             divergence_bound: 1e4,
+            error_cost: ErrorCost::Squared,
             action_cost: 0.01,
         }
     }
@@ -409,7 +412,14 @@ impl Plant for Hyperchaos8d {
 
         let error = self.error();
         let high = &self.spec.action_space.high;
-        let reward = tracking_reward(&error, &u, high, self.config.action_cost, self.config.dt);
+        let reward = tracking_reward(
+            &error,
+            self.config.error_cost,
+            &u,
+            high,
+            self.config.action_cost,
+            self.config.dt,
+        );
         Ok(Step {
             observation: error,
             reward,

@@ -240,16 +240,33 @@ pub fn apply_action_bounds(spec: &PlantSpec, action: &[f64]) -> Result<(Vec<f64>
     Ok((applied, clipped))
 }
 
-/// The reward of both plants (DESIGN §5): `-(|e|^2 + rho |u / u_max|^2) dt`, with `e` the true
-/// tracking error, `u` the applied action and `u_max` the action space's upper bounds.
+/// How the reward charges the tracking error.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ErrorCost {
+    /// `|e|_2^2` (DESIGN §5): the reward's return is minus the ISE.
+    #[default]
+    Squared,
+    /// `|e|_1`: the return is minus the IAE, which weighs the small steady errors a squared
+    /// cost all but ignores.
+    Absolute,
+}
+
+/// The reward of both plants (DESIGN §5): `-(c(e) + rho |u / u_max|^2) dt`, with `e` the true
+/// tracking error, `c` the [`ErrorCost`], `u` the applied action and `u_max` the action space's
+/// upper bounds.
 pub fn tracking_reward(
     error: &[f64],
+    error_cost: ErrorCost,
     action: &[f64],
     action_high: &[f64],
     action_cost: f64,
     dt: f64,
 ) -> f64 {
-    let error_sq: f64 = error.iter().map(|e| e * e).sum();
+    let error_sq: f64 = match error_cost {
+        ErrorCost::Squared => error.iter().map(|e| e * e).sum(),
+        ErrorCost::Absolute => error.iter().map(|e| e.abs()).sum(),
+    };
     let action_sq: f64 = action
         .iter()
         .zip(action_high)
@@ -455,6 +472,43 @@ mod tests {
             built.get(),
             stepped.get()
         );
+    }
+
+    #[test]
+    fn the_absolute_error_cost_charges_the_true_error_by_its_1_norm() {
+        // Same seed, same actions: the two costs see the same trajectory, and each step's
+        // reward is -(c(e) + rho |u/u_max|^2) dt on the error the info reports.
+        let run = |cost: &str| {
+            let config: toml::Table = format!("error_cost = \"{cost}\"").parse().unwrap();
+            let mut plant = build_plant("hyperchaos8d", &config).unwrap();
+            plant.reset(Some(5), &ResetOptions::default()).unwrap();
+            (0..20)
+                .map(|k| {
+                    let step = plant.step(&[k as f64 - 10.0; 8]).unwrap();
+                    (
+                        step.reward,
+                        step.info.error.clone(),
+                        step.info.state.clone(),
+                    )
+                })
+                .collect::<Vec<_>>()
+        };
+        let (squared, absolute) = (run("squared"), run("absolute"));
+        for (k, ((r2, e2, x2), (r1, e1, x1))) in squared.iter().zip(&absolute).enumerate() {
+            assert_eq!((x1, e1), (x2, e2), "step {k}: the cost changes no state");
+            let action = (k as f64 - 10.0) / 100.0;
+            let action_term = 0.01 * 8.0 * action * action;
+            let l1: f64 = e1.iter().map(|e| e.abs()).sum();
+            let l2: f64 = e1.iter().map(|e| e * e).sum();
+            assert!(
+                (r1 + (l1 + action_term) * 0.01).abs() < 1e-12,
+                "step {k}: {r1}"
+            );
+            assert!(
+                (r2 + (l2 + action_term) * 0.01).abs() < 1e-12,
+                "step {k}: {r2}"
+            );
+        }
     }
 
     #[test]

@@ -8,7 +8,7 @@ use crate::learn::agent::OffPolicyConfig;
 use crate::learn::lyapunov::{LyapunovConfig, PretrainConfig};
 use crate::learn::mlp::MlpConfig;
 use crate::learn::replay::PrioritizedConfig;
-use crate::learn::residual::PolicyBase;
+use crate::learn::residual::WarmStart;
 use crate::learn::schedule::Schedule;
 
 /// How the levels share the control.
@@ -29,11 +29,10 @@ pub enum Hierarchy {
 pub struct MtlhrlConfig {
     /// How the levels share the control.
     pub hierarchy: Hierarchy,
-    /// What the policy's output is added to: the plant's reference law (a residual policy,
-    /// warm-started on it: the first greedy policy is the reference) or nothing.
-    pub policy_base: PolicyBase,
-    /// With a base: the residual spans this fraction of the action box's half widths.
-    pub residual_scale: f64,
+    /// The warm start: `policy_base` (a residual on the reference law by default) and
+    /// `residual_scale`.
+    #[serde(flatten)]
+    pub warm_start: WarmStart,
     /// Weight of `E|tanh(mu)|^2`, the greedy residual's size, in the low actor's loss.
     pub residual_penalty: f64,
     /// T_h: control steps per high-level decision.
@@ -127,8 +126,7 @@ impl Default for MtlhrlConfig {
         };
         Self {
             hierarchy: Hierarchy::Subgoal,
-            policy_base: PolicyBase::Reference,
-            residual_scale: 0.2,
+            warm_start: WarmStart::REFERENCE,
             residual_penalty: 0.0,
             high_period: 10,
             subgoal_range: 0.5,
@@ -206,17 +204,15 @@ impl MtlhrlConfig {
         if self.action_repeat == 0 || self.action_repeat > 1000 {
             return fail("action_repeat must be in 1..=1000");
         }
+        self.warm_start.validate("mtlhrl")?;
         let positive = [
-            self.residual_scale,
             self.subgoal_range,
             self.decay_rate,
             self.initial_alpha,
             self.alpha_lr,
         ];
         if positive.iter().any(|v| !(v.is_finite() && *v > 0.0)) {
-            return fail(
-                "residual_scale, subgoal_range, decay_rate, initial_alpha and alpha_lr must be > 0",
-            );
+            return fail("subgoal_range, decay_rate, initial_alpha and alpha_lr must be > 0");
         }
         let non_negative = [
             self.residual_penalty,

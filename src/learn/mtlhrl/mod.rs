@@ -155,8 +155,8 @@ impl Mtlhrl {
             grad_clip_norm: config.off_policy.grad_clip_norm,
         };
         let actions = ActionMap::new(
-            config.policy_base,
-            config.residual_scale,
+            config.warm_start.policy_base,
+            config.warm_start.residual_scale,
             model.clone(),
             &spec.action_space,
             controllers,
@@ -1021,7 +1021,7 @@ mod tests {
     use crate::learn::agent::{OffPolicyConfig, explore_step};
     use crate::learn::lyapunov::{LyapunovConfig, PretrainConfig};
     use crate::learn::mlp::MlpConfig;
-    use crate::learn::residual::PolicyBase;
+    use crate::learn::residual::WarmStart;
     use crate::learn::scalar;
     use crate::learn::seed_backend;
     use crate::learn::target::{flat_parameters, interpolate};
@@ -1145,7 +1145,7 @@ mod tests {
         let repeat = 3;
         let config = MtlhrlConfig {
             hierarchy: Hierarchy::None,
-            policy_base: PolicyBase::None,
+            warm_start: WarmStart::NONE,
             action_repeat: repeat,
             lyapunov_constraint: false,
             ..Default::default()

@@ -27,8 +27,8 @@ use crate::model::Dynamics;
 use crate::plant::episode::Episode;
 use crate::plant::noise::{GaussianStream, StreamId};
 use crate::plant::{
-    ActionBounds, BoxSpace, NoiseSource, Plant, PlantSpec, Reset, ResetOptions, Step, StepInfo,
-    apply_action_bounds, tracking_reward,
+    ActionBounds, BoxSpace, ErrorCost, NoiseSource, Plant, PlantSpec, Reset, ResetOptions, Step,
+    StepInfo, apply_action_bounds, tracking_reward,
 };
 use description::{ARM5DOF_URDF, ArmDescription};
 use rigid_body::RigidBodyModel;
@@ -116,7 +116,9 @@ pub struct Arm5dofConfig {
     pub action_bounds: ActionBounds,
     /// The episode terminates as diverged when some |q'_i| exceeds this, rad/s.
     pub divergence_velocity: f64,
-    /// Weight rho of the action term in the reward -(|q_d - q|^2 + rho |u / effort|^2) dt.
+    /// How the reward charges the position error: `squared` or `absolute` (`|q_d - q|_1`).
+    pub error_cost: ErrorCost,
+    /// Weight rho of the action term in the reward -(c(q_d - q) + rho |u / effort|^2) dt.
     pub action_cost: f64,
 }
 
@@ -159,6 +161,7 @@ impl Default for Arm5dofConfig {
             horizon: 30.0,
             action_bounds: ActionBounds::Clip,
             divergence_velocity: 100.0,
+            error_cost: ErrorCost::Squared,
             action_cost: 0.01,
         }
     }
@@ -682,6 +685,7 @@ impl Plant for Arm5dof {
         let high = &self.spec.action_space.high;
         let reward = tracking_reward(
             &error,
+            self.config.error_cost,
             &applied,
             high,
             self.config.action_cost,
