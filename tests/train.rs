@@ -253,7 +253,8 @@ fn bad_training_invocations_fail_clearly_and_leave_runs_alone() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// A quick MTLHRL budget on `plant`: 400 env steps, learning from step 200, tiny networks.
+/// A quick MTLHRL budget on `plant`: 400 env steps, learning from step 200 with one update per
+/// step (the arm's training default holds each output for 5 steps), tiny networks.
 fn quick_mtlhrl(algo: &str, plant: &str, out: &Path, extra: &[&str]) -> Vec<String> {
     let mut args: Vec<String> = [
         "train", "--algo", algo, "--plant", plant, "--seed", "3", "--out",
@@ -267,6 +268,7 @@ fn quick_mtlhrl(algo: &str, plant: &str, out: &Path, extra: &[&str]) -> Vec<Stri
         "eval_every=400",
         "eval_seeds=1",
         "mtlhrl.learning_starts=200",
+        "mtlhrl.action_repeat=1",
         "mtlhrl.batch_size=32",
         "mtlhrl.high_batch_size=8",
         "mtlhrl.actor.width=32",

@@ -166,6 +166,10 @@ pub struct StabilitySummary {
     pub satisfied: f64,
     /// Visited states checked for `satisfied`.
     pub states_checked: usize,
+    /// Mean over the checked states of LV at e = 0 with the diffusion found there,
+    /// `1/2 tr(sigma^T Hess V(0) sigma)`: near the target LV + decay_rate V stays above this, so
+    /// a bound below it cannot hold there.
+    pub noise_floor: f64,
     /// Largest mean V over the run.
     pub max_mean: f64,
 }
@@ -193,6 +197,7 @@ pub fn stability(
     let mut per_path: Vec<HeldPath> = Vec::with_capacity(paths);
     let mut times = Vec::new();
     let (mut checked, mut satisfied) = (0usize, 0usize);
+    let mut noise_floor = 0.0;
     for seed in 0..paths as u64 {
         let trajectory = rollout(plant, controller, seed, &ResetOptions::default())?;
         let mut errors = Vec::with_capacity(trajectory.states.len() * n);
@@ -213,6 +218,11 @@ pub fn stability(
                 checked += 1;
                 satisfied += usize::from(lv + decay_rate * v <= bound);
             }
+            // LV at e = 0 (no drift term: V's gradient vanishes at its minimum) with the
+            // diffusion of each checked state: the noise term alone.
+            let zeros = vec![0.0; states.errors.len()];
+            let (_, at_target) = certificate.generator(&zeros, &zeros, &states.sigma, n)?;
+            noise_floor += at_target.iter().sum::<f64>();
         }
         if trajectory.times.len() > times.len() {
             times = trajectory.times.clone();
@@ -251,6 +261,7 @@ pub fn stability(
         band_below_bound: share(&|p| p.high <= p.bound),
         satisfied: satisfied as f64 / checked.max(1) as f64,
         states_checked: checked,
+        noise_floor: noise_floor / checked.max(1) as f64,
         max_mean: points
             .iter()
             .map(|p| p.mean)
@@ -436,6 +447,35 @@ mod tests {
         for p in &points[1..] {
             assert!(p.mean > p.bound, "{p:?}");
         }
+    }
+
+    #[test]
+    fn the_noise_floor_of_a_quadratic_under_additive_noise_is_the_trace_of_sigma_p_sigma() {
+        // hyperchaos8d's noise is additive, sigma = sqrt(0.1) I, so LV at e = 0 is
+        // 1/2 tr(sigma^T 2P sigma) = 0.1 tr(P) at every state.
+        let mut plant = crate::plant::build_plant("hyperchaos8d", &toml::Table::new()).unwrap();
+        let config = crate::control::ControllerConfig::default();
+        let mut controller =
+            crate::control::build_controller("reference", plant.as_ref(), &config).unwrap();
+        let (certificate, constraint) = Certificate::of(None, plant.dynamics().as_ref()).unwrap();
+        let Certificate::Quadratic(design) = &certificate else {
+            panic!("no checkpoint: the LQR quadratic");
+        };
+        let expected = 0.1 * design.lyapunov.trace();
+        let (_, summary) = stability(
+            plant.as_mut(),
+            controller.as_mut(),
+            &certificate,
+            (constraint.decay_rate, constraint.bound),
+            2,
+            100,
+        )
+        .unwrap();
+        assert!(
+            (summary.noise_floor - expected).abs() < 1e-9 * expected,
+            "{} vs {expected}",
+            summary.noise_floor
+        );
     }
 
     #[test]

@@ -666,6 +666,56 @@ pub fn train(
     })
 }
 
+/// Per-plant training defaults (as RL Zoo's per-environment hyperparameters): each file may set
+/// `[plant]`, `[controller]` and `[train]` keys and any algorithm's section; a new run without
+/// `--config` takes the plant's file with these on top, its own algorithm's section only.
+const PLANT_TRAINING: &[(&str, &str)] = &[
+    (
+        "hyperchaos8d",
+        include_str!("../../configs/training/hyperchaos8d.toml"),
+    ),
+    (
+        "arm5dof",
+        include_str!("../../configs/training/arm5dof.toml"),
+    ),
+];
+
+/// `table` with plant `plant`'s training defaults for `algo` on top (none for a plant without
+/// a file).
+fn with_plant_training(mut table: toml::Table, plant: &str, algo: Algo) -> Result<toml::Table> {
+    let Some((_, text)) = PLANT_TRAINING.iter().find(|(id, _)| *id == plant) else {
+        return Ok(table);
+    };
+    let defaults: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+        Error::Config(format!("built-in {plant} training defaults: {e}"))
+    })?;
+    let algorithm_sections: Vec<&str> = ALGORITHMS.iter().map(|e| e.section).collect();
+    for (name, value) in defaults {
+        if algorithm_sections.contains(&name.as_str()) && name != algo.section() {
+            continue;
+        }
+        match (table.get_mut(&name), value) {
+            (Some(toml::Value::Table(base)), toml::Value::Table(top)) => overlay(base, top),
+            (_, value) => {
+                table.insert(name, value);
+            }
+        }
+    }
+    Ok(table)
+}
+
+/// `top`'s keys written over `base`'s, nested tables merged key by key.
+fn overlay(base: &mut toml::Table, top: toml::Table) {
+    for (key, value) in top {
+        match (base.get_mut(&key), value) {
+            (Some(toml::Value::Table(inner)), toml::Value::Table(top)) => overlay(inner, top),
+            (_, value) => {
+                base.insert(key, value);
+            }
+        }
+    }
+}
+
 /// What a `train` invocation asks for: a new run, or the continuation of one.
 #[derive(Clone, Debug, Default)]
 pub struct TrainRequest {
@@ -673,7 +723,8 @@ pub struct TrainRequest {
     pub algo: Option<Algo>,
     /// Plant id (a resumed run's, when absent).
     pub plant: Option<String>,
-    /// Config file (new runs; default: the plant's built-in file and the training defaults).
+    /// Config file (new runs; default: the plant's built-in file with its training defaults,
+    /// `configs/training/PLANT.toml`, on top).
     pub config: Option<PathBuf>,
     /// `section.key=value` overrides (`total_steps=N` alone may change on a resume).
     pub overrides: Vec<String>,
@@ -718,7 +769,10 @@ impl TrainRequest {
                     |what: &str| Error::Config(format!("{what} is required (or --resume DIR)"));
                 let algo = self.algo.ok_or_else(|| missing("--algo"))?;
                 let plant = self.plant.clone().ok_or_else(|| missing("--plant"))?;
-                let table = crate::plant::load_config(&plant, self.config.as_deref())?;
+                let mut table = crate::plant::load_config(&plant, self.config.as_deref())?;
+                if self.config.is_none() {
+                    table = with_plant_training(table, &plant, algo)?;
+                }
                 let seed = self.seed.unwrap_or(0);
                 let out = self.out.clone().unwrap_or_else(|| {
                     PathBuf::from(format!("runs/{}-{plant}-{seed}", algo.name()))
@@ -812,5 +866,41 @@ mod tests {
         check::<DdpgConfig>(&file, "ddpg");
         check::<PpoConfig>(&file, "ppo");
         check::<MtlhrlConfig>(&file, "mtlhrl");
+    }
+
+    #[test]
+    fn a_new_run_takes_its_plants_training_defaults_for_its_own_algorithm_only() {
+        for (plant, text) in PLANT_TRAINING {
+            let file: toml::Table = text.parse().unwrap();
+            for entry in ALGORITHMS {
+                let request = TrainRequest {
+                    algo: Some(entry.algo),
+                    plant: Some(plant.to_string()),
+                    ..Default::default()
+                };
+                // Every key of the file is one the typed spec knows (from_table refuses others).
+                let (spec, _) = request.resolve().unwrap();
+                let effective = spec.table().unwrap();
+                for (name, keys) in &file {
+                    if ALGORITHMS.iter().any(|e| e.section == name) && name != entry.section {
+                        continue;
+                    }
+                    for (key, value) in keys.as_table().unwrap() {
+                        assert_eq!(
+                            effective[name.as_str()].get(key),
+                            Some(value),
+                            "{plant}, {}: {name}.{key}",
+                            entry.name
+                        );
+                    }
+                }
+                // --set still has the last word.
+                let request = TrainRequest {
+                    overrides: vec!["total_steps=1234".into()],
+                    ..request
+                };
+                assert_eq!(request.resolve().unwrap().0.train.total_steps, 1234);
+            }
+        }
     }
 }
