@@ -59,6 +59,9 @@ pub struct MtlhrlConfig {
     pub pretrain: PretrainConfig,
     /// Hutchinson probes for the generator's trace; the exact trace when absent.
     pub hutchinson_probes: Option<usize>,
+    /// The constraint (its term in the low actor's loss, V's step, lambda's step) is taken on
+    /// every this-many-th low-level update only; 1: on every one.
+    pub lyapunov_period: u64,
     /// The constraint's decay rate (the paper's alpha in LV + alpha V <= beta).
     pub decay_rate: f64,
     /// The constraint's bound (the paper's beta).
@@ -148,6 +151,7 @@ impl Default for MtlhrlConfig {
             lyapunov: LyapunovConfig::default(),
             pretrain: PretrainConfig::default(),
             hutchinson_probes: None,
+            lyapunov_period: 1,
             decay_rate: 0.1,
             bound: 0.01,
             low_lr: blocks(1e-3, 0.8),
@@ -236,6 +240,9 @@ impl MtlhrlConfig {
         }
         if self.high_batch_size == 0 || self.off_policy.buffer_size < self.high_batch_size {
             return fail("need 1 <= high_batch_size <= buffer_size");
+        }
+        if self.lyapunov_period == 0 || self.lyapunov_period > 1000 {
+            return fail("lyapunov_period must be in 1..=1000");
         }
         if self.hutchinson_probes == Some(0) {
             return fail("hutchinson_probes must be >= 1 (or absent for the exact trace)");

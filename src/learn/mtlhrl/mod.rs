@@ -451,7 +451,8 @@ impl Mtlhrl {
         // policy's action u_s + du is max(0, c + g . du), c = LV + decay V - bound at u_s and
         // g = grad V^T B: only g . du needs autodiff (first order, cheap).
         let mut lyapunov_terms = None;
-        if let Some((v, _)) = self.lyapunov.as_ref() {
+        let constrained = k.is_multiple_of(self.config.lyapunov_period);
+        if let Some((v, _)) = self.lyapunov.as_ref().filter(|_| constrained) {
             let v = v.valid();
             let stored = self.stored_actions(&sample.observations, &bases, &sample.actions);
             let terms = self.model_terms(&errors, &stored, &times)?;
@@ -1197,6 +1198,70 @@ mod tests {
             agent.experience.replay.len(),
             2 * 200_usize.div_ceil(repeat)
         );
+    }
+
+    #[test]
+    fn with_a_lyapunov_period_v_and_lambda_step_on_every_nth_update_only() {
+        let period = 3;
+        let config = MtlhrlConfig {
+            hierarchy: Hierarchy::None,
+            lyapunov_period: period,
+            actor: MlpConfig {
+                width: 16,
+                ..Default::default()
+            },
+            critic: MlpConfig {
+                width: 16,
+                ..Default::default()
+            },
+            lyapunov: LyapunovConfig {
+                features: MlpConfig {
+                    width: 16,
+                    ..LyapunovConfig::default().features
+                },
+                ..Default::default()
+            },
+            pretrain: PretrainConfig {
+                steps: 20,
+                ..Default::default()
+            },
+            actor_delay: 0,
+            off_policy: OffPolicyConfig {
+                batch_size: 16,
+                learning_starts: 20,
+                ..MtlhrlConfig::default().off_policy
+            },
+            high_batch_size: 8,
+            ..Default::default()
+        };
+        let mut plant = crate::plant::build_plant("hyperchaos8d", &toml::Table::new()).unwrap();
+        let controllers = ControllerConfig::default();
+        let mut agent =
+            Mtlhrl::new(config, plant.spec(), plant.dynamics(), &controllers, 5).unwrap();
+        let reset = plant.reset(Some(1), &ResetOptions::default()).unwrap();
+        let (mut observation, mut time) = (reset.observation, reset.info.time);
+        let v_of = |agent: &Mtlhrl| flat_parameters(&agent.lyapunov.as_ref().unwrap().0);
+        let (mut v, mut multiplier) = (v_of(&agent), agent.multiplier);
+        let mut steps_of_v = Vec::new();
+        while agent.experience.updates < 12 {
+            let before = agent.experience.updates;
+            let (step, _) =
+                explore_step(&mut agent, plant.as_mut(), &observation, time, 0.0).unwrap();
+            if agent.experience.updates > before {
+                let now = v_of(&agent);
+                if now != v {
+                    steps_of_v.push(before);
+                }
+                // lambda moves only with V (it may also stay put at a bound of its box).
+                assert!(
+                    now != v || agent.multiplier == multiplier,
+                    "update {before}"
+                );
+                (v, multiplier) = (now, agent.multiplier);
+            }
+            (observation, time) = (step.observation, step.info.time);
+        }
+        assert_eq!(steps_of_v, vec![0, 3, 6, 9]);
     }
 
     fn small_policy(seed: u64, device: &Device) -> GaussianPolicy {
