@@ -41,26 +41,6 @@ impl ActionScale {
                 .collect(),
         })
     }
-
-    /// Actions from squashed values in `[-1, 1]`, row-major.
-    pub fn to_action(&self, squashed: &[f64]) -> Vec<f64> {
-        let m = self.center.len();
-        squashed
-            .iter()
-            .enumerate()
-            .map(|(k, y)| self.center[k % m] + self.half_width[k % m] * y)
-            .collect()
-    }
-
-    /// Squashed values in `[-1, 1]` from actions, row-major (clipped, for stored actions).
-    pub fn to_squashed(&self, actions: &[f64]) -> Vec<f64> {
-        let m = self.center.len();
-        actions
-            .iter()
-            .enumerate()
-            .map(|(k, a)| ((a - self.center[k % m]) / self.half_width[k % m]).clamp(-1.0, 1.0))
-            .collect()
-    }
 }
 
 /// A deterministic policy: `y = tanh(MLP(obs))` in `[-1, 1]^m`.
@@ -262,15 +242,11 @@ mod tests {
     }
 
     #[test]
-    fn action_scale_round_trips() {
+    fn an_action_scale_is_the_box_center_and_half_width() {
         let scale = ActionScale::of(&BoxSpace::uniform(2, -2.0, 4.0)).unwrap();
         assert_eq!(
-            scale.to_action(&[-1.0, 1.0, 0.0, 0.5]),
-            vec![-2.0, 4.0, 1.0, 2.5]
-        );
-        assert_eq!(
-            scale.to_squashed(&[-2.0, 4.0, 1.0, 9.0]),
-            vec![-1.0, 1.0, 0.0, 1.0]
+            (scale.center, scale.half_width),
+            (vec![1.0; 2], vec![3.0; 2])
         );
         assert!(ActionScale::of(&BoxSpace::uniform(1, f64::NEG_INFINITY, 0.0)).is_err());
     }

@@ -80,8 +80,7 @@ impl WarmStart {
 pub struct ActionMap {
     kind: PolicyBase,
     residual_scale: f64,
-    /// The model the base law is built on (none for a map without a base).
-    model: Option<Arc<dyn Dynamics>>,
+    model: Arc<dyn Dynamics>,
     controllers: ControllerConfig,
     base: Option<Box<dyn Controller>>,
     space: BoxSpace,
@@ -120,7 +119,7 @@ impl ActionMap {
         Ok(Self {
             kind,
             residual_scale,
-            model: Some(model),
+            model,
             controllers: controllers.clone(),
             base,
             space: space.clone(),
@@ -129,33 +128,15 @@ impl ActionMap {
         })
     }
 
-    /// The plain map of `space`, without a base: `u = center + half_width * y`.
-    pub fn plain(space: &BoxSpace) -> Result<Self> {
-        let scale = ActionScale::of(space)?;
-        Ok(Self {
-            kind: PolicyBase::None,
-            residual_scale: 1.0,
-            model: None,
-            controllers: ControllerConfig::default(),
-            base: None,
-            space: space.clone(),
-            width: scale.half_width,
-            center: scale.center,
-        })
-    }
-
     /// An independent copy (its own base controller), for a greedy policy.
     pub fn try_clone(&self) -> Result<Self> {
-        match &self.model {
-            Some(model) => Self::new(
-                self.kind,
-                self.residual_scale,
-                model.clone(),
-                &self.space,
-                &self.controllers,
-            ),
-            None => Self::plain(&self.space),
-        }
+        Self::new(
+            self.kind,
+            self.residual_scale,
+            self.model.clone(),
+            &self.space,
+            &self.controllers,
+        )
     }
 
     /// Whether the outputs are residuals on a base law.
