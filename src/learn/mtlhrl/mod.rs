@@ -1099,6 +1099,14 @@ mod tests {
         assert_eq!(dual_step(&config, 1.0, 0.1, &VIOLATED, &VALUE), 2.0);
     }
 
+    /// A 16-wide network of the default depth and activation, for quick agents.
+    fn narrow() -> MlpConfig {
+        MlpConfig {
+            width: 16,
+            ..Default::default()
+        }
+    }
+
     #[test]
     fn a_fresh_residual_agent_acts_as_the_reference_law() {
         // The warm start: zero output layers make the first greedy policy the reference
@@ -1112,14 +1120,8 @@ mod tests {
             let mut plant = crate::plant::build_plant(plant, &toml::Table::new()).unwrap();
             let config = MtlhrlConfig {
                 hierarchy,
-                actor: MlpConfig {
-                    width: 16,
-                    ..Default::default()
-                },
-                critic: MlpConfig {
-                    width: 16,
-                    ..Default::default()
-                },
+                actor: narrow(),
+                critic: narrow(),
                 lyapunov_constraint: false,
                 ..Default::default()
             };
@@ -1206,14 +1208,8 @@ mod tests {
         let config = MtlhrlConfig {
             hierarchy: Hierarchy::None,
             lyapunov_period: period,
-            actor: MlpConfig {
-                width: 16,
-                ..Default::default()
-            },
-            critic: MlpConfig {
-                width: 16,
-                ..Default::default()
-            },
+            actor: narrow(),
+            critic: narrow(),
             lyapunov: LyapunovConfig {
                 features: MlpConfig {
                     width: 16,
