@@ -486,10 +486,10 @@ impl Experience {
         self.steps >= self.learning_starts && self.replay.len() >= self.batch_size
     }
 
-    /// Stores a transition with its applied action as the squashed output that gives it on
-    /// `actions`' base law at the transition's observation; returns whether an update is due.
+    /// Stores a transition with its applied action as the squashed output that gives it on the
+    /// base `actions` chose it on; returns whether an update is due.
     pub fn record_squashed(&mut self, t: &Transition<'_>, actions: &mut ActionMap) -> Result<bool> {
-        let base = actions.base(t.observation, t.time)?;
+        let base = actions.take_chosen()?;
         let squashed = actions.squashed(&base, t.action);
         Ok(self.record(&Transition {
             action: &squashed,

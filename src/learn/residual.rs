@@ -83,6 +83,8 @@ pub struct ActionMap {
     model: Arc<dyn Dynamics>,
     controllers: ControllerConfig,
     base: Option<Box<dyn Controller>>,
+    /// The base action of the last [`Self::choose`], until [`Self::take_chosen`].
+    chosen: Option<Vec<f64>>,
     space: BoxSpace,
     center: Vec<f64>,
     width: Vec<f64>,
@@ -122,6 +124,7 @@ impl ActionMap {
             model,
             controllers: controllers.clone(),
             base,
+            chosen: None,
             space: space.clone(),
             width: scale.half_width.iter().map(|w| factor * w).collect(),
             center: scale.center,
@@ -167,6 +170,22 @@ impl ActionMap {
             .collect();
         clip_to(&self.space, &mut u);
         u
+    }
+
+    /// The action of squashed output `y` at `observation` and `time`, its base kept for the
+    /// same step's transition ([`Self::take_chosen`]): the base law is computed once per step.
+    pub fn choose(&mut self, observation: &[f64], time: f64, y: &[f64]) -> Result<Vec<f64>> {
+        let base = self.base(observation, time)?;
+        let action = self.action(&base, y);
+        self.chosen = Some(base);
+        Ok(action)
+    }
+
+    /// The base of the last [`Self::choose`], once: an agent records only transitions it chose.
+    pub fn take_chosen(&mut self) -> Result<Vec<f64>> {
+        self.chosen.take().ok_or_else(|| {
+            Error::Config("an agent observes only transitions it chose with act".into())
+        })
     }
 
     /// The squashed output (clamped into `[-1, 1]`) that gives `action` on `base`: what the

@@ -257,8 +257,7 @@ impl Agent for Sac {
                 })?
             }
         };
-        let base = self.actions.base(observation, time)?;
-        Ok(self.actions.action(&base, &squashed))
+        self.actions.choose(observation, time, &squashed)
     }
 
     fn observe(&mut self, t: &Transition<'_>, progress: f64) -> Result<Option<UpdateStats>> {

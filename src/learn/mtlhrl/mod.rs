@@ -106,8 +106,6 @@ pub struct Mtlhrl {
     high_updates: u64,
     segment: Option<Segment>,
     hold: Option<Hold>,
-    /// The base action of the last `act`, for the `observe` of the same step.
-    chosen_base: Option<Vec<f64>>,
     observation_norm: Option<RunningNorm>,
 }
 
@@ -215,7 +213,6 @@ impl Mtlhrl {
             high_updates: 0,
             segment: None,
             hold: None,
-            chosen_base: None,
             observation_norm: config
                 .normalize_observations
                 .then(|| RunningNorm::new(layout.plant_obs_dim, 10.0)),
@@ -797,12 +794,8 @@ impl Agent for Mtlhrl {
             .as_ref()
             .map(|s| s.output.clone())
             .unwrap_or_default();
-        let base = self.actions.base(plant_observation, time)?;
-        let action = self
-            .actions
-            .action(&base, &self.layout.compose(&high, &low));
-        self.chosen_base = Some(base);
-        Ok(action)
+        let output = self.layout.compose(&high, &low);
+        self.actions.choose(plant_observation, time, &output)
     }
 
     fn observe(&mut self, t: &Transition<'_>, progress: f64) -> Result<Option<UpdateStats>> {
@@ -814,9 +807,7 @@ impl Agent for Mtlhrl {
         );
         // The low level's transition, its goal fixed over the step. (The next row's base is
         // never read: next rows feed only the critic's bootstrap input.)
-        let base = self.chosen_base.take().ok_or_else(|| {
-            Error::Config("MTLHRL observes only transitions it chose with act".into())
-        })?;
+        let base = self.actions.take_chosen()?;
         let row_of = |observation: &[f64], e: &[f64], time: f64, base: &[f64]| -> Vec<f64> {
             let mut row = observation.to_vec();
             row.extend(l.goal_input(e, self.segment.as_ref()));
