@@ -686,21 +686,12 @@ fn with_plant_training(mut table: toml::Table, plant: &str, algo: Algo) -> Resul
     let Some((_, text)) = PLANT_TRAINING.iter().find(|(id, _)| *id == plant) else {
         return Ok(table);
     };
-    let defaults: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+    let mut defaults: toml::Table = text.parse().map_err(|e: toml::de::Error| {
         Error::Config(format!("built-in {plant} training defaults: {e}"))
     })?;
-    let algorithm_sections: Vec<&str> = ALGORITHMS.iter().map(|e| e.section).collect();
-    for (name, value) in defaults {
-        if algorithm_sections.contains(&name.as_str()) && name != algo.section() {
-            continue;
-        }
-        match (table.get_mut(&name), value) {
-            (Some(toml::Value::Table(base)), toml::Value::Table(top)) => overlay(base, top),
-            (_, value) => {
-                table.insert(name, value);
-            }
-        }
-    }
+    defaults
+        .retain(|name, _| name == algo.section() || ALGORITHMS.iter().all(|e| e.section != name));
+    overlay(&mut table, defaults);
     Ok(table)
 }
 
