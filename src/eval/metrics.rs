@@ -29,6 +29,9 @@ pub struct Trajectory {
     pub references: Vec<Vec<f64>>,
     /// True errors at t_0..t_N.
     pub errors: Vec<Vec<f64>>,
+    /// Whether the plant's disturbance acts at t_0..t_N (the arm's window).
+    #[serde(default)]
+    pub disturbed: Vec<bool>,
     /// Applied actions over [t_k, t_k+1), k < N.
     pub actions: Vec<Vec<f64>>,
     /// Rewards of the N transitions.
@@ -180,6 +183,7 @@ mod tests {
                 .collect(),
             states: vec![vec![]; n + 1],
             references: vec![vec![]; n + 1],
+            disturbed: vec![false; n + 1],
             actions: vec![vec![1.0, -3.0]; n],
             rewards: vec![-0.5; n],
             times,
@@ -197,6 +201,7 @@ mod tests {
             times: (0..=n).map(|k| k as f64 * dt).collect(),
             states: vec![vec![]; n + 1],
             references: vec![vec![]; n + 1],
+            disturbed: vec![false; n + 1],
             errors,
             actions: vec![vec![1.0, -1.0]; n],
             rewards: vec![-1.0; n],

@@ -78,6 +78,7 @@ pub fn rollout(
         t.states.push(info.state.clone());
         t.references.push(info.reference.clone());
         t.errors.push(info.error.clone());
+        t.disturbed.push(info.disturbance_active);
     };
     trajectory.times.reserve(steps + 1);
     trajectory.errors.reserve(steps + 1);

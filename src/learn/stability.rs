@@ -172,6 +172,30 @@ pub struct StabilitySummary {
     pub noise_floor: f64,
     /// Largest mean V over the run.
     pub max_mean: f64,
+    /// The shares outside and inside the plant's disturbance window (the arm's 10 <= t < 20 s,
+    /// which V's model does not know), when the paths met one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub disturbance: Option<DisturbanceSplit>,
+}
+
+/// The summary's shares over one part of the horizon.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PartShares {
+    /// Fraction of the part's time points where the mean is at or below the bound curve.
+    pub mean_below_bound: f64,
+    /// Fraction of the part's checked states with LV + decay_rate V <= bound.
+    pub satisfied: f64,
+    /// Checked states in the part.
+    pub states_checked: usize,
+}
+
+/// The summary split at the plant's disturbance window.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DisturbanceSplit {
+    /// Time points and states with the disturbance off.
+    pub outside: PartShares,
+    /// Time points and states with it on.
+    pub inside: PartShares,
 }
 
 /// Simulates `paths` closed-loop paths of `controller` on `plant` and computes the curve over
@@ -196,7 +220,11 @@ pub fn stability(
     let instants = plant.spec().max_steps + 1;
     let mut per_path: Vec<HeldPath> = Vec::with_capacity(paths);
     let mut times = Vec::new();
-    let (mut checked, mut satisfied) = (0usize, 0usize);
+    // Whether the disturbance acts at each of `times` (a function of time, the same on every
+    // path).
+    let mut window = Vec::new();
+    // Checked and satisfied states, [outside, inside] the disturbance window.
+    let (mut checked, mut satisfied) = ([0usize; 2], [0usize; 2]);
     let mut noise_floor = 0.0;
     for seed in 0..paths as u64 {
         let trajectory = rollout(plant, controller, seed, &ResetOptions::default())?;
@@ -214,9 +242,10 @@ pub fn stability(
         if !states.errors.is_empty() {
             let (v, lv) =
                 certificate.generator(&states.errors, &states.drifts, &states.sigma, n)?;
-            for (v, lv) in v.iter().zip(&lv) {
-                checked += 1;
-                satisfied += usize::from(lv + decay_rate * v <= bound);
+            for ((v, lv), inside) in v.iter().zip(&lv).zip(&states.disturbed) {
+                let part = usize::from(*inside);
+                checked[part] += 1;
+                satisfied[part] += usize::from(lv + decay_rate * v <= bound);
             }
             // LV at e = 0 (no drift term: V's gradient vanishes at its minimum) with the
             // diffusion of each checked state: the noise term alone.
@@ -226,6 +255,7 @@ pub fn stability(
         }
         if trajectory.times.len() > times.len() {
             times = trajectory.times.clone();
+            window = trajectory.disturbed.clone();
         }
         per_path.push(held_path(
             certificate.value(&errors, n)?,
@@ -238,6 +268,7 @@ pub fn stability(
     for k in times.len()..instants {
         times.push(k as f64 * dt);
     }
+    window.resize(times.len(), false);
     let initial_value = per_path.iter().map(|p| p.values[0]).sum::<f64>() / paths as f64;
     let points = curve(&per_path, &times, initial_value, (decay_rate, bound));
     let diverged = per_path
@@ -247,6 +278,22 @@ pub fn stability(
     let share = |f: &dyn Fn(&StabilityPoint) -> bool| {
         points.iter().filter(|p| f(p)).count() as f64 / points.len().max(1) as f64
     };
+    let part = |inside: bool| {
+        let points: Vec<&StabilityPoint> = points
+            .iter()
+            .zip(&window)
+            .filter(|(_, w)| **w == inside)
+            .map(|(p, _)| p)
+            .collect();
+        let k = usize::from(inside);
+        PartShares {
+            mean_below_bound: points.iter().filter(|p| p.mean <= p.bound).count() as f64
+                / points.len().max(1) as f64,
+            satisfied: satisfied[k] as f64 / checked[k].max(1) as f64,
+            states_checked: checked[k],
+        }
+    };
+    let (checked_all, satisfied_all) = (checked[0] + checked[1], satisfied[0] + satisfied[1]);
     let summary = StabilitySummary {
         plant: plant.spec().id.clone(),
         controller: String::new(),
@@ -259,13 +306,17 @@ pub fn stability(
         initial_value,
         mean_below_bound: share(&|p| p.mean <= p.bound),
         band_below_bound: share(&|p| p.high <= p.bound),
-        satisfied: satisfied as f64 / checked.max(1) as f64,
-        states_checked: checked,
-        noise_floor: noise_floor / checked.max(1) as f64,
+        satisfied: satisfied_all as f64 / checked_all.max(1) as f64,
+        states_checked: checked_all,
+        noise_floor: noise_floor / checked_all.max(1) as f64,
         max_mean: points
             .iter()
             .map(|p| p.mean)
             .fold(f64::NEG_INFINITY, f64::max),
+        disturbance: window.contains(&true).then(|| DisturbanceSplit {
+            outside: part(false),
+            inside: part(true),
+        }),
     };
     Ok((points, summary))
 }
@@ -344,6 +395,8 @@ struct Visited {
     drifts: Vec<f64>,
     /// One row-major block per column of sigma.
     sigma: Vec<Vec<f64>>,
+    /// Whether the disturbance acts at each state.
+    disturbed: Vec<bool>,
 }
 
 /// Every `stride`-th visited state of a trajectory with the action applied there (non-finite
@@ -355,7 +408,7 @@ fn visited(
     stride: usize,
 ) -> Result<Visited> {
     let n = model.state_dim();
-    let (mut e, mut f) = (Vec::new(), Vec::new());
+    let (mut e, mut f, mut disturbed) = (Vec::new(), Vec::new(), Vec::new());
     let mut sigma = vec![Vec::new(); model.noise_dim()];
     for k in (0..trajectory.actions.len()).step_by(stride) {
         let point = &errors[k * n..(k + 1) * n];
@@ -371,6 +424,7 @@ fn visited(
         }
         e.extend_from_slice(point);
         f.extend(drift.iter());
+        disturbed.push(trajectory.disturbed.get(k).copied().unwrap_or(false));
         for (j, column) in sigma.iter_mut().enumerate() {
             column.extend(s.column(j).iter());
         }
@@ -379,6 +433,7 @@ fn visited(
         errors: e,
         drifts: f,
         sigma,
+        disturbed,
     })
 }
 
@@ -475,6 +530,49 @@ mod tests {
             (summary.noise_floor - expected).abs() < 1e-9 * expected,
             "{} vs {expected}",
             summary.noise_floor
+        );
+        // No disturbance window on this plant: no split.
+        assert_eq!(summary.disturbance, None);
+    }
+
+    #[test]
+    fn the_arm_reports_its_disturbance_window_apart_and_the_parts_add_up_to_the_whole() {
+        // An 11 s episode: the window (10 <= t < 20) holds 101 of its 1101 time points (t = 10.00
+        // to 11.00), and with a stride of 50 two of each path's 22 checked states (t = 10.0 and
+        // 10.5; the last time point has no action).
+        let overrides: toml::Table = "horizon = 11.0".parse().unwrap();
+        let mut plant = crate::plant::build_plant("arm5dof", &overrides).unwrap();
+        let config = crate::control::ControllerConfig::default();
+        let mut controller =
+            crate::control::build_controller("reference", plant.as_ref(), &config).unwrap();
+        let (certificate, constraint) = Certificate::of(None, plant.dynamics().as_ref()).unwrap();
+        let (_, summary) = stability(
+            plant.as_mut(),
+            controller.as_mut(),
+            &certificate,
+            (constraint.decay_rate, constraint.bound),
+            2,
+            50,
+        )
+        .unwrap();
+        let split = summary.disturbance.clone().expect("the arm has a window");
+        let (outside, inside) = (&split.outside, &split.inside);
+        assert_eq!((outside.states_checked, inside.states_checked), (40, 4));
+        assert_eq!(summary.states_checked, 44);
+        let whole = |out: f64, within: f64, n_out: f64, n_in: f64| {
+            (out * n_out + within * n_in) / (n_out + n_in)
+        };
+        let satisfied = whole(outside.satisfied, inside.satisfied, 40.0, 4.0);
+        assert!((satisfied - summary.satisfied).abs() < 1e-12, "{summary:?}");
+        let below = whole(
+            outside.mean_below_bound,
+            inside.mean_below_bound,
+            1000.0,
+            101.0,
+        );
+        assert!(
+            (below - summary.mean_below_bound).abs() < 1e-12,
+            "{summary:?}"
         );
     }
 

@@ -859,6 +859,21 @@ mod tests {
         check::<MtlhrlConfig>(&file, "mtlhrl");
     }
 
+    /// Every leaf of `file` (a value, or a table of them at any depth) is in `effective`.
+    fn assert_holds(effective: &toml::Value, file: &toml::Value, at: &str) {
+        match file.as_table() {
+            Some(keys) => {
+                for (key, value) in keys {
+                    let inner = effective
+                        .get(key)
+                        .unwrap_or_else(|| panic!("{at}.{key}: absent"));
+                    assert_holds(inner, value, &format!("{at}.{key}"));
+                }
+            }
+            None => assert_eq!(effective, file, "{at}"),
+        }
+    }
+
     #[test]
     fn a_new_run_takes_its_plants_training_defaults_for_its_own_algorithm_only() {
         for (plant, text) in PLANT_TRAINING {
@@ -876,14 +891,11 @@ mod tests {
                     if ALGORITHMS.iter().any(|e| e.section == name) && name != entry.section {
                         continue;
                     }
-                    for (key, value) in keys.as_table().unwrap() {
-                        assert_eq!(
-                            effective[name.as_str()].get(key),
-                            Some(value),
-                            "{plant}, {}: {name}.{key}",
-                            entry.name
-                        );
-                    }
+                    assert_holds(
+                        &effective[name.as_str()],
+                        keys,
+                        &format!("{plant}, {}: {name}", entry.name),
+                    );
                 }
                 // --set still has the last word.
                 let request = TrainRequest {
