@@ -234,3 +234,66 @@ fn the_arm_evaluates_with_its_reference_and_pd_controllers() {
         .contains("cannot read")
     );
 }
+
+/// A training run's directory holding `curve.csv` with these rows after the real header.
+fn fake_run(root: &std::path::Path, name: &str, rows: &[&str]) -> std::path::PathBuf {
+    let dir = root.join(name);
+    std::fs::create_dir_all(&dir).unwrap();
+    let header = "env_steps,episodes,updates,eval_return,normalized_return,iae,ise,diverged,wall_seconds,lyapunov_satisfied,multiplier,mean_lyapunov";
+    std::fs::write(
+        dir.join("curve.csv"),
+        format!("{header}\n{}\n", rows.join("\n")),
+    )
+    .unwrap();
+    dir
+}
+
+#[test]
+fn curves_draw_each_run_against_env_steps_and_wall_time_and_refuse_what_is_not_a_run() {
+    let root = common::scratch("cli-curves");
+    let a = fake_run(
+        &root,
+        "mtlhrl-a",
+        &[
+            "5000,5,4001,-5.3,,5.3,1.2,0,24.5,0.99,0,0.02",
+            "10000,10,9001,-3.0,1.0,3.0,0.6,0,56.9,0.99,0,0.01",
+        ],
+    );
+    let b = fake_run(&root, "ppo-b", &["50000,50,0,-2.6,,2.65,0.5,0,8.0,,,"]);
+    let out = root.join("figures");
+    common::ok(&[
+        "curves",
+        a.to_str().unwrap(),
+        b.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let png = std::fs::read(out.join("curves.png")).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    let svg = std::fs::read_to_string(out.join("curves.svg")).unwrap();
+    for text in ["mtlhrl-a", "ppo-b", "env steps", "wall time [s]", "iae"] {
+        assert!(svg.contains(text), "curves.svg lacks '{text}'");
+    }
+    // Not a run, an unknown column, a column without a value in any row: each named.
+    assert!(failure(&["curves", root.to_str().unwrap(), "--out", "/tmp/x"]).contains("curve.csv"));
+    let bad_column = failure(&[
+        "curves",
+        a.to_str().unwrap(),
+        "--y",
+        "speed",
+        "--out",
+        "/tmp/x",
+    ]);
+    assert!(bad_column.contains("no column 'speed'") && bad_column.contains("iae"));
+    assert!(
+        failure(&[
+            "curves",
+            b.to_str().unwrap(),
+            "--y",
+            "normalized_return",
+            "--out",
+            "/tmp/x"
+        ])
+        .contains("no evaluation with a value of 'normalized_return'")
+    );
+}

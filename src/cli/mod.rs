@@ -2,6 +2,7 @@
 //! library; the flags several subcommands share are declared once here.
 
 mod bench;
+mod curves;
 mod eval;
 mod plants;
 mod serve;
@@ -34,7 +35,8 @@ const EXAMPLES: &str = "Examples:
   mtlhrl train --algo mtlhrl --plant arm5dof --until 10000 --out runs/mtlhrl-arm
   mtlhrl train --resume runs/sac-pendulum
   mtlhrl eval --plant pendulum --controller checkpoint:runs/sac-pendulum
-  mtlhrl stability --plant arm5dof --controller checkpoint:runs/mtlhrl-arm --out stability/";
+  mtlhrl stability --plant arm5dof --controller checkpoint:runs/mtlhrl-arm --out stability/
+  mtlhrl curves runs/mtlhrl-arm runs/ppo-arm --y iae --out figures/";
 
 #[derive(Subcommand)]
 enum Commands {
@@ -54,6 +56,9 @@ enum Commands {
     /// Stability evidence: Monte-Carlo E[V(e_t)] with a 95 % band against V(e0) exp(-alpha t) +
     /// beta / alpha, and the fraction of visited states with LV + alpha V <= beta.
     Stability(stability::StabilityArgs),
+    /// Learning curves of training runs side by side: a curve.csv column against env steps
+    /// and against wall time.
+    Curves(curves::CurvesArgs),
     /// Benchmarks.
     Bench {
         #[command(subcommand)]
@@ -159,6 +164,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Commands::Train(args) => train::run(args),
         Commands::Eval(args) => eval::run(&args),
         Commands::Stability(args) => stability::run(&args),
+        Commands::Curves(args) => curves::run(&args),
         Commands::Bench { what } => bench::run(&what),
     }
 }

@@ -23,9 +23,13 @@ struct Line {
 /// One subplot.
 struct Panel {
     title: String,
+    x_label: String,
     y_label: String,
     lines: Vec<Line>,
 }
+
+/// The x axis of the figures over an episode.
+const TIME: &str = "t [s]";
 
 static FONT: Once = Once::new();
 
@@ -79,7 +83,7 @@ where
             .map_err(output_error)?;
         chart
             .configure_mesh()
-            .x_desc("t [s]")
+            .x_desc(&panel.x_label)
             .y_desc(&panel.y_label)
             .label_style(("sans-serif", 13))
             .light_line_style(WHITE.mix(0.0))
@@ -183,6 +187,7 @@ pub fn plot_evaluation(
     let states: Vec<Panel> = (0..tracked)
         .map(|i| Panel {
             title: format!("x{} (seed {})", i + 1, 0),
+            x_label: TIME.into(),
             y_label: format!("x{}", i + 1),
             lines: vec![
                 solid(
@@ -238,6 +243,7 @@ pub fn plot_evaluation(
         &title,
         &[Panel {
             title: String::new(),
+            x_label: TIME.into(),
             y_label: "|e|_2".into(),
             lines,
         }],
@@ -248,6 +254,7 @@ pub fn plot_evaluation(
     let controls: Vec<Panel> = (0..action_dim)
         .map(|i| Panel {
             title: format!("u{} (seed 0)", i + 1),
+            x_label: TIME.into(),
             y_label: format!("u{}", i + 1),
             lines: vec![solid(
                 series(&first.times, first.actions.iter().map(|u| u[i])),
@@ -295,6 +302,7 @@ pub fn plot_band(
     // One panel: its caption carries the title (the figure's own title would repeat it).
     let panel = Panel {
         title: title.into(),
+        x_label: TIME.into(),
         y_label: y_label.into(),
         lines: vec![
             solid(mean, blue, 2, Some("mean over paths".into())),
@@ -304,4 +312,43 @@ pub fn plot_band(
         ],
     };
     render(dir, name, "", &[panel], 1)
+}
+
+/// One run's learning curve: its label and (env steps, wall seconds, y) per evaluation.
+pub type LearningCurve = (String, Vec<[f64; 3]>);
+
+/// Writes `dir/name.png` and `.svg`: every run's `y_label` against env steps (sample
+/// efficiency) and, beside it, against wall time, one colour per run.
+pub fn plot_learning_curves(
+    dir: &Path,
+    name: &str,
+    y_label: &str,
+    runs: &[LearningCurve],
+) -> Result<()> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| Error::Io(format!("cannot create {}: {e}", dir.display())))?;
+    let panel = |x: usize, x_label: &str| Panel {
+        title: format!("{y_label} against {x_label}"),
+        x_label: x_label.into(),
+        y_label: y_label.into(),
+        lines: runs
+            .iter()
+            .enumerate()
+            .map(|(i, (label, points))| {
+                solid(
+                    points.iter().map(|p| (p[x], p[2])).collect(),
+                    Palette99::pick(i).to_rgba(),
+                    2,
+                    Some(label.clone()),
+                )
+            })
+            .collect(),
+    };
+    render(
+        dir,
+        name,
+        "",
+        &[panel(0, "env steps"), panel(1, "wall time [s]")],
+        2,
+    )
 }

@@ -387,6 +387,58 @@ pub struct RunDir {
 const CURVE_HEADER: &str = "env_steps,episodes,updates,eval_return,normalized_return,iae,ise,diverged,wall_seconds,lyapunov_satisfied,multiplier,mean_lyapunov";
 const EPISODE_HEADER: &str = "episode,env_steps,return,length";
 
+/// The learning curve of the run in `dir` (its `curve.csv`): (env steps, wall seconds, the
+/// `column`) at each evaluation; evaluations without a finite value there (an empty
+/// `normalized_return`) are left out.
+pub fn read_curve(dir: &Path, column: &str) -> Result<Vec<[f64; 3]>> {
+    let path = dir.join("curve.csv");
+    let text = std::fs::read_to_string(&path).map_err(|e| {
+        Error::Io(format!(
+            "{}: {e} (a training run's directory holds curve.csv)",
+            path.display()
+        ))
+    })?;
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
+    let index = |name: &str| {
+        header.iter().position(|h| *h == name).ok_or_else(|| {
+            Error::Config(format!(
+                "{} has no column '{name}'; it has: {}",
+                path.display(),
+                header.join(", ")
+            ))
+        })
+    };
+    let columns = [index("env_steps")?, index("wall_seconds")?, index(column)?];
+    let mut points = Vec::new();
+    for (row, line) in lines.enumerate() {
+        let cells: Vec<&str> = line.split(',').collect();
+        let value = |k: usize| cells.get(k).and_then(|c| c.parse::<f64>().ok());
+        let [steps, wall, y] = columns.map(value);
+        match (steps, wall) {
+            (Some(steps), Some(wall)) if steps.is_finite() && wall.is_finite() => {
+                if let Some(y) = y.filter(|y| y.is_finite()) {
+                    points.push([steps, wall, y]);
+                }
+            }
+            _ => {
+                return Err(Error::Config(format!(
+                    "{}: row {} has no env_steps or wall_seconds",
+                    path.display(),
+                    row + 2
+                )));
+            }
+        }
+    }
+    if points.is_empty() {
+        return Err(Error::Config(format!(
+            "{}: no evaluation with a value of '{column}'",
+            path.display()
+        )));
+    }
+    Ok(points)
+}
+
 impl RunDir {
     /// The checkpoint directory.
     pub fn checkpoint(&self) -> PathBuf {
@@ -857,6 +909,27 @@ mod tests {
         check::<DdpgConfig>(&file, "ddpg");
         check::<PpoConfig>(&file, "ppo");
         check::<MtlhrlConfig>(&file, "mtlhrl");
+    }
+
+    #[test]
+    fn a_curve_reads_its_columns_by_name_and_leaves_out_evaluations_without_a_value() {
+        let dir = std::env::temp_dir().join(format!("mtlhrl-read-curve-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(
+            dir.join("curve.csv"),
+            format!("{CURVE_HEADER}\n5000,5,1,-5.3,,5.3,1.2,0,24.5,,,\n10000,10,2,-3.0,0.9,3.0,0.6,0,56.9,,,\n"),
+        )
+        .unwrap();
+        assert_eq!(
+            read_curve(&dir, "iae").unwrap(),
+            vec![[5000.0, 24.5, 5.3], [10000.0, 56.9, 3.0]]
+        );
+        assert_eq!(
+            read_curve(&dir, "normalized_return").unwrap(),
+            vec![[10000.0, 56.9, 0.9]]
+        );
+        assert!(read_curve(&dir, "lyapunov_satisfied").is_err());
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     /// Every leaf of `file` (a value, or a table of them at any depth) is in `effective`.
