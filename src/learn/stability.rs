@@ -484,6 +484,30 @@ pub fn write_stability(
 mod tests {
     use super::*;
 
+    /// The reference controller's stability run on `plant` (`[plant]` keys `overrides`) under
+    /// the LQR quadratic, 2 paths, with the certificate.
+    fn reference_run(
+        plant: &str,
+        overrides: &str,
+        stride: usize,
+    ) -> (Certificate, StabilitySummary) {
+        let mut plant = crate::plant::build_plant(plant, &overrides.parse().unwrap()).unwrap();
+        let config = crate::control::ControllerConfig::default();
+        let mut controller =
+            crate::control::build_controller("reference", plant.as_ref(), &config).unwrap();
+        let (certificate, constraint) = Certificate::of(None, plant.dynamics().as_ref()).unwrap();
+        let (_, summary) = stability(
+            plant.as_mut(),
+            controller.as_mut(),
+            &certificate,
+            (constraint.decay_rate, constraint.bound),
+            2,
+            stride,
+        )
+        .unwrap();
+        (certificate, summary)
+    }
+
     #[test]
     fn a_diverged_path_counts_to_the_horizon_with_v_held() {
         // Two paths over five time points: one decays; the other blows up and diverges at t_2.
@@ -508,24 +532,11 @@ mod tests {
     fn the_noise_floor_of_a_quadratic_under_additive_noise_is_the_trace_of_sigma_p_sigma() {
         // hyperchaos8d's noise is additive, sigma = sqrt(0.1) I, so LV at e = 0 is
         // 1/2 tr(sigma^T 2P sigma) = 0.1 tr(P) at every state.
-        let mut plant = crate::plant::build_plant("hyperchaos8d", &toml::Table::new()).unwrap();
-        let config = crate::control::ControllerConfig::default();
-        let mut controller =
-            crate::control::build_controller("reference", plant.as_ref(), &config).unwrap();
-        let (certificate, constraint) = Certificate::of(None, plant.dynamics().as_ref()).unwrap();
+        let (certificate, summary) = reference_run("hyperchaos8d", "", 100);
         let Certificate::Quadratic(design) = &certificate else {
             panic!("no checkpoint: the LQR quadratic");
         };
         let expected = 0.1 * design.lyapunov.trace();
-        let (_, summary) = stability(
-            plant.as_mut(),
-            controller.as_mut(),
-            &certificate,
-            (constraint.decay_rate, constraint.bound),
-            2,
-            100,
-        )
-        .unwrap();
         assert!(
             (summary.noise_floor - expected).abs() < 1e-9 * expected,
             "{} vs {expected}",
@@ -540,21 +551,7 @@ mod tests {
         // An 11 s episode: the window (10 <= t < 20) holds 101 of its 1101 time points (t = 10.00
         // to 11.00), and with a stride of 50 two of each path's 22 checked states (t = 10.0 and
         // 10.5; the last time point has no action).
-        let overrides: toml::Table = "horizon = 11.0".parse().unwrap();
-        let mut plant = crate::plant::build_plant("arm5dof", &overrides).unwrap();
-        let config = crate::control::ControllerConfig::default();
-        let mut controller =
-            crate::control::build_controller("reference", plant.as_ref(), &config).unwrap();
-        let (certificate, constraint) = Certificate::of(None, plant.dynamics().as_ref()).unwrap();
-        let (_, summary) = stability(
-            plant.as_mut(),
-            controller.as_mut(),
-            &certificate,
-            (constraint.decay_rate, constraint.bound),
-            2,
-            50,
-        )
-        .unwrap();
+        let (_, summary) = reference_run("arm5dof", "horizon = 11.0", 50);
         let split = summary.disturbance.clone().expect("the arm has a window");
         let (outside, inside) = (&split.outside, &split.inside);
         assert_eq!((outside.states_checked, inside.states_checked), (40, 4));
