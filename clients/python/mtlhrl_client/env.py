@@ -113,7 +113,12 @@ class MtlhrlVectorEnv(VectorEnv):
             out = self._add_info(out, _info(step_info), i)
         return out
 
-    def reset(self, *, seed: Optional[int] = None, options: Optional[dict] = None):
+    def reset(self, *, seed=None, options: Optional[dict] = None):
+        """`seed` as SyncVectorEnv takes it: None (every stream continues), an int (sub-env i
+        is seeded seed + i) or a list of `num_envs` ints and Nones (sub-env i: seed[i]; None
+        continues its streams)."""
+        if isinstance(seed, (list, tuple)):
+            return self._reset_each(list(seed), options)
         super().reset(seed=seed)
         reply = self.client.reset(self.env_id, seed=seed, options=_jsonable(options))
         # A masked reset replies for the reset sub-envs only (`indices`); the others keep their
@@ -121,6 +126,38 @@ class MtlhrlVectorEnv(VectorEnv):
         indices = reply.get("indices", list(range(self.num_envs)))
         self._observations[indices] = np.asarray(reply["observation"], dtype=np.float64)
         return self._observations.copy(), self._infos(reply["info"], indices)
+
+    def _reset_each(self, seeds: list, options: Optional[dict]):
+        """A reset with a seed per sub-env. The service seeds sub-env i of a reset with seed s
+        as s + i (mod 2^64), so the sub-envs whose seeds share s_i - i go in one masked reset:
+        a list like [s, s + 1, ...] is one request. Seeds are checked before any request, and
+        the options are the same in every request, so a bad one fails at the first, before any
+        sub-env has changed."""
+        if len(seeds) != self.num_envs:
+            raise ValueError(f"a list of seeds needs one per sub-env: {self.num_envs}, got {len(seeds)}")
+        if not all(s is None or (isinstance(s, (int, np.integer)) and 0 <= s < 2**64) for s in seeds):
+            raise ValueError(f"each seed must be None or an integer in [0, 2^64): {seeds}")
+        options = dict(options or {})
+        mask = options.pop("reset_mask", None)
+        mask = np.ones(self.num_envs, dtype=bool) if mask is None else np.asarray(mask, dtype=bool)
+        groups: dict = {}
+        for i in np.flatnonzero(mask):
+            base = None if seeds[i] is None else (int(seeds[i]) - int(i)) % 2**64
+            groups.setdefault(base, []).append(int(i))
+        replies = []
+        for base, members in groups.items():
+            group_mask = np.zeros(self.num_envs, dtype=bool)
+            group_mask[members] = True
+            replies.append(self.client.reset(
+                self.env_id, seed=base, options=_jsonable({**options, "reset_mask": group_mask})
+            ))
+        pairs = sorted(
+            (pair for reply in replies for pair in zip(reply["indices"], reply["observation"], reply["info"])),
+            key=lambda pair: pair[0],
+        )
+        indices = [i for i, _, _ in pairs]
+        self._observations[indices] = np.asarray([obs for _, obs, _ in pairs], dtype=np.float64)
+        return self._observations.copy(), self._infos([info for _, _, info in pairs], indices)
 
     def step(self, actions):
         reply = self.client.step(self.env_id, np.asarray(actions, dtype=np.float64).tolist())

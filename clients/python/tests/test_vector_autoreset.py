@@ -210,3 +210,29 @@ def test_disabled_matches_sync_vector_env_with_masked_resets(make_pair):
         obs = reset[0]
     assert_covers(ends)
     assert resets >= 4
+
+
+@pytest.mark.parametrize("mode", ["next_step", "disabled"])
+def test_a_list_of_seeds_seeds_each_sub_env_as_sync_vector_env_does(make_pair, mode):
+    ours, theirs = make_pair(mode)
+    assert_same(ours.reset(seed=SEED), theirs.reset(seed=SEED), "reset")
+    # Sub-envs 0 and 1 share s_i - i = 11 (one request), sub-env 3 has 0, sub-env 2 continues its
+    # streams (no seed: the key is absent for it).
+    seeds = [11, 12, None, 3]
+    _, infos = assert_same(ours.reset(seed=seeds), theirs.reset(seed=seeds), "list reset")
+    assert infos["_episode_seed"].tolist() == [True, True, False, True]
+    assert infos["episode_seed"][[0, 1, 3]].tolist() == [11, 12, 3]
+    if mode == "disabled":
+        mask = np.array([False, True, True, False])
+        assert_same(
+            ours.reset(seed=[5, 40, 6, 1], options={"reset_mask": mask.copy()}),
+            theirs.reset(seed=[5, 40, 6, 1], options={"reset_mask": mask.copy()}),
+            "masked list reset",
+        )
+    # A wrong length or a negative seed is refused before anything changes.
+    before = ours.client.state(ours.env_id)["envs"]
+    for bad in ([1, 2, 3], [1, 2, 3, -4]):
+        with pytest.raises(ValueError):
+            ours.reset(seed=bad)
+    assert ours.client.state(ours.env_id)["envs"] == before
+
