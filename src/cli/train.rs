@@ -50,6 +50,8 @@ pub fn run(args: TrainArgs) -> Result<()> {
     };
     let (spec, out) = request.resolve()?;
     if args.run.print_config {
+        // Its output is the whole work here (`mtlhrl train ... --print-config | head`).
+        super::quiet_on_closed_pipe();
         print!(
             "{}",
             toml::to_string(&spec.table()?).context("serializing the config")?
