@@ -275,20 +275,18 @@ pub fn stability(
         .iter()
         .filter(|p| p.diverged_from < instants)
         .count();
-    let share = |f: &dyn Fn(&StabilityPoint) -> bool| {
-        points.iter().filter(|p| f(p)).count() as f64 / points.len().max(1) as f64
+    // The share of the time points `keep` selects where `f` holds.
+    let share = |keep: &dyn Fn(usize) -> bool, f: &dyn Fn(&StabilityPoint) -> bool| {
+        let kept: Vec<&StabilityPoint> = (0..points.len())
+            .filter(|&k| keep(k))
+            .map(|k| &points[k])
+            .collect();
+        kept.iter().filter(|p| f(p)).count() as f64 / kept.len().max(1) as f64
     };
     let part = |inside: bool| {
-        let points: Vec<&StabilityPoint> = points
-            .iter()
-            .zip(&window)
-            .filter(|(_, w)| **w == inside)
-            .map(|(p, _)| p)
-            .collect();
         let k = usize::from(inside);
         PartShares {
-            mean_below_bound: points.iter().filter(|p| p.mean <= p.bound).count() as f64
-                / points.len().max(1) as f64,
+            mean_below_bound: share(&|t| window[t] == inside, &|p| p.mean <= p.bound),
             satisfied: satisfied[k] as f64 / checked[k].max(1) as f64,
             states_checked: checked[k],
         }
@@ -304,8 +302,8 @@ pub fn stability(
         decay_rate,
         bound,
         initial_value,
-        mean_below_bound: share(&|p| p.mean <= p.bound),
-        band_below_bound: share(&|p| p.high <= p.bound),
+        mean_below_bound: share(&|_| true, &|p| p.mean <= p.bound),
+        band_below_bound: share(&|_| true, &|p| p.high <= p.bound),
         satisfied: satisfied_all as f64 / checked_all.max(1) as f64,
         states_checked: checked_all,
         noise_floor: noise_floor / checked_all.max(1) as f64,
