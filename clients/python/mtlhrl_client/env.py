@@ -139,7 +139,9 @@ class MtlhrlVectorEnv(VectorEnv):
             raise ValueError(f"each seed must be None or an integer in [0, 2^64): {seeds}")
         options = dict(options or {})
         mask = options.pop("reset_mask", None)
-        mask = np.ones(self.num_envs, dtype=bool) if mask is None else np.asarray(mask, dtype=bool)
+        mask = np.ones(self.num_envs, dtype=bool) if mask is None else np.asarray(mask)
+        if mask.shape != (self.num_envs,) or mask.dtype != np.bool_ or not mask.any():
+            raise ValueError(f"reset_mask must be a boolean array of {self.num_envs} with a True: {mask}")
         groups: dict = {}
         for i in np.flatnonzero(mask):
             base = None if seeds[i] is None else (int(seeds[i]) - int(i)) % 2**64

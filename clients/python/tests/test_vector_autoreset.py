@@ -229,10 +229,13 @@ def test_a_list_of_seeds_seeds_each_sub_env_as_sync_vector_env_does(make_pair, m
             theirs.reset(seed=[5, 40, 6, 1], options={"reset_mask": mask.copy()}),
             "masked list reset",
         )
-    # A wrong length or a negative seed is refused before anything changes.
+    # A wrong length, a negative seed or a bad mask is refused before anything changes.
     before = ours.client.state(ours.env_id)["envs"]
     for bad in ([1, 2, 3], [1, 2, 3, -4]):
         with pytest.raises(ValueError):
             ours.reset(seed=bad)
+    for mask in (np.array([True, False]), np.zeros(N, dtype=bool)):
+        with pytest.raises(ValueError):
+            ours.reset(seed=[1, 2, 3, 4], options={"reset_mask": mask})
     assert ours.client.state(ours.env_id)["envs"] == before
 
