@@ -50,7 +50,7 @@ pub struct ControllerConfig {
     /// Feedback linearization + LQR.
     pub feedback_lqr: feedback_lqr::FeedbackLqrConfig,
     /// Computed torque.
-    pub computed_torque: computed_torque::SecondOrderGains,
+    pub computed_torque: computed_torque::ComputedTorqueConfig,
     /// PD + gravity compensation.
     pub pd: computed_torque::SecondOrderGains,
 }

@@ -307,7 +307,9 @@ impl<A: Actor> PolicyController<A> {
 }
 
 impl<A: Actor> Controller for PolicyController<A> {
-    fn reset(&mut self, _seed: u64) {}
+    fn reset(&mut self, seed: u64) {
+        self.actions.reset(seed);
+    }
 
     fn act(&mut self, observation: &[f64], time: f64) -> Result<Vec<f64>> {
         crate::error::check_vector("observation", observation, self.obs_dim)?;

@@ -142,6 +142,13 @@ impl ActionMap {
         )
     }
 
+    /// Starts an episode of the base law (a law with state, such as an observer, forgets it).
+    pub fn reset(&mut self, seed: u64) {
+        if let Some(law) = self.base.as_mut() {
+            law.reset(seed);
+        }
+    }
+
     /// Whether the outputs are residuals on a base law.
     pub fn is_residual(&self) -> bool {
         self.base.is_some()

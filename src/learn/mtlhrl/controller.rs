@@ -27,9 +27,10 @@ pub struct HierarchicalController {
 }
 
 impl Controller for HierarchicalController {
-    fn reset(&mut self, _seed: u64) {
+    fn reset(&mut self, seed: u64) {
         self.segment = None;
         self.held = None;
+        self.actions.reset(seed);
     }
 
     fn act(&mut self, plant_observation: &[f64], time: f64) -> Result<Vec<f64>> {
