@@ -408,9 +408,12 @@ fn the_stability_command_compares_the_mean_of_v_with_its_bound() {
     assert_eq!(summary["paths"], 5);
     let v0 = summary["initial_value"].as_f64().unwrap();
     assert!(v0 > 0.0 && v0.is_finite());
+    // beta and alpha are the checkpoint's: hyperchaos8d's training defaults set beta = 0.05.
+    assert_eq!(summary["bound"], 0.05);
+    assert_eq!(summary["decay_rate"], 0.1);
     // The curve: one row per control instant of the whole horizon (diverged paths count with V
     // held), the share of diverged paths rising to the summary's, the bound exactly
-    // V(e0) exp(-0.1 t) + 0.01 / 0.1, the band around the mean.
+    // V(e0) exp(-0.1 t) + 0.05 / 0.1, the band around the mean.
     let csv = String::from_utf8(read(&out.join("stability.csv"))).unwrap();
     let mut lines = csv.lines();
     assert_eq!(lines.next(), Some("t,diverged,mean_v,ci_low,ci_high,bound"));
@@ -419,7 +422,7 @@ fn the_stability_command_compares_the_mean_of_v_with_its_bound() {
         .collect();
     assert_eq!(rows.len(), 1001);
     for r in &rows {
-        let bound = v0 * (-0.1 * r[0]).exp() + 0.1;
+        let bound = v0 * (-0.1 * r[0]).exp() + 0.5;
         assert!((r[5] - bound).abs() <= 1e-12 * bound, "{r:?}");
         assert!(r[3] <= r[2] && r[2] <= r[4], "{r:?}");
         assert!((0.0..=1.0).contains(&r[1]), "{r:?}");

@@ -23,10 +23,11 @@ pub struct StabilityArgs {
     /// Check LV + alpha V <= beta at every this-many-th visited state.
     #[arg(long, default_value_t = 10)]
     stride: usize,
-    /// alpha of the bound; default: the checkpoint's mtlhrl.decay_rate (0.1).
+    /// alpha of the bound; default: the checkpoint's mtlhrl.decay_rate, 0.1 (the paper's) without one.
     #[arg(long)]
     decay_rate: Option<f64>,
-    /// beta of the bound; default: the checkpoint's mtlhrl.bound (0.01).
+    /// beta of the bound; default: the checkpoint's mtlhrl.bound (hyperchaos8d's training
+    /// defaults: 0.05), 0.01 (the paper's) without one.
     #[arg(long)]
     bound: Option<f64>,
     /// Output directory (stability.csv, stability.json, stability.png, stability.svg).

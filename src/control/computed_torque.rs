@@ -5,6 +5,9 @@
 //!   `e_q'' + kd e_q' + kp e_q = 0`. For the arm (B_v = -M^-1) this is the textbook
 //!   `u = M (q_d'' + kp e_q + kd e_v) + C q' + G + D q'`. It uses the model only through
 //!   [`Dynamics`], so it also runs on a remote model.
+//!   With its observer on, it acts instead on a Kalman filter's estimate of `e` and cancels
+//!   the filter's estimate `d` of the unmodelled error acceleration (the disturbance):
+//!   `u = B_v^-1 (-kp ê_q - kd ê_v - f_v(ê, 0) - d̂)` ([`ObserverConfig`]).
 //! * PD + gravity compensation: `u = Kp e_q + Kd e_v + G(q)`, per-joint gains scaled by the
 //!   diagonal of M(0); it needs the arm's rigid-body model, so in process only.
 //!
@@ -90,7 +93,7 @@ impl Default for ComputedTorqueConfig {
 /// acceleration `d` (a random walk: the disturbance, the model's errors), predicting with the
 /// model's error acceleration under the torque applied. The law then acts on the estimate and
 /// cancels the estimated `d` (an extended-state observer).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ObserverConfig {
     /// Whether the law acts on the observer's estimate.
@@ -156,7 +159,7 @@ impl ObserverConfig {
 }
 
 /// The observer's state between steps.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 struct Estimate {
     /// Time of the last step.
     time: f64,
@@ -196,7 +199,7 @@ impl ComputedTorque {
         .gains("computed_torque")?;
         let observer = if config.observer.enabled {
             config.observer.validate()?;
-            Some(config.observer.clone())
+            Some(config.observer)
         } else {
             None
         };
@@ -252,7 +255,7 @@ impl Controller for ComputedTorque {
     fn act(&mut self, observation: &[f64], time: f64) -> Result<Vec<f64>> {
         let m = self.dof;
         let observed = &observation[..2 * m];
-        let (e, disturbance) = match self.observer.clone() {
+        let (e, disturbance) = match self.observer {
             Some(config) => self.estimate(&config, observed, time),
             None => (observed.to_vec(), vec![0.0; m]),
         };
