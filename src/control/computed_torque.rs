@@ -197,12 +197,8 @@ impl ComputedTorque {
             damping_ratio: config.damping_ratio,
         }
         .gains("computed_torque")?;
-        let observer = if config.observer.enabled {
-            config.observer.validate()?;
-            Some(config.observer)
-        } else {
-            None
-        };
+        config.observer.validate()?;
+        let observer = config.observer.enabled.then_some(config.observer);
         Ok(Self {
             model,
             kp,
@@ -445,6 +441,27 @@ mod tests {
         // At t = 0 the law acts on the observation itself: as the law without an observer.
         let mut plain = law(&plant, false);
         assert_eq!(plain.act(&reset.observation, 0.0).unwrap(), u);
+    }
+
+    #[test]
+    fn an_observer_with_a_bad_noise_is_refused_by_name() {
+        let plant = Arm5dof::new(Arm5dofConfig::default()).unwrap();
+        // Refused whether the observer is on or off: a bad setting is an error before it is used.
+        for (bad, enabled) in [0.0, -1.0, f64::NAN, f64::INFINITY]
+            .into_iter()
+            .flat_map(|bad| [(bad, true), (bad, false)])
+        {
+            let mut config = ComputedTorqueConfig::default();
+            config.observer.enabled = enabled;
+            config.observer.disturbance_rate = bad;
+            let error = ComputedTorque::new(plant.dynamics(), &plant.spec().action_space, &config)
+                .err()
+                .expect("refused");
+            assert!(
+                matches!(&error, Error::Config(m) if m.contains("computed_torque.observer")),
+                "{error}"
+            );
+        }
     }
 
     #[test]
