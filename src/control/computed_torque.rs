@@ -213,7 +213,8 @@ impl ComputedTorque {
 
     /// The observer's estimate of the error and of the unmodelled acceleration at `time` from
     /// the observed error `y`. An episode starts when time does not advance: the estimate is
-    /// then the observation itself.
+    /// then the observation itself. One law follows one episode at a time (every caller here
+    /// does): episodes interleaved on one law would mix their estimates.
     fn estimate(&mut self, config: &ObserverConfig, y: &[f64], time: f64) -> (Vec<f64>, Vec<f64>) {
         let m = self.dof;
         let Some(last) = self.estimate.as_ref().filter(|last| time > last.time) else {
