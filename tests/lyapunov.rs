@@ -444,9 +444,10 @@ fn pretraining_fits_the_lqr_quadratic_and_decreases_along_the_closed_loop() {
 }
 
 #[test]
-fn directional_derivatives_compose_the_drift_term_of_a_shifted_action() {
-    // The MTLHRL actor's constraint uses LV(u_s + du) = LV(u_s) + sum_j du_j D_{b_j} V for
-    // drifts affine in u (B's columns b_j): check it against the generator at the shifted drift.
+fn the_gradient_composes_the_drift_term_of_a_shifted_action() {
+    // The MTLHRL actor's constraint uses LV(u_s + du) = LV(u_s) + grad V . B du for drifts affine
+    // in u: check grad V (reverse mode) against the generator's drift term (forward-mode
+    // tangents) at the shifted drift.
     f64_backend();
     let net = lyapunov(&cpu());
     let model = Hyperchaos8dModel::new(&Hyperchaos8dConfig::default());
@@ -454,13 +455,6 @@ fn directional_derivatives_compose_the_drift_term_of_a_shifted_action() {
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(8);
     let normal = Normal::new(0.0, 1.0).unwrap();
     let b = model.input_matrix(0.0, &e[..N], &[0.0; N]).unwrap();
-    let columns: Vec<Vec<f64>> = (0..N)
-        .map(|j| {
-            (0..BATCH)
-                .flat_map(|_| b.column(j).iter().copied().collect::<Vec<_>>())
-                .collect()
-        })
-        .collect();
     let du: Vec<f64> = (0..BATCH * N).map(|_| normal.sample(&mut rng)).collect();
     let mut shifted = f.clone();
     for k in 0..BATCH {
@@ -483,15 +477,15 @@ fn directional_derivatives_compose_the_drift_term_of_a_shifted_action() {
         .unwrap()
     };
     let (base, want) = (at(&f), at(&shifted));
-    let tensors: Vec<Tensor<2>> = columns.iter().map(|c| batch(c, BATCH, N, &cpu())).collect();
-    let along: Vec<Vec<f64>> = net
-        .directional(batch(&e, BATCH, N, &cpu()), &tensors)
-        .unwrap()
-        .into_iter()
-        .map(|t| values(t).unwrap())
-        .collect();
+    let gradient = values(net.gradient(batch(&e, BATCH, N, &cpu())).unwrap()).unwrap();
     for k in 0..BATCH {
-        let got = base[k] + (0..N).map(|j| du[k * N + j] * along[j][k]).sum::<f64>();
+        let got = base[k]
+            + (0..N)
+                .map(|j| {
+                    let along_b: f64 = (0..N).map(|i| b[(i, j)] * gradient[k * N + i]).sum();
+                    du[k * N + j] * along_b
+                })
+                .sum::<f64>();
         // f64 throughout: agreement to rounding.
         assert!(
             (got - want[k]).abs() <= 1e-9 * (1.0 + want[k].abs()),

@@ -5,14 +5,11 @@
 
 use std::time::Instant;
 
-use rand::SeedableRng;
-use rand_distr::{Distribution, StandardNormal};
-use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
 
 use crate::error::Result;
 use crate::learn::agent::Transition;
-use crate::learn::train::{Algo, Observer, RunDir, TrainSpec};
+use crate::learn::train::{Algo, Observer, RunDir, TrainSpec, with_plant_training};
 
 /// One figure of the update benchmark.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -25,71 +22,87 @@ pub struct UpdateRate {
     pub updates: u64,
     /// Updates per second: updates over the time they took together.
     pub updates_per_second: f64,
-    /// One over the median time of one update: what the update costs when nothing else on the
-    /// machine interferes (a shared VM's hiccups only ever slow an update down, and they would
-    /// move the mean by tens of percent from run to run).
+    /// One over the median, over blocks of [`BLOCK`] consecutive updates, of an update's mean
+    /// time in the block: what the update costs when nothing else on the machine interferes (a
+    /// shared VM's hiccups only ever slow an update down, and they would move the mean by tens
+    /// of percent from run to run).
     pub median_updates_per_second: f64,
 }
+
+/// Updates per block of the median figure: work done every few updates (MTLHRL's high level
+/// every 10 steps and its constraint every `lyapunov_period` = 4th update, DDPG's delayed
+/// actor) counts in full in each block's mean; a PPO call (a whole update phase) is a block.
+const BLOCK: u64 = 20;
 
 /// The sizes benchmarked: (label, depth, width).
 pub const SIZES: [(&str, usize, usize); 2] = [("2x64", 2, 64), ("3x256", 3, 256)];
 
-/// The spec of the update benchmark: networks `depth x width`, batch (PPO: minibatch) 256,
-/// learning from the first full batch, DDPG's actor updated every step (as the PyTorch script).
-fn bench_spec(algo: Algo, depth: usize, width: usize) -> Result<TrainSpec> {
+/// The spec of the update benchmark: hyperchaos8d's training defaults (what `mtlhrl train
+/// --plant hyperchaos8d` runs), networks `depth x width`, batch (PPO: minibatch) 256, learning
+/// from the first full batch, DDPG's actor updated every step (as the PyTorch script), then
+/// the caller's `overrides`.
+fn bench_spec(algo: Algo, depth: usize, width: usize, overrides: &[String]) -> Result<TrainSpec> {
     let name = algo.section();
-    let mut table = toml::Table::new();
-    let mut overrides = vec![];
+    let plant = crate::plant::hyperchaos::ID;
+    let mut table = with_plant_training(crate::plant::load_config(plant, None)?, plant, algo)?;
+    let mut ours = vec![];
     for net in ["actor", "critic"] {
-        overrides.push(format!("{name}.{net}.width={width}"));
-        overrides.push(format!("{name}.{net}.depth={depth}"));
+        ours.push(format!("{name}.{net}.width={width}"));
+        ours.push(format!("{name}.{net}.depth={depth}"));
     }
     match algo {
         Algo::Ppo => {
-            overrides.push("ppo.rollout_steps=2048".into());
-            overrides.push("ppo.minibatches=8".into());
+            ours.push("ppo.rollout_steps=2048".into());
+            ours.push("ppo.minibatches=8".into());
         }
         _ => {
-            overrides.push(format!("{name}.batch_size=256"));
-            overrides.push(format!("{name}.learning_starts=256"));
+            ours.push(format!("{name}.batch_size=256"));
+            ours.push(format!("{name}.learning_starts=256"));
         }
     }
     if algo.is_mtlhrl() {
-        // Pretraining V happens once, before learning: not part of an update's cost.
-        overrides.push("mtlhrl.pretrain.steps=0".into());
+        // Pretraining V happens once, before learning, and during the critics' burn-in the
+        // actors stand still: the cost timed is the steady state's, every actor stepping (as
+        // SAC's), both levels learning from the first timed update (the high level starts once
+        // it holds high_batch_size = 64 segments of high_period = 10 steps).
+        ours.push("mtlhrl.pretrain.steps=0".into());
+        ours.push("mtlhrl.actor_delay=0".into());
+        ours.push("mtlhrl.learning_starts=640".into());
     }
     if algo == Algo::Ddpg {
-        overrides.push("ddpg.policy_frequency=1".into());
+        ours.push("ddpg.policy_frequency=1".into());
     }
-    crate::config::apply_overrides(&mut table, &overrides)?;
-    TrainSpec::from_table(algo, crate::plant::hyperchaos::ID, &table)
+    ours.extend(overrides.iter().cloned());
+    crate::config::apply_overrides(&mut table, &ours)?;
+    TrainSpec::from_table(algo, plant, &table)
 }
 
 /// Updates per second of `algo` at `depth x width`, over at least `updates` updates, fed with
-/// random transitions (the update's cost does not depend on their values).
-pub fn update_rate(algo: Algo, depth: usize, width: usize, updates: u64) -> Result<UpdateRate> {
-    let spec = bench_spec(algo, depth, width)?;
-    let plant = crate::plant::build_plant(&spec.plant, &spec.plant_table)?;
+/// the plant's own transitions under the agent's exploring policy (random ones would do for
+/// the networks' cost, but MTLHRL's trust region backtracks on them: its KL per actor step
+/// reached 7.5 on random transitions, against a median of 5e-5 and a maximum of 0.007 in an
+/// arm5dof training run).
+pub fn update_rate(
+    algo: Algo,
+    depth: usize,
+    width: usize,
+    updates: u64,
+    overrides: &[String],
+) -> Result<UpdateRate> {
+    let spec = bench_spec(algo, depth, width, overrides)?;
+    let mut plant = crate::plant::build_plant(&spec.plant, &spec.plant_table)?;
     let mut agent = spec.new_agent(plant.as_ref())?;
-    let n = plant.spec().observation_space.dim();
-    let mut rng = Xoshiro256PlusPlus::seed_from_u64(0);
-    let mut draw =
-        |k: usize| -> Vec<f64> { (0..k).map(|_| StandardNormal.sample(&mut rng)).collect() };
     let (mut timed, mut counted, mut warm) = (0.0, 0u64, true);
     let mut per_update = Vec::new();
+    let mut block = (0.0, 0u64);
+    let mut episode = 0;
+    let mut reset = plant.reset(Some(episode), &Default::default())?;
+    let (mut observation, mut time) = (reset.observation, reset.info.time);
     while counted < updates {
-        let observation = draw(n);
-        let next = draw(n);
-        let action = agent.act(&observation, 0.0, true)?;
-        let transition = Transition {
-            observation: &observation,
-            action: &action,
-            reward: draw(1)[0],
-            next_observation: &next,
-            terminated: false,
-            truncated: false,
-            time: 0.0,
-        };
+        let action = agent.act(&observation, time, true)?;
+        let step = plant.step(&action)?;
+        let applied = step.info.applied_action.clone().unwrap_or(action);
+        let transition = Transition::of(&observation, time, &applied, &step);
         let before = agent.updates();
         let start = Instant::now();
         agent.observe(&transition, 0.5)?;
@@ -100,11 +113,25 @@ pub fn update_rate(algo: Algo, depth: usize, width: usize, updates: u64) -> Resu
             if !warm {
                 timed += elapsed;
                 counted += made;
-                // A PPO call runs a whole update phase: its updates share the call's time.
-                per_update.push(elapsed / made as f64);
+                block = (block.0 + elapsed, block.1 + made);
+                if block.1 >= BLOCK {
+                    per_update.push(block.0 / block.1 as f64);
+                    block = (0.0, 0);
+                }
             }
             warm = false;
         }
+        if step.terminated || step.truncated {
+            episode += 1;
+            reset = plant.reset(Some(episode), &Default::default())?;
+            (observation, time) = (reset.observation, reset.info.time);
+        } else {
+            (observation, time) = (step.observation, step.info.time);
+        }
+    }
+    if per_update.is_empty() {
+        // Fewer updates than a block.
+        per_update.push(block.0 / block.1 as f64);
     }
     Ok(UpdateRate {
         algo: algo.name().into(),
@@ -123,21 +150,23 @@ impl Observer for Quiet {
 }
 
 /// Env-steps/s of the whole training loop (act, plant step, observe and learn, CSV logging) of
-/// `algo` with its default networks on hyperchaos8d for `steps` env steps, learning from the
-/// first full batch. Returns (env steps/s, updates/s).
-pub fn loop_rate(algo: Algo, steps: u64) -> Result<(f64, f64)> {
+/// `algo` with hyperchaos8d's training defaults (its default networks) for `steps` env steps,
+/// learning from the first full batch, then `overrides`. Returns (env steps/s, updates/s).
+pub fn loop_rate(algo: Algo, steps: u64, overrides: &[String]) -> Result<(f64, f64)> {
     let name = algo.section();
-    let mut table = toml::Table::new();
-    let mut overrides = vec![
+    let plant = crate::plant::hyperchaos::ID;
+    let mut table = with_plant_training(crate::plant::load_config(plant, None)?, plant, algo)?;
+    let mut ours = vec![
         format!("train.total_steps={steps}"),
         format!("train.eval_every={}", steps * 10),
         format!("train.checkpoint_every={}", steps * 10),
     ];
     if algo != Algo::Ppo {
-        overrides.push(format!("{name}.learning_starts=256"));
+        ours.push(format!("{name}.learning_starts=256"));
     }
-    crate::config::apply_overrides(&mut table, &overrides)?;
-    let spec = TrainSpec::from_table(algo, crate::plant::hyperchaos::ID, &table)?;
+    ours.extend(overrides.iter().cloned());
+    crate::config::apply_overrides(&mut table, &ours)?;
+    let spec = TrainSpec::from_table(algo, plant, &table)?;
     let mut plant = crate::plant::build_plant(&spec.plant, &spec.plant_table)?;
     let mut eval_plant = crate::plant::build_plant(&spec.plant, &spec.plant_table)?;
     let root =
@@ -237,6 +266,7 @@ pub fn compare(
     updates: u64,
     rounds: u64,
     python: Option<&str>,
+    overrides: &[String],
     mut progress: impl FnMut(u64),
 ) -> Result<Vec<Comparison>> {
     let mut rows: Vec<Comparison> = algos
@@ -268,8 +298,9 @@ pub fn compare(
         for &algo in algos {
             for (label, depth, width) in SIZES {
                 let row = row.next().expect("a row per algorithm and size");
-                row.mtlhrl
-                    .push(update_rate(algo, depth, width, updates)?.median_updates_per_second);
+                row.mtlhrl.push(
+                    update_rate(algo, depth, width, updates, overrides)?.median_updates_per_second,
+                );
                 let figure = |name: &str| {
                     torch.as_ref().and_then(|t| {
                         t["median_updates_per_second"][format!("{name}/{label}")].as_f64()
@@ -351,13 +382,14 @@ pub fn report(
     rounds: u64,
     python: Option<&str>,
     loop_steps: u64,
+    overrides: &[String],
     progress: impl FnMut(u64),
 ) -> Result<LearnReport> {
-    let comparisons = compare(algos, updates, rounds, python, progress)?;
+    let comparisons = compare(algos, updates, rounds, python, overrides, progress)?;
     let mut training_loop = Vec::new();
     if loop_steps > 0 {
         for &algo in algos {
-            let (steps, updates) = loop_rate(algo, loop_steps)?;
+            let (steps, updates) = loop_rate(algo, loop_steps, overrides)?;
             training_loop.push((algo.name(), steps, updates));
         }
     }

@@ -152,6 +152,10 @@ pub struct BenchLearnArgs {
     /// Env steps of the training-loop figure (0 skips it).
     #[arg(long, default_value_t = 3000)]
     loop_steps: u64,
+    /// `section.key=value` over the benchmark's config (hyperchaos8d's training defaults with
+    /// the sizes benchmarked), e.g. `mtlhrl.lyapunov_period=1` (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    overrides: Vec<String>,
     /// Output format (table or json).
     #[arg(long, value_enum, default_value_t = Format::Table)]
     format: Format,
@@ -171,6 +175,7 @@ fn learn(args: &BenchLearnArgs) -> Result<()> {
         rounds,
         python,
         args.loop_steps,
+        &args.overrides,
         |round| {
             if rounds > 1 {
                 eprintln!("round {}/{rounds}", round + 1);

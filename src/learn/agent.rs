@@ -38,6 +38,26 @@ pub struct Transition<'a> {
     pub time: f64,
 }
 
+impl<'a> Transition<'a> {
+    /// The transition of `step`, taken from `observation` at `time` with `action` applied.
+    pub fn of(
+        observation: &'a [f64],
+        time: f64,
+        action: &'a [f64],
+        step: &'a crate::plant::Step,
+    ) -> Self {
+        Self {
+            observation,
+            action,
+            reward: step.reward,
+            next_observation: &step.observation,
+            terminated: step.terminated,
+            truncated: step.truncated,
+            time,
+        }
+    }
+}
+
 /// Figures of the updates an `observe` call made (averaged when it made several).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct UpdateStats {
@@ -221,15 +241,7 @@ pub fn explore_step(
     let step = plant.step(&action)?;
     let applied = step.info.applied_action.clone().unwrap_or(action);
     let stats = agent.observe(
-        &Transition {
-            observation,
-            action: &applied,
-            reward: step.reward,
-            next_observation: &step.observation,
-            terminated: step.terminated,
-            truncated: step.truncated,
-            time,
-        },
+        &Transition::of(observation, time, &applied, &step),
         progress,
     )?;
     Ok((step, stats))

@@ -258,26 +258,16 @@ impl NeuralLyapunov {
         (psi.clone().matmul(self.p()) * psi).sum_dim(1) + e.square().sum_dim(1).mul_scalar(self.eps)
     }
 
-    /// `grad V(e) . d` for each of `directions` (each `batch x n`), `batch x 1` each.
-    pub fn directional(&self, e: Tensor<2>, directions: &[Tensor<2>]) -> Result<Vec<Tensor<2>>> {
-        let tangents = self
-            .feature_tangents(e.clone(), directions)
-            .ok_or_else(|| {
-                Error::Config("the Lyapunov features need a smooth activation".into())
-            })?;
-        let psi = tangents.value - self.raw_features(e.zeros_like());
-        let p_psi = psi.matmul(self.p());
-        Ok(tangents
-            .along
-            .iter()
-            .zip(directions)
-            .map(|((first, _), d)| {
-                (p_psi.clone() * first.clone()).sum_dim(1).mul_scalar(2.0)
-                    + (e.clone() * d.clone())
-                        .sum_dim(1)
-                        .mul_scalar(2.0 * self.eps)
-            })
-            .collect())
+    /// grad V(e) per row (`batch x n`, on the plain device): one reverse-mode pass over the
+    /// batch (V's own parameters get no gradient), where tangents would need a direction per
+    /// vector the gradient is dotted with.
+    pub fn gradient(&self, e: Tensor<2>) -> Result<Tensor<2>> {
+        let device = autodiff();
+        let v = self.clone().fork(&device).no_grad();
+        let e = Tensor::<2>::from_data(e.into_data(), &device).require_grad();
+        let grads = v.value(e.clone()).sum().backward();
+        e.grad(&grads)
+            .ok_or_else(|| Error::Numerical("V's gradient at a batch is missing".into()))
     }
 
     /// V, grad V . f and 1/2 Tr(sigma^T Hess V sigma) at a batch of error states `e`, with the

@@ -128,8 +128,18 @@ impl GaussianPolicy {
     /// KL(self || other) of the pre-squash Gaussians per row, `n x 1` (the squash is a
     /// bijection, so this is also the KL of the squashed policies).
     pub fn kl_divergence(&self, other: &Self, observations: Tensor<2>) -> Tensor<2> {
-        let (mean, log_std) = self.distribution(observations.clone());
-        let (other_mean, other_log_std) = other.distribution(observations);
+        let theirs = other.distribution(observations.clone());
+        self.kl_to(theirs, observations)
+    }
+
+    /// KL(self || other) per row as [`Self::kl_divergence`], with other's `(mean, log_std)` at
+    /// `observations` given (a line search compares many candidates to one policy).
+    pub fn kl_to(
+        &self,
+        (other_mean, other_log_std): (Tensor<2>, Tensor<2>),
+        observations: Tensor<2>,
+    ) -> Tensor<2> {
+        let (mean, log_std) = self.distribution(observations);
         let variance_ratio = (log_std.clone() - other_log_std.clone())
             .mul_scalar(2.0)
             .exp();

@@ -734,7 +734,11 @@ const PLANT_TRAINING: &[(&str, &str)] = &[
 
 /// `table` with plant `plant`'s training defaults for `algo` on top (none for a plant without
 /// a file).
-fn with_plant_training(mut table: toml::Table, plant: &str, algo: Algo) -> Result<toml::Table> {
+pub(crate) fn with_plant_training(
+    mut table: toml::Table,
+    plant: &str,
+    algo: Algo,
+) -> Result<toml::Table> {
     let Some((_, text)) = PLANT_TRAINING.iter().find(|(id, _)| *id == plant) else {
         return Ok(table);
     };

@@ -102,7 +102,8 @@ pub struct MtlhrlConfig {
     pub actor_delay: u64,
     /// Trust region: the largest mean KL of an actor step; none when absent.
     pub kl_limit: Option<f64>,
-    /// Halvings of the backtracking line search before the step is dropped.
+    /// Tries of the backtracking line search (each shrinks the step at least by half) before
+    /// the step is dropped.
     pub line_search_steps: usize,
     /// Discount, target rate and replay (the keys every off-policy agent has).
     #[serde(flatten)]

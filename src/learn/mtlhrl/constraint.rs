@@ -37,17 +37,15 @@ impl ModelTerms {
             .collect()
     }
 
-    /// The columns of B, each `rows x n`.
-    pub(super) fn input_columns(&self, device: &Device) -> Vec<Tensor<2>> {
+    /// `B^T w` per row for vectors `w` (`rows x n`, row-major): `rows x m`.
+    pub(super) fn along_input(&self, w: &[f64]) -> Vec<f64> {
         let (m, n) = (self.action_dim, self.state_dim);
-        (0..m)
-            .map(|j| {
-                let column: Vec<f64> = self
-                    .input_t
-                    .chunks(m * n)
-                    .flat_map(|b_t| b_t[j * n..(j + 1) * n].iter().copied())
-                    .collect();
-                batch(&column, self.rows, n, device)
+        self.input_t
+            .chunks(m * n)
+            .zip(w.chunks(n))
+            .flat_map(|(b_t, w)| {
+                b_t.chunks(n)
+                    .map(move |column| column.iter().zip(w).map(|(b, w)| b * w).sum::<f64>())
             })
             .collect()
     }
@@ -70,8 +68,11 @@ impl ModelTerms {
 
 /// The trust region's backtracking line search on an actor step from `before` to `stepped`:
 /// `stepped` when its mean KL to `before` over the inputs `x` is within `limit` (or there is no
-/// limit), else the first of `before + 2^-j (stepped - before)`, j = 1..=`steps`, that is, else
-/// `before` itself; with the kept actor's mean KL, which is never above the limit.
+/// limit), else the first of `before + f_j (stepped - before)`, j = 1..=`steps`, whose KL is, else
+/// `before` itself; with the kept actor's mean KL, which is never above the limit. The fractions
+/// shrink by at least half each time, and to `0.9 sqrt(limit / KL)` of the last when that is
+/// smaller: the KL grows about quadratically with a small step, so one shrink usually lands
+/// inside the limit (a forward pass of the actor per try is the search's cost).
 pub(super) fn line_search(
     stepped: GaussianPolicy,
     before: &GaussianPolicy,
@@ -79,10 +80,11 @@ pub(super) fn line_search(
     limit: Option<f64>,
     steps: usize,
 ) -> Result<(GaussianPolicy, f64)> {
+    let reference = before.distribution(x.clone());
     let kl = |actor: &GaussianPolicy| -> Result<f64> {
-        scalar(actor.valid().kl_divergence(before, x.clone()).mean())
+        scalar(actor.valid().kl_to(reference.clone(), x.clone()).mean())
     };
-    let divergence = kl(&stepped)?;
+    let mut divergence = kl(&stepped)?;
     let Some(limit) = limit else {
         return Ok((stepped, divergence));
     };
@@ -92,9 +94,11 @@ pub(super) fn line_search(
     let device = autodiff();
     let mut fraction = 1.0;
     for _ in 0..steps {
-        fraction *= 0.5;
+        // NaN compares false: a KL that is not a number halves the step.
+        let quadratic = 0.9 * (limit / divergence).sqrt();
+        fraction *= if quadratic < 0.5 { quadratic } else { 0.5 };
         let actor = interpolate(stepped.clone(), before, fraction, &device);
-        let divergence = kl(&actor)?;
+        divergence = kl(&actor)?;
         if divergence <= limit {
             return Ok((actor, divergence));
         }

@@ -359,11 +359,10 @@ impl Mtlhrl {
         Ok(terms)
     }
 
-    /// The constraint's hinge `max(0, LV + decay_rate V - bound)` per row.
-    fn hinge(&self, generator: &crate::learn::lyapunov::Generator) -> Tensor<2> {
+    /// The constraint's slack `LV + decay_rate V - bound` per row (> 0: violated).
+    fn slack(&self, generator: &crate::learn::lyapunov::Generator) -> Tensor<2> {
         (generator.lv() + generator.value.clone().mul_scalar(self.config.decay_rate))
             .sub_scalar(self.config.bound)
-            .clamp_min(0.0)
     }
 
     /// One low-level update (critic, actor with the Lagrangian term and the trust region,
@@ -444,29 +443,15 @@ impl Mtlhrl {
             let x = batch(&input_rows, rows, inputs, &plain);
             (before.sample(x, noise), None)
         };
-        // f is affine in u and sigma is taken at the stored action u_s, so the hinge at the
-        // policy's action u_s + du is max(0, c + g . du), c = LV + decay V - bound at u_s and
-        // g = grad V^T B: only g . du needs autodiff (first order, cheap).
+        // f is affine in u and sigma is taken at the stored action u_s, so at the policy's
+        // action u_p = u_s + du the slack is s(u_p) = LV + decay V - bound with f + B du, and its
+        // gradient for the actor is g . d(du), g = grad V^T B: V's generator is taken once, at
+        // u_p (with V's graph, for V's step below), and the actor's term is first order (cheap).
         let mut lyapunov_terms = None;
         let constrained = k.is_multiple_of(self.config.lyapunov_period);
         if let Some((v, _)) = self.lyapunov.as_ref().filter(|_| constrained) {
-            let v = v.valid();
             let stored = self.stored_actions(&sample.observations, &bases, &sample.actions);
             let terms = self.model_terms(&errors, &stored, &times)?;
-            let e = batch(&errors, rows, l.state_dim, &plain);
-            let at_stored = lyapunov_generator(
-                &v,
-                (e.clone(), terms.drift(&plain), &terms.sigma(&plain)),
-                self.config.hutchinson_probes,
-                &mut self.experience.noise,
-            )?;
-            let value = values(at_stored.value.clone())?;
-            let slack = at_stored.lv()
-                + at_stored
-                    .value
-                    .mul_scalar(self.config.decay_rate)
-                    .sub_scalar(self.config.bound);
-            let along_b = Tensor::cat(v.directional(e, &terms.input_columns(&plain))?, 1);
             let policy_action = self.policy_action(
                 &sample.observations,
                 &bases,
@@ -474,21 +459,39 @@ impl Mtlhrl {
                 &actor_device,
             );
             let du = policy_action - batch(&stored, rows, l.action_dim, &actor_device);
-            let gain = batch(&values(along_b)?, rows, l.action_dim, &actor_device);
-            // The slack at the policy's action (the dual step reads its sign), and its hinge.
+            let shift = du.clone().detach();
+            let gradient = values(v.gradient(batch(&errors, rows, l.state_dim, &plain))?)?;
+            let generator = lyapunov_generator(
+                v,
+                (
+                    batch(&errors, rows, l.state_dim, &device),
+                    batch(
+                        &terms.drift_shifted(&values(shift.clone())?),
+                        rows,
+                        l.state_dim,
+                        &device,
+                    ),
+                    &terms.sigma(&device),
+                ),
+                self.config.hutchinson_probes,
+                &mut self.experience.noise,
+            )?;
+            let value = values(generator.value.clone().detach())?;
+            let at_policy = values(self.slack(&generator).detach())?;
+            let gain = batch(
+                &terms.along_input(&gradient),
+                rows,
+                l.action_dim,
+                &actor_device,
+            );
+            // du - shift is 0 with du's gradient: the slack keeps its value at u_p.
             let slack =
-                batch(&values(slack)?, rows, 1, &actor_device) + (du.clone() * gain).sum_dim(1);
+                batch(&at_policy, rows, 1, &actor_device) + ((du - shift) * gain).sum_dim(1);
             let hinge = slack.clone().clamp_min(0.0);
             actor_loss =
                 actor_loss.map(|loss| loss + hinge.clone().mean().mul_scalar(self.multiplier));
-            let f_policy = terms.drift_shifted(&values(du.detach())?);
-            lyapunov_terms = Some((
-                terms,
-                f_policy,
-                values(hinge.detach())?,
-                values(slack.detach())?,
-                value,
-            ));
+            let violation = at_policy.iter().map(|s| s.max(0.0)).collect::<Vec<_>>();
+            lyapunov_terms = Some((generator, violation, at_policy, value));
         }
         // The actors wait for the critics to learn the warm-start policy's values first (the
         // loss and KL figures are 0 until then).
@@ -510,31 +513,14 @@ impl Mtlhrl {
 
         // V and lambda.
         let mut priorities = critic.td.clone();
-        if let Some((terms, f_policy, hinge, slack, value)) = lyapunov_terms {
+        if let Some((generator, violation, slack, value)) = lyapunov_terms {
             let (v, mut optimizer) = self.lyapunov.take().expect("the constraint is on");
-            let generator = lyapunov_generator(
-                &v,
-                (
-                    batch(&errors, rows, l.state_dim, &device),
-                    batch(&f_policy, rows, l.state_dim, &device),
-                    &terms.sigma(&device),
-                ),
-                self.config.hutchinson_probes,
-                &mut self.experience.noise,
-            );
-            let generator = match generator {
-                Ok(g) => g,
-                Err(e) => {
-                    self.lyapunov = Some((v, optimizer));
-                    return Err(e);
-                }
-            };
             let quadratic: Vec<f64> = errors
                 .chunks(l.state_dim)
                 .map(|e| self.design.quadratic(e))
                 .collect();
             let scale = quadratic.iter().sum::<f64>() / rows as f64;
-            let v_loss = self.hinge(&generator).square().mean()
+            let v_loss = self.slack(&generator).clamp_min(0.0).square().mean()
                 + (generator
                     .value
                     .mean()
@@ -553,7 +539,7 @@ impl Mtlhrl {
                 &slack,
                 &value,
             );
-            for (p, h) in priorities.iter_mut().zip(&hinge) {
+            for (p, h) in priorities.iter_mut().zip(&violation) {
                 *p += self.config.violation_priority * h;
             }
         }
@@ -620,7 +606,7 @@ impl Mtlhrl {
             + batch(bases, n, l.action_dim, device)
     }
 
-    /// Keeps the last actor step's mean KL to `before` within `kl_limit` by halving the step
+    /// Keeps the last actor step's mean KL to `before` within `kl_limit` by shrinking the step
     /// ([`line_search`]); returns the KL of the step kept.
     fn trust_region(
         &mut self,
@@ -740,7 +726,7 @@ impl Mtlhrl {
             terms.drift(&plain),
             &terms.sigma(&plain),
         )?;
-        let hinge = values(self.hinge(&generator))?;
+        let hinge = values(self.slack(&generator).clamp_min(0.0))?;
         let value = values(generator.value)?;
         Ok(Some(StabilityDiagnostics {
             satisfied: hinge.iter().filter(|h| **h <= 0.0).count() as f64 / rows as f64,
@@ -1315,7 +1301,7 @@ mod tests {
             for steps in [0, 3, 10] {
                 let (kept, divergence) =
                     line_search(stepped.clone(), &before, &x, Some(limit), steps).unwrap();
-                let case = format!("limit {limit:e}, {steps} halvings");
+                let case = format!("limit {limit:e}, {steps} tries");
                 assert!(divergence <= limit, "{case}: KL {divergence}");
                 // The KL it reports is the kept actor's.
                 let actual = kl(&kept);
@@ -1323,25 +1309,31 @@ mod tests {
                     (divergence - actual).abs() <= 1e-6 * actual.max(1e-12),
                     "{case}: reported {divergence}, actual {actual}"
                 );
-                // The kept actor is a point the search tries (2^-j of the step, or no step) ...
+                // The fractions of the step it tries: each at most half the last, and
+                // 0.9 sqrt(limit / KL) of it when that is smaller.
+                let mut tried = vec![1.0];
+                while tried.len() <= steps {
+                    let last = *tried.last().expect("the step itself");
+                    let beyond = kl(&point(last));
+                    if beyond <= limit {
+                        break;
+                    }
+                    let quadratic = 0.9 * (limit / beyond).sqrt();
+                    tried.push(last * quadratic.min(0.5));
+                }
+                // The kept actor is one of them (or no step) ...
                 let f = fraction_on_segment(&kept, &before, &stepped);
-                let tried: Vec<f64> = (0..=steps).map(|j| 0.5f64.powi(j as i32)).collect();
-                let nearest = tried
-                    .iter()
-                    .chain(&[0.0])
-                    .copied()
-                    .min_by(|a, b| (a - f).abs().total_cmp(&(b - f).abs()))
+                let nearest = (0..=tried.len())
+                    .min_by(|&a, &b| {
+                        let at = |j: usize| tried.get(j).copied().unwrap_or(0.0);
+                        (at(a) - f).abs().total_cmp(&(at(b) - f).abs())
+                    })
                     .expect("candidates");
-                assert!(
-                    (f - nearest).abs() <= 1e-3 * nearest + 1e-6,
-                    "{case}: at {f}"
-                );
-                // ... and the longest within the limit: the one before it was beyond.
-                if nearest == 0.0 {
-                    let shortest = *tried.last().expect("the step itself");
-                    assert!(kl(&point(shortest)) > limit, "{case}: gave up too soon");
-                } else if nearest < 1.0 {
-                    assert!(kl(&point(2.0 * nearest)) > limit, "{case}: halved too far");
+                let at = tried.get(nearest).copied().unwrap_or(0.0);
+                assert!((f - at).abs() <= 1e-3 * at + 1e-6, "{case}: at {f}");
+                // ... and the first within the limit: every one tried before was beyond it.
+                for &earlier in &tried[..nearest.min(tried.len())] {
+                    assert!(kl(&point(earlier)) > limit, "{case}: shrank too far");
                 }
             }
         }
