@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use anyhow::Result;
-use mtlhrl::eval::plot::plot_learning_curves;
+use mtlhrl::eval::plot::{log10_curves, plot_learning_curves};
 use mtlhrl::learn::train::read_curve;
 
 /// Options of `mtlhrl curves`.
@@ -17,6 +17,9 @@ pub struct CurvesArgs {
     /// lyapunov_satisfied, multiplier, mean_lyapunov.
     #[arg(long, default_value = "iae")]
     y: String,
+    /// Plot log10 of the values (runs that differ by orders of magnitude).
+    #[arg(long)]
+    log_y: bool,
     /// Output directory (curves.png, curves.svg).
     #[arg(long)]
     out: PathBuf,
@@ -34,7 +37,12 @@ pub fn run(args: &CurvesArgs) -> Result<()> {
             Ok((label, read_curve(dir, &args.y)?))
         })
         .collect::<Result<Vec<_>>>()?;
-    plot_learning_curves(&args.out, "curves", &args.y, &curves)?;
+    if args.log_y {
+        let label = format!("log10({})", args.y);
+        plot_learning_curves(&args.out, "curves", &label, &log10_curves(&curves)?)?;
+    } else {
+        plot_learning_curves(&args.out, "curves", &args.y, &curves)?;
+    }
     for ext in ["png", "svg"] {
         println!("wrote {}", args.out.join(format!("curves.{ext}")).display());
     }

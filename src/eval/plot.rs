@@ -85,6 +85,8 @@ where
             .configure_mesh()
             .x_desc(&panel.x_label)
             .y_desc(&panel.y_label)
+            .x_label_formatter(&|x| tick(*x))
+            .y_label_formatter(&|y| tick(*y))
             .label_style(("sans-serif", 13))
             .light_line_style(WHITE.mix(0.0))
             .draw()
@@ -150,6 +152,17 @@ fn render(dir: &Path, name: &str, title: &str, panels: &[Panel], columns: usize)
         panels,
         columns,
     )
+}
+
+/// An axis label: whole numbers without a fraction ("50000", not "50000.0"), others with up
+/// to four significant decimals.
+fn tick(v: f64) -> String {
+    if v == v.round() && v.abs() < 1e15 {
+        format!("{v:.0}")
+    } else {
+        let text = format!("{v:.4}");
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    }
 }
 
 fn series(times: &[f64], values: impl Iterator<Item = f64>) -> Vec<(f64, f64)> {
@@ -317,6 +330,28 @@ pub fn plot_band(
 /// One run's learning curve: its label and (env steps, wall seconds, y) per evaluation.
 pub type LearningCurve = (String, Vec<[f64; 3]>);
 
+/// The curves with log10 of their values, for a figure whose runs differ by orders of
+/// magnitude; an error names the first run and env step whose value has no logarithm.
+pub fn log10_curves(runs: &[LearningCurve]) -> Result<Vec<LearningCurve>> {
+    runs.iter()
+        .map(|(label, points)| {
+            let points = points
+                .iter()
+                .map(|&[steps, seconds, y]| {
+                    if y > 0.0 && y.is_finite() {
+                        Ok([steps, seconds, y.log10()])
+                    } else {
+                        Err(Error::Config(format!(
+                            "a log scale needs positive values: {label} has {y} at env step {steps}"
+                        )))
+                    }
+                })
+                .collect::<Result<Vec<_>>>()?;
+            Ok((label.clone(), points))
+        })
+        .collect()
+}
+
 /// Writes `dir/name.png` and `.svg`: every run's `y_label` against env steps (sample
 /// efficiency) and, beside it, against wall time, one colour per run.
 pub fn plot_learning_curves(
@@ -351,4 +386,29 @@ pub fn plot_learning_curves(
         &[panel(0, "env steps"), panel(1, "wall time [s]")],
         2,
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_drop_a_whole_number_fraction_and_keep_others() {
+        assert_eq!(tick(50000.0), "50000");
+        assert_eq!(tick(-3.0), "-3");
+        assert_eq!(tick(0.25), "0.25");
+        assert_eq!(tick(2.5e-5), "0");
+        assert_eq!(tick(1.23456), "1.2346");
+    }
+
+    #[test]
+    fn a_log_scale_takes_log10_and_refuses_what_has_none() {
+        let run = |y: f64| ("run".to_string(), vec![[10.0, 1.0, 100.0], [20.0, 2.0, y]]);
+        let scaled = log10_curves(&[run(0.01)]).unwrap();
+        assert_eq!(scaled[0].1, vec![[10.0, 1.0, 2.0], [20.0, 2.0, -2.0]]);
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            let err = log10_curves(&[run(bad)]).unwrap_err().to_string();
+            assert!(err.contains("run") && err.contains("env step 20"), "{err}");
+        }
+    }
 }
