@@ -68,7 +68,7 @@ impl ModelTerms {
 
 /// The trust region's backtracking line search on an actor step from `before` to `stepped`:
 /// `stepped` when its mean KL to `before` over the inputs `x` is within `limit` (or there is no
-/// limit), else the first of `before + f_j (stepped - before)`, j = 1..=`steps`, whose KL is, else
+/// limit), else the first of `before + f_j (stepped - before)`, j = 1..=`steps`, within it, else
 /// `before` itself; with the kept actor's mean KL, which is never above the limit. The fractions
 /// shrink by at least half each time, and to `0.9 sqrt(limit / KL)` of the last when that is
 /// smaller: the KL grows about quadratically with a small step, so one shrink usually lands
