@@ -1,7 +1,8 @@
 //! Checkpoint files (DESIGN §5): each network as SafeTensors, each optimizer's state as burn's
 //! record bytes, and a JSON sidecar (`state.json`) with the config, counters, generator states
 //! and the networks' parameter ids. A checkpoint directory is written beside its final place
-//! and renamed into it, so a crash never leaves a half-written checkpoint behind.
+//! and renamed into it, so a crash never leaves a half-written checkpoint behind (nor, with
+//! [`recover`], none at all).
 
 use std::path::{Path, PathBuf};
 
@@ -112,23 +113,68 @@ pub fn save_state<T: Serialize>(state: &T, dir: &Path) -> Result<()> {
     std::fs::write(&path, text).map_err(|e| io(&path, e))
 }
 
-/// Reads the sidecar of `dir`.
+/// Reads the sidecar of `dir`, first putting back the previous checkpoint if a write was cut off
+/// while `dir` was moved aside ([`recover`]).
 pub fn load_state<T: DeserializeOwned>(dir: &Path) -> Result<T> {
+    recover(dir)?;
     let path = dir.join(STATE_FILE);
     let text = std::fs::read_to_string(&path).map_err(|e| io(&path, e))?;
     serde_json::from_str(&text).map_err(|e| io(&path, e))
 }
 
-/// Writes a checkpoint with `write` into a fresh directory beside `dir`, then swaps it in: the
-/// old checkpoint stays whole until the new one is complete.
-pub fn write_atomically(dir: &Path, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
+/// The staging directory and the previous checkpoint's place beside checkpoint `dir`:
+/// `.NAME.partial` and `.NAME.old`.
+fn siblings(dir: &Path) -> (PathBuf, PathBuf) {
     let parent = dir.parent().unwrap_or(Path::new("."));
-    std::fs::create_dir_all(parent).map_err(|e| io(parent, e))?;
     let name = dir
         .file_name()
         .map_or_else(|| "checkpoint".into(), |n| n.to_string_lossy().to_string());
-    let staging: PathBuf = parent.join(format!(".{name}.partial"));
-    let old: PathBuf = parent.join(format!(".{name}.old"));
+    (
+        parent.join(format!(".{name}.partial")),
+        parent.join(format!(".{name}.old")),
+    )
+}
+
+/// Puts the previous checkpoint back at `dir` when a write stopped between moving it aside and
+/// moving the new one in (only `.NAME.old` is there); returns whether it did. Without this a run
+/// killed at that moment would have no checkpoint, and its next write would delete the old one.
+pub fn recover(dir: &Path) -> Result<bool> {
+    let (_, old) = siblings(dir);
+    if dir.exists() || !old.is_dir() {
+        return Ok(false);
+    }
+    std::fs::rename(&old, dir).map_err(|e| io(&old, e))?;
+    Ok(true)
+}
+
+/// The points of [`write_atomically`] after which a crash is simulated in its tests.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Stage {
+    /// The new checkpoint is complete in the staging directory.
+    Staged,
+    /// The previous checkpoint is moved aside.
+    MovedAside,
+    /// The new checkpoint is in place; the previous one is not yet deleted.
+    SwappedIn,
+}
+
+/// Writes a checkpoint with `write` into a fresh directory beside `dir`, then swaps it in: the
+/// old checkpoint stays whole until the new one is complete, and a crash at any point leaves
+/// one whole checkpoint (the old one put back by [`recover`], or the new one).
+pub fn write_atomically(dir: &Path, write: impl FnOnce(&Path) -> Result<()>) -> Result<()> {
+    write_stopping_after(dir, write, None)
+}
+
+/// [`write_atomically`], returning early after `stop` as a crash there would.
+fn write_stopping_after(
+    dir: &Path,
+    write: impl FnOnce(&Path) -> Result<()>,
+    stop: Option<Stage>,
+) -> Result<()> {
+    recover(dir)?;
+    let (staging, old) = siblings(dir);
+    let parent = dir.parent().unwrap_or(Path::new("."));
+    std::fs::create_dir_all(parent).map_err(|e| io(parent, e))?;
     for stale in [&staging, &old] {
         if stale.exists() {
             std::fs::remove_dir_all(stale).map_err(|e| io(stale, e))?;
@@ -136,12 +182,88 @@ pub fn write_atomically(dir: &Path, write: impl FnOnce(&Path) -> Result<()>) -> 
     }
     std::fs::create_dir_all(&staging).map_err(|e| io(&staging, e))?;
     write(&staging)?;
+    if stop == Some(Stage::Staged) {
+        return Ok(());
+    }
     if dir.exists() {
         std::fs::rename(dir, &old).map_err(|e| io(dir, e))?;
     }
+    if stop == Some(Stage::MovedAside) {
+        return Ok(());
+    }
     std::fs::rename(&staging, dir).map_err(|e| io(dir, e))?;
+    if stop == Some(Stage::SwappedIn) {
+        return Ok(());
+    }
     if old.exists() {
         std::fs::remove_dir_all(&old).map_err(|e| io(&old, e))?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn write_version(version: u64) -> impl FnOnce(&Path) -> Result<()> {
+        move |staging| {
+            std::fs::write(staging.join("weights.bin"), vec![version as u8; 64])
+                .map_err(|e| io(staging, e))?;
+            save_state(&version, staging)
+        }
+    }
+
+    /// The checkpoint's version and whether its other file agrees with it (a whole checkpoint).
+    fn read_version(dir: &Path) -> (u64, bool) {
+        let version: u64 = load_state(dir).expect("a checkpoint");
+        let weights = std::fs::read(dir.join("weights.bin")).expect("its weights");
+        (version, weights == vec![version as u8; 64])
+    }
+
+    #[test]
+    fn a_crash_at_any_point_of_a_write_leaves_one_whole_checkpoint() {
+        let root = std::env::temp_dir().join(format!("mtlhrl-ckpt-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&root);
+        let dir = root.join("checkpoint");
+        write_atomically(&dir, write_version(1)).unwrap();
+        for stage in [Stage::Staged, Stage::MovedAside, Stage::SwappedIn] {
+            write_atomically(&dir, write_version(1)).unwrap();
+            write_stopping_after(&dir, write_version(2), Some(stage)).unwrap();
+            // Before the swap the old checkpoint is what a resume finds (put back if it was
+            // moved aside), after it the new one.
+            let want = if stage == Stage::SwappedIn { 2 } else { 1 };
+            assert_eq!(read_version(&dir), (want, true), "crash after {stage:?}");
+            // The next write goes through and leaves nothing beside the checkpoint.
+            write_atomically(&dir, write_version(3)).unwrap();
+            assert_eq!(read_version(&dir), (3, true), "after {stage:?}");
+            let mut entries: Vec<_> = std::fs::read_dir(&root)
+                .unwrap()
+                .map(|e| e.unwrap().file_name())
+                .collect();
+            entries.sort();
+            assert_eq!(entries, vec!["checkpoint"], "after {stage:?}");
+        }
+        // A write that fails half-way leaves the previous checkpoint as it was.
+        let failed = write_atomically(&dir, |staging| {
+            std::fs::write(staging.join("weights.bin"), [9u8; 8]).map_err(|e| io(staging, e))?;
+            Err(Error::Io("disk full".into()))
+        });
+        assert!(failed.is_err());
+        assert_eq!(read_version(&dir), (3, true));
+        std::fs::remove_dir_all(&root).unwrap();
+    }
+
+    #[test]
+    fn recovery_leaves_a_present_checkpoint_alone() {
+        let root = std::env::temp_dir().join(format!("mtlhrl-ckpt-alone-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&root);
+        let dir = root.join("checkpoint");
+        // Nothing at all: nothing to recover, and loading says so.
+        assert!(!recover(&dir).unwrap());
+        assert!(load_state::<u64>(&dir).is_err());
+        write_atomically(&dir, write_version(4)).unwrap();
+        assert!(!recover(&dir).unwrap());
+        assert_eq!(read_version(&dir), (4, true));
+        std::fs::remove_dir_all(&root).unwrap();
+    }
 }
