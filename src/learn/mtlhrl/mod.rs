@@ -460,7 +460,18 @@ impl Mtlhrl {
             );
             let du = policy_action - batch(&stored, rows, l.action_dim, &actor_device);
             let shift = du.clone().detach();
-            let gradient = values(v.gradient(batch(&errors, rows, l.state_dim, &plain))?)?;
+            // Only a moving actor needs V's gradient (taken before the generator's graph exists:
+            // its backward pass then has less to sweep).
+            let gradient = if moves {
+                Some(values(v.gradient(batch(
+                    &errors,
+                    rows,
+                    l.state_dim,
+                    &plain,
+                ))?)?)
+            } else {
+                None
+            };
             let generator = lyapunov_generator(
                 v,
                 (
@@ -478,18 +489,22 @@ impl Mtlhrl {
             )?;
             let value = values(generator.value.clone().detach())?;
             let at_policy = values(self.slack(&generator).detach())?;
-            let gain = batch(
-                &terms.along_input(&gradient),
-                rows,
-                l.action_dim,
-                &actor_device,
-            );
-            // du - shift is 0 with du's gradient: the slack keeps its value at u_p.
-            let slack =
-                batch(&at_policy, rows, 1, &actor_device) + ((du - shift) * gain).sum_dim(1);
-            let hinge = slack.clone().clamp_min(0.0);
-            actor_loss =
-                actor_loss.map(|loss| loss + hinge.clone().mean().mul_scalar(self.multiplier));
+            actor_loss = match (actor_loss, gradient) {
+                (Some(loss), Some(gradient)) => {
+                    let gain = batch(
+                        &terms.along_input(&gradient),
+                        rows,
+                        l.action_dim,
+                        &actor_device,
+                    );
+                    // du - shift is 0 with du's gradient: the slack keeps its value at u_p.
+                    let slack = batch(&at_policy, rows, 1, &actor_device)
+                        + ((du - shift) * gain).sum_dim(1);
+                    let hinge = slack.clamp_min(0.0).mean();
+                    Some(loss + hinge.mul_scalar(self.multiplier))
+                }
+                (loss, _) => loss,
+            };
             let violation = at_policy.iter().map(|s| s.max(0.0)).collect::<Vec<_>>();
             lyapunov_terms = Some((generator, violation, at_policy, value));
         }
