@@ -33,5 +33,6 @@ pub mod learn;
 pub mod linalg;
 pub mod model;
 pub mod plant;
+pub mod reproduce;
 
 pub use error::{Error, Result};

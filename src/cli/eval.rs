@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Result, bail};
+use anyhow::{Context, Result, bail};
 use mtlhrl::eval::plot::plot_evaluation;
 use mtlhrl::eval::prediction::{OuPrediction, predict_hyperchaos_reference};
 use mtlhrl::eval::protocol::evaluate;
@@ -31,6 +31,10 @@ pub struct EvalArgs {
     /// Write figures (PNG and SVG) into this directory.
     #[arg(long)]
     plot: Option<PathBuf>,
+    /// Write the first seed's trajectory to this CSV file (t, tracked states, references,
+    /// errors, actions, disturbed).
+    #[arg(long, value_name = "FILE")]
+    trajectory: Option<PathBuf>,
     #[command(flatten)]
     remote: RemoteArgs,
     /// Add the analytic Ornstein–Uhlenbeck prediction of IAE, ISE and the stationary spread
@@ -81,6 +85,11 @@ pub fn run(args: &EvalArgs) -> Result<()> {
             };
             println!("{}", serde_json::to_string_pretty(&output)?);
         }
+    }
+    if let Some(path) = &args.trajectory {
+        let first = trajectories.first().context("no trajectory to write")?;
+        std::fs::write(path, first.to_csv())
+            .with_context(|| format!("cannot write {}", path.display()))?;
     }
     if let Some(dir) = &args.plot {
         for path in plot_evaluation(dir, &report.plant, &report.controller, &trajectories)? {

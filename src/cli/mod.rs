@@ -5,6 +5,7 @@ mod bench;
 mod curves;
 mod eval;
 mod plants;
+mod reproduce;
 mod serve;
 mod stability;
 mod train;
@@ -36,7 +37,9 @@ const EXAMPLES: &str = "Examples:
   mtlhrl train --resume runs/sac-pendulum
   mtlhrl eval --plant pendulum --controller checkpoint:runs/sac-pendulum
   mtlhrl stability --plant arm5dof --controller checkpoint:runs/mtlhrl-arm --out stability/
-  mtlhrl curves runs/mtlhrl-arm runs/ppo-arm --y iae --out figures/";
+  mtlhrl curves runs/mtlhrl-arm runs/ppo-arm --y iae --out figures/
+  mtlhrl reproduce --out paper/ --jobs 2
+  mtlhrl reproduce --out smoke/ --budget smoke --seeds 1";
 
 #[derive(Subcommand)]
 enum Commands {
@@ -59,6 +62,10 @@ enum Commands {
     /// Learning curves of training runs side by side: a curve.csv column against env steps
     /// and against wall time.
     Curves(curves::CurvesArgs),
+    /// The paper's experiments from one command: every algorithm x plant x training seed
+    /// trained, evaluated and examined for stability, with the model-based rows; tables
+    /// (Markdown, CSV, JSON, LaTeX), figures and report.md; resumable.
+    Reproduce(reproduce::ReproduceArgs),
     /// Benchmarks.
     Bench {
         #[command(subcommand)]
@@ -165,6 +172,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Commands::Eval(args) => eval::run(&args),
         Commands::Stability(args) => stability::run(&args),
         Commands::Curves(args) => curves::run(&args),
+        Commands::Reproduce(args) => reproduce::run(&args),
         Commands::Bench { what } => bench::run(&what),
     }
 }

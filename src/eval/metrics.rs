@@ -43,6 +43,102 @@ pub struct Trajectory {
     pub max_steps: usize,
 }
 
+impl Trajectory {
+    /// The trajectory as CSV: `t`, the tracked states `x1..xk` (the components the reference
+    /// gives), the references `r1..rk`, the errors `e1..en`, the actions `u1..um` (empty on the
+    /// last row: no action follows the last instant) and `disturbed` (0/1).
+    pub fn to_csv(&self) -> String {
+        let tracked = self.references.first().map_or(0, Vec::len);
+        let errors = self.errors.first().map_or(0, Vec::len);
+        let actions = self.actions.first().map_or(0, Vec::len);
+        let names = |prefix: &'static str, n: usize| (1..=n).map(move |i| format!("{prefix}{i}"));
+        let header: Vec<String> = std::iter::once("t".to_string())
+            .chain(names("x", tracked))
+            .chain(names("r", tracked))
+            .chain(names("e", errors))
+            .chain(names("u", actions))
+            .chain(std::iter::once("disturbed".to_string()))
+            .collect();
+        let mut out = header.join(",") + "\n";
+        for (k, t) in self.times.iter().enumerate() {
+            let mut row = vec![t.to_string()];
+            row.extend(self.states[k][..tracked].iter().map(f64::to_string));
+            row.extend(self.references[k].iter().map(f64::to_string));
+            row.extend(self.errors[k].iter().map(f64::to_string));
+            match self.actions.get(k) {
+                Some(u) => row.extend(u.iter().map(f64::to_string)),
+                None => row.extend((0..actions).map(|_| String::new())),
+            }
+            row.push(u8::from(self.disturbed.get(k).copied().unwrap_or(false)).to_string());
+            out.push_str(&row.join(","));
+            out.push('\n');
+        }
+        out
+    }
+
+    /// A trajectory from [`Trajectory::to_csv`]'s text: its states are the tracked ones; `dt`
+    /// is the first period; `rewards`, `diverged` and `max_steps` are not in the file.
+    pub fn from_csv(text: &str) -> crate::Result<Self> {
+        let bad = |what: String| crate::Error::Config(format!("trajectory CSV: {what}"));
+        let mut lines = text.lines();
+        let header: Vec<&str> = lines
+            .next()
+            .ok_or_else(|| bad("empty".into()))?
+            .split(',')
+            .collect();
+        let columns = |prefix: char| -> Vec<usize> {
+            (0..header.len())
+                .filter(|&c| {
+                    header[c].starts_with(prefix) && header[c][1..].parse::<usize>().is_ok()
+                })
+                .collect()
+        };
+        let (x, r, e, u) = (columns('x'), columns('r'), columns('e'), columns('u'));
+        let disturbed = header.iter().position(|h| *h == "disturbed");
+        if header.first() != Some(&"t") || x.len() != r.len() {
+            return Err(bad(format!("unexpected header {header:?}")));
+        }
+        let mut trajectory = Self::default();
+        for (row, line) in lines.enumerate() {
+            let cells: Vec<&str> = line.split(',').collect();
+            if cells.len() != header.len() {
+                return Err(bad(format!(
+                    "row {} has {} cells, not {}",
+                    row + 2,
+                    cells.len(),
+                    header.len()
+                )));
+            }
+            let number = |c: usize| {
+                cells[c]
+                    .parse::<f64>()
+                    .map_err(|_| bad(format!("row {}: '{}' is not a number", row + 2, cells[c])))
+            };
+            let pick = |cols: &[usize]| {
+                cols.iter()
+                    .map(|&c| number(c))
+                    .collect::<crate::Result<Vec<f64>>>()
+            };
+            trajectory.times.push(number(0)?);
+            trajectory.states.push(pick(&x)?);
+            trajectory.references.push(pick(&r)?);
+            trajectory.errors.push(pick(&e)?);
+            if u.iter().all(|&c| !cells[c].is_empty()) {
+                trajectory.actions.push(pick(&u)?);
+            }
+            trajectory
+                .disturbed
+                .push(disturbed.is_some_and(|c| cells[c] == "1"));
+        }
+        trajectory.dt = match trajectory.times.as_slice() {
+            [t0, t1, ..] => t1 - t0,
+            _ => 0.0,
+        };
+        trajectory.max_steps = trajectory.actions.len();
+        Ok(trajectory)
+    }
+}
+
 /// Parameters of the indices (`[eval]` without the seed count).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct MetricSettings {
@@ -396,5 +492,57 @@ mod tests {
             "{m:?}"
         );
         assert!((m.steady_error - 0.01).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_trajectory_survives_its_csv_bit_for_bit() {
+        let trajectory = Trajectory {
+            dt: 0.1,
+            times: vec![0.0, 0.1, 0.2],
+            states: vec![
+                vec![1.0, 2.0, 9.0],
+                vec![0.5, 1.0 / 3.0, 9.0],
+                vec![0.25, 0.1, 9.0],
+            ],
+            references: vec![vec![0.0, 1.0]; 3],
+            errors: vec![vec![-1.0, -1.0], vec![-0.5, 2.0 / 3.0], vec![-0.25, 0.9]],
+            disturbed: vec![false, true, false],
+            actions: vec![vec![std::f64::consts::PI], vec![-1e-300]],
+            rewards: vec![],
+            diverged: false,
+            max_steps: 2,
+        };
+        let text = trajectory.to_csv();
+        assert!(
+            text.starts_with("t,x1,x2,r1,r2,e1,e2,u1,disturbed\n"),
+            "{text}"
+        );
+        let back = Trajectory::from_csv(&text).unwrap();
+        // The untracked third state is not written.
+        let tracked: Vec<Vec<f64>> = trajectory.states.iter().map(|x| x[..2].to_vec()).collect();
+        assert_eq!(back.states, tracked);
+        assert_eq!(
+            (
+                &back.times,
+                &back.references,
+                &back.errors,
+                &back.actions,
+                &back.disturbed
+            ),
+            (
+                &trajectory.times,
+                &trajectory.references,
+                &trajectory.errors,
+                &trajectory.actions,
+                &trajectory.disturbed
+            )
+        );
+        assert_eq!(back.dt, 0.1);
+        assert!(Trajectory::from_csv("t,x1\n0,1\n").is_err(), "x without r");
+        assert!(Trajectory::from_csv("t,x1,r1\n0,1\n").is_err(), "short row");
+        assert!(
+            Trajectory::from_csv("t,x1,r1\n0,a,1\n").is_err(),
+            "not a number"
+        );
     }
 }

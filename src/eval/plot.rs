@@ -388,6 +388,79 @@ pub fn plot_learning_curves(
     )
 }
 
+/// One controller's (or run's) curve in an overlay panel, with an optional band.
+pub struct Overlay {
+    /// Its legend entry.
+    pub label: String,
+    /// Its (x, y) points.
+    pub points: Curve,
+    /// Lower and upper edges of its band (drawn dashed in its colour, lighter).
+    pub band: Option<(Curve, Curve)>,
+}
+
+/// One panel of an overlay figure: a curve per controller in the same colour in every panel,
+/// and optional dashed black lines (targets, bounds).
+pub struct OverlayPanel {
+    /// Its caption.
+    pub title: String,
+    /// The x axis' label.
+    pub x_label: String,
+    /// The y axis' label.
+    pub y_label: String,
+    /// The curves; the k-th takes the k-th colour.
+    pub curves: Vec<Overlay>,
+    /// Dashed black lines with their legend entries.
+    pub references: Vec<(String, Curve)>,
+}
+
+/// Writes `dir/name.png` and `.svg`: `panels` in `columns` columns under `title`, each curve in
+/// its index's colour, its band dashed and lighter, the references dashed black; the legend in
+/// the first panel.
+pub fn plot_overlay(
+    dir: &Path,
+    name: &str,
+    title: &str,
+    panels: Vec<OverlayPanel>,
+    columns: usize,
+) -> Result<()> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| Error::Io(format!("cannot create {}: {e}", dir.display())))?;
+    let dashed = |points, color, width, label| Line {
+        points,
+        color,
+        width,
+        dashed: true,
+        label,
+    };
+    // Colours mean the same in every panel, so the first panel's legend says it for all.
+    let panels: Vec<Panel> = panels
+        .into_iter()
+        .enumerate()
+        .map(|(p, panel)| {
+            let legend = |label: String| (p == 0).then_some(label);
+            let mut lines = Vec::new();
+            for (k, curve) in panel.curves.into_iter().enumerate() {
+                let color = Palette99::pick(k).to_rgba();
+                if let Some((low, high)) = curve.band {
+                    lines.push(dashed(low, color.mix(0.45), 1, None));
+                    lines.push(dashed(high, color.mix(0.45), 1, None));
+                }
+                lines.push(solid(curve.points, color, 2, legend(curve.label)));
+            }
+            for (label, points) in panel.references {
+                lines.push(dashed(points, BLACK.to_rgba(), 2, legend(label)));
+            }
+            Panel {
+                title: panel.title,
+                x_label: panel.x_label,
+                y_label: panel.y_label,
+                lines,
+            }
+        })
+        .collect();
+    render(dir, name, title, &panels, columns.max(1))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

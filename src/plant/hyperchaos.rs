@@ -111,6 +111,15 @@ impl Default for Hyperchaos8dConfig {
 }
 
 impl Hyperchaos8dConfig {
+    /// The IAE floor of a controller that acts once per control period (DESIGN §6): the
+    /// noise of one period, which no such controller sees before it acts, left on every
+    /// component for the whole horizon, `N · T · E|N(0, σ² dt)| = N T sqrt(2 σ² dt / π)`.
+    pub fn one_period_noise_iae(&self) -> f64 {
+        N as f64
+            * self.horizon
+            * (2.0 * self.process_noise_variance * self.dt / std::f64::consts::PI).sqrt()
+    }
+
     /// Checks every field, naming the first bad one.
     pub fn validate(&self) -> Result<()> {
         let bad = |field: &str, why: &str| Err(Error::Config(format!("{field}: {why}")));
@@ -504,5 +513,18 @@ mod tests {
                 .to_string()
                 .contains("dt")
         );
+    }
+
+    #[test]
+    fn the_one_period_noise_floor_is_design_s_two_point_zero_two() {
+        // DESIGN §6 states 2.02 for the plant file's sigma^2 = 0.1, dt = 0.01, T = 10.
+        let config = Hyperchaos8dConfig::default();
+        assert!((config.one_period_noise_iae() - 2.0185).abs() < 1e-4);
+        let noisier = Hyperchaos8dConfig {
+            process_noise_variance: 0.4,
+            ..config.clone()
+        };
+        let ratio = noisier.one_period_noise_iae() / config.one_period_noise_iae();
+        assert!((ratio - 2.0).abs() < 1e-12, "the floor grows with sigma");
     }
 }

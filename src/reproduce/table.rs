@@ -1,0 +1,638 @@
+//! The paper's Tables 1 and 2, per plant, from a grid's outputs: one row per model-based
+//! controller and per algorithm (mean ± std over its training seeds, each seed's value its
+//! evaluation-seed mean), the analytic floor where one exists, and the paper's claims in their
+//! own columns. Written as Markdown, CSV, JSON and a LaTeX `booktabs` table.
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::eval::metrics::Metrics;
+use crate::learn::stability::StabilitySummary;
+use crate::reproduce::grid::{Plan, Task, TaskKind};
+
+/// The paper's Tables 1 and 2 (IAE, ISE): its claims, on its own setup, never ours.
+const PAPER_CLAIMS: &[(&str, &str, f64, f64)] = &[
+    ("hyperchaos8d", "ppo", 12.845, 18.672),
+    ("hyperchaos8d", "ddpg", 9.321, 14.105),
+    ("hyperchaos8d", "stlhrl", 6.789, 9.456),
+    ("hyperchaos8d", "mtlhrl", 3.912, 5.678),
+    ("arm5dof", "ppo", 4.512, 7.823),
+    ("arm5dof", "ddpg", 3.678, 5.912),
+    ("arm5dof", "stlhrl", 2.789, 4.156),
+    ("arm5dof", "mtlhrl", 1.623, 2.489),
+];
+
+/// A figure's mean and sample standard deviation over the values it summarizes.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Stat {
+    /// Mean.
+    pub mean: f64,
+    /// Sample standard deviation (n - 1); `None` for one value.
+    pub std: Option<f64>,
+    /// The values.
+    pub values: Vec<f64>,
+}
+
+impl Stat {
+    /// The statistic of `values`; `None` when there are none.
+    pub fn of(values: Vec<f64>) -> Option<Self> {
+        if values.is_empty() {
+            return None;
+        }
+        let n = values.len() as f64;
+        let mean = values.iter().sum::<f64>() / n;
+        let std = (values.len() > 1)
+            .then(|| (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt());
+        Some(Self { mean, std, values })
+    }
+}
+
+/// What `eval.json` holds that a table needs.
+#[derive(Clone, Debug, Deserialize)]
+pub struct EvalSummary {
+    /// Mean indices over the evaluation seeds.
+    pub mean: Metrics,
+    /// Their standard deviation over the evaluation seeds.
+    pub std: Metrics,
+    /// The evaluation seeds.
+    pub seeds: Vec<u64>,
+    /// Evaluation episodes that diverged.
+    pub diverged: usize,
+}
+
+/// A task's outputs, as far as they exist.
+#[derive(Clone, Debug)]
+pub struct TaskOutputs {
+    /// `eval.json`.
+    pub eval: Option<EvalSummary>,
+    /// `stability/stability.json`.
+    pub stability: Option<StabilitySummary>,
+    /// The last row of `curve.csv`: (env steps, wall seconds).
+    pub trained: Option<(f64, f64)>,
+}
+
+fn read_json<T: serde::de::DeserializeOwned>(path: &Path) -> Result<Option<T>> {
+    match std::fs::read_to_string(path) {
+        Ok(text) => serde_json::from_str(&text)
+            .map(Some)
+            .map_err(|e| Error::Config(format!("{}: {e}", path.display()))),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
+        Err(e) => Err(Error::Io(format!("{}: {e}", path.display()))),
+    }
+}
+
+impl TaskOutputs {
+    /// Reads what task `task` of the grid in `root` has written.
+    pub fn read(root: &Path, task: &Task) -> Result<Self> {
+        let dir = root.join(&task.dir);
+        let trained = match task.kind {
+            TaskKind::Run { .. } if dir.join("curve.csv").exists() => {
+                crate::learn::train::read_curve(&dir, "iae")
+                    .ok()
+                    .and_then(|c| c.last().map(|p| (p[0], p[1])))
+            }
+            _ => None,
+        };
+        Ok(Self {
+            eval: read_json(&dir.join("eval.json"))?,
+            stability: read_json(&dir.join("stability").join("stability.json"))?,
+            trained,
+        })
+    }
+}
+
+/// The stability figures of a row: the shares outside the disturbance window where the plant
+/// has one (the whole horizon otherwise), and inside it.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StabilityFigures {
+    /// Share of time points with E[V] at or below its bound.
+    pub mean_below_bound: Stat,
+    /// Share of visited states with LV + alpha V <= beta.
+    pub satisfied: Stat,
+    /// The same two inside the disturbance window.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub inside: Option<(Stat, Stat)>,
+    /// Paths that diverged, over all runs.
+    pub diverged_paths: usize,
+    /// Paths, over all runs.
+    pub paths: usize,
+}
+
+/// What a row is.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RowKind {
+    /// A reference controller (± over evaluation seeds).
+    ModelBased,
+    /// A bound no controller of its kind can beat.
+    Analytic,
+    /// A learned controller (± over training seeds).
+    Learned,
+}
+
+/// One row of a plant's table.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Row {
+    /// The controller (an algorithm's name, or a reference controller's description).
+    pub controller: String,
+    /// What it is.
+    pub kind: RowKind,
+    /// Training runs with an evaluation, and runs the grid holds.
+    pub runs: (usize, usize),
+    /// IAE.
+    pub iae: Option<Stat>,
+    /// ISE.
+    pub ise: Option<Stat>,
+    /// Control energy.
+    pub energy: Option<Stat>,
+    /// Settling time of the runs whose every evaluation episode settled.
+    pub settling_time: Option<Stat>,
+    /// Diverged evaluation episodes, and episodes.
+    pub diverged: (usize, usize),
+    /// Env steps of training.
+    pub env_steps: Option<Stat>,
+    /// Wall seconds of training.
+    pub wall_seconds: Option<Stat>,
+    /// Stability evidence.
+    pub stability: Option<StabilityFigures>,
+    /// The paper's claimed (IAE, ISE).
+    pub paper: Option<(f64, f64)>,
+}
+
+/// One plant's table.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PlantTable {
+    /// Plant id.
+    pub plant: String,
+    /// Evaluation seeds per controller.
+    pub eval_seeds: usize,
+    /// Its rows: model-based, analytic, learned.
+    pub rows: Vec<Row>,
+}
+
+fn stat_of(outputs: &[&TaskOutputs], f: impl Fn(&TaskOutputs) -> Option<f64>) -> Option<Stat> {
+    Stat::of(outputs.iter().filter_map(|o| f(o)).collect())
+}
+
+fn stability_figures(outputs: &[&TaskOutputs]) -> Option<StabilityFigures> {
+    let summaries: Vec<&StabilitySummary> = outputs
+        .iter()
+        .filter_map(|o| o.stability.as_ref())
+        .collect();
+    if summaries.is_empty() {
+        return None;
+    }
+    let shares = |f: &dyn Fn(&StabilitySummary) -> f64| {
+        Stat::of(summaries.iter().map(|s| f(s)).collect()).expect("one summary at least")
+    };
+    let split = summaries.iter().all(|s| s.disturbance.is_some());
+    let part = |inside: bool, f: fn(&crate::learn::stability::PartShares) -> f64| {
+        shares(&|s| {
+            let d = s.disturbance.as_ref().expect("checked");
+            f(if inside { &d.inside } else { &d.outside })
+        })
+    };
+    Some(if split {
+        StabilityFigures {
+            mean_below_bound: part(false, |p| p.mean_below_bound),
+            satisfied: part(false, |p| p.satisfied),
+            inside: Some((
+                part(true, |p| p.mean_below_bound),
+                part(true, |p| p.satisfied),
+            )),
+            diverged_paths: summaries.iter().map(|s| s.diverged).sum(),
+            paths: summaries.iter().map(|s| s.paths).sum(),
+        }
+    } else {
+        StabilityFigures {
+            mean_below_bound: shares(&|s| s.mean_below_bound),
+            satisfied: shares(&|s| s.satisfied),
+            inside: None,
+            diverged_paths: summaries.iter().map(|s| s.diverged).sum(),
+            paths: summaries.iter().map(|s| s.paths).sum(),
+        }
+    })
+}
+
+/// The row of one model-based controller: its evaluation-seed spread.
+fn anchor_row(task: &Task, outputs: &TaskOutputs) -> Row {
+    let eval = outputs.eval.as_ref();
+    let stat = |mean: fn(&Metrics) -> f64| {
+        eval.map(|e| Stat {
+            mean: mean(&e.mean),
+            std: Some(mean(&e.std)),
+            values: vec![mean(&e.mean)],
+        })
+    };
+    Row {
+        controller: task.label.clone(),
+        kind: RowKind::ModelBased,
+        runs: (usize::from(eval.is_some()), 1),
+        iae: stat(|m| m.iae),
+        ise: stat(|m| m.ise),
+        energy: stat(|m| m.energy),
+        settling_time: eval
+            .and_then(|e| e.mean.settling_time)
+            .and_then(|s| Stat::of(vec![s])),
+        diverged: eval.map_or((0, 0), |e| (e.diverged, e.seeds.len())),
+        env_steps: None,
+        wall_seconds: None,
+        stability: None,
+        paper: None,
+    }
+}
+
+/// The row of one algorithm over its training runs.
+fn learned_row(plant: &str, algo: &str, runs: &[(&Task, &TaskOutputs)]) -> Row {
+    let outputs: Vec<&TaskOutputs> = runs.iter().map(|(_, o)| *o).collect();
+    let evaluated: Vec<&TaskOutputs> = outputs
+        .iter()
+        .copied()
+        .filter(|o| o.eval.is_some())
+        .collect();
+    let metric =
+        |f: fn(&Metrics) -> f64| stat_of(&evaluated, |o| o.eval.as_ref().map(|e| f(&e.mean)));
+    Row {
+        controller: algo.to_string(),
+        kind: RowKind::Learned,
+        runs: (evaluated.len(), runs.len()),
+        iae: metric(|m| m.iae),
+        ise: metric(|m| m.ise),
+        energy: metric(|m| m.energy),
+        settling_time: stat_of(&evaluated, |o| o.eval.as_ref()?.mean.settling_time),
+        diverged: evaluated.iter().fold((0, 0), |(d, n), o| {
+            let e = o.eval.as_ref().expect("filtered");
+            (d + e.diverged, n + e.seeds.len())
+        }),
+        env_steps: stat_of(&outputs, |o| o.trained.map(|t| t.0)),
+        wall_seconds: stat_of(&outputs, |o| o.trained.map(|t| t.1)),
+        stability: stability_figures(&outputs),
+        paper: PAPER_CLAIMS
+            .iter()
+            .find(|(p, a, _, _)| *p == plant && *a == algo)
+            .map(|&(_, _, iae, ise)| (iae, ise)),
+    }
+}
+
+/// The analytic row of a plant, where one exists: hyperchaos8d's one-period noise floor.
+fn analytic_row(plant: &str, overrides: &[String]) -> Result<Option<Row>> {
+    if plant != crate::plant::hyperchaos::ID {
+        return Ok(None);
+    }
+    let run = crate::eval::run::RunConfig::load(plant, None, overrides, None)?;
+    let config: crate::plant::hyperchaos::Hyperchaos8dConfig =
+        crate::config::from_table(&run.plant_table)?;
+    Ok(Some(Row {
+        controller: "floor: one control period of noise, 8 T E|N(0, sigma^2 dt)| (analytic)".into(),
+        kind: RowKind::Analytic,
+        runs: (0, 0),
+        iae: Stat::of(vec![config.one_period_noise_iae()]),
+        ise: None,
+        energy: None,
+        settling_time: None,
+        diverged: (0, 0),
+        env_steps: None,
+        wall_seconds: None,
+        stability: None,
+        paper: None,
+    }))
+}
+
+/// Every plant's table from the grid in `root`, from what its tasks have written so far.
+pub fn tables(root: &Path, plan: &Plan) -> Result<Vec<PlantTable>> {
+    let outputs: Vec<TaskOutputs> = plan
+        .tasks
+        .iter()
+        .map(|t| TaskOutputs::read(root, t))
+        .collect::<Result<_>>()?;
+    let eval_set: Vec<String> = plan
+        .grid
+        .overrides
+        .iter()
+        .filter(|o| o.starts_with("plant."))
+        .cloned()
+        .collect();
+    let mut tables = Vec::new();
+    for plant in &plan.grid.plants {
+        let of_plant = || {
+            plan.tasks
+                .iter()
+                .zip(&outputs)
+                .filter(move |(t, _)| &t.plant == plant)
+        };
+        let mut rows: Vec<Row> = of_plant()
+            .filter(|(t, _)| t.kind == TaskKind::Anchor)
+            .map(|(t, o)| anchor_row(t, o))
+            .collect();
+        rows.extend(analytic_row(plant, &eval_set)?);
+        for algo in &plan.grid.algos {
+            let runs: Vec<(&Task, &TaskOutputs)> = of_plant()
+                .filter(|(t, _)| matches!(&t.kind, TaskKind::Run { algo: a, .. } if a == algo))
+                .collect();
+            rows.push(learned_row(plant, algo, &runs));
+        }
+        tables.push(PlantTable {
+            plant: plant.clone(),
+            eval_seeds: plan.eval_seeds,
+            rows,
+        });
+    }
+    Ok(tables)
+}
+
+/// A number with the digits its size needs.
+fn number(v: f64) -> String {
+    match v.abs() {
+        a if a >= 1000.0 => format!("{v:.0}"),
+        a if a >= 100.0 => format!("{v:.1}"),
+        a if a >= 10.0 => format!("{v:.2}"),
+        _ => format!("{v:.4}"),
+    }
+}
+
+fn plus_minus(stat: &Option<Stat>, pm: &str) -> String {
+    match stat {
+        None => "—".into(),
+        Some(Stat {
+            mean, std: Some(s), ..
+        }) => format!("{}{pm}{}", number(*mean), number(*s)),
+        Some(Stat { mean, .. }) => number(*mean),
+    }
+}
+
+fn share(stat: &Stat) -> String {
+    format!("{:.3}", stat.mean)
+}
+
+/// A row's cells for the text tables (Markdown, LaTeX).
+fn cells(row: &Row, pm: &str) -> Vec<String> {
+    let seeds = match row.kind {
+        RowKind::Learned => format!("{} of {}", row.runs.0, row.runs.1),
+        _ => "—".into(),
+    };
+    let diverged = match row.diverged {
+        (_, 0) => "—".into(),
+        (d, n) => format!("{d} of {n}"),
+    };
+    let steps = row
+        .env_steps
+        .as_ref()
+        .map_or("—".into(), |s| format!("{:.0}", s.mean));
+    let (bound, decrease) = match &row.stability {
+        None => ("—".into(), "—".into()),
+        Some(s) => match &s.inside {
+            None => (share(&s.mean_below_bound), share(&s.satisfied)),
+            Some((mean, satisfied)) => (
+                format!("{} / {}", share(&s.mean_below_bound), share(mean)),
+                format!("{} / {}", share(&s.satisfied), share(satisfied)),
+            ),
+        },
+    };
+    let paper = |k: usize| {
+        row.paper
+            .map_or("—".into(), |p| number(if k == 0 { p.0 } else { p.1 }))
+    };
+    vec![
+        row.controller.clone(),
+        seeds,
+        plus_minus(&row.iae, pm),
+        plus_minus(&row.ise, pm),
+        plus_minus(&row.energy, pm),
+        plus_minus(&row.settling_time, pm),
+        diverged,
+        steps,
+        plus_minus(&row.wall_seconds, pm),
+        bound,
+        decrease,
+        paper(0),
+        paper(1),
+    ]
+}
+
+const HEADERS: [&str; 13] = [
+    "controller",
+    "training seeds",
+    "IAE",
+    "ISE",
+    "energy",
+    "settling time [s]",
+    "diverged",
+    "env steps",
+    "training wall time [s]",
+    "E[V] ≤ bound",
+    "LV + αV ≤ β",
+    "paper's IAE (its claim)",
+    "paper's ISE (its claim)",
+];
+
+impl PlantTable {
+    /// The table in Markdown, with a caption that says what ± means.
+    pub fn markdown(&self) -> String {
+        let mut out = format!(
+            "| {} |\n|{}\n",
+            HEADERS.join(" | "),
+            " --- |".repeat(HEADERS.len())
+        );
+        for row in &self.rows {
+            let cells: Vec<String> = cells(row, " ± ")
+                .iter()
+                .map(|c| c.replace('|', "\\|"))
+                .collect();
+            out.push_str(&format!("| {} |\n", cells.join(" | ")));
+        }
+        out.push_str(&format!(
+            "\n{}: each learned row's figures are mean ± std over its training seeds, each seed's \
+             value its mean over {} evaluation seeds; a model-based row's ± is over the evaluation \
+             seeds. Stability: the share of time points with E[V(e_t)] under its bound and of \
+             visited states with LV + αV ≤ β{}. The paper's columns are its claims on its own \
+             setup, not results of this grid.\n",
+            self.plant,
+            self.eval_seeds,
+            if self
+                .rows
+                .iter()
+                .any(|r| r.stability.as_ref().is_some_and(|s| s.inside.is_some()))
+            {
+                " (outside / inside the disturbance window)"
+            } else {
+                ""
+            }
+        ));
+        out
+    }
+
+    /// The table as CSV, one row per controller, every figure in its own column.
+    pub fn csv(&self) -> String {
+        let mut out = String::from(
+            "plant,controller,kind,runs,runs_planned,iae_mean,iae_std,ise_mean,ise_std,energy_mean,energy_std,settling_time_mean,diverged,episodes,env_steps_mean,wall_seconds_mean,wall_seconds_std,mean_below_bound,satisfied,mean_below_bound_inside,satisfied_inside,paper_iae,paper_ise\n",
+        );
+        let opt = |v: Option<f64>| v.map_or_else(String::new, |v| v.to_string());
+        let mean = |s: &Option<Stat>| opt(s.as_ref().map(|s| s.mean));
+        let std = |s: &Option<Stat>| opt(s.as_ref().and_then(|s| s.std));
+        for row in &self.rows {
+            let stability = row.stability.as_ref();
+            let kind = serde_json::to_value(row.kind).expect("a unit enum serializes");
+            let fields = [
+                self.plant.clone(),
+                format!("\"{}\"", row.controller.replace('"', "\"\"")),
+                kind.as_str().unwrap_or_default().to_string(),
+                row.runs.0.to_string(),
+                row.runs.1.to_string(),
+                mean(&row.iae),
+                std(&row.iae),
+                mean(&row.ise),
+                std(&row.ise),
+                mean(&row.energy),
+                std(&row.energy),
+                mean(&row.settling_time),
+                row.diverged.0.to_string(),
+                row.diverged.1.to_string(),
+                mean(&row.env_steps),
+                mean(&row.wall_seconds),
+                std(&row.wall_seconds),
+                opt(stability.map(|s| s.mean_below_bound.mean)),
+                opt(stability.map(|s| s.satisfied.mean)),
+                opt(stability.and_then(|s| s.inside.as_ref()).map(|i| i.0.mean)),
+                opt(stability.and_then(|s| s.inside.as_ref()).map(|i| i.1.mean)),
+                opt(row.paper.map(|p| p.0)),
+                opt(row.paper.map(|p| p.1)),
+            ];
+            out.push_str(&fields.join(","));
+            out.push('\n');
+        }
+        out
+    }
+
+    /// The table as a LaTeX `booktabs` table (needs `\usepackage{booktabs}`).
+    pub fn latex(&self) -> String {
+        let escape = |s: &str| {
+            s.replace('\\', "\\textbackslash{}")
+                .replace('&', "\\&")
+                .replace('%', "\\%")
+                .replace('_', "\\_")
+                .replace('#', "\\#")
+                .replace('^', "\\^{}")
+                .replace('|', "\\textbar{}")
+                .replace('≤', "$\\le$")
+                .replace('α', "$\\alpha$")
+                .replace('β', "$\\beta$")
+                .replace('—', "--")
+        };
+        // The columns a paper's table has room for.
+        let keep = [0, 2, 3, 6, 7, 8, 11, 12];
+        let mut out = format!(
+            "\\begin{{table}}[ht]\n\\centering\n\\caption{{{}: mean $\\pm$ std over training seeds ({} evaluation seeds each); the paper's columns are its claims.}}\n\\begin{{tabular}}{{l{}}}\n\\toprule\n",
+            escape(&self.plant),
+            self.eval_seeds,
+            "r".repeat(keep.len() - 1)
+        );
+        let header: Vec<String> = keep.iter().map(|&k| escape(HEADERS[k])).collect();
+        out.push_str(&format!("{} \\\\\n\\midrule\n", header.join(" & ")));
+        for row in &self.rows {
+            let cells = cells(row, " ± ");
+            let kept: Vec<String> = keep
+                .iter()
+                .map(|&k| escape(&cells[k]).replace(" ± ", " $\\pm$ "))
+                .collect();
+            out.push_str(&format!("{} \\\\\n", kept.join(" & ")));
+        }
+        out.push_str("\\bottomrule\n\\end{tabular}\n\\end{table}\n");
+        out
+    }
+}
+
+/// Writes each plant's table into `dir` as `table-PLANT.md`, `.csv`, `.json` and `.tex`;
+/// returns the paths.
+pub fn write_tables(dir: &Path, tables: &[PlantTable]) -> Result<Vec<String>> {
+    std::fs::create_dir_all(dir).map_err(|e| Error::Io(format!("{}: {e}", dir.display())))?;
+    let mut written = Vec::new();
+    for table in tables {
+        let json = serde_json::to_string_pretty(table).map_err(|e| Error::Io(e.to_string()))?;
+        for (ext, text) in [
+            ("md", table.markdown()),
+            ("csv", table.csv()),
+            ("json", json + "\n"),
+            ("tex", table.latex()),
+        ] {
+            let path = dir.join(format!("table-{}.{ext}", table.plant));
+            std::fs::write(&path, text)
+                .map_err(|e| Error::Io(format!("{}: {e}", path.display())))?;
+            written.push(path.display().to_string());
+        }
+    }
+    Ok(written)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_stat_is_the_mean_and_the_sample_deviation() {
+        let s = Stat::of(vec![2.8613, 2.8513, 2.8597]).unwrap();
+        assert!((s.mean - 2.857433).abs() < 1e-6);
+        // docs/learning.md's "2.8574 ± 0.0054" over these seeds: the n - 1 deviation.
+        assert!((s.std.unwrap() - 0.00537).abs() < 1e-5);
+        assert_eq!(Stat::of(vec![1.5]).unwrap().std, None);
+        assert!(Stat::of(vec![]).is_none());
+    }
+
+    fn row(controller: &str) -> Row {
+        Row {
+            controller: controller.into(),
+            kind: RowKind::Learned,
+            runs: (2, 3),
+            iae: Stat::of(vec![2.0, 3.0]),
+            ise: Stat::of(vec![1.0, 1.0]),
+            energy: None,
+            settling_time: None,
+            diverged: (1, 40),
+            env_steps: Stat::of(vec![1000.0, 1000.0]),
+            wall_seconds: Stat::of(vec![10.0, 12.0]),
+            stability: None,
+            paper: Some((3.912, 5.678)),
+        }
+    }
+
+    #[test]
+    fn every_format_carries_the_same_figures() {
+        let table = PlantTable {
+            plant: "hyperchaos8d".into(),
+            eval_seeds: 20,
+            rows: vec![row("mtlhrl"), row("a_b & 50% #1")],
+        };
+        let md = table.markdown();
+        assert!(
+            md.contains("| mtlhrl | 2 of 3 | 2.5000 ± 0.7071 | 1.0000 ± 0.0000 | — |"),
+            "{md}"
+        );
+        assert!(md.contains("| 1 of 40 | 1000 | 11.00 ± 1.4142 |"), "{md}");
+        let csv = table.csv();
+        let line = csv.lines().nth(1).unwrap();
+        assert!(
+            line.starts_with("hyperchaos8d,\"mtlhrl\",learned,2,3,2.5,0.7071067811865476,1,0,"),
+            "{line}"
+        );
+        assert!(line.ends_with(",3.912,5.678"), "{line}");
+        assert_eq!(
+            csv.lines()
+                .map(|l| l.matches(',').count())
+                .collect::<Vec<_>>()[..2],
+            [22, 22]
+        );
+        let tex = table.latex();
+        assert!(
+            tex.contains("\\toprule") && tex.contains("\\bottomrule"),
+            "{tex}"
+        );
+        assert!(
+            tex.contains("a\\_b \\& 50\\% \\#1 & 2.5000 $\\pm$ 0.7071"),
+            "{tex}"
+        );
+        let json: serde_json::Value = serde_json::to_value(&table).unwrap();
+        assert_eq!(json["rows"][0]["iae"]["mean"], 2.5);
+        assert_eq!(json["rows"][0]["paper"][0], 3.912);
+    }
+}
