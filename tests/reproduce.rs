@@ -108,6 +108,7 @@ fn the_smoke_grid_runs_every_algorithm_and_its_tables_are_its_evaluations() {
         }
         for figure in [
             "curves",
+            "curves-iae",
             "states",
             "error-norm",
             "error-norm-log",

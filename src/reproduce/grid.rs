@@ -215,7 +215,7 @@ fn applies_to(item: &str, algo: Algo) -> bool {
 
 /// The overrides an evaluation of the grid's plant takes from the grid's: `[plant]` and
 /// `[eval]` keys (a trained policy's controller and algorithm come from its checkpoint).
-fn evaluation_overrides(overrides: &[String]) -> Vec<String> {
+pub(crate) fn evaluation_overrides(overrides: &[String]) -> Vec<String> {
     overrides
         .iter()
         .filter(|o| matches!(section_of(o), "plant" | "eval"))

@@ -35,82 +35,150 @@ fn runs<'a>(plan: &'a Plan, plant: &'a str, algo: &'a str) -> impl Iterator<Item
     })
 }
 
-/// Figure 2: each algorithm's normalized return (0: random actions, 1: the reference
-/// controller) against training episodes and env steps, the mean over its seeds with the
-/// lowest and highest seed as its band.
-fn learning_curves(root: &Path, plan: &Plan, plant: &str, out: &Path) -> Result<bool> {
-    let (mut by_steps, mut by_episodes) = (Vec::new(), Vec::new());
+/// The x axis of a learning-curve panel.
+#[derive(Clone, Copy)]
+enum CurveAxis {
+    /// Training episodes at the evaluation.
+    Episodes,
+    /// Env steps at the evaluation.
+    EnvSteps,
+    /// Training wall time at the evaluation.
+    WallTime,
+}
+
+impl CurveAxis {
+    fn label(self) -> &'static str {
+        match self {
+            Self::Episodes => "training episodes",
+            Self::EnvSteps => "env steps",
+            Self::WallTime => "training wall time [s]",
+        }
+    }
+}
+
+/// A learning-curve figure: a `curve.csv` column (its log10) against two axes.
+struct CurveFigure {
+    name: &'static str,
+    column: &'static str,
+    log10: bool,
+    y_label: &'static str,
+    title: &'static str,
+    axes: [CurveAxis; 2],
+}
+
+/// Figure 2, normalized return (0: random actions, 1: the plant file's reference controller)
+/// against episodes and env steps; and the IAE of the in-training evaluations on a log scale
+/// against env steps and wall time (the two axes).
+const CURVE_FIGURES: [CurveFigure; 2] = [
+    CurveFigure {
+        name: "curves",
+        column: "normalized_return",
+        log10: false,
+        y_label: "normalized return",
+        title: "normalized return (0 random, 1 reference)",
+        axes: [CurveAxis::Episodes, CurveAxis::EnvSteps],
+    },
+    CurveFigure {
+        name: "curves-iae",
+        column: "iae",
+        log10: true,
+        y_label: "log10 IAE",
+        title: "in-training evaluation IAE, log scale",
+        axes: [CurveAxis::EnvSteps, CurveAxis::WallTime],
+    },
+];
+
+/// One learning-curve figure of a plant: each algorithm's mean over its seeds with the lowest
+/// and highest seed as its band, joined on the env steps of the evaluations (the same for every
+/// seed); episodes and wall time at an evaluation are the seeds' mean. Whether it was drawn.
+fn learning_curves(
+    root: &Path,
+    plan: &Plan,
+    plant: &str,
+    out: &Path,
+    figure: &CurveFigure,
+) -> Result<bool> {
+    let mut panels: [Vec<Overlay>; 2] = Default::default();
     for algo in &plan.grid.algos {
-        let (mut steps, mut episodes) = (Vec::new(), Vec::new());
+        // Per seed: env steps -> y, and env steps -> (episodes, wall seconds).
+        let (mut values, mut positions) = (Vec::new(), Vec::new());
         for task in runs(plan, plant, algo) {
             let dir = root.join(&task.dir);
-            let (Ok(returns), Ok(counts)) = (
-                crate::learn::train::read_curve(&dir, "normalized_return"),
+            let (Ok(points), Ok(episodes)) = (
+                crate::learn::train::read_curve(&dir, figure.column),
                 crate::learn::train::read_curve(&dir, "episodes"),
             ) else {
                 continue;
             };
-            steps.push(
-                returns
+            let y = |v: f64| {
+                if figure.log10 {
+                    v.max(1e-12).log10()
+                } else {
+                    v
+                }
+            };
+            values.push(
+                points
                     .iter()
-                    .map(|p| (p[0] as u64, p[2]))
+                    .map(|p| (p[0] as u64, y(p[2])))
                     .collect::<BTreeMap<_, _>>(),
             );
-            // Episodes at an evaluation are the same across seeds (episodes have one length
-            // unless they diverge): their mean is the x of the per-episode panel.
-            episodes.push(
-                counts
+            positions.push(
+                episodes
                     .iter()
-                    .map(|p| (p[0] as u64, p[2]))
+                    .map(|p| (p[0] as u64, (p[2], p[1])))
                     .collect::<BTreeMap<_, _>>(),
             );
         }
-        let Some((mean, low, high)) = band(&steps) else {
+        let Some((mean, low, high)) = band(&values) else {
             continue;
         };
-        let episode_of = |x: f64| {
-            let counts: Vec<f64> = episodes
-                .iter()
-                .filter_map(|c| c.get(&(x as u64)).copied())
-                .collect();
-            counts.iter().sum::<f64>() / counts.len().max(1) as f64
-        };
-        let remap = |c: &Curve| {
-            c.iter()
-                .map(|&(x, y)| (episode_of(x), y))
-                .collect::<Curve>()
-        };
-        by_episodes.push(Overlay {
-            label: algo.clone(),
-            points: remap(&mean),
-            band: Some((remap(&low), remap(&high))),
-        });
-        by_steps.push(Overlay {
-            label: algo.clone(),
-            points: mean,
-            band: Some((low, high)),
-        });
+        for (panel, axis) in panels.iter_mut().zip(figure.axes) {
+            let x_of = |steps: f64| -> f64 {
+                let at: Vec<(f64, f64)> = positions
+                    .iter()
+                    .filter_map(|p| p.get(&(steps as u64)).copied())
+                    .collect();
+                let mean = |f: fn(&(f64, f64)) -> f64| {
+                    at.iter().map(f).sum::<f64>() / at.len().max(1) as f64
+                };
+                match axis {
+                    CurveAxis::Episodes => mean(|p| p.0),
+                    CurveAxis::EnvSteps => steps,
+                    CurveAxis::WallTime => mean(|p| p.1),
+                }
+            };
+            let remap = |c: &Curve| c.iter().map(|&(x, y)| (x_of(x), y)).collect::<Curve>();
+            panel.push(Overlay {
+                label: algo.clone(),
+                points: remap(&mean),
+                band: Some((remap(&low), remap(&high))),
+            });
+        }
     }
-    if by_steps.is_empty() {
+    if panels[0].is_empty() {
         return Ok(false);
     }
-    let panel = |x_label: &str, curves| OverlayPanel {
-        title: format!("normalized return against {x_label}"),
-        x_label: x_label.into(),
-        y_label: "normalized return".into(),
-        curves,
-        references: Vec::new(),
-    };
+    let [first, second] = panels;
+    let panels = [first, second]
+        .into_iter()
+        .zip(figure.axes)
+        .map(|(curves, axis)| OverlayPanel {
+            title: format!("{} against {}", figure.y_label, axis.label()),
+            x_label: axis.label().into(),
+            y_label: figure.y_label.into(),
+            curves,
+            references: Vec::new(),
+        })
+        .collect();
     plot_overlay(
         out,
-        &format!("curves-{plant}"),
+        &format!("{}-{plant}", figure.name),
         &format!(
-            "{plant}: normalized return (0 random, 1 reference), mean over seeds, band lowest to highest seed"
+            "{plant}: {}, mean over seeds, band lowest to highest seed",
+            figure.title
         ),
-        vec![
-            panel("training episodes", by_episodes),
-            panel("env steps", by_steps),
-        ],
+        panels,
         2,
     )?;
     Ok(true)
@@ -361,8 +429,10 @@ pub fn write_report(root: &Path, plan: &Plan, command: &str) -> Result<Vec<Strin
         let plant = table.plant.as_str();
         md.push_str(&format!("\n## {plant}\n\n{}\nAs CSV, JSON and LaTeX: `tables/table-{plant}.{{csv,json,tex}}`.\n", table.markdown()));
         let mut shown_figures = Vec::new();
-        if learning_curves(root, plan, plant, &figures)? {
-            shown_figures.push(format!("curves-{plant}"));
+        for figure in &CURVE_FIGURES {
+            if learning_curves(root, plan, plant, &figures, figure)? {
+                shown_figures.push(format!("{}-{plant}", figure.name));
+            }
         }
         let shown = shown(plan, plant, &outputs);
         shown_figures.extend(trajectories(root, &shown, plant, &figures)?);

@@ -307,13 +307,7 @@ pub fn tables(root: &Path, plan: &Plan) -> Result<Vec<PlantTable>> {
         .iter()
         .map(|t| TaskOutputs::read(root, t))
         .collect::<Result<_>>()?;
-    let eval_set: Vec<String> = plan
-        .grid
-        .overrides
-        .iter()
-        .filter(|o| o.starts_with("plant."))
-        .cloned()
-        .collect();
+    let eval_set = crate::reproduce::grid::evaluation_overrides(&plan.grid.overrides);
     let mut tables = Vec::new();
     for plant in &plan.grid.plants {
         let of_plant = || {
@@ -342,22 +336,28 @@ pub fn tables(root: &Path, plan: &Plan) -> Result<Vec<PlantTable>> {
     Ok(tables)
 }
 
-/// A number with the digits its size needs.
-fn number(v: f64) -> String {
+/// The decimals a number of this size is shown with: four significant digits or more.
+fn decimals(v: f64) -> usize {
     match v.abs() {
-        a if a >= 1000.0 => format!("{v:.0}"),
-        a if a >= 100.0 => format!("{v:.1}"),
-        a if a >= 10.0 => format!("{v:.2}"),
-        _ => format!("{v:.4}"),
+        a if a >= 1000.0 => 0,
+        a if a >= 100.0 => 1,
+        a if a >= 10.0 => 2,
+        _ => 4,
     }
 }
 
+/// A number with the digits its size needs.
+fn number(v: f64) -> String {
+    format!("{v:.*}", decimals(v))
+}
+
+/// A mean and its deviation, both with the mean's decimals.
 fn plus_minus(stat: &Option<Stat>, pm: &str) -> String {
     match stat {
         None => "—".into(),
         Some(Stat {
             mean, std: Some(s), ..
-        }) => format!("{}{pm}{}", number(*mean), number(*s)),
+        }) => format!("{mean:.d$}{pm}{s:.d$}", d = decimals(*mean)),
         Some(Stat { mean, .. }) => number(*mean),
     }
 }
@@ -427,21 +427,38 @@ const HEADERS: [&str; 13] = [
     "paper's ISE (its claim)",
 ];
 
+/// The columns of the headline table (README): the indices, divergence, cost, stability and
+/// the paper's IAE.
+const HEADLINE: [usize; 8] = [0, 2, 3, 6, 8, 9, 10, 11];
+
+/// The columns a paper's table has room for (LaTeX).
+const PAPER_COLUMNS: [usize; 8] = [0, 2, 3, 6, 7, 8, 11, 12];
+
 impl PlantTable {
-    /// The table in Markdown, with a caption that says what ± means.
-    pub fn markdown(&self) -> String {
+    /// The Markdown rows (header first) of columns `keep`.
+    fn markdown_rows(&self, keep: &[usize]) -> String {
+        let header: Vec<&str> = keep.iter().map(|&k| HEADERS[k]).collect();
         let mut out = format!(
             "| {} |\n|{}\n",
-            HEADERS.join(" | "),
-            " --- |".repeat(HEADERS.len())
+            header.join(" | "),
+            " --- |".repeat(keep.len())
         );
         for row in &self.rows {
-            let cells: Vec<String> = cells(row, " ± ")
-                .iter()
-                .map(|c| c.replace('|', "\\|"))
-                .collect();
-            out.push_str(&format!("| {} |\n", cells.join(" | ")));
+            let cells = cells(row, " ± ");
+            let kept: Vec<String> = keep.iter().map(|&k| cells[k].replace('|', "\\|")).collect();
+            out.push_str(&format!("| {} |\n", kept.join(" | ")));
         }
+        out
+    }
+
+    /// The headline table: fewer columns, the same figures (`table-PLANT.headline.md`).
+    pub fn headline(&self) -> String {
+        self.markdown_rows(&HEADLINE)
+    }
+
+    /// The table in Markdown, with a caption that says what ± means.
+    pub fn markdown(&self) -> String {
+        let mut out = self.markdown_rows(&(0..HEADERS.len()).collect::<Vec<_>>());
         out.push_str(&format!(
             "\n{}: each learned row's figures are mean ± std over its training seeds, each seed's \
              value its mean over {} evaluation seeds; a model-based row's ± is over the evaluation \
@@ -520,8 +537,7 @@ impl PlantTable {
                 .replace('β', "$\\beta$")
                 .replace('—', "--")
         };
-        // The columns a paper's table has room for.
-        let keep = [0, 2, 3, 6, 7, 8, 11, 12];
+        let keep = PAPER_COLUMNS;
         let mut out = format!(
             "\\begin{{table}}[ht]\n\\centering\n\\caption{{{}: mean $\\pm$ std over training seeds ({} evaluation seeds each); the paper's columns are its claims.}}\n\\begin{{tabular}}{{l{}}}\n\\toprule\n",
             escape(&self.plant),
@@ -543,8 +559,8 @@ impl PlantTable {
     }
 }
 
-/// Writes each plant's table into `dir` as `table-PLANT.md`, `.csv`, `.json` and `.tex`;
-/// returns the paths.
+/// Writes each plant's table into `dir` as `table-PLANT.md`, `.csv`, `.json` and `.tex`, and
+/// its headline as `table-PLANT.headline.md`; returns the paths.
 pub fn write_tables(dir: &Path, tables: &[PlantTable]) -> Result<Vec<String>> {
     std::fs::create_dir_all(dir).map_err(|e| Error::Io(format!("{}: {e}", dir.display())))?;
     let mut written = Vec::new();
@@ -552,6 +568,7 @@ pub fn write_tables(dir: &Path, tables: &[PlantTable]) -> Result<Vec<String>> {
         let json = serde_json::to_string_pretty(table).map_err(|e| Error::Io(e.to_string()))?;
         for (ext, text) in [
             ("md", table.markdown()),
+            ("headline.md", table.headline()),
             ("csv", table.csv()),
             ("json", json + "\n"),
             ("tex", table.latex()),
@@ -608,7 +625,13 @@ mod tests {
             md.contains("| mtlhrl | 2 of 3 | 2.5000 ± 0.7071 | 1.0000 ± 0.0000 | — |"),
             "{md}"
         );
-        assert!(md.contains("| 1 of 40 | 1000 | 11.00 ± 1.4142 |"), "{md}");
+        assert!(md.contains("| 1 of 40 | 1000 | 11.00 ± 1.41 |"), "{md}");
+        let headline = table.headline();
+        assert!(
+            headline.starts_with("| controller | IAE | ISE | diverged | training wall time [s] |"),
+            "{headline}"
+        );
+        assert!(headline.contains("| mtlhrl | 2.5000 ± 0.7071 | 1.0000 ± 0.0000 | 1 of 40 | 11.00 ± 1.41 | — | — | 3.9120 |"), "{headline}");
         let csv = table.csv();
         let line = csv.lines().nth(1).unwrap();
         assert!(
