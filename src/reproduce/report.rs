@@ -447,10 +447,17 @@ pub fn write_report(root: &Path, plan: &Plan, command: &str) -> Result<Vec<Strin
             );
         }
     }
-    md.push_str("\n## Every run's commands\n\nRun in this directory with the `mtlhrl` binary; each run's effective config is its `config.toml`, its messages `log.txt`.\n\n");
+    md.push_str("\n## Every run's commands\n\nRun in this directory with the `mtlhrl` binary; each training run's effective config (every default filled in) is its `config.toml`, each task's commands and messages its `log.txt`.\n\n");
     for task in &plan.tasks {
         let state = if task.done(root) { "done" } else { "not done" };
-        md.push_str(&format!("* `{}` ({state}):\n", task.name));
+        let config = match task.kind {
+            TaskKind::Run { .. } => format!("[config]({}/config.toml), ", task.dir),
+            TaskKind::Anchor => String::new(),
+        };
+        md.push_str(&format!(
+            "* `{}` ({state}; {config}[log]({}/log.txt)):\n",
+            task.name, task.dir
+        ));
         for step in &task.steps {
             md.push_str(&format!("  * `mtlhrl {}`", step.args.join(" ")));
             if step.stdout {
