@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use indicatif::{MultiProgress, ProgressBar, ProgressStyle};
-use mtlhrl::reproduce::grid::{Plan, Task, TaskKind};
+use mtlhrl::reproduce::grid::{Plan, Task};
 use mtlhrl::reproduce::run::{PoolEvent, env_steps, run_task, run_tasks};
 use mtlhrl::reproduce::{GridRequest, command_line, prepare, report};
 
@@ -94,13 +94,6 @@ pub fn run(args: &ReproduceArgs) -> Result<()> {
     Ok(())
 }
 
-fn budget_of(task: &Task) -> u64 {
-    match task.kind {
-        TaskKind::Run { total_steps, .. } => total_steps,
-        TaskKind::Anchor => 0,
-    }
-}
-
 /// Runs the grid's pending tasks on `--jobs` workers with a progress display (runs done of
 /// all, env steps with an ETA, a bar per running run); returns how many failed.
 fn run_pool(exe: &std::path::Path, args: &ReproduceArgs, plan: &Plan) -> Result<usize> {
@@ -120,12 +113,12 @@ fn run_pool(exe: &std::path::Path, args: &ReproduceArgs, plan: &Plan) -> Result<
         pending.len()
     );
     let multi = MultiProgress::new();
-    let all_steps: u64 = plan.tasks.iter().map(budget_of).sum();
+    let all_steps: u64 = plan.tasks.iter().map(Task::budget).sum();
     let mut finished_steps: u64 = plan
         .tasks
         .iter()
         .filter(|t| t.done(root))
-        .map(budget_of)
+        .map(Task::budget)
         .sum();
     let overall = multi.add(
         ProgressBar::new(all_steps.max(1)).with_style(
@@ -142,7 +135,7 @@ fn run_pool(exe: &std::path::Path, args: &ReproduceArgs, plan: &Plan) -> Result<
     let mut observe = |event: PoolEvent| match event {
         PoolEvent::Started(task) => {
             let bar = multi.add(
-                ProgressBar::new(budget_of(task).max(1))
+                ProgressBar::new(task.budget().max(1))
                     .with_style(run_style.clone())
                     .with_prefix(task.name.clone()),
             );
@@ -154,7 +147,7 @@ fn run_pool(exe: &std::path::Path, args: &ReproduceArgs, plan: &Plan) -> Result<
                 multi.remove(&bar);
             }
             done_tasks += 1;
-            finished_steps += budget_of(task);
+            finished_steps += task.budget();
             let line = match result {
                 Ok(()) => format!(
                     "done {} in {:.1} s ({done_tasks}/{total_tasks})",
@@ -171,11 +164,11 @@ fn run_pool(exe: &std::path::Path, args: &ReproduceArgs, plan: &Plan) -> Result<
         PoolEvent::Tick(running) => {
             let mut steps = finished_steps;
             for task in running {
-                let now = env_steps(root, task).min(budget_of(task));
+                let now = env_steps(root, task).min(task.budget());
                 steps += now;
                 if let Some(bar) = bars.get(&task.name) {
                     bar.set_position(now);
-                    let stage = if now >= budget_of(task) {
+                    let stage = if now >= task.budget() {
                         "evaluating"
                     } else {
                         "env steps"

@@ -181,6 +181,14 @@ impl Task {
             .map_or(0, |k| k + 1)
     }
 
+    /// Its training budget in env steps (0 for a model-based row).
+    pub fn budget(&self) -> u64 {
+        match self.kind {
+            TaskKind::Run { total_steps, .. } => total_steps,
+            TaskKind::Anchor => 0,
+        }
+    }
+
     /// Whether every step's output exists.
     pub fn done(&self, root: &std::path::Path) -> bool {
         self.first_pending(root) == self.steps.len()

@@ -32,7 +32,8 @@ pub struct GridRequest {
     pub overrides: Option<Vec<String>>,
 }
 
-fn io(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
+/// An I/O error on `path`, as the module's errors name it.
+pub(crate) fn io(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
     move |e| Error::Io(format!("{}: {e}", path.display()))
 }
 

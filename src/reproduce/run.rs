@@ -12,10 +12,7 @@ use std::time::{Duration, Instant};
 
 use crate::error::{Error, Result};
 use crate::reproduce::grid::{Step, Task};
-
-fn io(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
-    move |e| Error::Io(format!("{}: {e}", path.display()))
-}
+use crate::reproduce::io;
 
 /// `OUTPUT.partial`, where a step writes before its output is renamed into place.
 fn partial(output: &Path) -> PathBuf {
