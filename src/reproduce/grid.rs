@@ -285,14 +285,12 @@ impl Grid {
                 return Err(Error::Config(format!("a {what} is named twice: {list:?}")));
             }
         }
-        self.budget_table()?;
+        self.budget_table(&budget_file()?)?;
         Ok(())
     }
 
-    /// The budget's table (a number: `default`'s with every run at that many steps).
-    fn budget_table(&self) -> Result<(BudgetTable, Option<u64>)> {
-        let file: BudgetFile = toml::from_str(BUDGETS)
-            .map_err(|e| Error::Config(format!("configs/reproduce.toml: {e}")))?;
+    /// The budget's table in `file` (a number: `default`'s with every run at that many steps).
+    fn budget_table(&self, file: &BudgetFile) -> Result<(BudgetTable, Option<u64>)> {
         let (name, steps) = match self.budget.parse::<u64>() {
             Ok(0) => return Err(Error::Config("--budget N needs N >= 1 env steps".into())),
             Ok(n) => ("default", Some(n)),
@@ -310,9 +308,8 @@ impl Grid {
     /// The tasks of this grid, with their commands.
     pub fn plan(&self) -> Result<Plan> {
         self.validate()?;
-        let file: BudgetFile = toml::from_str(BUDGETS)
-            .map_err(|e| Error::Config(format!("configs/reproduce.toml: {e}")))?;
-        let (budget, fixed_steps) = self.budget_table()?;
+        let file = budget_file()?;
+        let (budget, fixed_steps) = self.budget_table(&file)?;
         let eval_set = evaluation_overrides(&self.overrides);
         let mut tasks = Vec::new();
         for plant in &self.plants {
@@ -408,6 +405,11 @@ impl Grid {
             tasks,
         })
     }
+}
+
+/// The built-in budgets, parsed.
+fn budget_file() -> Result<BudgetFile> {
+    toml::from_str(BUDGETS).map_err(|e| Error::Config(format!("configs/reproduce.toml: {e}")))
 }
 
 /// The algorithm `mtlhrl train --algo` calls `name`.

@@ -404,13 +404,20 @@ fn stability_figure(
 /// the grid in `root` from what its tasks have written; `command` is the command line that
 /// reproduces the grid. Returns the paths written.
 pub fn write_report(root: &Path, plan: &Plan, command: &str) -> Result<Vec<String>> {
-    let plant_tables: Vec<PlantTable> = tables(root, plan)?;
+    // Each task's outputs read once, for the tables and the figures.
+    let read: Vec<TaskOutputs> = plan
+        .tasks
+        .iter()
+        .map(|t| TaskOutputs::read(root, t))
+        .collect::<Result<_>>()?;
+    let plant_tables: Vec<PlantTable> = tables(plan, &read)?;
     let mut written = write_tables(&root.join("tables"), &plant_tables)?;
     let outputs: BTreeMap<&str, TaskOutputs> = plan
         .tasks
         .iter()
-        .map(|t| Ok((t.name.as_str(), TaskOutputs::read(root, t)?)))
-        .collect::<Result<_>>()?;
+        .map(|t| t.name.as_str())
+        .zip(read)
+        .collect();
     let figures = root.join("figures");
     let done = plan.tasks.iter().filter(|t| t.done(root)).count();
     let mut md = format!(

@@ -300,20 +300,15 @@ fn analytic_row(plant: &str, overrides: &[String]) -> Result<Option<Row>> {
     }))
 }
 
-/// Every plant's table from the grid in `root`, from what its tasks have written so far.
-pub fn tables(root: &Path, plan: &Plan) -> Result<Vec<PlantTable>> {
-    let outputs: Vec<TaskOutputs> = plan
-        .tasks
-        .iter()
-        .map(|t| TaskOutputs::read(root, t))
-        .collect::<Result<_>>()?;
+/// Every plant's table of `plan` from its tasks' `outputs` (in the order of `plan.tasks`).
+pub fn tables(plan: &Plan, outputs: &[TaskOutputs]) -> Result<Vec<PlantTable>> {
     let eval_set = crate::reproduce::grid::evaluation_overrides(&plan.grid.overrides);
     let mut tables = Vec::new();
     for plant in &plan.grid.plants {
         let of_plant = || {
             plan.tasks
                 .iter()
-                .zip(&outputs)
+                .zip(outputs)
                 .filter(move |(t, _)| &t.plant == plant)
         };
         let mut rows: Vec<Row> = of_plant()
