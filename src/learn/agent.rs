@@ -400,10 +400,6 @@ pub struct OffPolicyConfig {
     /// Prioritized replay; uniform when absent.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub prioritized: Option<PrioritizedConfig>,
-    /// Critics in the advantage form `V(s) + c (A(s, a) - A(s, greedy(s)))` with this scale c
-    /// (`learn::soft`; the soft learners, SAC and MTLHRL, only); the plain form when absent.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub advantage_scale: Option<f64>,
 }
 
 impl Default for OffPolicyConfig {
@@ -417,7 +413,6 @@ impl Default for OffPolicyConfig {
             learning_starts: 1000,
             grad_clip_norm: None,
             prioritized: None,
-            advantage_scale: None,
         }
     }
 }
@@ -437,12 +432,6 @@ impl OffPolicyConfig {
             .is_some_and(|c| !(c.is_finite() && c > 0.0))
         {
             return fail("grad_clip_norm must be > 0");
-        }
-        if self
-            .advantage_scale
-            .is_some_and(|c| !(c.is_finite() && c > 0.0))
-        {
-            return fail("advantage_scale must be > 0");
         }
         Ok(())
     }

@@ -86,11 +86,6 @@ impl DdpgConfig {
             return Err(Error::Config("ddpg: policy_frequency must be >= 1".into()));
         }
         self.warm_start.validate("ddpg")?;
-        if self.off_policy.advantage_scale.is_some() {
-            return Err(Error::Config(
-                "ddpg: advantage_scale is for the soft learners (sac, mtlhrl)".into(),
-            ));
-        }
         self.off_policy.validate("ddpg")
     }
 }

@@ -126,7 +126,6 @@ impl Sac {
             actions: action_dim,
             initial_alpha: config.initial_alpha,
             grad_clip_norm: config.off_policy.grad_clip_norm,
-            advantage_scale: config.off_policy.advantage_scale,
         });
         if actions.is_residual() {
             learner.actor = learner.actor.zero_output();

@@ -2,14 +2,6 @@
 //! critics with a fresh-copy Polyak target, and a learned temperature. SAC is one of these; each
 //! level of MTLHRL's hierarchy is another, with its own inputs, rates and extra actor terms.
 //! The agents own the replay, the noise and the schedule; this owns networks and optimizers.
-//!
-//! The critics come in two forms. The plain one fits `Q(s, a)` with one network each. The
-//! advantage form (Baird's advantage updating; Tallec, Blier and Ollivier 2019) splits each into
-//! `Q_i(s, a) = V_i(s) + c (A_i(s, a) - A_i(s, greedy(s)))`: at a 10 ms control period one
-//! action moves the return by O(dt) against values of O(1), so a single network's fitting error
-//! swamps the action's effect, and the actor follows that error; with the split, V carries the
-//! state's value and A only the action's, exactly 0 at the policy's own greedy action, in units
-//! the scale c (the control period, in Tallec et al.) brings to O(1).
 
 use std::path::Path;
 
@@ -26,7 +18,7 @@ use crate::learn::mlp::{Mlp, MlpConfig};
 use crate::learn::optim::adam;
 use crate::learn::policy::{GaussianPolicy, Sample};
 use crate::learn::target::{fresh_copy, frozen, polyak_update};
-use crate::learn::{autodiff, batch, cpu, scalar, values};
+use crate::learn::{autodiff, cpu, scalar, values};
 
 /// Two Q networks over (input, squashed action).
 #[derive(Module, Debug)]
@@ -49,53 +41,6 @@ impl TwinQ {
     }
 }
 
-/// The state values of the advantage form, one per critic.
-#[derive(Module, Debug)]
-pub struct TwinV {
-    v1: Mlp,
-    v2: Mlp,
-}
-
-/// The advantage form's state values: online, target and the online networks' optimizer, and
-/// the advantages' scale.
-struct StateValues {
-    online: TwinV,
-    target: TwinV,
-    optimizer: ModuleOptimizer,
-    scale: f64,
-}
-
-/// Both critics' `Q(s, a)` (`n x 1` each): the plain form, or with state values (and the
-/// advantages' scale) the advantage form, its advantages taken relative to `greedy` (the policy's
-/// greedy squashed actions at `inputs`, without gradients). One pass of the Q networks takes both
-/// action sets.
-fn twin_q(
-    critic: &TwinQ,
-    values: Option<(&TwinV, f64)>,
-    inputs: Tensor<2>,
-    actions: Tensor<2>,
-    greedy: impl FnOnce() -> Tensor<2>,
-) -> (Tensor<2>, Tensor<2>) {
-    let Some((values, scale)) = values else {
-        return critic.forward(critic_input(inputs, actions));
-    };
-    let n = inputs.dims()[0];
-    let both = Tensor::cat(
-        vec![
-            critic_input(inputs.clone(), actions),
-            critic_input(inputs.clone(), greedy()),
-        ],
-        0,
-    );
-    let (a1, a2) = critic.forward(both);
-    let advantage =
-        |a: Tensor<2>| (a.clone().narrow(0, 0, n) - a.narrow(0, n, n)).mul_scalar(scale);
-    (
-        values.v1.forward(inputs.clone()) + advantage(a1),
-        values.v2.forward(inputs) + advantage(a2),
-    )
-}
-
 /// The learned temperature, as log alpha.
 #[derive(Module, Debug)]
 pub struct Temperature {
@@ -116,9 +61,6 @@ pub struct SoftShape<'a> {
     pub initial_alpha: f64,
     /// Per-parameter gradient norm clip of the actor and the critics.
     pub grad_clip_norm: Option<f64>,
-    /// The critics in the advantage form with this scale (module docs); the plain form when
-    /// absent.
-    pub advantage_scale: Option<f64>,
 }
 
 /// The result of a critic step.
@@ -135,7 +77,6 @@ pub struct SoftActorCritic {
     pub actor: GaussianPolicy,
     critic: TwinQ,
     critic_target: TwinQ,
-    state_values: Option<StateValues>,
     temperature: Temperature,
     actor_optimizer: ModuleOptimizer,
     critic_optimizer: ModuleOptimizer,
@@ -145,31 +86,17 @@ pub struct SoftActorCritic {
 }
 
 impl SoftActorCritic {
-    /// Fresh networks (from the backend's seeded generator, in the order actor, critics, state
-    /// values).
+    /// Fresh networks (from the backend's seeded generator, in the order actor, critics).
     pub fn new(shape: &SoftShape<'_>) -> Self {
         let device = autodiff();
         let actor = GaussianPolicy::new(shape.actor, shape.inputs, shape.actions, &device);
         let critic = TwinQ::new(shape.critic, shape.inputs + shape.actions, &device);
         let critic_target = fresh_copy(&critic, &cpu());
-        let state_values = shape.advantage_scale.map(|scale| {
-            let online = TwinV {
-                v1: shape.critic.init(shape.inputs, 1, &device),
-                v2: shape.critic.init(shape.inputs, 1, &device),
-            };
-            StateValues {
-                target: fresh_copy(&online, &cpu()),
-                online,
-                optimizer: adam(shape.grad_clip_norm),
-                scale,
-            }
-        });
         let log_alpha = Tensor::<1>::from_floats([shape.initial_alpha.ln() as f32], &device);
         Self {
             actor,
             critic,
             critic_target,
-            state_values,
             temperature: Temperature {
                 log_alpha: Param::from_tensor(log_alpha),
             },
@@ -190,13 +117,9 @@ impl SoftActorCritic {
     pub fn soft_next_value(&self, next_inputs: Tensor<2>, noise: Tensor<2>) -> Result<Vec<f64>> {
         let alpha = self.alpha()?;
         let next = self.actor.valid().sample(next_inputs.clone(), noise);
-        let (tq1, tq2) = twin_q(
-            &self.critic_target,
-            self.state_values.as_ref().map(|v| (&v.target, v.scale)),
-            next_inputs,
-            next.squashed,
-            || next.mean,
-        );
+        let (tq1, tq2) = self
+            .critic_target
+            .forward(critic_input(next_inputs, next.squashed));
         values(tq1.min_pair(tq2) - next.log_prob.mul_scalar(alpha))
     }
 
@@ -210,28 +133,13 @@ impl SoftActorCritic {
         weights: Tensor<2>,
         lr: f64,
     ) -> Result<CriticStep> {
-        let greedy = match self.state_values {
-            Some(_) => Some(self.greedy(&inputs)?),
-            None => None,
-        };
-        let (q1, q2) = twin_q(
-            &self.critic,
-            self.state_values.as_ref().map(|v| (&v.online, v.scale)),
-            inputs,
-            squashed_actions,
-            || greedy.expect("the advantage form's greedy actions"),
-        );
+        let (q1, q2) = self.critic.forward(critic_input(inputs, squashed_actions));
         let td1 = q1 - targets.clone();
         let td2 = q2 - targets;
         let td = values(td1.clone().abs().detach())?;
         let loss = (weights * (td1.square() + td2.square())).mean();
         let loss_value = scalar(loss.clone().detach())?;
-        let mut gradients = loss.backward();
-        if let Some(v) = self.state_values.as_mut() {
-            let grads = GradientsParams::from_module(&mut gradients, &v.online);
-            v.online = v.optimizer.step(lr, v.online.clone(), grads);
-        }
-        let grads = GradientsParams::from_grads(gradients, &self.critic);
+        let grads = GradientsParams::from_grads(loss.backward(), &self.critic);
         self.critic = self.critic_optimizer.step(lr, self.critic.clone(), grads);
         Ok(CriticStep {
             loss: loss_value,
@@ -239,36 +147,12 @@ impl SoftActorCritic {
         })
     }
 
-    /// The policy's greedy squashed actions at `inputs` (an autodiff-device tensor), without
-    /// gradients and without an autodiff graph.
-    fn greedy(&self, inputs: &Tensor<2>) -> Result<Tensor<2>> {
-        let [rows, width] = inputs.dims();
-        let plain = batch(&values(inputs.clone().detach())?, rows, width, &cpu());
-        let (mean, _) = self.actor.valid().distribution(plain);
-        Ok(batch(
-            &values(mean.tanh())?,
-            rows,
-            self.actions,
-            &autodiff(),
-        ))
-    }
-
     /// A reparameterized policy sample at `inputs` and `min Q(inputs, sample)` through the
     /// current critics: the pieces of an actor loss.
     pub fn policy_value(&self, inputs: Tensor<2>, noise: Tensor<2>) -> (Sample, Tensor<2>) {
         let sample = self.actor.sample(inputs.clone(), noise);
         // Frozen critics: their weight gradients would be a third of this backward pass.
-        let values = self
-            .state_values
-            .as_ref()
-            .map(|v| (frozen(&v.online), v.scale));
-        let (q1, q2) = twin_q(
-            &frozen(&self.critic),
-            values.as_ref().map(|(v, scale)| (v, *scale)),
-            inputs,
-            sample.squashed.clone(),
-            || sample.mean.clone().detach(),
-        );
+        let (q1, q2) = frozen(&self.critic).forward(critic_input(inputs, sample.squashed.clone()));
         (sample, q1.min_pair(q2))
     }
 
@@ -309,16 +193,13 @@ impl SoftActorCritic {
     /// One Polyak step of the target critics.
     pub fn polyak(&mut self, tau: f64) {
         self.critic_target = polyak_update(self.critic_target.clone(), &self.critic, tau, &cpu());
-        if let Some(v) = self.state_values.as_mut() {
-            v.target = polyak_update(v.target.clone(), &v.online, tau, &cpu());
-        }
     }
 
     /// Writes networks and optimizer states as `{prefix}actor`, `{prefix}critic`, ...; returns
     /// the networks' (name, ids).
     pub fn save(&self, dir: &Path, prefix: &str) -> Result<Vec<(String, Vec<u64>)>> {
         let name = |n: &str| format!("{prefix}{n}");
-        let mut ids = vec![
+        let ids = vec![
             save_network(&self.actor, dir, &name("actor"))?,
             save_network(&self.critic, dir, &name("critic"))?,
             save_network(&self.critic_target, dir, &name("critic_target"))?,
@@ -327,11 +208,6 @@ impl SoftActorCritic {
         save_optimizer(&self.actor_optimizer, dir, &name("actor"))?;
         save_optimizer(&self.critic_optimizer, dir, &name("critic"))?;
         save_optimizer(&self.alpha_optimizer, dir, &name("temperature"))?;
-        if let Some(v) = &self.state_values {
-            ids.push(save_network(&v.online, dir, &name("state_value"))?);
-            ids.push(save_network(&v.target, dir, &name("state_value_target"))?);
-            save_optimizer(&v.optimizer, dir, &name("state_value"))?;
-        }
         Ok(ids)
     }
 
@@ -356,75 +232,6 @@ impl SoftActorCritic {
         self.actor_optimizer = load_optimizer(self.actor_optimizer, dir, &name("actor"))?;
         self.critic_optimizer = load_optimizer(self.critic_optimizer, dir, &name("critic"))?;
         self.alpha_optimizer = load_optimizer(self.alpha_optimizer, dir, &name("temperature"))?;
-        if let Some(mut v) = self.state_values.take() {
-            v.online = load_network(v.online, dir, &name("state_value"), id("state_value")?)?;
-            v.target = load_network(
-                v.target,
-                dir,
-                &name("state_value_target"),
-                id("state_value_target")?,
-            )?;
-            v.optimizer = load_optimizer(v.optimizer, dir, &name("state_value"))?;
-            self.state_values = Some(v);
-        }
         Ok(self)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::learn::seed_backend;
-
-    fn learner(advantage_scale: Option<f64>) -> SoftActorCritic {
-        let config = MlpConfig {
-            width: 16,
-            depth: 2,
-            ..Default::default()
-        };
-        seed_backend(3);
-        SoftActorCritic::new(&SoftShape {
-            actor: &config,
-            critic: &config,
-            inputs: 3,
-            actions: 2,
-            initial_alpha: 0.1,
-            grad_clip_norm: None,
-            advantage_scale,
-        })
-    }
-
-    #[test]
-    fn the_advantage_form_is_the_state_value_at_the_greedy_action_only() {
-        let learner = learner(Some(0.5));
-        let rows = 5;
-        let obs: Vec<f64> = (0..rows * 3).map(|k| (0.9 * k as f64).sin()).collect();
-        let x = batch(&obs, rows, 3, &autodiff());
-        let greedy = learner.greedy(&x).unwrap();
-        let values = &learner.state_values.as_ref().unwrap().online;
-        let q = |actions: Tensor<2>| {
-            let (q1, q2) = twin_q(
-                &learner.critic,
-                Some((values, 0.5)),
-                x.clone(),
-                actions,
-                || greedy.clone(),
-            );
-            (self::values(q1).unwrap(), self::values(q2).unwrap())
-        };
-        let v1 = self::values(values.v1.forward(x.clone())).unwrap();
-        let v2 = self::values(values.v2.forward(x.clone())).unwrap();
-        // At the greedy action each critic's advantage is A - A of the same row: 0 up to f32
-        // rounding of two passes over the same inputs.
-        let (q1, q2) = q(greedy.clone());
-        for k in 0..rows {
-            assert!((q1[k] - v1[k]).abs() < 1e-6 && (q2[k] - v2[k]).abs() < 1e-6);
-        }
-        // Elsewhere the action counts.
-        let (q1, _) = q(greedy.clone().add_scalar(0.5).clamp(-1.0, 1.0));
-        assert!(
-            (0..rows).any(|k| (q1[k] - v1[k]).abs() > 1e-4),
-            "{q1:?} {v1:?}"
-        );
     }
 }

@@ -178,7 +178,6 @@ impl Default for MtlhrlConfig {
                 learning_starts: 1000,
                 grad_clip_norm: Some(1.0),
                 prioritized: Some(PrioritizedConfig::default()),
-                advantage_scale: None,
             },
             high_gamma: 0.9,
             initial_alpha: 0.1,

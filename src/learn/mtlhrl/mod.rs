@@ -151,7 +151,6 @@ impl Mtlhrl {
             actions,
             initial_alpha: config.initial_alpha,
             grad_clip_norm: config.off_policy.grad_clip_norm,
-            advantage_scale: config.off_policy.advantage_scale,
         };
         let actions = ActionMap::new(
             config.warm_start.policy_base,
