@@ -65,6 +65,12 @@ pub enum Error {
         /// The names that would have worked.
         available: String,
     },
+    /// An unknown training run id (the daemon's runs).
+    #[error("no run '{0}' (deleted, or never submitted)")]
+    UnknownRun(String),
+    /// The request does not fit the thing's current state (a finished run asked to stop, ...).
+    #[error("{0}")]
+    Conflict(String),
     /// A numerical routine failed (singular matrix, no stabilizing solution, ...).
     #[error("numerical failure: {0}")]
     Numerical(String),

@@ -34,5 +34,6 @@ pub mod linalg;
 pub mod model;
 pub mod plant;
 pub mod reproduce;
+pub mod runs;
 
 pub use error::{Error, Result};

@@ -617,7 +617,7 @@ async fn the_openapi_document_is_served_and_its_schemas_can_fail() {
     assert_eq!(served, *OPENAPI);
     assert_eq!(served["openapi"], "3.1.0");
     let paths: Vec<&String> = served["paths"].as_object().unwrap().keys().collect();
-    assert_eq!(paths.len(), 11, "{paths:?}");
+    assert_eq!(paths.len(), 16, "{paths:?}");
     // Public routes carry no security requirement; all others name the bearer scheme.
     for (path, item) in served["paths"].as_object().unwrap() {
         for operation in item.as_object().unwrap().values() {
@@ -644,4 +644,65 @@ async fn the_openapi_document_is_served_and_its_schemas_can_fail() {
     assert!(!schema_errors(&schema, &missing).is_empty());
     let created = json!({"$ref": "#/components/schemas/Created"});
     assert!(!schema_errors(&created, &json!({"spec": served["paths"]})).is_empty());
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn the_run_routes_answer_as_the_document_says() {
+    // Without a data dir the run routes say so.
+    let r = router();
+    let (status, reply) = get(&r, "/v1/runs").await;
+    assert_error(status, &reply, StatusCode::SERVICE_UNAVAILABLE, "no_runs");
+    // With one, every exchange below is checked against the document by `call`.
+    let data = std::env::temp_dir().join(format!("mtlhrl-api-runs-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&data);
+    let r = router_with(ServeConfig {
+        data_dir: Some(data.clone()),
+        max_runs: 1,
+        runner: Some(env!("CARGO_BIN_EXE_mtlhrl").into()),
+        ..ServeConfig::default()
+    });
+    let body = json!({"algo": "ddpg", "plant": "pendulum", "seed": 2, "total_steps": 400,
+        "config": {"ddpg.learning_starts": 100, "train.eval_every": 200, "train.eval_seeds": 1,
+                   "ddpg.actor.width": 8, "ddpg.critic.width": 8}});
+    let (status, run) = post(&r, "/v1/runs", body).await;
+    assert_eq!(status, StatusCode::CREATED, "{run}");
+    let id = run["run_id"].as_str().unwrap().to_string();
+    let start = std::time::Instant::now();
+    let run = loop {
+        let (status, run) = get(&r, &format!("/v1/runs/{id}")).await;
+        assert_eq!(status, StatusCode::OK);
+        if run["status"] == "finished" {
+            break run;
+        }
+        assert_ne!(run["status"], "failed", "{run}");
+        assert!(start.elapsed().as_secs() < 300, "{run}");
+        tokio::time::sleep(std::time::Duration::from_millis(100)).await;
+    };
+    assert_eq!(run["progress"]["env_steps"], 400, "{run}");
+    assert!(run["effective_config"]["ddpg"].is_object(), "{run}");
+    let (_, curve) = get(&r, &format!("/v1/runs/{id}/curve")).await;
+    assert_eq!(curve["points"].as_array().unwrap().len(), 2, "{curve}");
+    let (_, list) = get(&r, "/v1/runs?status=finished").await;
+    assert_eq!(list["runs"][0]["run_id"], id.as_str(), "{list}");
+    let (status, reply) = post(&r, &format!("/v1/runs/{id}/stop"), json!({})).await;
+    assert_error(status, &reply, StatusCode::CONFLICT, "conflict");
+    let (status, reply) = post(
+        &r,
+        &format!("/v1/runs/{id}/resume"),
+        json!({"total_steps": 100}),
+    )
+    .await;
+    assert_error(
+        status,
+        &reply,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        "invalid_config",
+    );
+    let (status, reply) = post(&r, "/v1/runs/run-77/resume", json!({})).await;
+    assert_error(status, &reply, StatusCode::NOT_FOUND, "unknown_run");
+    let (status, _) = call(&r, "DELETE", &format!("/v1/runs/{id}"), None, None).await;
+    assert_eq!(status, StatusCode::NO_CONTENT);
+    let (_, list) = get(&r, "/v1/runs").await;
+    assert_eq!(list, json!({"runs": []}));
+    std::fs::remove_dir_all(&data).unwrap();
 }

@@ -337,14 +337,16 @@ async fn integers_are_integers_as_json_schema_counts_them() {
     );
 }
 
-/// Every documented operation, with its path filled in (an existing env, a real plant).
+/// Every documented operation, with its path filled in (an existing env, a real plant, a run
+/// id).
 fn operations(env_id: &str) -> Vec<(String, String)> {
     let mut out = Vec::new();
     for (template, item) in OPENAPI["paths"].as_object().unwrap() {
         for method in item.as_object().unwrap().keys() {
             let path = template
                 .replace("{env_id}", env_id)
-                .replace("{plant}", "hyperchaos8d");
+                .replace("{plant}", "hyperchaos8d")
+                .replace("{run_id}", "run-1");
             out.push((method.to_uppercase(), path));
         }
     }
@@ -368,7 +370,7 @@ async fn every_route_but_health_and_the_document_needs_the_token() {
     assert_eq!(status, StatusCode::CREATED);
     let id = created["env_id"].as_str().unwrap();
     let routes = operations(id);
-    assert_eq!(routes.len(), 11, "{routes:?}");
+    assert_eq!(routes.len(), 18, "{routes:?}");
     let mut open = Vec::new();
     for (method, path) in &routes {
         // A plausible body, so that only the token can be what refuses the request.

@@ -48,6 +48,21 @@ impl utoipa::PartialSchema for PlantId {
 
 impl ToSchema for PlantId {}
 
+/// The algorithm names `mtlhrl train --algo` takes, as the document's enum.
+pub struct AlgoName;
+
+impl utoipa::PartialSchema for AlgoName {
+    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+        utoipa::openapi::schema::ObjectBuilder::new()
+            .schema_type(utoipa::openapi::schema::Type::String)
+            .enum_values(Some(crate::learn::train::ALGORITHMS.iter().map(|a| a.name)))
+            .description(Some("Algorithm"))
+            .into()
+    }
+}
+
+impl ToSchema for AlgoName {}
+
 /// A seed's schema: the integers of u64's range (JSON Schema counts `3.0` among them, and so does
 /// the server).
 pub struct Seed;
@@ -383,4 +398,125 @@ impl From<Evaluation> for ModelReply {
                 .map(|m| m.iter().map(rows).collect()),
         }
     }
+}
+
+/// Body of `POST /v1/runs`: a training run, as `mtlhrl train` takes one.
+#[derive(Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SubmitRun {
+    /// The algorithm, as `mtlhrl train --algo` names it.
+    #[schema(value_type = AlgoName)]
+    pub algo: String,
+    /// Plant id.
+    #[schema(value_type = PlantId)]
+    pub plant: String,
+    /// The run's seed (`train.seed`, default 0).
+    #[serde(default, deserialize_with = "integer")]
+    #[schema(value_type = Option<Seed>)]
+    pub seed: Option<u64>,
+    /// Overrides `{"section.key": value}` as `mtlhrl train --set` takes them (numbers,
+    /// booleans, strings or arrays of them; a key without a section is a `[train]` key).
+    #[schema(value_type = Option<Object>)]
+    pub config: Option<serde_json::Map<String, Value>>,
+    /// The env-step budget (the plant's training default when absent).
+    #[serde(default, deserialize_with = "integer")]
+    #[schema(minimum = 1)]
+    pub total_steps: Option<u64>,
+}
+
+impl From<SubmitRun> for crate::runs::RunRequest {
+    fn from(body: SubmitRun) -> Self {
+        Self {
+            algo: body.algo,
+            plant: body.plant,
+            seed: body.seed,
+            config: body.config.unwrap_or_default().into_iter().collect(),
+            total_steps: body.total_steps,
+        }
+    }
+}
+
+/// Body of `POST /v1/runs/{run_id}/resume`.
+#[derive(Deserialize, ToSchema, Default)]
+#[serde(deny_unknown_fields)]
+pub struct ResumeRun {
+    /// A larger env-step budget (a finished run needs one; default: the run's budget).
+    #[serde(default, deserialize_with = "integer")]
+    #[schema(minimum = 1)]
+    pub total_steps: Option<u64>,
+}
+
+/// A training run: what was asked, where it stands, its progress.
+#[derive(Serialize, ToSchema)]
+pub struct RunReply {
+    /// The run's id.
+    pub run_id: String,
+    /// Where it stands.
+    pub status: crate::runs::RunStatus,
+    /// The algorithm.
+    pub algo: String,
+    /// The plant.
+    pub plant: String,
+    /// The seed.
+    pub seed: u64,
+    /// The env-step budget.
+    pub total_steps: u64,
+    /// The overrides it was submitted with.
+    #[schema(value_type = Object)]
+    pub config: std::collections::BTreeMap<String, Value>,
+    /// Submission time, seconds since the Unix epoch.
+    pub created: f64,
+    /// A failed run's error.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+    /// Progress from its training files.
+    pub progress: crate::runs::RunProgress,
+    /// `GET /v1/runs/{run_id}` only: the effective config, every key filled in, once training
+    /// has started.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(value_type = Option<Object>)]
+    pub effective_config: Option<toml::Table>,
+}
+
+impl From<crate::runs::RunView> for RunReply {
+    fn from(view: crate::runs::RunView) -> Self {
+        let r = view.record;
+        Self {
+            run_id: r.id,
+            status: r.status,
+            seed: r.request.seed.unwrap_or(0),
+            algo: r.request.algo,
+            plant: r.request.plant,
+            total_steps: r.total_steps,
+            config: r.request.config,
+            created: r.created,
+            error: r.error,
+            progress: view.progress,
+            effective_config: None,
+        }
+    }
+}
+
+/// Reply of `GET /v1/runs`.
+#[derive(Serialize, ToSchema)]
+pub struct RunList {
+    /// The runs, oldest first.
+    pub runs: Vec<RunReply>,
+}
+
+/// Query of `GET /v1/runs`.
+#[derive(Deserialize, utoipa::IntoParams)]
+#[into_params(parameter_in = Query)]
+pub struct RunFilter {
+    /// Only the runs with this status.
+    pub status: Option<crate::runs::RunStatus>,
+}
+
+/// Reply of `GET /v1/runs/{run_id}/curve` as JSON: the in-training evaluations so far.
+#[derive(Serialize, ToSchema)]
+pub struct RunCurve {
+    /// One row per evaluation, by `curve.csv`'s column names (`env_steps`, `episodes`,
+    /// `updates`, `eval_return`, `iae`, `ise`, `diverged`, `wall_seconds`, ...).
+    #[schema(value_type = Vec<Object>)]
+    pub points: Vec<crate::runs::CurveRow>,
 }

@@ -9,6 +9,7 @@ pub mod limits;
 pub mod metrics;
 pub mod model;
 pub mod plants;
+pub mod runs;
 pub mod service;
 pub mod store;
 
@@ -34,6 +35,8 @@ use store::EnvStore;
 pub(crate) const ENVS: &str = "envs";
 /// The OpenAPI tag of the plant and model routes.
 pub(crate) const PLANTS_TAG: &str = "plants";
+/// The OpenAPI tag of the training runs.
+pub(crate) const RUNS: &str = "runs";
 /// The OpenAPI tag of health, metrics and the document itself.
 pub(crate) const SERVICE: &str = "service";
 
@@ -61,6 +64,12 @@ pub struct ServeConfig {
     pub max_body_bytes: usize,
     /// What one request may ask for: work budget, URDF directory.
     pub limits: limits::Limits,
+    /// Where the training runs live; without it the run routes answer 503.
+    pub data_dir: Option<std::path::PathBuf>,
+    /// Most runs training at once (the rest wait in a queue).
+    pub max_runs: usize,
+    /// The `mtlhrl` binary that trains the runs (the running one when absent).
+    pub runner: Option<std::path::PathBuf>,
 }
 
 impl Default for ServeConfig {
@@ -72,6 +81,9 @@ impl Default for ServeConfig {
             idle_timeout: Duration::from_secs(600),
             max_body_bytes: 8 << 20,
             limits: limits::Limits::default(),
+            data_dir: None,
+            max_runs: 1,
+            runner: None,
         }
     }
 }
@@ -87,6 +99,8 @@ pub struct AppState {
     pub models: Arc<store::ModelCache>,
     /// What one request may ask for.
     pub limits: Arc<limits::Limits>,
+    /// The training runs, when the server has a data dir.
+    pub runs: Option<Arc<crate::runs::RunManager>>,
     token: Option<Arc<str>>,
 }
 
@@ -98,8 +112,26 @@ impl AppState {
             metrics: Arc::new(Metrics::default()),
             models: Arc::new(store::ModelCache::default()),
             limits: Arc::new(config.limits.clone()),
+            runs: None,
             token: config.token.as_deref().map(Arc::from),
         }
+    }
+
+    /// The state with the runs in `config.data_dir` opened (and their scheduler started), when
+    /// it names one.
+    pub fn with_runs(mut self, config: &ServeConfig) -> crate::Result<Self> {
+        if let Some(dir) = &config.data_dir {
+            let exe = match &config.runner {
+                Some(exe) => exe.clone(),
+                None => std::env::current_exe().map_err(|e| {
+                    crate::Error::Io(format!("cannot find the running binary: {e}"))
+                })?,
+            };
+            let runs = crate::runs::RunManager::open(dir, exe, config.max_runs)?;
+            runs.start();
+            self.runs = Some(runs);
+        }
+        Ok(self)
     }
 }
 
@@ -150,6 +182,7 @@ async fn measure(State(state): State<AppState>, request: Request, next: Next) ->
     tags(
         (name = "envs", description = "Create, reset, step, inspect and delete envs"),
         (name = "plants", description = "Plant specs and model queries"),
+        (name = "runs", description = "Training runs: submit, follow, stop, resume, delete"),
         (name = "service", description = "Health, metrics, this document"),
     )
 )]
@@ -213,6 +246,11 @@ fn documented_routes(state: &AppState) -> OpenApiRouter<AppState> {
         .routes(routes!(envs::reset_env))
         .routes(routes!(envs::step_env))
         .routes(routes!(envs::env_state))
+        .routes(routes!(runs::submit_run, runs::list_runs))
+        .routes(routes!(runs::get_run, runs::delete_run))
+        .routes(routes!(runs::run_curve))
+        .routes(routes!(runs::stop_run))
+        .routes(routes!(runs::resume_run))
         .routes(routes!(service::metrics))
         .route_layer(middleware::from_fn_with_state(state.clone(), authorize));
     OpenApiRouter::with_openapi(ApiDoc::openapi())
@@ -275,7 +313,17 @@ fn panicked(panic: Box<dyn std::any::Any + Send + 'static>) -> Response {
 
 /// Serves until SIGINT or SIGTERM, reaping idle sessions once a second.
 pub async fn serve(config: ServeConfig) -> std::io::Result<()> {
-    let state = AppState::new(&config);
+    let state = AppState::new(&config)
+        .with_runs(&config)
+        .map_err(|e| std::io::Error::other(e.to_string()))?;
+    if let Some(runs) = &state.runs {
+        eprintln!(
+            "mtlhrl serve: training runs in {} (at most {} at once)",
+            runs.root().display(),
+            config.max_runs
+        );
+    }
+    let runs = state.runs.clone();
     let store = state.store.clone();
     let idle = config.idle_timeout;
     tokio::spawn(async move {
@@ -294,9 +342,14 @@ pub async fn serve(config: ServeConfig) -> std::io::Result<()> {
         "mtlhrl serve: listening on http://{}",
         listener.local_addr()?
     );
-    axum::serve(listener, app(state, config.max_body_bytes))
+    let served = axum::serve(listener, app(state, config.max_body_bytes))
         .with_graceful_shutdown(shutdown_signal())
-        .await
+        .await;
+    // The runs stay `running` on disk: the next server resumes them from their checkpoints.
+    if let Some(runs) = runs {
+        runs.shutdown();
+    }
+    served
 }
 
 async fn shutdown_signal() {

@@ -6,6 +6,7 @@ mod curves;
 mod eval;
 mod plants;
 mod reproduce;
+mod runs;
 mod serve;
 mod stability;
 mod train;
@@ -66,6 +67,9 @@ enum Commands {
     /// trained, evaluated and examined for stability, with the model-based rows; tables
     /// (Markdown, CSV, JSON, LaTeX), figures and report.md; resumable.
     Reproduce(reproduce::ReproduceArgs),
+    /// The training runs of a running `mtlhrl serve`: submit, list, show, watch, stop, resume,
+    /// delete.
+    Runs(runs::RunsArgs),
     /// Benchmarks.
     Bench {
         #[command(subcommand)]
@@ -173,6 +177,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Commands::Stability(args) => stability::run(&args),
         Commands::Curves(args) => curves::run(&args),
         Commands::Reproduce(args) => reproduce::run(&args),
+        Commands::Runs(args) => runs::run(args),
         Commands::Bench { what } => bench::run(&what),
     }
 }

@@ -33,6 +33,14 @@ pub struct ServeArgs {
     /// the service opens no file a client names.
     #[arg(long, value_name = "DIR")]
     urdf_dir: Option<PathBuf>,
+    /// Where the training runs submitted to /v1/runs live (default: mtlhrl/ in the user's data
+    /// directory, e.g. ~/.local/share/mtlhrl); runs left unfinished by an earlier server resume.
+    #[arg(long, value_name = "DIR")]
+    data_dir: Option<PathBuf>,
+    /// Most runs training at once; the rest wait in a queue (default: the cores less one, at
+    /// least one, so a core is left for serving; 0 queues runs without training them).
+    #[arg(long)]
+    max_runs: Option<usize>,
 }
 
 /// Serves until SIGINT or SIGTERM.
@@ -44,6 +52,16 @@ pub fn run(args: ServeArgs) -> Result<()> {
         idle_timeout: std::time::Duration::from_secs(args.idle_timeout),
         max_body_bytes: args.max_body_bytes,
         limits: Limits::new(args.max_step_ms, args.urdf_dir.as_deref())?,
+        data_dir: Some(match args.data_dir {
+            Some(dir) => dir,
+            None => dirs::data_dir()
+                .context("no user data directory here: give --data-dir")?
+                .join("mtlhrl"),
+        }),
+        max_runs: args.max_runs.unwrap_or_else(|| {
+            std::thread::available_parallelism().map_or(1, |n| n.get().saturating_sub(1).max(1))
+        }),
+        runner: None,
     };
     let runtime = tokio::runtime::Runtime::new().context("starting the runtime")?;
     runtime.block_on(serve(config)).context("serving")

@@ -290,3 +290,81 @@ impl Dynamics for RemoteModel {
         self
     }
 }
+
+/// The training runs of a remote `mtlhrl serve` (`/v1/runs`): the replies as the service sends
+/// them (JSON), its refusals as [`Error::Remote`].
+pub struct RemoteRuns {
+    connection: Connection,
+}
+
+impl RemoteRuns {
+    /// The runs of the service at `base_url`.
+    pub fn new(base_url: &str, token: Option<String>) -> Result<Self> {
+        let http = reqwest::blocking::Client::builder()
+            .build()
+            .map_err(unreachable)?;
+        Ok(Self {
+            connection: Connection {
+                http,
+                base: base_url.trim_end_matches('/').to_string(),
+                token,
+            },
+        })
+    }
+
+    /// `POST /v1/runs` with this body: the queued run.
+    pub fn submit(&self, body: &Value) -> Result<Value> {
+        self.connection
+            .send(reqwest::Method::POST, "/v1/runs", Some(body))
+    }
+
+    /// `GET /v1/runs`, only the runs with `status` when given.
+    pub fn list(&self, status: Option<&str>) -> Result<Value> {
+        let path = match status {
+            Some(s) => format!("/v1/runs?status={s}"),
+            None => "/v1/runs".to_string(),
+        };
+        self.connection.send(reqwest::Method::GET, &path, None)
+    }
+
+    /// `GET /v1/runs/{id}`.
+    pub fn get(&self, id: &str) -> Result<Value> {
+        self.connection
+            .send(reqwest::Method::GET, &format!("/v1/runs/{id}"), None)
+    }
+
+    /// `GET /v1/runs/{id}/curve`: the in-training evaluations so far.
+    pub fn curve(&self, id: &str) -> Result<Value> {
+        self.connection
+            .send(reqwest::Method::GET, &format!("/v1/runs/{id}/curve"), None)
+    }
+
+    /// `POST /v1/runs/{id}/stop`.
+    pub fn stop(&self, id: &str) -> Result<Value> {
+        self.connection.send(
+            reqwest::Method::POST,
+            &format!("/v1/runs/{id}/stop"),
+            Some(&json!({})),
+        )
+    }
+
+    /// `POST /v1/runs/{id}/resume`, with a larger budget when given.
+    pub fn resume(&self, id: &str, total_steps: Option<u64>) -> Result<Value> {
+        let body = match total_steps {
+            Some(n) => json!({"total_steps": n}),
+            None => json!({}),
+        };
+        self.connection.send(
+            reqwest::Method::POST,
+            &format!("/v1/runs/{id}/resume"),
+            Some(&body),
+        )
+    }
+
+    /// `DELETE /v1/runs/{id}`.
+    pub fn delete(&self, id: &str) -> Result<()> {
+        self.connection
+            .send::<Value>(reqwest::Method::DELETE, &format!("/v1/runs/{id}"), None)
+            .map(|_| ())
+    }
+}

@@ -16,7 +16,10 @@ use tower::ServiceExt;
 /// The service's router with these settings.
 pub fn router_with(config: ServeConfig) -> Router {
     let body_limit = config.max_body_bytes;
-    app(AppState::new(&config), body_limit)
+    let state = AppState::new(&config)
+        .with_runs(&config)
+        .expect("the runs' data dir opens");
+    app(state, body_limit)
 }
 
 /// The router with the default settings.

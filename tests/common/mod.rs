@@ -47,6 +47,9 @@ pub fn scratch(name: &str) -> PathBuf {
 /// machine starts in well under a second; the margin is for CI).
 const READY_WITHIN: Duration = Duration::from_secs(60);
 
+/// Servers started by this test binary (names their data dirs apart).
+static SERVERS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
 /// A running `mtlhrl serve`, killed on drop.
 pub struct Server {
     child: Child,
@@ -66,9 +69,25 @@ impl Server {
 
     /// `start` with these environment variables set for the server.
     pub fn start_with_env(extra: &[&str], vars: &[(&str, &str)]) -> Self {
+        // Its own data dir unless the test names one: a server resumes the unfinished runs it
+        // finds, and the user's data dir may hold some.
+        let own_data = (!extra.contains(&"--data-dir")).then(|| {
+            let dir = std::env::temp_dir().join(format!(
+                "mtlhrl-serve-data-{}-{}",
+                std::process::id(),
+                SERVERS.fetch_add(1, std::sync::atomic::Ordering::SeqCst)
+            ));
+            let _ = std::fs::remove_dir_all(&dir);
+            dir
+        });
         let mut child = Command::new(env!("CARGO_BIN_EXE_mtlhrl"))
             .args(["serve", "--bind", "127.0.0.1:0"])
             .args(extra)
+            .args(
+                own_data
+                    .iter()
+                    .flat_map(|d| [std::ffi::OsStr::new("--data-dir"), d.as_os_str()]),
+            )
             .envs(vars.iter().copied())
             .stderr(Stdio::piped())
             .spawn()

@@ -5,7 +5,9 @@ import contextlib
 import os
 import pathlib
 import re
+import shutil
 import subprocess
+import tempfile
 import threading
 
 import pytest
@@ -44,6 +46,12 @@ def running_server(*args, env=None):
     binary = os.environ.get("MTLHRL_BIN", str(ROOT / "target" / "debug" / "mtlhrl"))
     if not pathlib.Path(binary).exists():
         pytest.fail(f"no mtlhrl binary at {binary}: run `cargo build` or set MTLHRL_BIN")
+    # Its own data dir unless the caller names one: a server resumes the unfinished training
+    # runs it finds, and the user's data dir may hold some.
+    own_data = None
+    if "--data-dir" not in args:
+        own_data = tempfile.mkdtemp(prefix="mtlhrl-serve-data-")
+        args = (*args, "--data-dir", own_data)
     process = subprocess.Popen(
         [binary, "serve", "--bind", "127.0.0.1:0", *args],
         env={**os.environ, **(env or {})},
@@ -72,6 +80,8 @@ def running_server(*args, env=None):
     finally:
         process.terminate()
         status = process.wait(timeout=10)
+        if own_data is not None:
+            shutil.rmtree(own_data, ignore_errors=True)
     assert status == 0, "graceful shutdown exits 0"
 
 

@@ -36,7 +36,11 @@ MAX_ENVS = 32768
 def fuzz_server():
     """A server that requires a bearer token: yields (url, token)."""
     token = secrets.token_hex(16)
-    with running_server("--max-envs", str(MAX_ENVS), env={"MTLHRL_TOKEN": token}) as url:
+    # --max-runs 0: the runs fuzzing submits wait queued (and are stopped, resumed, deleted
+    # through the document's links) without training.
+    with running_server(
+        "--max-envs", str(MAX_ENVS), "--max-runs", "0", env={"MTLHRL_TOKEN": token}
+    ) as url:
         yield url, token
 
 

@@ -1,0 +1,829 @@
+//! The training daemon's runs (DESIGN §4; issue #16): training runs submitted to `mtlhrl serve`.
+//! Each run lives in its own directory under the data dir and trains as a child process of the
+//! `mtlhrl` binary (`train --out`, then `train --resume` from its checkpoint: one run per
+//! process, because burn's generator is global), at most `max_runs` at once, the rest queued in
+//! submission order. Every transition is written to the run's `run.json` before it is reported,
+//! so a server restarted after any stop, `kill -9` included, lists every run and requeues the
+//! unfinished ones, which resume from their last checkpoint and end bit for bit as an
+//! uninterrupted run would.
+//!
+//! Layout: `DATA/runs/ID/run.json` (the request, the status, the error), `DATA/runs/ID/log.txt`
+//! (the children's output), `DATA/runs/ID/train/` (the training run: `config.toml`,
+//! `curve.csv`, `episodes.csv`, `checkpoint/`).
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::sync::{Arc, Condvar, Mutex, MutexGuard};
+use std::time::{Duration, SystemTime, UNIX_EPOCH};
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::learn::checkpoint;
+use crate::learn::train::{Algo, TrainRequest};
+
+/// What a client asks for: a training run of `algo` on `plant`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunRequest {
+    /// The algorithm, as `mtlhrl train --algo` names it (`sac`, `mtlhrl-no-lyapunov`, ...).
+    pub algo: String,
+    /// The plant id.
+    pub plant: String,
+    /// The run's seed (`train.seed`; 0 when absent).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
+    /// Overrides `section.key: value`, as `mtlhrl train --set section.key=value` takes them
+    /// (a key without a section is a `[train]` key).
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub config: BTreeMap<String, serde_json::Value>,
+    /// The env-step budget (`train.total_steps`; the plant's training default when absent).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub total_steps: Option<u64>,
+}
+
+impl RunRequest {
+    /// The request as `mtlhrl train` arguments after `--out DIR`, checked: a known algorithm and
+    /// plant, scalar or array values, and a config `train` accepts (the same resolution it
+    /// makes, so a bad config is refused here and not after the run is queued). Returns them
+    /// with the run's effective budget.
+    fn train_args(&self) -> Result<(Vec<String>, u64)> {
+        let algo = <Algo as clap::ValueEnum>::from_str(&self.algo, false).map_err(|_| {
+            let known: Vec<&str> = crate::learn::train::ALGORITHMS
+                .iter()
+                .map(|a| a.name)
+                .collect();
+            Error::Config(format!(
+                "unknown algorithm '{}' (known: {})",
+                self.algo,
+                known.join(", ")
+            ))
+        })?;
+        crate::plant::entry(&self.plant)?;
+        let mut overrides = Vec::new();
+        for (key, value) in &self.config {
+            if key.is_empty()
+                || !key
+                    .chars()
+                    .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '.')
+            {
+                return Err(Error::Config(format!(
+                    "config key '{key}': expected section.name (letters, digits, '_')"
+                )));
+            }
+            overrides.push(format!("{key}={}", toml_value(key, value)?));
+        }
+        if let Some(steps) = self.total_steps {
+            overrides.push(format!("train.total_steps={steps}"));
+        }
+        let request = TrainRequest {
+            algo: Some(algo),
+            plant: Some(self.plant.clone()),
+            config: None,
+            overrides: overrides.clone(),
+            seed: self.seed,
+            out: None,
+            resume: None,
+        };
+        let (spec, _) = request.resolve()?;
+        let mut args = vec![
+            "--algo".to_string(),
+            algo.name().to_string(),
+            "--plant".to_string(),
+            self.plant.clone(),
+            "--seed".to_string(),
+            self.seed.unwrap_or(0).to_string(),
+        ];
+        for o in overrides {
+            args.extend(["--set".to_string(), o]);
+        }
+        Ok((args, spec.train.total_steps))
+    }
+}
+
+/// A JSON override value as the TOML literal `--set` parses.
+fn toml_value(key: &str, value: &serde_json::Value) -> Result<String> {
+    let bad = || {
+        Error::Config(format!(
+            "config '{key}': a value must be a number, a boolean, a string or an array of them"
+        ))
+    };
+    let converted: toml::Value = match value {
+        serde_json::Value::Null | serde_json::Value::Object(_) => return Err(bad()),
+        other => serde_json::from_value(other.clone()).map_err(|_| bad())?,
+    };
+    if let toml::Value::Array(items) = &converted
+        && items.iter().any(|v| v.is_table() || v.is_array())
+    {
+        return Err(bad());
+    }
+    Ok(converted.to_string())
+}
+
+/// Where a run stands.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum RunStatus {
+    /// Waiting for a free slot.
+    Queued,
+    /// Training.
+    Running,
+    /// Trained to its budget.
+    Finished,
+    /// Ended with an error (its `error` says which).
+    Failed,
+    /// Stopped by a client; `resume` continues it.
+    Stopped,
+}
+
+impl RunStatus {
+    /// Queued or running.
+    pub fn active(self) -> bool {
+        matches!(self, Self::Queued | Self::Running)
+    }
+}
+
+/// What `run.json` holds: everything about a run but its training files.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct RunRecord {
+    /// The run's id (its directory's name).
+    pub id: String,
+    /// What was asked for.
+    pub request: RunRequest,
+    /// The effective env-step budget (raised by `resume`).
+    pub total_steps: u64,
+    /// Where it stands.
+    pub status: RunStatus,
+    /// A failed run's error.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+    /// Submission time, seconds since the Unix epoch.
+    pub created: f64,
+}
+
+/// A run's progress, read from its training files.
+#[derive(Clone, Debug, Default, Serialize, utoipa::ToSchema)]
+pub struct RunProgress {
+    /// Env steps at the last finished episode or evaluation.
+    pub env_steps: u64,
+    /// Finished episodes.
+    pub episodes: u64,
+    /// Updates per second over the run so far (at the last evaluation).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub updates_per_second: Option<f64>,
+    /// The last evaluation's IAE.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub last_iae: Option<f64>,
+    /// The last evaluation's return.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub last_return: Option<f64>,
+    /// Seconds left at the rate of the run so far (running runs only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub eta_seconds: Option<f64>,
+}
+
+/// One point of a run's learning curve (a row of its `curve.csv`, by column name).
+pub type CurveRow = BTreeMap<String, serde_json::Value>;
+
+/// A run as the routes report it.
+#[derive(Clone, Debug)]
+pub struct RunView {
+    /// What `run.json` holds.
+    pub record: RunRecord,
+    /// Its progress.
+    pub progress: RunProgress,
+}
+
+/// A running run's child process.
+struct Running {
+    child: Child,
+}
+
+struct State {
+    runs: BTreeMap<String, RunRecord>,
+    /// Queued run ids, first to start first.
+    queue: std::collections::VecDeque<String>,
+    running: BTreeMap<String, Running>,
+    next_id: u64,
+    shutting_down: bool,
+}
+
+/// The daemon's runs: the store on disk and the scheduler that trains them.
+pub struct RunManager {
+    root: PathBuf,
+    exe: PathBuf,
+    max_runs: usize,
+    state: Mutex<State>,
+    changed: Condvar,
+}
+
+fn io(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
+    move |e| Error::Io(format!("{}: {e}", path.display()))
+}
+
+fn now() -> f64 {
+    SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map_or(0.0, |d| d.as_secs_f64())
+}
+
+/// Writes `bytes` to `path` through a temporary file and a rename: a reader (or a restarted
+/// server) sees the old file or the new one, never a part.
+fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
+    let tmp = path.with_extension("json.partial");
+    std::fs::write(&tmp, bytes).map_err(io(&tmp))?;
+    std::fs::rename(&tmp, path).map_err(io(path))
+}
+
+impl RunManager {
+    /// The runs in `data_dir` (created if missing), trained by the `mtlhrl` binary `exe`, at
+    /// most `max_runs` at once. Runs that were queued or running when the last server stopped
+    /// are queued again, oldest first. Call [`Self::start`] to begin training them.
+    pub fn open(data_dir: &Path, exe: PathBuf, max_runs: usize) -> Result<Arc<Self>> {
+        let root = data_dir.join("runs");
+        std::fs::create_dir_all(&root).map_err(io(&root))?;
+        let mut runs = BTreeMap::new();
+        let mut next_id = 1;
+        for entry in std::fs::read_dir(&root).map_err(io(&root))? {
+            let dir = entry.map_err(io(&root))?.path();
+            let file = dir.join("run.json");
+            if !file.is_file() {
+                continue;
+            }
+            let text = std::fs::read_to_string(&file).map_err(io(&file))?;
+            let mut record: RunRecord = serde_json::from_str(&text)
+                .map_err(|e| Error::Io(format!("{}: {e}", file.display())))?;
+            if let Some(n) = number(&record.id) {
+                next_id = next_id.max(n + 1);
+            }
+            if record.status == RunStatus::Running {
+                record.status = RunStatus::Queued;
+            }
+            runs.insert(record.id.clone(), record);
+        }
+        let mut queue: Vec<&RunRecord> = runs
+            .values()
+            .filter(|r| r.status == RunStatus::Queued)
+            .collect();
+        queue.sort_by_key(|r| number(&r.id));
+        let queue = queue.iter().map(|r| r.id.clone()).collect();
+        let manager = Arc::new(Self {
+            root,
+            exe,
+            max_runs,
+            state: Mutex::new(State {
+                runs,
+                queue,
+                running: BTreeMap::new(),
+                next_id,
+                shutting_down: false,
+            }),
+            changed: Condvar::new(),
+        });
+        for record in manager.lock().runs.values() {
+            manager.persist(record)?;
+        }
+        Ok(manager)
+    }
+
+    /// Starts the scheduler thread.
+    pub fn start(self: &Arc<Self>) {
+        let manager = self.clone();
+        std::thread::spawn(move || manager.schedule());
+    }
+
+    /// Where the runs live.
+    pub fn root(&self) -> &Path {
+        &self.root
+    }
+
+    fn lock(&self) -> MutexGuard<'_, State> {
+        // A panic while holding the lock leaves plain data behind; go on with it.
+        self.state.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    fn dir(&self, id: &str) -> PathBuf {
+        self.root.join(id)
+    }
+
+    fn persist(&self, record: &RunRecord) -> Result<()> {
+        let dir = self.dir(&record.id);
+        std::fs::create_dir_all(&dir).map_err(io(&dir))?;
+        let json = serde_json::to_vec_pretty(record)
+            .map_err(|e| Error::Io(format!("serializing run {}: {e}", record.id)))?;
+        write_atomically(&dir.join("run.json"), &json)
+    }
+
+    /// Checks `request` and queues it as a new run; a bad request changes nothing.
+    pub fn submit(&self, request: RunRequest) -> Result<RunView> {
+        let (_, total_steps) = request.train_args()?;
+        let mut state = self.lock();
+        let id = format!("run-{}", state.next_id);
+        let record = RunRecord {
+            id: id.clone(),
+            request,
+            total_steps,
+            status: RunStatus::Queued,
+            error: None,
+            created: now(),
+        };
+        self.persist(&record)?;
+        state.next_id += 1;
+        state.runs.insert(id.clone(), record.clone());
+        state.queue.push_back(id);
+        drop(state);
+        self.changed.notify_all();
+        Ok(self.view(record))
+    }
+
+    fn unknown(id: &str) -> Error {
+        Error::UnknownRun(id.to_string())
+    }
+
+    /// Every run, oldest first, those with `status` only when given.
+    pub fn list(&self, status: Option<RunStatus>) -> Vec<RunView> {
+        let mut records: Vec<RunRecord> = self
+            .lock()
+            .runs
+            .values()
+            .filter(|r| status.is_none_or(|s| r.status == s))
+            .cloned()
+            .collect();
+        records.sort_by_key(|r| number(&r.id));
+        records.into_iter().map(|r| self.view(r)).collect()
+    }
+
+    /// One run.
+    pub fn get(&self, id: &str) -> Result<RunView> {
+        let record = self
+            .lock()
+            .runs
+            .get(id)
+            .cloned()
+            .ok_or_else(|| Self::unknown(id))?;
+        Ok(self.view(record))
+    }
+
+    fn view(&self, record: RunRecord) -> RunView {
+        let progress = progress(&self.dir(&record.id).join("train"), &record);
+        RunView { record, progress }
+    }
+
+    /// The run's effective config (its `config.toml`), once its training has started.
+    pub fn effective_config(&self, id: &str) -> Result<Option<toml::Table>> {
+        self.get(id)?;
+        let path = self.dir(id).join("train").join("config.toml");
+        match std::fs::read_to_string(&path) {
+            Ok(text) => text
+                .parse()
+                .map(Some)
+                .map_err(|e| Error::Io(format!("{}: {e}", path.display()))),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
+            Err(e) => Err(io(&path)(e)),
+        }
+    }
+
+    /// The run's learning curve so far (its evaluations), as the CSV text `curve.csv` holds.
+    pub fn curve_csv(&self, id: &str) -> Result<String> {
+        self.get(id)?;
+        let path = self.dir(id).join("train").join("curve.csv");
+        match std::fs::read_to_string(&path) {
+            Ok(text) => Ok(text),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(String::new()),
+            Err(e) => Err(io(&path)(e)),
+        }
+    }
+
+    /// The run's learning curve as rows of named values.
+    pub fn curve(&self, id: &str) -> Result<Vec<CurveRow>> {
+        Ok(parse_csv(&self.curve_csv(id)?))
+    }
+
+    /// Stops a queued or running run (its checkpoint stays; `resume` continues from it).
+    pub fn stop(&self, id: &str) -> Result<RunView> {
+        let mut state = self.lock();
+        let record = state.runs.get(id).ok_or_else(|| Self::unknown(id))?;
+        match record.status {
+            RunStatus::Queued => {
+                state.queue.retain(|q| q != id);
+                self.set_status(&mut state, id, RunStatus::Stopped, None)?;
+            }
+            RunStatus::Running => {
+                if let Some(mut running) = state.running.remove(id) {
+                    // The checkpoint writes are crash-safe: a kill at any moment leaves one
+                    // whole checkpoint, which `resume` continues from.
+                    let _ = running.child.kill();
+                    let _ = running.child.wait();
+                }
+                self.set_status(&mut state, id, RunStatus::Stopped, None)?;
+            }
+            other => {
+                return Err(Error::Conflict(format!(
+                    "run {id} is {}: only a queued or running run can be stopped",
+                    status_name(other)
+                )));
+            }
+        }
+        let record = state.runs[id].clone();
+        drop(state);
+        Ok(self.view(record))
+    }
+
+    /// Queues a stopped, failed or finished run again, with a larger budget when given (a
+    /// finished run needs one).
+    pub fn resume(&self, id: &str, total_steps: Option<u64>) -> Result<RunView> {
+        let mut state = self.lock();
+        let record = state.runs.get(id).ok_or_else(|| Self::unknown(id))?;
+        if record.status.active() {
+            return Err(Error::Conflict(format!(
+                "run {id} is {} already",
+                status_name(record.status)
+            )));
+        }
+        let steps = total_steps.unwrap_or(record.total_steps);
+        if steps < record.total_steps {
+            return Err(Error::Config(format!(
+                "total_steps {steps} is below the run's budget {}",
+                record.total_steps
+            )));
+        }
+        if record.status == RunStatus::Finished && steps == record.total_steps {
+            return Err(Error::Conflict(format!(
+                "run {id} is finished at its budget of {steps} env steps: resume it with a larger total_steps"
+            )));
+        }
+        let mut record = record.clone();
+        record.total_steps = steps;
+        record.status = RunStatus::Queued;
+        record.error = None;
+        self.persist(&record)?;
+        state.runs.insert(id.to_string(), record.clone());
+        state.queue.push_back(id.to_string());
+        drop(state);
+        self.changed.notify_all();
+        Ok(self.view(record))
+    }
+
+    /// Stops the run if it runs and removes it with its files.
+    pub fn delete(&self, id: &str) -> Result<()> {
+        let mut state = self.lock();
+        if !state.runs.contains_key(id) {
+            return Err(Self::unknown(id));
+        }
+        state.queue.retain(|q| q != id);
+        if let Some(mut running) = state.running.remove(id) {
+            let _ = running.child.kill();
+            let _ = running.child.wait();
+        }
+        state.runs.remove(id);
+        let dir = self.dir(id);
+        std::fs::remove_dir_all(&dir).map_err(io(&dir))?;
+        Ok(())
+    }
+
+    /// Kills the running children (their runs stay `running` on disk, so the next server
+    /// resumes them) and stops the scheduler.
+    pub fn shutdown(&self) {
+        let mut state = self.lock();
+        state.shutting_down = true;
+        for running in state.running.values_mut() {
+            let _ = running.child.kill();
+            let _ = running.child.wait();
+        }
+        drop(state);
+        self.changed.notify_all();
+    }
+
+    fn set_status(
+        &self,
+        state: &mut State,
+        id: &str,
+        status: RunStatus,
+        error: Option<String>,
+    ) -> Result<()> {
+        let Some(record) = state.runs.get_mut(id) else {
+            return Ok(());
+        };
+        record.status = status;
+        record.error = error;
+        let record = record.clone();
+        self.persist(&record)
+    }
+
+    /// Starts queued runs while slots are free, until shutdown.
+    fn schedule(self: Arc<Self>) {
+        let mut state = self.lock();
+        loop {
+            if state.shutting_down {
+                return;
+            }
+            while state.running.len() < self.max_runs {
+                let Some(id) = state.queue.pop_front() else {
+                    break;
+                };
+                if let Err(e) = self.launch(&mut state, &id) {
+                    let _ =
+                        self.set_status(&mut state, &id, RunStatus::Failed, Some(e.to_string()));
+                }
+            }
+            state = self
+                .changed
+                .wait_timeout(state, Duration::from_secs(1))
+                .map(|(s, _)| s)
+                .unwrap_or_else(|e| e.into_inner().0);
+        }
+    }
+
+    /// Spawns the run's `train` (fresh, or `--resume` from its checkpoint) and a thread that
+    /// waits for it.
+    fn launch(self: &Arc<Self>, state: &mut State, id: &str) -> Result<()> {
+        let record = state
+            .runs
+            .get(id)
+            .cloned()
+            .ok_or_else(|| Self::unknown(id))?;
+        let dir = self.dir(id);
+        let train = dir.join("train");
+        let checkpoint_dir = train.join("checkpoint");
+        checkpoint::recover(&checkpoint_dir)?;
+        let resume = checkpoint_dir.join(checkpoint::STATE_FILE).is_file();
+        let mut args = vec!["train".to_string()];
+        if resume {
+            args.extend([
+                "--resume".to_string(),
+                "train".to_string(),
+                "--set".to_string(),
+                format!("train.total_steps={}", record.total_steps),
+            ]);
+        } else {
+            let (train_args, _) = record.request.train_args()?;
+            args.extend(["--out".to_string(), "train".to_string()]);
+            args.extend(train_args);
+            args.extend([
+                "--set".to_string(),
+                format!("train.total_steps={}", record.total_steps),
+            ]);
+        }
+        let log_path = dir.join("log.txt");
+        let mut log = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&log_path)
+            .map_err(io(&log_path))?;
+        std::io::Write::write_all(
+            &mut log,
+            format!("$ mtlhrl {}\n", args.join(" ")).as_bytes(),
+        )
+        .map_err(io(&log_path))?;
+        let mut command = Command::new(&self.exe);
+        command
+            .args(&args)
+            .current_dir(&dir)
+            .stdin(Stdio::null())
+            .stdout(Stdio::from(log.try_clone().map_err(io(&log_path))?))
+            .stderr(Stdio::from(log));
+        die_with_parent(&mut command);
+        let child = command
+            .spawn()
+            .map_err(|e| Error::Io(format!("cannot start {}: {e}", self.exe.display())))?;
+        state.running.insert(id.to_string(), Running { child });
+        self.set_status(state, id, RunStatus::Running, None)?;
+        let manager = self.clone();
+        let id = id.to_string();
+        std::thread::spawn(move || manager.watch(&id));
+        Ok(())
+    }
+
+    /// Waits for a run's child and records how it ended.
+    fn watch(&self, id: &str) {
+        loop {
+            let mut state = self.lock();
+            let Some(running) = state.running.get_mut(id) else {
+                return; // stopped or deleted
+            };
+            let (status, error) = match running.child.try_wait() {
+                Ok(None) => {
+                    drop(state);
+                    std::thread::sleep(Duration::from_millis(100));
+                    continue;
+                }
+                Ok(Some(code)) if code.success() => (RunStatus::Finished, None),
+                Ok(Some(code)) => (RunStatus::Failed, Some(self.failure(id, code))),
+                Err(e) => (RunStatus::Failed, Some(format!("waiting for the run: {e}"))),
+            };
+            state.running.remove(id);
+            if state.shutting_down {
+                return;
+            }
+            if let Err(e) = self.set_status(&mut state, id, status, error) {
+                tracing::error!(run = id, error = %e, "cannot record the run's end");
+            }
+            drop(state);
+            self.changed.notify_all();
+            return;
+        }
+    }
+
+    /// A failed run's error: its last `error:` line (what `mtlhrl` prints), or its exit status.
+    fn failure(&self, id: &str, code: std::process::ExitStatus) -> String {
+        let log = std::fs::read_to_string(self.dir(id).join("log.txt")).unwrap_or_default();
+        log.lines()
+            .rev()
+            .find_map(|l| {
+                l.strip_prefix("Error: ")
+                    .or_else(|| l.strip_prefix("error: "))
+            })
+            .map_or_else(|| format!("training exited with {code}"), str::to_string)
+    }
+}
+
+fn status_name(status: RunStatus) -> &'static str {
+    match status {
+        RunStatus::Queued => "queued",
+        RunStatus::Running => "running",
+        RunStatus::Finished => "finished",
+        RunStatus::Failed => "failed",
+        RunStatus::Stopped => "stopped",
+    }
+}
+
+/// The number in a run id `run-N`.
+fn number(id: &str) -> Option<u64> {
+    id.strip_prefix("run-")?.parse().ok()
+}
+
+/// Makes the child die with this process (Linux), so that a killed server leaves no run
+/// writing behind it for the next server to race.
+fn die_with_parent(command: &mut Command) {
+    #[cfg(target_os = "linux")]
+    {
+        use std::os::unix::process::CommandExt;
+        // SAFETY: prctl is async-signal-safe.
+        unsafe {
+            command.pre_exec(|| {
+                libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL);
+                Ok(())
+            });
+        }
+    }
+    #[cfg(not(target_os = "linux"))]
+    let _ = command;
+}
+
+/// Rows of a CSV with a header line, numbers as numbers, empty cells as null.
+fn parse_csv(text: &str) -> Vec<CurveRow> {
+    let mut lines = text.lines();
+    let Some(header) = lines.next() else {
+        return Vec::new();
+    };
+    let columns: Vec<&str> = header.split(',').collect();
+    lines
+        .filter(|l| !l.is_empty())
+        .map(|line| {
+            columns
+                .iter()
+                .zip(line.split(','))
+                .map(|(c, v)| {
+                    let value = if v.is_empty() {
+                        serde_json::Value::Null
+                    } else if let Ok(n) = v.parse::<u64>() {
+                        n.into()
+                    } else if let Some(f) = v.parse::<f64>().ok().filter(|f| f.is_finite()) {
+                        f.into()
+                    } else {
+                        v.into()
+                    };
+                    (c.to_string(), value)
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// A run's progress from its `episodes.csv` and `curve.csv`.
+fn progress(train: &Path, record: &RunRecord) -> RunProgress {
+    let episodes = std::fs::read_to_string(train.join("episodes.csv")).unwrap_or_default();
+    let (episodes, env_steps) = episodes
+        .lines()
+        .rev()
+        .find_map(|line| {
+            let mut cells = line.split(',');
+            Some((cells.next()?.parse().ok()?, cells.next()?.parse().ok()?))
+        })
+        .unwrap_or((0, 0));
+    let curve = parse_csv(&std::fs::read_to_string(train.join("curve.csv")).unwrap_or_default());
+    let last = curve.last();
+    let number = |key: &str| last.and_then(|row| row.get(key)?.as_f64());
+    let updates_per_second = match (number("updates"), number("wall_seconds")) {
+        (Some(u), Some(w)) if w > 0.0 => Some(u / w),
+        _ => None,
+    };
+    let eta_seconds = match (record.status, number("env_steps"), number("wall_seconds")) {
+        (RunStatus::Running, Some(steps), Some(wall)) if steps > 0.0 => {
+            Some((record.total_steps as f64 - steps).max(0.0) * wall / steps)
+        }
+        _ => None,
+    };
+    RunProgress {
+        // The last evaluation can be past the last episode's end (a run ends at its budget,
+        // mid-episode).
+        env_steps: env_steps.max(number("env_steps").map_or(0, |s| s as u64)),
+        episodes,
+        updates_per_second,
+        last_iae: number("iae"),
+        last_return: number("eval_return"),
+        eta_seconds,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn json_overrides_become_the_toml_literals_set_parses() {
+        let literal = |v: serde_json::Value| toml_value("k", &v);
+        assert_eq!(literal(serde_json::json!(3)).unwrap(), "3");
+        assert_eq!(literal(serde_json::json!(0.25)).unwrap(), "0.25");
+        assert_eq!(literal(serde_json::json!(true)).unwrap(), "true");
+        assert_eq!(literal(serde_json::json!("a \"b\"")).unwrap(), "'a \"b\"'");
+        assert_eq!(literal(serde_json::json!([1, 2])).unwrap(), "[1, 2]");
+        for bad in [
+            serde_json::json!(null),
+            serde_json::json!({"a": 1}),
+            serde_json::json!([[1]]),
+        ] {
+            assert!(literal(bad).is_err());
+        }
+    }
+
+    #[test]
+    fn a_bad_request_is_refused_and_leaves_no_run() {
+        let dir = std::env::temp_dir().join(format!("mtlhrl-runs-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let manager = RunManager::open(&dir, PathBuf::from("/nonexistent"), 1).unwrap();
+        let request = |algo: &str, plant: &str, key: &str| RunRequest {
+            algo: algo.into(),
+            plant: plant.into(),
+            seed: None,
+            config: [(key.to_string(), serde_json::json!(1))]
+                .into_iter()
+                .collect(),
+            total_steps: Some(100),
+        };
+        for (algo, plant, key, says) in [
+            ("sax", "pendulum", "train.eval_seeds", "unknown algorithm"),
+            ("sac", "pendulum2", "train.eval_seeds", "pendulum2"),
+            ("sac", "pendulum", "sac.no_such_key", "no_such_key"),
+            ("sac", "pendulum", "train.eval_seeds=0", "config key"),
+        ] {
+            let e = manager.submit(request(algo, plant, key)).unwrap_err();
+            assert!(e.to_string().contains(says), "{e}");
+        }
+        assert!(manager.list(None).is_empty());
+        assert_eq!(std::fs::read_dir(manager.root()).unwrap().count(), 0);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_reopened_store_requeues_what_was_running_in_order() {
+        let dir = std::env::temp_dir().join(format!("mtlhrl-runs-reopen-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        let manager = RunManager::open(&dir, PathBuf::from("/nonexistent"), 1).unwrap();
+        let request = RunRequest {
+            algo: "sac".into(),
+            plant: "pendulum".into(),
+            seed: Some(1),
+            config: BTreeMap::new(),
+            total_steps: Some(500),
+        };
+        for _ in 0..3 {
+            manager.submit(request.clone()).unwrap();
+        }
+        manager.stop("run-2").unwrap();
+        // As a server killed with run-1 running leaves it.
+        let mut state = manager.lock();
+        manager
+            .set_status(&mut state, "run-1", RunStatus::Running, None)
+            .unwrap();
+        drop(state);
+        let reopened = RunManager::open(&dir, PathBuf::from("/nonexistent"), 1).unwrap();
+        let statuses: Vec<(String, RunStatus)> = reopened
+            .list(None)
+            .into_iter()
+            .map(|v| (v.record.id, v.record.status))
+            .collect();
+        assert_eq!(
+            statuses,
+            [
+                ("run-1".to_string(), RunStatus::Queued),
+                ("run-2".to_string(), RunStatus::Stopped),
+                ("run-3".to_string(), RunStatus::Queued),
+            ]
+        );
+        assert_eq!(reopened.lock().queue, ["run-1", "run-3"]);
+        assert_eq!(reopened.lock().next_id, 4);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

@@ -1,0 +1,412 @@
+//! The training daemon's runs over HTTP (`/v1/runs`): a submitted run trains to its budget and
+//! serves its curve; bad submissions change nothing; stop and resume; and a server killed with
+//! `kill -9` mid-run resumes the run when it starts again, ending bit for bit as the same run
+//! trained without a break.
+
+mod common;
+
+use std::path::Path;
+use std::time::{Duration, Instant};
+
+use serde_json::{Value, json};
+
+/// A short SAC run on the pendulum: `total_steps` env steps (episodes of 200), checkpoints and
+/// evaluations every 500, small networks (1500 steps train in about a second in a test build).
+fn short_run(total_steps: u64) -> Value {
+    json!({
+        "algo": "sac",
+        "plant": "pendulum",
+        "seed": 4,
+        "total_steps": total_steps,
+        "config": {
+            "train.eval_every": 500,
+            "train.checkpoint_every": 500,
+            "train.eval_seeds": 2,
+            "sac.learning_starts": 200,
+            "sac.batch_size": 32,
+            "sac.actor.width": 16,
+            "sac.critic.width": 16,
+        },
+    })
+}
+
+/// The same run as `mtlhrl train` arguments.
+fn short_run_args(total_steps: u64, out: &Path) -> Vec<String> {
+    let mut args: Vec<String> = [
+        "train", "--algo", "sac", "--plant", "pendulum", "--seed", "4", "--out",
+    ]
+    .map(String::from)
+    .to_vec();
+    args.push(out.display().to_string());
+    for set in [
+        "train.eval_every=500",
+        "train.checkpoint_every=500",
+        "train.eval_seeds=2",
+        "sac.learning_starts=200",
+        "sac.batch_size=32",
+        "sac.actor.width=16",
+        "sac.critic.width=16",
+    ] {
+        args.extend(["--set".to_string(), set.to_string()]);
+    }
+    args.extend([
+        "--set".to_string(),
+        format!("train.total_steps={total_steps}"),
+    ]);
+    args
+}
+
+struct Api {
+    url: String,
+    http: reqwest::blocking::Client,
+}
+
+impl Api {
+    fn new(server: &common::Server) -> Self {
+        Self {
+            url: server.url.clone(),
+            http: reqwest::blocking::Client::new(),
+        }
+    }
+
+    fn call(&self, method: reqwest::Method, path: &str, body: Option<Value>) -> (u16, Value) {
+        let mut request = self.http.request(method, format!("{}{path}", self.url));
+        if let Some(body) = body {
+            request = request.json(&body);
+        }
+        let response = request.send().expect("the server answers");
+        let status = response.status().as_u16();
+        let text = response.text().expect("a body");
+        let value = if text.is_empty() {
+            Value::Null
+        } else {
+            serde_json::from_str(&text).unwrap_or_else(|_| panic!("JSON: {text}"))
+        };
+        (status, value)
+    }
+
+    fn get(&self, path: &str) -> (u16, Value) {
+        self.call(reqwest::Method::GET, path, None)
+    }
+
+    fn post(&self, path: &str, body: Value) -> (u16, Value) {
+        self.call(reqwest::Method::POST, path, Some(body))
+    }
+
+    /// Polls the run until `done` holds for it (panics after `within`).
+    fn wait_for(&self, id: &str, within: Duration, done: impl Fn(&Value) -> bool) -> Value {
+        let start = Instant::now();
+        loop {
+            let (status, run) = self.get(&format!("/v1/runs/{id}"));
+            assert_eq!(status, 200, "{run}");
+            if done(&run) {
+                return run;
+            }
+            assert_ne!(run["status"], "failed", "{run}");
+            assert!(start.elapsed() < within, "still waiting: {run}");
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    }
+}
+
+fn finished(run: &Value) -> bool {
+    run["status"] == "finished"
+}
+
+/// A curve.csv without its wall-clock column (the one column that differs between two runs).
+fn without_wall_time(csv: &str) -> String {
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap_or_default().split(',').collect();
+    let wall = header.iter().position(|c| *c == "wall_seconds");
+    std::iter::once(header.join(","))
+        .chain(lines.map(|line| {
+            line.split(',')
+                .enumerate()
+                .filter(|(k, _)| Some(*k) != wall)
+                .map(|(_, v)| v)
+                .collect::<Vec<_>>()
+                .join(",")
+        }))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+#[test]
+fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
+    let data = common::scratch("runs-basic");
+    let server = common::Server::start(&["--data-dir", data.to_str().unwrap(), "--max-runs", "1"]);
+    let api = Api::new(&server);
+    let (status, run) = api.post("/v1/runs", short_run(1500));
+    assert_eq!(status, 201, "{run}");
+    assert_eq!(
+        (&run["run_id"], &run["total_steps"]),
+        (&json!("run-1"), &json!(1500))
+    );
+    let run = api.wait_for("run-1", Duration::from_secs(300), finished);
+    // The budget ends the run mid-episode, after 7 episodes of 200 steps.
+    assert_eq!(run["progress"]["env_steps"], 1500, "{run}");
+    assert_eq!(run["progress"]["episodes"], 7, "{run}");
+    assert_eq!(
+        run["effective_config"]["train"]["total_steps"], 1500,
+        "{run}"
+    );
+    assert_eq!(run["effective_config"]["sac"]["batch_size"], 32, "{run}");
+    let (_, curve) = api.get("/v1/runs/run-1/curve");
+    let points = curve["points"].as_array().unwrap();
+    // Evaluations every 500 env steps.
+    let steps: Vec<&Value> = points.iter().map(|p| &p["env_steps"]).collect();
+    assert_eq!(steps, [&json!(500), &json!(1000), &json!(1500)], "{curve}");
+    assert!(
+        points
+            .iter()
+            .all(|p| p["iae"].as_f64().is_some_and(f64::is_finite))
+    );
+    // The CSV is the run's file, and the JSON its rows.
+    let csv = api
+        .http
+        .get(format!("{}/v1/runs/run-1/curve", api.url))
+        .header("Accept", "text/csv")
+        .send()
+        .unwrap()
+        .text()
+        .unwrap();
+    let file = data.join("runs/run-1/train/curve.csv");
+    assert_eq!(csv, std::fs::read_to_string(file).unwrap());
+    let (_, list) = api.get("/v1/runs?status=finished");
+    assert_eq!(list["runs"].as_array().unwrap().len(), 1, "{list}");
+    let (_, list) = api.get("/v1/runs?status=running");
+    assert!(list["runs"].as_array().unwrap().is_empty(), "{list}");
+    // A finished run resumes only with a larger budget, and then trains on to it.
+    let (status, body) = api.post("/v1/runs/run-1/resume", json!({}));
+    assert_eq!(
+        (status, &body["error"]["code"]),
+        (409, &json!("conflict")),
+        "{body}"
+    );
+    let (status, body) = api.post("/v1/runs/run-1/resume", json!({"total_steps": 2000}));
+    assert_eq!(status, 200, "{body}");
+    let run = api.wait_for("run-1", Duration::from_secs(300), finished);
+    assert_eq!(run["progress"]["env_steps"], 2000, "{run}");
+    let (status, _) = api.call(reqwest::Method::DELETE, "/v1/runs/run-1", None);
+    assert_eq!(status, 204);
+    assert!(!data.join("runs/run-1").exists());
+    let (status, body) = api.get("/v1/runs/run-1");
+    assert_eq!(
+        (status, &body["error"]["code"]),
+        (404, &json!("unknown_run"))
+    );
+    drop(server);
+    std::fs::remove_dir_all(&data).unwrap();
+}
+
+#[test]
+fn bad_submissions_are_refused_and_change_nothing() {
+    let data = common::scratch("runs-bad");
+    let server = common::Server::start(&["--data-dir", data.to_str().unwrap(), "--max-runs", "0"]);
+    let api = Api::new(&server);
+    let with = |key: &str, value: Value| {
+        let mut body = short_run(1500);
+        body[key] = value;
+        body
+    };
+    for (body, status, code) in [
+        (with("algo", json!("sax")), 422, "invalid_config"),
+        (with("plant", json!("pendulum2")), 404, "unknown_plant"),
+        (
+            with("config", json!({"sac.no_such_key": 1})),
+            422,
+            "invalid_config",
+        ),
+        (
+            with("config", json!({"train.eval_every": 0})),
+            422,
+            "invalid_config",
+        ),
+        (
+            with("config", json!({"sac.batch_size": null})),
+            422,
+            "invalid_config",
+        ),
+        (with("total_steps", json!(-5)), 422, "invalid_body"),
+        (with("extra", json!(1)), 422, "invalid_body"),
+    ] {
+        let (got, reply) = api.post("/v1/runs", body.clone());
+        assert_eq!(
+            (got, &reply["error"]["code"]),
+            (status, &json!(code)),
+            "{body}: {reply}"
+        );
+    }
+    let (_, list) = api.get("/v1/runs");
+    assert_eq!(list, json!({"runs": []}));
+    assert_eq!(std::fs::read_dir(data.join("runs")).unwrap().count(), 0);
+    // With no slot (--max-runs 0) a run waits queued; it stops, and stops only once.
+    let (status, _) = api.post("/v1/runs", short_run(1500));
+    assert_eq!(status, 201);
+    let (status, run) = api.post("/v1/runs/run-1/stop", json!({}));
+    assert_eq!((status, &run["status"]), (200, &json!("stopped")), "{run}");
+    let (status, body) = api.post("/v1/runs/run-1/stop", json!({}));
+    assert_eq!(
+        (status, &body["error"]["code"]),
+        (409, &json!("conflict")),
+        "{body}"
+    );
+    let (status, body) = api.post("/v1/runs/run-9/stop", json!({}));
+    assert_eq!(
+        (status, &body["error"]["code"]),
+        (404, &json!("unknown_run")),
+        "{body}"
+    );
+    let (status, body) = api.get("/v1/runs?status=bogus");
+    assert_eq!(
+        (status, &body["error"]["code"]),
+        (422, &json!("invalid_query")),
+        "{body}"
+    );
+    drop(server);
+    std::fs::remove_dir_all(&data).unwrap();
+}
+
+#[test]
+fn a_server_killed_mid_run_resumes_it_and_the_run_ends_bit_for_bit_as_an_unbroken_one() {
+    let data = common::scratch("runs-durable");
+    let reference = common::scratch("runs-durable-reference");
+    // Long enough (about 4 s) that the kill lands mid-run.
+    let args = short_run_args(6000, &reference);
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    common::ok(&args);
+
+    let serve = ["--data-dir", data.to_str().unwrap(), "--max-runs", "1"];
+    let server = common::Server::start(&serve);
+    let api = Api::new(&server);
+    assert_eq!(api.post("/v1/runs", short_run(6000)).0, 201);
+    // Past the first checkpoint (500 env steps), before the end.
+    let run = api.wait_for("run-1", Duration::from_secs(300), |run| {
+        run["progress"]["env_steps"].as_u64().unwrap_or(0) >= 800 || finished(run)
+    });
+    assert_eq!(
+        run["status"], "running",
+        "the kill must land mid-run: {run}"
+    );
+    let pid = server.pid().to_string();
+    let killed = std::process::Command::new("kill")
+        .args(["-9", &pid])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    drop(server);
+
+    let server = common::Server::start(&serve);
+    let api = Api::new(&server);
+    let (_, list) = api.get("/v1/runs");
+    assert_eq!(list["runs"][0]["run_id"], "run-1", "{list}");
+    api.wait_for("run-1", Duration::from_secs(300), finished);
+    let log = std::fs::read_to_string(data.join("runs/run-1/log.txt")).unwrap();
+    assert!(log.contains("train --resume train"), "{log}");
+    let train = data.join("runs/run-1/train");
+    for file in ["episodes.csv", "curve.csv"] {
+        let read =
+            |dir: &Path| without_wall_time(&std::fs::read_to_string(dir.join(file)).unwrap());
+        assert_eq!(read(&train), read(&reference), "{file}");
+    }
+    // The trained policies act alike: the same evaluation, to the last bit.
+    let eval = |dir: &Path| {
+        let controller = format!("checkpoint:{}", dir.display());
+        let report: Value = serde_json::from_str(&common::ok(&[
+            "eval",
+            "--plant",
+            "pendulum",
+            "--controller",
+            &controller,
+            "--seeds",
+            "2",
+            "--format",
+            "json",
+        ]))
+        .unwrap();
+        report["per_seed"].clone()
+    };
+    assert_eq!(eval(&train), eval(&reference));
+    drop(server);
+    std::fs::remove_dir_all(&data).unwrap();
+    std::fs::remove_dir_all(&reference).unwrap();
+}
+
+#[test]
+fn the_cli_submits_watches_lists_stops_and_deletes_runs() {
+    let data = common::scratch("runs-cli");
+    let server = common::Server::start_with_env(
+        &["--data-dir", data.to_str().unwrap(), "--max-runs", "1"],
+        &[("MTLHRL_TOKEN", "t0ken")],
+    );
+    // `mtlhrl runs ARGS --remote URL --token TOKEN`, run to completion.
+    let runs = |args: &[&str], token: &str| {
+        let mut all = vec!["runs"];
+        all.extend_from_slice(args);
+        all.extend(["--remote", server.url.as_str(), "--token", token]);
+        common::mtlhrl(&all)
+    };
+    let ok = |args: &[&str]| {
+        let out = runs(args, "t0ken");
+        let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+        assert!(out.status.success(), "{args:?}: {stderr}");
+        (String::from_utf8_lossy(&out.stdout).into_owned(), stderr)
+    };
+    let refused = |args: &[&str], token: &str| {
+        let out = runs(args, token);
+        assert!(!out.status.success(), "{args:?} should fail");
+        String::from_utf8_lossy(&out.stderr).into_owned()
+    };
+    let mut submit = vec![
+        "submit",
+        "--algo",
+        "sac",
+        "--plant",
+        "pendulum",
+        "--seed",
+        "4",
+        "--total-steps",
+        "1500",
+        "--watch",
+    ];
+    for set in [
+        "train.eval_every=500",
+        "train.checkpoint_every=500",
+        "train.eval_seeds=2",
+        "sac.learning_starts=200",
+        "sac.batch_size=32",
+        "sac.actor.width=16",
+        "sac.critic.width=16",
+    ] {
+        submit.extend(["--set", set]);
+    }
+    let (_, stderr) = ok(&submit);
+    assert!(
+        stderr.contains("run-1 finished: 1500 env steps"),
+        "{stderr}"
+    );
+    let (list, _) = ok(&["list"]);
+    assert!(
+        list.lines()
+            .nth(1)
+            .is_some_and(|l| l.contains("run-1") && l.contains("finished")),
+        "{list}"
+    );
+    let shown: Value = serde_json::from_str(&ok(&["show", "run-1"]).0).unwrap();
+    assert_eq!(
+        shown["effective_config"]["sac"]["actor"]["width"], 16,
+        "{shown}"
+    );
+    // The service's refusals come back as errors with their code.
+    let stop = refused(&["stop", "run-1"], "t0ken");
+    assert!(
+        stop.contains("conflict") && stop.contains("finished"),
+        "{stop}"
+    );
+    let list = refused(&["list"], "wrong");
+    assert!(list.contains("unauthorized"), "{list}");
+    ok(&["delete", "run-1"]);
+    assert!(!data.join("runs/run-1").exists());
+    drop(server);
+    std::fs::remove_dir_all(&data).unwrap();
+}
