@@ -617,7 +617,7 @@ async fn the_openapi_document_is_served_and_its_schemas_can_fail() {
     assert_eq!(served, *OPENAPI);
     assert_eq!(served["openapi"], "3.1.0");
     let paths: Vec<&String> = served["paths"].as_object().unwrap().keys().collect();
-    assert_eq!(paths.len(), 16, "{paths:?}");
+    assert_eq!(paths.len(), 17, "{paths:?}");
     // Public routes carry no security requirement; all others name the bearer scheme.
     for (path, item) in served["paths"].as_object().unwrap() {
         for operation in item.as_object().unwrap().values() {
@@ -684,6 +684,15 @@ async fn the_run_routes_answer_as_the_document_says() {
     assert_eq!(curve["points"].as_array().unwrap().len(), 2, "{curve}");
     let (_, list) = get(&r, "/v1/runs?status=finished").await;
     assert_eq!(list["runs"][0]["run_id"], id.as_str(), "{list}");
+    let act = format!("/v1/policies/{id}/act");
+    let (status, reply) = post(&r, &act, json!({"observation": [1.0, 0.0, 0.2]})).await;
+    assert_eq!(status, StatusCode::OK, "{reply}");
+    let (status, reply) = post(&r, &act, json!({"observations": [[1.0, 0.0, 0.2]]})).await;
+    assert_eq!(
+        reply["actions"].as_array().map(Vec::len),
+        Some(1),
+        "{status} {reply}"
+    );
     let (status, reply) = post(&r, &format!("/v1/runs/{id}/stop"), json!({})).await;
     assert_error(status, &reply, StatusCode::CONFLICT, "conflict");
     let (status, reply) = post(

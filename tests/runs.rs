@@ -176,6 +176,59 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
     assert_eq!(list["runs"].as_array().unwrap().len(), 1, "{list}");
     let (_, list) = api.get("/v1/runs?status=running");
     assert!(list["runs"].as_array().unwrap().is_empty(), "{list}");
+    // Its policy acts over HTTP as the checkpoint does in process, bit for bit.
+    let observation = [0.6, -0.8, 0.3];
+    let (mut policy, _) =
+        mtlhrl::learn::train::load_policy(&data.join("runs/run-1/train/checkpoint")).unwrap();
+    policy.reset(0);
+    let expected = policy.act(&observation, 0.0).unwrap();
+    let (status, reply) = api.post(
+        "/v1/policies/run-1/act",
+        json!({"observation": observation}),
+    );
+    assert_eq!((status, &reply), (200, &json!({"action": expected})));
+    let (_, batch) = api.post(
+        "/v1/policies/run-1/act",
+        json!({"observations": [observation, [1.0, 0.0, 0.0]], "times": [0.0, 0.5]}),
+    );
+    assert_eq!(batch["actions"][0], json!(expected), "{batch}");
+    assert_eq!(batch["actions"].as_array().unwrap().len(), 2, "{batch}");
+    // A session steps an episode; every action stays in the pendulum's torque box.
+    for k in 0..3 {
+        let body = json!({"observation": observation, "time": 0.05 * k as f64, "session": "s", "reset": k == 0});
+        let (status, reply) = api.post("/v1/policies/run-1/act", body);
+        assert_eq!(status, 200, "{reply}");
+        assert!(
+            reply["action"][0].as_f64().is_some_and(|u| u.abs() <= 2.0),
+            "{reply}"
+        );
+    }
+    for (body, code) in [
+        (json!({"observation": [0.6, -0.8]}), "wrong_shape"),
+        (
+            json!({"observation": observation, "times": [0.0]}),
+            "invalid_body",
+        ),
+        (
+            json!({"observations": [observation], "times": [0.0, 1.0]}),
+            "wrong_shape",
+        ),
+        (
+            json!({"observations": [observation], "session": "s"}),
+            "invalid_body",
+        ),
+        (
+            json!({"observation": observation, "reset": true}),
+            "invalid_body",
+        ),
+    ] {
+        let (status, reply) = api.post("/v1/policies/run-1/act", body.clone());
+        assert_eq!(
+            (status, &reply["error"]["code"]),
+            (422, &json!(code)),
+            "{body}: {reply}"
+        );
+    }
     // A finished run resumes only with a larger budget, and then trains on to it.
     let (status, body) = api.post("/v1/runs/run-1/resume", json!({}));
     assert_eq!(
@@ -255,6 +308,15 @@ fn bad_submissions_are_refused_and_change_nothing() {
     assert_eq!(
         (status, &body["error"]["code"]),
         (404, &json!("unknown_run")),
+        "{body}"
+    );
+    let (status, body) = api.post(
+        "/v1/policies/run-1/act",
+        json!({"observation": [0.0, 1.0, 0.0]}),
+    );
+    assert_eq!(
+        (status, &body["error"]["code"]),
+        (409, &json!("conflict")),
         "{body}"
     );
     let (status, body) = api.get("/v1/runs?status=bogus");

@@ -520,3 +520,65 @@ pub struct RunCurve {
     #[schema(value_type = Vec<Object>)]
     pub points: Vec<crate::runs::CurveRow>,
 }
+
+/// A member that may be absent but not null (so that "present" means the same to the server as
+/// to the document's `required`).
+fn present<'de, D, T>(deserializer: D) -> Result<Option<T>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    T::deserialize(deserializer).map(Some)
+}
+
+/// Body of `POST /v1/policies/{run_id}/act`: one observation (`observation`, `time`, and
+/// `session`, `reset`), or a batch (`observations`, `times`); the document's `oneOf` says which
+/// members go together.
+#[derive(Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ActRequest {
+    /// One observation (the plant's).
+    #[serde(default, deserialize_with = "present")]
+    #[schema(nullable = false)]
+    pub observation: Option<Vec<f64>>,
+    /// A batch of observations, each acted on from a fresh episode's state (1..=4096).
+    #[serde(default, deserialize_with = "present")]
+    #[schema(nullable = false, min_items = 1, max_items = 4096)]
+    pub observations: Option<Vec<Vec<f64>>>,
+    /// The episode time of `observation` (default 0; the arm's reference depends on it).
+    #[serde(default, deserialize_with = "present")]
+    #[schema(nullable = false)]
+    pub time: Option<f64>,
+    /// The episode times of `observations`, one per row (default all 0).
+    #[serde(default, deserialize_with = "present")]
+    #[schema(nullable = false)]
+    pub times: Option<Vec<f64>>,
+    /// A name the client chooses: the policy's state (a filter's estimate, a held subgoal)
+    /// carries from one request of the session to the next, as in an episode.
+    #[serde(default, deserialize_with = "present")]
+    #[schema(nullable = false, min_length = 1, max_length = 128)]
+    pub session: Option<String>,
+    /// With `session`: start its episode over before acting (when true).
+    #[serde(default, deserialize_with = "present")]
+    #[schema(nullable = false)]
+    pub reset: Option<bool>,
+}
+
+/// Most rows of a batch `POST /v1/policies/{run_id}/act`.
+pub const MAX_ACT_BATCH: usize = 4096;
+
+/// Reply of `POST /v1/policies/{run_id}/act`: the greedy action(s), in plant units.
+#[derive(Serialize, ToSchema)]
+#[serde(untagged)]
+pub enum ActReply {
+    /// For one observation.
+    One {
+        /// The action.
+        action: Vec<f64>,
+    },
+    /// For a batch, in its order.
+    Batch {
+        /// The actions.
+        actions: Vec<Vec<f64>>,
+    },
+}

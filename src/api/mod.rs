@@ -101,6 +101,8 @@ pub struct AppState {
     pub limits: Arc<limits::Limits>,
     /// The training runs, when the server has a data dir.
     pub runs: Option<Arc<crate::runs::RunManager>>,
+    /// Their trained policies.
+    pub policies: Option<Arc<crate::runs::policy::Policies>>,
     token: Option<Arc<str>>,
 }
 
@@ -113,6 +115,7 @@ impl AppState {
             models: Arc::new(store::ModelCache::default()),
             limits: Arc::new(config.limits.clone()),
             runs: None,
+            policies: None,
             token: config.token.as_deref().map(Arc::from),
         }
     }
@@ -129,6 +132,7 @@ impl AppState {
             };
             let runs = crate::runs::RunManager::open(dir, exe, config.max_runs)?;
             runs.start();
+            self.policies = Some(Arc::new(crate::runs::policy::Policies::new(runs.clone())));
             self.runs = Some(runs);
         }
         Ok(self)
@@ -182,7 +186,7 @@ async fn measure(State(state): State<AppState>, request: Request, next: Next) ->
     tags(
         (name = "envs", description = "Create, reset, step, inspect and delete envs"),
         (name = "plants", description = "Plant specs and model queries"),
-        (name = "runs", description = "Training runs: submit, follow, stop, resume, delete"),
+        (name = "runs", description = "Training runs: submit, follow, stop, resume, delete; their trained policies' actions"),
         (name = "service", description = "Health, metrics, this document"),
     )
 )]
@@ -224,6 +228,20 @@ impl utoipa::Modify for BodyRules {
             }]);
             create.extensions = Some(std::iter::once(("allOf", rule)).collect());
         }
+        // Which members of a policy request go together (`runs::act` checks the same).
+        if let Some(RefOr::T(Schema::Object(act))) = components.schemas.get_mut("ActRequest") {
+            let one = serde_json::json!({"required": ["observation"],
+                "not": {"anyOf": [{"required": ["observations"]}, {"required": ["times"]}]}});
+            let batch = serde_json::json!({"required": ["observations"],
+                "not": {"anyOf": [{"required": ["observation"]}, {"required": ["time"]},
+                                  {"required": ["session"]}, {"required": ["reset"]}]}});
+            // One extension key (`allOf`), as above.
+            let rule = serde_json::json!([
+                {"oneOf": [one, batch]},
+                {"dependentRequired": {"reset": ["session"]}},
+            ]);
+            act.extensions = Some(std::iter::once(("allOf", rule)).collect());
+        }
         // A single env's vector is never empty; `[]` is a vector env's reply for no sub-env, and
         // the two branches of the `oneOf` must not both match it.
         if let Some(RefOr::T(Schema::OneOf(vectors))) = components.schemas.get_mut("EnvVectors")
@@ -251,6 +269,7 @@ fn documented_routes(state: &AppState) -> OpenApiRouter<AppState> {
         .routes(routes!(runs::run_curve))
         .routes(routes!(runs::stop_run))
         .routes(routes!(runs::resume_run))
+        .routes(routes!(runs::act))
         .routes(routes!(service::metrics))
         .route_layer(middleware::from_fn_with_state(state.clone(), authorize));
     OpenApiRouter::with_openapi(ApiDoc::openapi())

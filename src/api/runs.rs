@@ -9,10 +9,14 @@ use axum::extract::{Path, Query, State};
 use axum::http::{HeaderMap, StatusCode, header};
 use axum::response::{IntoResponse, Response};
 
-use crate::api::dto::{ResumeRun, RunCurve, RunFilter, RunList, RunReply, SubmitRun};
+use crate::api::dto::{
+    ActReply, ActRequest, MAX_ACT_BATCH, ResumeRun, RunCurve, RunFilter, RunList, RunReply,
+    SubmitRun,
+};
 use crate::api::error::{ApiError, ApiJson, BodyErrors, ErrorReply, TokenErrors};
 use crate::api::{AppState, RUNS, blocking};
 use crate::runs::RunManager;
+use crate::runs::policy::{Policies, Request};
 
 /// The server's runs, or 503 when it was started without a data dir.
 fn manager(state: &AppState) -> Result<Arc<RunManager>, ApiError> {
@@ -42,6 +46,8 @@ fn manager(state: &AppState) -> Result<Arc<RunManager>, ApiError> {
                     description = "Resume the new run once stopped")),
                 ("delete" = (operation_id = "delete_run", parameters(("run_id" = "$response.body#/run_id")),
                     description = "Delete the new run and its files")),
+                ("act" = (operation_id = "act", parameters(("run_id" = "$response.body#/run_id")),
+                    description = "The new run's policy: actions for observations, once it has a checkpoint")),
             )),
         BodyErrors,
         TokenErrors,
@@ -194,6 +200,106 @@ pub async fn delete_run(
     Path(id): Path<String>,
 ) -> Result<StatusCode, ApiError> {
     let runs = manager(&state)?;
-    blocking(move || Ok(runs.delete(&id)?)).await?;
+    let policies = state.policies.clone();
+    blocking(move || {
+        runs.delete(&id)?;
+        if let Some(policies) = policies {
+            policies.forget(&id);
+        }
+        Ok(())
+    })
+    .await?;
     Ok(StatusCode::NO_CONTENT)
+}
+
+fn invalid_body(message: impl Into<String>) -> ApiError {
+    ApiError::new(StatusCode::UNPROCESSABLE_ENTITY, "invalid_body", message)
+}
+
+/// `POST /v1/policies/{run_id}/act`: the greedy action(s) of the run's latest checkpoint.
+#[utoipa::path(post, path = "/v1/policies/{run_id}/act", tag = RUNS, security(("bearer" = [])),
+    params(("run_id" = String, Path, description = "Run id")),
+    request_body(content = ActRequest, example = json!({"observation": [0.5, -0.2, 0.1], "time": 0.0})),
+    responses(
+        (status = 200, description = "The action (`action`), or the batch's (`actions`)", body = ActReply),
+        BodyErrors,
+        TokenErrors,
+        (status = 404, description = "Unknown run (`unknown_run`)", body = ErrorReply),
+        (status = 409, description = "The run has no checkpoint yet (`conflict`)", body = ErrorReply),
+        (status = 422, description = "Bad body, an observation of the wrong length or not finite (`invalid_body`, `wrong_shape`, `non_finite`, `invalid_config`)", body = ErrorReply),
+        (status = 503, description = "The server trains nothing (`no_runs`)", body = ErrorReply),
+    ))]
+pub async fn act(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+    ApiJson(body): ApiJson<ActRequest>,
+) -> Result<Json<ActReply>, ApiError> {
+    manager(&state)?;
+    let policies: Arc<Policies> = state.policies.clone().ok_or_else(ApiError::internal)?;
+    // The rules the document's `oneOf` and bounds state (`BodyRules`).
+    let single = body.observation.is_some() && body.observations.is_none() && body.times.is_none();
+    let batch = body.observations.is_some()
+        && body.observation.is_none()
+        && body.time.is_none()
+        && body.session.is_none()
+        && body.reset.is_none();
+    if !(single || batch) {
+        return Err(invalid_body(
+            "give `observation` (with `time`, `session`, `reset`) or `observations` (with `times`)",
+        ));
+    }
+    if body.reset.is_some() && body.session.is_none() {
+        return Err(invalid_body(
+            "`reset` starts a session over: it needs `session`",
+        ));
+    }
+    if body
+        .session
+        .as_ref()
+        .is_some_and(|s| !(1..=128).contains(&s.chars().count()))
+    {
+        return Err(invalid_body("`session` is 1 to 128 characters"));
+    }
+    if let Some(rows) = &body.observations {
+        if !(1..=MAX_ACT_BATCH).contains(&rows.len()) {
+            return Err(invalid_body(format!(
+                "`observations` holds 1 to {MAX_ACT_BATCH} rows"
+            )));
+        }
+        if body.times.as_ref().is_some_and(|t| t.len() != rows.len()) {
+            return Err(ApiError::new(
+                StatusCode::UNPROCESSABLE_ENTITY,
+                "wrong_shape",
+                "`times` needs one time per row of `observations`",
+            ));
+        }
+    }
+    let one = body.observation.is_some();
+    let actions = blocking(move || {
+        let times = body
+            .times
+            .clone()
+            .unwrap_or_else(|| vec![0.0; body.observations.as_ref().map_or(0, Vec::len)]);
+        let request = match (&body.observation, &body.observations) {
+            (Some(observation), _) => Request::One {
+                observation,
+                time: body.time.unwrap_or(0.0),
+            },
+            (None, Some(observations)) => Request::Batch {
+                observations,
+                times: &times,
+            },
+            (None, None) => return Err(invalid_body("no observation")),
+        };
+        let reset = body.reset == Some(true);
+        Ok(policies.act(&id, request, body.session.as_deref(), reset)?)
+    })
+    .await?;
+    Ok(Json(if one {
+        ActReply::One {
+            action: actions.into_iter().next().unwrap_or_default(),
+        }
+    } else {
+        ActReply::Batch { actions }
+    }))
 }

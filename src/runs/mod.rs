@@ -11,6 +11,8 @@
 //! (the children's output), `DATA/runs/ID/train/` (the training run: `config.toml`,
 //! `curve.csv`, `episodes.csv`, `checkpoint/`).
 
+pub mod policy;
+
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
