@@ -6,6 +6,8 @@ from typing import Any, Optional
 
 import requests
 
+from .runs import Policy, Runs
+
 
 class MtlhrlError(RuntimeError):
     """An error reply of the service: HTTP status, error code and message."""
@@ -65,6 +67,15 @@ class Client:
 
     def delete(self, env_id: str) -> None:
         self._call("DELETE", f"/v1/envs/{env_id}")
+
+    @property
+    def runs(self) -> Runs:
+        """The service's training runs: `submit`, `list`, `get` (see `mtlhrl_client.runs`)."""
+        return Runs(self)
+
+    def policy(self, run_id: str, session: Optional[str] = None) -> Policy:
+        """The greedy policy of run `run_id`'s latest checkpoint (`Policy.act`, `act_batch`)."""
+        return Policy(self, run_id, session)
 
     def model(self, plant: str, states, actions, t=None, quantities=None, config=None) -> dict:
         body: dict = {"states": states, "actions": actions}
