@@ -131,6 +131,18 @@ fn without_wall_time(csv: &str) -> String {
         .join("\n")
 }
 
+/// The (event, data) pairs of a Server-Sent Events body.
+fn parse_events(stream: &str) -> Vec<(String, Value)> {
+    stream
+        .split("\n\n")
+        .filter_map(|block| {
+            let name = block.lines().find_map(|l| l.strip_prefix("event: "))?;
+            let data = block.lines().find_map(|l| l.strip_prefix("data: "))?;
+            Some((name.to_string(), serde_json::from_str(data).unwrap()))
+        })
+        .collect()
+}
+
 #[test]
 fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
     let data = common::scratch("runs-basic");
@@ -176,6 +188,29 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
     assert_eq!(list["runs"].as_array().unwrap().len(), 1, "{list}");
     let (_, list) = api.get("/v1/runs?status=running");
     assert!(list["runs"].as_array().unwrap().is_empty(), "{list}");
+    // The event stream of an ended run: every evaluation, the progress, the status; then it ends.
+    let stream = api
+        .http
+        .get(format!("{}/v1/runs/run-1/events", api.url))
+        .send()
+        .unwrap()
+        .text()
+        .unwrap();
+    let events = parse_events(&stream);
+    let names: Vec<&str> = events.iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "evaluation",
+            "evaluation",
+            "evaluation",
+            "progress",
+            "status"
+        ],
+        "{stream}"
+    );
+    assert_eq!(events[2].1["env_steps"], 1500);
+    assert_eq!(events[4].1["status"], "finished");
     // Its policy acts over HTTP as the checkpoint does in process, bit for bit.
     let observation = [0.6, -0.8, 0.3];
     let (mut policy, _) =
@@ -362,7 +397,30 @@ fn a_server_killed_mid_run_resumes_it_and_the_run_ends_bit_for_bit_as_an_unbroke
     let api = Api::new(&server);
     let (_, list) = api.get("/v1/runs");
     assert_eq!(list["runs"][0]["run_id"], "run-1", "{list}");
-    api.wait_for("run-1", Duration::from_secs(300), finished);
+    // Followed live to its end: every evaluation once, in order, and the run's end last.
+    let stream = api
+        .http
+        .get(format!("{}/v1/runs/run-1/events", api.url))
+        .send()
+        .unwrap()
+        .text()
+        .unwrap();
+    let events = parse_events(&stream);
+    let steps: Vec<u64> = events
+        .iter()
+        .filter(|(name, _)| name == "evaluation")
+        .map(|(_, point)| point["env_steps"].as_u64().unwrap())
+        .collect();
+    assert_eq!(
+        steps,
+        (1..=12).map(|k| 500 * k).collect::<Vec<u64>>(),
+        "{stream}"
+    );
+    let (last, run) = events.last().unwrap();
+    assert_eq!(
+        (last.as_str(), &run["status"]),
+        ("status", &json!("finished"))
+    );
     let log = std::fs::read_to_string(data.join("runs/run-1/log.txt")).unwrap();
     assert!(log.contains("train --resume train"), "{log}");
     let train = data.join("runs/run-1/train");

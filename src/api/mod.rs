@@ -267,6 +267,7 @@ fn documented_routes(state: &AppState) -> OpenApiRouter<AppState> {
         .routes(routes!(runs::submit_run, runs::list_runs))
         .routes(routes!(runs::get_run, runs::delete_run))
         .routes(routes!(runs::run_curve))
+        .routes(routes!(runs::run_events))
         .routes(routes!(runs::stop_run))
         .routes(routes!(runs::resume_run))
         .routes(routes!(runs::act))

@@ -7,6 +7,7 @@ use axum::Json;
 use axum::extract::rejection::QueryRejection;
 use axum::extract::{Path, Query, State};
 use axum::http::{HeaderMap, StatusCode, header};
+use axum::response::sse::{Event, KeepAlive, Sse};
 use axum::response::{IntoResponse, Response};
 
 use crate::api::dto::{
@@ -210,6 +211,103 @@ pub async fn delete_run(
     })
     .await?;
     Ok(StatusCode::NO_CONTENT)
+}
+
+/// How often the event stream looks at a run's files.
+const EVENT_POLL: std::time::Duration = std::time::Duration::from_millis(250);
+
+/// What the event stream has sent of a run so far.
+struct Sent {
+    runs: Arc<RunManager>,
+    id: String,
+    status: Option<crate::runs::RunStatus>,
+    progress: Option<serde_json::Value>,
+    points: usize,
+    pending: std::collections::VecDeque<Event>,
+    ended: bool,
+}
+
+impl Sent {
+    /// Reads the run and queues the events of what changed since the last look.
+    async fn look(&mut self) {
+        let (runs, id) = (self.runs.clone(), self.id.clone());
+        let read = blocking(move || Ok((runs.get(&id)?, runs.curve(&id)?))).await;
+        let Ok((view, curve)) = read else {
+            // Deleted while followed.
+            self.pending
+                .push_back(Event::default().event("deleted").data(self.id.clone()));
+            self.ended = true;
+            return;
+        };
+        for point in curve.iter().skip(self.points) {
+            self.pending.push_back(json_event("evaluation", point));
+        }
+        self.points = self.points.max(curve.len());
+        let progress = serde_json::to_value(&view.progress).unwrap_or_default();
+        if self.progress.as_ref() != Some(&progress) {
+            self.pending.push_back(json_event("progress", &progress));
+            self.progress = Some(progress);
+        }
+        let status = view.record.status;
+        if self.status != Some(status) {
+            self.pending
+                .push_back(json_event("status", &RunReply::from(view)));
+            self.status = Some(status);
+        }
+        self.ended = !status.active();
+    }
+}
+
+fn json_event(name: &str, data: &impl serde::Serialize) -> Event {
+    Event::default()
+        .event(name)
+        .data(serde_json::to_string(data).unwrap_or_default())
+}
+
+/// `GET /v1/runs/{run_id}/events`: Server-Sent Events as the run goes: `status` (the run, when
+/// its status changes), `progress` (when it changes) and `evaluation` (each new point of the
+/// curve, the earlier ones first); the stream ends after the run ends (finished, failed,
+/// stopped) or is deleted (`deleted`).
+#[utoipa::path(get, path = "/v1/runs/{run_id}/events", tag = RUNS, security(("bearer" = [])),
+    params(("run_id" = String, Path, description = "Run id")),
+    responses(
+        (status = 200, description = "The event stream", body = String, content_type = "text/event-stream"),
+        TokenErrors,
+        (status = 404, description = "Unknown run (`unknown_run`)", body = ErrorReply),
+        (status = 503, description = "The server trains nothing (`no_runs`)", body = ErrorReply),
+    ))]
+pub async fn run_events(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<Sse<impl futures_util::Stream<Item = Result<Event, std::convert::Infallible>>>, ApiError>
+{
+    let runs = manager(&state)?;
+    let check = (runs.clone(), id.clone());
+    blocking(move || Ok(check.0.get(&check.1)?)).await?;
+    let sent = Sent {
+        runs,
+        id,
+        status: None,
+        progress: None,
+        points: 0,
+        pending: Default::default(),
+        ended: false,
+    };
+    let stream = futures_util::stream::unfold((sent, true), |(mut sent, first)| async move {
+        loop {
+            if let Some(event) = sent.pending.pop_front() {
+                return Some((Ok(event), (sent, false)));
+            }
+            if sent.ended {
+                return None;
+            }
+            if !first {
+                tokio::time::sleep(EVENT_POLL).await;
+            }
+            sent.look().await;
+        }
+    });
+    Ok(Sse::new(stream).keep_alive(KeepAlive::default()))
 }
 
 fn invalid_body(message: impl Into<String>) -> ApiError {
