@@ -68,6 +68,9 @@ pub enum Error {
     /// An unknown training run id (the daemon's runs).
     #[error("no run '{0}' (deleted, or never submitted)")]
     UnknownRun(String),
+    /// An unknown evaluation job id.
+    #[error("no evaluation '{0}' (never submitted)")]
+    UnknownEvaluation(String),
     /// The request does not fit the thing's current state (a finished run asked to stop, ...).
     #[error("{0}")]
     Conflict(String),

@@ -617,7 +617,7 @@ async fn the_openapi_document_is_served_and_its_schemas_can_fail() {
     assert_eq!(served, *OPENAPI);
     assert_eq!(served["openapi"], "3.1.0");
     let paths: Vec<&String> = served["paths"].as_object().unwrap().keys().collect();
-    assert_eq!(paths.len(), 18, "{paths:?}");
+    assert_eq!(paths.len(), 20, "{paths:?}");
     // Public routes carry no security requirement; all others name the bearer scheme.
     for (path, item) in served["paths"].as_object().unwrap() {
         for operation in item.as_object().unwrap().values() {
@@ -692,6 +692,24 @@ async fn the_run_routes_answer_as_the_document_says() {
         reply["actions"].as_array().map(Vec::len),
         Some(1),
         "{status} {reply}"
+    );
+    let body = json!({"plant": "pendulum", "controller": format!("run:{id}"), "seeds": 1});
+    let (status, job) = post(&r, "/v1/evaluations", body).await;
+    assert_eq!(status, StatusCode::CREATED, "{job}");
+    let path = format!("/v1/evaluations/{}", job["evaluation_id"].as_str().unwrap());
+    let job = loop {
+        let (_, job) = get(&r, &path).await;
+        if job["status"] == "finished" {
+            break job;
+        }
+        assert_ne!(job["status"], "failed", "{job}");
+        assert!(start.elapsed().as_secs() < 300, "{job}");
+        tokio::time::sleep(std::time::Duration::from_millis(50)).await;
+    };
+    assert_eq!(
+        job["result"]["per_seed"].as_array().map(Vec::len),
+        Some(1),
+        "{job}"
     );
     let (status, reply) = post(&r, &format!("/v1/runs/{id}/stop"), json!({})).await;
     assert_error(status, &reply, StatusCode::CONFLICT, "conflict");

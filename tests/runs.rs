@@ -264,6 +264,91 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
             "{body}: {reply}"
         );
     }
+    // Evaluation jobs: the run's policy and a model-based controller, each the report
+    // `mtlhrl eval --format json` gives.
+    let checkpoint = format!("checkpoint:{}", data.join("runs/run-1/train").display());
+    for (body, cli) in [
+        (
+            json!({"plant": "pendulum", "controller": "run:run-1", "seeds": 2}),
+            vec![
+                "--plant",
+                "pendulum",
+                "--controller",
+                checkpoint.as_str(),
+                "--seeds",
+                "2",
+            ],
+        ),
+        (
+            json!({"plant": "hyperchaos8d", "controller": "reference", "seeds": 2,
+                   "config": {"plant.horizon": 1.0}}),
+            vec![
+                "--plant",
+                "hyperchaos8d",
+                "--controller",
+                "reference",
+                "--seeds",
+                "2",
+                "--set",
+                "plant.horizon=1.0",
+            ],
+        ),
+    ] {
+        let (status, job) = api.post("/v1/evaluations", body.clone());
+        assert_eq!((status, &job["status"]), (201, &json!("queued")), "{job}");
+        let path = format!("/v1/evaluations/{}", job["evaluation_id"].as_str().unwrap());
+        let start = Instant::now();
+        let job = loop {
+            let (_, job) = api.get(&path);
+            if job["status"] == "finished" {
+                break job;
+            }
+            assert_ne!(job["status"], "failed", "{job}");
+            assert!(start.elapsed() < Duration::from_secs(120), "{job}");
+            std::thread::sleep(Duration::from_millis(50));
+        };
+        let expected: Value = serde_json::from_str(&common::ok(
+            &[&["eval"], &cli[..], &["--format", "json"]].concat(),
+        ))
+        .unwrap();
+        for key in ["per_seed", "mean", "std", "diverged", "config"] {
+            assert_eq!(job["result"][key], expected[key], "{key}: {body}");
+        }
+    }
+    for (body, status, code) in [
+        (
+            json!({"plant": "pendulum", "controller": "lqr9"}),
+            404,
+            "unknown_controller",
+        ),
+        (
+            json!({"plant": "pendulum", "controller": "run:run-99"}),
+            404,
+            "unknown_run",
+        ),
+        (
+            json!({"plant": "pendulum", "controller": "zero", "seeds": 0}),
+            422,
+            "invalid_config",
+        ),
+        (
+            json!({"plant": "pendulum", "controller": "zero", "config": {"plant.nope": 1}}),
+            422,
+            "invalid_config",
+        ),
+    ] {
+        let (got, reply) = api.post("/v1/evaluations", body.clone());
+        assert_eq!(
+            (got, &reply["error"]["code"]),
+            (status, &json!(code)),
+            "{body}: {reply}"
+        );
+    }
+    let (status, reply) = api.get("/v1/evaluations/eval-99");
+    assert_eq!(
+        (status, &reply["error"]["code"]),
+        (404, &json!("unknown_evaluation"))
+    );
     // A finished run resumes only with a larger budget, and then trains on to it.
     let (status, body) = api.post("/v1/runs/run-1/resume", json!({}));
     assert_eq!(
@@ -348,6 +433,15 @@ fn bad_submissions_are_refused_and_change_nothing() {
     let (status, body) = api.post(
         "/v1/policies/run-1/act",
         json!({"observation": [0.0, 1.0, 0.0]}),
+    );
+    assert_eq!(
+        (status, &body["error"]["code"]),
+        (409, &json!("conflict")),
+        "{body}"
+    );
+    let (status, body) = api.post(
+        "/v1/evaluations",
+        json!({"plant": "pendulum", "controller": "run:run-1"}),
     );
     assert_eq!(
         (status, &body["error"]["code"]),
@@ -518,6 +612,27 @@ fn the_cli_submits_watches_lists_stops_and_deletes_runs() {
         "{shown}"
     );
     // The service's refusals come back as errors with their code.
+    // `mtlhrl eval --remote --controller run:ID`: the service evaluates the run's policy, with
+    // the report the checkpoint gives in process.
+    let evaluate = |controller: &str, remote: &[&str]| {
+        let mut args = vec![
+            "eval", "--plant", "pendulum", "--seeds", "2", "--format", "json",
+        ];
+        args.extend(["--controller", controller]);
+        args.extend_from_slice(remote);
+        let report: Value = serde_json::from_str(&common::ok(&args)).unwrap();
+        report["per_seed"].clone()
+    };
+    let checkpoint = format!("checkpoint:{}", data.join("runs/run-1/train").display());
+    assert_eq!(
+        evaluate(
+            "run:run-1",
+            &["--remote", server.url.as_str(), "--token", "t0ken"]
+        ),
+        evaluate(&checkpoint, &[])
+    );
+    let local = common::failure(&["eval", "--plant", "pendulum", "--controller", "run:run-1"]);
+    assert!(local.contains("--remote"), "{local}");
     let stop = refused(&["stop", "run-1"], "t0ken");
     assert!(
         stop.contains("conflict") && stop.contains("finished"),

@@ -582,3 +582,73 @@ pub enum ActReply {
         actions: Vec<Vec<f64>>,
     },
 }
+
+/// Body of `POST /v1/evaluations`: the protocol of `mtlhrl eval` on a controller or a run's
+/// trained policy.
+#[derive(Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct SubmitEvaluation {
+    /// Plant id.
+    #[schema(value_type = PlantId)]
+    pub plant: String,
+    /// `reference`, `feedback_lqr`, `computed_torque`, `pd`, `zero`, `random`, or `run:ID` (the
+    /// run's latest checkpoint).
+    #[schema(example = "reference")]
+    pub controller: String,
+    /// Seeds 0..seeds-1 (1..=200; default: the plant file's `eval.seeds`, 20 on the paper's
+    /// plants).
+    #[serde(default, deserialize_with = "integer")]
+    #[schema(minimum = 1, maximum = 200)]
+    pub seeds: Option<usize>,
+    /// Overrides `{"section.key": value}` of `[plant]`, `[controller]` and `[eval]`.
+    #[schema(value_type = Option<Object>)]
+    pub config: Option<serde_json::Map<String, Value>>,
+}
+
+impl From<SubmitEvaluation> for crate::runs::evaluation::EvaluationRequest {
+    fn from(body: SubmitEvaluation) -> Self {
+        Self {
+            plant: body.plant,
+            controller: body.controller,
+            seeds: body.seeds,
+            config: body.config.unwrap_or_default().into_iter().collect(),
+        }
+    }
+}
+
+/// An evaluation job: what was asked, where it stands, and once finished its report.
+#[derive(Serialize, ToSchema)]
+pub struct EvaluationReply {
+    /// The job's id.
+    pub evaluation_id: String,
+    /// queued, running, finished or failed.
+    pub status: crate::runs::RunStatus,
+    /// The plant.
+    pub plant: String,
+    /// The controller, as asked for.
+    pub controller: String,
+    /// Submission time, seconds since the Unix epoch.
+    pub created: f64,
+    /// A failed job's error.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+    /// A finished job's report: what `mtlhrl eval --format json` prints (`per_seed`, `mean`,
+    /// `std`, `diverged`, `config`, ...).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(value_type = Option<Object>)]
+    pub result: Option<Value>,
+}
+
+impl From<(crate::runs::evaluation::EvaluationRecord, Option<Value>)> for EvaluationReply {
+    fn from((record, result): (crate::runs::evaluation::EvaluationRecord, Option<Value>)) -> Self {
+        Self {
+            evaluation_id: record.id,
+            status: record.status,
+            plant: record.request.plant,
+            controller: record.request.controller,
+            created: record.created,
+            error: record.error,
+            result,
+        }
+    }
+}

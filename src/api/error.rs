@@ -66,6 +66,7 @@ impl From<Error> for ApiError {
             Error::UnknownPlant(_) => (StatusCode::NOT_FOUND, "unknown_plant"),
             Error::UnknownController { .. } => (StatusCode::NOT_FOUND, "unknown_controller"),
             Error::UnknownRun(_) => (StatusCode::NOT_FOUND, "unknown_run"),
+            Error::UnknownEvaluation(_) => (StatusCode::NOT_FOUND, "unknown_evaluation"),
             Error::Conflict(_) => (StatusCode::CONFLICT, "conflict"),
             Error::Numerical(_) => (StatusCode::UNPROCESSABLE_ENTITY, "numerical"),
             _ => (StatusCode::INTERNAL_SERVER_ERROR, "internal"),

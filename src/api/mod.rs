@@ -103,6 +103,8 @@ pub struct AppState {
     pub runs: Option<Arc<crate::runs::RunManager>>,
     /// Their trained policies.
     pub policies: Option<Arc<crate::runs::policy::Policies>>,
+    /// The evaluation jobs.
+    pub evaluations: Option<Arc<crate::runs::evaluation::Evaluations>>,
     token: Option<Arc<str>>,
 }
 
@@ -116,6 +118,7 @@ impl AppState {
             limits: Arc::new(config.limits.clone()),
             runs: None,
             policies: None,
+            evaluations: None,
             token: config.token.as_deref().map(Arc::from),
         }
     }
@@ -133,6 +136,11 @@ impl AppState {
             let runs = crate::runs::RunManager::open(dir, exe, config.max_runs)?;
             runs.start();
             self.policies = Some(Arc::new(crate::runs::policy::Policies::new(runs.clone())));
+            self.evaluations = Some(crate::runs::evaluation::Evaluations::open(
+                dir,
+                runs.clone(),
+                config.max_runs > 0,
+            )?);
             self.runs = Some(runs);
         }
         Ok(self)
@@ -271,6 +279,8 @@ fn documented_routes(state: &AppState) -> OpenApiRouter<AppState> {
         .routes(routes!(runs::stop_run))
         .routes(routes!(runs::resume_run))
         .routes(routes!(runs::act))
+        .routes(routes!(runs::submit_evaluation))
+        .routes(routes!(runs::get_evaluation))
         .routes(routes!(service::metrics))
         .route_layer(middleware::from_fn_with_state(state.clone(), authorize));
     OpenApiRouter::with_openapi(ApiDoc::openapi())

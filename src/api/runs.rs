@@ -11,12 +11,13 @@ use axum::response::sse::{Event, KeepAlive, Sse};
 use axum::response::{IntoResponse, Response};
 
 use crate::api::dto::{
-    ActReply, ActRequest, MAX_ACT_BATCH, ResumeRun, RunCurve, RunFilter, RunList, RunReply,
-    SubmitRun,
+    ActReply, ActRequest, EvaluationReply, MAX_ACT_BATCH, ResumeRun, RunCurve, RunFilter, RunList,
+    RunReply, SubmitEvaluation, SubmitRun,
 };
 use crate::api::error::{ApiError, ApiJson, BodyErrors, ErrorReply, TokenErrors};
 use crate::api::{AppState, RUNS, blocking};
 use crate::runs::RunManager;
+use crate::runs::evaluation::Evaluations;
 use crate::runs::policy::{Policies, Request};
 
 /// The server's runs, or 503 when it was started without a data dir.
@@ -400,4 +401,58 @@ pub async fn act(
     } else {
         ActReply::Batch { actions }
     }))
+}
+
+/// The server's evaluation jobs, or 503 when it was started without a data dir.
+fn evaluations(state: &AppState) -> Result<Arc<Evaluations>, ApiError> {
+    manager(state)?;
+    state.evaluations.clone().ok_or_else(ApiError::internal)
+}
+
+/// `POST /v1/evaluations`.
+#[utoipa::path(post, path = "/v1/evaluations", tag = RUNS, security(("bearer" = [])),
+    request_body(content = SubmitEvaluation,
+        example = json!({"plant": "hyperchaos8d", "controller": "reference", "seeds": 5})),
+    responses(
+        (status = 201, description = "The job, queued", body = EvaluationReply,
+            links(("result" = (operation_id = "evaluation",
+                parameters(("evaluation_id" = "$response.body#/evaluation_id")),
+                description = "The job's status, and its report once finished")))),
+        BodyErrors,
+        TokenErrors,
+        (status = 404, description = "Unknown plant, controller or run (`unknown_plant`, `unknown_controller`, `unknown_run`)", body = ErrorReply),
+        (status = 409, description = "The run has no checkpoint yet (`conflict`)", body = ErrorReply),
+        (status = 422, description = "Bad body or config (`invalid_body`, `invalid_config`)", body = ErrorReply),
+        (status = 503, description = "The server trains nothing (`no_runs`)", body = ErrorReply),
+    ))]
+pub async fn submit_evaluation(
+    State(state): State<AppState>,
+    ApiJson(body): ApiJson<SubmitEvaluation>,
+) -> Result<Response, ApiError> {
+    let jobs = evaluations(&state)?;
+    let record = blocking(move || Ok(jobs.submit(body.into())?)).await?;
+    Ok((
+        StatusCode::CREATED,
+        Json(EvaluationReply::from((record, None))),
+    )
+        .into_response())
+}
+
+/// `GET /v1/evaluations/{evaluation_id}`.
+#[utoipa::path(get, path = "/v1/evaluations/{evaluation_id}", tag = RUNS, operation_id = "evaluation",
+    security(("bearer" = [])),
+    params(("evaluation_id" = String, Path, description = "Evaluation id")),
+    responses(
+        (status = 200, description = "The job, with its report once finished", body = EvaluationReply),
+        TokenErrors,
+        (status = 404, description = "Unknown evaluation (`unknown_evaluation`)", body = ErrorReply),
+        (status = 503, description = "The server trains nothing (`no_runs`)", body = ErrorReply),
+    ))]
+pub async fn get_evaluation(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+) -> Result<Json<EvaluationReply>, ApiError> {
+    let jobs = evaluations(&state)?;
+    let job = blocking(move || Ok(jobs.get(&id)?)).await?;
+    Ok(Json(job.into()))
 }

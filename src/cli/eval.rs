@@ -19,7 +19,8 @@ pub struct EvalArgs {
     #[command(flatten)]
     config: ConfigArgs,
     /// Controller: reference, feedback_lqr, computed_torque, pd, zero, random (see `mtlhrl
-    /// plants`), or checkpoint:DIR (a policy `mtlhrl train` wrote).
+    /// plants`), checkpoint:DIR (a policy `mtlhrl train` wrote), or run:ID (a run of the
+    /// service at --remote: the service evaluates its latest checkpoint).
     #[arg(long, default_value = "reference")]
     controller: String,
     /// Number of seeds (0..N-1); overrides eval.seeds.
@@ -57,8 +58,58 @@ fn prediction(args: &EvalArgs, run: &RunConfig) -> Result<Option<OuPrediction>> 
     )?))
 }
 
+/// Prints a report in the chosen format.
+fn print_report(args: &EvalArgs, output: &EvalOutput<'_>) -> Result<()> {
+    match args.format {
+        Format::Table => print!("{}", report::table(output.report, output.prediction)),
+        Format::Csv => print!("{}", report::csv(output.report)),
+        Format::Json => println!("{}", serde_json::to_string_pretty(output)?),
+    }
+    Ok(())
+}
+
+/// `--controller run:ID`: the service at --remote evaluates the run's policy.
+fn run_on_service(args: &EvalArgs, run: &str) -> Result<()> {
+    let Some(url) = args.remote.remote.as_deref() else {
+        bail!("--controller run:{run} names a run of a `mtlhrl serve`: give --remote URL");
+    };
+    if args.config.run.config.is_some()
+        || args.plot.is_some()
+        || args.trajectory.is_some()
+        || args.predict
+        || args.config.run.print_config
+    {
+        bail!("with --controller run:ID only --plant, --seeds, --set and --format apply");
+    }
+    let mut body = serde_json::json!({
+        "plant": args.config.plant,
+        "controller": args.controller,
+        "config": args.config.run.members()?,
+    });
+    if let Some(seeds) = args.seeds {
+        body["seeds"] = seeds.into();
+    }
+    let result =
+        mtlhrl::client::RemoteRuns::new(url, args.remote.token.clone())?.evaluate(&body)?;
+    let report: mtlhrl::eval::protocol::EvalReport =
+        serde_json::from_value(result.clone()).context("reading the service's report")?;
+    let config: toml::Table =
+        serde_json::from_value(result["config"].clone()).context("reading the report's config")?;
+    print_report(
+        args,
+        &EvalOutput {
+            report: &report,
+            prediction: None,
+            config: &config,
+        },
+    )
+}
+
 /// Evaluates and prints the report; writes the figures with `--plot`.
 pub fn run(args: &EvalArgs) -> Result<()> {
+    if let Some(run) = args.controller.strip_prefix("run:") {
+        return run_on_service(args, run);
+    }
     let run = args.config.load(args.seeds)?;
     if args.config.run.print_config {
         print!("{}", run.toml()?);
@@ -74,18 +125,14 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         &run.eval,
     )?;
     let prediction = prediction(args, &run)?;
-    match args.format {
-        Format::Table => print!("{}", report::table(&report, prediction.as_ref())),
-        Format::Csv => print!("{}", report::csv(&report)),
-        Format::Json => {
-            let output = EvalOutput {
-                report: &report,
-                prediction: prediction.as_ref(),
-                config: &run.table,
-            };
-            println!("{}", serde_json::to_string_pretty(&output)?);
-        }
-    }
+    print_report(
+        args,
+        &EvalOutput {
+            report: &report,
+            prediction: prediction.as_ref(),
+            config: &run.table,
+        },
+    )?;
     if let Some(path) = &args.trajectory {
         let first = trajectories.first().context("no trajectory to write")?;
         std::fs::write(path, first.to_csv())

@@ -13,7 +13,7 @@ mod train;
 
 use std::path::PathBuf;
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use clap::{Parser, Subcommand, ValueEnum};
 
 /// Simulation, control and evaluation of the MTLHRL paper's stochastic plants.
@@ -99,6 +99,28 @@ struct OverrideArgs {
     /// Print the effective config (every default filled in) as TOML and exit.
     #[arg(long)]
     print_config: bool,
+}
+
+impl OverrideArgs {
+    /// The overrides as the JSON members `{"section.key": value}` the service's job routes
+    /// take: each value read as `--set` reads it (a TOML literal, else a string).
+    fn members(&self) -> Result<serde_json::Map<String, serde_json::Value>> {
+        self.overrides.iter().map(|o| override_member(o)).collect()
+    }
+}
+
+/// `KEY=VALUE` as a JSON member (see [`OverrideArgs::members`]).
+fn override_member(item: &str) -> Result<(String, serde_json::Value)> {
+    let (key, raw) = item
+        .split_once('=')
+        .with_context(|| format!("--set '{item}': expected key=value"))?;
+    let raw = raw.trim();
+    let value = format!("v = {raw}")
+        .parse::<toml::Table>()
+        .ok()
+        .and_then(|mut t| t.remove("v"))
+        .unwrap_or_else(|| toml::Value::String(raw.to_string()));
+    Ok((key.trim().to_string(), serde_json::to_value(value)?))
 }
 
 /// The plant and its run config.

@@ -83,21 +83,6 @@ enum RunsCommand {
     },
 }
 
-/// `KEY=VALUE` as the JSON member the service takes: the value read as `--set` reads it (a
-/// TOML literal, else a string).
-fn member(item: &str) -> Result<(String, Value)> {
-    let (key, raw) = item
-        .split_once('=')
-        .with_context(|| format!("--set '{item}': expected key=value"))?;
-    let raw = raw.trim();
-    let value = format!("v = {raw}")
-        .parse::<toml::Table>()
-        .ok()
-        .and_then(|mut t| t.remove("v"))
-        .unwrap_or_else(|| toml::Value::String(raw.to_string()));
-    Ok((key.trim().to_string(), serde_json::to_value(value)?))
-}
-
 fn print_json(value: &Value) -> Result<()> {
     println!("{}", serde_json::to_string_pretty(value)?);
     Ok(())
@@ -115,8 +100,10 @@ pub fn run(args: RunsArgs) -> Result<()> {
             overrides,
             watch: follow,
         } => {
-            let config: serde_json::Map<String, Value> =
-                overrides.iter().map(|o| member(o)).collect::<Result<_>>()?;
+            let config: serde_json::Map<String, Value> = overrides
+                .iter()
+                .map(|o| super::override_member(o))
+                .collect::<Result<_>>()?;
             let mut body = serde_json::json!({"algo": algo, "plant": plant, "config": config});
             if let Some(seed) = seed {
                 body["seed"] = seed.into();

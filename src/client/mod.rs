@@ -291,8 +291,8 @@ impl Dynamics for RemoteModel {
     }
 }
 
-/// The training runs of a remote `mtlhrl serve` (`/v1/runs`): the replies as the service sends
-/// them (JSON), its refusals as [`Error::Remote`].
+/// The training runs of a remote `mtlhrl serve` (`/v1/runs`) and its evaluation jobs: the
+/// replies as the service sends them (JSON), its refusals as [`Error::Remote`].
 pub struct RemoteRuns {
     connection: Connection,
 }
@@ -359,6 +359,38 @@ impl RemoteRuns {
             &format!("/v1/runs/{id}/resume"),
             Some(&body),
         )
+    }
+
+    /// Runs an evaluation job (`POST /v1/evaluations` with this body) and waits for it: its
+    /// report, what `mtlhrl eval --format json` prints.
+    pub fn evaluate(&self, body: &Value) -> Result<Value> {
+        let job: Value =
+            self.connection
+                .send(reqwest::Method::POST, "/v1/evaluations", Some(body))?;
+        let id = job["evaluation_id"]
+            .as_str()
+            .unwrap_or_default()
+            .to_string();
+        loop {
+            let mut job: Value = self.connection.send(
+                reqwest::Method::GET,
+                &format!("/v1/evaluations/{id}"),
+                None,
+            )?;
+            match job["status"].as_str() {
+                Some("finished") => return Ok(job["result"].take()),
+                Some("queued" | "running") => {
+                    std::thread::sleep(std::time::Duration::from_millis(200))
+                }
+                _ => {
+                    return Err(Error::Remote {
+                        status: 200,
+                        code: "evaluation_failed".into(),
+                        message: format!("{id}: {}", job["error"].as_str().unwrap_or("?")),
+                    });
+                }
+            }
+        }
     }
 
     /// `DELETE /v1/runs/{id}`.

@@ -11,6 +11,7 @@
 //! (the children's output), `DATA/runs/ID/train/` (the training run: `config.toml`,
 //! `curve.csv`, `episodes.csv`, `checkpoint/`).
 
+pub mod evaluation;
 pub mod policy;
 
 use std::collections::BTreeMap;
@@ -105,7 +106,7 @@ impl RunRequest {
 }
 
 /// A JSON override value as the TOML literal `--set` parses.
-fn toml_value(key: &str, value: &serde_json::Value) -> Result<String> {
+pub(crate) fn toml_value(key: &str, value: &serde_json::Value) -> Result<String> {
     let bad = || {
         Error::Config(format!(
             "config '{key}': a value must be a number, a boolean, a string or an array of them"
@@ -220,11 +221,11 @@ pub struct RunManager {
     changed: Condvar,
 }
 
-fn io(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
+pub(crate) fn io(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
     move |e| Error::Io(format!("{}: {e}", path.display()))
 }
 
-fn now() -> f64 {
+pub(crate) fn now() -> f64 {
     SystemTime::now()
         .duration_since(UNIX_EPOCH)
         .map_or(0.0, |d| d.as_secs_f64())
@@ -232,7 +233,7 @@ fn now() -> f64 {
 
 /// Writes `bytes` to `path` through a temporary file and a rename: a reader (or a restarted
 /// server) sees the old file or the new one, never a part.
-fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
+pub(crate) fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
     let tmp = path.with_extension("json.partial");
     std::fs::write(&tmp, bytes).map_err(io(&tmp))?;
     std::fs::rename(&tmp, path).map_err(io(path))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import time
 from typing import Any, Optional
 
 import requests
@@ -76,6 +77,28 @@ class Client:
     def policy(self, run_id: str, session: Optional[str] = None) -> Policy:
         """The greedy policy of run `run_id`'s latest checkpoint (`Policy.act`, `act_batch`)."""
         return Policy(self, run_id, session)
+
+    def evaluate(self, plant: str, controller: str, seeds: Optional[int] = None, config: Optional[dict] = None,
+                 timeout: Optional[float] = None, poll: float = 0.2) -> dict:
+        """Runs the evaluation protocol on the service (`POST /v1/evaluations`) and waits: the
+        report `mtlhrl eval --format json` prints (`per_seed`, `mean`, `std`, `diverged`, ...).
+        `controller` is a model-based one (`reference`, `pd`, ...) or `run:ID`, a run's latest
+        checkpoint; `config` maps "section.key" of [plant], [controller], [eval] to values."""
+        body: dict = {"plant": plant, "controller": controller}
+        for key, value in (("seeds", seeds), ("config", config)):
+            if value is not None:
+                body[key] = value
+        job = self._call("POST", "/v1/evaluations", body)
+        start = time.monotonic()
+        while True:
+            job = self._call("GET", f"/v1/evaluations/{job['evaluation_id']}")
+            if job["status"] == "finished":
+                return job["result"]
+            if job["status"] == "failed":
+                raise MtlhrlError(200, "evaluation_failed", job.get("error", ""))
+            if timeout is not None and time.monotonic() - start > timeout:
+                raise TimeoutError(f"evaluation {job['evaluation_id']} still {job['status']} after {timeout} s")
+            time.sleep(poll)
 
     def model(self, plant: str, states, actions, t=None, quantities=None, config=None) -> dict:
         body: dict = {"states": states, "actions": actions}

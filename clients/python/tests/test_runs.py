@@ -49,6 +49,13 @@ def test_a_run_trains_and_its_policy_acts(daemon):
     with pytest.raises(ValueError):
         session.act_batch([[0.6, -0.8, 0.3]])
 
+    # The service evaluates the run's policy: the same report twice, two seeds.
+    report = daemon.evaluate("pendulum", f"run:{run.id}", seeds=2, timeout=120)
+    assert [s["seed"] for s in report["per_seed"]] == [0, 1]
+    assert report == daemon.evaluate("pendulum", f"run:{run.id}", seeds=2, timeout=120)
+    reference = daemon.evaluate("hyperchaos8d", "reference", seeds=1, config={"plant.horizon": 0.5})
+    assert reference["config"]["plant"]["horizon"] == 0.5 and reference["diverged"] == 0
+
     with pytest.raises(MtlhrlError) as refused:
         run.stop()
     assert (refused.value.status, refused.value.code) == (409, "conflict")

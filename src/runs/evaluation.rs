@@ -1,0 +1,276 @@
+//! Evaluation jobs: the protocol of `mtlhrl eval` (K seeds, the paper's indices) run by the
+//! server for a remote client, on a model-based controller or a run's trained policy
+//! (`run:ID`, its latest checkpoint). One job at a time, in submission order, in a worker
+//! thread of the server (an evaluation draws no random numbers of burn's, so it shares the
+//! process safely). Each job lives in `DATA/evaluations/ID/`: `job.json` (request, status,
+//! error), then `result.json`, exactly the report `mtlhrl eval --format json` prints. A job left
+//! unfinished by a stopped server runs again when the next one opens the directory.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Condvar, Mutex, MutexGuard};
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::eval::protocol::evaluate;
+use crate::eval::report::EvalOutput;
+use crate::eval::run::RunConfig;
+use crate::runs::{RunManager, RunStatus, io, now, toml_value, write_atomically};
+
+/// Most seeds one job may ask for.
+pub const MAX_SEEDS: usize = 200;
+
+/// What a client asks for: `controller` on `plant` over `seeds` seeds.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EvaluationRequest {
+    /// The plant id.
+    pub plant: String,
+    /// `reference`, `pd`, `zero`, ... (`mtlhrl plants`), or `run:ID` (a run's latest checkpoint).
+    pub controller: String,
+    /// Seeds 0..seeds-1 (the plant file's `eval.seeds` when absent).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seeds: Option<usize>,
+    /// Overrides `section.key: value` of `[plant]`, `[controller]` and `[eval]`.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub config: BTreeMap<String, serde_json::Value>,
+}
+
+/// What `job.json` holds.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct EvaluationRecord {
+    /// The job's id.
+    pub id: String,
+    /// What was asked for.
+    pub request: EvaluationRequest,
+    /// Queued, running, finished or failed.
+    pub status: RunStatus,
+    /// A failed job's error.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+    /// Submission time, seconds since the Unix epoch.
+    pub created: f64,
+}
+
+struct State {
+    jobs: BTreeMap<u64, EvaluationRecord>,
+    queue: std::collections::VecDeque<u64>,
+    next: u64,
+}
+
+/// The server's evaluation jobs.
+pub struct Evaluations {
+    root: PathBuf,
+    runs: Arc<RunManager>,
+    state: Mutex<State>,
+    queued: Condvar,
+}
+
+fn number(id: &str) -> Option<u64> {
+    id.strip_prefix("eval-")?.parse().ok()
+}
+
+impl Evaluations {
+    /// The jobs in `data_dir/evaluations` (created if missing), unfinished ones queued again;
+    /// `runs` resolves `run:ID`. Starts the worker when `work` (a server with `--max-runs 0`
+    /// queues jobs without running them, as it does training runs).
+    pub fn open(data_dir: &Path, runs: Arc<RunManager>, work: bool) -> Result<Arc<Self>> {
+        let root = data_dir.join("evaluations");
+        std::fs::create_dir_all(&root).map_err(io(&root))?;
+        let mut jobs = BTreeMap::new();
+        for entry in std::fs::read_dir(&root).map_err(io(&root))? {
+            let file = entry.map_err(io(&root))?.path().join("job.json");
+            if !file.is_file() {
+                continue;
+            }
+            let text = std::fs::read_to_string(&file).map_err(io(&file))?;
+            let mut record: EvaluationRecord = serde_json::from_str(&text)
+                .map_err(|e| Error::Io(format!("{}: {e}", file.display())))?;
+            if record.status == RunStatus::Running {
+                record.status = RunStatus::Queued;
+            }
+            if let Some(n) = number(&record.id) {
+                jobs.insert(n, record);
+            }
+        }
+        let queue = jobs
+            .iter()
+            .filter(|(_, r)| r.status == RunStatus::Queued)
+            .map(|(n, _)| *n)
+            .collect();
+        let next = jobs.keys().next_back().map_or(1, |n| n + 1);
+        let evaluations = Arc::new(Self {
+            root,
+            runs,
+            state: Mutex::new(State { jobs, queue, next }),
+            queued: Condvar::new(),
+        });
+        if work {
+            let worker = evaluations.clone();
+            std::thread::spawn(move || worker.work());
+        }
+        Ok(evaluations)
+    }
+
+    fn lock(&self) -> MutexGuard<'_, State> {
+        self.state.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    fn dir(&self, id: &str) -> PathBuf {
+        self.root.join(id)
+    }
+
+    fn persist(&self, record: &EvaluationRecord) -> Result<()> {
+        let dir = self.dir(&record.id);
+        std::fs::create_dir_all(&dir).map_err(io(&dir))?;
+        let json = serde_json::to_vec_pretty(record)
+            .map_err(|e| Error::Io(format!("serializing {}: {e}", record.id)))?;
+        write_atomically(&dir.join("job.json"), &json)
+    }
+
+    /// The controller name `load_controller` takes: `run:ID` becomes the run's checkpoint.
+    fn controller(&self, name: &str) -> Result<String> {
+        let Some(run) = name.strip_prefix("run:") else {
+            return Ok(name.to_string());
+        };
+        self.runs.get(run)?;
+        let checkpoint = self.runs.root().join(run).join("train").join("checkpoint");
+        if !checkpoint
+            .join(crate::learn::checkpoint::STATE_FILE)
+            .is_file()
+        {
+            return Err(Error::Conflict(format!("run {run} has no checkpoint yet")));
+        }
+        Ok(format!("checkpoint:{}", checkpoint.display()))
+    }
+
+    /// The job's effective config.
+    fn config(request: &EvaluationRequest) -> Result<RunConfig> {
+        let overrides = request
+            .config
+            .iter()
+            .map(|(k, v)| Ok(format!("{k}={}", toml_value(k, v)?)))
+            .collect::<Result<Vec<_>>>()?;
+        if request.seeds.is_some_and(|n| !(1..=MAX_SEEDS).contains(&n)) {
+            return Err(Error::Config(format!("seeds must be 1 to {MAX_SEEDS}")));
+        }
+        RunConfig::load(&request.plant, None, &overrides, request.seeds)
+    }
+
+    /// Runs the protocol for `request`: the report `mtlhrl eval --format json` prints.
+    fn evaluate(&self, request: &EvaluationRequest) -> Result<serde_json::Value> {
+        let run = Self::config(request)?;
+        let mut plant = crate::plant::build_plant(&request.plant, &run.plant_table)?;
+        let name = self.controller(&request.controller)?;
+        let (mut controller, _) =
+            crate::learn::train::load_controller(&name, plant.as_ref(), &run.controller)?;
+        let (report, _) = evaluate(
+            plant.as_mut(),
+            controller.as_mut(),
+            &request.controller,
+            &run.eval,
+        )?;
+        let output = EvalOutput {
+            report: &report,
+            prediction: None,
+            config: &run.table,
+        };
+        serde_json::to_value(&output).map_err(|e| Error::Io(format!("serializing the report: {e}")))
+    }
+
+    /// Checks `request` (plant, controller, config) and queues it; a bad request changes
+    /// nothing.
+    pub fn submit(&self, request: EvaluationRequest) -> Result<EvaluationRecord> {
+        let run = Self::config(&request)?;
+        let plant = crate::plant::build_plant(&request.plant, &run.plant_table)?;
+        let name = self.controller(&request.controller)?;
+        match request.controller.strip_prefix("run:") {
+            Some(id) => {
+                let trained_on = self.runs.get(id)?.record.request.plant;
+                if trained_on != request.plant {
+                    return Err(Error::Config(format!(
+                        "run {id} was trained on {trained_on}, not {}",
+                        request.plant
+                    )));
+                }
+            }
+            None => {
+                crate::control::build_controller(&name, plant.as_ref(), &run.controller)?;
+            }
+        }
+        let mut state = self.lock();
+        let n = state.next;
+        let record = EvaluationRecord {
+            id: format!("eval-{n}"),
+            request,
+            status: RunStatus::Queued,
+            error: None,
+            created: now(),
+        };
+        self.persist(&record)?;
+        state.next += 1;
+        state.jobs.insert(n, record.clone());
+        state.queue.push_back(n);
+        drop(state);
+        self.queued.notify_all();
+        Ok(record)
+    }
+
+    /// A job and, once it has finished, its report.
+    pub fn get(&self, id: &str) -> Result<(EvaluationRecord, Option<serde_json::Value>)> {
+        let unknown = || Error::UnknownEvaluation(id.to_string());
+        let record = number(id)
+            .and_then(|n| self.lock().jobs.get(&n).cloned())
+            .ok_or_else(unknown)?;
+        let result = match record.status {
+            RunStatus::Finished => {
+                let path = self.dir(id).join("result.json");
+                let text = std::fs::read_to_string(&path).map_err(io(&path))?;
+                Some(
+                    serde_json::from_str(&text)
+                        .map_err(|e| Error::Io(format!("{}: {e}", path.display())))?,
+                )
+            }
+            _ => None,
+        };
+        Ok((record, result))
+    }
+
+    fn set(&self, n: u64, status: RunStatus, error: Option<String>) {
+        let mut state = self.lock();
+        if let Some(record) = state.jobs.get_mut(&n) {
+            record.status = status;
+            record.error = error;
+            let record = record.clone();
+            if let Err(e) = self.persist(&record) {
+                tracing::error!(job = record.id, error = %e, "cannot record an evaluation's status");
+            }
+        }
+    }
+
+    /// Runs the queued jobs one after the other, for the life of the server.
+    fn work(self: Arc<Self>) {
+        loop {
+            let (n, record) = {
+                let mut state = self.lock();
+                loop {
+                    if let Some(n) = state.queue.pop_front() {
+                        break (n, state.jobs[&n].clone());
+                    }
+                    state = self.queued.wait(state).unwrap_or_else(|e| e.into_inner());
+                }
+            };
+            self.set(n, RunStatus::Running, None);
+            let written = self.evaluate(&record.request).and_then(|report| {
+                let json = serde_json::to_vec_pretty(&report)
+                    .map_err(|e| Error::Io(format!("serializing the report: {e}")))?;
+                write_atomically(&self.dir(&record.id).join("result.json"), &json)
+            });
+            match written {
+                Ok(()) => self.set(n, RunStatus::Finished, None),
+                Err(e) => self.set(n, RunStatus::Failed, Some(e.to_string())),
+            }
+        }
+    }
+}
