@@ -10,23 +10,34 @@ use std::time::{Duration, Instant};
 
 use serde_json::{Value, json};
 
-/// A short SAC run on the pendulum: `total_steps` env steps (episodes of 200), checkpoints and
-/// evaluations every 500, small networks (1500 steps train in about a second in a test build).
+/// A short SAC run's settings on the pendulum (episodes of 200 steps): checkpoints and
+/// evaluations every 500 env steps, small networks (1500 steps train in about a second in a
+/// test build).
+const SHORT_RUN: [&str; 7] = [
+    "train.eval_every=500",
+    "train.checkpoint_every=500",
+    "train.eval_seeds=2",
+    "sac.learning_starts=200",
+    "sac.batch_size=32",
+    "sac.actor.width=16",
+    "sac.critic.width=16",
+];
+
+/// The short run of `total_steps` env steps as a `POST /v1/runs` body.
 fn short_run(total_steps: u64) -> Value {
+    let config: serde_json::Map<String, Value> = SHORT_RUN
+        .iter()
+        .map(|set| {
+            let (key, value) = set.split_once('=').unwrap();
+            (key.to_string(), value.parse::<u64>().unwrap().into())
+        })
+        .collect();
     json!({
         "algo": "sac",
         "plant": "pendulum",
         "seed": 4,
         "total_steps": total_steps,
-        "config": {
-            "train.eval_every": 500,
-            "train.checkpoint_every": 500,
-            "train.eval_seeds": 2,
-            "sac.learning_starts": 200,
-            "sac.batch_size": 32,
-            "sac.actor.width": 16,
-            "sac.critic.width": 16,
-        },
+        "config": config,
     })
 }
 
@@ -38,15 +49,7 @@ fn short_run_args(total_steps: u64, out: &Path) -> Vec<String> {
     .map(String::from)
     .to_vec();
     args.push(out.display().to_string());
-    for set in [
-        "train.eval_every=500",
-        "train.checkpoint_every=500",
-        "train.eval_seeds=2",
-        "sac.learning_starts=200",
-        "sac.batch_size=32",
-        "sac.actor.width=16",
-        "sac.critic.width=16",
-    ] {
+    for set in SHORT_RUN {
         args.extend(["--set".to_string(), set.to_string()]);
     }
     args.extend([
@@ -583,15 +586,7 @@ fn the_cli_submits_watches_lists_stops_and_deletes_runs() {
         "1500",
         "--watch",
     ];
-    for set in [
-        "train.eval_every=500",
-        "train.checkpoint_every=500",
-        "train.eval_seeds=2",
-        "sac.learning_starts=200",
-        "sac.batch_size=32",
-        "sac.actor.width=16",
-        "sac.critic.width=16",
-    ] {
+    for set in SHORT_RUN {
         submit.extend(["--set", set]);
     }
     let (_, stderr) = ok(&submit);
