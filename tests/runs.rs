@@ -96,6 +96,19 @@ impl Api {
         self.call(reqwest::Method::POST, path, Some(body))
     }
 
+    /// The run's event stream, read to its end, and its (event, data) pairs.
+    fn events(&self, id: &str) -> (String, Vec<(String, Value)>) {
+        let stream = self
+            .http
+            .get(format!("{}/v1/runs/{id}/events", self.url))
+            .send()
+            .expect("the server answers")
+            .text()
+            .expect("a body");
+        let events = parse_events(&stream);
+        (stream, events)
+    }
+
     /// Polls the run until `done` holds for it (panics after `within`).
     fn wait_for(&self, id: &str, within: Duration, done: impl Fn(&Value) -> bool) -> Value {
         let start = Instant::now();
@@ -192,14 +205,7 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
     let (_, list) = api.get("/v1/runs?status=running");
     assert!(list["runs"].as_array().unwrap().is_empty(), "{list}");
     // The event stream of an ended run: every evaluation, the progress, the status; then it ends.
-    let stream = api
-        .http
-        .get(format!("{}/v1/runs/run-1/events", api.url))
-        .send()
-        .unwrap()
-        .text()
-        .unwrap();
-    let events = parse_events(&stream);
+    let (stream, events) = api.events("run-1");
     let names: Vec<&str> = events.iter().map(|(n, _)| n.as_str()).collect();
     assert_eq!(
         names,
@@ -330,6 +336,21 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
             "unknown_run",
         ),
         (
+            json!({"plant": "arm5dof", "controller": "reference", "config": {"plant.urdf": "/etc/passwd"}}),
+            422,
+            "invalid_config",
+        ),
+        (
+            json!({"plant": "pendulum", "controller": "zero", "config": {"eval.seeds": 100000}}),
+            422,
+            "invalid_config",
+        ),
+        (
+            json!({"plant": "hyperchaos8d", "controller": "run:run-1"}),
+            422,
+            "invalid_config",
+        ),
+        (
             json!({"plant": "pendulum", "controller": "zero", "seeds": 0}),
             422,
             "invalid_config",
@@ -405,6 +426,12 @@ fn bad_submissions_are_refused_and_change_nothing() {
         ),
         (with("total_steps", json!(-5)), 422, "invalid_body"),
         (with("extra", json!(1)), 422, "invalid_body"),
+        // The service opens no path a client names.
+        (
+            json!({"algo": "sac", "plant": "arm5dof", "config": {"plant.urdf": "/etc/passwd"}}),
+            422,
+            "invalid_config",
+        ),
     ] {
         let (got, reply) = api.post("/v1/runs", body.clone());
         assert_eq!(
@@ -495,14 +522,7 @@ fn a_server_killed_mid_run_resumes_it_and_the_run_ends_bit_for_bit_as_an_unbroke
     let (_, list) = api.get("/v1/runs");
     assert_eq!(list["runs"][0]["run_id"], "run-1", "{list}");
     // Followed live to its end: every evaluation once, in order, and the run's end last.
-    let stream = api
-        .http
-        .get(format!("{}/v1/runs/run-1/events", api.url))
-        .send()
-        .unwrap()
-        .text()
-        .unwrap();
-    let events = parse_events(&stream);
+    let (stream, events) = api.events("run-1");
     let steps: Vec<u64> = events
         .iter()
         .filter(|(name, _)| name == "evaluation")
@@ -637,6 +657,49 @@ fn the_cli_submits_watches_lists_stops_and_deletes_runs() {
     assert!(list.contains("unauthorized"), "{list}");
     ok(&["delete", "run-1"]);
     assert!(!data.join("runs/run-1").exists());
+    drop(server);
+    std::fs::remove_dir_all(&data).unwrap();
+}
+
+#[test]
+fn sigterm_stops_a_followed_run_and_the_next_server_resumes_it() {
+    let data = common::scratch("runs-sigterm");
+    let serve = ["--data-dir", data.to_str().unwrap(), "--max-runs", "1"];
+    let mut server = common::Server::start(&serve);
+    let api = Api::new(&server);
+    assert_eq!(api.post("/v1/runs", short_run(10_000_000)).0, 201);
+    api.wait_for("run-1", Duration::from_secs(300), |run| {
+        run["progress"]["env_steps"].as_u64().unwrap_or(0) >= 600
+    });
+    // A client follows the run; the graceful stop must not wait for its stream to end.
+    let url = api.url.clone();
+    let follower = std::thread::spawn(move || {
+        reqwest::blocking::get(format!("{url}/v1/runs/run-1/events"))
+            .and_then(|r| r.text())
+            .is_ok()
+    });
+    std::thread::sleep(Duration::from_millis(300));
+    let term = std::process::Command::new("kill")
+        .args(["-TERM", &server.pid().to_string()])
+        .status()
+        .unwrap();
+    assert!(term.success());
+    let start = Instant::now();
+    assert!(server.wait().success());
+    assert!(
+        start.elapsed() < Duration::from_secs(10),
+        "{:?}",
+        start.elapsed()
+    );
+    assert!(follower.join().unwrap(), "the stream ended cleanly");
+    // The run stayed `running` on disk: the next server trains it on.
+    let server = common::Server::start(&serve);
+    let api = Api::new(&server);
+    let run = api.wait_for("run-1", Duration::from_secs(60), |run| {
+        run["status"] == "running"
+    });
+    assert_eq!(run["run_id"], "run-1");
+    assert_eq!(api.post("/v1/runs/run-1/stop", json!({})).0, 200);
     drop(server);
     std::fs::remove_dir_all(&data).unwrap();
 }

@@ -372,14 +372,17 @@ pub async fn serve(config: ServeConfig) -> std::io::Result<()> {
         "mtlhrl serve: listening on http://{}",
         listener.local_addr()?
     );
-    let served = axum::serve(listener, app(state, config.max_body_bytes))
-        .with_graceful_shutdown(shutdown_signal())
-        .await;
-    // The runs stay `running` on disk: the next server resumes them from their checkpoints.
-    if let Some(runs) = runs {
-        runs.shutdown();
-    }
-    served
+    // At the signal the runs stop first (they stay `running` on disk: the next server resumes
+    // them from their checkpoints), so that the event streams end and the graceful stop's wait
+    // for open responses ends with them.
+    axum::serve(listener, app(state, config.max_body_bytes))
+        .with_graceful_shutdown(async move {
+            shutdown_signal().await;
+            if let Some(runs) = runs {
+                runs.shutdown();
+            }
+        })
+        .await
 }
 
 async fn shutdown_signal() {

@@ -233,12 +233,16 @@ impl Sent {
     async fn look(&mut self) {
         let (runs, id) = (self.runs.clone(), self.id.clone());
         let read = blocking(move || Ok((runs.get(&id)?, runs.curve(&id)?))).await;
-        let Ok((view, curve)) = read else {
-            // Deleted while followed.
-            self.pending
-                .push_back(Event::default().event("deleted").data(self.id.clone()));
-            self.ended = true;
-            return;
+        let (view, curve) = match read {
+            Ok(read) => read,
+            Err(e) if e.code == "unknown_run" => {
+                self.pending
+                    .push_back(Event::default().event("deleted").data(self.id.clone()));
+                self.ended = true;
+                return;
+            }
+            // A file read failing now (a checkpoint being swapped) is tried again next time.
+            Err(_) => return,
         };
         for point in curve.iter().skip(self.points) {
             self.pending.push_back(json_event("evaluation", point));
@@ -299,7 +303,8 @@ pub async fn run_events(
             if let Some(event) = sent.pending.pop_front() {
                 return Some((Ok(event), (sent, false)));
             }
-            if sent.ended {
+            // A server shutting down ends its streams (its graceful stop waits for them).
+            if sent.ended || sent.runs.shutting_down() {
                 return None;
             }
             if !first {

@@ -117,6 +117,12 @@ pub fn save_state<T: Serialize>(state: &T, dir: &Path) -> Result<()> {
 /// while `dir` was moved aside ([`recover`]).
 pub fn load_state<T: DeserializeOwned>(dir: &Path) -> Result<T> {
     recover(dir)?;
+    read_state(dir)
+}
+
+/// Reads the sidecar of `dir` as it is, recovering nothing: for a checkpoint that another
+/// process, its writer, may be swapping right now (a recovery there would undo its swap).
+pub fn read_state<T: DeserializeOwned>(dir: &Path) -> Result<T> {
     let path = dir.join(STATE_FILE);
     let text = std::fs::read_to_string(&path).map_err(|e| io(&path, e))?;
     serde_json::from_str(&text).map_err(|e| io(&path, e))

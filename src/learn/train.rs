@@ -873,7 +873,41 @@ pub fn load_policy(dir: &Path) -> Result<(Box<dyn Controller>, Trained)> {
     } else {
         dir.join("checkpoint")
     };
-    let state: CheckpointState = load_state(&dir)?;
+    policy_of(&dir, load_state(&dir)?)
+}
+
+/// The greedy policy of checkpoint `dir` while its training process may be writing it (the
+/// service's runs): nothing is recovered (that is the writer's job, and a recovery would undo
+/// its swap), and a read that a swap overlapped, seen by the sidecar's modification time, is
+/// read again. Returns the time of the checkpoint it read.
+pub fn load_live_policy(
+    dir: &Path,
+) -> Result<(Box<dyn Controller>, Trained, std::time::SystemTime)> {
+    let stamp = || {
+        std::fs::metadata(dir.join(crate::learn::checkpoint::STATE_FILE))
+            .and_then(|m| m.modified())
+            .ok()
+    };
+    // The swap is two renames; a second covers it many times over.
+    for _ in 0..50 {
+        if let Some(before) = stamp() {
+            let loaded = crate::learn::checkpoint::read_state(dir).and_then(|s| policy_of(dir, s));
+            if stamp() == Some(before) {
+                let (policy, trained) = loaded?;
+                return Ok((policy, trained, before));
+            }
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    Err(Error::Conflict(format!(
+        "{} has no checkpoint to read now (none written yet, or one being written)",
+        dir.display()
+    )))
+}
+
+/// The policy a checkpoint's sidecar `state` describes, its networks read from `dir`.
+fn policy_of(dir: &Path, state: CheckpointState) -> Result<(Box<dyn Controller>, Trained)> {
+    let dir = dir.to_path_buf();
     let table: toml::Table = state
         .config
         .parse()

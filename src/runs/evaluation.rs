@@ -16,7 +16,7 @@ use crate::error::{Error, Result};
 use crate::eval::protocol::evaluate;
 use crate::eval::report::EvalOutput;
 use crate::eval::run::RunConfig;
-use crate::runs::{RunManager, RunStatus, io, now, toml_value, write_atomically};
+use crate::runs::{RunManager, RunStatus, io, now, toml_value, write_json};
 
 /// Most seeds one job may ask for.
 pub const MAX_SEEDS: usize = 200;
@@ -122,31 +122,47 @@ impl Evaluations {
     }
 
     fn persist(&self, record: &EvaluationRecord) -> Result<()> {
-        let dir = self.dir(&record.id);
-        std::fs::create_dir_all(&dir).map_err(io(&dir))?;
-        let json = serde_json::to_vec_pretty(record)
-            .map_err(|e| Error::Io(format!("serializing {}: {e}", record.id)))?;
-        write_atomically(&dir.join("job.json"), &json)
+        write_json(&self.dir(&record.id), "job.json", record)
     }
 
-    /// The controller name `load_controller` takes: `run:ID` becomes the run's checkpoint.
-    fn controller(&self, name: &str) -> Result<String> {
-        let Some(run) = name.strip_prefix("run:") else {
-            return Ok(name.to_string());
-        };
-        self.runs.get(run)?;
-        let checkpoint = self.runs.root().join(run).join("train").join("checkpoint");
+    /// The checkpoint of run `id` (which must exist, have one, and be of `plant`).
+    fn checkpoint(&self, id: &str, plant: &str) -> Result<PathBuf> {
+        let trained_on = self.runs.get(id)?.record.request.plant;
+        if trained_on != plant {
+            return Err(Error::Config(format!(
+                "run {id} was trained on {trained_on}, not {plant}"
+            )));
+        }
+        let checkpoint = self.runs.root().join(id).join("train").join("checkpoint");
         if !checkpoint
             .join(crate::learn::checkpoint::STATE_FILE)
             .is_file()
         {
-            return Err(Error::Conflict(format!("run {run} has no checkpoint yet")));
+            return Err(Error::Conflict(format!("run {id} has no checkpoint yet")));
         }
-        Ok(format!("checkpoint:{}", checkpoint.display()))
+        Ok(checkpoint)
+    }
+
+    /// The job's controller: a model-based one, or a run's policy read from its checkpoint as
+    /// its training process may be writing it (`load_live_policy`).
+    fn controller(
+        &self,
+        request: &EvaluationRequest,
+        plant: &dyn crate::plant::Plant,
+        run: &RunConfig,
+    ) -> Result<Box<dyn crate::control::Controller>> {
+        match request.controller.strip_prefix("run:") {
+            Some(id) => {
+                let dir = self.checkpoint(id, &request.plant)?;
+                Ok(crate::learn::train::load_live_policy(&dir)?.0)
+            }
+            None => crate::control::build_controller(&request.controller, plant, &run.controller),
+        }
     }
 
     /// The job's effective config.
     fn config(request: &EvaluationRequest) -> Result<RunConfig> {
+        super::refuse_paths(crate::plant::entry(&request.plant)?, &request.config)?;
         let overrides = request
             .config
             .iter()
@@ -155,16 +171,20 @@ impl Evaluations {
         if request.seeds.is_some_and(|n| !(1..=MAX_SEEDS).contains(&n)) {
             return Err(Error::Config(format!("seeds must be 1 to {MAX_SEEDS}")));
         }
-        RunConfig::load(&request.plant, None, &overrides, request.seeds)
+        let run = RunConfig::load(&request.plant, None, &overrides, request.seeds)?;
+        if !(1..=MAX_SEEDS).contains(&run.eval.seeds) {
+            return Err(Error::Config(format!(
+                "eval.seeds must be 1 to {MAX_SEEDS}"
+            )));
+        }
+        Ok(run)
     }
 
     /// Runs the protocol for `request`: the report `mtlhrl eval --format json` prints.
     fn evaluate(&self, request: &EvaluationRequest) -> Result<serde_json::Value> {
         let run = Self::config(request)?;
         let mut plant = crate::plant::build_plant(&request.plant, &run.plant_table)?;
-        let name = self.controller(&request.controller)?;
-        let (mut controller, _) =
-            crate::learn::train::load_controller(&name, plant.as_ref(), &run.controller)?;
+        let mut controller = self.controller(request, plant.as_ref(), &run)?;
         let (report, _) = evaluate(
             plant.as_mut(),
             controller.as_mut(),
@@ -184,20 +204,9 @@ impl Evaluations {
     pub fn submit(&self, request: EvaluationRequest) -> Result<EvaluationRecord> {
         let run = Self::config(&request)?;
         let plant = crate::plant::build_plant(&request.plant, &run.plant_table)?;
-        let name = self.controller(&request.controller)?;
         match request.controller.strip_prefix("run:") {
-            Some(id) => {
-                let trained_on = self.runs.get(id)?.record.request.plant;
-                if trained_on != request.plant {
-                    return Err(Error::Config(format!(
-                        "run {id} was trained on {trained_on}, not {}",
-                        request.plant
-                    )));
-                }
-            }
-            None => {
-                crate::control::build_controller(&name, plant.as_ref(), &run.controller)?;
-            }
+            Some(id) => drop(self.checkpoint(id, &request.plant)?),
+            None => drop(self.controller(&request, plant.as_ref(), &run)?),
         }
         let mut state = self.lock();
         let n = state.next;
@@ -262,11 +271,12 @@ impl Evaluations {
                 }
             };
             self.set(n, RunStatus::Running, None);
-            let written = self.evaluate(&record.request).and_then(|report| {
-                let json = serde_json::to_vec_pretty(&report)
-                    .map_err(|e| Error::Io(format!("serializing the report: {e}")))?;
-                write_atomically(&self.dir(&record.id).join("result.json"), &json)
-            });
+            // A panic in one job fails that job, not the worker (and every job after it).
+            let written = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                self.evaluate(&record.request)
+                    .and_then(|report| write_json(&self.dir(&record.id), "result.json", &report))
+            }))
+            .unwrap_or_else(|_| Err(Error::Numerical("the evaluation panicked".into())));
             match written {
                 Ok(()) => self.set(n, RunStatus::Finished, None),
                 Err(e) => self.set(n, RunStatus::Failed, Some(e.to_string())),

@@ -63,7 +63,8 @@ impl RunRequest {
                 known.join(", ")
             ))
         })?;
-        crate::plant::entry(&self.plant)?;
+        let entry = crate::plant::entry(&self.plant)?;
+        refuse_paths(entry, &self.config)?;
         let mut overrides = Vec::new();
         for (key, value) in &self.config {
             if key.is_empty()
@@ -102,6 +103,24 @@ impl RunRequest {
             args.extend(["--set".to_string(), o]);
         }
         Ok((args, spec.train.total_steps))
+    }
+}
+
+/// Refuses overrides of the plant's path keys (the arm's `urdf`): the service opens no file a
+/// client names for a run or an evaluation (the env routes serve them from `--urdf-dir` only).
+pub(crate) fn refuse_paths(
+    entry: &crate::plant::PlantEntry,
+    config: &BTreeMap<String, serde_json::Value>,
+) -> Result<()> {
+    match config.keys().find(|k| {
+        k.strip_prefix("plant.")
+            .is_some_and(|key| entry.path_keys.contains(&key))
+    }) {
+        Some(key) => Err(Error::Config(format!(
+            "{key}: runs and evaluations use the plant file's {}; the service opens no path a client names",
+            key.trim_start_matches("plant.")
+        ))),
+        None => Ok(()),
     }
 }
 
@@ -221,6 +240,9 @@ pub struct RunManager {
     changed: Condvar,
 }
 
+/// The file under `runs/` holding the next run id's number.
+const NEXT_ID: &str = "next_id.json";
+
 pub(crate) fn io(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
     move |e| Error::Io(format!("{}: {e}", path.display()))
 }
@@ -231,12 +253,22 @@ pub(crate) fn now() -> f64 {
         .map_or(0.0, |d| d.as_secs_f64())
 }
 
-/// Writes `bytes` to `path` through a temporary file and a rename: a reader (or a restarted
-/// server) sees the old file or the new one, never a part.
-pub(crate) fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
-    let tmp = path.with_extension("json.partial");
-    std::fs::write(&tmp, bytes).map_err(io(&tmp))?;
-    std::fs::rename(&tmp, path).map_err(io(path))
+/// Writes `value` as JSON to `dir/name` (creating `dir`) through a temporary file and a rename:
+/// a reader (or a restarted server) sees the old file or the new one, never a part.
+pub(crate) fn write_json(dir: &Path, name: &str, value: &impl Serialize) -> Result<()> {
+    std::fs::create_dir_all(dir).map_err(io(dir))?;
+    let json = serde_json::to_vec_pretty(value)
+        .map_err(|e| Error::Io(format!("serializing {}: {e}", dir.join(name).display())))?;
+    let (path, tmp) = (dir.join(name), dir.join(format!("{name}.partial")));
+    let mut file = std::fs::File::create(&tmp).map_err(io(&tmp))?;
+    std::io::Write::write_all(&mut file, &json).map_err(io(&tmp))?;
+    // On the disk before the rename, and the rename itself after it: a power cut leaves the
+    // old file or the new one.
+    file.sync_all().map_err(io(&tmp))?;
+    std::fs::rename(&tmp, &path).map_err(io(&path))?;
+    std::fs::File::open(dir)
+        .and_then(|d| d.sync_all())
+        .map_err(io(dir))
 }
 
 impl RunManager {
@@ -254,9 +286,21 @@ impl RunManager {
             if !file.is_file() {
                 continue;
             }
-            let text = std::fs::read_to_string(&file).map_err(io(&file))?;
-            let mut record: RunRecord = serde_json::from_str(&text)
-                .map_err(|e| Error::Io(format!("{}: {e}", file.display())))?;
+            let read = std::fs::read_to_string(&file)
+                .map_err(io(&file))
+                .and_then(|text| {
+                    serde_json::from_str::<RunRecord>(&text)
+                        .map_err(|e| Error::Io(format!("{}: {e}", file.display())))
+                });
+            // One unreadable record does not keep the server (and every other run) down.
+            let mut record = match read {
+                Ok(record) => record,
+                Err(e) => {
+                    tracing::error!(error = %e, "skipping a run whose record cannot be read");
+                    eprintln!("mtlhrl serve: skipping {}: {e}", dir.display());
+                    continue;
+                }
+            };
             if let Some(n) = number(&record.id) {
                 next_id = next_id.max(n + 1);
             }
@@ -264,6 +308,13 @@ impl RunManager {
                 record.status = RunStatus::Queued;
             }
             runs.insert(record.id.clone(), record);
+        }
+        // Ids are never given out twice, not even those of deleted runs (an evaluation of
+        // `run:ID` must not find another run under its id).
+        if let Ok(text) = std::fs::read_to_string(root.join(NEXT_ID))
+            && let Ok(n) = text.trim().parse::<u64>()
+        {
+            next_id = next_id.max(n);
         }
         let mut queue: Vec<&RunRecord> = runs
             .values()
@@ -311,11 +362,7 @@ impl RunManager {
     }
 
     fn persist(&self, record: &RunRecord) -> Result<()> {
-        let dir = self.dir(&record.id);
-        std::fs::create_dir_all(&dir).map_err(io(&dir))?;
-        let json = serde_json::to_vec_pretty(record)
-            .map_err(|e| Error::Io(format!("serializing run {}: {e}", record.id)))?;
-        write_atomically(&dir.join("run.json"), &json)
+        write_json(&self.dir(&record.id), "run.json", record)
     }
 
     /// Checks `request` and queues it as a new run; a bad request changes nothing.
@@ -331,6 +378,7 @@ impl RunManager {
             error: None,
             created: now(),
         };
+        write_json(&self.root, NEXT_ID, &(state.next_id + 1))?;
         self.persist(&record)?;
         state.next_id += 1;
         state.runs.insert(id.clone(), record.clone());
@@ -414,6 +462,15 @@ impl RunManager {
             }
             RunStatus::Running => {
                 if let Some(mut running) = state.running.remove(id) {
+                    // A run that ended since its watcher last looked keeps how it ended.
+                    if let Ok(Some(code)) = running.child.try_wait() {
+                        let (status, error) = self.outcome(id, Ok(code));
+                        self.set_status(&mut state, id, status, error)?;
+                        let record = state.runs[id].clone();
+                        drop(state);
+                        self.changed.notify_all();
+                        return Ok(self.view(record));
+                    }
                     // The checkpoint writes are crash-safe: a kill at any moment leaves one
                     // whole checkpoint, which `resume` continues from.
                     let _ = running.child.kill();
@@ -485,6 +542,11 @@ impl RunManager {
         Ok(())
     }
 
+    /// Whether [`Self::shutdown`] was called (the event streams end then).
+    pub fn shutting_down(&self) -> bool {
+        self.lock().shutting_down
+    }
+
     /// Kills the running children (their runs stay `running` on disk, so the next server
     /// resumes them) and stops the scheduler.
     pub fn shutdown(&self) {
@@ -505,13 +567,16 @@ impl RunManager {
         status: RunStatus,
         error: Option<String>,
     ) -> Result<()> {
-        let Some(record) = state.runs.get_mut(id) else {
+        let Some(record) = state.runs.get(id) else {
             return Ok(());
         };
+        // On disk first: a status that cannot be written is not reported, nor held in memory.
+        let mut record = record.clone();
         record.status = status;
         record.error = error;
-        let record = record.clone();
-        self.persist(&record)
+        self.persist(&record)?;
+        state.runs.insert(id.to_string(), record);
+        Ok(())
     }
 
     /// Starts queued runs while slots are free, until shutdown.
@@ -590,8 +655,14 @@ impl RunManager {
         let child = command
             .spawn()
             .map_err(|e| Error::Io(format!("cannot start {}: {e}", self.exe.display())))?;
+        if let Err(e) = self.set_status(state, id, RunStatus::Running, None) {
+            // No run may train that its record does not say runs.
+            let mut child = child;
+            let _ = child.kill();
+            let _ = child.wait();
+            return Err(e);
+        }
         state.running.insert(id.to_string(), Running { child });
-        self.set_status(state, id, RunStatus::Running, None)?;
         let manager = self.clone();
         let id = id.to_string();
         std::thread::spawn(move || manager.watch(&id));
@@ -611,9 +682,8 @@ impl RunManager {
                     std::thread::sleep(Duration::from_millis(100));
                     continue;
                 }
-                Ok(Some(code)) if code.success() => (RunStatus::Finished, None),
-                Ok(Some(code)) => (RunStatus::Failed, Some(self.failure(id, code))),
-                Err(e) => (RunStatus::Failed, Some(format!("waiting for the run: {e}"))),
+                Ok(Some(code)) => self.outcome(id, Ok(code)),
+                Err(e) => self.outcome(id, Err(e)),
             };
             state.running.remove(id);
             if state.shutting_down {
@@ -625,6 +695,19 @@ impl RunManager {
             drop(state);
             self.changed.notify_all();
             return;
+        }
+    }
+
+    /// How a run whose child exited (or could not be waited for) ended.
+    fn outcome(
+        &self,
+        id: &str,
+        exit: std::io::Result<std::process::ExitStatus>,
+    ) -> (RunStatus, Option<String>) {
+        match exit {
+            Ok(code) if code.success() => (RunStatus::Finished, None),
+            Ok(code) => (RunStatus::Failed, Some(self.failure(id, code))),
+            Err(e) => (RunStatus::Failed, Some(format!("waiting for the run: {e}"))),
         }
     }
 
@@ -676,7 +759,12 @@ fn die_with_parent(command: &mut Command) {
 
 /// Rows of a CSV with a header line, numbers as numbers, empty cells as null.
 fn parse_csv(text: &str) -> Vec<CurveRow> {
-    let mut lines = text.lines();
+    // A last line without its newline may still be being written.
+    let complete = match text.rfind('\n') {
+        Some(end) => &text[..=end],
+        None => "",
+    };
+    let mut lines = complete.lines();
     let Some(header) = lines.next() else {
         return Vec::new();
     };
@@ -790,6 +878,14 @@ mod tests {
     }
 
     #[test]
+    fn a_curve_row_still_being_written_is_not_read() {
+        let rows = parse_csv("env_steps,iae\n500,2.5\n1000,2.");
+        assert_eq!(rows.len(), 1);
+        assert_eq!(rows[0]["iae"], serde_json::json!(2.5));
+        assert!(parse_csv("env_steps,iae").is_empty());
+    }
+
+    #[test]
     fn a_reopened_store_requeues_what_was_running_in_order() {
         let dir = std::env::temp_dir().join(format!("mtlhrl-runs-reopen-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
@@ -827,6 +923,10 @@ mod tests {
         );
         assert_eq!(reopened.lock().queue, ["run-1", "run-3"]);
         assert_eq!(reopened.lock().next_id, 4);
+        // A deleted run's id is not given out again, not even after a restart.
+        reopened.delete("run-3").unwrap();
+        let reopened = RunManager::open(&dir, PathBuf::from("/nonexistent"), 1).unwrap();
+        assert_eq!(reopened.submit(request.clone()).unwrap().record.id, "run-4");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -4,8 +4,11 @@
 //! A policy may keep state between actions (the arm's warm start filters the error; MTLHRL's
 //! high level holds a subgoal for a segment). A request without a session acts from a fresh
 //! episode's state, so its answer depends on nothing but the request. A request with a session
-//! continues the episode that session's earlier requests began, so a client can run a whole
-//! episode step by step, as `mtlhrl eval` does in process.
+//! continues the episode that session's earlier requests began, on the checkpoint it began
+//! with, so a client can run a whole episode step by step, as `mtlhrl eval` does in process.
+//! The checkpoints are read as their training process may be writing them
+//! (`load_live_policy`: never recovered from here, a read the writer's swap overlapped read
+//! again).
 
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -68,22 +71,27 @@ impl Policies {
         }
     }
 
-    /// The run's checkpoint directory and its stamp, or why it has none yet.
-    fn checkpoint(&self, run: &str) -> Result<(PathBuf, SystemTime)> {
+    /// The run's checkpoint directory.
+    fn checkpoint(&self, run: &str) -> Result<PathBuf> {
         self.runs.get(run)?;
-        let dir = self.runs.root().join(run).join("train").join("checkpoint");
-        let stamp = std::fs::metadata(dir.join(STATE_FILE))
-            .and_then(|m| m.modified())
-            .map_err(|_| {
-                Error::Conflict(format!(
-                    "run {run} has no checkpoint yet (its first is written at train.checkpoint_every env steps)"
-                ))
-            })?;
-        Ok((dir, stamp))
+        Ok(self.runs.root().join(run).join("train").join("checkpoint"))
     }
 
-    fn load(&self, dir: &std::path::Path, stamp: SystemTime) -> Result<Loaded> {
-        let (controller, _) = crate::learn::train::load_policy(dir)?;
+    /// The modification time of the checkpoint's sidecar, if it has one now.
+    fn stamp(dir: &std::path::Path) -> Option<SystemTime> {
+        std::fs::metadata(dir.join(STATE_FILE))
+            .and_then(|m| m.modified())
+            .ok()
+    }
+
+    fn load(run: &str, dir: &std::path::Path) -> Result<Loaded> {
+        let (controller, _, stamp) =
+            crate::learn::train::load_live_policy(dir).map_err(|e| match e {
+                Error::Conflict(_) => Error::Conflict(format!(
+                    "run {run} has no checkpoint yet (its first is written at train.checkpoint_every env steps)"
+                )),
+                other => other,
+            })?;
         Ok(Loaded {
             controller,
             stamp,
@@ -92,7 +100,7 @@ impl Policies {
     }
 
     /// The greedy action(s) of the run's latest checkpoint; with `session`, continuing that
-    /// session's episode (`reset` starts it over).
+    /// session's episode on the checkpoint it began with (`reset` starts it over, on the latest).
     pub fn act(
         &self,
         run: &str,
@@ -100,14 +108,20 @@ impl Policies {
         session: Option<&str>,
         reset: bool,
     ) -> Result<Vec<Vec<f64>>> {
-        let (dir, stamp) = self.checkpoint(run)?;
+        let dir = self.checkpoint(run)?;
         match (session, request) {
             (Some(session), Request::One { observation, time }) => {
                 let mut sessions = self.sessions.lock().unwrap_or_else(|e| e.into_inner());
                 let key = (run.to_string(), session.to_string());
-                let stale = sessions.get(&key).is_none_or(|l| l.stamp != stamp);
-                if stale {
+                let fresh_start = match sessions.get(&key) {
+                    None => true,
+                    Some(loaded) => reset && Self::stamp(&dir) != Some(loaded.stamp),
+                };
+                if fresh_start {
+                    let mut loaded = Self::load(run, &dir)?;
+                    loaded.controller.reset(0);
                     if sessions.len() >= MAX_SESSIONS
+                        && !sessions.contains_key(&key)
                         && let Some(oldest) = sessions
                             .iter()
                             .min_by_key(|(_, l)| l.used)
@@ -115,17 +129,14 @@ impl Policies {
                     {
                         sessions.remove(&oldest);
                     }
-                    let mut loaded = self.load(&dir, stamp)?;
-                    loaded.controller.reset(0);
                     sessions.insert(key.clone(), loaded);
+                } else if reset {
+                    sessions.get_mut(&key).expect("present").controller.reset(0);
                 }
                 let loaded = sessions.get_mut(&key).expect("inserted above");
                 loaded.used = self
                     .clock
                     .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                if reset && !stale {
-                    loaded.controller.reset(0);
-                }
                 Ok(vec![loaded.controller.act(observation, time)?])
             }
             (Some(_), Request::Batch { .. }) => Err(Error::Config(
@@ -133,8 +144,9 @@ impl Policies {
             )),
             (None, request) => {
                 let mut fresh = self.fresh.lock().unwrap_or_else(|e| e.into_inner());
-                if fresh.get(run).is_none_or(|l| l.stamp != stamp) {
-                    fresh.insert(run.to_string(), self.load(&dir, stamp)?);
+                let current = fresh.get(run).map(|l| l.stamp);
+                if current.is_none() || Self::stamp(&dir).is_some_and(|s| Some(s) != current) {
+                    fresh.insert(run.to_string(), Self::load(run, &dir)?);
                 }
                 let loaded = fresh.get_mut(run).expect("inserted above");
                 let mut act = |observation: &[f64], time: f64| {

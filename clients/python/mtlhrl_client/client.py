@@ -7,7 +7,7 @@ from typing import Any, Optional
 
 import requests
 
-from .runs import Policy, Runs
+from .runs import Policy, Runs, _through_restarts
 
 
 class MtlhrlError(RuntimeError):
@@ -89,9 +89,9 @@ class Client:
             if value is not None:
                 body[key] = value
         job = self._call("POST", "/v1/evaluations", body)
-        start = time.monotonic()
+        path, start = f"/v1/evaluations/{job['evaluation_id']}", time.monotonic()
         while True:
-            job = self._call("GET", f"/v1/evaluations/{job['evaluation_id']}")
+            job = _through_restarts(lambda: self._call("GET", path), start, timeout, poll)
             if job["status"] == "finished":
                 return job["result"]
             if job["status"] == "failed":

@@ -18,6 +18,24 @@ class RunEnded(RuntimeError):
         self.run = run
 
 
+def _through_restarts(read, start: float, timeout: Optional[float], poll: float):
+    """`read()`, tried again while the service is unreachable or answers 5xx (a restarted
+    server resumes its runs and jobs), until `timeout` seconds after `start`."""
+    import requests
+
+    from .client import MtlhrlError
+
+    while True:
+        try:
+            return read()
+        except (requests.ConnectionError, MtlhrlError) as e:
+            if isinstance(e, MtlhrlError) and e.status < 500:
+                raise
+            if timeout is not None and _time.monotonic() - start > timeout:
+                raise
+            _time.sleep(poll)
+
+
 class Run:
     """One training run of the service, by id."""
 
@@ -42,7 +60,7 @@ class Run:
         is stopped, `TimeoutError` after `timeout` seconds."""
         start = _time.monotonic()
         while True:
-            run = self.info()
+            run = _through_restarts(self.info, start, timeout, poll)
             if run["status"] == "finished":
                 return run
             if run["status"] in ("failed", "stopped"):
