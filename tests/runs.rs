@@ -351,6 +351,12 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
             "invalid_config",
         ),
         (
+            json!({"plant": "hyperchaos8d", "controller": "zero", "seeds": 200,
+                   "config": {"plant.horizon": 1000.0}}),
+            422,
+            "invalid_config",
+        ),
+        (
             json!({"plant": "pendulum", "controller": "zero", "seeds": 0}),
             422,
             "invalid_config",

@@ -21,6 +21,10 @@ use crate::runs::{RunManager, RunStatus, io, now, toml_value, write_json};
 /// Most seeds one job may ask for.
 pub const MAX_SEEDS: usize = 200;
 
+/// Most control steps one job may take over all its seeds (200 seeds of the arm's 3000-step
+/// episodes are 600 000): a long horizon through `config` cannot hold the one worker for hours.
+pub const MAX_STEPS: usize = 2_000_000;
+
 /// What a client asks for: `controller` on `plant` over `seeds` seeds.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -204,6 +208,14 @@ impl Evaluations {
     pub fn submit(&self, request: EvaluationRequest) -> Result<EvaluationRecord> {
         let run = Self::config(&request)?;
         let plant = crate::plant::build_plant(&request.plant, &run.plant_table)?;
+        let steps = run.eval.seeds.saturating_mul(plant.spec().max_steps);
+        if steps > MAX_STEPS {
+            return Err(Error::Config(format!(
+                "{} seeds of {} steps are {steps} control steps, over the {MAX_STEPS} a job may take",
+                run.eval.seeds,
+                plant.spec().max_steps
+            )));
+        }
         match request.controller.strip_prefix("run:") {
             Some(id) => drop(self.checkpoint(id, &request.plant)?),
             None => drop(self.controller(&request, plant.as_ref(), &run)?),

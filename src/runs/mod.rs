@@ -243,6 +243,9 @@ pub struct RunManager {
 /// The file under `runs/` holding the next run id's number.
 const NEXT_ID: &str = "next_id.json";
 
+/// The prefix of a deleted run's directory until its files are removed.
+const TRASH: &str = ".deleted-";
+
 pub(crate) fn io(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
     move |e| Error::Io(format!("{}: {e}", path.display()))
 }
@@ -282,6 +285,14 @@ impl RunManager {
         let mut next_id = 1;
         for entry in std::fs::read_dir(&root).map_err(io(&root))? {
             let dir = entry.map_err(io(&root))?.path();
+            if dir
+                .file_name()
+                .is_some_and(|n| n.to_string_lossy().starts_with(TRASH))
+            {
+                // A delete the last server did not finish.
+                let _ = std::fs::remove_dir_all(&dir);
+                continue;
+            }
             let file = dir.join("run.json");
             if !file.is_file() {
                 continue;
@@ -531,15 +542,19 @@ impl RunManager {
         if !state.runs.contains_key(id) {
             return Err(Self::unknown(id));
         }
+        // Out of sight in one rename (a crash leaves the run whole or gone, never half a
+        // checkpoint beside its record), then removed outside the lock.
+        let dir = self.dir(id);
+        let trash = self.root.join(format!("{TRASH}{id}"));
+        std::fs::rename(&dir, &trash).map_err(io(&dir))?;
         state.queue.retain(|q| q != id);
         if let Some(mut running) = state.running.remove(id) {
             let _ = running.child.kill();
             let _ = running.child.wait();
         }
         state.runs.remove(id);
-        let dir = self.dir(id);
-        std::fs::remove_dir_all(&dir).map_err(io(&dir))?;
-        Ok(())
+        drop(state);
+        std::fs::remove_dir_all(&trash).map_err(io(&trash))
     }
 
     /// Whether [`Self::shutdown`] was called (the event streams end then).
