@@ -116,7 +116,9 @@ pub fn apply_overrides(table: &mut toml::Table, overrides: &[String]) -> Result<
     Ok(())
 }
 
-fn parse_value(raw: &str) -> toml::Value {
+/// A `--set` value: a TOML literal (`3`, `0.5`, `true`, `"a"`, `[1, 2]`), else the raw text as
+/// a string.
+pub fn parse_value(raw: &str) -> toml::Value {
     format!("v = {raw}")
         .parse::<toml::Table>()
         .ok()

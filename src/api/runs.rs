@@ -232,7 +232,7 @@ impl Sent {
     /// Reads the run and queues the events of what changed since the last look.
     async fn look(&mut self) {
         let (runs, id) = (self.runs.clone(), self.id.clone());
-        let read = blocking(move || Ok((runs.get(&id)?, runs.curve(&id)?))).await;
+        let read = blocking(move || Ok(runs.snapshot(&id)?)).await;
         let (view, curve) = match read {
             Ok(read) => read,
             Err(e) if e.code == "unknown_run" => {

@@ -114,12 +114,7 @@ fn override_member(item: &str) -> Result<(String, serde_json::Value)> {
     let (key, raw) = item
         .split_once('=')
         .with_context(|| format!("--set '{item}': expected key=value"))?;
-    let raw = raw.trim();
-    let value = format!("v = {raw}")
-        .parse::<toml::Table>()
-        .ok()
-        .and_then(|mut t| t.remove("v"))
-        .unwrap_or_else(|| toml::Value::String(raw.to_string()));
+    let value = mtlhrl::config::parse_value(raw.trim());
     Ok((key.trim().to_string(), serde_json::to_value(value)?))
 }
 

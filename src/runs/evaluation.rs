@@ -131,7 +131,7 @@ impl Evaluations {
 
     /// The checkpoint of run `id` (which must exist, have one, and be of `plant`).
     fn checkpoint(&self, id: &str, plant: &str) -> Result<PathBuf> {
-        let trained_on = self.runs.get(id)?.record.request.plant;
+        let trained_on = self.runs.record(id)?.request.plant;
         if trained_on != plant {
             return Err(Error::Config(format!(
                 "run {id} was trained on {trained_on}, not {plant}"

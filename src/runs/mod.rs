@@ -283,6 +283,7 @@ impl RunManager {
         std::fs::create_dir_all(&root).map_err(io(&root))?;
         let mut runs = BTreeMap::new();
         let mut next_id = 1;
+        let mut requeued = Vec::new();
         for entry in std::fs::read_dir(&root).map_err(io(&root))? {
             let dir = entry.map_err(io(&root))?.path();
             if dir
@@ -317,6 +318,7 @@ impl RunManager {
             }
             if record.status == RunStatus::Running {
                 record.status = RunStatus::Queued;
+                requeued.push(record.clone());
             }
             runs.insert(record.id.clone(), record);
         }
@@ -346,7 +348,7 @@ impl RunManager {
             }),
             changed: Condvar::new(),
         });
-        for record in manager.lock().runs.values() {
+        for record in &requeued {
             manager.persist(record)?;
         }
         Ok(manager)
@@ -416,25 +418,41 @@ impl RunManager {
         records.into_iter().map(|r| self.view(r)).collect()
     }
 
-    /// One run.
-    pub fn get(&self, id: &str) -> Result<RunView> {
-        let record = self
-            .lock()
+    /// One run's record, without reading its training files.
+    pub fn record(&self, id: &str) -> Result<RunRecord> {
+        self.lock()
             .runs
             .get(id)
             .cloned()
-            .ok_or_else(|| Self::unknown(id))?;
-        Ok(self.view(record))
+            .ok_or_else(|| Self::unknown(id))
+    }
+
+    /// One run.
+    pub fn get(&self, id: &str) -> Result<RunView> {
+        Ok(self.view(self.record(id)?))
+    }
+
+    /// One run and its learning curve, the curve read once for both.
+    pub fn snapshot(&self, id: &str) -> Result<(RunView, Vec<CurveRow>)> {
+        let record = self.record(id)?;
+        let train = self.dir(id).join("train");
+        let curve =
+            parse_csv(&std::fs::read_to_string(train.join("curve.csv")).unwrap_or_default());
+        let progress = progress(&train, &record, &curve);
+        Ok((RunView { record, progress }, curve))
     }
 
     fn view(&self, record: RunRecord) -> RunView {
-        let progress = progress(&self.dir(&record.id).join("train"), &record);
+        let train = self.dir(&record.id).join("train");
+        let curve =
+            parse_csv(&std::fs::read_to_string(train.join("curve.csv")).unwrap_or_default());
+        let progress = progress(&train, &record, &curve);
         RunView { record, progress }
     }
 
     /// The run's effective config (its `config.toml`), once its training has started.
     pub fn effective_config(&self, id: &str) -> Result<Option<toml::Table>> {
-        self.get(id)?;
+        self.record(id)?;
         let path = self.dir(id).join("train").join("config.toml");
         match std::fs::read_to_string(&path) {
             Ok(text) => text
@@ -448,7 +466,7 @@ impl RunManager {
 
     /// The run's learning curve so far (its evaluations), as the CSV text `curve.csv` holds.
     pub fn curve_csv(&self, id: &str) -> Result<String> {
-        self.get(id)?;
+        self.record(id)?;
         let path = self.dir(id).join("train").join("curve.csv");
         match std::fs::read_to_string(&path) {
             Ok(text) => Ok(text),
@@ -807,8 +825,8 @@ fn parse_csv(text: &str) -> Vec<CurveRow> {
         .collect()
 }
 
-/// A run's progress from its `episodes.csv` and `curve.csv`.
-fn progress(train: &Path, record: &RunRecord) -> RunProgress {
+/// A run's progress from its `episodes.csv` and its curve (`curve.csv`'s rows).
+fn progress(train: &Path, record: &RunRecord, curve: &[CurveRow]) -> RunProgress {
     let episodes = std::fs::read_to_string(train.join("episodes.csv")).unwrap_or_default();
     let (episodes, env_steps) = episodes
         .lines()
@@ -818,7 +836,6 @@ fn progress(train: &Path, record: &RunRecord) -> RunProgress {
             Some((cells.next()?.parse().ok()?, cells.next()?.parse().ok()?))
         })
         .unwrap_or((0, 0));
-    let curve = parse_csv(&std::fs::read_to_string(train.join("curve.csv")).unwrap_or_default());
     let last = curve.last();
     let number = |key: &str| last.and_then(|row| row.get(key)?.as_f64());
     let updates_per_second = match (number("updates"), number("wall_seconds")) {

@@ -73,7 +73,7 @@ impl Policies {
 
     /// The run's checkpoint directory.
     fn checkpoint(&self, run: &str) -> Result<PathBuf> {
-        self.runs.get(run)?;
+        self.runs.record(run)?;
         Ok(self.runs.root().join(run).join("train").join("checkpoint"))
     }
 
