@@ -297,3 +297,52 @@ fn curves_draw_each_run_against_env_steps_and_wall_time_and_refuse_what_is_not_a
         .contains("no evaluation with a value of 'normalized_return'")
     );
 }
+
+#[test]
+fn bench_service_times_the_step_and_policy_routes_it_was_asked_to() {
+    // Tiny sizes: this checks that every figure comes from answered requests (a failed request
+    // ends the command with an error), not how fast they are.
+    let report = ok_json(&[
+        "bench",
+        "service",
+        "--steps",
+        "30",
+        "--num-envs",
+        "4",
+        "--vector-steps",
+        "3",
+        "--policy-train-steps",
+        "300",
+        "--policy-requests",
+        "20",
+        "--batch-size",
+        "7",
+        "--batches",
+        "10",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(report["mtlhrl"]["single"]["requests"], 30);
+    assert_eq!(report["flask_gym_http_api"], Value::Null);
+    let policies = report["policies"].as_array().unwrap();
+    let names: Vec<&str> = policies
+        .iter()
+        .map(|p| p["policy"].as_str().unwrap())
+        .collect();
+    assert_eq!(
+        names,
+        ["sac, actor 2x256 relu", "mtlhrl, actor 2x64 relu"],
+        "the defaults' actors"
+    );
+    for policy in policies {
+        assert_eq!(policy["single"]["requests"], 20, "{policy}");
+        assert_eq!(policy["batch"]["requests"], 10, "{policy}");
+        assert_eq!(policy["batch_size"], 7, "{policy}");
+        let (p50, p99) = (
+            policy["single"]["p50_us"].as_f64().unwrap(),
+            policy["single"]["p99_us"].as_f64().unwrap(),
+        );
+        assert!(0.0 < p50 && p50 <= p99, "{policy}");
+        assert!(policy["actions_per_second"].as_f64().unwrap() > 0.0, "{policy}");
+    }
+}

@@ -295,3 +295,53 @@ fn every_baseline_can_start_as_a_residual_on_the_reference_law() {
 }
 
 const SMALL_NETS: &str = "actor = { width = 16 }\ncritic = { width = 16 }\n";
+
+#[test]
+fn a_batch_of_fresh_actions_is_each_rows_own_action_bit_for_bit() {
+    // The policy route acts on a batch in one forward pass (`act_fresh`); each row must be the
+    // action `reset(0)` then `act` gives it alone, whatever the batch around it: the actor's
+    // matrix products at 1 and at 37 rows, and a base law with state (the arm's reference
+    // filters the error, as its training defaults have it) started over for every row.
+    let _serial = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let mut controllers = ControllerConfig::default();
+    controllers.computed_torque.observer.enabled = true;
+    for algo in [Algo::Sac, Algo::Ddpg, Algo::Ppo] {
+        for (name, base) in [
+            ("hyperchaos8d", "none"),
+            ("arm5dof", "none"),
+            ("arm5dof", "reference"),
+        ] {
+            let entry = ALGORITHMS.iter().find(|e| e.algo == algo).unwrap();
+            let table: toml::Table = format!("policy_base = \"{base}\"\nresidual_scale = 0.1\n")
+                .parse()
+                .unwrap();
+            let config = (entry.config)(&table).unwrap();
+            let mut plant = mtlhrl::plant::build_plant(name, &toml::Table::new()).unwrap();
+            let agent = config.agent(plant.as_ref(), &controllers, 5).unwrap();
+            let mut policy = agent.policy().unwrap();
+            let (mut rows, mut times) = (vec![], vec![]);
+            let reset = plant.reset(Some(9), &ResetOptions::default()).unwrap();
+            let (mut observation, mut time) = (reset.observation, reset.info.time);
+            for _ in 0..37 {
+                rows.push(observation.clone());
+                times.push(time);
+                let next = plant.step(&plant.spec().action_space.low.clone()).unwrap();
+                (observation, time) = (next.observation, next.info.time);
+            }
+            let together = policy.act_fresh(&rows, &times).unwrap();
+            let alone: Vec<Vec<f64>> = rows
+                .iter()
+                .zip(&times)
+                .map(|(row, &t)| {
+                    policy.reset(0);
+                    policy.act(row, t).unwrap()
+                })
+                .collect();
+            assert_eq!(together, alone, "{algo:?} on {name}, base {base}");
+            assert!(
+                policy.act_fresh(&rows, &times[1..]).is_err(),
+                "one time per row"
+            );
+        }
+    }
+}

@@ -127,9 +127,10 @@ fn latency(mut samples: Vec<f64>) -> Latency {
 
 const HOLD: &str = "[-1.0, -76.0, 1.0, 6.0, 1.2, 0.1, 0.1, 0.0]";
 
-/// Starts `mtlhrl serve` (this build's router) on an ephemeral loopback port in a background
-/// thread with its own runtime, and returns its address.
-pub fn start_server() -> Result<SocketAddr> {
+/// Starts `mtlhrl serve` (this build's router, with `config`'s runs when it names a data dir)
+/// on an ephemeral loopback port in a background thread with its own runtime, and returns its
+/// address.
+pub fn start_server(config: crate::api::ServeConfig) -> Result<SocketAddr> {
     let (sender, receiver) = std::sync::mpsc::channel();
     std::thread::spawn(move || {
         let runtime = match tokio::runtime::Runtime::new() {
@@ -137,13 +138,16 @@ pub fn start_server() -> Result<SocketAddr> {
             Err(e) => return sender.send(Err(e.to_string())).unwrap_or(()),
         };
         runtime.block_on(async move {
-            let config = crate::api::ServeConfig::default();
+            let state = match crate::api::AppState::new(&config).with_runs(&config) {
+                Ok(s) => s,
+                Err(e) => return sender.send(Err(e.to_string())).unwrap_or(()),
+            };
             let listener = match tokio::net::TcpListener::bind("127.0.0.1:0").await {
                 Ok(l) => l,
                 Err(e) => return sender.send(Err(e.to_string())).unwrap_or(()),
             };
             let _ = sender.send(listener.local_addr().map_err(|e| e.to_string()));
-            let app = crate::api::app(crate::api::AppState::new(&config), config.max_body_bytes);
+            let app = crate::api::app(state, config.max_body_bytes);
             let _ = axum::serve(listener, app).await;
         });
     });
@@ -164,7 +168,7 @@ pub fn bench_mtlhrl(
     let created = http.json(
         "POST",
         "/v1/envs",
-        r#"{"plant": "hyperchaos8d", "seed": 0, "config": {"horizon": 1000000.0}}"#,
+        r#"{"plant": "hyperchaos8d", "seed": 0, "config": {"horizon": 1000.0}}"#,
     )?;
     let id = created["env_id"].as_str().unwrap_or_default().to_string();
     let path = format!("/v1/envs/{id}/step");
@@ -186,7 +190,7 @@ pub fn bench_mtlhrl(
     // Headers: the request's ~110 bytes of head, the reply's ~100.
     let floor = loopback_floor(steps, body.len() + 110, reply_bytes + 100)?;
     let create = format!(
-        r#"{{"plant": "hyperchaos8d", "seed": 0, "num_envs": {num_envs}, "config": {{"horizon": 1000000.0}}}}"#
+        r#"{{"plant": "hyperchaos8d", "seed": 0, "num_envs": {num_envs}, "config": {{"horizon": 1000.0}}}}"#
     );
     let vector = http.json("POST", "/v1/envs", &create)?;
     let vid = vector["env_id"].as_str().unwrap_or_default().to_string();
@@ -241,7 +245,199 @@ pub fn loopback_floor(steps: usize, request_bytes: usize, reply_bytes: usize) ->
     Ok(latency(samples))
 }
 
-/// A Flask gym-http-api server in a child process.
+/// The policy route's figures for one policy, or the Flask + PyTorch server's for the same MLP.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PolicyFigures {
+    /// What was served: the algorithm and its actor's shape.
+    pub policy: String,
+    /// Round trips of one observation, acted on from a fresh state.
+    pub single: Latency,
+    /// Rows of each batch request.
+    pub batch_size: usize,
+    /// Round trips of one batch request.
+    pub batch: Latency,
+    /// Actions per second through batch requests, one after another.
+    pub actions_per_second: f64,
+}
+
+/// Times `requests` single and `batches` batch round trips of `path` (after a tenth as many
+/// untimed ones), with observations of `obs_dim` components.
+fn time_policy(
+    http: &mut RawHttp,
+    path: &str,
+    policy: String,
+    obs_dim: usize,
+    requests: usize,
+    batch_size: usize,
+    batches: usize,
+) -> Result<PolicyFigures> {
+    // A state off the target, as a policy sees at the start of an episode.
+    let row = format!("[{}]", vec!["0.5"; obs_dim].join(", "));
+    let single = format!("{{\"observation\": {row}}}");
+    let batch = format!(
+        "{{\"observations\": [{}]}}",
+        vec![row.as_str(); batch_size].join(", ")
+    );
+    let mut time = |body: &str, n: usize| -> Result<Vec<f64>> {
+        let mut samples = Vec::with_capacity(n);
+        for k in 0..n + n / 10 {
+            let start = Instant::now();
+            let (status, reply) = http.request("POST", path, body)?;
+            if k >= n / 10 {
+                samples.push(start.elapsed().as_secs_f64() * 1e6);
+            }
+            if status != 200 {
+                return Err(Error::Io(format!(
+                    "{path}: HTTP {status}: {}",
+                    String::from_utf8_lossy(&reply)
+                )));
+            }
+        }
+        Ok(samples)
+    };
+    let single = latency(time(&single, requests)?);
+    let batch_samples = time(&batch, batches)?;
+    let seconds: f64 = batch_samples.iter().sum::<f64>() * 1e-6;
+    Ok(PolicyFigures {
+        policy,
+        single,
+        batch_size,
+        actions_per_second: (batch_samples.len() * batch_size) as f64 / seconds,
+        batch: latency(batch_samples),
+    })
+}
+
+/// The actor shape of a run's effective config: (width, depth, activation).
+fn actor_shape(run: &serde_json::Value, algo: &str) -> Result<(u64, u64, String)> {
+    let actor = &run["effective_config"][algo]["actor"];
+    match (actor["width"].as_u64(), actor["depth"].as_u64()) {
+        (Some(width), Some(depth)) => Ok((
+            width,
+            depth,
+            actor["activation"].as_str().unwrap_or("relu").to_string(),
+        )),
+        _ => Err(Error::Io(format!(
+            "the run's effective config has no [{algo}.actor] width and depth"
+        ))),
+    }
+}
+
+/// Trains a `total_steps` run of `algo` on hyperchaos8d through the runs API of the server at
+/// `addr` and waits (at most two minutes) until it has finished; returns its record.
+fn train_run(http: &mut RawHttp, algo: &str, total_steps: u64) -> Result<serde_json::Value> {
+    let submitted = http.json(
+        "POST",
+        "/v1/runs",
+        &format!(
+            r#"{{"algo": "{algo}", "plant": "hyperchaos8d", "seed": 0, "total_steps": {total_steps}}}"#
+        ),
+    )?;
+    let id = submitted["run_id"].as_str().unwrap_or_default().to_string();
+    let deadline = Instant::now() + std::time::Duration::from_secs(120);
+    loop {
+        let run = http.json("GET", &format!("/v1/runs/{id}"), "")?;
+        match run["status"].as_str() {
+            Some("finished") => return Ok(run),
+            Some("queued" | "running") if Instant::now() < deadline => {
+                std::thread::sleep(std::time::Duration::from_millis(100))
+            }
+            status => {
+                return Err(Error::Io(format!(
+                    "the benchmark's {algo} run {id} ended {status:?}: {}",
+                    run["error"]
+                )));
+            }
+        }
+    }
+}
+
+/// The sizes of the policy benchmark.
+#[derive(Clone, Copy, Debug)]
+pub struct PolicyRun {
+    /// Env steps of each benchmark run's training (its policy need not be good to be timed).
+    pub train_steps: u64,
+    /// Single-observation requests timed.
+    pub requests: usize,
+    /// Rows of each batch request.
+    pub batch_size: usize,
+    /// Batch requests timed.
+    pub batches: usize,
+}
+
+/// A data dir of the benchmark's own, removed when dropped.
+struct ScratchDir(std::path::PathBuf);
+
+impl Drop for ScratchDir {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+/// The algorithms whose policies the benchmark serves: SAC's actor is the plain MLP that
+/// `benches/flask_torch_policy.py` writes; MTLHRL's is the hierarchy on its LQR warm start.
+const POLICY_ALGOS: [&str; 2] = ["sac", "mtlhrl"];
+
+/// Serves policies trained for the benchmark through `mtlhrl serve`'s policy route (a server with
+/// its own scratch data dir, training with this binary), and with `python` the same MLP as SAC's
+/// actor through Flask + PyTorch.
+pub fn bench_policies(
+    run: PolicyRun,
+    python: Option<&str>,
+    compare_requests: usize,
+) -> Result<(Vec<PolicyFigures>, Option<PolicyFigures>)> {
+    let scratch = ScratchDir(std::env::temp_dir().join(format!(
+        "mtlhrl-bench-service-{}",
+        std::process::id()
+    )));
+    let addr = start_server(crate::api::ServeConfig {
+        data_dir: Some(scratch.0.clone()),
+        ..Default::default()
+    })?;
+    let mut http = RawHttp::connect(addr)?;
+    let mut ours = Vec::new();
+    let mut sac_actor = None;
+    for algo in POLICY_ALGOS {
+        let record = train_run(&mut http, algo, run.train_steps)?;
+        let (width, depth, activation) = actor_shape(&record, algo)?;
+        if algo == "sac" {
+            sac_actor = Some((width, depth, activation.clone()));
+        }
+        let id = record["run_id"].as_str().unwrap_or_default();
+        ours.push(time_policy(
+            &mut http,
+            &format!("/v1/policies/{id}/act"),
+            format!("{algo}, actor {depth}x{width} {activation}"),
+            8,
+            run.requests,
+            run.batch_size,
+            run.batches,
+        )?);
+    }
+    let theirs = match (python, sac_actor) {
+        (Some(python), Some((width, depth, activation))) => {
+            let server = start_python_server(
+                python,
+                "flask_torch_policy.py",
+                &["--width".into(), width.to_string(), "--depth".into(), depth.to_string()],
+            )?;
+            let mut http = RawHttp::connect(server.addr)?;
+            let batches = (compare_requests / 10).max(2);
+            Some(time_policy(
+                &mut http,
+                "/act",
+                format!("PyTorch MLP {depth}x{width} {activation}, Flask"),
+                8,
+                compare_requests,
+                run.batch_size,
+                batches,
+            )?)
+        }
+        _ => None,
+    };
+    Ok((ours, theirs))
+}
+
+/// A Python benchmark server in a child process.
 pub struct FlaskServer {
     child: Child,
     /// Its address.
@@ -255,15 +451,19 @@ impl Drop for FlaskServer {
     }
 }
 
-/// Starts `benches/flask_gym_server.py` with `python` on a free loopback port.
-pub fn start_flask(python: &str, script: &std::path::Path) -> Result<FlaskServer> {
+/// Starts `benches/SCRIPT` with `python` and `args` on a free loopback port.
+pub fn start_python_server(python: &str, script: &str, args: &[String]) -> Result<FlaskServer> {
+    let script = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("benches")
+        .join(script);
     let port = std::net::TcpListener::bind("127.0.0.1:0")
         .and_then(|l| l.local_addr())
         .map_err(io_error)?
         .port();
     let mut child = Command::new(python)
-        .arg(script)
+        .arg(&script)
         .args(["--port", &port.to_string()])
+        .args(args)
         .stdout(Stdio::piped())
         .stderr(Stdio::null())
         .spawn()
@@ -345,6 +545,10 @@ pub struct ServiceReport {
     pub mtlhrl: ServiceFigures,
     /// The Flask server's figures, with `--compare`.
     pub flask_gym_http_api: Option<ServiceFigures>,
+    /// This build's policy route, one entry per policy served.
+    pub policies: Vec<PolicyFigures>,
+    /// The Flask + PyTorch server of SAC's actor MLP, with `--compare`.
+    pub flask_torch_policy: Option<PolicyFigures>,
 }
 
 /// The sizes of `mtlhrl bench service`.
@@ -356,20 +560,21 @@ pub struct ServiceRun {
     pub num_envs: usize,
     /// Vector steps timed.
     pub vector_steps: usize,
-    /// Single-env steps (and env steps of the vector figure) of the slower Flask run.
+    /// Single-env steps (and env steps of the vector figure) of the slower Flask run; also the
+    /// single requests of the Flask policy server (and ten times its batch requests).
     pub compare_steps: usize,
+    /// The policy route's benchmark.
+    pub policy: PolicyRun,
 }
 
-/// Measures this build's server, and the Flask one with `python` (`benches/flask_gym_server.py`).
+/// Measures this build's server, and the Flask ones with `python` (`benches/flask_gym_server.py`,
+/// `benches/flask_torch_policy.py`).
 pub fn report(run: ServiceRun, python: Option<&str>) -> Result<ServiceReport> {
-    let addr = start_server()?;
+    let addr = start_server(crate::api::ServeConfig::default())?;
     let mtlhrl = bench_mtlhrl(addr, run.steps, run.num_envs, run.vector_steps)?;
     let flask = match python {
         Some(python) => {
-            let script = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-                .join("benches")
-                .join("flask_gym_server.py");
-            let server = start_flask(python, &script)?;
+            let server = start_python_server(python, "flask_gym_server.py", &[])?;
             let vector_steps = (run.compare_steps / run.num_envs).max(2);
             Some(bench_gym_http_api(
                 server.addr,
@@ -380,9 +585,12 @@ pub fn report(run: ServiceRun, python: Option<&str>) -> Result<ServiceReport> {
         }
         None => None,
     };
+    let (policies, flask_torch_policy) = bench_policies(run.policy, python, run.compare_steps)?;
     Ok(ServiceReport {
         mtlhrl,
         flask_gym_http_api: flask,
+        policies,
+        flask_torch_policy,
     })
 }
 
@@ -416,6 +624,32 @@ impl ServiceReport {
                 flask.single.p50_us / ours.single.p50_us,
                 flask.single.p99_us / ours.single.p99_us,
                 ours.env_steps_per_second / flask.env_steps_per_second
+            );
+        }
+        let show_policy = |name: &str, f: &PolicyFigures| {
+            format!(
+                "{name} ({}): one observation p50 {:.1} us, p99 {:.1} us ({} requests); batch {}: p50 {:.1} us, p99 {:.1} us, {:.0} actions/s\n",
+                f.policy,
+                f.single.p50_us,
+                f.single.p99_us,
+                f.single.requests,
+                f.batch_size,
+                f.batch.p50_us,
+                f.batch.p99_us,
+                f.actions_per_second
+            )
+        };
+        for policy in &self.policies {
+            out += &show_policy("mtlhrl policy route", policy);
+        }
+        if let (Some(torch), Some(sac)) = (&self.flask_torch_policy, self.policies.first()) {
+            out += &show_policy("flask + pytorch", torch);
+            out += &format!(
+                "policy ratios (sac): p50 {:.1}x lower, p99 {:.1}x lower, batch p50 {:.1}x lower, actions/s {:.1}x higher\n",
+                torch.single.p50_us / sac.single.p50_us,
+                torch.single.p99_us / sac.single.p99_us,
+                torch.batch.p50_us / sac.batch.p50_us,
+                sac.actions_per_second / torch.actions_per_second
             );
         }
         out

@@ -13,7 +13,8 @@ pub enum BenchCommand {
     /// Control steps per second of a plant on one thread (holding the target's equilibrium action).
     Plant(BenchPlantArgs),
     /// HTTP round-trip p50/p99 of single-env steps and env-steps/s through a vector env
-    /// (hyperchaos8d), optionally next to a Flask + Gymnasium server (gym-http-api pattern).
+    /// (hyperchaos8d), and of the policy route (one observation, batches), optionally next to a
+    /// Flask + Gymnasium server (gym-http-api pattern) and a Flask + PyTorch policy server.
     Service(BenchServiceArgs),
     /// Gradient updates/s of each agent at 2x64 and 3x256 (batch 256), optionally next to
     /// PyTorch on one thread, and env-steps/s of the whole training loop.
@@ -33,6 +34,12 @@ pub fn run(command: &BenchCommand) -> Result<()> {
                 num_envs: args.num_envs,
                 vector_steps: args.vector_steps,
                 compare_steps: args.compare_steps,
+                policy: service::PolicyRun {
+                    train_steps: args.policy_train_steps,
+                    requests: args.policy_requests as usize,
+                    batch_size: args.batch_size as usize,
+                    batches: args.batches as usize,
+                },
             };
             let report = service::report(sizes, args.compare.then_some(args.python.as_str()))?;
             print(args.format, &report, || report.text())
@@ -116,10 +123,24 @@ pub struct BenchServiceArgs {
     /// Vector steps timed.
     #[arg(long, default_value_t = 400)]
     vector_steps: usize,
-    /// Also run benches/flask_gym_server.py (needs flask, gymnasium, numpy) and report the ratios.
+    /// Env steps of the short SAC and MTLHRL runs whose policies the policy route serves.
+    #[arg(long, default_value_t = 2_000, value_parser = clap::value_parser!(u64).range(1..))]
+    policy_train_steps: u64,
+    /// Single-observation policy requests timed.
+    #[arg(long, default_value_t = 5_000, value_parser = clap::value_parser!(u64).range(1..))]
+    policy_requests: u64,
+    /// Rows of each batch policy request.
+    #[arg(long, default_value_t = 256, value_parser = clap::value_parser!(u64).range(1..=4096))]
+    batch_size: u64,
+    /// Batch policy requests timed.
+    #[arg(long, default_value_t = 500, value_parser = clap::value_parser!(u64).range(1..))]
+    batches: u64,
+    /// Also run benches/flask_gym_server.py (needs flask, gymnasium, numpy) and
+    /// benches/flask_torch_policy.py (flask, torch) and report the ratios.
     #[arg(long)]
     compare: bool,
-    /// Single-env steps (and env steps of the vector figure) for the slower Flask run.
+    /// Single-env steps (and env steps of the vector figure) for the slower Flask run; also the
+    /// Flask policy server's single requests (and ten times its batch requests).
     #[arg(long, default_value_t = 2_000)]
     compare_steps: usize,
     /// Python interpreter for --compare.

@@ -16,6 +16,32 @@ pub trait Controller: Send {
     fn reset(&mut self, seed: u64);
     /// The action for `observation` at time `time`.
     fn act(&mut self, observation: &[f64], time: f64) -> Result<Vec<f64>>;
+    /// The actions for `observations` at `times`, each from a fresh episode's state, as
+    /// `reset(0)` then `act` on each row gives them; a law without state overrides it to compute
+    /// the rows together.
+    fn act_fresh(&mut self, observations: &[Vec<f64>], times: &[f64]) -> Result<Vec<Vec<f64>>> {
+        check_times(observations, times)?;
+        observations
+            .iter()
+            .zip(times)
+            .map(|(observation, &time)| {
+                self.reset(0);
+                self.act(observation, time)
+            })
+            .collect()
+    }
+}
+
+/// Checks that a batch has one time per observation.
+pub fn check_times(observations: &[Vec<f64>], times: &[f64]) -> Result<()> {
+    if times.len() != observations.len() {
+        return Err(Error::Shape {
+            what: "times",
+            got: times.len(),
+            want: observations.len(),
+        });
+    }
+    Ok(())
 }
 
 /// The controllers `build_controller` knows, with one line on each.

@@ -334,6 +334,38 @@ impl<A: Actor> Controller for PolicyController<A> {
         let base = self.actions.base(observation, time)?;
         Ok(self.actions.action(&base, &squashed))
     }
+
+    /// One forward pass of the actor over every row; the base law (which may hold state, such
+    /// as the arm's error filter) from a fresh episode for each.
+    fn act_fresh(&mut self, observations: &[Vec<f64>], times: &[f64]) -> Result<Vec<Vec<f64>>> {
+        crate::control::check_times(observations, times)?;
+        if observations.is_empty() {
+            return Ok(vec![]);
+        }
+        let mut inputs = Vec::with_capacity(observations.len() * self.obs_dim);
+        for observation in observations {
+            crate::error::check_vector("observation", observation, self.obs_dim)?;
+            match &self.normalizer {
+                Some(n) => inputs.extend(n.normalize(observation)),
+                None => inputs.extend_from_slice(observation),
+            }
+        }
+        let rows = observations.len();
+        let squashed = values(
+            self.actor
+                .greedy(batch(&inputs, rows, self.obs_dim, &self.device)),
+        )?;
+        observations
+            .iter()
+            .zip(times)
+            .zip(squashed.chunks(squashed.len() / rows))
+            .map(|((observation, &time), y)| {
+                self.actions.reset(0);
+                let base = self.actions.base(observation, time)?;
+                Ok(self.actions.action(&base, y))
+            })
+            .collect()
+    }
 }
 
 /// The critic's input: observations and squashed actions side by side.

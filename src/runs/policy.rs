@@ -148,21 +148,16 @@ impl Policies {
                 if current.is_none() || Self::stamp(&dir).is_some_and(|s| Some(s) != current) {
                     fresh.insert(run.to_string(), Self::load(run, &dir)?);
                 }
-                let loaded = fresh.get_mut(run).expect("inserted above");
-                let mut act = |observation: &[f64], time: f64| {
-                    loaded.controller.reset(0);
-                    loaded.controller.act(observation, time)
-                };
+                let controller = &mut fresh.get_mut(run).expect("inserted above").controller;
                 match request {
-                    Request::One { observation, time } => Ok(vec![act(observation, time)?]),
+                    Request::One { observation, time } => {
+                        controller.reset(0);
+                        Ok(vec![controller.act(observation, time)?])
+                    }
                     Request::Batch {
                         observations,
                         times,
-                    } => observations
-                        .iter()
-                        .zip(times)
-                        .map(|(o, &t)| act(o, t))
-                        .collect(),
+                    } => controller.act_fresh(observations, times),
                 }
             }
         }
