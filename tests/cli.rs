@@ -343,6 +343,9 @@ fn bench_service_times_the_step_and_policy_routes_it_was_asked_to() {
             policy["single"]["p99_us"].as_f64().unwrap(),
         );
         assert!(0.0 < p50 && p50 <= p99, "{policy}");
-        assert!(policy["actions_per_second"].as_f64().unwrap() > 0.0, "{policy}");
+        assert!(
+            policy["actions_per_second"].as_f64().unwrap() > 0.0,
+            "{policy}"
+        );
     }
 }

@@ -371,7 +371,7 @@ async fn every_route_but_health_and_the_document_needs_the_token() {
     assert_eq!(status, StatusCode::CREATED);
     let id = created["env_id"].as_str().unwrap();
     let routes = operations(id);
-    assert_eq!(routes.len(), 22, "{routes:?}");
+    assert_eq!(routes.len(), 27, "{routes:?}");
     let mut open = Vec::new();
     for (method, path) in &routes {
         // A plausible body, so that only the token can be what refuses the request.

@@ -652,3 +652,90 @@ impl From<(crate::runs::evaluation::EvaluationRecord, Option<Value>)> for Evalua
         }
     }
 }
+
+/// Most steps one `POST /v1/envs/{env_id}/live/control` may ask for.
+pub const MAX_LIVE_STEPS: u64 = 10_000;
+/// The fastest real-time speed a live episode may run at (simulated seconds per wall second).
+pub const MAX_LIVE_SPEED: f64 = 1000.0;
+
+/// Body of `POST /v1/envs/{env_id}/live`: what changes in the env's live episode (the first
+/// request starts one, paused, in real time, on the reference controller); an absent member is
+/// unchanged.
+#[derive(Deserialize, ToSchema, Default)]
+#[serde(deny_unknown_fields)]
+pub struct LiveRequest {
+    /// `reference`, `pd`, `zero`, ... (`mtlhrl plants`), or `run:ID` (a training run's latest
+    /// checkpoint). A new controller starts the episode over.
+    #[serde(default, deserialize_with = "present")]
+    #[schema(nullable = false, min_length = 1, max_length = 128)]
+    pub controller: Option<String>,
+    /// Start the episode over with this seed (the env is reset, the controller too).
+    #[serde(default, deserialize_with = "present")]
+    #[schema(nullable = false)]
+    pub seed: Option<u64>,
+    /// Stepping on its own (true) or waiting.
+    #[serde(default, deserialize_with = "present")]
+    #[schema(nullable = false)]
+    pub playing: Option<bool>,
+    /// Simulated seconds per wall second (real time = 1), in (0, 1000].
+    #[serde(default, deserialize_with = "present")]
+    #[schema(nullable = false, exclusive_minimum = 0.0, maximum = 1000.0)]
+    pub speed: Option<f64>,
+    /// As fast as the server steps instead (half a core at most); `speed` then waits.
+    #[serde(default, deserialize_with = "present")]
+    #[schema(nullable = false)]
+    pub fastest: Option<bool>,
+    /// Added to the controller's action before the plant clips it (the page's sliders): one
+    /// per action component, in the plant's units.
+    #[serde(default, deserialize_with = "present")]
+    #[schema(nullable = false)]
+    pub action_offset: Option<Vec<f64>>,
+    /// Control steps to take now, after the changes above and before replying (1 to 10 000).
+    #[serde(default, deserialize_with = "present")]
+    #[schema(nullable = false, minimum = 1, maximum = 10000)]
+    pub steps: Option<u64>,
+}
+
+/// One control step of a live episode, as the page draws it.
+#[derive(Clone, Debug, Serialize, ToSchema)]
+pub struct LiveFrame {
+    /// Control steps of the episode so far.
+    pub step: usize,
+    /// Simulated time, seconds.
+    pub time: f64,
+    /// The true state (the arm: joint angles, then velocities).
+    pub state: Vec<f64>,
+    /// The reference at this time, in the state's coordinates.
+    pub reference: Vec<f64>,
+    /// The true tracking error.
+    pub error: Vec<f64>,
+    /// The action applied in the step that led here (after clipping); absent at the start.
+    pub action: Option<Vec<f64>>,
+    /// The step's reward; absent at the start.
+    pub reward: Option<f64>,
+    /// Whether the disturbance is on.
+    pub disturbance_active: bool,
+    /// Whether the state diverged (the episode is over).
+    pub diverged: bool,
+    /// Whether the episode is over (diverged or at its horizon): reset it to go on.
+    pub done: bool,
+}
+
+/// A live episode's settings and its latest frame.
+#[derive(Clone, Debug, Serialize, ToSchema)]
+pub struct LiveReply {
+    /// The env it drives.
+    pub env_id: String,
+    /// Its controller.
+    pub controller: String,
+    /// Stepping on its own.
+    pub playing: bool,
+    /// Simulated seconds per wall second.
+    pub speed: f64,
+    /// As fast as the server steps (`speed` ignored).
+    pub fastest: bool,
+    /// Added to each action.
+    pub action_offset: Vec<f64>,
+    /// The latest step.
+    pub frame: LiveFrame,
+}

@@ -54,6 +54,8 @@ async fn with_session<T: Send + 'static>(
                     description = "The new env's true state")),
                 ("delete" = (operation_id = "delete_env", parameters(("env_id" = "$response.body#/env_id")),
                     description = "Delete the new env")),
+                ("live" = (operation_id = "live_episode", parameters(("env_id" = "$response.body#/env_id")),
+                    description = "Drive the new env live with a controller")),
             )),
         BodyErrors,
         TokenErrors,

@@ -6,12 +6,14 @@ pub mod dto;
 pub mod envs;
 pub mod error;
 pub mod limits;
+pub mod live;
 pub mod metrics;
 pub mod model;
 pub mod plants;
 pub mod runs;
 pub mod service;
 pub mod store;
+pub mod web;
 
 use std::net::SocketAddr;
 use std::sync::Arc;
@@ -105,6 +107,8 @@ pub struct AppState {
     pub policies: Option<Arc<crate::runs::policy::Policies>>,
     /// The evaluation jobs.
     pub evaluations: Option<Arc<crate::runs::evaluation::Evaluations>>,
+    /// The envs driven live (the browser client's episodes).
+    pub live: Arc<live::LiveEpisodes>,
     token: Option<Arc<str>>,
 }
 
@@ -119,6 +123,7 @@ impl AppState {
             runs: None,
             policies: None,
             evaluations: None,
+            live: Arc::default(),
             token: config.token.as_deref().map(Arc::from),
         }
     }
@@ -272,6 +277,13 @@ fn documented_routes(state: &AppState) -> OpenApiRouter<AppState> {
         .routes(routes!(envs::reset_env))
         .routes(routes!(envs::step_env))
         .routes(routes!(envs::env_state))
+        .routes(routes!(
+            live::live_episode,
+            live::live_status,
+            live::stop_live
+        ))
+        .routes(routes!(live::live_events))
+        .routes(routes!(plants::plant_urdf))
         .routes(routes!(runs::submit_run, runs::list_runs))
         .routes(routes!(runs::get_run, runs::delete_run))
         .routes(routes!(runs::run_curve))
@@ -309,7 +321,9 @@ pub fn app(state: AppState, max_body_bytes: usize) -> Router {
     // The document is plain data: serializing it cannot fail, and an empty one would show.
     let json = serde_json::to_string(&document).unwrap_or_default();
     with_service_layers(
-        router.layer(axum::Extension(service::OpenApiDocument(json.into()))),
+        router
+            .layer(axum::Extension(service::OpenApiDocument(json.into())))
+            .merge(web::routes()),
         state,
         max_body_bytes,
     )
@@ -354,6 +368,7 @@ pub async fn serve(config: ServeConfig) -> std::io::Result<()> {
         );
     }
     let runs = state.runs.clone();
+    let live = state.live.clone();
     let store = state.store.clone();
     let idle = config.idle_timeout;
     tokio::spawn(async move {
@@ -372,12 +387,13 @@ pub async fn serve(config: ServeConfig) -> std::io::Result<()> {
         "mtlhrl serve: listening on http://{}",
         listener.local_addr()?
     );
-    // At the signal the runs stop first (they stay `running` on disk: the next server resumes
+    // At the signal the live episodes and the runs stop first (they stay `running` on disk: the next server resumes
     // them from their checkpoints), so that the event streams end and the graceful stop's wait
     // for open responses ends with them.
     axum::serve(listener, app(state, config.max_body_bytes))
         .with_graceful_shutdown(async move {
             shutdown_signal().await;
+            live.shutdown();
             if let Some(runs) = runs {
                 runs.shutdown();
             }

@@ -2,6 +2,8 @@
 
 use axum::Json;
 use axum::extract::Path;
+use axum::http::{StatusCode, header};
+use axum::response::{IntoResponse, Response};
 
 use crate::api::PLANTS_TAG;
 use crate::api::dto::{ModelDims, PlantDetail, PlantId, PlantList};
@@ -40,4 +42,24 @@ pub async fn plant_spec(Path(id): Path<String>) -> Result<Json<PlantDetail>, Api
             noise_dim: model.noise_dim(),
         },
     }))
+}
+
+/// `GET /v1/plants/{plant}/urdf`: the built-in robot description the plant is simulated from
+/// (the browser client draws the arm from it).
+#[utoipa::path(get, path = "/v1/plants/{plant}/urdf", tag = PLANTS_TAG, security(("bearer" = [])),
+    params(("plant" = PlantId, Path, description = "Plant id")),
+    responses(
+        (status = 200, description = "The URDF file", body = String, content_type = "application/xml"),
+        TokenErrors,
+        (status = 404, description = "Unknown plant, or one without a URDF (`unknown_plant`, `no_urdf`)", body = ErrorReply),
+    ))]
+pub async fn plant_urdf(Path(id): Path<String>) -> Result<Response, ApiError> {
+    let urdf = plant::entry(&id)?.urdf.ok_or_else(|| {
+        ApiError::new(
+            StatusCode::NOT_FOUND,
+            "no_urdf",
+            format!("plant '{id}' is not described by a URDF file"),
+        )
+    })?;
+    Ok(([(header::CONTENT_TYPE, "application/xml")], urdf).into_response())
 }

@@ -385,10 +385,9 @@ pub fn bench_policies(
     python: Option<&str>,
     compare_requests: usize,
 ) -> Result<(Vec<PolicyFigures>, Option<PolicyFigures>)> {
-    let scratch = ScratchDir(std::env::temp_dir().join(format!(
-        "mtlhrl-bench-service-{}",
-        std::process::id()
-    )));
+    let scratch = ScratchDir(
+        std::env::temp_dir().join(format!("mtlhrl-bench-service-{}", std::process::id())),
+    );
     let addr = start_server(crate::api::ServeConfig {
         data_dir: Some(scratch.0.clone()),
         ..Default::default()
@@ -418,7 +417,12 @@ pub fn bench_policies(
             let server = start_python_server(
                 python,
                 "flask_torch_policy.py",
-                &["--width".into(), width.to_string(), "--depth".into(), depth.to_string()],
+                &[
+                    "--width".into(),
+                    width.to_string(),
+                    "--depth".into(),
+                    depth.to_string(),
+                ],
             )?;
             let mut http = RawHttp::connect(server.addr)?;
             let batches = (compare_requests / 10).max(2);

@@ -284,6 +284,8 @@ pub struct PlantEntry {
     pub description: &'static str,
     /// The plant's config file (`configs/ID.toml`), every parameter documented.
     pub default_config: &'static str,
+    /// The built-in robot description (URDF) the plant is simulated from, where it has one.
+    pub urdf: Option<&'static str>,
     /// `[plant]` keys whose values name files on this machine (the service never opens such a
     /// path as a client spells it).
     pub path_keys: &'static [&'static str],

@@ -36,6 +36,7 @@ pub const ENTRY: super::PlantEntry = super::PlantEntry {
     id: ID,
     description: DESCRIPTION,
     default_config: include_str!("../../configs/pendulum.toml"),
+    urdf: None,
     path_keys: &[],
     episode_keys: "max_steps",
     substep_ns: 100.0,

@@ -129,24 +129,6 @@ impl Evaluations {
         write_json(&self.dir(&record.id), "job.json", record)
     }
 
-    /// The checkpoint of run `id` (which must exist, have one, and be of `plant`).
-    fn checkpoint(&self, id: &str, plant: &str) -> Result<PathBuf> {
-        let trained_on = self.runs.record(id)?.request.plant;
-        if trained_on != plant {
-            return Err(Error::Config(format!(
-                "run {id} was trained on {trained_on}, not {plant}"
-            )));
-        }
-        let checkpoint = self.runs.root().join(id).join("train").join("checkpoint");
-        if !checkpoint
-            .join(crate::learn::checkpoint::STATE_FILE)
-            .is_file()
-        {
-            return Err(Error::Conflict(format!("run {id} has no checkpoint yet")));
-        }
-        Ok(checkpoint)
-    }
-
     /// The job's controller: a model-based one, or a run's policy read from its checkpoint as
     /// its training process may be writing it (`load_live_policy`).
     fn controller(
@@ -157,7 +139,7 @@ impl Evaluations {
     ) -> Result<Box<dyn crate::control::Controller>> {
         match request.controller.strip_prefix("run:") {
             Some(id) => {
-                let dir = self.checkpoint(id, &request.plant)?;
+                let dir = self.runs.checkpoint_of(id, &request.plant)?;
                 Ok(crate::learn::train::load_live_policy(&dir)?.0)
             }
             None => crate::control::build_controller(&request.controller, plant, &run.controller),
@@ -217,7 +199,7 @@ impl Evaluations {
             )));
         }
         match request.controller.strip_prefix("run:") {
-            Some(id) => drop(self.checkpoint(id, &request.plant)?),
+            Some(id) => drop(self.runs.checkpoint_of(id, &request.plant)?),
             None => drop(self.controller(&request, plant.as_ref(), &run)?),
         }
         let mut state = self.lock();

@@ -365,6 +365,24 @@ impl RunManager {
         &self.root
     }
 
+    /// The checkpoint of run `id`, which must exist, have written one, and be of `plant`.
+    pub fn checkpoint_of(&self, id: &str, plant: &str) -> Result<PathBuf> {
+        let trained_on = self.record(id)?.request.plant;
+        if trained_on != plant {
+            return Err(Error::Config(format!(
+                "run {id} was trained on {trained_on}, not {plant}"
+            )));
+        }
+        let checkpoint = self.root.join(id).join("train").join("checkpoint");
+        if !checkpoint
+            .join(crate::learn::checkpoint::STATE_FILE)
+            .is_file()
+        {
+            return Err(Error::Conflict(format!("run {id} has no checkpoint yet")));
+        }
+        Ok(checkpoint)
+    }
+
     fn lock(&self) -> MutexGuard<'_, State> {
         // A panic while holding the lock leaves plain data behind; go on with it.
         self.state.lock().unwrap_or_else(|e| e.into_inner())

@@ -141,6 +141,10 @@ pub fn conforms(
     reply: Option<&Value>,
 ) {
     let error_schema = json!({"$ref": "#/components/schemas/ErrorReply"});
+    // The browser client's files: served beside the API, not part of its document.
+    if path == "/" || path.starts_with("/assets/") {
+        return;
+    }
     let Some(template) = template_of(path) else {
         // The fallback: a JSON 404 for any undocumented path.
         assert_eq!(status, StatusCode::NOT_FOUND, "{method} {path}");
