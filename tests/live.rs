@@ -167,6 +167,18 @@ async fn bad_live_requests_get_clear_errors_and_change_nothing() {
     );
     let (status, reply) = post(&r, "/v1/envs/nope/live", json!({})).await;
     assert_error(status, &reply, StatusCode::NOT_FOUND, "unknown_env");
+    // While live, only the episode steps or resets the env.
+    for (route, body) in [
+        ("step", json!({"action": [0.0, 0.0, 0.0, 0.0, 0.0]})),
+        ("reset", json!({"seed": 9})),
+    ] {
+        let (status, reply) = post(&r, &format!("/v1/envs/{id}/{route}"), body).await;
+        assert_error(status, &reply, StatusCode::CONFLICT, "live_episode");
+    }
+    assert_eq!(
+        get(&r, &format!("/v1/envs/{id}/state")).await.1,
+        state_before
+    );
     // Stopped, the env stays as it was, and no episode is live.
     let (status, _) = call(&r, "DELETE", &live, None, None).await;
     assert_eq!(status, StatusCode::NO_CONTENT);
@@ -176,6 +188,13 @@ async fn bad_live_requests_get_clear_errors_and_change_nothing() {
     );
     let (status, reply) = call(&r, "DELETE", &live, None, None).await;
     assert_error(status, &reply, StatusCode::NOT_FOUND, "no_live_episode");
+    let (status, reply) = post(
+        &r,
+        &format!("/v1/envs/{id}/step"),
+        json!({"action": [0.0, 0.0, 0.0, 0.0, 0.0]}),
+    )
+    .await;
+    assert_eq!(status, StatusCode::OK, "the env steps again: {reply}");
 }
 
 /// The next Server-Sent Event of `body`: (name, data as JSON); `None` when the stream ended.

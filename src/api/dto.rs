@@ -670,8 +670,8 @@ pub struct LiveRequest {
     #[schema(nullable = false, min_length = 1, max_length = 128)]
     pub controller: Option<String>,
     /// Start the episode over with this seed (the env is reset, the controller too).
-    #[serde(default, deserialize_with = "present")]
-    #[schema(nullable = false)]
+    #[serde(default, deserialize_with = "integer")]
+    #[schema(value_type = Option<Seed>)]
     pub seed: Option<u64>,
     /// Stepping on its own (true) or waiting.
     #[serde(default, deserialize_with = "present")]
@@ -691,8 +691,8 @@ pub struct LiveRequest {
     #[schema(nullable = false)]
     pub action_offset: Option<Vec<f64>>,
     /// Control steps to take now, after the changes above and before replying (1 to 10 000).
-    #[serde(default, deserialize_with = "present")]
-    #[schema(nullable = false, minimum = 1, maximum = 10000)]
+    #[serde(default, deserialize_with = "integer")]
+    #[schema(minimum = 1, maximum = 10000)]
     pub steps: Option<u64>,
 }
 

@@ -156,6 +156,7 @@ pub async fn create_env(
         BodyErrors,
         TokenErrors,
         (status = 404, description = "Unknown env (`unknown_env`)", body = ErrorReply),
+        (status = 409, description = "The env is driven by a live episode (`live_episode`)", body = ErrorReply),
         (status = 422, description = "Bad body: wrong shape or non-finite initial state, an initial state outside the plant's bounds, a reset mask on a single env (`wrong_shape`, `non_finite`, `out_of_bounds`, `invalid_body`)", body = ErrorReply),
     ))]
 pub async fn reset_env(
@@ -164,6 +165,7 @@ pub async fn reset_env(
     ApiJson(body): ApiJson<ResetBody>,
 ) -> Result<Json<ResetReply>, ApiError> {
     let session = state.store.get(&id)?;
+    not_live(&state, &id)?;
     let options = body.options.unwrap_or_default();
     let plant_options = ResetOptions {
         initial_state: options.initial_state,
@@ -186,6 +188,19 @@ pub async fn reset_env(
     })
     .await?;
     Ok(Json(reply))
+}
+
+/// 409 while the env is driven by a live episode: it alone steps and resets the env, so that
+/// the episode's controller sees every step.
+fn not_live(state: &AppState, id: &str) -> Result<(), ApiError> {
+    if state.live.drives(id) {
+        return Err(ApiError::new(
+            StatusCode::CONFLICT,
+            "live_episode",
+            format!("env '{id}' is driven by a live episode: DELETE /v1/envs/{id}/live first"),
+        ));
+    }
+    Ok(())
 }
 
 fn parse_action<T: serde::de::DeserializeOwned>(
@@ -221,7 +236,7 @@ fn parse_action<T: serde::de::DeserializeOwned>(
         BodyErrors,
         TokenErrors,
         (status = 404, description = "Unknown env (`unknown_env`)", body = ErrorReply),
-        (status = 409, description = "The episode ended or never began: reset first (`needs_reset`)", body = ErrorReply),
+        (status = 409, description = "The episode ended or never began: reset first (`needs_reset`); the env is driven by a live episode (`live_episode`)", body = ErrorReply),
         (status = 422, description = "Wrong action length, a non-finite or (with `action_bounds = \"reject\"`) out-of-bounds component (`wrong_shape`, `non_finite`, `out_of_bounds`, `invalid_body`)", body = ErrorReply),
     ))]
 pub async fn step_env(
@@ -230,6 +245,7 @@ pub async fn step_env(
     ApiJson(body): ApiJson<StepBody>,
 ) -> Result<Response, ApiError> {
     let session = state.store.get(&id)?;
+    not_live(&state, &id)?;
     let metrics = state.metrics.clone();
     // Replies are serialized straight from the step structs (no intermediate JSON tree): the
     // step route is the hot path.
@@ -309,5 +325,6 @@ pub async fn delete_env(
     Path(EnvId { env_id: id }): Path<EnvId>,
 ) -> Result<StatusCode, ApiError> {
     state.store.remove(&id)?;
+    state.live.remove(&id);
     Ok(StatusCode::NO_CONTENT)
 }

@@ -102,24 +102,58 @@ fn thin(frames: Vec<LiveFrame>, most: usize) -> Vec<LiveFrame> {
         .collect()
 }
 
-impl Driver {
-    fn reply(&self) -> LiveReply {
-        let episode = lock(&self.episode);
+impl Episode {
+    fn reply(&self, env_id: &str) -> LiveReply {
         LiveReply {
-            env_id: self.env_id.clone(),
-            controller: episode.controller_name.clone(),
-            playing: episode.playing,
-            speed: episode.speed,
-            fastest: episode.fastest,
-            action_offset: episode.offset.clone(),
-            frame: episode.last.clone(),
+            env_id: env_id.to_string(),
+            controller: self.controller_name.clone(),
+            playing: self.playing,
+            speed: self.speed,
+            fastest: self.fastest,
+            action_offset: self.offset.clone(),
+            frame: self.last.clone(),
         }
     }
 
-    /// Takes up to `steps` control steps, for at most `budget`; stops at the episode's end.
-    fn advance(&self, steps: usize, budget: Duration) -> Result<Vec<LiveFrame>, ApiError> {
-        let mut guard = lock(&self.episode);
-        let episode = &mut *guard;
+    /// Applies the pace members of `request` (a change of pace restarts the real-time clock).
+    fn set_pace(&mut self, request: &LiveRequest) {
+        if let Some(playing) = request.playing {
+            self.playing = playing && !self.last.done;
+        }
+        if let Some(speed) = request.speed {
+            self.speed = speed;
+        }
+        if let Some(fastest) = request.fastest {
+            self.fastest = fastest;
+        }
+        if let Some(offset) = &request.action_offset {
+            self.offset = offset.clone();
+        }
+        self.pace += 1;
+    }
+}
+
+impl Driver {
+    fn reply(&self) -> LiveReply {
+        lock(&self.episode).reply(&self.env_id)
+    }
+
+    fn stop(&self) {
+        self.stopped.store(true, Ordering::SeqCst);
+        self.wake.notify_one();
+    }
+
+    /// Takes up to `steps` control steps of `episode` (this driver's, locked), for at most
+    /// `budget`, stopping at the episode's end, and streams them (thinned to `most`) before the
+    /// lock is released, so the stream's order is the episode's. A failure pauses the episode
+    /// and is streamed too.
+    fn step_locked(
+        &self,
+        episode: &mut Episode,
+        steps: usize,
+        budget: Duration,
+        most: usize,
+    ) -> Result<(), ApiError> {
         let mut session = lock(&self.session);
         session.last_used = Instant::now();
         let Env::Single(plant) = &mut session.env else {
@@ -127,14 +161,24 @@ impl Driver {
         };
         let start = Instant::now();
         let mut frames = Vec::new();
+        let mut failure = None;
         while frames.len() < steps && !episode.last.done {
-            let mut action = episode
+            let action = episode
                 .controller
-                .act(&episode.observation, episode.last.time)?;
-            for (a, offset) in action.iter_mut().zip(&episode.offset) {
-                *a += offset;
-            }
-            let step = plant.step(&action)?;
+                .act(&episode.observation, episode.last.time)
+                .map(|mut action| {
+                    for (a, offset) in action.iter_mut().zip(&episode.offset) {
+                        *a += offset;
+                    }
+                    action
+                });
+            let step = match action.and_then(|action| plant.step(&action)) {
+                Ok(step) => step,
+                Err(e) => {
+                    failure = Some(ApiError::from(e));
+                    break;
+                }
+            };
             let done = step.terminated || step.truncated;
             episode.observation = step.observation;
             episode.last = LiveFrame::of(step.info, Some(step.reward), done);
@@ -146,22 +190,74 @@ impl Driver {
         if episode.last.done {
             episode.playing = false;
         }
-        Ok(frames)
-    }
-
-    fn publish(&self, frames: Vec<LiveFrame>, most: usize) {
+        // No subscriber is no error: the page may open its stream later.
         if !frames.is_empty() {
-            // No subscriber is no error: the page may open its stream later.
             let _ = self
                 .updates
                 .send(Update::Frames(Arc::new(thin(frames, most))));
         }
+        match failure {
+            Some(error) => {
+                episode.playing = false;
+                let _ = self.updates.send(Update::Failed(error.message.clone()));
+                Err(error)
+            }
+            None => Ok(()),
+        }
     }
 
-    fn fail(&self, error: &ApiError) {
-        lock(&self.episode).playing = false;
-        let _ = self.updates.send(Update::Failed(error.message.clone()));
+    /// Takes `steps` steps now (a request's).
+    fn advance(&self, steps: usize) -> Result<LiveReply, ApiError> {
+        let mut episode = lock(&self.episode);
+        self.step_locked(&mut episode, steps, Duration::MAX, MAX_STEPPED_FRAMES)?;
+        Ok(episode.reply(&self.env_id))
     }
+
+    /// One tick of the pacing loop, with `share` of the tick's stepping time: the steps due
+    /// since `origin` (the wall clock, simulated time and pace at which the current real-time
+    /// stretch began), or as many as fit when fastest. Returns whether it plays on, and the
+    /// origin to measure the next tick from.
+    fn tick(&self, origin: Option<Origin>, share: u32) -> (bool, Option<Origin>) {
+        let mut guard = lock(&self.episode);
+        let episode = &mut *guard;
+        if !episode.playing {
+            return (false, None);
+        }
+        let (now, time) = (Instant::now(), episode.last.time);
+        let (steps, origin) = if episode.fastest {
+            (MAX_TICK_STEPS, None)
+        } else {
+            let mut origin = origin.filter(|o| o.pace == episode.pace).unwrap_or(Origin {
+                wall: now,
+                simulated: time,
+                pace: episode.pace,
+            });
+            let mut due = origin.simulated + origin.wall.elapsed().as_secs_f64() * episode.speed;
+            if due - time > MAX_LAG_S * episode.speed.max(1.0) {
+                origin = Origin {
+                    wall: now,
+                    simulated: time,
+                    pace: episode.pace,
+                };
+                due = time;
+            }
+            let steps = ((due - time) / self.dt).floor().max(0.0) as usize;
+            (steps.min(MAX_TICK_STEPS), Some(origin))
+        };
+        if steps > 0 {
+            // A failure is streamed and pauses the episode.
+            let _ = self.step_locked(episode, steps, TICK_WORK / share, MAX_EVENT_FRAMES);
+        }
+        (episode.playing, origin)
+    }
+}
+
+/// Where the current real-time stretch of an episode began.
+#[derive(Clone, Copy, Debug)]
+struct Origin {
+    wall: Instant,
+    simulated: f64,
+    pace: u64,
 }
 
 /// The live episodes of a server, one per env at most.
@@ -178,23 +274,49 @@ impl LiveEpisodes {
         lock(&self.drivers).get(env_id).cloned()
     }
 
-    fn remove(&self, env_id: &str) -> Option<Arc<Driver>> {
+    /// Stops the env's episode, if it has one (the env is deleted, or the client asked);
+    /// whether it had one.
+    pub fn remove(&self, env_id: &str) -> bool {
         let driver = lock(&self.drivers).remove(env_id);
         if let Some(driver) = &driver {
-            driver.stopped.store(true, Ordering::SeqCst);
-            driver.wake.notify_one();
+            driver.stop();
         }
-        driver
+        driver.is_some()
+    }
+
+    /// Whether env `env_id` is driven live now.
+    pub fn drives(&self, env_id: &str) -> bool {
+        lock(&self.drivers).contains_key(env_id)
+    }
+
+    /// Registers a new episode (stopping one it replaces), unless the server is stopping.
+    fn insert(&self, driver: Arc<Driver>) -> Result<(), ApiError> {
+        let mut drivers = lock(&self.drivers);
+        if self.shutting_down.load(Ordering::SeqCst) {
+            return Err(shutting_down());
+        }
+        if let Some(old) = drivers.insert(driver.env_id.clone(), driver) {
+            old.stop();
+        }
+        Ok(())
     }
 
     /// Stops every episode, ending their streams (a graceful stop waits for open responses).
     pub fn shutdown(&self) {
+        let mut drivers = lock(&self.drivers);
         self.shutting_down.store(true, Ordering::SeqCst);
-        let ids: Vec<String> = lock(&self.drivers).keys().cloned().collect();
-        for id in ids {
-            self.remove(&id);
+        for (_, driver) in drivers.drain() {
+            driver.stop();
         }
     }
+}
+
+fn shutting_down() -> ApiError {
+    ApiError::new(
+        StatusCode::SERVICE_UNAVAILABLE,
+        "shutting_down",
+        "the server is stopping",
+    )
 }
 
 /// The controller `name` for `plant`: a model-based one with the plant file's controller
@@ -279,8 +401,9 @@ fn check_budget(steps: u64, step_cost_ns: f64, max_step_ms: f64) -> Result<(), A
     Ok(())
 }
 
-/// Applies `request` to the env's live episode (starting one if it has none): the blocking
-/// part of `POST /v1/envs/{env_id}/live`. Returns the driver and whether it is new.
+/// Applies `request` to the env's live episode, or builds a new one (not yet registered): the
+/// blocking part of `POST /v1/envs/{env_id}/live`. Everything is checked, and the controller
+/// built, before anything changes. Returns the driver and whether it is new.
 fn apply(
     state: &AppState,
     env_id: &str,
@@ -291,16 +414,9 @@ fn apply(
         .live
         .get(env_id)
         .filter(|d| Arc::ptr_eq(&d.session, &session));
-    // Read before the session is locked: the pacing loop locks the episode, then the session.
-    let name = request
-        .controller
-        .clone()
-        .or_else(|| {
-            existing
-                .as_ref()
-                .map(|d| lock(&d.episode).controller_name.clone())
-        })
-        .unwrap_or_else(|| "reference".into());
+    // The episode, then the session: the pacing loop's order. Held together, so that the reset,
+    // the episode's new start and its new pace are one change to the loop.
+    let mut episode = existing.as_ref().map(|d| lock(&d.episode));
     let mut guard = lock(&session);
     let step_cost_ns = guard.step_cost_ns;
     let Env::Single(plant) = &mut guard.env else {
@@ -310,16 +426,20 @@ fn apply(
             "a live episode drives a single env (one created without `num_envs`)",
         ));
     };
-    check(request, plant.spec().action_space.dim())?;
+    let (action_dim, dt) = (plant.spec().action_space.dim(), plant.spec().dt);
+    check(request, action_dim)?;
     if let Some(steps) = request.steps {
         check_budget(steps, step_cost_ns, state.limits.max_step_ms)?;
     }
-    let restart = existing.is_none() || request.controller.is_some() || request.seed.is_some();
-    // Built before the reset, so a bad controller changes nothing.
-    let controller = if restart {
-        Some(controller_for(state, &name, plant.as_ref())?)
-    } else {
-        None
+    let name = request
+        .controller
+        .clone()
+        .or_else(|| episode.as_ref().map(|e| e.controller_name.clone()))
+        .unwrap_or_else(|| "reference".into());
+    let restart = episode.is_none() || request.controller.is_some() || request.seed.is_some();
+    let controller = match restart {
+        true => Some(controller_for(state, &name, plant.as_ref())?),
+        false => None,
     };
     let restarted = match controller {
         Some(mut controller) => {
@@ -330,76 +450,52 @@ fn apply(
         }
         None => None,
     };
-    let action_dim = plant.spec().action_space.dim();
-    let dt = plant.spec().dt;
     drop(guard);
-    let (driver, new) = match existing {
-        Some(driver) => (driver, false),
-        None => {
-            let (updates, _) = broadcast::channel(256);
-            let Some((controller, reset)) = restarted else {
-                return Err(ApiError::internal());
-            };
-            let driver = Arc::new(Driver {
-                env_id: env_id.to_string(),
-                session,
-                dt,
-                episode: Mutex::new(Episode {
-                    controller,
-                    controller_name: name.clone(),
-                    observation: reset.observation,
-                    playing: false,
-                    speed: 1.0,
-                    fastest: false,
-                    offset: vec![0.0; action_dim],
-                    last: LiveFrame::of(reset.info, None, false),
-                    pace: 0,
-                }),
-                updates,
-                wake: Notify::new(),
-                stopped: AtomicBool::new(false),
-            });
-            return Ok((driver, true));
+    if let (Some(driver), Some(episode)) = (&existing, episode.as_mut()) {
+        if let Some((controller, reset)) = restarted {
+            episode.controller = controller;
+            episode.controller_name = name;
+            episode.observation = reset.observation;
+            episode.last = LiveFrame::of(reset.info, None, false);
+            let _ = driver
+                .updates
+                .send(Update::Frames(Arc::new(vec![episode.last.clone()])));
         }
+        episode.set_pace(request);
+        driver.wake.notify_one();
+        return Ok((driver.clone(), false));
+    }
+    let Some((controller, reset)) = restarted else {
+        return Err(ApiError::internal());
     };
-    let mut episode = lock(&driver.episode);
-    if let Some((controller, reset)) = restarted {
-        episode.controller = controller;
-        episode.controller_name = name;
-        episode.observation = reset.observation;
-        episode.last = LiveFrame::of(reset.info, None, false);
-        let _ = driver
-            .updates
-            .send(Update::Frames(Arc::new(vec![episode.last.clone()])));
-    }
-    drop(episode);
-    set_pace(&driver, request);
-    Ok((driver, new))
+    let mut episode = Episode {
+        controller,
+        controller_name: name,
+        observation: reset.observation,
+        playing: false,
+        speed: 1.0,
+        fastest: false,
+        offset: vec![0.0; action_dim],
+        last: LiveFrame::of(reset.info, None, false),
+        pace: 0,
+    };
+    episode.set_pace(request);
+    let (updates, _) = broadcast::channel(256);
+    let driver = Arc::new(Driver {
+        env_id: env_id.to_string(),
+        session,
+        dt,
+        episode: Mutex::new(episode),
+        updates,
+        wake: Notify::new(),
+        stopped: AtomicBool::new(false),
+    });
+    Ok((driver, true))
 }
 
-fn set_pace(driver: &Driver, request: &LiveRequest) {
-    let mut episode = lock(&driver.episode);
-    if let Some(playing) = request.playing {
-        episode.playing = playing && !episode.last.done;
-    }
-    if let Some(speed) = request.speed {
-        episode.speed = speed;
-    }
-    if let Some(fastest) = request.fastest {
-        episode.fastest = fastest;
-    }
-    if let Some(offset) = &request.action_offset {
-        episode.offset = offset.clone();
-    }
-    episode.pace += 1;
-    drop(episode);
-    driver.wake.notify_one();
-}
-
-/// The pacing loop of one episode, until it is removed or its env is gone.
+/// The pacing loop of one episode, until it is stopped or its env is gone.
 async fn drive(driver: Arc<Driver>, store: Arc<EnvStore>, live: Arc<LiveEpisodes>) {
-    // (wall clock, simulated time, pace) at which the current real-time stretch began.
-    let mut origin: Option<(Instant, f64, u64)> = None;
+    let mut origin = None;
     let mut counted = false;
     loop {
         let alive = store
@@ -408,10 +504,13 @@ async fn drive(driver: Arc<Driver>, store: Arc<EnvStore>, live: Arc<LiveEpisodes
         if driver.stopped.load(Ordering::SeqCst) || !alive {
             break;
         }
-        let (playing, speed, fastest, time, pace) = {
-            let e = lock(&driver.episode);
-            (e.playing, e.speed, e.fastest, e.last.time, e.pace)
-        };
+        let tick = Instant::now();
+        let share = live.playing.load(Ordering::SeqCst).max(1) as u32;
+        let d = driver.clone();
+        let (playing, next) = blocking(move || Ok(d.tick(origin, share)))
+            .await
+            .unwrap_or((false, None));
+        origin = next;
         if playing != counted {
             match playing {
                 true => live.playing.fetch_add(1, Ordering::SeqCst),
@@ -419,35 +518,12 @@ async fn drive(driver: Arc<Driver>, store: Arc<EnvStore>, live: Arc<LiveEpisodes
             };
             counted = playing;
         }
-        if !playing {
-            origin = None;
+        if playing {
+            tokio::time::sleep_until((tick + TICK).into()).await;
+        } else {
             // A request that changes the pace wakes it; the timeout notices a deleted env.
             let _ = tokio::time::timeout(Duration::from_millis(500), driver.wake.notified()).await;
-            continue;
         }
-        let tick = Instant::now();
-        let steps = if fastest {
-            MAX_TICK_STEPS
-        } else {
-            if origin.is_none_or(|o| o.2 != pace) {
-                origin = Some((tick, time, pace));
-            }
-            let (wall, simulated, _) = origin.unwrap_or((tick, time, pace));
-            let due = simulated + wall.elapsed().as_secs_f64() * speed;
-            if due - time > MAX_LAG_S * speed.max(1.0) {
-                origin = Some((tick, time, pace));
-            }
-            (((due - time) / driver.dt).floor().max(0.0) as usize).min(MAX_TICK_STEPS)
-        };
-        if steps > 0 {
-            let d = driver.clone();
-            let share = live.playing.load(Ordering::SeqCst).max(1) as u32;
-            match blocking(move || d.advance(steps, TICK_WORK / share)).await {
-                Ok(frames) => driver.publish(frames, MAX_EVENT_FRAMES),
-                Err(e) => driver.fail(&e),
-            }
-        }
-        tokio::time::sleep_until((tick + TICK).into()).await;
     }
     if counted {
         live.playing.fetch_sub(1, Ordering::SeqCst);
@@ -487,9 +563,17 @@ fn driver(state: &AppState, env_id: &str) -> Result<Arc<Driver>, ApiError> {
     responses(
         (status = 200, description = "The episode, changed", body = LiveReply),
         (status = 201, description = "The episode, started (the env reset with `seed`)", body = LiveReply,
-            links(("events" = (operation_id = "live_events",
-                parameters(("env_id" = "$response.body#/env_id")),
-                description = "The episode's frames as they happen")))),
+            links(
+                ("events" = (operation_id = "live_events",
+                    parameters(("env_id" = "$response.body#/env_id")),
+                    description = "The episode's frames as they happen")),
+                ("status" = (operation_id = "live_status",
+                    parameters(("env_id" = "$response.body#/env_id")),
+                    description = "The episode's settings and latest frame")),
+                ("stop" = (operation_id = "stop_live",
+                    parameters(("env_id" = "$response.body#/env_id")),
+                    description = "Stop driving the env")),
+            )),
         BodyErrors,
         TokenErrors,
         (status = 404, description = "Unknown env, controller or run (`unknown_env`, `unknown_controller`, `unknown_run`)", body = ErrorReply),
@@ -503,47 +587,33 @@ pub async fn live_episode(
     ApiJson(request): ApiJson<LiveRequest>,
 ) -> Result<(StatusCode, Json<LiveReply>), ApiError> {
     if state.live.shutting_down.load(Ordering::SeqCst) {
-        return Err(ApiError::new(
-            StatusCode::SERVICE_UNAVAILABLE,
-            "shutting_down",
-            "the server is stopping",
-        ));
+        return Err(shutting_down());
     }
+    let steps = request.steps;
     let s = state.clone();
-    let (driver, new) = blocking(move || {
-        let (driver, new) = apply(&s, &env_id, &request)?;
-        if new {
-            set_pace(&driver, &request);
-        }
-        if let Some(steps) = request.steps {
-            match driver.advance(steps as usize, Duration::MAX) {
-                Ok(frames) => driver.publish(frames, MAX_STEPPED_FRAMES),
-                Err(e) => {
-                    driver.fail(&e);
-                    return Err(e);
-                }
-            }
-        }
-        Ok((driver, new))
-    })
-    .await?;
+    let (driver, new) = blocking(move || apply(&s, &env_id, &request)).await?;
     if new {
-        if let Some(old) = state.live.remove(&driver.env_id) {
-            drop(old);
-        }
-        lock(&state.live.drivers).insert(driver.env_id.clone(), driver.clone());
+        state.live.insert(driver.clone())?;
         tokio::spawn(drive(
             driver.clone(),
             state.store.clone(),
             state.live.clone(),
         ));
     }
+    // Steps after the episode is registered: a failure mid-way leaves it paused where it failed,
+    // and says so on its stream.
+    let d = driver.clone();
+    let reply = blocking(move || match steps {
+        Some(steps) => d.advance(steps as usize),
+        None => Ok(d.reply()),
+    })
+    .await?;
     let status = if new {
         StatusCode::CREATED
     } else {
         StatusCode::OK
     };
-    Ok((status, Json(driver.reply())))
+    Ok((status, Json(reply)))
 }
 
 /// `GET /v1/envs/{env_id}/live`: the episode's settings and latest frame.
@@ -558,7 +628,8 @@ pub async fn live_status(
     State(state): State<AppState>,
     Path(EnvId { env_id }): Path<EnvId>,
 ) -> Result<Json<LiveReply>, ApiError> {
-    Ok(Json(driver(&state, &env_id)?.reply()))
+    let driver = driver(&state, &env_id)?;
+    Ok(Json(blocking(move || Ok(driver.reply())).await?))
 }
 
 /// `DELETE /v1/envs/{env_id}/live`: stops driving the env (the env stays as it is).
@@ -595,10 +666,13 @@ pub async fn live_events(
 ) -> Result<Sse<impl futures_util::Stream<Item = Result<Event, std::convert::Infallible>>>, ApiError>
 {
     let driver = driver(&state, &env_id)?;
-    // Subscribed before the latest frame is read, so no step falls between the two.
-    let receiver = driver.updates.subscribe();
-    let first = vec![lock(&driver.episode).last.clone()];
-    drop(driver);
+    // Subscribed under the episode's lock, which every step's frames are sent under: the first
+    // frame is the latest, and every later batch comes after it.
+    let (receiver, first) = blocking(move || {
+        let episode = lock(&driver.episode);
+        Ok((driver.updates.subscribe(), vec![episode.last.clone()]))
+    })
+    .await?;
     let frames = |frames: &[LiveFrame]| {
         Event::default()
             .event("frames")

@@ -48,24 +48,28 @@ if (fragment) {
   history.replaceState(null, '', location.pathname + location.search);
 }
 
+// One prompt at a time, however many requests were refused.
+let asking = null;
 function askToken() {
-  return new Promise((resolve) => {
+  asking ??= new Promise((resolve) => {
     const dialog = $('token-dialog');
     dialog.addEventListener('close', () => {
       token = $('token-input').value;
       sessionStorage.setItem('mtlhrl-token', token);
+      asking = null;
       resolve();
     }, { once: true });
     dialog.showModal();
   });
+  return asking;
 }
 
-async function call(method, path, body, accept = 'application/json') {
+async function call(method, path, body, accept = 'application/json', signal = undefined) {
   for (;;) {
     const headers = { Accept: accept };
     if (token) headers.Authorization = `Bearer ${token}`;
     if (body !== undefined) headers['Content-Type'] = 'application/json';
-    const reply = await fetch(path, { method, headers, body: body === undefined ? undefined : JSON.stringify(body) });
+    const reply = await fetch(path, { method, headers, signal, body: body === undefined ? undefined : JSON.stringify(body) });
     if (reply.status === 401) {
       await askToken();
       continue;
@@ -165,6 +169,10 @@ function resize() {
 new ResizeObserver(resize).observe(canvas.parentElement);
 
 function clearWorld() {
+  world.traverse((o) => {
+    o.geometry?.dispose();
+    o.material?.dispose();
+  });
   world.clear();
 }
 
@@ -353,6 +361,15 @@ async function live(body) {
 }
 
 async function newEpisode() {
+  $('start').disabled = true;
+  try {
+    return await startEpisode();
+  } finally {
+    $('start').disabled = false;
+  }
+}
+
+async function startEpisode() {
   const plant = $('plant').value;
   const choice = $('controller').value;
   const controller = choice === 'manual' ? 'zero' : choice;
@@ -365,6 +382,8 @@ async function newEpisode() {
   view.envId = created.env_id;
   view.plant = plant;
   view.frames = 0;
+  for (const p of Object.values(view.plots)) p.plot.destroy();
+  view.plots = {};
   $('plots').replaceChildren();
   clearWorld();
   const started = await live({ controller, seed, playing: false, ...pace() });
@@ -463,8 +482,10 @@ view.runs = runs;
 
 /** Reads an event stream `path` (with the token), calling `handle(name, data)` per event. */
 async function events(path, signal, handle) {
-  const reply = await call('GET', path, undefined, 'text/event-stream');
+  // The signal aborts the request itself, and a stream being read.
+  const reply = await call('GET', path, undefined, 'text/event-stream', signal);
   const reader = reply.body.pipeThrough(new TextDecoderStream()).getReader();
+  if (signal.aborted) { reader.cancel(); return; }
   signal.addEventListener('abort', () => reader.cancel());
   let buffer = '';
   for (;;) {
@@ -512,6 +533,7 @@ async function followRun(id) {
   runs.chosen = id;
   listRuns();
   const box = $('run-curve');
+  runs.curve?.plot.destroy();
   box.replaceChildren();
   const width = Math.max(420, $('side').clientWidth - 40);
   const data = [[], []];

@@ -3,8 +3,9 @@
 The built-in `positive_data_acceptance` check only sees status codes. On the four routes with a
 request body the service answers 422 both for "this body is not what the document describes"
 (code `invalid_body`: the document is wrong) and for "this body does not fit this env or plant"
-(`wrong_shape`, `invalid_config`, `non_finite`, `out_of_bounds`, `numerical`: a rule the
-document cannot state, such as an action's length being the env's action dimension).
+(`wrong_shape`, `invalid_config`, `non_finite`, `out_of_bounds`, `numerical`, and a live
+episode's `vector_env` and `over_budget`: a rule the document cannot state, such as an action's
+length being the env's action dimension).
 schemathesis.toml lets 422 through for those routes; this check takes the first kind back.
 """
 
@@ -14,7 +15,9 @@ import schemathesis
 
 # 422 codes whose rule depends on the env, the plant or the server's limits, not on the body's
 # shape alone (see README "The service": every error's code).
-STATE_DEPENDENT_422 = frozenset({"wrong_shape", "non_finite", "out_of_bounds", "invalid_config", "numerical"})
+STATE_DEPENDENT_422 = frozenset(
+    {"wrong_shape", "non_finite", "out_of_bounds", "invalid_config", "numerical", "vector_env", "over_budget"}
+)
 
 
 @schemathesis.check
