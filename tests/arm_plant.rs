@@ -260,3 +260,51 @@ fn observation_is_noisy_error_then_reference() {
     }
     assert_eq!(reset.info.error, reset.observation[..5]);
 }
+
+#[test]
+fn reporting_contacts_changes_no_bit_of_the_physics_and_reports_the_closest_pair() {
+    let report = Arm5dofConfig {
+        contacts: mtlhrl::plant::arm::ContactMode::Report,
+        ..Default::default()
+    };
+    let (off, on) = (
+        run(&mut plant(Arm5dofConfig::default()), 3, 300),
+        run(&mut plant(report.clone()), 3, 300),
+    );
+    assert_eq!(state_bits(&off), state_bits(&on));
+    assert_eq!(
+        bits(off.iter().map(|s| s.reward)),
+        bits(on.iter().map(|s| s.reward))
+    );
+    for (a, b) in off.iter().zip(&on) {
+        assert_eq!(a.observation, b.observation);
+        assert!(a.info.contacts.is_none(), "off reports nothing");
+    }
+    // Each step's report is the clearance of that step's joint positions, and the count of
+    // steps in contact never falls within the episode.
+    let geometry =
+        mtlhrl::plant::arm::clearance::ArmGeometry::new(&report.description().unwrap()).unwrap();
+    let model =
+        mtlhrl::plant::arm::rigid_body::RigidBodyModel::new(&report.description().unwrap(), 9.81);
+    let mut before = 0;
+    for step in &on {
+        let contacts = step.info.contacts.as_ref().expect("report mode reports");
+        let closest = geometry
+            .clearance(&model.link_poses(&step.info.state[..5]))
+            .unwrap();
+        assert_eq!(
+            (contacts.clearance, &contacts.between),
+            (closest.distance, &closest.between)
+        );
+        assert!(contacts.steps_in_contact >= before);
+        assert_eq!(
+            contacts.steps_in_contact - before,
+            usize::from(contacts.clearance <= 0.0)
+        );
+        before = contacts.steps_in_contact;
+    }
+    // A reset starts the count over.
+    let mut p = plant(report);
+    let first = p.reset(Some(3), &ResetOptions::default()).unwrap();
+    assert_eq!(first.info.contacts.unwrap().steps_in_contact, 0);
+}

@@ -109,6 +109,7 @@ impl Unstable {
             disturbance_active: false,
             diverged: self.x.abs() > BOUND,
             episode_seed: self.episode.seed,
+            contacts: None,
         }
     }
 }

@@ -41,6 +41,43 @@ pub struct Trajectory {
     /// Control periods of a full episode (the plant's `max_steps`): a diverged episode is
     /// charged for those it did not run.
     pub max_steps: usize,
+    /// The contacts of a plant that reports them (arm5dof's `contacts = "report"`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contacts: Option<EpisodeContacts>,
+}
+
+/// An episode's contacts: its smallest clearance and the time it spent in contact.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EpisodeContacts {
+    /// The smallest clearance over the episode, m (negative: a penetration that deep).
+    pub min_clearance: f64,
+    /// The pair at that clearance.
+    pub between: [String; 2],
+    /// Time of the episode spent in contact (steps that ended with clearance <= 0 times dt), s.
+    pub contact_time: f64,
+}
+
+impl EpisodeContacts {
+    /// Folds one instant's report into the episode's.
+    pub fn record(summary: &mut Option<Self>, report: &crate::plant::ContactReport, dt: f64) {
+        let contact_time = report.steps_in_contact as f64 * dt;
+        match summary {
+            Some(s) => {
+                if report.clearance < s.min_clearance {
+                    s.min_clearance = report.clearance;
+                    s.between = report.between.clone();
+                }
+                s.contact_time = contact_time;
+            }
+            None => {
+                *summary = Some(Self {
+                    min_clearance: report.clearance,
+                    between: report.between.clone(),
+                    contact_time,
+                })
+            }
+        }
+    }
 }
 
 impl Trajectory {
@@ -285,6 +322,7 @@ mod tests {
             times,
             diverged: false,
             max_steps: n,
+            contacts: None,
         }
     }
 
@@ -303,6 +341,7 @@ mod tests {
             rewards: vec![-1.0; n],
             diverged: n < max_steps,
             max_steps,
+            contacts: None,
         }
     }
 
@@ -511,6 +550,7 @@ mod tests {
             rewards: vec![],
             diverged: false,
             max_steps: 2,
+            contacts: None,
         };
         let text = trajectory.to_csv();
         assert!(

@@ -79,6 +79,9 @@ pub fn rollout(
         t.references.push(info.reference.clone());
         t.errors.push(info.error.clone());
         t.disturbed.push(info.disturbance_active);
+        if let Some(report) = &info.contacts {
+            crate::eval::metrics::EpisodeContacts::record(&mut t.contacts, report, t.dt);
+        }
     };
     trajectory.times.reserve(steps + 1);
     trajectory.errors.reserve(steps + 1);
@@ -111,6 +114,9 @@ pub struct SeedResult {
     pub metrics: Metrics,
     /// Whether its episode diverged.
     pub diverged: bool,
+    /// Its smallest clearance and time in contact, where the plant reports contacts.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contacts: Option<crate::eval::metrics::EpisodeContacts>,
 }
 
 /// The outcome of the protocol.
@@ -203,6 +209,7 @@ pub fn evaluate(
             seed,
             metrics: Metrics::of(&trajectory, &settings),
             diverged: trajectory.diverged,
+            contacts: trajectory.contacts.clone(),
         });
         trajectories.push(trajectory);
     }

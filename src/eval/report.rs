@@ -70,6 +70,15 @@ pub fn table(report: &EvalReport, prediction: Option<&OuPrediction>) -> String {
         "diverged {}  never settled {}",
         report.diverged, report.unsettled
     );
+    for r in &report.per_seed {
+        if let Some(c) = &r.contacts {
+            let _ = writeln!(
+                out,
+                "seed {}: min clearance {:.4} m ({} - {}), {:.2} s in contact",
+                r.seed, c.min_clearance, c.between[0], c.between[1], c.contact_time
+            );
+        }
+    }
     if let Some(p) = prediction {
         let _ = writeln!(out, "OU prediction: IAE {:.4}  ISE {:.4}", p.iae, p.ise);
         let stds: Vec<String> = p.stationary_std.iter().map(|s| format!("{s:.4}")).collect();

@@ -351,6 +351,7 @@ impl Hyperchaos8d {
             disturbance_active: false,
             diverged: self.diverged,
             episode_seed: self.episode.seed,
+            contacts: None,
         }
     }
 

@@ -166,6 +166,21 @@ pub struct StepInfo {
     /// The seed the noise streams of this episode were drawn from; `None` when a reset without
     /// a seed continued the previous streams.
     pub episode_seed: Option<u64>,
+    /// The clearance of a plant that reports its contacts (arm5dof's `contacts = "report"`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contacts: Option<ContactReport>,
+}
+
+/// The contacts a plant reports with every observation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
+pub struct ContactReport {
+    /// The smallest signed distance between shapes that may touch, m: the gap, or minus the
+    /// deepest penetration when some overlap (0: touching).
+    pub clearance: f64,
+    /// The closest pair: two links, or a link and `ground`.
+    pub between: [String; 2],
+    /// Steps of this episode that ended with some pair in contact (clearance <= 0).
+    pub steps_in_contact: usize,
 }
 
 /// The result of [`Plant::reset`].

@@ -220,6 +220,7 @@ impl Pendulum {
             disturbance_active: false,
             diverged: false,
             episode_seed: self.episode.seed,
+            contacts: None,
         }
     }
 }

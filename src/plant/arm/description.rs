@@ -29,6 +29,49 @@ pub struct ArmJoint {
     pub armature: f64,
 }
 
+/// A collision primitive of the URDF (`<collision><geometry>`), in its link's frame.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Primitive {
+    /// `<box size>`: full edge lengths, m.
+    Box {
+        /// Edge lengths along the shape frame's x, y, z.
+        size: [f64; 3],
+    },
+    /// `<cylinder>` along the shape frame's z.
+    Cylinder {
+        /// Radius, m.
+        radius: f64,
+        /// Length along z, m.
+        length: f64,
+    },
+    /// `<capsule>` along the shape frame's z (a cylinder of `length` with hemispherical caps).
+    Capsule {
+        /// Radius, m.
+        radius: f64,
+        /// Length of the cylindrical part along z, m.
+        length: f64,
+    },
+    /// `<sphere>`.
+    Sphere {
+        /// Radius, m.
+        radius: f64,
+    },
+    /// `<mesh>`: kept by name; the clearance queries do not read mesh files yet.
+    Mesh {
+        /// The file the URDF names.
+        filename: String,
+    },
+}
+
+/// One `<collision>` element: a primitive at a pose in its link's frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Collision {
+    /// Pose of the shape frame in the link frame.
+    pub origin: Isometry3<f64>,
+    /// The shape.
+    pub primitive: Primitive,
+}
+
 /// The inertial data of one moving link, in its own frame.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ArmLink {
@@ -40,6 +83,8 @@ pub struct ArmLink {
     pub com: Vector3<f64>,
     /// Inertia tensor about the centre of mass, in link-frame axes, kg m^2.
     pub inertia: Matrix3<f64>,
+    /// Its collision shapes.
+    pub collisions: Vec<Collision>,
 }
 
 /// A checked serial arm: `joints[i]` moves `links[i]`.
@@ -49,6 +94,8 @@ pub struct ArmDescription {
     pub name: String,
     /// The fixed base link's name.
     pub base: String,
+    /// The base's collision shapes.
+    pub base_collisions: Vec<Collision>,
     /// Joints from the base outwards.
     pub joints: Vec<ArmJoint>,
     /// The moving links, `links[i]` the child of `joints[i]`.
@@ -65,6 +112,53 @@ fn pose(p: &urdf_rs::Pose) -> Isometry3<f64> {
     let rotation =
         UnitQuaternion::from_rotation_matrix(&Rotation3::from_euler_angles(roll, pitch, yaw));
     Isometry3::from_parts(Translation3::new(x, y, z), rotation)
+}
+
+/// The checked `<collision>` elements of `link`.
+fn collisions(link: &urdf_rs::Link) -> Result<Vec<Collision>> {
+    link.collision
+        .iter()
+        .map(|c| {
+            let bad = |what: &str| {
+                Err(Error::Urdf(format!(
+                    "link '{}': a <collision> {what}",
+                    link.name
+                )))
+            };
+            if !finite(&c.origin.xyz.0) || !finite(&c.origin.rpy.0) {
+                return bad("has a non-finite origin");
+            }
+            let positive = |values: &[f64]| values.iter().all(|v| v.is_finite() && *v > 0.0);
+            let primitive = match &c.geometry {
+                urdf_rs::Geometry::Box { size } if positive(&size.0) => {
+                    Primitive::Box { size: size.0 }
+                }
+                urdf_rs::Geometry::Cylinder { radius, length } if positive(&[*radius, *length]) => {
+                    Primitive::Cylinder {
+                        radius: *radius,
+                        length: *length,
+                    }
+                }
+                urdf_rs::Geometry::Capsule { radius, length } if positive(&[*radius, *length]) => {
+                    Primitive::Capsule {
+                        radius: *radius,
+                        length: *length,
+                    }
+                }
+                urdf_rs::Geometry::Sphere { radius } if positive(&[*radius]) => {
+                    Primitive::Sphere { radius: *radius }
+                }
+                urdf_rs::Geometry::Mesh { filename, .. } => Primitive::Mesh {
+                    filename: filename.clone(),
+                },
+                _ => return bad("needs positive, finite dimensions"),
+            };
+            Ok(Collision {
+                origin: pose(&c.origin),
+                primitive,
+            })
+        })
+        .collect()
 }
 
 fn finite(values: &[f64]) -> bool {
@@ -197,6 +291,7 @@ impl ArmDescription {
                 mass,
                 com: frame.translation.vector,
                 inertia: rotation.matrix() * inertia_local * rotation.matrix().transpose(),
+                collisions: collisions(child)?,
             });
             parent = child_name.clone();
             if joints.len() > robot.joints.len() {
@@ -209,9 +304,11 @@ impl ArmDescription {
                 robot.joints.len() - joints.len()
             ));
         }
+        let base_link = link(base).expect("the base is one of the links");
         Ok(Self {
             name: robot.name.clone(),
             base: base.to_string(),
+            base_collisions: collisions(base_link)?,
             joints,
             links,
         })

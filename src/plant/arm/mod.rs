@@ -11,6 +11,7 @@
 //! error (for rewards and metrics) is q_d - q, and the observation is
 //! `[e + v (10), q_d (5), q_d' (5)]`.
 
+pub mod clearance;
 pub mod description;
 pub mod rigid_body;
 pub mod sim;
@@ -27,9 +28,10 @@ use crate::model::Dynamics;
 use crate::plant::episode::Episode;
 use crate::plant::noise::{GaussianStream, StreamId};
 use crate::plant::{
-    ActionBounds, BoxSpace, ErrorCost, NoiseSource, Plant, PlantSpec, Reset, ResetOptions, Step,
-    StepInfo, apply_action_bounds, tracking_reward,
+    ActionBounds, BoxSpace, ContactReport, ErrorCost, NoiseSource, Plant, PlantSpec, Reset,
+    ResetOptions, Step, StepInfo, apply_action_bounds, tracking_reward,
 };
+use clearance::{ArmGeometry, Clearance};
 use description::{ARM5DOF_URDF, ArmDescription};
 use rigid_body::RigidBodyModel;
 use sim::RapierArm;
@@ -121,6 +123,20 @@ pub struct Arm5dofConfig {
     pub error_cost: ErrorCost,
     /// Weight rho of the action term in the reward -(c(q_d - q) + rho |u / effort|^2) dt.
     pub action_cost: f64,
+    /// `off`: no geometry; `report`: every step's info carries the clearance between the links
+    /// and the ground (the physics unchanged).
+    pub contacts: ContactMode,
+}
+
+/// What the arm does with its links' collision shapes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ContactMode {
+    /// Nothing: the links pass through each other and the ground (the paper's protocol).
+    #[default]
+    Off,
+    /// The clearance reported in every step's info; the physics as with `off`.
+    Report,
 }
 
 impl Default for Arm5dofConfig {
@@ -164,6 +180,7 @@ impl Default for Arm5dofConfig {
             divergence_velocity: 100.0,
             error_cost: ErrorCost::Squared,
             action_cost: 0.01,
+            contacts: ContactMode::Off,
         }
     }
 }
@@ -470,6 +487,10 @@ pub struct Arm5dof {
     last_action: Option<[f64; DOF]>,
     action_clipped: bool,
     diverged: bool,
+    /// The collision geometry, with `contacts = "report"`.
+    geometry: Option<ArmGeometry>,
+    /// The closest pair now, and the episode's steps that ended in contact.
+    contact: Option<(Clearance, usize)>,
 }
 
 impl Arm5dof {
@@ -524,6 +545,10 @@ impl Arm5dof {
             &config.initial_position,
             &config.initial_velocity,
         );
+        let geometry = match config.contacts {
+            ContactMode::Off => None,
+            ContactMode::Report => Some(ArmGeometry::new(&arm)?),
+        };
         Ok(Self {
             q: config.initial_position,
             v: config.initial_velocity,
@@ -537,8 +562,16 @@ impl Arm5dof {
             last_action: None,
             action_clipped: false,
             diverged: false,
+            geometry,
+            contact: None,
             config,
         })
+    }
+
+    /// The closest pair at the current joint positions (with `contacts = "report"`).
+    fn closest_pair(&self) -> Option<Clearance> {
+        let poses = self.model.rigid_body().link_poses(&self.q);
+        self.geometry.as_ref()?.clearance(&poses)
     }
 
     /// The plant's config.
@@ -592,6 +625,14 @@ impl Arm5dof {
             disturbance_active: self.config.disturbance_active(t),
             diverged: self.diverged,
             episode_seed: self.episode.seed,
+            contacts: self
+                .contact
+                .as_ref()
+                .map(|(closest, steps_in_contact)| ContactReport {
+                    clearance: closest.distance,
+                    between: closest.between.clone(),
+                    steps_in_contact: *steps_in_contact,
+                }),
         }
     }
 }
@@ -643,6 +684,7 @@ impl Plant for Arm5dof {
         self.last_action = None;
         self.action_clipped = false;
         self.diverged = false;
+        self.contact = self.closest_pair().map(|c| (c, 0));
         let observation = self.observe();
         Ok(Reset {
             observation,
@@ -680,6 +722,11 @@ impl Plant for Arm5dof {
         self.last_action = Some(std::array::from_fn(|i| applied[i]));
         self.action_clipped = clipped;
         self.diverged = !finite;
+        if let Some(closest) = self.closest_pair() {
+            let touching = usize::from(closest.distance <= 0.0);
+            let before = self.contact.as_ref().map_or(0, |c| c.1);
+            self.contact = Some((closest, before + touching));
+        }
 
         let observation = self.observe();
         let error = self.tracking_error();
