@@ -73,6 +73,25 @@ async fn a_live_episode_steps_as_its_controller_does_in_process_bit_for_bit() {
     assert_eq!(status, StatusCode::OK, "{restarted}");
     assert_eq!(restarted["frame"]["state"], in_process(4, 40, &offset)[40]);
     assert_eq!(restarted["action_offset"], json!(offset));
+    assert!(
+        restarted["frame"].get("contacts").is_none(),
+        "off reports none"
+    );
+    // An env that reports contacts: each frame carries the env's own report.
+    let reporting = create(
+        &r,
+        json!({"plant": "arm5dof", "config": {"contacts": "report"}}),
+    )
+    .await;
+    let (_, stepped) = post(
+        &r,
+        &format!("/v1/envs/{reporting}/live"),
+        json!({"steps": 20}),
+    )
+    .await;
+    let (_, state) = get(&r, &format!("/v1/envs/{reporting}/state")).await;
+    assert_eq!(stepped["frame"]["contacts"], state["contacts"]);
+    assert!(state["contacts"]["clearance"].is_f64(), "{state}");
 }
 
 #[tokio::test]

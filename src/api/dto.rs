@@ -719,6 +719,9 @@ pub struct LiveFrame {
     pub diverged: bool,
     /// Whether the episode is over (diverged or at its horizon): reset it to go on.
     pub done: bool,
+    /// The arm's clearance, when its env reports contacts (`contacts = "report"`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub contacts: Option<crate::plant::ContactReport>,
 }
 
 /// A live episode's settings and its latest frame.

@@ -49,6 +49,7 @@ impl LiveFrame {
             disturbance_active: info.disturbance_active,
             diverged: info.diverged,
             done: done || info.diverged,
+            contacts: info.contacts,
         }
     }
 }
@@ -715,6 +716,7 @@ mod tests {
             disturbance_active: false,
             diverged: false,
             done: false,
+            contacts: None,
         }
     }
 

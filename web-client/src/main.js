@@ -213,7 +213,15 @@ async function armScene() {
     world.add(robot);
     return robot;
   };
-  const actual = build(new THREE.MeshStandardMaterial({ color: '#3b6fb6', roughness: 0.55, metalness: 0.1 }));
+  const blue = new THREE.MeshStandardMaterial({ color: '#3b6fb6', roughness: 0.55, metalness: 0.1 });
+  const red = new THREE.MeshStandardMaterial({ color: '#d62728', roughness: 0.55, metalness: 0.1 });
+  const actual = build(blue);
+  // Each link's own meshes (not its child links'), to colour the links in contact.
+  const linkMeshes = Object.fromEntries(Object.entries(actual.links).map(([name, link]) => {
+    const meshes = [];
+    for (const child of link.children) if (child.isURDFCollider) child.traverse((o) => { if (o.isMesh) meshes.push(o); });
+    return [name, meshes];
+  }));
   const ghost = build(new THREE.MeshStandardMaterial({ color: '#e8833a', transparent: true, opacity: 0.28, depthWrite: false }));
   const grid = new THREE.GridHelper(2.4, 12, '#9aa3b2', '#c9ced8');
   grid.rotation.x = Math.PI / 2;
@@ -231,9 +239,18 @@ async function armScene() {
         actual.setJointValue(name, frame.state[i]);
         ghost.setJointValue(name, frame.reference[i]);
       });
+      const touching = frame.contacts && frame.contacts.clearance <= 0 ? frame.contacts.between : [];
+      for (const [name, meshes] of Object.entries(linkMeshes)) {
+        const material = touching.includes(name) ? red : blue;
+        for (const mesh of meshes) mesh.material = material;
+      }
       actual.updateMatrixWorld(true);
       const p = world.worldToLocal(hand.getWorldPosition(new THREE.Vector3()));
       trail(p.x, p.y, p.z);
+    },
+    /** The links drawn in contact (red), for the tests. */
+    inContact() {
+      return Object.entries(linkMeshes).filter(([, meshes]) => meshes.length && meshes[0].material === red).map(([name]) => name);
     },
     /** The actual arm's box on the canvas, in drawing-buffer pixels (the tests look in it). */
     screenBox() {
@@ -327,7 +344,11 @@ function onFrames(frames) {
   const last = frames[frames.length - 1];
   if (!last) return;
   showReadout(last);
-  $('view-caption').textContent = `t = ${last.time.toFixed(2)} s, step ${last.step}${last.disturbance_active ? ', disturbance on' : ''}`;
+  const contacts = last.contacts
+    ? `; clearance ${last.contacts.clearance.toFixed(3)} m (${last.contacts.between.join(' – ')}), ${last.contacts.steps_in_contact} steps in contact`
+    : '';
+  $('view-caption').textContent = `t = ${last.time.toFixed(2)} s, step ${last.step}${last.disturbance_active ? ', disturbance on' : ''}${contacts}`;
+  $('view-caption').dataset.clearance = last.contacts ? String(last.contacts.clearance) : '';
   if (last.done) {
     setPlaying(false);
     status(last.diverged ? 'diverged: the episode is over (start a new one)' : 'episode over (start a new one)', last.diverged);
@@ -374,7 +395,11 @@ async function startEpisode() {
   const choice = $('controller').value;
   const controller = choice === 'manual' ? 'zero' : choice;
   const seed = Number($('seed').value) || 0;
-  const config = { ...($('noise').checked ? {} : QUIET[plant]), ...($('disturbance').checked ? {} : CALM[plant]) };
+  const config = {
+    ...($('noise').checked ? {} : QUIET[plant]),
+    ...($('disturbance').checked ? {} : CALM[plant]),
+    ...(plant === 'arm5dof' && $('contacts').checked ? { contacts: 'report' } : {}),
+  };
   view.stream?.abort();
   if (view.envId) await call('DELETE', `/v1/envs/${view.envId}`).catch(() => {});
   view.envId = null;

@@ -102,7 +102,8 @@ async function main() {
 
     // (b) The joint angles the page shows are the server's state.
     const shown = await page.$$eval('#readout td[data-col=actual]', (cells) => cells.map((c) => Number(c.dataset.value)));
-    const state = (await api(url, `/v1/envs/${envId}/state`)).state;
+    const info = await api(url, `/v1/envs/${envId}/state`);
+    const { state } = info;
     assert.equal(shown.length, 5);
     shown.forEach((q, i) => assert.ok(Math.abs(q - state[i]) <= 1e-9, `joint ${i}: shown ${q}, state ${state[i]}`));
 
@@ -124,6 +125,25 @@ async function main() {
       }
     }
     assert.ok(blue > 500, `the arm's box ${JSON.stringify(box)} holds ${blue} blue pixels`);
+    // The env reports contacts (the page's default): the caption shows the env's clearance,
+    // and the links in contact are drawn red. Step on until some are (the paper's trajectory
+    // puts the hand into the floor for half the episode).
+    assert.equal(Number(await page.$eval('#view-caption', (c) => c.dataset.clearance)), info.contacts.clearance);
+    let touching = [];
+    for (let k = 0; k < 10 && touching.length === 0; k++) {
+      const { contacts, step } = await page.evaluate(() => window.mtlhrl.last);
+      const drawn = await page.evaluate(() => window.mtlhrl.drawer.inContact());
+      if (contacts.clearance <= 0) {
+        touching = contacts.between.filter((name) => name !== 'ground');
+        assert.deepEqual(drawn, touching, `drawn red at clearance ${contacts.clearance}`);
+        await page.screenshot({ path: path.join(shots, 'web-arm-contact.png') });
+      } else {
+        assert.deepEqual(drawn, [], `nothing red at clearance ${contacts.clearance}`);
+        await page.click('#step');
+        await page.waitForFunction((n) => window.mtlhrl.last.step === n, step + STEPS);
+      }
+    }
+    assert.ok(touching.length > 0, 'no contact within 10 x 200 steps');
     await page.click('#play');
     await page.waitForFunction((n) => window.mtlhrl.last.step >= n + 50, STEPS);
     const after = await page.evaluate(readCanvas);
@@ -163,7 +183,7 @@ async function main() {
 
     // (e) Nothing went wrong on the way.
     assert.deepEqual(problems, []);
-    console.log(`page test passed: ${points} error points, ${blue} blue arm pixels, ${changed} changed, ${states.points} state points, a run's curve of ${curve[0].length} points; screenshots in ${shots}`);
+    console.log(`page test passed: ${points} error points, ${blue} blue arm pixels, ${touching.join(' and ')} drawn in contact, ${changed} changed, ${states.points} state points, a run's curve of ${curve[0].length} points; screenshots in ${shots}`);
   } finally {
     await browser.close();
     server.kill('SIGTERM');
