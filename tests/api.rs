@@ -11,7 +11,6 @@ use axum::Router;
 use axum::body::Body;
 use axum::http::{Request, StatusCode};
 use common::api::*;
-use http_body_util::BodyExt;
 use mtlhrl::api::ServeConfig;
 use mtlhrl::plant::hyperchaos::{Hyperchaos8d, Hyperchaos8dConfig};
 use mtlhrl::plant::{Plant, ResetOptions};
@@ -471,16 +470,7 @@ async fn metrics_count_requests_steps_and_envs() {
         .oneshot(Request::get("/metrics").body(Body::empty()).unwrap())
         .await
         .unwrap();
-    let text = String::from_utf8(
-        response
-            .into_body()
-            .collect()
-            .await
-            .unwrap()
-            .to_bytes()
-            .to_vec(),
-    )
-    .unwrap();
+    let text = body_text(response).await;
     // Whole lines: `steps_total 3` must not pass for 30.
     let lines: Vec<&str> = text.lines().collect();
     for line in [

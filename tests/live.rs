@@ -315,16 +315,7 @@ async fn the_page_and_the_urdf_it_draws_are_served_and_only_the_data_needs_the_t
             .unwrap()
             .starts_with("text/html")
     );
-    let html = String::from_utf8(
-        response
-            .into_body()
-            .collect()
-            .await
-            .unwrap()
-            .to_bytes()
-            .to_vec(),
-    )
-    .unwrap();
+    let html = body_text(response).await;
     assert!(html.contains("id=\"scene\""), "{html}");
     // Every script and stylesheet the page names is served, from this binary (no CDN).
     let assets: Vec<&str> = html

@@ -327,28 +327,16 @@ fn controller_for(
     name: &str,
     plant: &dyn Plant,
 ) -> Result<Box<dyn Controller>, ApiError> {
-    let id = &plant.spec().id;
-    match name.strip_prefix("run:") {
-        Some(run) => {
-            let runs = state.runs.as_ref().ok_or_else(|| {
-                ApiError::new(
-                    StatusCode::SERVICE_UNAVAILABLE,
-                    "no_runs",
-                    "this server has no training runs (it was started without a data dir)",
-                )
-            })?;
-            let dir = runs.checkpoint_of(run, id)?;
-            Ok(crate::learn::train::load_live_policy(&dir)?.0)
-        }
-        None => {
-            let config = crate::eval::run::RunConfig::load(id, None, &[], None)?;
-            Ok(crate::control::build_controller(
-                name,
-                plant,
-                &config.controller,
-            )?)
-        }
+    let config = crate::eval::run::RunConfig::load(&plant.spec().id, None, &[], None)?;
+    if name.starts_with("run:") {
+        let runs = crate::api::runs::manager(state)?;
+        return Ok(runs.controller(name, plant, &config.controller)?);
     }
+    Ok(crate::control::build_controller(
+        name,
+        plant,
+        &config.controller,
+    )?)
 }
 
 fn invalid(message: impl Into<String>) -> ApiError {

@@ -21,7 +21,7 @@ use crate::runs::evaluation::Evaluations;
 use crate::runs::policy::{Policies, Request};
 
 /// The server's runs, or 503 when it was started without a data dir.
-fn manager(state: &AppState) -> Result<Arc<RunManager>, ApiError> {
+pub(crate) fn manager(state: &AppState) -> Result<Arc<RunManager>, ApiError> {
     state.runs.clone().ok_or_else(|| {
         ApiError::new(
             StatusCode::SERVICE_UNAVAILABLE,

@@ -157,6 +157,28 @@ pub fn start_server(config: crate::api::ServeConfig) -> Result<SocketAddr> {
         .map_err(Error::Io)
 }
 
+/// Times `n` POSTs of `body` to `path` (after a tenth as many untimed ones), in microseconds,
+/// and the size of the last reply; any status but 200 is an error.
+fn round_trips(http: &mut RawHttp, path: &str, body: &str, n: usize) -> Result<(Vec<f64>, usize)> {
+    let mut samples = Vec::with_capacity(n);
+    let mut reply_bytes = 0;
+    for k in 0..n + n / 10 {
+        let start = Instant::now();
+        let (status, reply) = http.request("POST", path, body)?;
+        if k >= n / 10 {
+            samples.push(start.elapsed().as_secs_f64() * 1e6);
+        }
+        if status != 200 {
+            return Err(Error::Io(format!(
+                "{path}: HTTP {status}: {}",
+                String::from_utf8_lossy(&reply)
+            )));
+        }
+        reply_bytes = reply.len();
+    }
+    Ok((samples, reply_bytes))
+}
+
 /// Benchmarks `mtlhrl serve` at `addr` on hyperchaos8d.
 pub fn bench_mtlhrl(
     addr: SocketAddr,
@@ -173,20 +195,7 @@ pub fn bench_mtlhrl(
     let id = created["env_id"].as_str().unwrap_or_default().to_string();
     let path = format!("/v1/envs/{id}/step");
     let body = format!("{{\"action\": {HOLD}}}");
-    for _ in 0..steps / 10 {
-        http.request("POST", &path, &body)?;
-    }
-    let mut samples = Vec::with_capacity(steps);
-    let mut reply_bytes = 0;
-    for _ in 0..steps {
-        let start = Instant::now();
-        let (status, reply) = http.request("POST", &path, &body)?;
-        samples.push(start.elapsed().as_secs_f64() * 1e6);
-        if status != 200 {
-            return Err(Error::Io(format!("step: HTTP {status}")));
-        }
-        reply_bytes = reply.len();
-    }
+    let (samples, reply_bytes) = round_trips(&mut http, &path, &body, steps)?;
     // Headers: the request's ~110 bytes of head, the reply's ~100.
     let floor = loopback_floor(steps, body.len() + 110, reply_bytes + 100)?;
     let create = format!(
@@ -278,25 +287,8 @@ fn time_policy(
         "{{\"observations\": [{}]}}",
         vec![row.as_str(); batch_size].join(", ")
     );
-    let mut time = |body: &str, n: usize| -> Result<Vec<f64>> {
-        let mut samples = Vec::with_capacity(n);
-        for k in 0..n + n / 10 {
-            let start = Instant::now();
-            let (status, reply) = http.request("POST", path, body)?;
-            if k >= n / 10 {
-                samples.push(start.elapsed().as_secs_f64() * 1e6);
-            }
-            if status != 200 {
-                return Err(Error::Io(format!(
-                    "{path}: HTTP {status}: {}",
-                    String::from_utf8_lossy(&reply)
-                )));
-            }
-        }
-        Ok(samples)
-    };
-    let single = latency(time(&single, requests)?);
-    let batch_samples = time(&batch, batches)?;
+    let single = latency(round_trips(http, path, &single, requests)?.0);
+    let batch_samples = round_trips(http, path, &batch, batches)?.0;
     let seconds: f64 = batch_samples.iter().sum::<f64>() * 1e-6;
     Ok(PolicyFigures {
         policy,

@@ -129,21 +129,15 @@ impl Evaluations {
         write_json(&self.dir(&record.id), "job.json", record)
     }
 
-    /// The job's controller: a model-based one, or a run's policy read from its checkpoint as
-    /// its training process may be writing it (`load_live_policy`).
+    /// The job's controller (a model-based one, or a run's latest checkpoint).
     fn controller(
         &self,
         request: &EvaluationRequest,
         plant: &dyn crate::plant::Plant,
         run: &RunConfig,
     ) -> Result<Box<dyn crate::control::Controller>> {
-        match request.controller.strip_prefix("run:") {
-            Some(id) => {
-                let dir = self.runs.checkpoint_of(id, &request.plant)?;
-                Ok(crate::learn::train::load_live_policy(&dir)?.0)
-            }
-            None => crate::control::build_controller(&request.controller, plant, &run.controller),
-        }
+        self.runs
+            .controller(&request.controller, plant, &run.controller)
     }
 
     /// The job's effective config.

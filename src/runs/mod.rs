@@ -365,6 +365,24 @@ impl RunManager {
         &self.root
     }
 
+    /// The controller `name` for `plant`: a model-based one with `config`, or `run:ID`, run
+    /// ID's latest checkpoint read as its training process may be writing it
+    /// (`load_live_policy`).
+    pub fn controller(
+        &self,
+        name: &str,
+        plant: &dyn crate::plant::Plant,
+        config: &crate::control::ControllerConfig,
+    ) -> Result<Box<dyn crate::control::Controller>> {
+        match name.strip_prefix("run:") {
+            Some(id) => {
+                let dir = self.checkpoint_of(id, &plant.spec().id)?;
+                Ok(crate::learn::train::load_live_policy(&dir)?.0)
+            }
+            None => crate::control::build_controller(name, plant, config),
+        }
+    }
+
     /// The checkpoint of run `id`, which must exist, have written one, and be of `plant`.
     pub fn checkpoint_of(&self, id: &str, plant: &str) -> Result<PathBuf> {
         let trained_on = self.record(id)?.request.plant;

@@ -176,6 +176,12 @@ pub fn conforms(
     }
 }
 
+/// A reply's whole body as text.
+pub async fn body_text(response: axum::response::Response) -> String {
+    let bytes = response.into_body().collect().await.unwrap().to_bytes();
+    String::from_utf8(bytes.to_vec()).unwrap()
+}
+
 /// `POST path` with a JSON body.
 pub async fn post(router: &Router, path: &str, body: Value) -> (StatusCode, Value) {
     call(router, "POST", path, Some(body.to_string()), None).await
