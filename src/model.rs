@@ -50,6 +50,12 @@ pub trait Dynamics: Send + Sync {
         None
     }
 
+    /// What the simulation does that this model leaves out, one line each (the arm's contact
+    /// forces with `contacts = "simulate"`); empty when the model covers the plant's dynamics.
+    fn unmodelled(&self) -> Vec<String> {
+        Vec::new()
+    }
+
     /// The concrete model, for controllers that need more than the SDE (in process only).
     fn as_any(&self) -> &dyn std::any::Any;
 

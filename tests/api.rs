@@ -433,6 +433,24 @@ async fn model_queries_match_the_in_process_model() {
             .all(|row| row.as_array().unwrap().iter().all(|v| v == 0.0))
     );
     assert!((0..5).all(|i| b[5 + i][i].as_f64().unwrap() < 0.0));
+    // The model has no contact forces: with contacts simulated the reply says so, and its
+    // figures are the contact-free model's.
+    assert!(reply.get("unmodelled").is_none(), "{reply}");
+    let (status, simulated) = post(
+        &r,
+        "/v1/plants/arm5dof/model",
+        json!({"states": [vec![0.0; 10]], "actions": [vec![0.0; 5]], "quantities": ["input_matrix"],
+               "config": {"contacts": "simulate"}}),
+    )
+    .await;
+    assert_eq!(status, StatusCode::OK, "{simulated}");
+    assert_eq!(simulated["input_matrix"], reply["input_matrix"]);
+    let unmodelled = simulated["unmodelled"].as_array().unwrap();
+    assert_eq!(unmodelled.len(), 1);
+    assert!(
+        unmodelled[0].as_str().unwrap().starts_with("contacts:"),
+        "{simulated}"
+    );
     let bad = [
         (
             json!({"states": [vec![0.0; 7]], "actions": [vec![0.0; 8]]}),

@@ -19,7 +19,7 @@ fn rapier_acceleration(
     tau: &[f64],
     h: f64,
 ) -> Vec<f64> {
-    let mut sim = RapierArm::new(arm, 9.81, h, q, qd);
+    let mut sim = RapierArm::new(arm, 9.81, h, q, qd, None);
     sim.step(tau);
     sim.velocities()
         .iter()
@@ -95,7 +95,7 @@ fn a_torque_on_one_joint_from_rest_accelerates_as_the_inverse_inertia_says() {
         let expected = model.mass_matrix(&q).unwrap().try_inverse().unwrap()
             * nalgebra::DVector::from_column_slice(&tau);
         let h = 1e-5;
-        let mut sim = RapierArm::new(&arm, 0.0, h, &q, &[0.0; 5]);
+        let mut sim = RapierArm::new(&arm, 0.0, h, &q, &[0.0; 5], None);
         sim.step(&tau);
         let measured: Vec<f64> = sim.velocities().iter().map(|v| v / h).collect();
         for i in 0..5 {
@@ -120,7 +120,7 @@ fn gravity_compensation_holds_the_arm_still() {
         .iter()
         .copied()
         .collect();
-    let mut sim = RapierArm::new(&arm, 9.81, 0.0025, &q0, &[0.0; 5]);
+    let mut sim = RapierArm::new(&arm, 9.81, 0.0025, &q0, &[0.0; 5], None);
     for _ in 0..400 {
         sim.step(&hold);
     }
@@ -154,7 +154,7 @@ fn energy_drift_of_free_motion_stays_under_the_documented_bound() {
     let e0 = model.energy(&q0, &v0).unwrap();
     let mut drifts = Vec::new();
     for substeps in [4, 8] {
-        let mut sim = RapierArm::new(&arm, 0.0, 0.01 / substeps as f64, &q0, &v0);
+        let mut sim = RapierArm::new(&arm, 0.0, 0.01 / substeps as f64, &q0, &v0, None);
         for _ in 0..(1000 * substeps) {
             sim.step(&[0.0; 5]);
         }

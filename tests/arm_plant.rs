@@ -2,7 +2,9 @@
 //! disturbance window, truncation, divergence, bad actions and bad configs.
 
 use mtlhrl::Error;
-use mtlhrl::plant::arm::{Arm5dof, Arm5dofConfig};
+use mtlhrl::plant::arm::description::Primitive;
+use mtlhrl::plant::arm::rigid_body::RigidBodyModel;
+use mtlhrl::plant::arm::{Arm5dof, Arm5dofConfig, ContactMode, Obstacle};
 use mtlhrl::plant::{ActionBounds, Plant, ResetOptions, Step};
 
 fn plant(config: Arm5dofConfig) -> Arm5dof {
@@ -264,7 +266,7 @@ fn observation_is_noisy_error_then_reference() {
 #[test]
 fn reporting_contacts_changes_no_bit_of_the_physics_and_reports_the_closest_pair() {
     let report = Arm5dofConfig {
-        contacts: mtlhrl::plant::arm::ContactMode::Report,
+        contacts: ContactMode::Report,
         ..Default::default()
     };
     let (off, on) = (
@@ -283,9 +285,9 @@ fn reporting_contacts_changes_no_bit_of_the_physics_and_reports_the_closest_pair
     // Each step's report is the clearance of that step's joint positions, and the count of
     // steps in contact never falls within the episode.
     let geometry =
-        mtlhrl::plant::arm::clearance::ArmGeometry::new(&report.description().unwrap()).unwrap();
-    let model =
-        mtlhrl::plant::arm::rigid_body::RigidBodyModel::new(&report.description().unwrap(), 9.81);
+        mtlhrl::plant::arm::clearance::ArmGeometry::new(&report.description().unwrap(), &[])
+            .unwrap();
+    let model = RigidBodyModel::new(&report.description().unwrap(), 9.81);
     let mut before = 0;
     for step in &on {
         let contacts = step.info.contacts.as_ref().expect("report mode reports");
@@ -307,4 +309,204 @@ fn reporting_contacts_changes_no_bit_of_the_physics_and_reports_the_closest_pair
     let mut p = plant(report);
     let first = p.reset(Some(3), &ResetOptions::default()).unwrap();
     assert_eq!(first.info.contacts.unwrap().steps_in_contact, 0);
+}
+
+/// The arm alone under gravity from rest at `q0`: no noise, no disturbance.
+fn quiet(contacts: ContactMode, q0: [f64; 5]) -> Arm5dofConfig {
+    Arm5dofConfig {
+        contacts,
+        initial_position: q0,
+        initial_velocity: [0.0; 5],
+        process_noise_variance: 0.0,
+        actuator_noise_std: 0.0,
+        sensor_noise_variance: 0.0,
+        disturbance_scale: 0.0,
+        ..Default::default()
+    }
+}
+
+/// Runs `steps` control periods of `policy(k, q, q')`; returns every step.
+fn drive(
+    config: Arm5dofConfig,
+    steps: usize,
+    policy: impl Fn(usize, &[f64], &[f64]) -> Vec<f64>,
+) -> Vec<Step> {
+    let mut p = plant(config);
+    let mut state = p
+        .reset(Some(0), &ResetOptions::default())
+        .unwrap()
+        .info
+        .state;
+    (0..steps)
+        .map(|k| {
+            let step = p.step(&policy(k, &state[..5], &state[5..])).unwrap();
+            state = step.info.state.clone();
+            step
+        })
+        .collect()
+}
+
+fn clearances(steps: &[Step]) -> Vec<f64> {
+    steps
+        .iter()
+        .map(|s| s.info.contacts.as_ref().expect("reported").clearance)
+        .collect()
+}
+
+#[test]
+fn simulated_contacts_change_nothing_but_rounding_while_nothing_touches() {
+    // Held by gravity compensation and a PD law about a leaning pose, with a wiggle: the
+    // colliders, their groups and the ground are in the world, but no pair comes within
+    // rapier's prediction distance, so nothing of the physics may change.
+    let q0 = [0.5, 0.4, 0.6, 0.3, 0.2];
+    let model = RigidBodyModel::new(&Arm5dofConfig::default().description().unwrap(), 9.81);
+    let hold = |k: usize, q: &[f64], v: &[f64]| -> Vec<f64> {
+        let g = model.gravity_torques(q).unwrap();
+        (0..5)
+            .map(|i| {
+                let target = q0[i] + 0.3 * (k as f64 * 0.02 + i as f64).sin();
+                g[i] + 40.0 * (target - q[i]) - 8.0 * v[i]
+            })
+            .collect()
+    };
+    let off = drive(quiet(ContactMode::Off, q0), 300, hold);
+    let simulated = drive(quiet(ContactMode::Simulate, q0), 300, hold);
+    let closest = clearances(&simulated)
+        .into_iter()
+        .fold(f64::INFINITY, f64::min);
+    assert!(closest > 0.02, "the pose touches something: {closest}");
+    let gap = off
+        .iter()
+        .zip(&simulated)
+        .flat_map(|(a, b)| {
+            a.info
+                .state
+                .iter()
+                .zip(&b.info.state)
+                .map(|(x, y)| (x - y).abs())
+        })
+        .fold(0.0f64, f64::max);
+    // Not bit for bit: with colliders in its world rapier orders some of its floating-point
+    // work differently (measured: 5.6e-16 at most over these 300 periods, first at the 7th);
+    // a contact force of any size would move the joints by orders more.
+    assert!(gap < 1e-12, "the states parted by {gap:e}");
+}
+
+#[test]
+fn a_dropped_arm_comes_to_rest_on_the_ground_without_gaining_energy() {
+    // From rest, leaning, no torque: the arm falls under gravity. Without contacts it passes
+    // through the floor; with them it lands and lies still on it.
+    let q0 = [0.0, 1.0, 0.5, 0.0, 0.0];
+    let model = RigidBodyModel::new(&Arm5dofConfig::default().description().unwrap(), 9.81);
+    let limp = |_: usize, _: &[f64], _: &[f64]| vec![0.0; 5];
+    let through = drive(quiet(ContactMode::Report, q0), 400, limp);
+    let deepest = clearances(&through)
+        .into_iter()
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        deepest < -0.2,
+        "the floor is in the way of the fall: {deepest}"
+    );
+    let landed = drive(quiet(ContactMode::Simulate, q0), 400, limp);
+    let gaps = clearances(&landed);
+    // No tunnelling: rapier lets a resting contact sink by up to its allowed linear error
+    // (integration_parameters.normalized_allowed_linear_error = 5 mm at length unit 1 m) and
+    // pushes it back out; no step may end deeper than that.
+    let deepest = gaps.iter().copied().fold(f64::INFINITY, f64::min);
+    assert!(deepest >= -0.005, "deepest penetration {deepest}");
+    // At rest at the end, still, and on the ground (within that tolerance; measured here: the
+    // deepest step 0.19 mm in, the hand folded onto the forearm, 1.8e-12 rad/s).
+    let last = landed.last().unwrap();
+    let speed = last.info.state[5..]
+        .iter()
+        .fold(0.0f64, |m, v| m.max(v.abs()));
+    assert!(speed < 1e-2, "joint speeds at the end {speed}");
+    let description = Arm5dofConfig::default().description().unwrap();
+    let geometry = mtlhrl::plant::arm::clearance::ArmGeometry::new(&description, &[]).unwrap();
+    let on_ground = geometry
+        .clearances(&model.link_poses(&last.info.state[..5]))
+        .into_iter()
+        .filter(|c| c.between[1] == "ground")
+        .map(|c| c.distance)
+        .fold(f64::INFINITY, f64::min);
+    assert!(
+        on_ground.abs() <= 0.005,
+        "resting on the ground at {on_ground}"
+    );
+    // Energy: with joint damping and inelastic contacts it can only fall; the contact solver
+    // may add no more than it would take to lift the whole arm (7.2 kg) by its 5 mm slop
+    // (measured: it never rises above the start, 27.78 J, and ends at 8.34 J).
+    let energy = |s: &Step| {
+        model
+            .energy(&s.info.state[..5], &s.info.state[5..])
+            .unwrap()
+    };
+    let start = model.energy(&q0, &[0.0; 5]).unwrap();
+    let bound = 7.2 * 9.81 * 0.005;
+    let highest = landed.iter().map(energy).fold(f64::NEG_INFINITY, f64::max);
+    assert!(
+        highest <= start + bound,
+        "energy rose to {highest} J from {start} J"
+    );
+    assert!(energy(last) < start - 1.0, "the fall released energy");
+}
+
+#[test]
+fn obstacles_are_reported_and_simulated_by_name() {
+    // A table under the elbow's fall: the falling arm lands on it, not on the floor.
+    let q0 = [0.0, 1.0, 0.5, 0.0, 0.0];
+    let model = RigidBodyModel::new(&Arm5dofConfig::default().description().unwrap(), 9.81);
+    let elbow = model.link_poses(&q0)[2].translation.vector;
+    let table = Obstacle {
+        name: "table".into(),
+        xyz: [elbow.x.signum() * 0.6, 0.0, 0.15],
+        rpy: [0.0; 3],
+        geometry: Primitive::Box {
+            size: [0.4, 1.0, 0.3],
+        },
+    };
+    let limp = |_: usize, _: &[f64], _: &[f64]| vec![0.0; 5];
+    let config = Arm5dofConfig {
+        obstacles: vec![table],
+        ..quiet(ContactMode::Simulate, q0)
+    };
+    let landed = drive(config.clone(), 400, limp);
+    let report = landed.last().unwrap().info.contacts.clone().unwrap();
+    assert_eq!(report.between[1], "table", "{report:?}");
+    assert!(report.clearance.abs() <= 0.005, "{report:?}");
+    assert!(clearances(&landed).iter().all(|c| *c >= -0.005));
+    // Reported only, it falls through the table.
+    let through = drive(
+        Arm5dofConfig {
+            contacts: ContactMode::Report,
+            ..config.clone()
+        },
+        400,
+        limp,
+    );
+    assert!(clearances(&through).iter().any(|c| *c < -0.05));
+    // With contacts off an obstacle would be read by nothing: refused, as are bad ones.
+    let err = |config: Arm5dofConfig| Arm5dof::new(config).err().expect("refused").to_string();
+    let mut bad = config.clone();
+    bad.contacts = ContactMode::Off;
+    assert!(err(bad).contains("obstacles: need contacts"));
+    for (geometry, why) in [
+        (Primitive::Sphere { radius: -0.1 }, "positive, finite"),
+        (
+            Primitive::Mesh {
+                filename: "table.stl".into(),
+            },
+            "meshes are not supported",
+        ),
+    ] {
+        let mut bad = config.clone();
+        bad.obstacles[0].geometry = geometry;
+        assert!(err(bad).contains(why));
+    }
+    let mut bad = config.clone();
+    bad.obstacles.push(bad.obstacles[0].clone());
+    assert!(err(bad).contains("name of an earlier obstacle"));
+    let mut bad = config;
+    bad.obstacles[0].xyz[2] = f64::NAN;
+    assert!(err(bad).contains("finite pose"));
 }

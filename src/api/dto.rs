@@ -377,6 +377,10 @@ pub struct ModelReply {
     /// df/du per point, in closed form.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub input_matrix: Option<Vec<Matrix>>,
+    /// What the plant's simulation does that the model leaves out, one line each (the arm's
+    /// contact forces with `contacts = "simulate"`); absent when the model covers it all.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub unmodelled: Vec<String>,
 }
 
 impl From<Evaluation> for ModelReply {
@@ -396,6 +400,7 @@ impl From<Evaluation> for ModelReply {
             input_matrix: evaluation
                 .input_matrix
                 .map(|m| m.iter().map(rows).collect()),
+            unmodelled: Vec::new(),
         }
     }
 }

@@ -59,6 +59,7 @@ pub async fn model_query(
     .await?;
     // The batch in slices of the work budget, each its own blocking task: no request holds a
     // blocking thread longer than a budget's worth of model evaluations.
+    let unmodelled = model.unmodelled();
     let slice = state.limits.model_slice(entry);
     let mut evaluation = Evaluation::default();
     for start in (0..n).step_by(slice) {
@@ -76,5 +77,8 @@ pub async fn model_query(
         .await?;
         evaluation.extend(part);
     }
-    Ok(Json(evaluation.into()))
+    Ok(Json(ModelReply {
+        unmodelled,
+        ..evaluation.into()
+    }))
 }

@@ -130,14 +130,17 @@ pub fn reference_throughput(
 }
 
 /// Control steps per second of the arm's rapier physics alone (no noise, observation or
-/// reward): `substeps` rapier steps per control period with a constant torque, best of
-/// `repetitions`.
+/// reward; its colliders with `contacts = "simulate"`): `substeps` rapier steps per control
+/// period with a constant torque, best of `repetitions`.
 pub fn arm_physics_throughput(
     config: &crate::plant::arm::Arm5dofConfig,
     steps: u64,
     repetitions: usize,
 ) -> Result<f64> {
     let arm = config.description()?;
+    let geometry = (config.contacts == crate::plant::arm::ContactMode::Simulate)
+        .then(|| crate::plant::arm::clearance::ArmGeometry::new(&arm, &config.obstacles))
+        .transpose()?;
     let torque = [0.0, -20.0, -8.0, -1.0, 0.0];
     let h = config.dt / config.substeps as f64;
     let mut best = 0.0f64;
@@ -148,6 +151,7 @@ pub fn arm_physics_throughput(
             h,
             &config.initial_position,
             &config.initial_velocity,
+            geometry.as_ref(),
         );
         let start = Instant::now();
         for _ in 0..steps * config.substeps as u64 {

@@ -242,6 +242,11 @@ fn strings(items: &[&str]) -> Vec<String> {
     items.iter().map(|s| s.to_string()).collect()
 }
 
+/// What every evaluation of a plant sets before the grid's overrides: the arm reports its
+/// contacts (its physics unchanged, so the indices are the protocol's) for the tables' clearance
+/// column.
+const EVALUATION_REPORTS: [(&str, &str); 1] = [(crate::plant::arm::ID, "plant.contacts=report")];
+
 /// The evaluation step of a controller into `dir`: `eval.json` and seed 0's trajectory.
 fn eval_step(plant: &str, controller: &str, dir: &str, seeds: usize, set: &[String]) -> Step {
     let mut args = strings(&["eval", "--plant", plant, "--controller", controller]);
@@ -252,7 +257,13 @@ fn eval_step(plant: &str, controller: &str, dir: &str, seeds: usize, set: &[Stri
         "json",
     ]));
     args.extend(strings(&["--trajectory", &format!("{dir}/trajectory.csv")]));
-    args.extend(sets(set));
+    let reports = EVALUATION_REPORTS
+        .iter()
+        .filter(|(p, _)| *p == plant)
+        .map(|(_, set)| set.to_string());
+    args.extend(sets(
+        &reports.chain(set.iter().cloned()).collect::<Vec<_>>(),
+    ));
     Step {
         name: "eval".into(),
         args,
@@ -477,13 +488,18 @@ mod tests {
         );
         // The command's --set comes last, so it has the last word.
         assert_eq!(sac.last(), Some(&"seed=9"));
-        // Evaluations take the plant's keys only.
+        // Evaluations take the plant's keys only, after the arm's contact report.
         let eval = &task("ppo-arm5dof-s1").steps[1];
-        assert_eq!(arg_after(eval, "--set"), vec!["plant.dt=0.01"]);
+        assert_eq!(
+            arg_after(eval, "--set"),
+            vec!["plant.contacts=report", "plant.dt=0.01"]
+        );
         assert_eq!(
             arg_after(eval, "--controller"),
             vec!["checkpoint:runs/ppo-arm5dof-s1"]
         );
+        let eval = &task("ppo-hyperchaos8d-s1").steps[1];
+        assert_eq!(arg_after(eval, "--set"), vec!["plant.dt=0.01"]);
         let number = Grid {
             budget: "1234".into(),
             ..Grid::default()

@@ -8,7 +8,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::eval::metrics::Metrics;
+use crate::eval::metrics::{EpisodeContacts, Metrics};
 use crate::learn::stability::StabilitySummary;
 use crate::reproduce::grid::{Plan, Task, TaskKind};
 
@@ -60,6 +60,33 @@ pub struct EvalSummary {
     pub seeds: Vec<u64>,
     /// Evaluation episodes that diverged.
     pub diverged: usize,
+    /// The per-seed results, as far as a table reads them.
+    #[serde(default)]
+    pub per_seed: Vec<SeedContacts>,
+}
+
+/// A seed's contacts in `eval.json` (where the plant reports them).
+#[derive(Clone, Debug, Deserialize)]
+pub struct SeedContacts {
+    /// Its smallest clearance and time in contact.
+    #[serde(default)]
+    pub contacts: Option<EpisodeContacts>,
+}
+
+impl EvalSummary {
+    /// The smallest clearance over the evaluation seeds and their mean time in contact, when
+    /// every seed reports contacts.
+    fn contacts(&self) -> Option<(f64, f64)> {
+        let seeds: Option<Vec<&EpisodeContacts>> =
+            self.per_seed.iter().map(|s| s.contacts.as_ref()).collect();
+        let seeds = seeds.filter(|s| !s.is_empty())?;
+        let worst = seeds
+            .iter()
+            .map(|c| c.min_clearance)
+            .fold(f64::INFINITY, f64::min);
+        let time = seeds.iter().map(|c| c.contact_time).sum::<f64>() / seeds.len() as f64;
+        Some((worst, time))
+    }
 }
 
 /// A task's outputs, as far as they exist.
@@ -157,8 +184,33 @@ pub struct Row {
     pub wall_seconds: Option<Stat>,
     /// Stability evidence.
     pub stability: Option<StabilityFigures>,
+    /// Contacts, where the plant reports them: the smallest clearance over a run's evaluation
+    /// seeds, m, and their mean time in contact, s.
+    pub contacts: Option<ContactFigures>,
     /// The paper's claimed (IAE, ISE).
     pub paper: Option<(f64, f64)>,
+}
+
+/// A row's contact figures (a learned row's over its training seeds).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ContactFigures {
+    /// The smallest clearance over the evaluation seeds, m (negative: a penetration).
+    pub min_clearance: Stat,
+    /// The mean time in contact over the evaluation seeds, s.
+    pub contact_time: Stat,
+}
+
+impl ContactFigures {
+    fn of(outputs: &[&TaskOutputs]) -> Option<Self> {
+        let runs: Vec<(f64, f64)> = outputs
+            .iter()
+            .filter_map(|o| o.eval.as_ref()?.contacts())
+            .collect();
+        Some(Self {
+            min_clearance: Stat::of(runs.iter().map(|r| r.0).collect())?,
+            contact_time: Stat::of(runs.iter().map(|r| r.1).collect())?,
+        })
+    }
 }
 
 /// One plant's table.
@@ -240,6 +292,7 @@ fn anchor_row(task: &Task, outputs: &TaskOutputs) -> Row {
         env_steps: None,
         wall_seconds: None,
         stability: None,
+        contacts: ContactFigures::of(&[outputs]),
         paper: None,
     }
 }
@@ -269,6 +322,7 @@ fn learned_row(plant: &str, algo: &str, runs: &[(&Task, &TaskOutputs)]) -> Row {
         env_steps: stat_of(&outputs, |o| o.trained.map(|t| t.0)),
         wall_seconds: stat_of(&outputs, |o| o.trained.map(|t| t.1)),
         stability: stability_figures(&outputs),
+        contacts: ContactFigures::of(&evaluated),
         paper: PAPER_CLAIMS
             .iter()
             .find(|(p, a, _, _)| *p == plant && *a == algo)
@@ -296,6 +350,7 @@ fn analytic_row(plant: &str, overrides: &[String]) -> Result<Option<Row>> {
         env_steps: None,
         wall_seconds: None,
         stability: None,
+        contacts: None,
         paper: None,
     }))
 }
@@ -389,6 +444,13 @@ fn cells(row: &Row, pm: &str) -> Vec<String> {
         row.paper
             .map_or("—".into(), |p| number(if k == 0 { p.0 } else { p.1 }))
     };
+    let contacts = row.contacts.as_ref().map_or("—".into(), |c| {
+        format!(
+            "{} / {}",
+            plus_minus(&Some(c.min_clearance.clone()), pm),
+            plus_minus(&Some(c.contact_time.clone()), pm)
+        )
+    });
     vec![
         row.controller.clone(),
         seeds,
@@ -401,12 +463,16 @@ fn cells(row: &Row, pm: &str) -> Vec<String> {
         plus_minus(&row.wall_seconds, pm),
         bound,
         decrease,
+        contacts,
         paper(0),
         paper(1),
     ]
 }
 
-const HEADERS: [&str; 13] = [
+/// The column of the contact figures, shown where some row has them.
+const CONTACTS: usize = 11;
+
+const HEADERS: [&str; 14] = [
     "controller",
     "training seeds",
     "IAE",
@@ -418,18 +484,24 @@ const HEADERS: [&str; 13] = [
     "training wall time [s]",
     "E[V] ≤ bound",
     "LV + αV ≤ β",
+    "min clearance [m] / time in contact [s]",
     "paper's IAE (its claim)",
     "paper's ISE (its claim)",
 ];
 
 /// The columns of the headline table (README): the indices, divergence, cost, stability and
 /// the paper's IAE.
-const HEADLINE: [usize; 8] = [0, 2, 3, 6, 8, 9, 10, 11];
+const HEADLINE: [usize; 8] = [0, 2, 3, 6, 8, 9, 10, 12];
 
 /// The columns a paper's table has room for (LaTeX).
-const PAPER_COLUMNS: [usize; 8] = [0, 2, 3, 6, 7, 8, 11, 12];
+const PAPER_COLUMNS: [usize; 8] = [0, 2, 3, 6, 7, 8, 12, 13];
 
 impl PlantTable {
+    /// Whether some row reports contacts.
+    fn has_contacts(&self) -> bool {
+        self.rows.iter().any(|r| r.contacts.is_some())
+    }
+
     /// The Markdown rows (header first) of columns `keep`.
     fn markdown_rows(&self, keep: &[usize]) -> String {
         let header: Vec<&str> = keep.iter().map(|&k| HEADERS[k]).collect();
@@ -453,12 +525,15 @@ impl PlantTable {
 
     /// The table in Markdown, with a caption that says what ± means.
     pub fn markdown(&self) -> String {
-        let mut out = self.markdown_rows(&(0..HEADERS.len()).collect::<Vec<_>>());
+        let keep: Vec<usize> = (0..HEADERS.len())
+            .filter(|&k| k != CONTACTS || self.has_contacts())
+            .collect();
+        let mut out = self.markdown_rows(&keep);
         out.push_str(&format!(
             "\n{}: each learned row's figures are mean ± std over its training seeds, each seed's \
              value its mean over {} evaluation seeds; a model-based row's ± is over the evaluation \
              seeds. Stability: the share of time points with E[V(e_t)] under its bound and of \
-             visited states with LV + αV ≤ β{}. The paper's columns are its claims on its own \
+             visited states with LV + αV ≤ β{}.{} The paper's columns are its claims on its own \
              setup, not results of this grid.\n",
             self.plant,
             self.eval_seeds,
@@ -470,6 +545,13 @@ impl PlantTable {
                 " (outside / inside the disturbance window)"
             } else {
                 ""
+            },
+            if self.has_contacts() {
+                " Contacts (reported, not simulated: the physics is the protocol's): the smallest \
+                 clearance between the links, the ground and the obstacles over the evaluation \
+                 seeds (negative: a penetration that deep) and the mean time in contact."
+            } else {
+                ""
             }
         ));
         out
@@ -478,13 +560,14 @@ impl PlantTable {
     /// The table as CSV, one row per controller, every figure in its own column.
     pub fn csv(&self) -> String {
         let mut out = String::from(
-            "plant,controller,kind,runs,runs_planned,iae_mean,iae_std,ise_mean,ise_std,energy_mean,energy_std,settling_time_mean,diverged,episodes,env_steps_mean,wall_seconds_mean,wall_seconds_std,mean_below_bound,satisfied,mean_below_bound_inside,satisfied_inside,paper_iae,paper_ise\n",
+            "plant,controller,kind,runs,runs_planned,iae_mean,iae_std,ise_mean,ise_std,energy_mean,energy_std,settling_time_mean,diverged,episodes,env_steps_mean,wall_seconds_mean,wall_seconds_std,mean_below_bound,satisfied,mean_below_bound_inside,satisfied_inside,paper_iae,paper_ise,min_clearance_mean,min_clearance_std,contact_time_mean,contact_time_std\n",
         );
         let opt = |v: Option<f64>| v.map_or_else(String::new, |v| v.to_string());
         let mean = |s: &Option<Stat>| opt(s.as_ref().map(|s| s.mean));
         let std = |s: &Option<Stat>| opt(s.as_ref().and_then(|s| s.std));
         for row in &self.rows {
             let stability = row.stability.as_ref();
+            let contacts = row.contacts.as_ref();
             let kind = serde_json::to_value(row.kind).expect("a unit enum serializes");
             let fields = [
                 self.plant.clone(),
@@ -510,6 +593,10 @@ impl PlantTable {
                 opt(stability.and_then(|s| s.inside.as_ref()).map(|i| i.1.mean)),
                 opt(row.paper.map(|p| p.0)),
                 opt(row.paper.map(|p| p.1)),
+                mean(&contacts.map(|c| c.min_clearance.clone())),
+                std(&contacts.map(|c| c.min_clearance.clone())),
+                mean(&contacts.map(|c| c.contact_time.clone())),
+                std(&contacts.map(|c| c.contact_time.clone())),
             ];
             out.push_str(&fields.join(","));
             out.push('\n');
@@ -604,6 +691,7 @@ mod tests {
             env_steps: Stat::of(vec![1000.0, 1000.0]),
             wall_seconds: Stat::of(vec![10.0, 12.0]),
             stability: None,
+            contacts: None,
             paper: Some((3.912, 5.678)),
         }
     }
@@ -633,13 +721,15 @@ mod tests {
             line.starts_with("hyperchaos8d,\"mtlhrl\",learned,2,3,2.5,0.7071067811865476,1,0,"),
             "{line}"
         );
-        assert!(line.ends_with(",3.912,5.678"), "{line}");
+        assert!(line.ends_with(",3.912,5.678,,,,"), "{line}");
         assert_eq!(
             csv.lines()
                 .map(|l| l.matches(',').count())
                 .collect::<Vec<_>>()[..2],
-            [22, 22]
+            [26, 26]
         );
+        // No row reports contacts: no contacts column.
+        assert!(!md.contains("clearance"), "{md}");
         let tex = table.latex();
         assert!(
             tex.contains("\\toprule") && tex.contains("\\bottomrule"),
@@ -652,5 +742,69 @@ mod tests {
         let json: serde_json::Value = serde_json::to_value(&table).unwrap();
         assert_eq!(json["rows"][0]["iae"]["mean"], 2.5);
         assert_eq!(json["rows"][0]["paper"][0], 3.912);
+    }
+
+    #[test]
+    fn a_run_reports_its_worst_seed_clearance_and_its_mean_time_in_contact() {
+        let eval = |seeds: &[(f64, f64)]| {
+            let per_seed: Vec<serde_json::Value> = seeds
+                .iter()
+                .map(|&(clearance, time)| {
+                    serde_json::json!({"seed": 0, "contacts": {"min_clearance": clearance,
+                        "between": ["hand", "ground"], "contact_time": time}})
+                })
+                .collect();
+            let metrics = serde_json::json!({"iae": 1.0, "ise": 1.0, "energy": 1.0,
+                "peak_u": 1.0, "settling_time": null, "steady_error": 0.0, "return": 0.0});
+            let text = serde_json::json!({"mean": metrics, "std": metrics, "seeds": [0, 1],
+                "diverged": 0, "per_seed": per_seed});
+            TaskOutputs {
+                eval: Some(serde_json::from_value(text).unwrap()),
+                stability: None,
+                trained: None,
+            }
+        };
+        let runs = [
+            eval(&[(-0.5, 14.0), (-0.3, 15.0)]),
+            eval(&[(-0.1, 10.0), (0.2, 0.0)]),
+        ];
+        let figures = ContactFigures::of(&runs.iter().collect::<Vec<_>>()).unwrap();
+        // Each run's worst seed (-0.5, -0.1), each run's mean time (14.5, 5.0), then over runs.
+        assert_eq!(figures.min_clearance.values, [-0.5, -0.1]);
+        assert_eq!(figures.contact_time.values, [14.5, 5.0]);
+        let mut with = row("mtlhrl");
+        with.contacts = Some(figures);
+        let table = PlantTable {
+            plant: "arm5dof".into(),
+            eval_seeds: 2,
+            rows: vec![with, row("ppo")],
+        };
+        let md = table.markdown();
+        assert!(
+            md.contains("| min clearance [m] / time in contact [s] |"),
+            "{md}"
+        );
+        assert!(
+            md.contains("| -0.3000 ± 0.2828 / 9.7500 ± 6.7175 |"),
+            "{md}"
+        );
+        let csv = table.csv();
+        let line = csv.lines().nth(1).unwrap();
+        let tail: Vec<f64> = line
+            .rsplit(',')
+            .take(4)
+            .map(|v| v.parse().unwrap())
+            .collect();
+        // Clearance mean and std, time mean and std (the sample deviations of the two runs).
+        for (got, want) in tail
+            .iter()
+            .rev()
+            .zip([-0.3, 0.4 / 2f64.sqrt(), 9.75, 9.5 / 2f64.sqrt()])
+        {
+            assert!((got - want).abs() < 1e-12, "{line}");
+        }
+        // A run without contact reports (hyperchaos8d, or an older eval.json) has none.
+        let none = eval(&[]);
+        assert!(ContactFigures::of(&[&none]).is_none());
     }
 }

@@ -1,21 +1,30 @@
 //! The arm's clearance: the smallest signed distance between the URDF's collision primitives of
-//! links that are not neighbours in the chain, and between the links and the ground (z = 0),
-//! by parry3d's distance and contact queries at the link poses of a joint configuration. What
-//! `plant.contacts = "report"` adds to every step's info; the physics never sees it.
+//! links that are not neighbours in the chain, between the links and the ground (z = 0), and
+//! between the moving links and the config's obstacles, by parry3d's distance and contact queries
+//! at the link poses of a joint configuration. What `plant.contacts = "report"` adds to every
+//! step's info; with `"simulate"` the same pairs are rapier's collision groups.
 //!
 //! Left out, and why: neighbouring links (a joint holds their shapes together by design); the
-//! base and its child against the ground (the base stands on it; its child turns on the base).
+//! base and its child against the ground (the base stands on it; its child turns on the base);
+//! the base against the obstacles (neither moves).
 
 use nalgebra::{Isometry3, Vector3};
 use rapier3d_f64::math::{Pose, Rotation, Vector};
 use rapier3d_f64::parry::query;
-use rapier3d_f64::parry::shape::{Ball, Capsule, Cuboid, Cylinder, HalfSpace, Shape};
+use rapier3d_f64::parry::shape::{Ball, Capsule, Cuboid, Cylinder, HalfSpace, SharedShape};
+use rapier3d_f64::prelude::{
+    Collider, ColliderBuilder, Group, InteractionGroups, InteractionTestMode,
+};
 
 use crate::error::{Error, Result};
-use crate::plant::arm::description::{ArmDescription, Collision, Primitive};
+use crate::plant::arm::Obstacle;
+use crate::plant::arm::description::{ArmDescription, Collision, Primitive, urdf_pose};
 
 /// The name the reports give the ground.
 pub const GROUND: &str = "ground";
+
+/// The collision-group bit of the ground; body `i` has bit `i`.
+const GROUND_BIT: u32 = 1 << 31;
 
 /// The closest pair of a configuration.
 #[derive(Clone, Debug, PartialEq)]
@@ -23,20 +32,34 @@ pub struct Clearance {
     /// The signed distance, m: the gap between the closest shapes, or minus the deepest
     /// penetration when some overlap (0 when they just touch).
     pub distance: f64,
-    /// The two links (or a link and `ground`).
+    /// The two links (or a link and `ground` or an obstacle).
     pub between: [String; 2],
 }
 
-/// One shape of one body (0 = the base, i = the child of joint i - 1).
+/// One shape of one body (0 = the base, i = the child of joint i - 1, then the obstacles).
 struct BodyShape {
     body: usize,
+    /// The shape's pose in its body's frame (an obstacle's: in the world).
     origin: Isometry3<f64>,
-    shape: Box<dyn Shape>,
+    shape: SharedShape,
+    /// The radius of a ball about `origin` that holds the shape.
+    reach: f64,
 }
 
-/// The arm's collision geometry and the pairs it checks.
+/// Two posed shapes to compare, and a lower bound on their signed distance.
+struct Candidate<'a> {
+    pair: usize,
+    bound: f64,
+    first: (Pose, &'a SharedShape),
+    second: Option<(Pose, &'a SharedShape)>,
+}
+
+/// The arm's collision geometry, its obstacles, and the pairs it checks.
 pub struct ArmGeometry {
+    /// The base, the moving links, the obstacles.
     names: Vec<String>,
+    /// Moving links (bodies `1..=links`).
+    links: usize,
     shapes: Vec<BodyShape>,
     /// Body pairs checked against each other.
     pairs: Vec<(usize, usize)>,
@@ -53,27 +76,27 @@ fn pose(iso: &Isometry3<f64>) -> Pose {
     )
 }
 
-/// The parry shape of a URDF primitive, and the turn that maps parry's axis to URDF's z.
-fn shape(collision: &Collision, link: &str) -> Result<(Box<dyn Shape>, Isometry3<f64>)> {
+/// The parry shape of a primitive, and the turn that maps parry's axis to URDF's z.
+fn shape(collision: &Collision, owner: &str) -> Result<(SharedShape, Isometry3<f64>)> {
     // parry's cylinders lie along y; URDF's along z: a quarter turn about x maps one to the other.
     let y_to_z = Isometry3::rotation(Vector3::x() * std::f64::consts::FRAC_PI_2);
     Ok(match &collision.primitive {
         Primitive::Box { size } => (
-            Box::new(Cuboid::new(Vector::new(size[0], size[1], size[2]) * 0.5)),
+            SharedShape::new(Cuboid::new(Vector::new(size[0], size[1], size[2]) * 0.5)),
             collision.origin,
         ),
         Primitive::Cylinder { radius, length } => (
-            Box::new(Cylinder::new(length / 2.0, *radius)),
+            SharedShape::new(Cylinder::new(length / 2.0, *radius)),
             collision.origin * y_to_z,
         ),
         Primitive::Capsule { radius, length } => (
-            Box::new(Capsule::new_z(length / 2.0, *radius)),
+            SharedShape::new(Capsule::new_z(length / 2.0, *radius)),
             collision.origin,
         ),
-        Primitive::Sphere { radius } => (Box::new(Ball::new(*radius)), collision.origin),
+        Primitive::Sphere { radius } => (SharedShape::new(Ball::new(*radius)), collision.origin),
         Primitive::Mesh { filename } => {
             return Err(Error::Urdf(format!(
-                "link '{link}': contacts need collision primitives; mesh '{filename}' is not \
+                "link '{owner}': contacts need collision primitives; mesh '{filename}' is not \
                  supported yet (box, cylinder, capsule, sphere are)"
             )));
         }
@@ -81,7 +104,8 @@ fn shape(collision: &Collision, link: &str) -> Result<(Box<dyn Shape>, Isometry3
 }
 
 /// The signed distance between two posed shapes (negative: the penetration depth).
-fn signed_distance(p1: &Pose, s1: &dyn Shape, p2: &Pose, s2: &dyn Shape) -> f64 {
+fn signed_distance(p1: &Pose, s1: &SharedShape, p2: &Pose, s2: &SharedShape) -> f64 {
+    let (s1, s2) = (s1.as_ref(), s2.as_ref());
     let gap = query::distance(p1, s1, p2, s2).map_or(f64::NAN, |d| d.distance);
     if gap > 0.0 {
         return gap;
@@ -93,102 +117,238 @@ fn signed_distance(p1: &Pose, s1: &dyn Shape, p2: &Pose, s2: &dyn Shape) -> f64 
 }
 
 impl ArmGeometry {
-    /// The geometry of `arm`'s `<collision>` primitives (a mesh is refused by name).
-    pub fn new(arm: &ArmDescription) -> Result<Self> {
+    /// The geometry of `arm`'s `<collision>` primitives and of `obstacles` (a mesh is refused
+    /// by name, as is an obstacle named as a link).
+    pub fn new(arm: &ArmDescription, obstacles: &[Obstacle]) -> Result<Self> {
         let mut names = vec![arm.base.clone()];
         names.extend(arm.links.iter().map(|l| l.name.clone()));
-        let bodies =
-            std::iter::once(&arm.base_collisions).chain(arm.links.iter().map(|l| &l.collisions));
+        let links = arm.links.len();
+        if let Some(o) = obstacles.iter().find(|o| names.contains(&o.name)) {
+            return Err(Error::Config(format!(
+                "obstacles: '{}' is the name of a link of the arm",
+                o.name
+            )));
+        }
+        names.extend(obstacles.iter().map(|o| o.name.clone()));
+        if names.len() > 31 {
+            return Err(Error::Config(format!(
+                "contacts: at most 31 links and obstacles together (rapier's collision groups), \
+                 not {}",
+                names.len()
+            )));
+        }
+        let placed: Vec<Vec<Collision>> = obstacles
+            .iter()
+            .map(|o| {
+                vec![Collision {
+                    origin: urdf_pose(o.xyz, o.rpy),
+                    primitive: o.geometry.clone(),
+                }]
+            })
+            .collect();
+        let bodies = std::iter::once(&arm.base_collisions)
+            .chain(arm.links.iter().map(|l| &l.collisions))
+            .chain(&placed);
         let mut shapes = Vec::new();
         for (body, collisions) in bodies.enumerate() {
             for collision in collisions {
                 let (shape, origin) = shape(collision, &names[body])?;
+                let sphere = shape.compute_local_bounding_sphere();
                 shapes.push(BodyShape {
                     body,
                     origin,
+                    reach: sphere.center().length() + sphere.radius(),
                     shape,
                 });
             }
         }
-        let n = names.len();
-        let pairs = (0..n)
-            .flat_map(|i| (i + 2..n).map(move |j| (i, j)))
+        let chain = links + 1;
+        let mut pairs: Vec<(usize, usize)> = (0..chain)
+            .flat_map(|i| (i + 2..chain).map(move |j| (i, j)))
             .collect();
+        pairs.extend((1..chain).flat_map(|i| (chain..names.len()).map(move |k| (i, k))));
         Ok(Self {
             names,
+            links,
             shapes,
             pairs,
-            grounded: (2..n).collect(),
+            grounded: (2..chain).collect(),
         })
     }
 
-    /// The signed distance of every checked pair at the link poses `links` (the world frames of
-    /// the moving links, as `RigidBodyModel::link_poses` gives them; the base at the origin).
-    pub fn clearances(&self, links: &[Isometry3<f64>]) -> Vec<Clearance> {
-        let frame = |body: usize| {
-            if body == 0 {
-                Isometry3::identity()
-            } else {
-                links[body - 1]
-            }
-        };
-        let posed: Vec<(usize, Pose, &dyn Shape)> = self
+    /// The world frame of `body` given the moving links' frames.
+    fn frame(&self, body: usize, links: &[Isometry3<f64>]) -> Isometry3<f64> {
+        if (1..=self.links).contains(&body) {
+            links[body - 1]
+        } else {
+            Isometry3::identity()
+        }
+    }
+
+    /// Every shape pair of every checked body pair, posed, with a lower bound on its signed
+    /// distance: the centres' distance less both reaches (translating one shape by the balls'
+    /// overlap separates the balls, so no penetration is deeper); for the ground, the height of
+    /// the centre less the reach.
+    fn candidates(&self, links: &[Isometry3<f64>]) -> Vec<Candidate<'_>> {
+        let posed: Vec<(usize, Isometry3<f64>, &BodyShape)> = self
             .shapes
             .iter()
-            .map(|s| (s.body, pose(&(frame(s.body) * s.origin)), s.shape.as_ref()))
+            .map(|s| (s.body, self.frame(s.body, links) * s.origin, s))
             .collect();
         let of = |body: usize| posed.iter().filter(move |(b, _, _)| *b == body);
-        let closest = |distances: Vec<f64>| distances.into_iter().reduce(f64::min);
         let mut out = Vec::new();
-        for &(i, j) in &self.pairs {
-            let distances = of(i)
-                .flat_map(|(_, p1, s1)| {
-                    of(j).map(move |(_, p2, s2)| signed_distance(p1, *s1, p2, *s2))
-                })
-                .collect();
-            if let Some(distance) = closest(distances) {
-                out.push(Clearance {
-                    distance,
-                    between: [self.names[i].clone(), self.names[j].clone()],
-                });
+        for (pair, &(i, j)) in self.pairs.iter().enumerate() {
+            for (_, p1, s1) in of(i) {
+                for (_, p2, s2) in of(j) {
+                    let centres = (p1.translation.vector - p2.translation.vector).norm();
+                    out.push(Candidate {
+                        pair,
+                        bound: centres - s1.reach - s2.reach,
+                        first: (pose(p1), &s1.shape),
+                        second: Some((pose(p2), &s2.shape)),
+                    });
+                }
             }
         }
-        let ground = HalfSpace::new(Vector::Z);
-        let origin = Pose::IDENTITY;
-        // The ground first: parry 0.31's contact of a shape with a half-space given second
-        // reports the wrong depth (0.20 for a cylinder 0.05 into the ground, measured here).
-        for &i in &self.grounded {
-            let distances = of(i)
-                .map(|(_, p, s)| signed_distance(&origin, &ground, p, *s))
-                .collect();
-            if let Some(distance) = closest(distances) {
-                out.push(Clearance {
-                    distance,
-                    between: [self.names[i].clone(), GROUND.to_string()],
+        for (k, &i) in self.grounded.iter().enumerate() {
+            for (_, p, s) in of(i) {
+                out.push(Candidate {
+                    pair: self.pairs.len() + k,
+                    bound: p.translation.vector.z - s.reach,
+                    first: (pose(p), &s.shape),
+                    second: None,
                 });
             }
         }
         out
     }
 
-    /// The closest checked pair at the link poses `links`; `None` for an arm without shapes.
-    pub fn clearance(&self, links: &[Isometry3<f64>]) -> Option<Clearance> {
-        self.clearances(links)
+    fn between(&self, pair: usize) -> [String; 2] {
+        match self.pairs.get(pair) {
+            Some(&(i, j)) => [self.names[i].clone(), self.names[j].clone()],
+            None => [
+                self.names[self.grounded[pair - self.pairs.len()]].clone(),
+                GROUND.to_string(),
+            ],
+        }
+    }
+
+    fn distance(candidate: &Candidate<'_>) -> f64 {
+        let (p1, s1) = &candidate.first;
+        match &candidate.second {
+            Some((p2, s2)) => signed_distance(p1, s1, p2, s2),
+            None => {
+                // The ground first: parry 0.31's contact of a shape with a half-space given
+                // second reports the wrong depth (0.20 for a cylinder 0.05 into the ground).
+                let ground = SharedShape::new(HalfSpace::new(Vector::Z));
+                signed_distance(&Pose::IDENTITY, &ground, p1, s1)
+            }
+        }
+    }
+
+    /// The signed distance of every checked pair at the link poses `links` (the world frames of
+    /// the moving links, as `RigidBodyModel::link_poses` gives them; the base at the origin).
+    pub fn clearances(&self, links: &[Isometry3<f64>]) -> Vec<Clearance> {
+        let mut closest = vec![f64::INFINITY; self.pairs.len() + self.grounded.len()];
+        for candidate in self.candidates(links) {
+            let d = Self::distance(&candidate);
+            closest[candidate.pair] = closest[candidate.pair].min(d);
+        }
+        closest
             .into_iter()
-            .min_by(|a, b| a.distance.total_cmp(&b.distance))
+            .enumerate()
+            .filter(|(_, d)| d.is_finite())
+            .map(|(pair, distance)| Clearance {
+                distance,
+                between: self.between(pair),
+            })
+            .collect()
+    }
+
+    /// The closest checked pair at the link poses `links`; `None` for an arm without shapes.
+    /// It queries the pairs in the order of their lower bounds and stops at the first bound
+    /// beyond the closest distance found: the same answer as the minimum of
+    /// [`ArmGeometry::clearances`], for a few queries.
+    pub fn clearance(&self, links: &[Isometry3<f64>]) -> Option<Clearance> {
+        let mut candidates = self.candidates(links);
+        candidates.sort_by(|a, b| a.bound.total_cmp(&b.bound));
+        let mut best: Option<(f64, usize)> = None;
+        for candidate in &candidates {
+            if best.is_some_and(|(d, _)| candidate.bound > d) {
+                break;
+            }
+            let d = Self::distance(candidate);
+            if best.is_none_or(|(closest, _)| d < closest) {
+                best = Some((d, candidate.pair));
+            }
+        }
+        best.map(|(distance, pair)| Clearance {
+            distance,
+            between: self.between(pair),
+        })
+    }
+
+    /// The collision groups of `body`: its own bit, and the bits of the bodies (and the ground)
+    /// it is checked against, so rapier resolves contacts between exactly the reported pairs.
+    fn groups(&self, body: usize) -> InteractionGroups {
+        let mut filter = 0u32;
+        for &(i, j) in &self.pairs {
+            if i == body {
+                filter |= 1 << j;
+            }
+            if j == body {
+                filter |= 1 << i;
+            }
+        }
+        if self.grounded.contains(&body) {
+            filter |= GROUND_BIT;
+        }
+        InteractionGroups::new(
+            Group::from_bits_retain(1 << body),
+            Group::from_bits_retain(filter),
+            InteractionTestMode::And,
+        )
+    }
+
+    /// Rapier colliders of every shape and of the ground, each with the index of the arm's body
+    /// it belongs to (0 the base, i the child of joint i - 1) or `None` when fixed in the world
+    /// (the obstacles, the ground). They add no mass (the URDF's inertials are the bodies').
+    pub fn colliders(&self) -> Vec<(Option<usize>, Collider)> {
+        let mut out: Vec<(Option<usize>, Collider)> = self
+            .shapes
+            .iter()
+            .map(|s| {
+                let collider = ColliderBuilder::new(s.shape.clone())
+                    .position(pose(&s.origin))
+                    .density(0.0)
+                    .collision_groups(self.groups(s.body))
+                    .build();
+                ((s.body <= self.links).then_some(s.body), collider)
+            })
+            .collect();
+        let grounded = self.grounded.iter().fold(0u32, |bits, b| bits | 1 << b);
+        let ground = ColliderBuilder::new(SharedShape::new(HalfSpace::new(Vector::Z)))
+            .collision_groups(InteractionGroups::new(
+                Group::from_bits_retain(GROUND_BIT),
+                Group::from_bits_retain(grounded),
+                InteractionTestMode::And,
+            ))
+            .build();
+        out.push((None, ground));
+        out
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::plant::arm::Arm5dofConfig;
     use crate::plant::arm::rigid_body::RigidBodyModel;
+    use crate::plant::arm::{Arm5dofConfig, Obstacle};
 
     fn at(q: [f64; 5]) -> (ArmGeometry, Vec<Isometry3<f64>>) {
         let arm = Arm5dofConfig::default().description().unwrap();
         let poses = RigidBodyModel::new(&arm, 9.81).link_poses(&q);
-        (ArmGeometry::new(&arm).unwrap(), poses)
+        (ArmGeometry::new(&arm, &[]).unwrap(), poses)
     }
 
     fn pair<'a>(all: &'a [Clearance], a: &str, b: &str) -> &'a Clearance {
@@ -213,6 +373,77 @@ mod tests {
         assert!((closest.distance - 0.10).abs() < 1e-9, "{closest:?}");
         assert!((pair(&all, "base_link", "upper_arm").distance - 0.15).abs() < 1e-9);
         assert!((pair(&all, "upper_arm", GROUND).distance - 0.25).abs() < 1e-9);
+    }
+
+    #[test]
+    fn an_obstacle_is_reported_against_the_moving_links_by_name() {
+        // A 0.1 m ball 0.2 m beside the upright upper arm's axis (radius 0.05, z 0.25 to 0.70):
+        // 0.05 m of clearance, closer than the forearm and the hand (0.10).
+        let arm = Arm5dofConfig::default().description().unwrap();
+        let ball = Obstacle {
+            name: "ball".into(),
+            xyz: [0.2, 0.0, 0.5],
+            rpy: [0.0; 3],
+            geometry: Primitive::Sphere { radius: 0.1 },
+        };
+        let geometry = ArmGeometry::new(&arm, std::slice::from_ref(&ball)).unwrap();
+        let poses = RigidBodyModel::new(&arm, 9.81).link_poses(&[0.0; 5]);
+        let all = geometry.clearances(&poses);
+        // 14 pairs as without it, and the ball against each of the 5 moving links (not the base).
+        assert_eq!(all.len(), 19, "{all:?}");
+        let closest = geometry.clearance(&poses).unwrap();
+        assert_eq!(closest.between, ["upper_arm", "ball"]);
+        assert!((closest.distance - 0.05).abs() < 1e-9, "{closest:?}");
+        // Named as a link, it is refused.
+        let clash = Obstacle {
+            name: "hand".into(),
+            ..ball
+        };
+        let err = ArmGeometry::new(&arm, &[clash]).err().unwrap().to_string();
+        assert!(err.contains("'hand' is the name of a link"), "{err}");
+    }
+
+    #[test]
+    fn the_bounded_search_finds_the_minimum_of_every_pair() {
+        // Over configurations across the joint ranges, with a box and a ball in the workspace:
+        // the pruned search (what every step pays for) names the same distance as the minimum
+        // of all pairs, bit for bit.
+        let arm = Arm5dofConfig::default().description().unwrap();
+        let obstacles = [
+            Obstacle {
+                name: "table".into(),
+                xyz: [0.6, 0.0, 0.2],
+                rpy: [0.0, 0.0, 0.3],
+                geometry: Primitive::Box {
+                    size: [0.4, 0.8, 0.4],
+                },
+            },
+            Obstacle {
+                name: "ball".into(),
+                xyz: [-0.3, 0.4, 0.8],
+                rpy: [0.0; 3],
+                geometry: Primitive::Sphere { radius: 0.15 },
+            },
+        ];
+        let geometry = ArmGeometry::new(&arm, &obstacles).unwrap();
+        let model = RigidBodyModel::new(&arm, 9.81);
+        let mut pairs = std::collections::BTreeSet::new();
+        for k in 0..400 {
+            let q: [f64; 5] = std::array::from_fn(|i| 2.9 * ((k * (i + 3)) as f64 * 0.37).sin());
+            let poses = model.link_poses(&q);
+            let all = geometry.clearances(&poses);
+            let minimum = all.iter().map(|c| c.distance).fold(f64::INFINITY, f64::min);
+            let closest = geometry.clearance(&poses).unwrap();
+            assert_eq!(closest.distance.to_bits(), minimum.to_bits(), "q = {q:?}");
+            pairs.insert(closest.between.clone());
+        }
+        // The configurations exercise more than one closest pair, the ground and an obstacle.
+        assert!(pairs.len() >= 4, "{pairs:?}");
+        assert!(pairs.iter().any(|p| p[1] == GROUND), "{pairs:?}");
+        assert!(
+            pairs.iter().any(|p| p[1] == "table" || p[1] == "ball"),
+            "{pairs:?}"
+        );
     }
 
     #[test]

@@ -5,6 +5,8 @@
 
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 
+use serde::{Deserialize, Serialize};
+
 use crate::error::{Error, Result};
 
 /// One revolute joint, in URDF conventions: the joint frame is the child link's frame.
@@ -29,8 +31,10 @@ pub struct ArmJoint {
     pub armature: f64,
 }
 
-/// A collision primitive of the URDF (`<collision><geometry>`), in its link's frame.
-#[derive(Clone, Debug, PartialEq)]
+/// A collision primitive of the URDF (`<collision><geometry>`), in its link's frame; in a
+/// config (an obstacle's `geometry`) written as URDF writes it, e.g. `{ box = { size = [...] } }`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Primitive {
     /// `<box size>`: full edge lengths, m.
     Box {
@@ -105,13 +109,33 @@ pub struct ArmDescription {
 /// The URDF of the benchmark arm, compiled in.
 pub const ARM5DOF_URDF: &str = include_str!("../../../urdf/arm5dof.urdf");
 
-fn pose(p: &urdf_rs::Pose) -> Isometry3<f64> {
-    let [x, y, z] = p.xyz.0;
-    let [roll, pitch, yaw] = p.rpy.0;
+/// The pose of a URDF `<origin xyz rpy>`.
+pub fn urdf_pose(xyz: [f64; 3], rpy: [f64; 3]) -> Isometry3<f64> {
+    let [x, y, z] = xyz;
+    let [roll, pitch, yaw] = rpy;
     // URDF rpy: R = Rz(yaw) Ry(pitch) Rx(roll), as nalgebra's from_euler_angles.
     let rotation =
         UnitQuaternion::from_rotation_matrix(&Rotation3::from_euler_angles(roll, pitch, yaw));
     Isometry3::from_parts(Translation3::new(x, y, z), rotation)
+}
+
+fn pose(p: &urdf_rs::Pose) -> Isometry3<f64> {
+    urdf_pose(p.xyz.0, p.rpy.0)
+}
+
+impl Primitive {
+    /// Whether every dimension is positive and finite (a mesh has none to check).
+    pub fn has_positive_dimensions(&self) -> bool {
+        let positive = |values: &[f64]| values.iter().all(|v| v.is_finite() && *v > 0.0);
+        match self {
+            Self::Box { size } => positive(size),
+            Self::Cylinder { radius, length } | Self::Capsule { radius, length } => {
+                positive(&[*radius, *length])
+            }
+            Self::Sphere { radius } => positive(&[*radius]),
+            Self::Mesh { .. } => true,
+        }
+    }
 }
 
 /// The checked `<collision>` elements of `link`.
@@ -128,31 +152,24 @@ fn collisions(link: &urdf_rs::Link) -> Result<Vec<Collision>> {
             if !finite(&c.origin.xyz.0) || !finite(&c.origin.rpy.0) {
                 return bad("has a non-finite origin");
             }
-            let positive = |values: &[f64]| values.iter().all(|v| v.is_finite() && *v > 0.0);
             let primitive = match &c.geometry {
-                urdf_rs::Geometry::Box { size } if positive(&size.0) => {
-                    Primitive::Box { size: size.0 }
-                }
-                urdf_rs::Geometry::Cylinder { radius, length } if positive(&[*radius, *length]) => {
-                    Primitive::Cylinder {
-                        radius: *radius,
-                        length: *length,
-                    }
-                }
-                urdf_rs::Geometry::Capsule { radius, length } if positive(&[*radius, *length]) => {
-                    Primitive::Capsule {
-                        radius: *radius,
-                        length: *length,
-                    }
-                }
-                urdf_rs::Geometry::Sphere { radius } if positive(&[*radius]) => {
-                    Primitive::Sphere { radius: *radius }
-                }
+                urdf_rs::Geometry::Box { size } => Primitive::Box { size: size.0 },
+                urdf_rs::Geometry::Cylinder { radius, length } => Primitive::Cylinder {
+                    radius: *radius,
+                    length: *length,
+                },
+                urdf_rs::Geometry::Capsule { radius, length } => Primitive::Capsule {
+                    radius: *radius,
+                    length: *length,
+                },
+                urdf_rs::Geometry::Sphere { radius } => Primitive::Sphere { radius: *radius },
                 urdf_rs::Geometry::Mesh { filename, .. } => Primitive::Mesh {
                     filename: filename.clone(),
                 },
-                _ => return bad("needs positive, finite dimensions"),
             };
+            if !primitive.has_positive_dimensions() {
+                return bad("needs positive, finite dimensions");
+            }
             Ok(Collision {
                 origin: pose(&c.origin),
                 primitive,

@@ -123,9 +123,12 @@ pub struct Arm5dofConfig {
     pub error_cost: ErrorCost,
     /// Weight rho of the action term in the reward -(c(q_d - q) + rho |u / effort|^2) dt.
     pub action_cost: f64,
-    /// `off`: no geometry; `report`: every step's info carries the clearance between the links
-    /// and the ground (the physics unchanged).
+    /// `off`: no geometry; `report`: every step's info carries the clearance between the links,
+    /// the ground and the obstacles (the physics unchanged); `simulate`: that report, and rapier
+    /// resolves the contacts.
     pub contacts: ContactMode,
+    /// Static shapes in the arm's workspace (need `contacts` other than `off`).
+    pub obstacles: Vec<Obstacle>,
 }
 
 /// What the arm does with its links' collision shapes.
@@ -137,6 +140,24 @@ pub enum ContactMode {
     Off,
     /// The clearance reported in every step's info; the physics as with `off`.
     Report,
+    /// The clearance reported, and the links held off each other, the ground and the obstacles
+    /// by rapier's contact solver (which the model does not include).
+    Simulate,
+}
+
+/// A static obstacle: a collision primitive at a pose in the world (the base's frame, z up).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Obstacle {
+    /// Its name in the contact reports (unique, not a link's, not `ground`).
+    pub name: String,
+    /// Position of the shape's centre, m.
+    pub xyz: [f64; 3],
+    /// Orientation as URDF's roll, pitch, yaw, rad.
+    #[serde(default)]
+    pub rpy: [f64; 3],
+    /// The shape, as URDF's `<geometry>`: box, cylinder, capsule or sphere.
+    pub geometry: description::Primitive,
 }
 
 impl Default for Arm5dofConfig {
@@ -181,6 +202,7 @@ impl Default for Arm5dofConfig {
             error_cost: ErrorCost::Squared,
             action_cost: 0.01,
             contacts: ContactMode::Off,
+            obstacles: Vec::new(),
         }
     }
 }
@@ -264,6 +286,38 @@ impl Arm5dofConfig {
         }
         if self.action_cost > 1e6 {
             return bad("action_cost", "must be in [0, 1e6]");
+        }
+        if !self.obstacles.is_empty() && self.contacts == ContactMode::Off {
+            return bad(
+                "obstacles",
+                "need contacts = \"report\" or \"simulate\" (with \"off\" nothing reads them)",
+            );
+        }
+        for (k, obstacle) in self.obstacles.iter().enumerate() {
+            let field = format!("obstacles[{k}] ('{}')", obstacle.name);
+            if obstacle.name.is_empty() || obstacle.name == clearance::GROUND {
+                return bad(&field, "needs a name other than \"\" and \"ground\"");
+            }
+            if self.obstacles[..k].iter().any(|o| o.name == obstacle.name) {
+                return bad(&field, "has the name of an earlier obstacle");
+            }
+            if !obstacle
+                .xyz
+                .iter()
+                .chain(&obstacle.rpy)
+                .all(|v| v.abs() <= 1e3)
+            {
+                return bad(&field, "needs a finite pose within 1e3 m and rad");
+            }
+            if matches!(obstacle.geometry, description::Primitive::Mesh { .. }) {
+                return bad(
+                    &field,
+                    "meshes are not supported (box, cylinder, capsule, sphere are)",
+                );
+            }
+            if !obstacle.geometry.has_positive_dimensions() {
+                return bad(&field, "needs positive, finite dimensions");
+            }
         }
         Ok(())
     }
@@ -368,6 +422,17 @@ impl ArmModel {
 impl Dynamics for ArmModel {
     fn state_dim(&self) -> usize {
         2 * DOF
+    }
+    fn unmodelled(&self) -> Vec<String> {
+        match self.config.contacts {
+            ContactMode::Simulate => vec![
+                "contacts: the simulation (plant.contacts = \"simulate\") resolves contacts \
+                 between the links, the ground and the obstacles; the model has no contact \
+                 forces"
+                    .into(),
+            ],
+            ContactMode::Off | ContactMode::Report => Vec::new(),
+        }
     }
     fn action_dim(&self) -> usize {
         DOF
@@ -487,7 +552,7 @@ pub struct Arm5dof {
     last_action: Option<[f64; DOF]>,
     action_clipped: bool,
     diverged: bool,
-    /// The collision geometry, with `contacts = "report"`.
+    /// The collision geometry, with `contacts` other than `off`.
     geometry: Option<ArmGeometry>,
     /// The closest pair now, and the episode's steps that ended in contact.
     contact: Option<(Clearance, usize)>,
@@ -538,17 +603,22 @@ impl Arm5dof {
                 },
             ],
         };
+        let geometry = match config.contacts {
+            ContactMode::Off => None,
+            ContactMode::Report | ContactMode::Simulate => {
+                Some(ArmGeometry::new(&arm, &config.obstacles)?)
+            }
+        };
         let sim = RapierArm::new(
             &arm,
             config.gravity,
             config.dt / config.substeps as f64,
             &config.initial_position,
             &config.initial_velocity,
+            geometry
+                .as_ref()
+                .filter(|_| config.contacts == ContactMode::Simulate),
         );
-        let geometry = match config.contacts {
-            ContactMode::Off => None,
-            ContactMode::Report => Some(ArmGeometry::new(&arm)?),
-        };
         Ok(Self {
             q: config.initial_position,
             v: config.initial_velocity,
@@ -568,7 +638,14 @@ impl Arm5dof {
         })
     }
 
-    /// The closest pair at the current joint positions (with `contacts = "report"`).
+    /// The geometry rapier resolves contacts of (with `contacts = "simulate"`).
+    fn simulated_geometry(&self) -> Option<&ArmGeometry> {
+        self.geometry
+            .as_ref()
+            .filter(|_| self.config.contacts == ContactMode::Simulate)
+    }
+
+    /// The closest pair at the current joint positions (with `contacts` other than `off`).
     fn closest_pair(&self) -> Option<Clearance> {
         let poses = self.model.rigid_body().link_poses(&self.q);
         self.geometry.as_ref()?.clearance(&poses)
@@ -679,6 +756,7 @@ impl Plant for Arm5dof {
             self.config.dt / self.config.substeps as f64,
             &q0,
             &v0,
+            self.simulated_geometry(),
         );
         (self.q, self.v) = (q0, v0);
         self.last_action = None;

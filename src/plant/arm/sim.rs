@@ -8,7 +8,8 @@
 //! default damping (0.1) is replaced by the URDF's; gravity is set along -Z (rapier's default is
 //! -Y); forward kinematics runs right after insertion; revolute joints carry their limits. One
 //! rapier step per substep with one solver iteration, so the multibody's mass matrix and
-//! Coriolis terms are refreshed every substep. No colliders: the links never touch.
+//! Coriolis terms are refreshed every substep. Colliders only with `contacts = "simulate"`
+//! (then the geometry's shapes, collision groups and ground); otherwise the links never touch.
 
 use rapier3d_f64::math::{Matrix, Pose, Rotation, Vector};
 use rapier3d_f64::prelude::{
@@ -16,6 +17,7 @@ use rapier3d_f64::prelude::{
     PhysicsWorld, RigidBodyBuilder, RigidBodyHandle,
 };
 
+use crate::plant::arm::clearance::ArmGeometry;
 use crate::plant::arm::description::ArmDescription;
 
 fn pose(iso: &nalgebra::Isometry3<f64>) -> Pose {
@@ -41,8 +43,15 @@ pub struct RapierArm {
 
 impl RapierArm {
     /// Builds the arm at joint positions `q` and velocities `qd`, gravity `gravity` along -Z,
-    /// stepping `step_dt` seconds per [`RapierArm::step`].
-    pub fn new(arm: &ArmDescription, gravity: f64, step_dt: f64, q: &[f64], qd: &[f64]) -> Self {
+    /// stepping `step_dt` seconds per [`RapierArm::step`]; with `contacts`, its colliders.
+    pub fn new(
+        arm: &ArmDescription,
+        gravity: f64,
+        step_dt: f64,
+        q: &[f64],
+        qd: &[f64],
+        contacts: Option<&ArmGeometry>,
+    ) -> Self {
         let mut world = PhysicsWorld::new();
         world.gravity = Vector::new(0.0, 0.0, -gravity);
         world.integration_parameters.dt = step_dt;
@@ -81,6 +90,10 @@ impl RapierArm {
             root_joint.get_or_insert(handle);
             links.push(body);
             parent = body;
+        }
+        for (body, collider) in contacts.map(ArmGeometry::colliders).unwrap_or_default() {
+            let parent = body.map(|b| if b == 0 { base } else { links[b - 1] });
+            world.insert_collider(collider, parent);
         }
         let mut sim = Self {
             world,
