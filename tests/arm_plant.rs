@@ -492,11 +492,13 @@ fn obstacles_are_reported_and_simulated_by_name() {
     assert!(err(bad).contains("obstacles: need contacts"));
     for (geometry, why) in [
         (Primitive::Sphere { radius: -0.1 }, "positive, finite"),
+        (Primitive::Sphere { radius: 1e300 }, "at most 1e3 m"),
         (
             Primitive::Mesh {
                 filename: "table.stl".into(),
+                scale: [1.0; 3],
             },
-            "meshes are not supported",
+            "a mesh is read only from a URDF file",
         ),
     ] {
         let mut bad = config.clone();
@@ -506,6 +508,14 @@ fn obstacles_are_reported_and_simulated_by_name() {
     let mut bad = config.clone();
     bad.obstacles.push(bad.obstacles[0].clone());
     assert!(err(bad).contains("name of an earlier obstacle"));
+    let mut bad = config.clone();
+    bad.obstacles = (0..26)
+        .map(|k| Obstacle {
+            name: format!("ball{k}"),
+            ..bad.obstacles[0].clone()
+        })
+        .collect();
+    assert!(err(bad).contains("at most 25"));
     let mut bad = config;
     bad.obstacles[0].xyz[2] = f64::NAN;
     assert!(err(bad).contains("finite pose"));

@@ -547,9 +547,10 @@ impl PlantTable {
                 ""
             },
             if self.has_contacts() {
-                " Contacts (reported, not simulated: the physics is the protocol's): the smallest \
-                 clearance between the links, the ground and the obstacles over the evaluation \
-                 seeds (negative: a penetration that deep) and the mean time in contact."
+                " Contacts (the evaluation's report, plant.contacts = \"report\" unless the \
+                 grid sets it: the physics is then the protocol's): the smallest clearance \
+                 between the links, the ground and the obstacles over the evaluation seeds \
+                 (negative: a penetration that deep) and the mean time in contact."
             } else {
                 ""
             }

@@ -76,7 +76,8 @@ fn pose(iso: &Isometry3<f64>) -> Pose {
     )
 }
 
-/// The parry shape of a primitive, and the turn that maps parry's axis to URDF's z.
+/// The parry shape of a primitive (a mesh read from its file), and the turn that maps parry's
+/// axis to URDF's z.
 fn shape(collision: &Collision, owner: &str) -> Result<(SharedShape, Isometry3<f64>)> {
     // parry's cylinders lie along y; URDF's along z: a quarter turn about x maps one to the other.
     let y_to_z = Isometry3::rotation(Vector3::x() * std::f64::consts::FRAC_PI_2);
@@ -94,13 +95,39 @@ fn shape(collision: &Collision, owner: &str) -> Result<(SharedShape, Isometry3<f
             collision.origin,
         ),
         Primitive::Sphere { radius } => (SharedShape::new(Ball::new(*radius)), collision.origin),
-        Primitive::Mesh { filename } => {
-            return Err(Error::Urdf(format!(
-                "link '{owner}': contacts need collision primitives; mesh '{filename}' is not \
-                 supported yet (box, cylinder, capsule, sphere are)"
-            )));
+        Primitive::Mesh { filename, scale } => {
+            (mesh_hull(filename, scale, owner)?, collision.origin)
         }
     })
+}
+
+/// The convex hull of an STL mesh's vertices, scaled (as MuJoCo collides meshes: a concave
+/// link collides as its hull).
+fn mesh_hull(filename: &str, scale: &[f64; 3], owner: &str) -> Result<SharedShape> {
+    let bad = |why: String| Error::Urdf(format!("link '{owner}': mesh '{filename}': {why}"));
+    if !filename.to_ascii_lowercase().ends_with(".stl") {
+        return Err(bad(
+            "only STL meshes are read (convert the file, or give the link a primitive)".into(),
+        ));
+    }
+    let mut file = std::fs::File::open(filename).map_err(|e| bad(format!("cannot read: {e}")))?;
+    let mesh = stl_io::read_stl(&mut file).map_err(|e| bad(format!("not an STL file: {e}")))?;
+    let points: Vec<Vector> = mesh
+        .vertices
+        .iter()
+        .map(|v| {
+            Vector::new(
+                f64::from(v.0[0]) * scale[0],
+                f64::from(v.0[1]) * scale[1],
+                f64::from(v.0[2]) * scale[2],
+            )
+        })
+        .collect();
+    if !points.iter().all(|p| p.is_finite()) {
+        return Err(bad("a vertex is not finite".into()));
+    }
+    SharedShape::convex_hull(&points)
+        .ok_or_else(|| bad(format!("its {} vertices span no volume", points.len())))
 }
 
 /// The signed distance between two posed shapes (negative: the penetration depth).
@@ -117,8 +144,8 @@ fn signed_distance(p1: &Pose, s1: &SharedShape, p2: &Pose, s2: &SharedShape) -> 
 }
 
 impl ArmGeometry {
-    /// The geometry of `arm`'s `<collision>` primitives and of `obstacles` (a mesh is refused
-    /// by name, as is an obstacle named as a link).
+    /// The geometry of `arm`'s `<collision>` primitives (meshes read from their STL files) and
+    /// of `obstacles` (an obstacle named as a link is refused).
     pub fn new(arm: &ArmDescription, obstacles: &[Obstacle]) -> Result<Self> {
         let mut names = vec![arm.base.clone()];
         names.extend(arm.links.iter().map(|l| l.name.clone()));
@@ -342,6 +369,7 @@ impl ArmGeometry {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::plant::arm::description::ARM5DOF_URDF;
     use crate::plant::arm::rigid_body::RigidBodyModel;
     use crate::plant::arm::{Arm5dofConfig, Obstacle};
 
@@ -444,6 +472,84 @@ mod tests {
             pairs.iter().any(|p| p[1] == "table" || p[1] == "ball"),
             "{pairs:?}"
         );
+    }
+
+    /// Writes a unit cube, [-0.5, 0.5]^3, as binary STL.
+    fn unit_cube(path: &std::path::Path) {
+        let corner =
+            |i: usize| stl_io::Vertex::new(std::array::from_fn(|k| ((i >> k) & 1) as f32 - 0.5));
+        // Two triangles per face; the hull needs only the corners, not consistent windings.
+        let faces = [
+            [0, 1, 3, 2],
+            [4, 5, 7, 6],
+            [0, 1, 5, 4],
+            [2, 3, 7, 6],
+            [0, 2, 6, 4],
+            [1, 3, 7, 5],
+        ];
+        let triangles: Vec<stl_io::Triangle> = faces
+            .iter()
+            .flat_map(|f| [[f[0], f[1], f[2]], [f[0], f[2], f[3]]])
+            .map(|t| stl_io::Triangle {
+                normal: stl_io::Normal::new([0.0; 3]),
+                vertices: t.map(corner),
+            })
+            .collect();
+        let mut file = std::fs::File::create(path).unwrap();
+        stl_io::write_stl(&mut file, triangles.iter()).unwrap();
+    }
+
+    #[test]
+    fn a_mesh_collides_as_its_convex_hull_found_as_ros_packages_are() {
+        // The hand's box (0.08 x 0.04 x 0.12) as a unit-cube STL scaled to it, in ROS's layout:
+        // pkg/urdf/arm.urdf names package://pkg/meshes/hand.stl. Every pair's clearance equals
+        // the box's, to GJK's tolerance on a polyhedron.
+        let root = std::env::temp_dir().join(format!("mtlhrl-mesh-{}", std::process::id()));
+        let (urdf_dir, mesh_dir) = (root.join("pkg/urdf"), root.join("pkg/meshes"));
+        std::fs::create_dir_all(&urdf_dir).unwrap();
+        std::fs::create_dir_all(&mesh_dir).unwrap();
+        unit_cube(&mesh_dir.join("hand.stl"));
+        let text = ARM5DOF_URDF.replace(
+            r#"<box size="0.08 0.04 0.12"/>"#,
+            r#"<mesh filename="package://pkg/meshes/hand.stl" scale="0.08 0.04 0.12"/>"#,
+        );
+        assert_ne!(text, ARM5DOF_URDF);
+        let urdf = urdf_dir.join("arm.urdf");
+        std::fs::write(&urdf, &text).unwrap();
+        let meshed = ArmDescription::from_urdf_file(&urdf).unwrap();
+        let boxed = Arm5dofConfig::default().description().unwrap();
+        let (mesh, cube) = (
+            ArmGeometry::new(&meshed, &[]).unwrap(),
+            ArmGeometry::new(&boxed, &[]).unwrap(),
+        );
+        let model = RigidBodyModel::new(&boxed, 9.81);
+        for k in 0..50 {
+            let q: [f64; 5] = std::array::from_fn(|i| 2.9 * ((k * (i + 2)) as f64 * 0.41).sin());
+            let poses = model.link_poses(&q);
+            let (meshed, boxed) = (mesh.clearances(&poses), cube.clearances(&poses));
+            assert_eq!(meshed.len(), boxed.len());
+            for (a, b) in meshed.iter().zip(boxed) {
+                assert_eq!(a.between, b.between);
+                assert!(
+                    (a.distance - b.distance).abs() < 1e-6,
+                    "q = {q:?}: {a:?} vs {b:?}"
+                );
+            }
+        }
+        // A missing file and a format it does not read are named.
+        let err = |text: String| {
+            std::fs::write(&urdf, text).unwrap();
+            let arm = ArmDescription::from_urdf_file(&urdf).unwrap();
+            ArmGeometry::new(&arm, &[]).err().unwrap().to_string()
+        };
+        let missing = err(text.replace("meshes/hand.stl", "meshes/gone.stl"));
+        assert!(
+            missing.contains("link 'hand'") && missing.contains("cannot read"),
+            "{missing}"
+        );
+        let dae = err(text.replace("meshes/hand.stl", "meshes/hand.dae"));
+        assert!(dae.contains("only STL meshes"), "{dae}");
+        std::fs::remove_dir_all(&root).unwrap();
     }
 
     #[test]

@@ -60,11 +60,19 @@ pub enum Primitive {
         /// Radius, m.
         radius: f64,
     },
-    /// `<mesh>`: kept by name; the clearance queries do not read mesh files yet.
+    /// `<mesh>`: an STL file, read only when contacts are on (as its convex hull).
     Mesh {
-        /// The file the URDF names.
+        /// The file: as the URDF names it, or resolved against the URDF file's directory when
+        /// the description was read from a file (`ArmDescription::from_urdf_file`).
         filename: String,
+        /// The factors on the mesh's x, y, z (URDF's `scale`, 1 when absent).
+        #[serde(default = "unit_scale")]
+        scale: [f64; 3],
     },
+}
+
+fn unit_scale() -> [f64; 3] {
+    [1.0; 3]
 }
 
 /// One `<collision>` element: a primitive at a pose in its link's frame.
@@ -124,7 +132,7 @@ fn pose(p: &urdf_rs::Pose) -> Isometry3<f64> {
 }
 
 impl Primitive {
-    /// Whether every dimension is positive and finite (a mesh has none to check).
+    /// Whether every dimension is positive and finite (a mesh's scale finite and not zero).
     pub fn has_positive_dimensions(&self) -> bool {
         let positive = |values: &[f64]| values.iter().all(|v| v.is_finite() && *v > 0.0);
         match self {
@@ -133,7 +141,7 @@ impl Primitive {
                 positive(&[*radius, *length])
             }
             Self::Sphere { radius } => positive(&[*radius]),
-            Self::Mesh { .. } => true,
+            Self::Mesh { scale, .. } => scale.iter().all(|v| v.is_finite() && *v != 0.0),
         }
     }
 }
@@ -163,8 +171,9 @@ fn collisions(link: &urdf_rs::Link) -> Result<Vec<Collision>> {
                     length: *length,
                 },
                 urdf_rs::Geometry::Sphere { radius } => Primitive::Sphere { radius: *radius },
-                urdf_rs::Geometry::Mesh { filename, .. } => Primitive::Mesh {
+                urdf_rs::Geometry::Mesh { filename, scale } => Primitive::Mesh {
                     filename: filename.clone(),
+                    scale: scale.as_ref().map_or(unit_scale(), |s| s.0),
                 },
             };
             if !primitive.has_positive_dimensions() {
@@ -178,6 +187,41 @@ fn collisions(link: &urdf_rs::Link) -> Result<Vec<Collision>> {
         .collect()
 }
 
+/// Where the mesh `name` of the URDF file `urdf` lies: a `file://` URL's path; a
+/// `package://PKG/REST` URL's REST under the URDF's nearest ancestor directory named PKG (ROS's
+/// layout, `PKG/urdf/robot.urdf` beside `PKG/meshes/`) or, without one, under the URDF's own
+/// directory; any other name relative to the URDF's directory.
+fn mesh_path(urdf: &std::path::Path, name: &str) -> Result<std::path::PathBuf> {
+    // Canonical, so that a relative --config path still has its ancestors.
+    let urdf = urdf.canonicalize().unwrap_or_else(|_| urdf.to_path_buf());
+    let dir = urdf.parent().unwrap_or(std::path::Path::new("."));
+    if let Some(path) = name.strip_prefix("file://") {
+        return Ok(path.into());
+    }
+    let Some(url) = name.strip_prefix("package://") else {
+        return Ok(dir.join(name));
+    };
+    let (package, rest) = url.split_once('/').ok_or_else(|| {
+        Error::Urdf(format!(
+            "mesh '{name}': a package:// URL needs PACKAGE/PATH"
+        ))
+    })?;
+    let in_package = dir
+        .ancestors()
+        .find(|a| a.file_name().is_some_and(|n| n == package))
+        .map(|root| root.join(rest));
+    match in_package {
+        Some(path) => Ok(path),
+        None if dir.join(rest).exists() => Ok(dir.join(rest)),
+        None => Err(Error::Urdf(format!(
+            "mesh '{name}': no directory named '{package}' holds the URDF ({}), and {} does not \
+             exist",
+            urdf.display(),
+            dir.join(rest).display()
+        ))),
+    }
+}
+
 fn finite(values: &[f64]) -> bool {
     values.iter().all(|v| v.is_finite())
 }
@@ -189,11 +233,23 @@ impl ArmDescription {
         Self::from_robot(&robot)
     }
 
-    /// Reads, parses and checks a URDF file.
+    /// Reads, parses and checks a URDF file; its meshes' file names are resolved (not read).
     pub fn from_urdf_file(path: &std::path::Path) -> Result<Self> {
         let text = std::fs::read_to_string(path)
             .map_err(|e| Error::Urdf(format!("cannot read {}: {e}", path.display())))?;
-        Self::from_urdf_str(&text).map_err(|e| Error::Urdf(format!("{}: {e}", path.display())))
+        let in_file = |e: Error| Error::Urdf(format!("{}: {e}", path.display()));
+        let mut arm = Self::from_urdf_str(&text).map_err(in_file)?;
+        let links = std::iter::once(&mut arm.base_collisions)
+            .chain(arm.links.iter_mut().map(|l| &mut l.collisions));
+        for collision in links.flatten() {
+            if let Primitive::Mesh { filename, .. } = &mut collision.primitive {
+                *filename = mesh_path(path, filename)
+                    .map_err(in_file)?
+                    .display()
+                    .to_string();
+            }
+        }
+        Ok(arm)
     }
 
     fn from_robot(robot: &urdf_rs::Robot) -> Result<Self> {

@@ -293,6 +293,10 @@ impl Arm5dofConfig {
                 "need contacts = \"report\" or \"simulate\" (with \"off\" nothing reads them)",
             );
         }
+        // Rapier's collision groups are 32 bits: the arm's 6 bodies, the ground, and these.
+        if self.obstacles.len() > 31 - (DOF + 1) {
+            return bad("obstacles", "at most 25 (one collision group each)");
+        }
         for (k, obstacle) in self.obstacles.iter().enumerate() {
             let field = format!("obstacles[{k}] ('{}')", obstacle.name);
             if obstacle.name.is_empty() || obstacle.name == clearance::GROUND {
@@ -312,11 +316,22 @@ impl Arm5dofConfig {
             if matches!(obstacle.geometry, description::Primitive::Mesh { .. }) {
                 return bad(
                     &field,
-                    "meshes are not supported (box, cylinder, capsule, sphere are)",
+                    "a mesh is read only from a URDF file, never from a config, which a client \
+                     can send (box, cylinder, capsule, sphere are)",
                 );
             }
             if !obstacle.geometry.has_positive_dimensions() {
                 return bad(&field, "needs positive, finite dimensions");
+            }
+            let largest = match &obstacle.geometry {
+                description::Primitive::Box { size } => size.iter().copied().fold(0.0, f64::max),
+                description::Primitive::Cylinder { radius, length }
+                | description::Primitive::Capsule { radius, length } => radius.max(*length),
+                description::Primitive::Sphere { radius } => *radius,
+                description::Primitive::Mesh { .. } => 0.0,
+            };
+            if largest > 1e3 {
+                return bad(&field, "dimensions must be at most 1e3 m");
             }
         }
         Ok(())
