@@ -57,9 +57,9 @@ pub async fn model_query(
             .map_err(|e| config.in_client_terms(e.into()))
     })
     .await?;
+    let unmodelled = model.unmodelled();
     // The batch in slices of the work budget, each its own blocking task: no request holds a
     // blocking thread longer than a budget's worth of model evaluations.
-    let unmodelled = model.unmodelled();
     let slice = state.limits.model_slice(entry);
     let mut evaluation = Evaluation::default();
     for start in (0..n).step_by(slice) {
