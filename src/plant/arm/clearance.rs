@@ -9,7 +9,7 @@
 //! the base against the obstacles (neither moves).
 
 use nalgebra::{Isometry3, Vector3};
-use rapier3d_f64::math::{Pose, Rotation, Vector};
+use rapier3d_f64::math::{Pose, Vector};
 use rapier3d_f64::parry::query;
 use rapier3d_f64::parry::shape::{Ball, Capsule, Cuboid, Cylinder, HalfSpace, SharedShape};
 use rapier3d_f64::prelude::{
@@ -19,6 +19,7 @@ use rapier3d_f64::prelude::{
 use crate::error::{Error, Result};
 use crate::plant::arm::Obstacle;
 use crate::plant::arm::description::{ArmDescription, Collision, Primitive, urdf_pose};
+use crate::plant::arm::sim::pose;
 
 /// The name the reports give the ground.
 pub const GROUND: &str = "ground";
@@ -65,15 +66,8 @@ pub struct ArmGeometry {
     pairs: Vec<(usize, usize)>,
     /// Bodies checked against the ground.
     grounded: Vec<usize>,
-}
-
-fn pose(iso: &Isometry3<f64>) -> Pose {
-    let t = iso.translation.vector;
-    let q = iso.rotation.quaternion();
-    Pose::from_parts(
-        Vector::new(t.x, t.y, t.z),
-        Rotation::from_xyzw(q.i, q.j, q.k, q.w),
-    )
+    /// The ground, z <= 0.
+    ground: SharedShape,
 }
 
 /// The parry shape of a primitive (a mesh read from its file), and the turn that maps parry's
@@ -200,6 +194,7 @@ impl ArmGeometry {
             shapes,
             pairs,
             grounded: (2..chain).collect(),
+            ground: SharedShape::new(HalfSpace::new(Vector::Z)),
         })
     }
 
@@ -217,32 +212,35 @@ impl ArmGeometry {
     /// overlap separates the balls, so no penetration is deeper); for the ground, the height of
     /// the centre less the reach.
     fn candidates(&self, links: &[Isometry3<f64>]) -> Vec<Candidate<'_>> {
-        let posed: Vec<(usize, Isometry3<f64>, &BodyShape)> = self
+        // Each shape posed once: (body, its centre, its pose for parry, the shape).
+        let posed: Vec<(usize, Vector3<f64>, Pose, &BodyShape)> = self
             .shapes
             .iter()
-            .map(|s| (s.body, self.frame(s.body, links) * s.origin, s))
+            .map(|s| {
+                let world = self.frame(s.body, links) * s.origin;
+                (s.body, world.translation.vector, pose(&world), s)
+            })
             .collect();
-        let of = |body: usize| posed.iter().filter(move |(b, _, _)| *b == body);
+        let of = |body: usize| posed.iter().filter(move |(b, ..)| *b == body);
         let mut out = Vec::new();
         for (pair, &(i, j)) in self.pairs.iter().enumerate() {
-            for (_, p1, s1) in of(i) {
-                for (_, p2, s2) in of(j) {
-                    let centres = (p1.translation.vector - p2.translation.vector).norm();
+            for (_, c1, p1, s1) in of(i) {
+                for (_, c2, p2, s2) in of(j) {
                     out.push(Candidate {
                         pair,
-                        bound: centres - s1.reach - s2.reach,
-                        first: (pose(p1), &s1.shape),
-                        second: Some((pose(p2), &s2.shape)),
+                        bound: (c1 - c2).norm() - s1.reach - s2.reach,
+                        first: (*p1, &s1.shape),
+                        second: Some((*p2, &s2.shape)),
                     });
                 }
             }
         }
         for (k, &i) in self.grounded.iter().enumerate() {
-            for (_, p, s) in of(i) {
+            for (_, c, p, s) in of(i) {
                 out.push(Candidate {
                     pair: self.pairs.len() + k,
-                    bound: p.translation.vector.z - s.reach,
-                    first: (pose(p), &s.shape),
+                    bound: c.z - s.reach,
+                    first: (*p, &s.shape),
                     second: None,
                 });
             }
@@ -260,16 +258,13 @@ impl ArmGeometry {
         }
     }
 
-    fn distance(candidate: &Candidate<'_>) -> f64 {
+    fn distance(&self, candidate: &Candidate<'_>) -> f64 {
         let (p1, s1) = &candidate.first;
         match &candidate.second {
             Some((p2, s2)) => signed_distance(p1, s1, p2, s2),
-            None => {
-                // The ground first: parry 0.31's contact of a shape with a half-space given
-                // second reports the wrong depth (0.20 for a cylinder 0.05 into the ground).
-                let ground = SharedShape::new(HalfSpace::new(Vector::Z));
-                signed_distance(&Pose::IDENTITY, &ground, p1, s1)
-            }
+            // The ground first: parry 0.31's contact of a shape with a half-space given
+            // second reports the wrong depth (0.20 for a cylinder 0.05 into the ground).
+            None => signed_distance(&Pose::IDENTITY, &self.ground, p1, s1),
         }
     }
 
@@ -278,7 +273,7 @@ impl ArmGeometry {
     pub fn clearances(&self, links: &[Isometry3<f64>]) -> Vec<Clearance> {
         let mut closest = vec![f64::INFINITY; self.pairs.len() + self.grounded.len()];
         for candidate in self.candidates(links) {
-            let d = Self::distance(&candidate);
+            let d = self.distance(&candidate);
             closest[candidate.pair] = closest[candidate.pair].min(d);
         }
         closest
@@ -304,7 +299,7 @@ impl ArmGeometry {
             if best.is_some_and(|(d, _)| candidate.bound > d) {
                 break;
             }
-            let d = Self::distance(candidate);
+            let d = self.distance(candidate);
             if best.is_none_or(|(closest, _)| d < closest) {
                 best = Some((d, candidate.pair));
             }
@@ -354,7 +349,7 @@ impl ArmGeometry {
             })
             .collect();
         let grounded = self.grounded.iter().fold(0u32, |bits, b| bits | 1 << b);
-        let ground = ColliderBuilder::new(SharedShape::new(HalfSpace::new(Vector::Z)))
+        let ground = ColliderBuilder::new(self.ground.clone())
             .collision_groups(InteractionGroups::new(
                 Group::from_bits_retain(GROUND_BIT),
                 Group::from_bits_retain(grounded),

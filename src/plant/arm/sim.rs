@@ -20,7 +20,8 @@ use rapier3d_f64::prelude::{
 use crate::plant::arm::clearance::ArmGeometry;
 use crate::plant::arm::description::ArmDescription;
 
-fn pose(iso: &nalgebra::Isometry3<f64>) -> Pose {
+/// rapier's pose of an nalgebra isometry.
+pub(crate) fn pose(iso: &nalgebra::Isometry3<f64>) -> Pose {
     let t = iso.translation.vector;
     let q = iso.rotation.quaternion();
     Pose::from_parts(
