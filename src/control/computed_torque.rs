@@ -167,6 +167,10 @@ struct Estimate {
     error: Vec<f64>,
     /// The model's error acceleration under the torque applied then.
     acceleration: Vec<f64>,
+    /// The model's error acceleration then, as its drift and input matrix (rows of e_v), to
+    /// recompute `acceleration` when the plant was given another torque ([`Controller::applied`]).
+    drift: DVector<f64>,
+    input: DMatrix<f64>,
     /// The unmodelled error acceleration's estimate.
     disturbance: Vec<f64>,
 }
@@ -273,17 +277,35 @@ impl Controller for ComputedTorque {
         if self.observer.is_some() {
             // The model's error acceleration under the (clipped) torque applied, for the next
             // step's prediction: drift is affine in u.
-            let applied = DVector::from_column_slice(&u);
-            let acceleration = (drift.rows(m, m) + b_v * applied).iter().copied().collect();
+            let drift = drift.rows(m, m).into_owned();
             self.estimate = Some(Estimate {
                 time,
                 error: e,
-                acceleration,
+                acceleration: acceleration(&drift, &b_v, &u),
                 disturbance,
+                drift,
+                input: b_v,
             });
         }
         Ok(u)
     }
+
+    /// The observer predicts with the torque the plant was given: were it to predict with its
+    /// own, a residual added to it would look like an unmodelled acceleration, which the
+    /// disturbance estimate would learn and the law cancel.
+    fn applied(&mut self, action: &[f64]) {
+        if let Some(last) = self.estimate.as_mut() {
+            last.acceleration = acceleration(&last.drift, &last.input, action);
+        }
+    }
+}
+
+/// The model's error acceleration `drift + input u` under torque `u`.
+fn acceleration(drift: &DVector<f64>, input: &DMatrix<f64>, u: &[f64]) -> Vec<f64> {
+    (drift + input * DVector::from_column_slice(u))
+        .iter()
+        .copied()
+        .collect()
 }
 
 /// PD + gravity compensation on the arm; see the module docs.
@@ -442,6 +464,53 @@ mod tests {
         // At t = 0 the law acts on the observation itself: as the law without an observer.
         let mut plain = law(&plant, false);
         assert_eq!(plain.act(&reset.observation, 0.0).unwrap(), u);
+    }
+
+    #[test]
+    fn the_observer_predicts_with_the_torque_applied_not_its_own() {
+        // No noise and no disturbance: the only acceleration the model does not know of is the
+        // rapier integration's own difference from it.
+        let mut plant = Arm5dof::new(Arm5dofConfig {
+            process_noise_variance: 0.0,
+            actuator_noise_std: 0.0,
+            sensor_noise_variance: 0.0,
+            disturbance_amplitude: 0.0,
+            ..Default::default()
+        })
+        .unwrap();
+        let space = plant.spec().action_space.clone();
+        // A residual of 3 N m on every joint, as a residual policy adds it; returns the
+        // largest disturbance estimate over the last 2 of 3 s.
+        let mut largest_disturbance = |told: bool| {
+            let mut law = law(&plant, true);
+            let mut observation = plant
+                .reset(Some(0), &ResetOptions::default())
+                .unwrap()
+                .observation;
+            let mut largest = 0.0_f64;
+            for k in 0..300 {
+                let mut u = law.act(&observation, k as f64 * 0.01).unwrap();
+                u.iter_mut().for_each(|v| *v += 3.0);
+                clip_to(&space, &mut u);
+                if told {
+                    law.applied(&u);
+                }
+                if k >= 100 {
+                    let d = &law.estimate.as_ref().unwrap().disturbance;
+                    largest = d.iter().fold(largest, |a, d| a.max(d.abs()));
+                }
+                observation = plant.step(&u).unwrap().observation;
+            }
+            largest
+        };
+        let (told, not_told) = (largest_disturbance(true), largest_disturbance(false));
+        // Not told, the filter learns the residual's acceleration M^-1 r as a disturbance
+        // (the law then cancels it); told, only the model's error is left in the estimate.
+        // Measured: 58.1 rad/s^2 not told, 0.17 told; a tenth leaves room for either to move.
+        assert!(
+            told < 0.1 * not_told,
+            "largest disturbance estimate {told} told of the residual, {not_told} not told"
+        );
     }
 
     #[test]

@@ -16,6 +16,10 @@ pub trait Controller: Send {
     fn reset(&mut self, seed: u64);
     /// The action for `observation` at time `time`.
     fn act(&mut self, observation: &[f64], time: f64) -> Result<Vec<f64>>;
+    /// Told the action the plant was given after the last `act`, where something (a residual
+    /// policy) changed it; a law with state that predicts with its own action (the arm's
+    /// observer) predicts with this one instead.
+    fn applied(&mut self, _action: &[f64]) {}
     /// The actions for `observations` at `times`, each from a fresh episode's state, as
     /// `reset(0)` then `act` on each row gives them; a law without state overrides it to compute
     /// the rows together.

@@ -332,7 +332,7 @@ impl<A: Actor> Controller for PolicyController<A> {
                 .greedy(batch(input, 1, self.obs_dim, &self.device)),
         )?;
         let base = self.actions.base(observation, time)?;
-        Ok(self.actions.action(&base, &squashed))
+        Ok(self.actions.apply(&base, &squashed))
     }
 
     /// One forward pass of the actor over every row; the base law (which may hold state, such

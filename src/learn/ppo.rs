@@ -447,7 +447,7 @@ impl Agent for Ppo {
         let obs = batch(&normalized, 1, self.obs_dim, &plain);
         let base = self.actions.base(observation, time)?;
         if !explore {
-            return Ok(self.actions.action(&base, &values(model.greedy(obs))?));
+            return Ok(self.actions.apply(&base, &values(model.greedy(obs))?));
         }
         let mean = values(model.actor.forward(obs))?;
         let log_std = values(model.log_std.val())?;
@@ -465,7 +465,7 @@ impl Agent for Ppo {
             sample,
             log_prob,
         });
-        Ok(self.actions.action(&base, &clipped))
+        Ok(self.actions.apply(&base, &clipped))
     }
 
     fn observe(&mut self, t: &Transition<'_>, progress: f64) -> Result<Option<UpdateStats>> {

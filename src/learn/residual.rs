@@ -179,11 +179,23 @@ impl ActionMap {
         u
     }
 
-    /// The action of squashed output `y` at `observation` and `time`, its base kept for the
-    /// same step's transition ([`Self::take_chosen`]): the base law is computed once per step.
+    /// The action of squashed output `y` on `base`, the base law's last [`Self::base`], as the
+    /// plant will be given it: the base law is told ([`Controller::applied`]), so that a law
+    /// with state predicts with the residual in, rather than taking it for a disturbance.
+    pub fn apply(&mut self, base: &[f64], y: &[f64]) -> Vec<f64> {
+        let action = self.action(base, y);
+        if let Some(law) = self.base.as_mut() {
+            law.applied(&action);
+        }
+        action
+    }
+
+    /// The action of squashed output `y` at `observation` and `time` ([`Self::apply`]), its
+    /// base kept for the same step's transition ([`Self::take_chosen`]): the base law is
+    /// computed once per step.
     pub fn choose(&mut self, observation: &[f64], time: f64, y: &[f64]) -> Result<Vec<f64>> {
         let base = self.base(observation, time)?;
-        let action = self.action(&base, y);
+        let action = self.apply(&base, y);
         self.chosen = Some(base);
         Ok(action)
     }

@@ -73,6 +73,6 @@ impl Controller for HierarchicalController {
         let base = self.actions.base(plant_observation, time)?;
         Ok(self
             .actions
-            .action(&base, &self.layout.compose(&high_output, &low)))
+            .apply(&base, &self.layout.compose(&high_output, &low)))
     }
 }
