@@ -263,4 +263,34 @@ mod tests {
             ActionMap::new(PolicyBase::None, 0.2, plant.dynamics(), &space, &config).unwrap();
         assert_eq!(plain.width(), &[100.0; 8][..], "no base: the whole box");
     }
+
+    #[test]
+    fn apply_tells_a_base_law_with_state_the_action_applied() {
+        let mut plant = crate::plant::build_plant("arm5dof", &toml::Table::new()).unwrap();
+        let space = plant.spec().action_space.clone();
+        let mut config = ControllerConfig::default();
+        config.computed_torque.observer.enabled = true;
+        let mut map =
+            ActionMap::new(PolicyBase::Reference, 0.2, plant.dynamics(), &space, &config).unwrap();
+        let law = || build_model_based("reference", plant.dynamics(), &space, &config).unwrap();
+        // The same law told of each applied action by hand, and one never told.
+        let (mut told, mut not_told) = (law(), law());
+        let y = [0.3, -0.2, 0.1, 0.4, -0.5];
+        let mut observation = plant
+            .reset(Some(0), &crate::plant::ResetOptions::default())
+            .unwrap()
+            .observation;
+        let mut parted = false;
+        for k in 0..50 {
+            let time = k as f64 * plant.spec().dt;
+            let base = map.base(&observation, time).unwrap();
+            let u = map.apply(&base, &y);
+            assert_eq!(base, told.act(&observation, time).unwrap(), "step {k}");
+            told.applied(&u);
+            parted |= base != not_told.act(&observation, time).unwrap();
+            observation = plant.step(&u).unwrap().observation;
+        }
+        // From the second step on the observer's prediction differs by the residual.
+        assert!(parted, "a law never told acts as one told");
+    }
 }
