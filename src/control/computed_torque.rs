@@ -165,12 +165,12 @@ struct Estimate {
     time: f64,
     /// The error estimate `[e_q, e_v]` at it.
     error: Vec<f64>,
-    /// The model's error acceleration under the torque applied then.
-    acceleration: Vec<f64>,
-    /// The model's error acceleration then, as its drift and input matrix (rows of e_v), to
-    /// recompute `acceleration` when the plant was given another torque ([`Controller::applied`]).
+    /// The model's error acceleration then is `drift + input torque` (the rows of e_v).
     drift: DVector<f64>,
     input: DMatrix<f64>,
+    /// The torque applied then: the law's own, or what it was told the plant was given
+    /// ([`Controller::applied`]).
+    torque: Vec<f64>,
     /// The unmodelled error acceleration's estimate.
     disturbance: Vec<f64>,
 }
@@ -235,8 +235,9 @@ impl ComputedTorque {
         };
         let mut error = vec![0.0; 2 * m];
         let mut disturbance = last.disturbance.clone();
+        let modelled = acceleration(&last.drift, &last.input, &last.torque);
         for i in 0..m {
-            let a = last.acceleration[i] + last.disturbance[i];
+            let a = modelled[i] + last.disturbance[i];
             let p = last.error[i] + dt * last.error[m + i] + 0.5 * dt * dt * a;
             let v = last.error[m + i] + dt * a;
             let (np, nv) = (y[i] - p, y[m + i] - v);
@@ -275,16 +276,15 @@ impl Controller for ComputedTorque {
         let mut u: Vec<f64> = u.iter().copied().collect();
         clip_to(&self.space, &mut u);
         if self.observer.is_some() {
-            // The model's error acceleration under the (clipped) torque applied, for the next
-            // step's prediction: drift is affine in u.
-            let drift = drift.rows(m, m).into_owned();
+            // The next step predicts with the model's error acceleration under the (clipped)
+            // torque applied: drift is affine in u.
             self.estimate = Some(Estimate {
                 time,
                 error: e,
-                acceleration: acceleration(&drift, &b_v, &u),
-                disturbance,
-                drift,
+                drift: drift.rows(m, m).into_owned(),
                 input: b_v,
+                torque: u.clone(),
+                disturbance,
             });
         }
         Ok(u)
@@ -295,7 +295,7 @@ impl Controller for ComputedTorque {
     /// disturbance estimate would learn and the law cancel.
     fn applied(&mut self, action: &[f64]) {
         if let Some(last) = self.estimate.as_mut() {
-            last.acceleration = acceleration(&last.drift, &last.input, action);
+            last.torque = action.to_vec();
         }
     }
 }
