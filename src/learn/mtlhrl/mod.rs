@@ -4,7 +4,7 @@
 //!
 //! * **Hierarchy** (`hierarchy`): every `high_period` steps (T_h) the high level picks an output
 //!   h in `[-1, 1]^k` on the observation. `subgoal` (default, HIRO-style): h is an error-space
-//!   displacement, the subgoal `g = e + subgoal_range h` stays fixed for the segment, the low
+//!   point, the subgoal `g = subgoal_range h` (h = 0: converge) stays fixed for the segment, the low
 //!   level sees `g - e` and is rewarded `r - subgoal_weight |e' - g|^2 dt` besides the task
 //!   reward, and outputs the whole action. `split` (the paper's `u = [pi_h, pi_l]`): h is the
 //!   first `split_high_dims` action components, held for the segment, and the low level outputs
