@@ -270,8 +270,14 @@ mod tests {
         let space = plant.spec().action_space.clone();
         let mut config = ControllerConfig::default();
         config.computed_torque.observer.enabled = true;
-        let mut map =
-            ActionMap::new(PolicyBase::Reference, 0.2, plant.dynamics(), &space, &config).unwrap();
+        let mut map = ActionMap::new(
+            PolicyBase::Reference,
+            0.2,
+            plant.dynamics(),
+            &space,
+            &config,
+        )
+        .unwrap();
         let law = || build_model_based("reference", plant.dynamics(), &space, &config).unwrap();
         // The same law told of each applied action by hand, and one never told.
         let (mut told, mut not_told) = (law(), law());
