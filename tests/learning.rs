@@ -164,6 +164,34 @@ static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
 /// mean |x| of the greedy policy over the last 10 steps of 10 fixed episodes.
 fn learned_final_error(algo: Algo, overrides: &str, steps: usize) -> f64 {
     let _serial = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    let (agent, mut plant) = trained(algo, overrides, steps);
+    let mut policy = agent.policy().unwrap();
+    let mut total = 0.0;
+    for seed in 0..10 {
+        let reset = plant.reset(Some(seed), &ResetOptions::default()).unwrap();
+        policy.reset(seed);
+        let (mut observation, mut time) = (reset.observation, reset.info.time);
+        for k in 0..STEPS {
+            let step = plant
+                .step(&policy.act(&observation, time).unwrap())
+                .unwrap();
+            if k >= STEPS - 10 {
+                total += step.info.state[0].abs();
+            }
+            if step.terminated {
+                // Diverged: charged as the bound for every remaining counted step.
+                total += BOUND * (STEPS - k.max(STEPS - 10)) as f64;
+                break;
+            }
+            (observation, time) = (step.observation, step.info.time);
+        }
+    }
+    total / 100.0
+}
+
+/// `algo` with `overrides` trained for `steps` env steps on the unstable plant (callers hold
+/// [`ONE_AT_A_TIME`]), with the plant.
+fn trained(algo: Algo, overrides: &str, steps: usize) -> (Box<dyn Agent>, Unstable) {
     let entry = ALGORITHMS.iter().find(|e| e.algo == algo).unwrap();
     let table: toml::Table = overrides.parse().unwrap();
     let config = (entry.config)(&table).unwrap();
@@ -190,28 +218,7 @@ fn learned_final_error(algo: Algo, overrides: &str, steps: usize) -> f64 {
             (observation, time) = (step.observation, step.info.time);
         }
     }
-    let mut policy = agent.policy().unwrap();
-    let mut total = 0.0;
-    for seed in 0..10 {
-        let reset = plant.reset(Some(seed), &ResetOptions::default()).unwrap();
-        policy.reset(seed);
-        let (mut observation, mut time) = (reset.observation, reset.info.time);
-        for k in 0..STEPS {
-            let step = plant
-                .step(&policy.act(&observation, time).unwrap())
-                .unwrap();
-            if k >= STEPS - 10 {
-                total += step.info.state[0].abs();
-            }
-            if step.terminated {
-                // Diverged: charged as the bound for every remaining counted step.
-                total += BOUND * (STEPS - k.max(STEPS - 10)) as f64;
-                break;
-            }
-            (observation, time) = (step.observation, step.info.time);
-        }
-    }
-    total / 100.0
+    (agent, plant)
 }
 
 /// Doing nothing ends episodes at |x0| e^2 (|x0| ~ 0.75 on average: ~5); the LQR-like optimum
@@ -296,6 +303,46 @@ fn every_baseline_can_start_as_a_residual_on_the_reference_law() {
 }
 
 const SMALL_NETS: &str = "actor = { width = 16 }\ncritic = { width = 16 }\n";
+
+#[test]
+fn a_residual_penalty_holds_each_baseline_nearer_its_warm_start() {
+    // The penalty MTLHRL's warm start has, as a switch of the baselines: trained from the same
+    // seed on the reference law, the greedy residual |pi(x) - u_ref(x)| (over x in [-1.5, 1.5])
+    // of a heavily penalized agent stays under a tenth of a free one's. Measured: SAC 0.0010
+    // against 0.18, DDPG 0.0004 against 0.037, PPO 0.0003 against 0.051.
+    let _serial = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
+    for (algo, extra, steps) in [
+        (Algo::Sac, SMALL, 2000),
+        (Algo::Ddpg, SMALL, 2000),
+        (Algo::Ppo, "rollout_steps = 400\nminibatches = 4\n", 4000),
+    ] {
+        let residual = |penalty: f64| {
+            let overrides = format!(
+                "{extra}policy_base = \"reference\"\nresidual_scale = 0.5\nresidual_penalty = {penalty}\n"
+            );
+            let (agent, plant) = trained(algo, &overrides, steps);
+            let mut policy = agent.policy().unwrap();
+            let mut reference = mtlhrl::control::build_controller(
+                "reference",
+                &plant,
+                &ControllerConfig::default(),
+            )
+            .unwrap();
+            (0..=30)
+                .map(|k| {
+                    let x = [-1.5 + 0.1 * k as f64];
+                    (policy.act(&x, 0.0).unwrap()[0] - reference.act(&x, 0.0).unwrap()[0]).abs()
+                })
+                .sum::<f64>()
+                / 31.0
+        };
+        let (free, penalized) = (residual(0.0), residual(100.0));
+        assert!(
+            penalized < 0.1 * free,
+            "{algo:?}: residual {penalized} with the penalty, {free} without"
+        );
+    }
+}
 
 #[test]
 fn a_batch_of_fresh_actions_is_each_rows_own_action_bit_for_bit() {

@@ -261,9 +261,9 @@ impl Ddpg {
             .updates
             .is_multiple_of(self.config.policy_frequency)
         {
-            let q =
-                frozen(&self.critic).forward(critic_input(obs.clone(), self.actor.forward(obs)));
-            let actor_loss = q.neg().mean();
+            let greedy = self.actor.forward(obs.clone());
+            let q = frozen(&self.critic).forward(critic_input(obs, greedy.clone()));
+            let actor_loss = self.config.warm_start.penalized(q.neg().mean(), greedy);
             actor_loss_value = scalar(actor_loss.clone().detach())?;
             let grads = GradientsParams::from_grads(actor_loss.backward(), &self.actor);
             self.actor = self

@@ -168,14 +168,15 @@ impl ActorCritic {
         }
     }
 
-    /// log N(y; mu(obs), sigma^2) per row, `n x 1`, with the means.
-    fn log_prob(&self, observations: Tensor<2>, y: Tensor<2>) -> Tensor<2> {
+    /// log N(y; mu(obs), sigma^2) per row, `n x 1`, and the means mu(obs).
+    fn log_prob(&self, observations: Tensor<2>, y: Tensor<2>) -> (Tensor<2>, Tensor<2>) {
         let mean = self.actor.forward(observations);
         let [n, _] = mean.dims();
         let log_std = self.log_std.val().expand([n as i64, -1]);
-        let z = (y - mean) / log_std.clone().exp();
+        let z = (y - mean.clone()) / log_std.clone().exp();
         let log_two_pi = (2.0 * std::f64::consts::PI).ln();
-        (z.square().mul_scalar(-0.5) - log_std - log_two_pi / 2.0).sum_dim(1)
+        let log_prob = (z.square().mul_scalar(-0.5) - log_std - log_two_pi / 2.0).sum_dim(1);
+        (log_prob, mean)
     }
 
     /// V(obs), `n x 1`.
@@ -385,12 +386,13 @@ impl Ppo {
                 let ret = batch(&rows(&returns, 1), minibatch, 1, &device);
                 let old_value = batch(&rows(&values_now, 1), minibatch, 1, &device);
 
-                let log_ratio = self.model.log_prob(obs.clone(), samples) - old_log_prob;
+                let (log_prob, mean) = self.model.log_prob(obs.clone(), samples);
+                let log_ratio = log_prob - old_log_prob;
                 let ratio = log_ratio.clone().exp();
                 let clip = self.config.clip;
                 let surrogate = (adv.clone().neg() * ratio.clone())
                     .max_pair(adv.neg() * ratio.clone().clamp(1.0 - clip, 1.0 + clip));
-                let policy_loss = surrogate.mean();
+                let policy_loss = self.config.warm_start.penalized(surrogate.mean(), mean);
                 let value = self.model.value(obs);
                 let value_loss = if self.config.clip_value_loss {
                     let clipped =

@@ -8,6 +8,7 @@
 
 use std::sync::Arc;
 
+use burn::tensor::Tensor;
 use serde::{Deserialize, Serialize};
 
 use crate::control::{Controller, ControllerConfig, build_model_based, clip_to};
@@ -35,6 +36,10 @@ pub struct WarmStart {
     pub policy_base: PolicyBase,
     /// With a base: the residual spans this fraction of the action box's half widths.
     pub residual_scale: f64,
+    /// Weight of `E|y|^2`, the greedy output's size (the residual's, with a base), in the
+    /// actor's loss: 0 lets the critic alone move the residual.
+    #[serde(default)]
+    pub residual_penalty: f64,
 }
 
 impl WarmStart {
@@ -42,22 +47,44 @@ impl WarmStart {
     pub const NONE: Self = Self {
         policy_base: PolicyBase::None,
         residual_scale: 0.2,
+        residual_penalty: 0.0,
     };
 
     /// A residual on the reference law spanning a fifth of the box (MTLHRL's default).
     pub const REFERENCE: Self = Self {
         policy_base: PolicyBase::Reference,
         residual_scale: 0.2,
+        residual_penalty: 0.0,
     };
 
-    /// Checks the residual scale; errors name `section`.
+    /// Checks the residual's scale and penalty; errors name `section`.
     pub fn validate(&self, section: &str) -> Result<()> {
         if !(self.residual_scale.is_finite() && self.residual_scale > 0.0) {
             return Err(Error::Config(format!(
                 "{section}: residual_scale must be > 0"
             )));
         }
+        if !(self.residual_penalty.is_finite() && self.residual_penalty >= 0.0) {
+            return Err(Error::Config(format!(
+                "{section}: residual_penalty must be >= 0"
+            )));
+        }
         Ok(())
+    }
+
+    /// `loss + residual_penalty E|y|^2` over the rows of `greedy`, the actor's greedy outputs
+    /// (SAC's and MTLHRL's tanh(mu), DDPG's output, PPO's mean): where the critic's action
+    /// gradient is weak the residual stays near 0, the reference law.
+    pub fn penalized(&self, loss: Tensor<1>, greedy: Tensor<2>) -> Tensor<1> {
+        if self.residual_penalty > 0.0 {
+            loss + greedy
+                .square()
+                .sum_dim(1)
+                .mean()
+                .mul_scalar(self.residual_penalty)
+        } else {
+            loss
+        }
     }
 
     /// The action map for `plant`, its base built from `controllers`.
@@ -104,6 +131,7 @@ impl ActionMap {
         WarmStart {
             policy_base: kind,
             residual_scale,
+            residual_penalty: 0.0,
         }
         .validate("policy")?;
         let (base, factor) = match kind {

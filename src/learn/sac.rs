@@ -220,6 +220,10 @@ impl Sac {
             .learner
             .policy_value(obs, self.experience.noise.tensor(n, m, &device));
         let actor_loss = self.learner.soft_actor_terms(&policy_sample, q)?.mean();
+        let actor_loss = self
+            .config
+            .warm_start
+            .penalized(actor_loss, policy_sample.mean.clone());
         let actor_loss = self.learner.actor_step(actor_loss, self.config.actor_lr)?;
 
         // Temperature step: minimize -log alpha (log pi + target entropy).

@@ -29,12 +29,10 @@ pub enum Hierarchy {
 pub struct MtlhrlConfig {
     /// How the levels share the control.
     pub hierarchy: Hierarchy,
-    /// The warm start: `policy_base` (a residual on the reference law by default) and
-    /// `residual_scale`.
+    /// The warm start: `policy_base` (a residual on the reference law by default),
+    /// `residual_scale` and `residual_penalty` (in the low actor's loss).
     #[serde(flatten)]
     pub warm_start: WarmStart,
-    /// Weight of `E|tanh(mu)|^2`, the greedy residual's size, in the low actor's loss.
-    pub residual_penalty: f64,
     /// T_h: control steps per high-level decision.
     pub high_period: usize,
     /// Subgoals are the error-space points `subgoal_range h`, h in [-1, 1]^n (h = 0: converge).
@@ -131,7 +129,6 @@ impl Default for MtlhrlConfig {
         Self {
             hierarchy: Hierarchy::Subgoal,
             warm_start: WarmStart::REFERENCE,
-            residual_penalty: 0.0,
             high_period: 10,
             subgoal_range: 0.5,
             subgoal_weight: 0.1,
@@ -220,7 +217,6 @@ impl MtlhrlConfig {
             return fail("subgoal_range, decay_rate, initial_alpha and alpha_lr must be > 0");
         }
         let non_negative = [
-            self.residual_penalty,
             self.subgoal_weight,
             self.bound,
             self.initial_multiplier,
@@ -230,7 +226,7 @@ impl MtlhrlConfig {
         ];
         if non_negative.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
             return fail(
-                "residual_penalty, subgoal_weight, bound, initial_multiplier, max_multiplier, scale_weight and violation_priority must be >= 0",
+                "subgoal_weight, bound, initial_multiplier, max_multiplier, scale_weight and violation_priority must be >= 0",
             );
         }
         if self.kl_limit.is_some_and(|d| !(d.is_finite() && d > 0.0)) {

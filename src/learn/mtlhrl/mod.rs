@@ -431,13 +431,8 @@ impl Mtlhrl {
         let noise = self.experience.noise.tensor(rows, l.low_dim, &actor_device);
         let (policy_sample, mut actor_loss) = if moves {
             let (sample, q) = self.low.policy_value(low_inputs.clone(), noise);
-            let mut loss = self.low.soft_actor_terms(&sample, q)?.mean();
-            if self.config.residual_penalty > 0.0 {
-                // Where the critic's action gradient is weak the residual stays near 0: the
-                // reference law.
-                let size = sample.mean.clone().square().sum_dim(1).mean();
-                loss = loss + size.mul_scalar(self.config.residual_penalty);
-            }
+            let loss = self.low.soft_actor_terms(&sample, q)?.mean();
+            let loss = self.config.warm_start.penalized(loss, sample.mean.clone());
             (sample, Some(loss))
         } else {
             let x = batch(&input_rows, rows, inputs, &plain);
