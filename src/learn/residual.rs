@@ -251,19 +251,18 @@ impl ActionMap {
 mod tests {
     use super::*;
 
+    /// A residual map on `plant`'s reference law spanning a fifth of the box.
+    fn reference_map(plant: &dyn crate::plant::Plant, config: &ControllerConfig) -> ActionMap {
+        let space = &plant.spec().action_space;
+        ActionMap::new(PolicyBase::Reference, 0.2, plant.dynamics(), space, config).unwrap()
+    }
+
     #[test]
     fn a_zero_residual_is_the_reference_law_and_outputs_round_trip() {
         let plant = crate::plant::build_plant("hyperchaos8d", &toml::Table::new()).unwrap();
         let space = plant.spec().action_space.clone();
         let config = ControllerConfig::default();
-        let mut map = ActionMap::new(
-            PolicyBase::Reference,
-            0.2,
-            plant.dynamics(),
-            &space,
-            &config,
-        )
-        .unwrap();
+        let mut map = reference_map(plant.as_ref(), &config);
         let mut reference =
             build_model_based("reference", plant.dynamics(), &space, &config).unwrap();
         let observation = [0.3, -1.2, 2.0, 0.1, -0.4, 0.9, 1.5, -2.2];
@@ -298,14 +297,7 @@ mod tests {
         let space = plant.spec().action_space.clone();
         let mut config = ControllerConfig::default();
         config.computed_torque.observer.enabled = true;
-        let mut map = ActionMap::new(
-            PolicyBase::Reference,
-            0.2,
-            plant.dynamics(),
-            &space,
-            &config,
-        )
-        .unwrap();
+        let mut map = reference_map(plant.as_ref(), &config);
         let law = || build_model_based("reference", plant.dynamics(), &space, &config).unwrap();
         // The same law told of each applied action by hand, and one never told.
         let (mut told, mut not_told) = (law(), law());
