@@ -30,9 +30,10 @@ pub struct UpdateRate {
 }
 
 /// Updates per block of the median figure: work done every few updates (MTLHRL's high level
-/// every 10 steps and its constraint every `lyapunov_period` = 4th update, DDPG's delayed
-/// actor) counts in full in each block's mean; a PPO call (a whole update phase) is a block.
-const BLOCK: u64 = 20;
+/// every 10 steps and its constraint every `lyapunov_period` = 16th update, DDPG's delayed
+/// actor) counts in full in each block's mean, the same number of times in every block (80 is
+/// a multiple of 10 and 16); a PPO call (a whole update phase) is a block.
+const BLOCK: u64 = 80;
 
 /// The sizes benchmarked: (label, depth, width).
 pub const SIZES: [(&str, usize, usize); 2] = [("2x64", 2, 64), ("3x256", 3, 256)];

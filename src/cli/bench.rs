@@ -158,7 +158,7 @@ pub struct BenchLearnArgs {
     #[arg(long, value_enum)]
     algo: Vec<Algo>,
     /// Updates timed per algorithm and size.
-    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, default_value_t = 400, value_parser = clap::value_parser!(u64).range(1..))]
     updates: u64,
     /// Also run benches/torch_updates.py (needs torch) and report the ratios.
     #[arg(long)]

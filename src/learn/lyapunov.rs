@@ -129,7 +129,7 @@ impl RbfFeatures {
     /// `D_d phi = -phi a / s^2` and `D_d^2 phi = phi (a^2 / s^4 - |d|^2 / s^2)`, `a = (e - mu) . d`.
     fn forward_tangents(&self, e: Tensor<2>, directions: &[Tensor<2>]) -> Tangents {
         let (phi, inverse) = self.phi(e.clone());
-        let along = directions
+        let (first, second): (Vec<_>, Vec<_>) = directions
             .iter()
             .map(|d| {
                 let a = self.offsets(e.clone(), d.clone()) * inverse.clone();
@@ -138,8 +138,12 @@ impl RbfFeatures {
                     phi.clone() * (a.square() - d.clone().square().sum_dim(1) * inverse.clone());
                 (first, second)
             })
-            .collect();
-        Tangents { value: phi, along }
+            .unzip();
+        Tangents {
+            value: phi,
+            first: Tensor::stack(first, 0),
+            second: Tensor::stack(second, 0),
+        }
     }
 }
 
@@ -238,6 +242,12 @@ impl NeuralLyapunov {
         }
     }
 
+    /// The raw features at e = 0, `1 x features` (broadcast over a batch like `e`'s): one row
+    /// instead of a batch of zeros, whose forward and backward passes cost as much as `e`'s.
+    fn features_at_origin(&self, e: &Tensor<2>) -> Tensor<2> {
+        self.raw_features(Tensor::zeros([1, self.state_dim], &e.device()))
+    }
+
     /// The raw features with their tangents along `directions`.
     fn feature_tangents(&self, e: Tensor<2>, directions: &[Tensor<2>]) -> Option<Tangents> {
         match (&self.features, &self.rbf) {
@@ -254,7 +264,7 @@ impl NeuralLyapunov {
 
     /// V at a batch of error states (`batch x n` -> `batch x 1`).
     pub fn value(&self, e: Tensor<2>) -> Tensor<2> {
-        let psi = self.raw_features(e.clone()) - self.raw_features(e.zeros_like());
+        let psi = self.raw_features(e.clone()) - self.features_at_origin(&e);
         (psi.clone().matmul(self.p()) * psi).sum_dim(1) + e.square().sum_dim(1).mul_scalar(self.eps)
     }
 
@@ -325,33 +335,48 @@ impl NeuralLyapunov {
             .ok_or_else(|| {
                 Error::Config("the Lyapunov features need a smooth activation".into())
             })?;
-        let psi = tangents.value - self.raw_features(e.zeros_like());
+        let psi = tangents.value - self.features_at_origin(&e);
         let p = self.p();
         let p_psi = psi.clone().matmul(p.clone());
         let value =
             (p_psi.clone() * psi).sum_dim(1) + e.clone().square().sum_dim(1).mul_scalar(self.eps);
-        // D_d V = 2 (P psi) . psi' + 2 eps e . d
-        let (first_f, _) = &tangents.along[0];
-        let drift_term = (p_psi.clone() * first_f.clone()).sum_dim(1).mul_scalar(2.0)
+        let [directions_count, _, features] = tangents.first.dims();
+        // D_d V = 2 (P psi) . psi' + 2 eps e . d, with d = f the first direction.
+        let first_f = tangents
+            .first
+            .clone()
+            .narrow(0, 0, 1)
+            .reshape([rows, features]);
+        let drift_term = (p_psi.clone() * first_f).sum_dim(1).mul_scalar(2.0)
             + (e * f).sum_dim(1).mul_scalar(2.0 * self.eps);
-        // D_d^2 V = 2 psi'^T P psi' + 2 (P psi) . psi'' + 2 eps |d|^2, summed over the columns.
-        let mut trace = Tensor::zeros([rows, 1], &p_psi.device());
-        for ((first, second), column) in tangents.along[1..].iter().zip(sigma) {
-            trace = trace
-                + (first.clone().matmul(p.clone()) * first.clone())
-                    .sum_dim(1)
-                    .mul_scalar(2.0)
-                + (p_psi.clone() * second.clone()).sum_dim(1).mul_scalar(2.0)
-                + column
-                    .clone()
-                    .square()
-                    .sum_dim(1)
-                    .mul_scalar(2.0 * self.eps);
-        }
+        // D_d^2 V = 2 psi'^T P psi' + 2 (P psi) . psi'' + 2 eps |d|^2, summed over the columns:
+        // every column at once, on the stacked tangents.
+        let columns = directions_count - 1;
+        let diffusion_term = if columns == 0 {
+            Tensor::zeros([rows, 1], &p_psi.device())
+        } else {
+            let first = tangents.first.narrow(0, 1, columns);
+            let second = tangents.second.narrow(0, 1, columns);
+            let quadratic = first
+                .clone()
+                .reshape([columns * rows, features])
+                .matmul(p)
+                .reshape([columns, rows, features])
+                * first;
+            let curvature = p_psi.unsqueeze_dim::<3>(0) * second;
+            let floor = Tensor::stack::<3>(sigma.to_vec(), 0)
+                .square()
+                .sum_dim(2)
+                .mul_scalar(self.eps);
+            ((quadratic + curvature).sum_dim(2) + floor)
+                .sum_dim(0)
+                .reshape([rows, 1])
+                .mul_scalar(weight)
+        };
         Ok(Generator {
             value,
             drift_term,
-            diffusion_term: trace.mul_scalar(0.5 * weight),
+            diffusion_term,
         })
     }
 }

@@ -27,7 +27,7 @@ impl Activation {
         match self {
             Self::Relu => activation::relu(x),
             Self::Tanh => activation::tanh(x),
-            Self::Softplus => activation::softplus(x, 1.0),
+            Self::Softplus => softplus(x),
         }
     }
 
@@ -45,10 +45,17 @@ impl Activation {
             Self::Softplus => {
                 let s = activation::sigmoid(z.clone());
                 let second = s.clone() * s.clone().neg().add_scalar(1.0);
-                Some((activation::softplus(z, 1.0), s, second))
+                Some((softplus(z), s, second))
             }
         }
     }
+}
+
+/// `log(1 + e^x) = -log_sigmoid(-x)`: burn's `softplus` takes seven tensor ops (a threshold
+/// mask, exp, log1p, scalings), each a pass over the tensor and a node in the autodiff graph;
+/// `log_sigmoid` is one fused, stable op with a one-op backward.
+fn softplus<const D: usize>(x: Tensor<D>) -> Tensor<D> {
+    activation::log_sigmoid(x.neg()).neg()
 }
 
 /// The shape of an MLP's hidden part.
@@ -129,19 +136,22 @@ fn zeroed<const D: usize>(t: Tensor<D>) -> Tensor<D> {
     t.zeros_like().set_require_grad(tracked)
 }
 
-/// The output of an MLP with its first and second directional derivatives along each of a set
-/// of input directions.
+/// The output of a feature map with its first and second directional derivatives along each of
+/// a set of input directions, the directions stacked on a leading axis (so that what is done
+/// with every direction is one tensor op, not one per direction).
 pub struct Tangents {
     /// The output, `batch x outputs`.
     pub value: Tensor<2>,
-    /// Per direction d: (D_d out, D_d^2 out), each `batch x outputs`.
-    pub along: Vec<(Tensor<2>, Tensor<2>)>,
+    /// D_d out for every direction d, `directions x batch x outputs`.
+    pub first: Tensor<3>,
+    /// D_d^2 out for every direction d, `directions x batch x outputs`.
+    pub second: Tensor<3>,
 }
 
 impl Mlp {
-    /// The output and its first and second derivatives along `directions` (each `batch x
-    /// inputs`, one direction per row), by forward-mode tangent propagation written as
-    /// ordinary tensor ops: through `z = x W + b`, `z' = x' W` and `z'' = x'' W`; through
+    /// The output and its first and second derivatives along `directions` (at least one; each
+    /// `batch x inputs`, one direction per row), by forward-mode tangent propagation written
+    /// as ordinary tensor ops: through `z = x W + b`, `z' = x' W` and `z'' = x'' W`; through
     /// `a = act(z)`, `a' = act'(z) z'` and `a'' = act''(z) z'^2 + act'(z) z''`. So reverse-mode
     /// autodiff differentiates the derivatives for the parameters. The directions travel
     /// stacked as one `(k batch) x width` tensor, so each layer costs one matmul per order
@@ -149,44 +159,42 @@ impl Mlp {
     /// sizes). `None` for ReLU.
     pub fn forward_tangents(&self, mut x: Tensor<2>, directions: &[Tensor<2>]) -> Option<Tangents> {
         let k = directions.len();
+        assert!(k > 0, "forward_tangents needs at least one direction");
         let rows = x.dims()[0];
-        let mut first = (k > 0).then(|| Tensor::cat(directions.to_vec(), 0));
+        let mut first = Tensor::cat(directions.to_vec(), 0);
+        // The first layer is affine: its second derivative is 0.
         let mut second: Option<Tensor<2>> = None;
         let last = self.layers.len() - 1;
         for (index, layer) in self.layers.iter().enumerate() {
             let weight = layer.weight.val();
             x = layer.forward(x);
-            first = first.map(|f| f.matmul(weight.clone()));
+            first = first.matmul(weight.clone());
             second = second.map(|s| s.matmul(weight.clone()));
             if index < last {
                 let (a, d1, d2) = self.activation.with_derivatives(x)?;
                 x = a;
-                if let Some(f) = first.take() {
-                    let (d1, d2) = (d1.repeat_dim(0, k), d2.repeat_dim(0, k));
-                    let curvature = d2 * f.clone().square();
-                    second = Some(match second.take() {
-                        Some(s) => curvature + d1.clone() * s,
-                        None => curvature,
-                    });
-                    first = Some(d1 * f);
-                }
+                // act'(z) and act''(z) are per row: the directions share them by broadcasting
+                // over the direction axis, not through k copies.
+                let width = first.dims()[1];
+                let by_direction = |t: Tensor<2>| t.reshape([k, rows, width]);
+                let (d1, d2) = (d1.unsqueeze_dim::<3>(0), d2.unsqueeze_dim::<3>(0));
+                let f = by_direction(first);
+                let curvature = d2 * f.clone().square();
+                let s = match second.take() {
+                    Some(s) => curvature + d1.clone() * by_direction(s),
+                    None => curvature,
+                };
+                second = Some(s.reshape([k * rows, width]));
+                first = (d1 * f).reshape([k * rows, width]);
             }
         }
-        let along = match first {
-            None => Vec::new(),
-            Some(first) => {
-                let second = second.unwrap_or_else(|| first.zeros_like());
-                (0..k)
-                    .map(|j| {
-                        (
-                            first.clone().narrow(0, j * rows, rows),
-                            second.clone().narrow(0, j * rows, rows),
-                        )
-                    })
-                    .collect()
-            }
-        };
-        Some(Tangents { value: x, along })
+        let outputs = first.dims()[1];
+        let second = second.unwrap_or_else(|| first.zeros_like());
+        Some(Tangents {
+            value: x,
+            first: first.reshape([k, rows, outputs]),
+            second: second.reshape([k, rows, outputs]),
+        })
     }
 
     /// The output for a batch of inputs (`batch x inputs` -> `batch x outputs`).
@@ -208,6 +216,43 @@ mod tests {
     use crate::learn::optim::adam;
     use crate::learn::{autodiff, batch, seed_backend, values};
     use burn::optim::GradientsParams;
+
+    #[test]
+    fn softplus_and_its_derivatives_are_exact_and_finite_over_the_whole_range() {
+        let xs = [-120.0, -30.0, -5.0, -0.5, 0.0, 0.5, 5.0, 30.0, 120.0];
+        let device = autodiff();
+        let (a, d1, d2) = Activation::Softplus
+            .with_derivatives(batch(&xs, 1, xs.len(), &device))
+            .expect("softplus is smooth");
+        let (a, d1, d2) = (values(a).unwrap(), values(d1).unwrap(), values(d2).unwrap());
+        for (k, x) in xs.iter().enumerate() {
+            let s = 1.0 / (1.0 + (-x).exp());
+            // Reference in f64: ln(1 + e^x) = max(x, 0) + ln(1 + e^-|x|).
+            let exact = x.max(0.0) + (-x.abs()).exp().ln_1p();
+            // f32 arithmetic: a relative error of a few ulps (plus an absolute floor near 0).
+            let near = |got: f64, want: f64| (got - want).abs() <= 1e-6 * want.abs() + 1e-30;
+            assert!(
+                near(a[k], exact),
+                "softplus({x}) = {} against {exact}",
+                a[k]
+            );
+            assert!(near(d1[k], s), "softplus'({x}) = {} against {s}", d1[k]);
+            assert!(
+                (d2[k] - s * (1.0 - s)).abs() <= 1e-7,
+                "softplus''({x}) = {}",
+                d2[k]
+            );
+        }
+        // The gradient through it is finite at both tails (burn's threshold form masks a
+        // saturated branch; the fused form has none to mask).
+        let x = batch(&xs, 1, xs.len(), &device).require_grad();
+        let grads = Activation::Softplus.forward(x.clone()).sum().backward();
+        let g = values(x.grad(&grads).unwrap()).unwrap();
+        assert!(
+            g.iter().all(|g| g.is_finite() && (0.0..=1.0).contains(g)),
+            "{g:?}"
+        );
+    }
 
     #[test]
     fn a_zeroed_output_layer_outputs_zero_and_still_learns() {
