@@ -331,8 +331,7 @@ impl<A: Actor> Controller for PolicyController<A> {
             self.actor
                 .greedy(batch(input, 1, self.obs_dim, &self.device)),
         )?;
-        let base = self.actions.base(observation, time)?;
-        Ok(self.actions.apply(&base, &squashed))
+        self.actions.act(observation, time, &squashed)
     }
 
     /// One forward pass of the actor over every row; the base law (which may hold state, such
@@ -361,8 +360,7 @@ impl<A: Actor> Controller for PolicyController<A> {
             .zip(squashed.chunks(squashed.len() / rows))
             .map(|((observation, &time), y)| {
                 self.actions.reset(0);
-                let base = self.actions.base(observation, time)?;
-                Ok(self.actions.action(&base, y))
+                self.actions.act(observation, time, y)
             })
             .collect()
     }

@@ -447,9 +447,10 @@ impl Agent for Ppo {
         let plain = cpu();
         let model = self.model.valid();
         let obs = batch(&normalized, 1, self.obs_dim, &plain);
-        let base = self.actions.base(observation, time)?;
         if !explore {
-            return Ok(self.actions.apply(&base, &values(model.greedy(obs))?));
+            return self
+                .actions
+                .act(observation, time, &values(model.greedy(obs))?);
         }
         let mean = values(model.actor.forward(obs))?;
         let log_std = values(model.log_std.val())?;
@@ -467,7 +468,7 @@ impl Agent for Ppo {
             sample,
             log_prob,
         });
-        Ok(self.actions.apply(&base, &clipped))
+        self.actions.act(observation, time, &clipped)
     }
 
     fn observe(&mut self, t: &Transition<'_>, progress: f64) -> Result<Option<UpdateStats>> {

@@ -183,7 +183,7 @@ impl ActionMap {
     }
 
     /// The base action at `observation` and `time`: the reference law's, or the box's center.
-    pub fn base(&mut self, observation: &[f64], time: f64) -> Result<Vec<f64>> {
+    fn base(&mut self, observation: &[f64], time: f64) -> Result<Vec<f64>> {
         match self.base.as_mut() {
             Some(law) => law.act(observation, time),
             None => Ok(self.center.clone()),
@@ -210,7 +210,7 @@ impl ActionMap {
     /// The action of squashed output `y` on `base`, the base law's last [`Self::base`], as the
     /// plant will be given it: the base law is told ([`Controller::applied`]), so that a law
     /// with state predicts with the residual in, rather than taking it for a disturbance.
-    pub fn apply(&mut self, base: &[f64], y: &[f64]) -> Vec<f64> {
+    fn apply(&mut self, base: &[f64], y: &[f64]) -> Vec<f64> {
         let action = self.action(base, y);
         if let Some(law) = self.base.as_mut() {
             law.applied(&action);
@@ -218,9 +218,16 @@ impl ActionMap {
         action
     }
 
-    /// The action of squashed output `y` at `observation` and `time` ([`Self::apply`]), its
-    /// base kept for the same step's transition ([`Self::take_chosen`]): the base law is
-    /// computed once per step.
+    /// The action of squashed output `y` at `observation` and `time`, as the plant will be
+    /// given it: the base law acts there and is told the action ([`Self::apply`]). Every
+    /// online caller goes through this (or [`Self::choose`]), so none can forget to tell it.
+    pub fn act(&mut self, observation: &[f64], time: f64, y: &[f64]) -> Result<Vec<f64>> {
+        let base = self.base(observation, time)?;
+        Ok(self.apply(&base, y))
+    }
+
+    /// As [`Self::act`], the base kept for the same step's transition ([`Self::take_chosen`]):
+    /// the base law is computed once per step.
     pub fn choose(&mut self, observation: &[f64], time: f64, y: &[f64]) -> Result<Vec<f64>> {
         let base = self.base(observation, time)?;
         let action = self.apply(&base, y);
@@ -292,7 +299,7 @@ mod tests {
     }
 
     #[test]
-    fn apply_tells_a_base_law_with_state_the_action_applied() {
+    fn act_tells_a_base_law_with_state_the_action_applied() {
         let mut plant = crate::plant::build_plant("arm5dof", &toml::Table::new()).unwrap();
         let space = plant.spec().action_space.clone();
         let mut config = ControllerConfig::default();
@@ -309,9 +316,9 @@ mod tests {
         let mut parted = false;
         for k in 0..50 {
             let time = k as f64 * plant.spec().dt;
-            let base = map.base(&observation, time).unwrap();
-            let u = map.apply(&base, &y);
-            assert_eq!(base, told.act(&observation, time).unwrap(), "step {k}");
+            let u = map.act(&observation, time, &y).unwrap();
+            let base = told.act(&observation, time).unwrap();
+            assert_eq!(u, map.action(&base, &y), "step {k}");
             told.applied(&u);
             parted |= base != not_told.act(&observation, time).unwrap();
             observation = plant.step(&u).unwrap().observation;

@@ -70,9 +70,10 @@ impl Controller for HierarchicalController {
             }
             None => Vec::new(),
         };
-        let base = self.actions.base(plant_observation, time)?;
-        Ok(self
-            .actions
-            .apply(&base, &self.layout.compose(&high_output, &low)))
+        self.actions.act(
+            plant_observation,
+            time,
+            &self.layout.compose(&high_output, &low),
+        )
     }
 }
