@@ -22,7 +22,7 @@ pub struct UpdateRate {
     pub updates: u64,
     /// Updates per second: updates over the time they took together.
     pub updates_per_second: f64,
-    /// One over the median, over blocks of [`BLOCK`] consecutive updates, of an update's mean
+    /// One over the median, over blocks of [`block_length`] consecutive updates, of an update's mean
     /// time in the block: what the update costs when nothing else on the machine interferes (a
     /// shared VM's hiccups only ever slow an update down, and they would move the mean by tens
     /// of percent from run to run).
@@ -30,10 +30,22 @@ pub struct UpdateRate {
 }
 
 /// Updates per block of the median figure: work done every few updates (MTLHRL's high level
-/// every 10 steps and its constraint every `lyapunov_period` = 16th update, DDPG's delayed
-/// actor) counts in full in each block's mean, the same number of times in every block (80 is
-/// a multiple of 10 and 16); a PPO call (a whole update phase) is a block.
-const BLOCK: u64 = 80;
+/// every `high_period` steps and its constraint every `lyapunov_period`-th update) counts in
+/// full in each block's mean and as often in every block, the block being a multiple of 20 and
+/// of both periods (80 on hyperchaos8d's training defaults: 10 and 16); a PPO call (a whole
+/// update phase) is a block.
+fn block_length(spec: &TrainSpec) -> u64 {
+    fn lcm(a: u64, b: u64) -> u64 {
+        let (mut x, mut y) = (a, b);
+        while y != 0 {
+            (x, y) = (y, x % y);
+        }
+        a / x * b
+    }
+    spec.algorithm.constraint().map_or(20, |m| {
+        lcm(lcm(20, m.high_period as u64), m.lyapunov_period)
+    })
+}
 
 /// The sizes benchmarked: (label, depth, width).
 pub const SIZES: [(&str, usize, usize); 2] = [("2x64", 2, 64), ("3x256", 3, 256)];
@@ -93,6 +105,7 @@ pub fn update_rate(
     let spec = bench_spec(algo, depth, width, overrides)?;
     let mut plant = crate::plant::build_plant(&spec.plant, &spec.plant_table)?;
     let mut agent = spec.new_agent(plant.as_ref())?;
+    let block_updates = block_length(&spec);
     let (mut timed, mut counted, mut warm) = (0.0, 0u64, true);
     let mut per_update = Vec::new();
     let mut block = (0.0, 0u64);
@@ -115,7 +128,7 @@ pub fn update_rate(
                 timed += elapsed;
                 counted += made;
                 block = (block.0 + elapsed, block.1 + made);
-                if block.1 >= BLOCK {
+                if block.1 >= block_updates {
                     per_update.push(block.0 / block.1 as f64);
                     block = (0.0, 0);
                 }
@@ -360,6 +373,19 @@ mod tests {
         // An even count takes the upper middle value.
         assert_eq!(median(&[3.0, 1.0, 4.0, 2.0]), Some(3.0));
         assert_eq!(median(&[]), None);
+    }
+
+    #[test]
+    fn a_block_holds_every_periodic_update_as_often_as_any_other() {
+        let block = |algo, set: &[&str]| {
+            let set: Vec<String> = set.iter().map(|s| s.to_string()).collect();
+            block_length(&bench_spec(algo, 2, 64, &set).unwrap())
+        };
+        // hyperchaos8d's defaults: the high level every 10 steps, the constraint every 16th.
+        assert_eq!(block(Algo::Mtlhrl, &[]), 80);
+        assert_eq!(block(Algo::Mtlhrl, &["mtlhrl.lyapunov_period=1"]), 20);
+        assert_eq!(block(Algo::Mtlhrl, &["mtlhrl.lyapunov_period=7"]), 140);
+        assert_eq!(block(Algo::Sac, &[]), 20);
     }
 }
 
