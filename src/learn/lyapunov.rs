@@ -23,8 +23,8 @@ use crate::model::{Dynamics, equilibrium_action};
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct LyapunovConfig {
-    /// The feature network psi (its activation must be smooth: softplus or tanh); keys left
-    /// out keep this section's defaults (softplus, 64 x 2), not a generic MLP's.
+    /// The feature network psi (its activation must be smooth: squareplus, softplus or tanh);
+    /// keys left out keep this section's defaults (squareplus, 64 x 2), not a generic MLP's.
     #[serde(deserialize_with = "features_over_defaults")]
     pub features: MlpConfig,
     /// Dimension of psi(e) (the MLP form).
@@ -57,7 +57,7 @@ impl Default for LyapunovConfig {
             features: MlpConfig {
                 width: 64,
                 depth: 2,
-                activation: Activation::Softplus,
+                activation: Activation::Squareplus,
             },
             feature_dim: 16,
             eps: 1e-3,
@@ -184,7 +184,7 @@ impl NeuralLyapunov {
     pub fn new(config: &LyapunovConfig, state_dim: usize, device: &Device) -> Result<Self> {
         if config.features.activation == Activation::Relu {
             return Err(Error::Config(
-                "lyapunov.features.activation must be smooth (softplus or tanh): ReLU has no Hessian".into(),
+                "lyapunov.features.activation must be smooth (softplus, squareplus or tanh): ReLU has no Hessian".into(),
             ));
         }
         config.features.validate("lyapunov.features")?;

@@ -19,7 +19,15 @@ pub enum Activation {
     Tanh,
     /// log(1 + e^x): smooth, for networks whose derivatives matter (Lyapunov functions).
     Softplus,
+    /// (x + sqrt(x^2 + 4)) / 2 (Barron 2021, "Squareplus"): a smooth rectifier with softplus's
+    /// shape, built from a square root instead of an exponential and a logarithm, whose
+    /// elementwise cost dominates a Lyapunov generator's on burn-flex (docs/benchmarks.md).
+    Squareplus,
 }
+
+/// Squareplus's b: the curvature at 0 (b = 4 gives squareplus(0) = 1 and slopes within 1e-3
+/// of softplus's at |x| >= 8).
+const SQUAREPLUS_B: f64 = 4.0;
 
 impl Activation {
     /// Applies the activation.
@@ -28,6 +36,10 @@ impl Activation {
             Self::Relu => activation::relu(x),
             Self::Tanh => activation::tanh(x),
             Self::Softplus => softplus(x),
+            Self::Squareplus => {
+                let root = squareplus_root(x.clone());
+                (x + root).mul_scalar(0.5)
+            }
         }
     }
 
@@ -47,8 +59,22 @@ impl Activation {
                 let second = s.clone() * s.clone().neg().add_scalar(1.0);
                 Some((softplus(z), s, second))
             }
+            Self::Squareplus => {
+                // r = sqrt(z^2 + b): f = (z + r) / 2, f' = (1 + z / r) / 2, f'' = b / (2 r^3).
+                let root = squareplus_root(z.clone());
+                let first = (z.clone() / root.clone()).add_scalar(1.0).mul_scalar(0.5);
+                let second = (root.clone() * root.clone() * root.clone())
+                    .recip()
+                    .mul_scalar(SQUAREPLUS_B / 2.0);
+                Some(((z + root).mul_scalar(0.5), first, second))
+            }
         }
     }
+}
+
+/// `sqrt(x^2 + b)`, squareplus's common term.
+fn squareplus_root<const D: usize>(x: Tensor<D>) -> Tensor<D> {
+    x.square().add_scalar(SQUAREPLUS_B).sqrt()
 }
 
 /// `log(1 + e^x) = -log_sigmoid(-x)`: burn's `softplus` takes seven tensor ops (a threshold
@@ -218,40 +244,67 @@ mod tests {
     use burn::optim::GradientsParams;
 
     #[test]
-    fn softplus_and_its_derivatives_are_exact_and_finite_over_the_whole_range() {
+    fn smooth_activations_and_their_derivatives_are_exact_and_finite_over_the_whole_range() {
         let xs = [-120.0, -30.0, -5.0, -0.5, 0.0, 0.5, 5.0, 30.0, 120.0];
+        // (activation, f, f', f'') in f64; tolerances for f32 arithmetic: softplus is one
+        // fused op (a few ulps); squareplus's (x + sqrt(x^2 + b)) / 2 cancels for x << 0, where
+        // its value is ~b / 4|x|, so its error there is a few ulps of |x| (1e-5 at x = -120).
+        type Exact = fn(f64) -> f64;
+        let cases: [(Activation, Exact, Exact, Exact, f64); 2] = [
+            (
+                Activation::Softplus,
+                // ln(1 + e^x) = max(x, 0) + ln(1 + e^-|x|).
+                |x| x.max(0.0) + (-x.abs()).exp().ln_1p(),
+                |x| 1.0 / (1.0 + (-x).exp()),
+                |x| {
+                    let s = 1.0 / (1.0 + (-x).exp());
+                    s * (1.0 - s)
+                },
+                1e-7,
+            ),
+            (
+                Activation::Squareplus,
+                |x| (x + (x * x + SQUAREPLUS_B).sqrt()) / 2.0,
+                |x| (1.0 + x / (x * x + SQUAREPLUS_B).sqrt()) / 2.0,
+                |x| SQUAREPLUS_B / (2.0 * (x * x + SQUAREPLUS_B).powf(1.5)),
+                2e-5,
+            ),
+        ];
         let device = autodiff();
-        let (a, d1, d2) = Activation::Softplus
-            .with_derivatives(batch(&xs, 1, xs.len(), &device))
-            .expect("softplus is smooth");
-        let (a, d1, d2) = (values(a).unwrap(), values(d1).unwrap(), values(d2).unwrap());
-        for (k, x) in xs.iter().enumerate() {
-            let s = 1.0 / (1.0 + (-x).exp());
-            // Reference in f64: ln(1 + e^x) = max(x, 0) + ln(1 + e^-|x|).
-            let exact = x.max(0.0) + (-x.abs()).exp().ln_1p();
-            // f32 arithmetic: a relative error of a few ulps (plus an absolute floor near 0).
-            let near = |got: f64, want: f64| (got - want).abs() <= 1e-6 * want.abs() + 1e-30;
+        for (activation, f, d1_exact, d2_exact, floor) in cases {
+            let (a, d1, d2) = activation
+                .with_derivatives(batch(&xs, 1, xs.len(), &device))
+                .expect("a smooth activation");
+            let (a, d1, d2) = (values(a).unwrap(), values(d1).unwrap(), values(d2).unwrap());
+            let forward = values(activation.forward(batch(&xs, 1, xs.len(), &device))).unwrap();
+            let near = |got: f64, want: f64| (got - want).abs() <= 1e-6 * want.abs() + floor;
+            for (k, x) in xs.iter().enumerate() {
+                let case = format!("{activation:?} at {x}");
+                assert!(near(a[k], f(*x)), "{case}: {} against {}", a[k], f(*x));
+                assert_eq!(a[k], forward[k], "{case}: forward and with_derivatives");
+                assert!(
+                    near(d1[k], d1_exact(*x)),
+                    "{case}: f' {} against {}",
+                    d1[k],
+                    d1_exact(*x)
+                );
+                assert!(
+                    near(d2[k], d2_exact(*x)),
+                    "{case}: f'' {} against {}",
+                    d2[k],
+                    d2_exact(*x)
+                );
+            }
+            // The gradient through it is finite at both tails and a slope in [0, 1] (burn's
+            // threshold softplus masks a saturated branch; neither form here has one).
+            let x = batch(&xs, 1, xs.len(), &device).require_grad();
+            let grads = activation.forward(x.clone()).sum().backward();
+            let g = values(x.grad(&grads).unwrap()).unwrap();
             assert!(
-                near(a[k], exact),
-                "softplus({x}) = {} against {exact}",
-                a[k]
-            );
-            assert!(near(d1[k], s), "softplus'({x}) = {} against {s}", d1[k]);
-            assert!(
-                (d2[k] - s * (1.0 - s)).abs() <= 1e-7,
-                "softplus''({x}) = {}",
-                d2[k]
+                g.iter().all(|g| g.is_finite() && (0.0..=1.0).contains(g)),
+                "{activation:?}: {g:?}"
             );
         }
-        // The gradient through it is finite at both tails (burn's threshold form masks a
-        // saturated branch; the fused form has none to mask).
-        let x = batch(&xs, 1, xs.len(), &device).require_grad();
-        let grads = Activation::Softplus.forward(x.clone()).sum().backward();
-        let g = values(x.grad(&grads).unwrap()).unwrap();
-        assert!(
-            g.iter().all(|g| g.is_finite() && (0.0..=1.0).contains(g)),
-            "{g:?}"
-        );
     }
 
     #[test]

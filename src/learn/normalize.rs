@@ -55,18 +55,17 @@ impl RunningNorm {
             .collect()
     }
 
-    /// Normalizes the leading components of every `width`-wide row of `rows` (row-major),
-    /// leaving the rest of each row as it is.
-    pub fn normalize_leading(&self, rows: &[f64], width: usize) -> Vec<f64> {
-        let dim = self.mean.len();
-        rows.chunks(width)
-            .flat_map(|row| {
-                let mut row = row.to_vec();
-                let normalized = self.normalize(&row[..dim]);
-                row[..dim].copy_from_slice(&normalized);
-                row
-            })
-            .collect()
+    /// Normalizes the leading components of every `width`-wide row of `rows` (row-major) in
+    /// place, leaving the rest of each row as it is: the same values as [`Self::normalize`]
+    /// on each row, with each standard deviation taken once per batch, not once per row.
+    pub fn normalize_leading(&self, mut rows: Vec<f64>, width: usize) -> Vec<f64> {
+        let scale: Vec<f64> = self.var.iter().map(|v| (v + 1e-8).sqrt()).collect();
+        for row in rows.chunks_mut(width) {
+            for ((x, m), s) in row.iter_mut().zip(&self.mean).zip(&scale) {
+                *x = ((*x - m) / s).clamp(-self.clip, self.clip);
+            }
+        }
+        rows
     }
 
     /// The running mean.
@@ -103,5 +102,20 @@ mod tests {
         }
         let z = norm.normalize(&[norm.mean()[0], 1e9]);
         assert!(z[0].abs() < 1e-9 && z[1] == 10.0);
+    }
+
+    #[test]
+    fn a_batch_is_normalized_as_each_of_its_rows_with_the_tail_kept() {
+        let mut norm = RunningNorm::new(2, 3.0);
+        norm.update(&[1.0, -2.0, 4.0, 6.0, -0.5, 2.5], 3);
+        // Rows of width 3: two normalized components, then one kept (a subgoal, a time).
+        let rows = vec![0.3, 1e6, 7.0, -4.0, 2.0, -1.5];
+        let batch = norm.normalize_leading(rows.clone(), 3);
+        for (row, out) in rows.chunks(3).zip(batch.chunks(3)) {
+            // Bit for bit: the greedy policy normalizes one row at a time.
+            assert_eq!(&out[..2], norm.normalize(&row[..2]).as_slice());
+            assert_eq!(out[2], row[2]);
+        }
+        assert_eq!(batch[1], 3.0, "clipped");
     }
 }

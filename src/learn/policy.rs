@@ -90,6 +90,9 @@ pub struct Sample {
     pub log_prob: Tensor<2>,
     /// `tanh(mu)`: the policy's deterministic (evaluation) action.
     pub mean: Tensor<2>,
+    /// The pre-squash `(mu, log sigma)` the sample was drawn from (a trust region's reference
+    /// for the step this sample's loss takes).
+    pub distribution: (Tensor<2>, Tensor<2>),
 }
 
 impl GaussianPolicy {
@@ -151,6 +154,7 @@ impl GaussianPolicy {
     /// `n x m`.
     pub fn sample(&self, observations: Tensor<2>, noise: Tensor<2>) -> Sample {
         let (mean, log_std) = self.distribution(observations);
+        let distribution = (mean.clone(), log_std.clone());
         let u = mean.clone() + log_std.clone().exp() * noise.clone();
         let squashed = u.tanh();
         // log N(u; mu, sigma) = -noise^2 / 2 - log sigma - log(2 pi) / 2, minus
@@ -163,6 +167,7 @@ impl GaussianPolicy {
             squashed,
             log_prob,
             mean: mean.tanh(),
+            distribution,
         }
     }
 }
@@ -171,7 +176,7 @@ impl GaussianPolicy {
 mod tests {
     use super::*;
     use crate::learn::agent::NoiseStream;
-    use crate::learn::{batch, cpu, seed_backend, values};
+    use crate::learn::{autodiff, batch, cpu, seed_backend, values};
 
     #[test]
     fn the_squashed_gaussian_log_density_integrates_to_one() {
@@ -194,6 +199,29 @@ mod tests {
         // The tails beyond 6 sigma hold 2e-9 of the mass; the 1e-6 in the correction and f32
         // arithmetic cost a few 1e-4 at most.
         assert!((integral - 1.0).abs() < 2e-3, "{integral}");
+    }
+
+    #[test]
+    fn a_training_sample_carries_the_distribution_of_the_policy_it_came_from() {
+        // The trust region takes its reference, the pre-step policy at the batch, from the
+        // training sample instead of a second forward pass: the two must agree bit for bit.
+        seed_backend(4);
+        let policy = GaussianPolicy::new(&MlpConfig::default(), 3, 2, &autodiff());
+        let x: Vec<f64> = (0..15).map(|k| (0.7 * k as f64).cos()).collect();
+        let noise: Vec<f64> = (0..10).map(|k| (1.3 * k as f64).sin()).collect();
+        let sample = policy.sample(
+            batch(&x, 5, 3, &autodiff()),
+            batch(&noise, 5, 2, &autodiff()),
+        );
+        let (mean, log_std) = policy.valid().distribution(batch(&x, 5, 3, &cpu()));
+        assert_eq!(
+            values(sample.distribution.0).unwrap(),
+            values(mean).unwrap()
+        );
+        assert_eq!(
+            values(sample.distribution.1).unwrap(),
+            values(log_std).unwrap()
+        );
     }
 
     #[test]

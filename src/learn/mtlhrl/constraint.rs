@@ -72,15 +72,16 @@ impl ModelTerms {
 /// `before` itself; with the kept actor's mean KL, which is never above the limit. The fractions
 /// shrink by at least half each time, and to `0.9 sqrt(limit / KL)` of the last when that is
 /// smaller: the KL grows about quadratically with a small step, so one shrink usually lands
-/// inside the limit (a forward pass of the actor per try is the search's cost).
+/// inside the limit (a forward pass of the actor per try is the search's cost). `reference` is
+/// `before`'s `(mean, log_std)` at `x`, which the step's own loss has computed already.
 pub(super) fn line_search(
     stepped: GaussianPolicy,
     before: &GaussianPolicy,
+    reference: (Tensor<2>, Tensor<2>),
     x: &Tensor<2>,
     limit: Option<f64>,
     steps: usize,
 ) -> Result<(GaussianPolicy, f64)> {
-    let reference = before.distribution(x.clone());
     let kl = |actor: &GaussianPolicy| -> Result<f64> {
         scalar(actor.valid().kl_to(reference.clone(), x.clone()).mean())
     };

@@ -195,7 +195,7 @@ pub(super) fn observed_error(model: &dyn Dynamics, observation: &[f64]) -> Resul
 /// `rows` (each `width` wide, observations first) with the observations normalized by `norm`.
 pub(super) fn normalized(norm: Option<&RunningNorm>, rows: Vec<f64>, width: usize) -> Vec<f64> {
     match norm {
-        Some(norm) => norm.normalize_leading(&rows, width),
+        Some(norm) => norm.normalize_leading(rows, width),
         None => rows,
     }
 }

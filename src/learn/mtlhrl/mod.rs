@@ -508,7 +508,13 @@ impl Mtlhrl {
         let (actor_loss, kl) = match actor_loss {
             Some(loss) => {
                 let loss = self.low.actor_step(loss, low_lr)?;
-                let kl = self.trust_region(&before, &input_rows, inputs, false)?;
+                let kl = self.trust_region(
+                    &before,
+                    &policy_sample.distribution,
+                    &input_rows,
+                    inputs,
+                    false,
+                )?;
                 let mean_log_prob =
                     values(policy_sample.log_prob.detach())?.iter().sum::<f64>() / rows as f64;
                 self.low.temperature_step(
@@ -617,10 +623,12 @@ impl Mtlhrl {
     }
 
     /// Keeps the last actor step's mean KL to `before` within `kl_limit` by shrinking the step
-    /// ([`line_search`]); returns the KL of the step kept.
+    /// ([`line_search`]); returns the KL of the step kept. `reference` is `before`'s
+    /// distribution at `inputs`, from the sample the step's loss was built on.
     fn trust_region(
         &mut self,
         before: &GaussianPolicy,
+        (mean, log_std): &(Tensor<2>, Tensor<2>),
         inputs: &[f64],
         width: usize,
         high: bool,
@@ -631,9 +639,11 @@ impl Mtlhrl {
             &mut self.low
         };
         let x = batch(inputs, inputs.len() / width, width, &cpu());
+        let plain = |t: &Tensor<2>| Tensor::<2>::from_data(t.clone().detach().into_data(), &cpu());
         let (actor, divergence) = line_search(
             learner.actor.clone(),
             before,
+            (plain(mean), plain(log_std)),
             &x,
             self.config.kl_limit,
             self.config.line_search_steps,
@@ -681,7 +691,7 @@ impl Mtlhrl {
             lr,
         )?;
         let before = high.actor.valid();
-        if moves {
+        let reference = if moves {
             let (policy_sample, q) =
                 high.policy_value(obs, self.experience.noise.tensor(rows, h, &device));
             let loss = high.soft_actor_terms(&policy_sample, q)?.mean();
@@ -689,12 +699,15 @@ impl Mtlhrl {
             let mean_log_prob =
                 values(policy_sample.log_prob.detach())?.iter().sum::<f64>() / rows as f64;
             high.temperature_step(mean_log_prob, -(h as f64), self.config.alpha_lr)?;
-        }
+            Some(policy_sample.distribution)
+        } else {
+            None
+        };
         high.polyak(self.config.off_policy.tau);
         self.high_replay
             .update_priorities(&sample.indices, &critic.td);
-        if moves {
-            self.trust_region(&before, &observations, o, true)?;
+        if let Some(reference) = reference {
+            self.trust_region(&before, &reference, &observations, o, true)?;
         }
         self.high_updates += 1;
         Ok(())
@@ -1295,22 +1308,38 @@ mod tests {
         let full = kl(&stepped);
         assert!(full > 0.0, "{full}");
         let point = |fraction: f64| interpolate(stepped.clone(), &before, fraction, &autodiff());
+        let reference = || before.distribution(x.clone());
 
         // Without a limit the step stands, with its KL.
-        let (kept, divergence) = line_search(stepped.clone(), &before, &x, None, 10).unwrap();
+        let (kept, divergence) =
+            line_search(stepped.clone(), &before, reference(), &x, None, 10).unwrap();
         assert_eq!(flat_parameters(&kept), flat_parameters(&stepped));
         assert_eq!(divergence, full);
         // A step within the limit stands unchanged.
         let short = point(1e-3);
-        let (kept, divergence) =
-            line_search(short.clone(), &before, &x, Some(full / 100.0), 10).unwrap();
+        let (kept, divergence) = line_search(
+            short.clone(),
+            &before,
+            reference(),
+            &x,
+            Some(full / 100.0),
+            10,
+        )
+        .unwrap();
         assert_eq!(flat_parameters(&kept), flat_parameters(&short));
         assert!(divergence <= full / 100.0);
 
         for limit in [2.0 * full, full / 3.0, full / 100.0, full / 1e4, full / 1e8] {
             for steps in [0, 3, 10] {
-                let (kept, divergence) =
-                    line_search(stepped.clone(), &before, &x, Some(limit), steps).unwrap();
+                let (kept, divergence) = line_search(
+                    stepped.clone(),
+                    &before,
+                    reference(),
+                    &x,
+                    Some(limit),
+                    steps,
+                )
+                .unwrap();
                 let case = format!("limit {limit:e}, {steps} tries");
                 assert!(divergence <= limit, "{case}: KL {divergence}");
                 // The KL it reports is the kept actor's.
