@@ -20,13 +20,13 @@ pub enum Activation {
     /// log(1 + e^x): smooth, for networks whose derivatives matter (Lyapunov functions).
     Softplus,
     /// (x + sqrt(x^2 + 4)) / 2 (Barron 2021, "Squareplus"): a smooth rectifier with softplus's
-    /// shape, built from a square root instead of an exponential and a logarithm, whose
-    /// elementwise cost dominates a Lyapunov generator's on burn-flex (docs/benchmarks.md).
+    /// shape, from a square root where softplus takes an exponential and a logarithm (one libm
+    /// call each per element on burn-flex; docs/benchmarks.md).
     Squareplus,
 }
 
-/// Squareplus's b: the curvature at 0 (b = 4 gives squareplus(0) = 1 and slopes within 1e-3
-/// of softplus's at |x| >= 8).
+/// Squareplus's b (Barron's default): squareplus(0) = sqrt(b) / 2 = 1, and it nears x and 0 as
+/// b / 4|x| away from 0 (softplus: exponentially).
 const SQUAREPLUS_B: f64 = 4.0;
 
 impl Activation {
