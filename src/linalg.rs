@@ -1,8 +1,10 @@
-//! Dense control-theory equations on nalgebra: the continuous algebraic Riccati equation (LQR),
-//! and continuous and discrete Lyapunov equations (stationary covariances, quadratic Lyapunov
-//! functions). Sizes here are small (n <= 40): the Lyapunov equations are solved exactly through
-//! their Kronecker form, and the Riccati equation by the matrix sign function of the
-//! Hamiltonian, polished by Newton–Kleinman steps.
+//! Dense control-theory equations on nalgebra: the continuous and discrete algebraic Riccati
+//! equations (LQR of a continuous plant, and of the same plant with its action held over a
+//! sampling period), and continuous and discrete Lyapunov equations (stationary covariances,
+//! quadratic Lyapunov functions). Sizes here are small (n <= 40): the Lyapunov equations are
+//! solved exactly through their Kronecker form; the continuous Riccati equation by the matrix
+//! sign function of the Hamiltonian, polished by Newton–Kleinman steps; the discrete one by the
+//! structure-preserving doubling algorithm, polished by Hewer steps.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -76,24 +78,19 @@ pub fn spectral_radius(m: &DMatrix<f64>) -> f64 {
         .fold(0.0, f64::max)
 }
 
-/// A continuous-time LQR design: gain and Riccati solution.
+/// An LQR design: gain and Riccati solution.
 #[derive(Clone, Debug)]
 pub struct Lqr {
     /// The gain K of u = -K x.
     pub gain: DMatrix<f64>,
     /// The stabilizing solution P of the Riccati equation; x^T P x is the optimal cost-to-go.
     pub riccati: DMatrix<f64>,
-    /// The closed-loop matrix A - B K.
+    /// The closed-loop matrix A - B K (of the discrete system, for [`discrete_lqr`]).
     pub closed_loop: DMatrix<f64>,
 }
 
-/// Designs the LQR for `x' = A x + B u` and cost `∫ x^T Q x + u^T R u dt`: solves
-/// `A^T P + P A - P B R^-1 B^T P + Q = 0` for the stabilizing P and returns `K = R^-1 B^T P`.
-pub fn lqr(a: &DMatrix<f64>, b: &DMatrix<f64>, q: &DMatrix<f64>, r: &DMatrix<f64>) -> Result<Lqr> {
-    let n = a.nrows();
-    let m = b.ncols();
-    check_square("A", a, n)?;
-    check_square("Q", q, n)?;
+fn check_input(a: &DMatrix<f64>, b: &DMatrix<f64>, r: &DMatrix<f64>) -> Result<()> {
+    let (n, m) = (a.nrows(), b.ncols());
     if b.nrows() != n || r.nrows() != m || r.ncols() != m {
         return Err(Error::Numerical(format!(
             "B is {}x{}, R is {}x{}: shapes do not match A ({n}x{n})",
@@ -103,6 +100,16 @@ pub fn lqr(a: &DMatrix<f64>, b: &DMatrix<f64>, q: &DMatrix<f64>, r: &DMatrix<f64
             r.ncols()
         )));
     }
+    Ok(())
+}
+
+/// Designs the LQR for `x' = A x + B u` and cost `∫ x^T Q x + u^T R u dt`: solves
+/// `A^T P + P A - P B R^-1 B^T P + Q = 0` for the stabilizing P and returns `K = R^-1 B^T P`.
+pub fn lqr(a: &DMatrix<f64>, b: &DMatrix<f64>, q: &DMatrix<f64>, r: &DMatrix<f64>) -> Result<Lqr> {
+    let n = a.nrows();
+    check_square("A", a, n)?;
+    check_square("Q", q, n)?;
+    check_input(a, b, r)?;
     let r_inv = r
         .clone()
         .try_inverse()
@@ -153,6 +160,116 @@ pub fn lqr(a: &DMatrix<f64>, b: &DMatrix<f64>, q: &DMatrix<f64>, r: &DMatrix<f64
     if spectral_abscissa(&closed_loop) >= 0.0 {
         return Err(Error::Numerical(
             "no stabilizing LQR solution ((A, B) not stabilizable?)".into(),
+        ));
+    }
+    Ok(Lqr {
+        gain,
+        riccati: p,
+        closed_loop,
+    })
+}
+
+/// The zero-order-hold discretization of `x' = A x + B u` over `dt`: with u held constant for
+/// dt, `x(t + dt) = Ad x(t) + Bd u`, where `[[Ad, Bd], [0, I]] = exp([[A, B], [0, 0]] dt)`.
+pub fn zero_order_hold(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    dt: f64,
+) -> Result<(DMatrix<f64>, DMatrix<f64>)> {
+    let (n, m) = (a.nrows(), b.ncols());
+    check_square("A", a, n)?;
+    if b.nrows() != n {
+        return Err(Error::Numerical(format!(
+            "B has {} rows, A is {n}x{n}",
+            b.nrows()
+        )));
+    }
+    if !(dt.is_finite() && dt > 0.0) {
+        return Err(Error::Numerical(format!(
+            "the sampling period must be finite and > 0, got {dt}"
+        )));
+    }
+    let mut block = DMatrix::zeros(n + m, n + m);
+    block.view_mut((0, 0), (n, n)).copy_from(&(a * dt));
+    block.view_mut((0, n), (n, m)).copy_from(&(b * dt));
+    let held = block.exp();
+    Ok((
+        held.view((0, 0), (n, n)).into_owned(),
+        held.view((0, n), (n, m)).into_owned(),
+    ))
+}
+
+/// Designs the LQR for `x_{k+1} = A x_k + B u_k` and cost `Σ x^T Q x + u^T R u`: solves
+/// `P = A^T P A - A^T P B (R + B^T P B)^-1 B^T P A + Q` for the stabilizing P and returns
+/// `K = (R + B^T P B)^-1 B^T P A`, with `A - B K` Schur-stable.
+pub fn discrete_lqr(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+) -> Result<Lqr> {
+    let n = a.nrows();
+    check_square("A", a, n)?;
+    check_square("Q", q, n)?;
+    check_input(a, b, r)?;
+    let r_inv = r
+        .clone()
+        .try_inverse()
+        .ok_or_else(|| Error::Numerical("R is singular".into()))?;
+    let eye = DMatrix::<f64>::identity(n, n);
+    // Doubling (Chu, Fan, Lin 2005): H_k is the cost-to-go of 2^k steps, so it reaches P
+    // quadratically where the Riccati recursion takes as many steps as the slowest mode needs.
+    let (mut ak, mut gk, mut hk) = (a.clone(), b * &r_inv * b.transpose(), q.clone());
+    let mut converged = false;
+    for _ in 0..60 {
+        let w = (&eye + &gk * &hk).lu().try_inverse().ok_or_else(|| {
+            Error::Numerical("discrete Riccati doubling: I + G H singular".into())
+        })?;
+        let next_h = &hk + ak.transpose() * &hk * &w * &ak;
+        let next_g = &gk + &ak * &w * &gk * ak.transpose();
+        ak = &ak * &w * &ak;
+        let change = (&next_h - &hk).norm();
+        hk = (&next_h + next_h.transpose()) * 0.5;
+        gk = (&next_g + next_g.transpose()) * 0.5;
+        if !hk.iter().all(|v| v.is_finite()) {
+            break;
+        }
+        if change <= 1e-14 * hk.norm() {
+            converged = true;
+            break;
+        }
+    }
+    if !converged {
+        return Err(Error::Numerical(
+            "no stabilizing discrete LQR solution ((A, B) not stabilizable?)".into(),
+        ));
+    }
+    let gain_of = |p: &DMatrix<f64>| -> Result<DMatrix<f64>> {
+        (r + b.transpose() * p * b)
+            .lu()
+            .solve(&(b.transpose() * p * a))
+            .ok_or_else(|| Error::Numerical("R + B^T P B is singular".into()))
+    };
+    let mut p = hk;
+    // Hewer polish: P' = F^T P' F + Q + K^T R K for F = A - B K of the current P.
+    for _ in 0..2 {
+        let k = gain_of(&p)?;
+        let f = a - b * &k;
+        p = solve_discrete_lyapunov(&f.transpose(), &(q + k.transpose() * r * &k))?;
+    }
+    let gain = gain_of(&p)?;
+    let residual = a.transpose() * &p * a - a.transpose() * &p * b * &gain + q - &p;
+    let scale = q.norm() + (a.transpose() * &p * a).norm();
+    if residual.norm() > 1e-9 * scale {
+        return Err(Error::Numerical(format!(
+            "discrete Riccati residual {:.3e} too large",
+            residual.norm()
+        )));
+    }
+    let closed_loop = a - b * &gain;
+    if spectral_radius(&closed_loop) >= 1.0 {
+        return Err(Error::Numerical(
+            "no stabilizing discrete LQR solution ((A, B) not stabilizable?)".into(),
         ));
     }
     Ok(Lqr {
@@ -240,5 +357,114 @@ mod tests {
             lqr.riccati.clone().cholesky().is_some(),
             "P must be positive definite"
         );
+    }
+
+    /// The 3-state unstable test system of `lqr_stabilizes_an_unstable_coupled_system`.
+    fn coupled() -> (DMatrix<f64>, DMatrix<f64>) {
+        (
+            DMatrix::from_row_slice(3, 3, &[0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.5, 0.0, 0.3]),
+            DMatrix::from_column_slice(3, 1, &[0.0, 0.0, 1.0]),
+        )
+    }
+
+    #[test]
+    fn zero_order_hold_is_exact_on_closed_forms() {
+        // Double integrator: Ad = [[1, dt], [0, 1]], Bd = [dt^2 / 2, dt].
+        let dt = 0.3;
+        let a = DMatrix::from_row_slice(2, 2, &[0.0, 1.0, 0.0, 0.0]);
+        let b = DMatrix::from_column_slice(2, 1, &[0.0, 1.0]);
+        let (ad, bd) = zero_order_hold(&a, &b, dt).unwrap();
+        let expected_ad = DMatrix::from_row_slice(2, 2, &[1.0, dt, 0.0, 1.0]);
+        assert!((ad - expected_ad).norm() < 1e-14);
+        assert!((bd - DMatrix::from_column_slice(2, 1, &[dt * dt / 2.0, dt])).norm() < 1e-14);
+        // Scalar x' = a x + b u: Ad = e^{a dt}, Bd = b (e^{a dt} - 1) / a.
+        let (a, b) = (-2.5, 0.7);
+        let (ad, bd) = zero_order_hold(
+            &DMatrix::from_element(1, 1, a),
+            &DMatrix::from_element(1, 1, b),
+            dt,
+        )
+        .unwrap();
+        assert!((ad[(0, 0)] - (a * dt).exp()).abs() < 1e-14);
+        assert!((bd[(0, 0)] - b * ((a * dt).exp() - 1.0) / a).abs() < 1e-14);
+        assert!(zero_order_hold(&ad, &bd, 0.0).is_err());
+        assert!(zero_order_hold(&ad, &bd, f64::NAN).is_err());
+    }
+
+    #[test]
+    fn scalar_discrete_riccati_has_the_closed_form() {
+        // P = q + a^2 P - a^2 b^2 P^2 / (r + b^2 P), i.e.
+        // b^2 P^2 + ((1 - a^2) r - q b^2) P - q r = 0, its positive root. a > 1: unstable.
+        let (a, b, q, r) = (1.3, 0.4, 2.0, 0.5);
+        let m = |v| DMatrix::from_element(1, 1, v);
+        let design = discrete_lqr(&m(a), &m(b), &m(q), &m(r)).unwrap();
+        let linear = (1.0 - a * a) * r - q * b * b;
+        let expected = (-linear + (linear * linear + 4.0 * b * b * q * r).sqrt()) / (2.0 * b * b);
+        let p = design.riccati[(0, 0)];
+        assert!((p - expected).abs() < 1e-12 * expected, "{p} vs {expected}");
+        assert!((design.gain[(0, 0)] - b * p * a / (r + b * b * p)).abs() < 1e-12);
+        assert!(design.closed_loop[(0, 0)].abs() < 1.0);
+    }
+
+    #[test]
+    fn discrete_lqr_is_optimal_among_gains_and_tends_to_the_continuous_design() {
+        let (a, b) = coupled();
+        let (q, r) = (DMatrix::identity(3, 3), DMatrix::from_element(1, 1, 0.1));
+        let continuous = lqr(&a, &b, &q, &r).unwrap();
+        // Cost sum (x'Qx + u'Ru) dt with the action held for dt.
+        let sampled = |dt: f64| {
+            let (ad, bd) = zero_order_hold(&a, &b, dt).unwrap();
+            let design = discrete_lqr(&ad, &bd, &(&q * dt), &(&r * dt)).unwrap();
+            (ad, bd, design)
+        };
+        let (ad, bd, design) = sampled(0.2);
+        assert!(spectral_radius(&design.closed_loop) < 1.0);
+        assert!(design.riccati.clone().cholesky().is_some(), "P > 0");
+        // The continuous gain on the held system costs x'Xx with X = F'XF + (Q + K'RK) dt;
+        // the discrete design's x'Px is no more for every x: X - P >= 0 (and != 0 at dt = 0.2).
+        let k = &continuous.gain;
+        let f = &ad - &bd * k;
+        assert!(
+            spectral_radius(&f) < 1.0,
+            "the continuous gain still stabilizes"
+        );
+        let x = solve_discrete_lyapunov(&f.transpose(), &((&q + k.transpose() * &r * k) * 0.2))
+            .unwrap();
+        let gap = (&x - &design.riccati).symmetric_eigenvalues();
+        assert!(gap.min() > -1e-10, "{gap}");
+        assert!(
+            gap.max() > 1e-4,
+            "the two designs differ at dt = 0.2: {gap}"
+        );
+        // Other gains near the optimum cost more too (first-order optimality of K).
+        for delta in [-1e-3, 1e-3] {
+            let k = &design.gain + DMatrix::from_element(1, 3, delta);
+            let f = &ad - &bd * &k;
+            let x =
+                solve_discrete_lyapunov(&f.transpose(), &((&q + k.transpose() * &r * &k) * 0.2))
+                    .unwrap();
+            assert!((&x - &design.riccati).symmetric_eigenvalues().min() > -1e-10);
+        }
+        // As dt -> 0 the held design's gain and cost-to-go tend to the continuous ones, O(dt).
+        let (_, _, fine) = sampled(1e-4);
+        let gap = (&fine.gain - k).norm() / k.norm();
+        assert!(gap < 1e-3, "gain gap {gap}");
+        let gap = (&fine.riccati - &continuous.riccati).norm() / continuous.riccati.norm();
+        assert!(gap < 1e-3, "P gap {gap}");
+    }
+
+    #[test]
+    fn discrete_lqr_refuses_an_unstabilizable_pair() {
+        // An unstable mode (eigenvalue 1.5) the input cannot reach.
+        let a = DMatrix::from_row_slice(2, 2, &[1.5, 0.0, 0.0, 0.5]);
+        let b = DMatrix::from_column_slice(2, 1, &[0.0, 1.0]);
+        let error = discrete_lqr(
+            &a,
+            &b,
+            &DMatrix::identity(2, 2),
+            &DMatrix::from_element(1, 1, 1.0),
+        )
+        .unwrap_err();
+        assert!(error.to_string().contains("stabiliz"), "{error}");
     }
 }

@@ -4,7 +4,7 @@
 //! `eval::prediction` within sampling error.
 
 use mtlhrl::control::Controller;
-use mtlhrl::control::feedback_lqr::{FeedbackLinearizingLqr, FeedbackLqrConfig};
+use mtlhrl::control::feedback_lqr::{FeedbackLinearizingLqr, FeedbackLqrConfig, LqrDesign};
 use mtlhrl::eval::prediction::predict_hyperchaos_reference;
 use mtlhrl::eval::protocol::{EvalConfig, evaluate};
 use mtlhrl::plant::hyperchaos::{Hyperchaos8d, Hyperchaos8dConfig};
@@ -22,9 +22,13 @@ fn stationary_error_variance_matches_the_sampled_ou_covariance() {
     let reference = FeedbackLqrConfig::default();
     let prediction = predict_hyperchaos_reference(&config, &reference).unwrap();
     let mut plant = Hyperchaos8d::new(config.clone()).unwrap();
-    let mut controller =
-        FeedbackLinearizingLqr::new(plant.dynamics(), &plant.spec().action_space, &reference)
-            .unwrap();
+    let mut controller = FeedbackLinearizingLqr::new(
+        plant.dynamics(),
+        &plant.spec().action_space,
+        plant.spec().dt,
+        &reference,
+    )
+    .unwrap();
     let start = ResetOptions {
         initial_state: Some(config.target.to_vec()),
     };
@@ -83,13 +87,29 @@ fn stationary_error_variance_matches_the_sampled_ou_covariance() {
 
 #[test]
 fn mean_iae_and_ise_over_seeds_match_the_prediction() {
+    // The plant file's continuous design, and the training warm start: the design for the held
+    // action with a gain near deadbeat, whose first steps clip.
+    let sampled = FeedbackLqrConfig {
+        design: LqrDesign::Sampled,
+        action_weight: 1e-6,
+        ..Default::default()
+    };
+    for reference in [FeedbackLqrConfig::default(), sampled] {
+        mean_iae_and_ise_match_the_prediction(&reference);
+    }
+}
+
+fn mean_iae_and_ise_match_the_prediction(reference: &FeedbackLqrConfig) {
     let config = Hyperchaos8dConfig::default();
-    let reference = FeedbackLqrConfig::default();
-    let prediction = predict_hyperchaos_reference(&config, &reference).unwrap();
+    let prediction = predict_hyperchaos_reference(&config, reference).unwrap();
     let mut plant = Hyperchaos8d::new(config).unwrap();
-    let mut controller =
-        FeedbackLinearizingLqr::new(plant.dynamics(), &plant.spec().action_space, &reference)
-            .unwrap();
+    let mut controller = FeedbackLinearizingLqr::new(
+        plant.dynamics(),
+        &plant.spec().action_space,
+        plant.spec().dt,
+        reference,
+    )
+    .unwrap();
     let eval = EvalConfig {
         seeds: 100,
         ..Default::default()
@@ -105,7 +125,9 @@ fn mean_iae_and_ise_over_seeds_match_the_prediction() {
         // near the target) are far smaller: 0.1 % of IAE in the 20-seed run of docs/plants.md.
         let tolerance = 5.0 * std / k.sqrt();
         eprintln!(
-            "{name}: measured {mean:.4} ± {:.4} (std of mean), predicted {predicted:.4}",
+            "{:?}, R = {}: {name} measured {mean:.4} ± {:.4} (std of mean), predicted {predicted:.4}",
+            reference.design,
+            reference.action_weight,
             std / k.sqrt()
         );
         assert!(

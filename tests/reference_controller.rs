@@ -13,6 +13,7 @@ fn design() -> (Hyperchaos8d, FeedbackLinearizingLqr) {
     let controller = FeedbackLinearizingLqr::new(
         plant.dynamics(),
         &plant.spec().action_space,
+        plant.spec().dt,
         &FeedbackLqrConfig::default(),
     )
     .unwrap();
@@ -86,6 +87,7 @@ fn noise_free_closed_loop_reaches_the_target_within_the_bounds() {
     let mut controller = FeedbackLinearizingLqr::new(
         plant.dynamics(),
         &plant.spec().action_space,
+        plant.spec().dt,
         &FeedbackLqrConfig::default(),
     )
     .unwrap();
@@ -121,4 +123,50 @@ fn actions_are_clipped_to_the_action_space() {
             .all(|u| u.abs() <= plant.spec().action_space.high[0])
     );
     assert!(u.iter().any(|u| u.abs() == 100.0));
+}
+
+#[test]
+fn the_sampled_design_stays_within_a_held_action_and_beats_the_best_continuous_one() {
+    use mtlhrl::control::feedback_lqr::LqrDesign;
+    use mtlhrl::eval::prediction::predict_hyperchaos_reference;
+    let plant = Hyperchaos8d::new(Hyperchaos8dConfig::default()).unwrap();
+    let dt = plant.spec().dt;
+    let config = |design, action_weight| FeedbackLqrConfig {
+        design,
+        action_weight,
+        ..Default::default()
+    };
+    // The best continuous design on the protocol (R = 1e-4) and the training warm start.
+    let continuous = config(LqrDesign::Continuous, 1e-4);
+    let sampled = config(LqrDesign::Sampled, 1e-6);
+    let e1_gain = |c: &FeedbackLqrConfig| {
+        let law = FeedbackLinearizingLqr::new(plant.dynamics(), &plant.spec().action_space, dt, c)
+            .unwrap();
+        law.design().gain[(0, 0)].abs() * dt
+    };
+    // e1's own mode, e1' = -gamma1 e1 - k e1 with k held for dt, is cancelled in one period
+    // (deadbeat) at |k| dt = gamma1 dt e^(-gamma1 dt) / (1 - e^(-gamma1 dt)) = 0.951; a larger
+    // gain overshoots every period. The continuous gain is past it, the sampled one is not.
+    let decay = (-10.0 * dt).exp();
+    let deadbeat = 10.0 * dt * decay / (1.0 - decay);
+    let (fast, held) = (e1_gain(&continuous), e1_gain(&sampled));
+    eprintln!("|K11| dt: continuous {fast}, sampled {held}, deadbeat {deadbeat}");
+    assert!(
+        fast > deadbeat + 0.1,
+        "|K11| dt {fast} vs deadbeat {deadbeat}"
+    );
+    assert!(
+        held <= deadbeat + 1e-3,
+        "|K11| dt {held} vs deadbeat {deadbeat}"
+    );
+    // The exact sampled-data prediction of the protocol's mean IAE (tests/ou_statistics.rs
+    // checks it against simulation for both designs, within 0.1 % of IAE); measured over 20
+    // seeds: 2.1731 (continuous) and 2.1486 (sampled).
+    let plant_config = Hyperchaos8dConfig::default();
+    let iae = |c| predict_hyperchaos_reference(&plant_config, c).unwrap().iae;
+    let (iae_continuous, iae_sampled) = (iae(&continuous), iae(&sampled));
+    assert!(
+        iae_sampled < iae_continuous - 0.01,
+        "predicted IAE {iae_sampled} (sampled) vs {iae_continuous} (continuous)"
+    );
 }

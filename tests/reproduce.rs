@@ -58,8 +58,9 @@ fn the_smoke_grid_runs_every_algorithm_and_its_tables_are_its_evaluations() {
     reproduce(&out, &["--budget", "smoke", "--seeds", "1", "--jobs", "2"]);
     let plan = json(&out.join("plan.json"));
     let tasks = plan["tasks"].as_array().unwrap();
-    // 8 algorithms x 2 plants x 1 seed, and 2 model-based rows per plant.
-    assert_eq!(tasks.len(), 8 * 2 + 4);
+    // 8 algorithms x 2 plants x 1 seed, and the model-based rows: 3 on hyperchaos8d, 2 on
+    // the arm.
+    assert_eq!(tasks.len(), 8 * 2 + 5);
     for plant in ["hyperchaos8d", "arm5dof"] {
         let table = json(&out.join(format!("tables/table-{plant}.json")));
         let rows = table["rows"].as_array().unwrap();
@@ -92,7 +93,7 @@ fn the_smoke_grid_runs_every_algorithm_and_its_tables_are_its_evaluations() {
             }
         }
         // The tuned warm start beats the plant file's gains on both plants (docs/learning.md:
-        // 2.17 against 5.16 and 2.87 against 9.79 over 20 seeds; 3 seeds keep the order).
+        // 2.15 against 5.18 and 2.87 against 9.79 over 20 seeds; 3 seeds keep the order).
         let iae = |label_start: &str| {
             rows.iter()
                 .find(|r| r["controller"].as_str().unwrap().starts_with(label_start))
@@ -100,7 +101,7 @@ fn the_smoke_grid_runs_every_algorithm_and_its_tables_are_its_evaluations() {
                 .as_f64()
                 .unwrap()
         };
-        assert!(iae("reference, tuned") < iae("reference:"), "{plant}");
+        assert!(iae("reference, tuned:") < iae("reference:"), "{plant}");
         for ext in ["md", "csv", "tex"] {
             let text =
                 std::fs::read_to_string(out.join(format!("tables/table-{plant}.{ext}"))).unwrap();
@@ -123,7 +124,7 @@ fn the_smoke_grid_runs_every_algorithm_and_its_tables_are_its_evaluations() {
     }
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(
-        report.contains("20 of 20 tasks done") && report.contains("mtlhrl train --algo mtlhrl")
+        report.contains("21 of 21 tasks done") && report.contains("mtlhrl train --algo mtlhrl")
     );
     let html = std::fs::read_to_string(out.join("report.html")).unwrap();
     assert!(html.contains("<table>") && html.contains("<svg") && !html.contains("<img"));
@@ -131,7 +132,7 @@ fn the_smoke_grid_runs_every_algorithm_and_its_tables_are_its_evaluations() {
     // Again: nothing runs, and no run's file changes.
     let before = files(&out.join("runs"));
     let again = reproduce(&out, &[]);
-    assert!(String::from_utf8_lossy(&again.stderr).contains("0 of 20 tasks to run"));
+    assert!(String::from_utf8_lossy(&again.stderr).contains("0 of 21 tasks to run"));
     assert!(
         files(&out.join("runs")) == before,
         "a finished grid runs nothing"
@@ -256,7 +257,7 @@ fn bad_grids_are_refused_by_name_and_create_nothing() {
         .output()
         .unwrap();
     let plan: serde_json::Value = serde_json::from_slice(&plan.stdout).unwrap();
-    assert_eq!(plan["tasks"].as_array().unwrap().len(), 2 + 4);
+    assert_eq!(plan["tasks"].as_array().unwrap().len(), 2 + 5);
     let err = failure(&[
         "reproduce",
         "--out",

@@ -6,7 +6,13 @@
 //! `u = B^-1 (A e - f(e, 0)) - K e` cancels the nonlinear part of the drift exactly, leaving the
 //! closed loop `de = (A - B K) e dt + sigma dW`: an Ornstein–Uhlenbeck process as long as u stays
 //! inside the action bounds (it is clipped to them). The Riccati solution P gives the quadratic
-//! Lyapunov function `e^T P e` that warm-starts the neural one.
+//! Lyapunov function `e^T P e`.
+//!
+//! The plant holds each action for its control period dt. With a fast mode a continuous design
+//! can ask for more than a held action gives (on `hyperchaos8d` at R = 1e-4 the e1 gain is
+//! |K11| dt = 1.1, past the deadbeat 1); the `sampled` design takes K from the discrete Riccati
+//! equation of the zero-order-hold discretization of (A, B) over dt instead, with the cost
+//! `Σ (e'Qe + u'Ru) dt` so that P keeps the continuous design's scale.
 
 use std::sync::Arc;
 
@@ -15,7 +21,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::{Controller, clip_to};
 use crate::error::{Error, Result};
-use crate::linalg::{Lqr, lqr};
+use crate::linalg::{Lqr, discrete_lqr, lqr, zero_order_hold};
 use crate::model::Dynamics;
 use crate::plant::BoxSpace;
 
@@ -27,6 +33,20 @@ pub struct FeedbackLqrConfig {
     pub state_weight: f64,
     /// R = action_weight · I in the LQR cost.
     pub action_weight: f64,
+    /// Which Riccati equation gives K: of the continuous (A, B), or of the plant with its
+    /// action held for the control period.
+    pub design: LqrDesign,
+}
+
+/// The time base of the LQR design.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LqrDesign {
+    /// The continuous algebraic Riccati equation of (A, B).
+    #[default]
+    Continuous,
+    /// The discrete one of the zero-order-hold discretization of (A, B) over the control period.
+    Sampled,
 }
 
 impl Default for FeedbackLqrConfig {
@@ -34,6 +54,7 @@ impl Default for FeedbackLqrConfig {
         Self {
             state_weight: 1.0,
             action_weight: 0.01,
+            design: LqrDesign::Continuous,
         }
     }
 }
@@ -50,10 +71,12 @@ pub struct FeedbackLinearizingLqr {
 }
 
 impl FeedbackLinearizingLqr {
-    /// Designs the controller for `model` at e = 0, with actions clipped into `space`.
+    /// Designs the controller for `model` at e = 0, with actions clipped into `space` and held
+    /// for `control_period` seconds (which only the `sampled` design uses).
     pub fn new(
         model: Arc<dyn Dynamics>,
         space: &BoxSpace,
+        control_period: f64,
         config: &FeedbackLqrConfig,
     ) -> Result<Self> {
         let (n, m) = (model.state_dim(), model.action_dim());
@@ -80,7 +103,19 @@ impl FeedbackLinearizingLqr {
             .ok_or_else(|| Error::Numerical("the input matrix df/du is singular".into()))?;
         let q = DMatrix::identity(n, n) * config.state_weight;
         let r = DMatrix::identity(m, m) * config.action_weight;
-        let design = lqr(&a, &b, &q, &r)?;
+        let design = match config.design {
+            LqrDesign::Continuous => lqr(&a, &b, &q, &r)?,
+            LqrDesign::Sampled => {
+                let (ad, bd) = zero_order_hold(&a, &b, control_period)?;
+                let held = discrete_lqr(&ad, &bd, &(q * control_period), &(r * control_period))?;
+                // The continuous loop the gain closes, as consumers of `design` expect.
+                let closed_loop = &a - &b * &held.gain;
+                Lqr {
+                    closed_loop,
+                    ..held
+                }
+            }
+        };
         Ok(Self {
             model,
             linear_drift: a,
@@ -92,7 +127,8 @@ impl FeedbackLinearizingLqr {
         })
     }
 
-    /// The LQR design (gain, Riccati solution, closed-loop matrix A - BK).
+    /// The LQR design: gain, Riccati solution, and the continuous closed-loop matrix A - BK
+    /// (for either design).
     pub fn design(&self) -> &Lqr {
         &self.design
     }

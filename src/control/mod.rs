@@ -96,7 +96,7 @@ pub fn build_controller(
     let model = plant.dynamics();
     match name {
         "reference" | "feedback_lqr" | "computed_torque" => {
-            build_model_based(name, model, &space, config)
+            build_model_based(name, model, &space, plant.spec().dt, config)
         }
         "pd" => Ok(Box::new(computed_torque::PdGravity::new(
             model, &space, &config.pd,
@@ -119,12 +119,14 @@ pub fn build_controller(
 }
 
 /// The model-based controller `name` (`reference`, `feedback_lqr` or `computed_torque`) for a
-/// plant's `model` with actions clipped into `space`: what a learner needs to warm-start on
-/// the reference without holding the plant. `reference` picks by the model's shape.
+/// plant's `model` with actions clipped into `space` and held for `control_period` seconds:
+/// what a learner needs to warm-start on the reference without holding the plant. `reference`
+/// picks by the model's shape.
 pub fn build_model_based(
     name: &str,
     model: std::sync::Arc<dyn crate::model::Dynamics>,
     space: &BoxSpace,
+    control_period: f64,
     config: &ControllerConfig,
 ) -> Result<Box<dyn Controller>> {
     let name = match name {
@@ -136,6 +138,7 @@ pub fn build_model_based(
         Ok(Box::new(feedback_lqr::FeedbackLinearizingLqr::new(
             model,
             space,
+            control_period,
             &config.feedback_lqr,
         )?))
     } else {

@@ -136,8 +136,12 @@ pub fn predict_hyperchaos_reference(
     let mut plant = Hyperchaos8d::new(noise_free)?;
     let model: std::sync::Arc<dyn crate::model::Dynamics> =
         std::sync::Arc::new(Hyperchaos8dModel::new(config));
-    let mut controller =
-        FeedbackLinearizingLqr::new(model.clone(), &plant.spec().action_space, reference)?;
+    let mut controller = FeedbackLinearizingLqr::new(
+        model.clone(),
+        &plant.spec().action_space,
+        config.dt,
+        reference,
+    )?;
     let mean_path = rollout(&mut plant, &mut controller, 0, &ResetOptions::default())?;
     let n = model.state_dim();
     let sigma = model.diffusion(0.0, &vec![0.0; n], &vec![0.0; model.action_dim()])?;

@@ -36,10 +36,7 @@ impl Activation {
             Self::Relu => activation::relu(x),
             Self::Tanh => activation::tanh(x),
             Self::Softplus => softplus(x),
-            Self::Squareplus => {
-                let root = squareplus_root(x.clone());
-                (x + root).mul_scalar(0.5)
-            }
+            Self::Squareplus => squareplus(x).0,
         }
     }
 
@@ -61,20 +58,21 @@ impl Activation {
             }
             Self::Squareplus => {
                 // r = sqrt(z^2 + b): f = (z + r) / 2, f' = (1 + z / r) / 2, f'' = b / (2 r^3).
-                let root = squareplus_root(z.clone());
-                let first = (z.clone() / root.clone()).add_scalar(1.0).mul_scalar(0.5);
-                let second = (root.clone() * root.clone() * root.clone())
+                let (value, root) = squareplus(z.clone());
+                let first = (z / root.clone()).add_scalar(1.0).mul_scalar(0.5);
+                let second = (root.clone() * root.clone() * root)
                     .recip()
                     .mul_scalar(SQUAREPLUS_B / 2.0);
-                Some(((z + root).mul_scalar(0.5), first, second))
+                Some((value, first, second))
             }
         }
     }
 }
 
-/// `sqrt(x^2 + b)`, squareplus's common term.
-fn squareplus_root<const D: usize>(x: Tensor<D>) -> Tensor<D> {
-    x.square().add_scalar(SQUAREPLUS_B).sqrt()
+/// Squareplus `(x + r) / 2` with its common term `r = sqrt(x^2 + b)`, which the derivatives reuse.
+fn squareplus<const D: usize>(x: Tensor<D>) -> (Tensor<D>, Tensor<D>) {
+    let root = x.clone().square().add_scalar(SQUAREPLUS_B).sqrt();
+    ((x + root.clone()).mul_scalar(0.5), root)
 }
 
 /// `log(1 + e^x) = -log_sigmoid(-x)`: burn's `softplus` takes seven tensor ops (a threshold

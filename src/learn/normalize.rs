@@ -47,17 +47,15 @@ impl RunningNorm {
         self.count += n;
     }
 
-    /// Normalizes one observation.
+    /// Normalizes one observation (components past the normalizer's dimension kept as they are).
     pub fn normalize(&self, x: &[f64]) -> Vec<f64> {
-        x.iter()
-            .zip(self.mean.iter().zip(&self.var))
-            .map(|(x, (m, v))| ((x - m) / (v + 1e-8).sqrt()).clamp(-self.clip, self.clip))
-            .collect()
+        // max(1): chunks of 0 would panic on an empty observation.
+        self.normalize_leading(x.to_vec(), x.len().max(1))
     }
 
     /// Normalizes the leading components of every `width`-wide row of `rows` (row-major) in
-    /// place, leaving the rest of each row as it is: the same values as [`Self::normalize`]
-    /// on each row, with each standard deviation taken once per batch, not once per row.
+    /// place, leaving the rest of each row as it is, with each standard deviation taken once
+    /// per batch, not once per row.
     pub fn normalize_leading(&self, mut rows: Vec<f64>, width: usize) -> Vec<f64> {
         let scale: Vec<f64> = self.var.iter().map(|v| (v + 1e-8).sqrt()).collect();
         for row in rows.chunks_mut(width) {
@@ -105,17 +103,22 @@ mod tests {
     }
 
     #[test]
-    fn a_batch_is_normalized_as_each_of_its_rows_with_the_tail_kept() {
+    fn a_batch_is_normalized_row_by_row_with_the_tail_kept() {
         let mut norm = RunningNorm::new(2, 3.0);
         norm.update(&[1.0, -2.0, 4.0, 6.0, -0.5, 2.5], 3);
+        let expected = |x: f64, j: usize| {
+            ((x - norm.mean()[j]) / (norm.var()[j] + 1e-8).sqrt()).clamp(-3.0, 3.0)
+        };
         // Rows of width 3: two normalized components, then one kept (a subgoal, a time).
         let rows = vec![0.3, 1e6, 7.0, -4.0, 2.0, -1.5];
         let batch = norm.normalize_leading(rows.clone(), 3);
         for (row, out) in rows.chunks(3).zip(batch.chunks(3)) {
-            // Bit for bit: the greedy policy normalizes one row at a time.
-            assert_eq!(&out[..2], norm.normalize(&row[..2]).as_slice());
+            assert_eq!(out[..2], [expected(row[0], 0), expected(row[1], 1)]);
             assert_eq!(out[2], row[2]);
+            // The greedy policy's one row at a time is the same, bit for bit.
+            assert_eq!(out, norm.normalize(row).as_slice());
         }
         assert_eq!(batch[1], 3.0, "clipped");
+        assert!(norm.normalize(&[]).is_empty());
     }
 }

@@ -15,7 +15,7 @@ use crate::control::{Controller, ControllerConfig, build_model_based, clip_to};
 use crate::error::{Error, Result};
 use crate::learn::policy::ActionScale;
 use crate::model::Dynamics;
-use crate::plant::BoxSpace;
+use crate::plant::{BoxSpace, PlantSpec};
 
 /// What a policy's squashed output is added to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -97,7 +97,7 @@ impl WarmStart {
             self.policy_base,
             self.residual_scale,
             plant.dynamics(),
-            &plant.spec().action_space,
+            plant.spec(),
             controllers,
         )
     }
@@ -110,6 +110,7 @@ pub struct ActionMap {
     model: Arc<dyn Dynamics>,
     controllers: ControllerConfig,
     base: Option<Box<dyn Controller>>,
+    control_period: f64,
     /// The base action of the last [`Self::choose`], until [`Self::take_chosen`].
     chosen: Option<Vec<f64>>,
     space: BoxSpace,
@@ -118,13 +119,27 @@ pub struct ActionMap {
 }
 
 impl ActionMap {
-    /// The map for actions in `space`: `kind`'s base, outputs scaled by `residual_scale` times
-    /// the box's half widths when there is a base (by the half widths alone when not).
+    /// The map for actions in `spec`'s action space: `kind`'s base, outputs scaled by
+    /// `residual_scale` times the box's half widths when there is a base (by the half widths
+    /// alone when not).
     pub fn new(
         kind: PolicyBase,
         residual_scale: f64,
         model: Arc<dyn Dynamics>,
+        spec: &PlantSpec,
+        controllers: &ControllerConfig,
+    ) -> Result<Self> {
+        let (space, period) = (&spec.action_space, spec.dt);
+        Self::held(kind, residual_scale, model, space, period, controllers)
+    }
+
+    /// [`Self::new`] for actions in `space` held for `control_period` seconds.
+    fn held(
+        kind: PolicyBase,
+        residual_scale: f64,
+        model: Arc<dyn Dynamics>,
         space: &BoxSpace,
+        control_period: f64,
         controllers: &ControllerConfig,
     ) -> Result<Self> {
         let scale = ActionScale::of(space)?;
@@ -141,6 +156,7 @@ impl ActionMap {
                     "reference",
                     model.clone(),
                     space,
+                    control_period,
                     controllers,
                 )?),
                 residual_scale,
@@ -152,6 +168,7 @@ impl ActionMap {
             model,
             controllers: controllers.clone(),
             base,
+            control_period,
             chosen: None,
             space: space.clone(),
             width: scale.half_width.iter().map(|w| factor * w).collect(),
@@ -161,11 +178,12 @@ impl ActionMap {
 
     /// An independent copy (its own base controller), for a greedy policy.
     pub fn try_clone(&self) -> Result<Self> {
-        Self::new(
+        Self::held(
             self.kind,
             self.residual_scale,
             self.model.clone(),
             &self.space,
+            self.control_period,
             &self.controllers,
         )
     }
@@ -260,8 +278,14 @@ mod tests {
 
     /// A residual map on `plant`'s reference law spanning a fifth of the box.
     fn reference_map(plant: &dyn crate::plant::Plant, config: &ControllerConfig) -> ActionMap {
-        let space = &plant.spec().action_space;
-        ActionMap::new(PolicyBase::Reference, 0.2, plant.dynamics(), space, config).unwrap()
+        ActionMap::new(
+            PolicyBase::Reference,
+            0.2,
+            plant.dynamics(),
+            plant.spec(),
+            config,
+        )
+        .unwrap()
     }
 
     #[test]
@@ -270,8 +294,14 @@ mod tests {
         let space = plant.spec().action_space.clone();
         let config = ControllerConfig::default();
         let mut map = reference_map(plant.as_ref(), &config);
-        let mut reference =
-            build_model_based("reference", plant.dynamics(), &space, &config).unwrap();
+        let mut reference = build_model_based(
+            "reference",
+            plant.dynamics(),
+            &space,
+            plant.spec().dt,
+            &config,
+        )
+        .unwrap();
         let observation = [0.3, -1.2, 2.0, 0.1, -0.4, 0.9, 1.5, -2.2];
         let base = map.base(&observation, 0.0).unwrap();
         assert_eq!(
@@ -293,8 +323,14 @@ mod tests {
         for (u, b) in u.iter().zip(&base) {
             assert!((u - b).abs() <= 0.2 * 100.0 + 1e-9);
         }
-        let plain =
-            ActionMap::new(PolicyBase::None, 0.2, plant.dynamics(), &space, &config).unwrap();
+        let plain = ActionMap::new(
+            PolicyBase::None,
+            0.2,
+            plant.dynamics(),
+            plant.spec(),
+            &config,
+        )
+        .unwrap();
         assert_eq!(plain.width(), &[100.0; 8][..], "no base: the whole box");
     }
 
@@ -305,7 +341,8 @@ mod tests {
         let mut config = ControllerConfig::default();
         config.computed_torque.observer.enabled = true;
         let mut map = reference_map(plant.as_ref(), &config);
-        let law = || build_model_based("reference", plant.dynamics(), &space, &config).unwrap();
+        let dt = plant.spec().dt;
+        let law = || build_model_based("reference", plant.dynamics(), &space, dt, &config).unwrap();
         // The same law told of each applied action by hand, and one never told.
         let (mut told, mut not_told) = (law(), law());
         let y = [0.3, -0.2, 0.1, 0.4, -0.5];

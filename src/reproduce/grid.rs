@@ -89,9 +89,18 @@ const ANCHORS: &[AnchorRow] = &[
     },
     AnchorRow {
         plant: "hyperchaos8d",
-        slug: "reference-tuned",
-        label: "reference, tuned: LQR R = 1e-4 (MTLHRL's warm start)",
+        slug: "reference-continuous",
+        label: "reference, tuned in continuous time: LQR R = 1e-4",
         set: &["controller.feedback_lqr.action_weight=0.0001"],
+    },
+    AnchorRow {
+        plant: "hyperchaos8d",
+        slug: "reference-tuned",
+        label: "reference, tuned: LQR on the held action, R = 1e-6 (MTLHRL's warm start)",
+        set: &[
+            "controller.feedback_lqr.action_weight=0.000001",
+            "controller.feedback_lqr.design=\"sampled\"",
+        ],
     },
     AnchorRow {
         plant: "arm5dof",
@@ -455,7 +464,9 @@ mod tests {
             .iter()
             .filter(|t| matches!(t.kind, TaskKind::Run { .. }));
         assert_eq!(runs.count(), 8 * 2 * 3);
-        assert_eq!(plan.tasks.len(), 8 * 2 * 3 + 4);
+        // The model-based rows: three on hyperchaos8d (the plant file's LQR, the continuous
+        // and the sampled tuned ones), two on the arm.
+        assert_eq!(plan.tasks.len(), 8 * 2 * 3 + 5);
         let mut names: Vec<&str> = plan.tasks.iter().map(|t| t.name.as_str()).collect();
         names.sort();
         names.dedup();

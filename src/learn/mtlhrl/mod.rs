@@ -156,7 +156,7 @@ impl Mtlhrl {
             config.warm_start.policy_base,
             config.warm_start.residual_scale,
             model.clone(),
-            &spec.action_space,
+            spec,
             controllers,
         )?;
         // Residual policies start at y = 0: the reference law, and subgoals of 0 (converge).
