@@ -89,8 +89,16 @@ pub struct Lqr {
     pub closed_loop: DMatrix<f64>,
 }
 
-fn check_input(a: &DMatrix<f64>, b: &DMatrix<f64>, r: &DMatrix<f64>) -> Result<()> {
+/// Checks the shapes of a Riccati equation's A, B, Q and R; returns R's inverse.
+fn riccati_inputs(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+) -> Result<DMatrix<f64>> {
     let (n, m) = (a.nrows(), b.ncols());
+    check_square("A", a, n)?;
+    check_square("Q", q, n)?;
     if b.nrows() != n || r.nrows() != m || r.ncols() != m {
         return Err(Error::Numerical(format!(
             "B is {}x{}, R is {}x{}: shapes do not match A ({n}x{n})",
@@ -100,20 +108,16 @@ fn check_input(a: &DMatrix<f64>, b: &DMatrix<f64>, r: &DMatrix<f64>) -> Result<(
             r.ncols()
         )));
     }
-    Ok(())
+    r.clone()
+        .try_inverse()
+        .ok_or_else(|| Error::Numerical("R is singular".into()))
 }
 
 /// Designs the LQR for `x' = A x + B u` and cost `∫ x^T Q x + u^T R u dt`: solves
 /// `A^T P + P A - P B R^-1 B^T P + Q = 0` for the stabilizing P and returns `K = R^-1 B^T P`.
 pub fn lqr(a: &DMatrix<f64>, b: &DMatrix<f64>, q: &DMatrix<f64>, r: &DMatrix<f64>) -> Result<Lqr> {
     let n = a.nrows();
-    check_square("A", a, n)?;
-    check_square("Q", q, n)?;
-    check_input(a, b, r)?;
-    let r_inv = r
-        .clone()
-        .try_inverse()
-        .ok_or_else(|| Error::Numerical("R is singular".into()))?;
+    let r_inv = riccati_inputs(a, b, q, r)?;
     let g = b * &r_inv * b.transpose();
 
     // Hamiltonian H = [[A, -G], [-Q, -A^T]]; its stable invariant subspace gives P.
@@ -149,22 +153,35 @@ pub fn lqr(a: &DMatrix<f64>, b: &DMatrix<f64>, q: &DMatrix<f64>, r: &DMatrix<f64
     }
     let residual = a.transpose() * &p + &p * a - &p * &g * &p + q;
     let scale = q.norm() + (a.transpose() * &p).norm() + (&p * &g * &p).norm();
-    if residual.norm() > 1e-9 * scale {
-        return Err(Error::Numerical(format!(
-            "Riccati residual {:.3e} too large",
-            residual.norm()
-        )));
-    }
     let gain = &r_inv * b.transpose() * &p;
     let closed_loop = a - b * &gain;
-    if spectral_abscissa(&closed_loop) >= 0.0 {
-        return Err(Error::Numerical(
-            "no stabilizing LQR solution ((A, B) not stabilizable?)".into(),
-        ));
+    let stable = spectral_abscissa(&closed_loop) < 0.0;
+    checked("", (residual.norm(), scale), stable, gain, p, closed_loop)
+}
+
+/// A solved design, refused when its Riccati residual is not small against the equation's
+/// scale or its closed loop is not `stable`; `kind` names the equation.
+fn checked(
+    kind: &str,
+    (residual, scale): (f64, f64),
+    stable: bool,
+    gain: DMatrix<f64>,
+    riccati: DMatrix<f64>,
+    closed_loop: DMatrix<f64>,
+) -> Result<Lqr> {
+    if residual.is_nan() || residual > 1e-9 * scale {
+        return Err(Error::Numerical(format!(
+            "{kind}Riccati residual {residual:.3e} too large"
+        )));
+    }
+    if !stable {
+        return Err(Error::Numerical(format!(
+            "no stabilizing {kind}LQR solution ((A, B) not stabilizable?)"
+        )));
     }
     Ok(Lqr {
         gain,
-        riccati: p,
+        riccati,
         closed_loop,
     })
 }
@@ -209,13 +226,7 @@ pub fn discrete_lqr(
     r: &DMatrix<f64>,
 ) -> Result<Lqr> {
     let n = a.nrows();
-    check_square("A", a, n)?;
-    check_square("Q", q, n)?;
-    check_input(a, b, r)?;
-    let r_inv = r
-        .clone()
-        .try_inverse()
-        .ok_or_else(|| Error::Numerical("R is singular".into()))?;
+    let r_inv = riccati_inputs(a, b, q, r)?;
     let eye = DMatrix::<f64>::identity(n, n);
     // Doubling (Chu, Fan, Lin 2005): H_k is the cost-to-go of 2^k steps, so it reaches P
     // quadratically where the Riccati recursion takes as many steps as the slowest mode needs.
@@ -260,23 +271,16 @@ pub fn discrete_lqr(
     let gain = gain_of(&p)?;
     let residual = a.transpose() * &p * a - a.transpose() * &p * b * &gain + q - &p;
     let scale = q.norm() + (a.transpose() * &p * a).norm();
-    if residual.norm() > 1e-9 * scale {
-        return Err(Error::Numerical(format!(
-            "discrete Riccati residual {:.3e} too large",
-            residual.norm()
-        )));
-    }
     let closed_loop = a - b * &gain;
-    if spectral_radius(&closed_loop) >= 1.0 {
-        return Err(Error::Numerical(
-            "no stabilizing discrete LQR solution ((A, B) not stabilizable?)".into(),
-        ));
-    }
-    Ok(Lqr {
+    let stable = spectral_radius(&closed_loop) < 1.0;
+    checked(
+        "discrete ",
+        (residual.norm(), scale),
+        stable,
         gain,
-        riccati: p,
+        p,
         closed_loop,
-    })
+    )
 }
 
 /// The matrix sign function by the scaled Newton iteration Z <- (Z / c + c Z^-1) / 2.
