@@ -10,9 +10,9 @@
 //!
 //! The plant holds each action for its control period dt. With a fast mode a continuous design
 //! can ask for more than a held action gives (on `hyperchaos8d` at R = 1e-4 the e1 gain is
-//! |K11| dt = 1.1, past the deadbeat 1); the `sampled` design takes K from the discrete Riccati
-//! equation of the zero-order-hold discretization of (A, B) over dt instead, with the cost
-//! `Σ (e'Qe + u'Ru) dt` so that P keeps the continuous design's scale.
+//! |K11| dt = 1.10, past the deadbeat 0.951 of e1's own mode); the `sampled` design takes K
+//! from the discrete Riccati equation of the zero-order-hold discretization of (A, B) over dt
+//! instead, with the cost `Σ (e'Qe + u'Ru) dt` so that P keeps the continuous design's scale.
 
 use std::sync::Arc;
 
