@@ -62,20 +62,26 @@ pub fn solve_discrete_lyapunov(f: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<DMa
     solve_vectorized(op, q, "discrete Lyapunov equation")
 }
 
-/// The largest real part among the eigenvalues of `m`.
-pub fn spectral_abscissa(m: &DMatrix<f64>) -> f64 {
-    m.complex_eigenvalues()
-        .iter()
-        .map(|l| l.re)
-        .fold(f64::NEG_INFINITY, f64::max)
+/// The eigenvalues of `m` by a Schur decomposition of bounded work; `None` where it does not
+/// converge. (nalgebra's `complex_eigenvalues` iterates until the machine epsilon and on some
+/// matrices never returns: the computed torque's `[0 I; -900 I -90 I]` is one. At 1e-14 that
+/// one converges in microseconds, and no check here needs finer eigenvalues.)
+fn eigenvalues(m: &DMatrix<f64>) -> Option<nalgebra::DVector<nalgebra::Complex<f64>>> {
+    nalgebra::linalg::Schur::try_new(m.clone(), 1e-14, 1000 * m.nrows().max(1))
+        .map(|s| s.complex_eigenvalues())
 }
 
-/// The largest eigenvalue modulus of `m`.
+/// The largest real part among the eigenvalues of `m` (NaN where they do not converge, so
+/// that a `< 0` check fails).
+pub fn spectral_abscissa(m: &DMatrix<f64>) -> f64 {
+    eigenvalues(m).map_or(f64::NAN, |l| {
+        l.iter().map(|l| l.re).fold(f64::NEG_INFINITY, f64::max)
+    })
+}
+
+/// The largest eigenvalue modulus of `m` (NaN where the eigenvalues do not converge).
 pub fn spectral_radius(m: &DMatrix<f64>) -> f64 {
-    m.complex_eigenvalues()
-        .iter()
-        .map(|l| l.norm())
-        .fold(0.0, f64::max)
+    eigenvalues(m).map_or(f64::NAN, |l| l.iter().map(|l| l.norm()).fold(0.0, f64::max))
 }
 
 /// An LQR design: gain and Riccati solution.
@@ -308,6 +314,26 @@ fn matrix_sign(mut z: DMatrix<f64>) -> Result<DMatrix<f64>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_spectral_figures_return_on_a_matrix_whose_schur_iteration_stalls() {
+        // The computed torque's closed loop at omega = 30, zeta = 1.5 on five joints: nalgebra's
+        // complex_eigenvalues never returns on it. Each joint's roots of s^2 + 90 s + 900.
+        let m = 5;
+        let mut a = DMatrix::<f64>::zeros(2 * m, 2 * m);
+        for i in 0..m {
+            a[(i, m + i)] = 1.0;
+            a[(m + i, i)] = -900.0;
+            a[(m + i, m + i)] = -90.0;
+        }
+        let slow = -45.0 + 1125f64.sqrt();
+        assert!(
+            (spectral_abscissa(&a) - slow).abs() < 1e-9,
+            "{}",
+            spectral_abscissa(&a)
+        );
+        assert!((spectral_radius(&a) - (45.0 + 1125f64.sqrt())).abs() < 1e-9);
+    }
 
     #[test]
     fn scalar_riccati_has_the_closed_form() {

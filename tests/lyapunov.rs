@@ -96,7 +96,7 @@ fn hyperchaos_design() -> (
         steps: 1500,
         ..Default::default()
     };
-    (LinearDesign::of(&model, &config).unwrap(), config)
+    (LinearDesign::of(&model, &config, None).unwrap(), config)
 }
 
 #[test]

@@ -170,3 +170,82 @@ fn the_sampled_design_stays_within_a_held_action_and_beats_the_best_continuous_o
         "predicted IAE {iae_sampled} (sampled) vs {iae_continuous} (continuous)"
     );
 }
+
+/// `d/de f(0, e, u(e))` at e = 0 by central differences, u the law's action on an observation
+/// whose leading `n` entries (the error the law reads) are e and whose rest is `rest`.
+fn closed_loop_jacobian(
+    model: &dyn mtlhrl::model::Dynamics,
+    law: &mut dyn Controller,
+    rest: &[f64],
+) -> DMatrix<f64> {
+    let n = model.state_dim();
+    let h = 1e-6;
+    let mut jacobian = DMatrix::zeros(n, n);
+    for j in 0..n {
+        let at = |sign: f64, law: &mut dyn Controller| {
+            let mut e = vec![0.0; n];
+            e[j] = sign * h;
+            let observation: Vec<f64> = e.iter().chain(rest).copied().collect();
+            let u = law.act_fresh(&[observation], &[0.0]).unwrap().remove(0);
+            model.drift(0.0, &e, &u).unwrap()
+        };
+        let column = (at(1.0, law) - at(-1.0, law)) / (2.0 * h);
+        jacobian.set_column(j, &column);
+    }
+    jacobian
+}
+
+#[test]
+fn each_reference_law_reports_the_closed_loop_it_makes() {
+    use mtlhrl::control::computed_torque::{ComputedTorque, ComputedTorqueConfig, ObserverConfig};
+    use mtlhrl::control::feedback_lqr::LqrDesign;
+    use mtlhrl::plant::arm::{Arm5dof, Arm5dofConfig};
+    // The closed loop V is pretrained on (`mtlhrl.pretrain.closed_loop = "warm_start"`) must be
+    // the one the law closes: against the model's drift under the law's own actions.
+    let (plant, _) = design();
+    for (design, action_weight) in [(LqrDesign::Continuous, 0.01), (LqrDesign::Sampled, 1e-6)] {
+        let config = FeedbackLqrConfig {
+            design,
+            action_weight,
+            ..Default::default()
+        };
+        let dt = plant.spec().dt;
+        let mut law =
+            FeedbackLinearizingLqr::new(plant.dynamics(), &plant.spec().action_space, dt, &config)
+                .unwrap();
+        let claimed = law.linear_closed_loop().unwrap();
+        let measured = closed_loop_jacobian(plant.dynamics().as_ref(), &mut law, &[]);
+        let gap = (&claimed - &measured).abs().max();
+        assert!(gap < 1e-6 * claimed.abs().max(), "{design:?}: {gap}");
+    }
+    let mut arm = Arm5dof::new(Arm5dofConfig::default()).unwrap();
+    let observation = arm
+        .reset(Some(0), &ResetOptions::default())
+        .unwrap()
+        .observation;
+    for observer in [false, true] {
+        let config = ComputedTorqueConfig {
+            natural_frequency: 30.0,
+            damping_ratio: 1.5,
+            observer: ObserverConfig {
+                enabled: observer,
+                ..Default::default()
+            },
+        };
+        let mut law =
+            ComputedTorque::new(arm.dynamics(), &arm.spec().action_space, &config).unwrap();
+        let claimed = law.linear_closed_loop().unwrap();
+        // [0 I; -900 I -90 I]: kp = omega^2, kd = 2 zeta omega.
+        assert_eq!(
+            (claimed[(0, 5)], claimed[(5, 0)], claimed[(5, 5)]),
+            (1.0, -900.0, -90.0)
+        );
+        let measured = closed_loop_jacobian(arm.dynamics().as_ref(), &mut law, &observation[10..]);
+        let gap = (&claimed - &measured).abs().max();
+        // Central differences of a drift whose entries reach ~1e3: 1e-4 of the largest.
+        assert!(
+            gap < 1e-4 * claimed.abs().max(),
+            "observer {observer}: {gap}"
+        );
+    }
+}

@@ -64,6 +64,14 @@ fn the_smoke_grid_runs_every_algorithm_and_its_tables_are_its_evaluations() {
     for plant in ["hyperchaos8d", "arm5dof"] {
         let table = json(&out.join(format!("tables/table-{plant}.json")));
         let rows = table["rows"].as_array().unwrap();
+        let warm_start =
+            json(&out.join(format!("anchors/anchor-{plant}-reference-tuned/eval.json")));
+        let iae_by_seed = |eval: &serde_json::Value| -> Vec<(u64, f64)> {
+            let seeds = eval["per_seed"].as_array().unwrap().iter();
+            seeds
+                .map(|s| (s["seed"].as_u64().unwrap(), s["iae"].as_f64().unwrap()))
+                .collect()
+        };
         for task in tasks.iter().filter(|t| t["plant"] == plant) {
             let dir = out.join(task["dir"].as_str().unwrap());
             let eval = json(&dir.join("eval.json"));
@@ -81,6 +89,18 @@ fn the_smoke_grid_runs_every_algorithm_and_its_tables_are_its_evaluations() {
             assert_eq!(row["iae"]["mean"], eval["mean"]["iae"], "{plant} {label}");
             assert_eq!(row["ise"]["mean"], eval["mean"]["ise"], "{plant} {label}");
             assert_eq!(row["diverged"][0], eval["diverged"], "{plant} {label}");
+            // The paired figure: the IAE minus the warm start's, seed by seed (the same seeds).
+            if label.contains("warm start") {
+                assert!(row["paired"].is_null(), "{plant} {label}");
+            } else {
+                let (ours, warm) = (iae_by_seed(&eval), iae_by_seed(&warm_start));
+                for seeds in [&ours, &warm] {
+                    assert_eq!(seeds.iter().map(|s| s.0).collect::<Vec<_>>(), [0, 1, 2]);
+                }
+                let want = ours.iter().zip(&warm).map(|(a, b)| a.1 - b.1).sum::<f64>() / 3.0;
+                let got = row["paired"]["mean"]["mean"].as_f64().unwrap();
+                assert!((got - want).abs() < 1e-12, "{plant} {label}: {got} {want}");
+            }
             if task["kind"] == "run" {
                 let stability = json(&dir.join("stability/stability.json"));
                 assert_eq!(stability["paths"], 8);

@@ -254,6 +254,19 @@ impl Controller for ComputedTorque {
         self.estimate = None;
     }
 
+    /// `[0 I; -kp I -kd I]`: the law cancels the drift, so this is exact while the torques stay
+    /// inside their limits (on the estimate, with the observer on).
+    fn linear_closed_loop(&self) -> Option<DMatrix<f64>> {
+        let m = self.dof;
+        let mut a = DMatrix::zeros(2 * m, 2 * m);
+        for i in 0..m {
+            a[(i, m + i)] = 1.0;
+            a[(m + i, i)] = -self.kp;
+            a[(m + i, m + i)] = -self.kd;
+        }
+        Some(a)
+    }
+
     fn act(&mut self, observation: &[f64], time: f64) -> Result<Vec<f64>> {
         let m = self.dof;
         let observed = &observation[..2 * m];

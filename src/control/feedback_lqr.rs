@@ -142,6 +142,11 @@ impl FeedbackLinearizingLqr {
 impl Controller for FeedbackLinearizingLqr {
     fn reset(&mut self, _seed: u64) {}
 
+    /// `A - B K` with the law's gain (the continuous loop also for the `sampled` design).
+    fn linear_closed_loop(&self) -> Option<DMatrix<f64>> {
+        Some(self.design.closed_loop.clone())
+    }
+
     fn act(&mut self, observation: &[f64], time: f64) -> Result<Vec<f64>> {
         let e = DVector::from_column_slice(observation);
         let drift = self.model.drift(time, observation, &self.zero_action)?;

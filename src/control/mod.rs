@@ -20,6 +20,11 @@ pub trait Controller: Send {
     /// policy) changed it; a law with state that predicts with its own action (the arm's
     /// observer) predicts with this one instead.
     fn applied(&mut self, _action: &[f64]) {}
+    /// The error dynamics this law closes, linearized at the target: `de = A_cl e dt` (noise
+    /// and the action bounds aside), where the law has it in closed form.
+    fn linear_closed_loop(&self) -> Option<nalgebra::DMatrix<f64>> {
+        None
+    }
     /// The actions for `observations` at `times`, each from a fresh episode's state, as
     /// `reset(0)` then `act` on each row gives them; a law without state overrides it to compute
     /// the rows together.

@@ -16,7 +16,7 @@ use crate::learn::agent::NoiseStream;
 use crate::learn::mlp::{Activation, Mlp, MlpConfig, Tangents};
 use crate::learn::optim::adam;
 use crate::learn::{autodiff, batch, scalar};
-use crate::linalg::{lqr, solve_continuous_lyapunov};
+use crate::linalg::{lqr, solve_continuous_lyapunov, spectral_abscissa};
 use crate::model::{Dynamics, equilibrium_action};
 
 /// The shape of a neural Lyapunov function.
@@ -397,6 +397,20 @@ pub struct PretrainConfig {
     pub state_weight: f64,
     /// LQR action weight: R = action_weight I.
     pub action_weight: f64,
+    /// The closed loop whose `e^T P e` V is fitted to.
+    pub closed_loop: PretrainLoop,
+}
+
+/// The linear closed loop V is pretrained on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PretrainLoop {
+    /// The LQR of the linearization with `state_weight` and `action_weight`.
+    Lqr,
+    /// The warm start's own law (`A - B K` of the tuned LQR, the computed torque's
+    /// `[0 I; -kp I -kd I]`), the loop the residual policy starts as; the LQR where the policy
+    /// has no base law.
+    WarmStart,
 }
 
 impl Default for PretrainConfig {
@@ -408,6 +422,7 @@ impl Default for PretrainConfig {
             radius: 1.0,
             state_weight: 1.0,
             action_weight: 0.01,
+            closed_loop: PretrainLoop::Lqr,
         }
     }
 }
@@ -425,9 +440,10 @@ impl PretrainConfig {
     }
 }
 
-/// The linear design at the target: `de = (A e + B (u - u_eq)) dt`, the LQR gain K, the closed
-/// loop `A - B K` and the P solving `(A - BK)^T P + P (A - BK) = -I`, so that `e^T P e` is a
-/// Lyapunov function of the linear closed loop with `L(e^T P e) = -|e|^2` (noise aside).
+/// The linear design at the target: `de = (A e + B (u - u_eq)) dt`, a closed loop `A_cl` (the
+/// LQR's `A - B K`, or a given law's) and the P solving `A_cl^T P + P A_cl = -I`, so that
+/// `e^T P e` is a Lyapunov function of the linear closed loop with `L(e^T P e) = -|e|^2` (noise
+/// aside).
 #[derive(Clone, Debug)]
 pub struct LinearDesign {
     /// The action holding e = 0 at t = 0.
@@ -436,35 +452,61 @@ pub struct LinearDesign {
     pub drift_jacobian: DMatrix<f64>,
     /// df/du at (0, u_eq).
     pub input_matrix: DMatrix<f64>,
-    /// The LQR gain K of `u = u_eq - K e`.
-    pub gain: DMatrix<f64>,
-    /// A - B K.
+    /// A_cl.
     pub closed_loop: DMatrix<f64>,
     /// P of the closed loop's Lyapunov equation.
     pub lyapunov: DMatrix<f64>,
 }
 
 impl LinearDesign {
-    /// The design of `model` linearized at e = 0, t = 0.
-    pub fn of(model: &dyn Dynamics, config: &PretrainConfig) -> Result<Self> {
+    /// The design of `model` linearized at e = 0, t = 0, on the closed loop `config` names:
+    /// `warm_start` (the base law's, when there is one) or the LQR's.
+    pub fn of(
+        model: &dyn Dynamics,
+        config: &PretrainConfig,
+        warm_start: Option<DMatrix<f64>>,
+    ) -> Result<Self> {
         let (n, m) = (model.state_dim(), model.action_dim());
         let equilibrium_action = equilibrium_action(model, 0.0)?;
         let (a, b) = model.jacobians(0.0, &vec![0.0; n], &equilibrium_action)?;
-        let design = lqr(
-            &a,
-            &b,
-            &(DMatrix::identity(n, n) * config.state_weight),
-            &(DMatrix::identity(m, m) * config.action_weight),
-        )?;
+        let closed_loop = match warm_start.filter(|_| config.closed_loop == PretrainLoop::WarmStart)
+        {
+            Some(a_cl) if a_cl.shape() != (n, n) => {
+                return Err(Error::Config(format!(
+                    "the warm start's closed loop is {}x{}, the error state has {n} dimensions",
+                    a_cl.nrows(),
+                    a_cl.ncols()
+                )));
+            }
+            Some(a_cl) => {
+                let abscissa = spectral_abscissa(&a_cl);
+                // NaN (eigenvalues that do not converge) is refused too.
+                if abscissa.is_nan() || abscissa >= 0.0 {
+                    return Err(Error::Numerical(format!(
+                        "the warm start's linear closed loop is not stable (largest real part \
+                         {abscissa:.3e}): no e^T P e to pretrain V on"
+                    )));
+                }
+                a_cl
+            }
+            None => {
+                lqr(
+                    &a,
+                    &b,
+                    &(DMatrix::identity(n, n) * config.state_weight),
+                    &(DMatrix::identity(m, m) * config.action_weight),
+                )?
+                .closed_loop
+            }
+        };
         // solve_continuous_lyapunov solves M X + X M^T + Q = 0; M = A_cl^T gives A_cl^T P + P A_cl + I = 0.
         let lyapunov =
-            solve_continuous_lyapunov(&design.closed_loop.transpose(), &DMatrix::identity(n, n))?;
+            solve_continuous_lyapunov(&closed_loop.transpose(), &DMatrix::identity(n, n))?;
         Ok(Self {
             equilibrium_action,
             drift_jacobian: a,
             input_matrix: b,
-            gain: design.gain,
-            closed_loop: design.closed_loop,
+            closed_loop,
             lyapunov,
         })
     }
@@ -607,7 +649,42 @@ pub fn k_means(points: &[f64], n: usize, k: usize, iterations: usize) -> Vec<f64
 
 #[cfg(test)]
 mod tests {
-    use super::k_means;
+    use super::*;
+    use crate::plant::hyperchaos::{Hyperchaos8dConfig, Hyperchaos8dModel};
+
+    #[test]
+    fn the_design_takes_the_warm_start_loop_when_asked_and_refuses_one_it_cannot_use() {
+        let model = Hyperchaos8dModel::new(&Hyperchaos8dConfig::default());
+        let lqr = PretrainConfig::default();
+        let warm = PretrainConfig {
+            closed_loop: PretrainLoop::WarmStart,
+            ..Default::default()
+        };
+        // A stable loop unlike the LQR's: every mode decays at its own rate 1..8.
+        let a_cl = DMatrix::from_diagonal(&nalgebra::DVector::from_fn(8, |i, _| -(i as f64 + 1.0)));
+        let design = LinearDesign::of(&model, &warm, Some(a_cl.clone())).unwrap();
+        assert_eq!(design.closed_loop, a_cl);
+        // A_cl^T P + P A_cl = -I: P = diag(1 / (2 (i + 1))).
+        for i in 0..8 {
+            assert!((design.lyapunov[(i, i)] - 0.5 / (i as f64 + 1.0)).abs() < 1e-12);
+        }
+        // The LQR's loop: with "lqr" a given loop is ignored, and without one "warm_start"
+        // falls back to it.
+        let of_lqr = LinearDesign::of(&model, &lqr, None).unwrap();
+        for design in [
+            LinearDesign::of(&model, &lqr, Some(a_cl.clone())).unwrap(),
+            LinearDesign::of(&model, &warm, None).unwrap(),
+        ] {
+            assert_eq!(design.closed_loop, of_lqr.closed_loop);
+        }
+        // An unstable loop or one of the wrong size is a clear error.
+        let mut unstable = a_cl.clone();
+        unstable[(3, 3)] = 0.5;
+        let refused = LinearDesign::of(&model, &warm, Some(unstable)).unwrap_err();
+        assert!(refused.to_string().contains("not stable"), "{refused}");
+        let refused = LinearDesign::of(&model, &warm, Some(DMatrix::identity(3, 3))).unwrap_err();
+        assert!(refused.to_string().contains("3x3"), "{refused}");
+    }
 
     #[test]
     fn k_means_finds_two_separated_clusters() {

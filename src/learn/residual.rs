@@ -200,6 +200,11 @@ impl ActionMap {
         self.base.is_some()
     }
 
+    /// The base law's linearized closed loop, where there is a base law that has one.
+    pub fn linear_closed_loop(&self) -> Option<nalgebra::DMatrix<f64>> {
+        self.base.as_ref()?.linear_closed_loop()
+    }
+
     /// The base action at `observation` and `time`: the reference law's, or the box's center.
     fn base(&mut self, observation: &[f64], time: f64) -> Result<Vec<f64>> {
         match self.base.as_mut() {

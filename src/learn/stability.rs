@@ -54,7 +54,7 @@ impl Certificate {
             .unwrap_or_else(|| defaults.clone());
         let certificate = match trained.and_then(|t| t.lyapunov) {
             Some(v) => Self::Neural(v),
-            None => Self::Quadratic(LinearDesign::of(model, &defaults.pretrain)?),
+            None => Self::Quadratic(LinearDesign::of(model, &defaults.pretrain, None)?),
         };
         Ok((certificate, constraint))
     }

@@ -80,6 +80,15 @@ struct AnchorRow {
     set: &'static [&'static str],
 }
 
+/// The slug of each plant's anchor that is its training defaults' warm start: the row every
+/// other row is compared with, seed by seed.
+const WARM_START: &str = "reference-tuned";
+
+/// The name of `plant`'s warm-start anchor task.
+pub fn warm_start_task(plant: &str) -> String {
+    format!("anchor-{plant}-{WARM_START}")
+}
+
 const ANCHORS: &[AnchorRow] = &[
     AnchorRow {
         plant: "hyperchaos8d",
@@ -95,7 +104,7 @@ const ANCHORS: &[AnchorRow] = &[
     },
     AnchorRow {
         plant: "hyperchaos8d",
-        slug: "reference-tuned",
+        slug: WARM_START,
         label: "reference, tuned: LQR on the held action, R = 1e-6 (MTLHRL's warm start)",
         set: &[
             "controller.feedback_lqr.action_weight=0.000001",
@@ -110,7 +119,7 @@ const ANCHORS: &[AnchorRow] = &[
     },
     AnchorRow {
         plant: "arm5dof",
-        slug: "reference-tuned",
+        slug: WARM_START,
         label: "reference, tuned: computed torque on a Kalman filter's estimate, omega = 30, zeta = 1.5 (MTLHRL's warm start)",
         set: &[
             "controller.computed_torque.natural_frequency=30",
@@ -472,6 +481,14 @@ mod tests {
         names.dedup();
         assert_eq!(names.len(), plan.tasks.len(), "task names are unique");
         assert_eq!((plan.eval_seeds, plan.stability_paths), (20, 200));
+        // Each plant's rows are compared with its warm start, which the plan must hold.
+        for plant in PAPER_PLANTS {
+            let warm = plan.tasks.iter().find(|t| t.name == warm_start_task(plant));
+            assert!(
+                warm.is_some_and(|t| t.kind == TaskKind::Anchor && t.label.contains("warm start")),
+                "{plant}"
+            );
+        }
     }
 
     #[test]

@@ -3,6 +3,7 @@
 //! evaluation-seed mean), the analytic floor where one exists, and the paper's claims in their
 //! own columns. Written as Markdown, CSV, JSON and a LaTeX `booktabs` table.
 
+use std::collections::BTreeMap;
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
@@ -10,7 +11,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::{Error, Result};
 use crate::eval::metrics::{EpisodeContacts, Metrics};
 use crate::learn::stability::StabilitySummary;
-use crate::reproduce::grid::{Plan, Task, TaskKind};
+use crate::reproduce::grid::{Plan, Task, TaskKind, warm_start_task};
 
 /// The paper's Tables 1 and 2 (IAE, ISE): its claims, on its own setup, never ours.
 const PAPER_CLAIMS: &[(&str, &str, f64, f64)] = &[
@@ -62,18 +63,36 @@ pub struct EvalSummary {
     pub diverged: usize,
     /// The per-seed results, as far as a table reads them.
     #[serde(default)]
-    pub per_seed: Vec<SeedContacts>,
+    pub per_seed: Vec<SeedResult>,
 }
 
-/// A seed's contacts in `eval.json` (where the plant reports them).
+/// A seed's result in `eval.json`, as far as a table reads it.
 #[derive(Clone, Debug, Deserialize)]
-pub struct SeedContacts {
-    /// Its smallest clearance and time in contact.
+pub struct SeedResult {
+    /// The evaluation seed.
+    pub seed: u64,
+    /// Its IAE.
+    pub iae: f64,
+    /// Its smallest clearance and time in contact (where the plant reports them).
     #[serde(default)]
     pub contacts: Option<EpisodeContacts>,
 }
 
 impl EvalSummary {
+    /// The mean over the seeds both evaluations hold of this one's IAE minus `reference`'s,
+    /// and its standard error; `None` with fewer than two such seeds.
+    fn paired_iae(&self, reference: &EvalSummary) -> Option<(f64, f64)> {
+        let by_seed: BTreeMap<u64, f64> =
+            reference.per_seed.iter().map(|s| (s.seed, s.iae)).collect();
+        let differences = self
+            .per_seed
+            .iter()
+            .filter_map(|s| Some(s.iae - by_seed.get(&s.seed)?))
+            .collect::<Vec<_>>();
+        let stat = Stat::of(differences)?;
+        Some((stat.mean, stat.std? / (stat.values.len() as f64).sqrt()))
+    }
+
     /// The smallest clearance over the evaluation seeds and their mean time in contact, when
     /// every seed reports contacts.
     fn contacts(&self) -> Option<(f64, f64)> {
@@ -130,6 +149,52 @@ impl TaskOutputs {
     }
 }
 
+/// Standard errors a run's mean paired difference must clear to count as below or above the
+/// warm start. (With 20 seeds, Student's t at 19 degrees of freedom puts a two-sided 5 % test
+/// at 2.09: "2 standard errors" is a rule of thumb, and the caption says which.)
+const SIGNIFICANT: f64 = 2.0;
+
+/// A row's IAE against its plant's warm start on the same evaluation seeds. A seed fixes the
+/// initial state and every noise stream, and the plants draw their streams whatever the
+/// actions, so the two episodes of a seed share their noise: the difference cancels most of
+/// the spread over seeds (on the arm, 0.11 for one controller's IAE, 0.01-0.02 for a learned
+/// controller's difference from its warm start).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PairedDifference {
+    /// Each run's mean difference (its IAE minus the warm start's, over the common seeds),
+    /// summarized over the runs.
+    pub mean: Stat,
+    /// Each run's standard error of its mean difference (the seeds' sample deviation over
+    /// the square root of their number).
+    pub standard_error: Vec<f64>,
+    /// Runs whose mean difference is more than [`SIGNIFICANT`] standard errors below 0 (a
+    /// lower IAE than the warm start's).
+    pub below: usize,
+    /// Runs whose mean difference is more than [`SIGNIFICANT`] standard errors above 0.
+    pub above: usize,
+}
+
+impl PairedDifference {
+    fn of(outputs: &[&TaskOutputs], warm_start: Option<&EvalSummary>) -> Option<Self> {
+        let warm_start = warm_start?;
+        let runs: Vec<(f64, f64)> = outputs
+            .iter()
+            .filter_map(|o| o.eval.as_ref()?.paired_iae(warm_start))
+            .collect();
+        let beyond = |sign: f64| {
+            runs.iter()
+                .filter(|(mean, se)| sign * mean > SIGNIFICANT * se)
+                .count()
+        };
+        Some(Self {
+            mean: Stat::of(runs.iter().map(|r| r.0).collect())?,
+            standard_error: runs.iter().map(|r| r.1).collect(),
+            below: beyond(-1.0),
+            above: beyond(1.0),
+        })
+    }
+}
+
 /// The stability figures of a row: the shares outside the disturbance window where the plant
 /// has one (the whole horizon otherwise), and inside it.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -170,6 +235,8 @@ pub struct Row {
     pub runs: (usize, usize),
     /// IAE.
     pub iae: Option<Stat>,
+    /// IAE against the plant's warm start, seed by seed (none for the warm start itself).
+    pub paired: Option<PairedDifference>,
     /// ISE.
     pub ise: Option<Stat>,
     /// Control energy.
@@ -269,7 +336,7 @@ fn stability_figures(outputs: &[&TaskOutputs]) -> Option<StabilityFigures> {
 }
 
 /// The row of one model-based controller: its evaluation-seed spread.
-fn anchor_row(task: &Task, outputs: &TaskOutputs) -> Row {
+fn anchor_row(task: &Task, outputs: &TaskOutputs, warm_start: Option<&EvalSummary>) -> Row {
     let eval = outputs.eval.as_ref();
     let stat = |mean: fn(&Metrics) -> f64| {
         eval.map(|e| Stat {
@@ -283,6 +350,7 @@ fn anchor_row(task: &Task, outputs: &TaskOutputs) -> Row {
         kind: RowKind::ModelBased,
         runs: (usize::from(eval.is_some()), 1),
         iae: stat(|m| m.iae),
+        paired: PairedDifference::of(&[outputs], warm_start),
         ise: stat(|m| m.ise),
         energy: stat(|m| m.energy),
         settling_time: eval
@@ -298,7 +366,12 @@ fn anchor_row(task: &Task, outputs: &TaskOutputs) -> Row {
 }
 
 /// The row of one algorithm over its training runs.
-fn learned_row(plant: &str, algo: &str, runs: &[(&Task, &TaskOutputs)]) -> Row {
+fn learned_row(
+    plant: &str,
+    algo: &str,
+    runs: &[(&Task, &TaskOutputs)],
+    warm_start: Option<&EvalSummary>,
+) -> Row {
     let outputs: Vec<&TaskOutputs> = runs.iter().map(|(_, o)| *o).collect();
     let evaluated: Vec<&TaskOutputs> = outputs
         .iter()
@@ -312,6 +385,7 @@ fn learned_row(plant: &str, algo: &str, runs: &[(&Task, &TaskOutputs)]) -> Row {
         kind: RowKind::Learned,
         runs: (evaluated.len(), runs.len()),
         iae: metric(|m| m.iae),
+        paired: PairedDifference::of(&evaluated, warm_start),
         ise: metric(|m| m.ise),
         energy: metric(|m| m.energy),
         settling_time: stat_of(&evaluated, |o| o.eval.as_ref()?.mean.settling_time),
@@ -343,6 +417,7 @@ fn analytic_row(plant: &str, overrides: &[String]) -> Result<Option<Row>> {
         kind: RowKind::Analytic,
         runs: (0, 0),
         iae: Stat::of(vec![config.one_period_noise_iae()]),
+        paired: None,
         ise: None,
         energy: None,
         settling_time: None,
@@ -366,16 +441,20 @@ pub fn tables(plan: &Plan, outputs: &[TaskOutputs]) -> Result<Vec<PlantTable>> {
                 .zip(outputs)
                 .filter(move |(t, _)| &t.plant == plant)
         };
+        let warm_name = warm_start_task(plant);
+        let warm_start = of_plant()
+            .find(|(t, _)| t.name == warm_name)
+            .and_then(|(_, o)| o.eval.as_ref());
         let mut rows: Vec<Row> = of_plant()
             .filter(|(t, _)| t.kind == TaskKind::Anchor)
-            .map(|(t, o)| anchor_row(t, o))
+            .map(|(t, o)| anchor_row(t, o, warm_start.filter(|_| t.name != warm_name)))
             .collect();
         rows.extend(analytic_row(plant, &eval_set)?);
         for algo in &plan.grid.algos {
             let runs: Vec<(&Task, &TaskOutputs)> = of_plant()
                 .filter(|(t, _)| matches!(&t.kind, TaskKind::Run { algo: a, .. } if a == algo))
                 .collect();
-            rows.push(learned_row(plant, algo, &runs));
+            rows.push(learned_row(plant, algo, &runs, warm_start));
         }
         tables.push(PlantTable {
             plant: plant.clone(),
@@ -410,6 +489,26 @@ fn plus_minus(stat: &Option<Stat>, pm: &str) -> String {
         }) => format!("{mean:.d$}{pm}{s:.d$}", d = decimals(*mean)),
         Some(Stat { mean, .. }) => number(*mean),
     }
+}
+
+/// The paired-difference cell: the mean difference ± its spread over runs (a single run: its
+/// standard error), and how many runs lie below, above or within 2 standard errors of 0.
+fn paired_cell(paired: &Option<PairedDifference>, pm: &str) -> String {
+    let Some(p) = paired else {
+        return "—".into();
+    };
+    let d = decimals(p.mean.mean);
+    let value = match p.mean.std {
+        Some(s) => format!("{:+.d$}{pm}{s:.d$}", p.mean.mean),
+        None => format!("{:+.d$} (SE {:.d$})", p.mean.mean, p.standard_error[0]),
+    };
+    let within = p.standard_error.len() - p.below - p.above;
+    let verdict: Vec<String> = [(p.below, "below"), (p.above, "above"), (within, "within")]
+        .iter()
+        .filter(|(k, _)| *k > 0)
+        .map(|(k, word)| format!("{k} {word}"))
+        .collect();
+    format!("{value}; {}", verdict.join(", "))
 }
 
 fn share(stat: &Stat) -> String {
@@ -455,6 +554,7 @@ fn cells(row: &Row, pm: &str) -> Vec<String> {
         row.controller.clone(),
         seeds,
         plus_minus(&row.iae, pm),
+        paired_cell(&row.paired, pm),
         plus_minus(&row.ise, pm),
         plus_minus(&row.energy, pm),
         plus_minus(&row.settling_time, pm),
@@ -470,12 +570,13 @@ fn cells(row: &Row, pm: &str) -> Vec<String> {
 }
 
 /// The column of the contact figures, shown where some row has them.
-const CONTACTS: usize = 11;
+const CONTACTS: usize = 12;
 
-const HEADERS: [&str; 14] = [
+const HEADERS: [&str; 15] = [
     "controller",
     "training seeds",
     "IAE",
+    "IAE − warm start, paired (runs below / above / within 2 SE)",
     "ISE",
     "energy",
     "settling time [s]",
@@ -491,10 +592,10 @@ const HEADERS: [&str; 14] = [
 
 /// The columns of the headline table (README): the indices, divergence, cost, stability and
 /// the paper's IAE.
-const HEADLINE: [usize; 8] = [0, 2, 3, 6, 8, 9, 10, 12];
+const HEADLINE: [usize; 8] = [0, 2, 4, 7, 9, 10, 11, 13];
 
 /// The columns a paper's table has room for (LaTeX).
-const PAPER_COLUMNS: [usize; 8] = [0, 2, 3, 6, 7, 8, 12, 13];
+const PAPER_COLUMNS: [usize; 8] = [0, 2, 4, 7, 8, 9, 13, 14];
 
 impl PlantTable {
     /// Whether some row reports contacts.
@@ -532,7 +633,11 @@ impl PlantTable {
         out.push_str(&format!(
             "\n{}: each learned row's figures are mean ± std over its training seeds, each seed's \
              value its mean over {} evaluation seeds; a model-based row's ± is over the evaluation \
-             seeds. Stability: the share of time points with E[V(e_t)] under its bound and of \
+             seeds. Paired: each run's IAE minus the warm start's on the same evaluation seeds \
+             (a seed fixes the initial state and every noise stream), its mean over the seeds, \
+             then mean ± std over the runs (a model-based row: ± the standard error of its \
+             mean), and how many runs lie more than 2 standard errors of their mean below 0, \
+             above it, or within. Stability: the share of time points with E[V(e_t)] under its bound and of \
              visited states with LV + αV ≤ β{}.{} The paper's columns are its claims on its own \
              setup, not results of this grid.\n",
             self.plant,
@@ -561,7 +666,7 @@ impl PlantTable {
     /// The table as CSV, one row per controller, every figure in its own column.
     pub fn csv(&self) -> String {
         let mut out = String::from(
-            "plant,controller,kind,runs,runs_planned,iae_mean,iae_std,ise_mean,ise_std,energy_mean,energy_std,settling_time_mean,diverged,episodes,env_steps_mean,wall_seconds_mean,wall_seconds_std,mean_below_bound,satisfied,mean_below_bound_inside,satisfied_inside,paper_iae,paper_ise,min_clearance_mean,min_clearance_std,contact_time_mean,contact_time_std\n",
+            "plant,controller,kind,runs,runs_planned,iae_mean,iae_std,ise_mean,ise_std,energy_mean,energy_std,settling_time_mean,diverged,episodes,env_steps_mean,wall_seconds_mean,wall_seconds_std,mean_below_bound,satisfied,mean_below_bound_inside,satisfied_inside,paper_iae,paper_ise,min_clearance_mean,min_clearance_std,contact_time_mean,contact_time_std,paired_iae_mean,paired_iae_std,paired_below,paired_above,paired_runs\n",
         );
         let opt = |v: Option<f64>| v.map_or_else(String::new, |v| v.to_string());
         let mean = |s: &Option<Stat>| opt(s.as_ref().map(|s| s.mean));
@@ -569,6 +674,7 @@ impl PlantTable {
         for row in &self.rows {
             let stability = row.stability.as_ref();
             let contacts = row.contacts.as_ref();
+            let paired = row.paired.as_ref();
             let kind = serde_json::to_value(row.kind).expect("a unit enum serializes");
             let fields = [
                 self.plant.clone(),
@@ -598,6 +704,11 @@ impl PlantTable {
                 std(&contacts.map(|c| c.min_clearance.clone())),
                 mean(&contacts.map(|c| c.contact_time.clone())),
                 std(&contacts.map(|c| c.contact_time.clone())),
+                mean(&paired.map(|p| p.mean.clone())),
+                std(&paired.map(|p| p.mean.clone())),
+                opt(paired.map(|p| p.below as f64)),
+                opt(paired.map(|p| p.above as f64)),
+                opt(paired.map(|p| p.standard_error.len() as f64)),
             ];
             out.push_str(&fields.join(","));
             out.push('\n');
@@ -685,6 +796,7 @@ mod tests {
             kind: RowKind::Learned,
             runs: (2, 3),
             iae: Stat::of(vec![2.0, 3.0]),
+            paired: None,
             ise: Stat::of(vec![1.0, 1.0]),
             energy: None,
             settling_time: None,
@@ -706,7 +818,7 @@ mod tests {
         };
         let md = table.markdown();
         assert!(
-            md.contains("| mtlhrl | 2 of 3 | 2.5000 ± 0.7071 | 1.0000 ± 0.0000 | — |"),
+            md.contains("| mtlhrl | 2 of 3 | 2.5000 ± 0.7071 | — | 1.0000 ± 0.0000 | — |"),
             "{md}"
         );
         assert!(md.contains("| 1 of 40 | 1000 | 11.00 ± 1.41 |"), "{md}");
@@ -722,12 +834,12 @@ mod tests {
             line.starts_with("hyperchaos8d,\"mtlhrl\",learned,2,3,2.5,0.7071067811865476,1,0,"),
             "{line}"
         );
-        assert!(line.ends_with(",3.912,5.678,,,,"), "{line}");
+        assert!(line.ends_with(",3.912,5.678,,,,,,,,,"), "{line}");
         assert_eq!(
             csv.lines()
                 .map(|l| l.matches(',').count())
                 .collect::<Vec<_>>()[..2],
-            [26, 26]
+            [31, 31]
         );
         // No row reports contacts: no contacts column.
         assert!(!md.contains("clearance"), "{md}");
@@ -751,7 +863,7 @@ mod tests {
             let per_seed: Vec<serde_json::Value> = seeds
                 .iter()
                 .map(|&(clearance, time)| {
-                    serde_json::json!({"seed": 0, "contacts": {"min_clearance": clearance,
+                    serde_json::json!({"seed": 0, "iae": 1.0, "contacts": {"min_clearance": clearance,
                         "between": ["hand", "ground"], "contact_time": time}})
                 })
                 .collect();
@@ -791,15 +903,18 @@ mod tests {
         );
         let csv = table.csv();
         let line = csv.lines().nth(1).unwrap();
-        let tail: Vec<f64> = line
-            .rsplit(',')
-            .take(4)
+        let columns: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+        let first = columns
+            .iter()
+            .position(|c| *c == "min_clearance_mean")
+            .unwrap();
+        let figures: Vec<f64> = line.split(',').collect::<Vec<_>>()[first..first + 4]
+            .iter()
             .map(|v| v.parse().unwrap())
             .collect();
         // Clearance mean and std, time mean and std (the sample deviations of the two runs).
-        for (got, want) in tail
+        for (got, want) in figures
             .iter()
-            .rev()
             .zip([-0.3, 0.4 / 2f64.sqrt(), 9.75, 9.5 / 2f64.sqrt()])
         {
             assert!((got - want).abs() < 1e-12, "{line}");
@@ -807,5 +922,85 @@ mod tests {
         // A run without contact reports (hyperchaos8d, or an older eval.json) has none.
         let none = eval(&[]);
         assert!(ContactFigures::of(&[&none]).is_none());
+    }
+
+    /// An `eval.json` summary with these (seed, IAE) pairs.
+    fn evaluation(seeds: &[(u64, f64)]) -> EvalSummary {
+        let metrics = serde_json::json!({"iae": 1.0, "ise": 1.0, "energy": 1.0,
+            "peak_u": 1.0, "settling_time": null, "steady_error": 0.0, "return": 0.0});
+        let per_seed: Vec<serde_json::Value> = seeds
+            .iter()
+            .map(|&(seed, iae)| serde_json::json!({"seed": seed, "iae": iae}))
+            .collect();
+        serde_json::from_value(serde_json::json!({"mean": metrics, "std": metrics,
+            "seeds": seeds.iter().map(|s| s.0).collect::<Vec<_>>(), "diverged": 0,
+            "per_seed": per_seed}))
+        .unwrap()
+    }
+
+    #[test]
+    fn a_small_gain_on_every_seed_is_told_apart_from_the_spread_over_seeds() {
+        // The warm start's IAE spreads by ~1 over seeds; run A is 0.01 below it on every seed
+        // (± 0.002), so unpaired it is lost in the spread and paired it is clearly below.
+        let warm: Vec<(u64, f64)> = (0..20).map(|k| (k, 3.0 + (k as f64 * 1.7).sin())).collect();
+        let wobble = |k: u64| 0.002 * (k as f64 * 2.3).cos();
+        let below: Vec<(u64, f64)> = warm
+            .iter()
+            .map(|&(k, v)| (k, v - 0.01 + wobble(k)))
+            .collect();
+        // Run B: the same shifts around 0 (within); its seeds listed in reverse and one seed
+        // the warm start lacks, which must be left out rather than paired with another.
+        let mut within: Vec<(u64, f64)> = warm
+            .iter()
+            .map(|&(k, v)| (k, v + wobble(k)))
+            .rev()
+            .collect();
+        within.push((99, 50.0));
+        let above: Vec<(u64, f64)> = warm.iter().map(|&(k, v)| (k, v + 0.5)).collect();
+        let unpaired = Stat::of(below.iter().map(|s| s.1).collect()).unwrap();
+        let spread = Stat::of(warm.iter().map(|s| s.1).collect()).unwrap();
+        assert!(spread.mean - unpaired.mean < unpaired.std.unwrap() / 10.0);
+
+        let outputs = |runs: &[&[(u64, f64)]]| -> Vec<TaskOutputs> {
+            runs.iter()
+                .map(|seeds| TaskOutputs {
+                    eval: Some(evaluation(seeds)),
+                    stability: None,
+                    trained: None,
+                })
+                .collect()
+        };
+        let runs = outputs(&[&below, &within, &above]);
+        let warm_start = evaluation(&warm);
+        let paired =
+            PairedDifference::of(&runs.iter().collect::<Vec<_>>(), Some(&warm_start)).unwrap();
+        let mean_wobble = (0..20).map(wobble).sum::<f64>() / 20.0;
+        for (got, want) in paired
+            .mean
+            .values
+            .iter()
+            .zip([mean_wobble - 0.01, mean_wobble, 0.5])
+        {
+            assert!((got - want).abs() < 1e-12, "{paired:?}");
+        }
+        // The wobble's standard error (its deviation ~0.0014 over sqrt(20)); 0 for run C.
+        assert!(paired.standard_error[0] > 1e-4 && paired.standard_error[0] < 1e-3);
+        assert!((paired.standard_error[0] - paired.standard_error[1]).abs() < 1e-12);
+        assert!(paired.standard_error[2] < 1e-12);
+        assert_eq!((paired.below, paired.above), (1, 1), "{paired:?}");
+        let cell = paired_cell(&Some(paired.clone()), " ± ");
+        assert!(cell.ends_with("; 1 below, 1 above, 1 within"), "{cell}");
+        // One run (a model-based row): ± is its standard error.
+        let one = PairedDifference::of(&[&runs[0]], Some(&warm_start)).unwrap();
+        let cell = paired_cell(&Some(one), " ± ");
+        assert!(
+            cell.starts_with("-0.0") && cell.contains("(SE 0.000"),
+            "{cell}"
+        );
+        assert!(cell.ends_with("; 1 below"), "{cell}");
+        // No warm start, or no seed in common: no comparison.
+        assert!(PairedDifference::of(&[&runs[0]], None).is_none());
+        let elsewhere = outputs(&[&[(40, 1.0), (41, 2.0)]]);
+        assert!(PairedDifference::of(&[&elsewhere[0]], Some(&warm_start)).is_none());
     }
 }

@@ -142,7 +142,6 @@ impl Mtlhrl {
     ) -> Result<Self> {
         config.validate()?;
         let layout = Layout::of(&config, spec, model.as_ref())?;
-        let design = LinearDesign::of(model.as_ref(), &config.pretrain)?;
         crate::learn::seed_backend(seed);
         let shape = |inputs, actions| SoftShape {
             actor: &config.actor,
@@ -158,6 +157,11 @@ impl Mtlhrl {
             model.clone(),
             spec,
             controllers,
+        )?;
+        let design = LinearDesign::of(
+            model.as_ref(),
+            &config.pretrain,
+            actions.linear_closed_loop(),
         )?;
         // Residual policies start at y = 0: the reference law, and subgoals of 0 (converge).
         let start = |mut learner: SoftActorCritic| {
