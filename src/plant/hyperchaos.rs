@@ -279,6 +279,12 @@ impl Dynamics for Hyperchaos8dModel {
             -DMatrix::identity(N, N),
         ))
     }
+
+    /// -I, without the drift's Jacobian that [`Dynamics::jacobians`] also forms.
+    fn input_matrix(&self, _t: f64, e: &[f64], u: &[f64]) -> Result<DMatrix<f64>> {
+        self.check_point(e, u)?;
+        Ok(-DMatrix::identity(N, N))
+    }
 }
 
 /// The `hyperchaos8d` plant.
@@ -495,6 +501,9 @@ mod tests {
             assert!((column - a.column(j)).amax() < 1e-7, "column {j}");
         }
         assert_eq!(b, -DMatrix::identity(N, N));
+        assert_eq!(model.input_matrix(0.0, &e, &u).unwrap(), b);
+        // The closed form checks its point as the Jacobians do.
+        assert!(model.input_matrix(0.0, &e, &[f64::NAN; N]).is_err());
     }
 
     #[test]
