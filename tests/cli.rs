@@ -151,6 +151,86 @@ fn csv_has_a_row_per_seed_and_the_summary() {
 }
 
 #[test]
+fn against_pairs_two_controllers_seed_by_seed() {
+    let eval = |controller: &str, against: Option<&str>| {
+        let mut args = vec![
+            "eval",
+            "--plant",
+            "hyperchaos8d",
+            "--seeds",
+            "4",
+            "--format",
+            "json",
+            "--controller",
+            controller,
+        ];
+        args.extend(against.map(|a| ["--against", a]).into_iter().flatten());
+        ok_json(&args)
+    };
+    // Against itself: every difference is exactly 0 (the same episodes), so within.
+    let same = eval("reference", Some("reference"));
+    for index in ["iae", "ise", "energy"] {
+        let d = &same["paired"][index];
+        assert_eq!(
+            (d["mean"].as_f64(), d["standard_error"].as_f64()),
+            (Some(0.0), Some(0.0))
+        );
+        assert_eq!(
+            (d["seeds"].as_u64(), d["verdict"].as_str()),
+            (Some(4), Some("within"))
+        );
+    }
+    assert_eq!(same["paired"]["against"], "reference");
+    // Zero torque against the law: the mean difference is the difference of the two reports'
+    // means (a mean of differences), far above 0; the report itself is the zero law's alone.
+    let zero = eval("zero", Some("reference"));
+    let (alone, reference) = (eval("zero", None), eval("reference", None));
+    assert_eq!(zero["per_seed"], alone["per_seed"]);
+    assert!(alone.get("paired").is_none());
+    let want = alone["mean"]["iae"].as_f64().unwrap() - reference["mean"]["iae"].as_f64().unwrap();
+    let d = &zero["paired"]["iae"];
+    assert!(
+        (d["mean"].as_f64().unwrap() - want).abs() < 1e-9 * want.abs(),
+        "{d} vs {want}"
+    );
+    assert_eq!(d["verdict"], "above");
+    let table = common::ok(&[
+        "eval",
+        "--plant",
+        "hyperchaos8d",
+        "--seeds",
+        "4",
+        "--controller",
+        "zero",
+        "--against",
+        "reference",
+    ]);
+    assert!(
+        table.contains("minus reference on the same 4 seeds"),
+        "{table}"
+    );
+    // A bad name is refused before anything runs; CSV has no place for the comparison.
+    let bad = failure(&["eval", "--plant", "hyperchaos8d", "--against", "nonsense"]);
+    assert!(
+        bad.contains("--against nonsense") && bad.contains("unknown controller"),
+        "{bad}"
+    );
+    let csv = failure(&[
+        "eval",
+        "--plant",
+        "hyperchaos8d",
+        "--against",
+        "reference",
+        "--format",
+        "csv",
+    ]);
+    assert!(
+        csv.contains("--against reports in --format table or json"),
+        "{csv}"
+    );
+}
+
+#[test]
 fn plants_lists_specs_with_json_safe_bounds() {
     let specs = ok_json(&["plants", "--format", "json"]);
     let spec = specs

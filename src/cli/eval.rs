@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
+use mtlhrl::eval::paired::PairedComparison;
 use mtlhrl::eval::plot::plot_evaluation;
 use mtlhrl::eval::prediction::{OuPrediction, predict_hyperchaos_reference};
 use mtlhrl::eval::protocol::evaluate;
@@ -42,6 +43,11 @@ pub struct EvalArgs {
     /// (reference controller on hyperchaos8d).
     #[arg(long)]
     predict: bool,
+    /// Also evaluate this controller (the names of --controller) on the same seeds, and report
+    /// IAE, ISE and energy minus its, seed by seed (the seeds share their noise): mean ±
+    /// standard error, and whether it lies more than 2 standard errors below or above 0.
+    #[arg(long, value_name = "CONTROLLER")]
+    against: Option<String>,
 }
 
 /// The OU prediction, with `--predict` (it exists for hyperchaos8d's reference controller).
@@ -61,7 +67,12 @@ fn prediction(args: &EvalArgs, run: &RunConfig) -> Result<Option<OuPrediction>> 
 /// Prints a report in the chosen format.
 fn print_report(args: &EvalArgs, output: &EvalOutput<'_>) -> Result<()> {
     match args.format {
-        Format::Table => print!("{}", report::table(output.report, output.prediction)),
+        Format::Table => {
+            print!("{}", report::table(output.report, output.prediction));
+            if let Some(paired) = output.paired {
+                print!("{}", paired.table());
+            }
+        }
         Format::Csv => print!("{}", report::csv(output.report)),
         Format::Json => println!("{}", serde_json::to_string_pretty(output)?),
     }
@@ -77,6 +88,7 @@ fn run_on_service(args: &EvalArgs, run: &str) -> Result<()> {
         || args.plot.is_some()
         || args.trajectory.is_some()
         || args.predict
+        || args.against.is_some()
         || args.config.run.print_config
     {
         bail!("with --controller run:ID only --plant, --seeds, --set and --format apply");
@@ -100,6 +112,7 @@ fn run_on_service(args: &EvalArgs, run: &str) -> Result<()> {
         &EvalOutput {
             report: &report,
             prediction: None,
+            paired: None,
             config: &config,
         },
     )
@@ -115,21 +128,42 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         print!("{}", run.toml()?);
         return Ok(());
     }
+    if args.against.is_some() && args.format == Format::Csv {
+        bail!("--against reports in --format table or json");
+    }
     let id = &args.config.plant;
     let mut plant = args.remote.plant(id, &run.plant_table)?;
     let (mut controller, _) = load_controller(&args.controller, plant.as_ref(), &run.controller)?;
+    // The compared controller is loaded before anything runs, so a bad name costs nothing.
+    let mut against = match &args.against {
+        Some(name) => Some((
+            name,
+            load_controller(name, plant.as_ref(), &run.controller)
+                .with_context(|| format!("--against {name}"))?
+                .0,
+        )),
+        None => None,
+    };
     let (report, trajectories) = evaluate(
         plant.as_mut(),
         controller.as_mut(),
         &args.controller,
         &run.eval,
     )?;
+    let paired = match against.as_mut() {
+        Some((name, law)) => {
+            let (theirs, _) = evaluate(plant.as_mut(), law.as_mut(), name, &run.eval)?;
+            Some(PairedComparison::of(&report, &theirs)?)
+        }
+        None => None,
+    };
     let prediction = prediction(args, &run)?;
     print_report(
         args,
         &EvalOutput {
             report: &report,
             prediction: prediction.as_ref(),
+            paired: paired.as_ref(),
             config: &run.table,
         },
     )?;

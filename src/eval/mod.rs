@@ -3,6 +3,7 @@
 //! Ornstein–Uhlenbeck prediction for the reference controller.
 
 pub mod metrics;
+pub mod paired;
 pub mod plot;
 pub mod prediction;
 pub mod protocol;

@@ -5,6 +5,7 @@ use std::fmt::Write;
 use serde::Serialize;
 
 use crate::eval::metrics::Metrics;
+use crate::eval::paired::PairedComparison;
 use crate::eval::prediction::OuPrediction;
 use crate::eval::protocol::EvalReport;
 
@@ -18,6 +19,9 @@ pub struct EvalOutput<'a> {
     /// The analytic prediction (reference controller, `--predict`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub prediction: Option<&'a OuPrediction>,
+    /// The indices minus another controller's on the same seeds (`--against`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub paired: Option<&'a PairedComparison>,
     /// The effective config.
     pub config: &'a toml::Table,
 }

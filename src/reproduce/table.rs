@@ -3,13 +3,13 @@
 //! evaluation-seed mean), the analytic floor where one exists, and the paper's claims in their
 //! own columns. Written as Markdown, CSV, JSON and a LaTeX `booktabs` table.
 
-use std::collections::BTreeMap;
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::eval::metrics::{EpisodeContacts, Metrics};
+use crate::eval::paired::{Difference, Verdict};
 use crate::learn::stability::StabilitySummary;
 use crate::reproduce::grid::{Plan, Task, TaskKind, warm_start_task};
 
@@ -79,18 +79,12 @@ pub struct SeedResult {
 }
 
 impl EvalSummary {
-    /// The mean over the seeds both evaluations hold of this one's IAE minus `reference`'s,
-    /// and its standard error; `None` with fewer than two such seeds.
-    fn paired_iae(&self, reference: &EvalSummary) -> Option<(f64, f64)> {
-        let by_seed: BTreeMap<u64, f64> =
-            reference.per_seed.iter().map(|s| (s.seed, s.iae)).collect();
-        let differences = self
-            .per_seed
-            .iter()
-            .filter_map(|s| Some(s.iae - by_seed.get(&s.seed)?))
-            .collect::<Vec<_>>();
-        let stat = Stat::of(differences)?;
-        Some((stat.mean, stat.std? / (stat.values.len() as f64).sqrt()))
+    /// This evaluation's IAE minus `reference`'s over the seeds both hold.
+    fn paired_iae(&self, reference: &EvalSummary) -> Option<Difference> {
+        let values = |e: &EvalSummary| -> Vec<(u64, f64)> {
+            e.per_seed.iter().map(|s| (s.seed, s.iae)).collect()
+        };
+        Difference::of(values(self), values(reference))
     }
 
     /// The smallest clearance over the evaluation seeds and their mean time in contact, when
@@ -149,16 +143,8 @@ impl TaskOutputs {
     }
 }
 
-/// Standard errors a run's mean paired difference must clear to count as below or above the
-/// warm start. (With 20 seeds, Student's t at 19 degrees of freedom puts a two-sided 5 % test
-/// at 2.09: "2 standard errors" is a rule of thumb, and the caption says which.)
-const SIGNIFICANT: f64 = 2.0;
-
-/// A row's IAE against its plant's warm start on the same evaluation seeds. A seed fixes the
-/// initial state and every noise stream, and the plants draw their streams whatever the
-/// actions, so the two episodes of a seed share their noise: the difference cancels most of
-/// the spread over seeds (on the arm, 0.11 for one controller's IAE, 0.01-0.02 for a learned
-/// controller's difference from its warm start).
+/// A row's IAE against its plant's warm start on the same evaluation seeds
+/// ([`crate::eval::paired`]).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PairedDifference {
     /// Each run's mean difference (its IAE minus the warm start's, over the common seeds),
@@ -167,30 +153,27 @@ pub struct PairedDifference {
     /// Each run's standard error of its mean difference (the seeds' sample deviation over
     /// the square root of their number).
     pub standard_error: Vec<f64>,
-    /// Runs whose mean difference is more than [`SIGNIFICANT`] standard errors below 0 (a
-    /// lower IAE than the warm start's).
+    /// Runs whose mean difference is more than
+    /// [`SIGNIFICANT`](crate::eval::paired::SIGNIFICANT) standard errors below 0 (a lower IAE
+    /// than the warm start's).
     pub below: usize,
-    /// Runs whose mean difference is more than [`SIGNIFICANT`] standard errors above 0.
+    /// Runs whose mean difference is as far above 0.
     pub above: usize,
 }
 
 impl PairedDifference {
     fn of(outputs: &[&TaskOutputs], warm_start: Option<&EvalSummary>) -> Option<Self> {
         let warm_start = warm_start?;
-        let runs: Vec<(f64, f64)> = outputs
+        let runs: Vec<Difference> = outputs
             .iter()
             .filter_map(|o| o.eval.as_ref()?.paired_iae(warm_start))
             .collect();
-        let beyond = |sign: f64| {
-            runs.iter()
-                .filter(|(mean, se)| sign * mean > SIGNIFICANT * se)
-                .count()
-        };
+        let count = |verdict| runs.iter().filter(|d| d.verdict == verdict).count();
         Some(Self {
-            mean: Stat::of(runs.iter().map(|r| r.0).collect())?,
-            standard_error: runs.iter().map(|r| r.1).collect(),
-            below: beyond(-1.0),
-            above: beyond(1.0),
+            mean: Stat::of(runs.iter().map(|d| d.mean).collect())?,
+            standard_error: runs.iter().map(|d| d.standard_error).collect(),
+            below: count(Verdict::Below),
+            above: count(Verdict::Above),
         })
     }
 }
@@ -939,54 +922,32 @@ mod tests {
     }
 
     #[test]
-    fn a_small_gain_on_every_seed_is_told_apart_from_the_spread_over_seeds() {
-        // The warm start's IAE spreads by ~1 over seeds; run A is 0.01 below it on every seed
-        // (± 0.002), so unpaired it is lost in the spread and paired it is clearly below.
+    fn a_row_counts_its_runs_below_above_and_within_the_warm_start() {
+        // Difference::of (eval::paired) has the statistics' tests; here a row's summary of its
+        // runs and its cell. The warm start spreads by ~1 over seeds; run A is 0.01 below it
+        // on every seed (± 0.002), run B the same wobble around it, run C 0.5 above.
         let warm: Vec<(u64, f64)> = (0..20).map(|k| (k, 3.0 + (k as f64 * 1.7).sin())).collect();
         let wobble = |k: u64| 0.002 * (k as f64 * 2.3).cos();
-        let below: Vec<(u64, f64)> = warm
-            .iter()
-            .map(|&(k, v)| (k, v - 0.01 + wobble(k)))
-            .collect();
-        // Run B: the same shifts around 0 (within); its seeds listed in reverse and one seed
-        // the warm start lacks, which must be left out rather than paired with another.
-        let mut within: Vec<(u64, f64)> = warm
-            .iter()
-            .map(|&(k, v)| (k, v + wobble(k)))
-            .rev()
-            .collect();
-        within.push((99, 50.0));
-        let above: Vec<(u64, f64)> = warm.iter().map(|&(k, v)| (k, v + 0.5)).collect();
-        let unpaired = Stat::of(below.iter().map(|s| s.1).collect()).unwrap();
-        let spread = Stat::of(warm.iter().map(|s| s.1).collect()).unwrap();
-        assert!(spread.mean - unpaired.mean < unpaired.std.unwrap() / 10.0);
-
-        let outputs = |runs: &[&[(u64, f64)]]| -> Vec<TaskOutputs> {
-            runs.iter()
-                .map(|seeds| TaskOutputs {
-                    eval: Some(evaluation(seeds)),
-                    stability: None,
-                    trained: None,
-                })
+        let shifted = |offset: f64| -> Vec<(u64, f64)> {
+            warm.iter()
+                .map(|&(k, v)| (k, v + offset + wobble(k)))
                 .collect()
         };
-        let runs = outputs(&[&below, &within, &above]);
+        let runs: Vec<TaskOutputs> = [shifted(-0.01), shifted(0.0), shifted(0.5)]
+            .iter()
+            .map(|seeds| TaskOutputs {
+                eval: Some(evaluation(seeds)),
+                stability: None,
+                trained: None,
+            })
+            .collect();
         let warm_start = evaluation(&warm);
         let paired =
             PairedDifference::of(&runs.iter().collect::<Vec<_>>(), Some(&warm_start)).unwrap();
         let mean_wobble = (0..20).map(wobble).sum::<f64>() / 20.0;
-        for (got, want) in paired
-            .mean
-            .values
-            .iter()
-            .zip([mean_wobble - 0.01, mean_wobble, 0.5])
-        {
-            assert!((got - want).abs() < 1e-12, "{paired:?}");
+        for (got, want) in paired.mean.values.iter().zip([-0.01, 0.0, 0.5]) {
+            assert!((got - want - mean_wobble).abs() < 1e-12, "{paired:?}");
         }
-        // The wobble's standard error (its deviation ~0.0014 over sqrt(20)); 0 for run C.
-        assert!(paired.standard_error[0] > 1e-4 && paired.standard_error[0] < 1e-3);
-        assert!((paired.standard_error[0] - paired.standard_error[1]).abs() < 1e-12);
-        assert!(paired.standard_error[2] < 1e-12);
         assert_eq!((paired.below, paired.above), (1, 1), "{paired:?}");
         let cell = paired_cell(&Some(paired.clone()), " ± ");
         assert!(cell.ends_with("; 1 below, 1 above, 1 within"), "{cell}");
@@ -1000,7 +961,11 @@ mod tests {
         assert!(cell.ends_with("; 1 below"), "{cell}");
         // No warm start, or no seed in common: no comparison.
         assert!(PairedDifference::of(&[&runs[0]], None).is_none());
-        let elsewhere = outputs(&[&[(40, 1.0), (41, 2.0)]]);
-        assert!(PairedDifference::of(&[&elsewhere[0]], Some(&warm_start)).is_none());
+        let elsewhere = TaskOutputs {
+            eval: Some(evaluation(&[(40, 1.0), (41, 2.0)])),
+            stability: None,
+            trained: None,
+        };
+        assert!(PairedDifference::of(&[&elsewhere], Some(&warm_start)).is_none());
     }
 }

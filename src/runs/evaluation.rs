@@ -174,6 +174,7 @@ impl Evaluations {
         let output = EvalOutput {
             report: &report,
             prediction: None,
+            paired: None,
             config: &run.table,
         };
         serde_json::to_value(&output).map_err(|e| Error::Io(format!("serializing the report: {e}")))
