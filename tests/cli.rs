@@ -153,17 +153,10 @@ fn csv_has_a_row_per_seed_and_the_summary() {
 #[test]
 fn against_pairs_two_controllers_seed_by_seed() {
     let eval = |controller: &str, against: Option<&str>| {
-        let mut args = vec![
-            "eval",
-            "--plant",
-            "hyperchaos8d",
-            "--seeds",
-            "4",
-            "--format",
-            "json",
-            "--controller",
-            controller,
-        ];
+        let mut args: Vec<&str> = "eval --plant hyperchaos8d --seeds 4 --format json --controller"
+            .split(' ')
+            .collect();
+        args.push(controller);
         args.extend(against.map(|a| ["--against", a]).into_iter().flatten());
         ok_json(&args)
     };
