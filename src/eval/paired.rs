@@ -10,7 +10,7 @@ use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::eval::metrics::Metrics;
-use crate::eval::protocol::EvalReport;
+use crate::eval::protocol::{EvalReport, mean_std};
 
 /// Standard errors a mean difference must clear to count as below or above 0. (With 20 seeds,
 /// Student's t at 19 degrees of freedom puts a two-sided 5 % test at 2.09: "2 standard errors"
@@ -56,10 +56,8 @@ impl Difference {
         if differences.len() < 2 {
             return None;
         }
-        let n = differences.len() as f64;
-        let mean = differences.iter().sum::<f64>() / n;
-        let variance = differences.iter().map(|d| (d - mean).powi(2)).sum::<f64>() / (n - 1.0);
-        let standard_error = (variance / n).sqrt();
+        let (mean, std) = mean_std(&differences);
+        let standard_error = std / (differences.len() as f64).sqrt();
         let verdict = if mean < -SIGNIFICANT * standard_error {
             Verdict::Below
         } else if mean > SIGNIFICANT * standard_error {
