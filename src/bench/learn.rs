@@ -8,8 +8,9 @@ use std::time::Instant;
 use serde::{Deserialize, Serialize};
 
 use crate::error::Result;
-use crate::learn::agent::Transition;
+use crate::learn::agent::{Agent, Transition};
 use crate::learn::train::{Algo, Observer, RunDir, TrainSpec, with_plant_training};
+use crate::plant::Plant;
 
 /// One figure of the update benchmark.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -27,6 +28,18 @@ pub struct UpdateRate {
     /// shared VM's hiccups only ever slow an update down, and they would move the mean by tens
     /// of percent from run to run).
     pub median_updates_per_second: f64,
+    /// The median, over the turns of [`update_rates`], of this algorithm's mean time per update
+    /// in its block over SAC's in the same turn: what an update costs in SAC updates (None
+    /// without SAC in the benchmark).
+    pub cost_to_sac: Option<f64>,
+}
+
+fn lcm(a: u64, b: u64) -> u64 {
+    let (mut x, mut y) = (a, b);
+    while y != 0 {
+        (x, y) = (y, x % y);
+    }
+    a / x * b
 }
 
 /// Updates per block of the median figure: work done every few updates (MTLHRL's high level
@@ -35,13 +48,6 @@ pub struct UpdateRate {
 /// of both periods (80 on hyperchaos8d's training defaults: 10 and 16); a PPO call (a whole
 /// update phase) is a block.
 fn block_length(spec: &TrainSpec) -> u64 {
-    fn lcm(a: u64, b: u64) -> u64 {
-        let (mut x, mut y) = (a, b);
-        while y != 0 {
-            (x, y) = (y, x % y);
-        }
-        a / x * b
-    }
     spec.algorithm.constraint().map_or(20, |m| {
         lcm(lcm(20, m.high_period as u64), m.lyapunov_period)
     })
@@ -90,70 +96,118 @@ fn bench_spec(algo: Algo, depth: usize, width: usize, overrides: &[String]) -> R
     TrainSpec::from_table(algo, plant, &table)
 }
 
-/// Updates per second of `algo` at `depth x width`, over at least `updates` updates, fed with
-/// the plant's own transitions under the agent's exploring policy (random ones would do for
-/// the networks' cost, but MTLHRL's trust region backtracks on them: its KL per actor step
-/// reached 7.5 on random transitions, against a median of 5e-5 and a maximum of 0.007 in an
-/// arm5dof training run).
-pub fn update_rate(
-    algo: Algo,
+/// One agent fed with its own plant's transitions under its exploring policy (random ones
+/// would do for the networks' cost, but MTLHRL's trust region backtracks on them: its KL per
+/// actor step reached 7.5 on random transitions, against a median of 5e-5 and a maximum of
+/// 0.007 in an arm5dof training run), timed while it updates.
+struct UpdateTimer {
+    plant: Box<dyn Plant>,
+    agent: Box<dyn Agent>,
+    observation: Vec<f64>,
+    time: f64,
+    episode: u64,
+}
+
+impl UpdateTimer {
+    fn new(spec: &TrainSpec) -> Result<Self> {
+        let mut plant = crate::plant::build_plant(&spec.plant, &spec.plant_table)?;
+        let agent = spec.new_agent(plant.as_ref())?;
+        let reset = plant.reset(Some(0), &Default::default())?;
+        Ok(Self {
+            plant,
+            agent,
+            observation: reset.observation,
+            time: reset.info.time,
+            episode: 0,
+        })
+    }
+
+    /// Steps on until the agent has made at least `updates` updates; returns the seconds its
+    /// updating calls took (acting, the plant and the calls that only store are not timed) and
+    /// the updates they made.
+    fn run(&mut self, updates: u64) -> Result<(f64, u64)> {
+        let (mut seconds, mut made) = (0.0, 0);
+        while made < updates {
+            let action = self.agent.act(&self.observation, self.time, true)?;
+            let step = self.plant.step(&action)?;
+            let applied = step.info.applied_action.clone().unwrap_or(action);
+            let transition = Transition::of(&self.observation, self.time, &applied, &step);
+            let before = self.agent.updates();
+            let start = Instant::now();
+            self.agent.observe(&transition, 0.5)?;
+            let elapsed = start.elapsed().as_secs_f64();
+            let new = self.agent.updates() - before;
+            if new > 0 {
+                seconds += elapsed;
+                made += new;
+            }
+            if step.terminated || step.truncated {
+                self.episode += 1;
+                let reset = self.plant.reset(Some(self.episode), &Default::default())?;
+                (self.observation, self.time) = (reset.observation, reset.info.time);
+            } else {
+                (self.observation, self.time) = (step.observation, step.info.time);
+            }
+        }
+        Ok((seconds, made))
+    }
+}
+
+/// Updates per second of each of `algos` at `depth x width`, over at least `updates` updates
+/// each. The algorithms take turns, a block of updates each (a multiple of every one's
+/// [`block_length`]), so that the machine's slower and faster minutes fall on all of them
+/// alike; with SAC among them, each one's cost per update is also given relative to SAC's in
+/// the same turns.
+pub fn update_rates(
+    algos: &[Algo],
     depth: usize,
     width: usize,
     updates: u64,
     overrides: &[String],
-) -> Result<UpdateRate> {
-    let spec = bench_spec(algo, depth, width, overrides)?;
-    let mut plant = crate::plant::build_plant(&spec.plant, &spec.plant_table)?;
-    let mut agent = spec.new_agent(plant.as_ref())?;
-    let block_updates = block_length(&spec);
-    let (mut timed, mut counted, mut warm) = (0.0, 0u64, true);
-    let mut per_update = Vec::new();
-    let mut block = (0.0, 0u64);
-    let mut episode = 0;
-    let mut reset = plant.reset(Some(episode), &Default::default())?;
-    let (mut observation, mut time) = (reset.observation, reset.info.time);
-    while counted < updates {
-        let action = agent.act(&observation, time, true)?;
-        let step = plant.step(&action)?;
-        let applied = step.info.applied_action.clone().unwrap_or(action);
-        let transition = Transition::of(&observation, time, &applied, &step);
-        let before = agent.updates();
-        let start = Instant::now();
-        agent.observe(&transition, 0.5)?;
-        let elapsed = start.elapsed().as_secs_f64();
-        let made = agent.updates() - before;
-        if made > 0 {
-            // The first updating call warms caches and allocators up.
-            if !warm {
-                timed += elapsed;
-                counted += made;
-                block = (block.0 + elapsed, block.1 + made);
-                if block.1 >= block_updates {
-                    per_update.push(block.0 / block.1 as f64);
-                    block = (0.0, 0);
-                }
-            }
-            warm = false;
-        }
-        if step.terminated || step.truncated {
-            episode += 1;
-            reset = plant.reset(Some(episode), &Default::default())?;
-            (observation, time) = (reset.observation, reset.info.time);
-        } else {
-            (observation, time) = (step.observation, step.info.time);
+) -> Result<Vec<UpdateRate>> {
+    let specs = algos
+        .iter()
+        .map(|&algo| bench_spec(algo, depth, width, overrides))
+        .collect::<Result<Vec<_>>>()?;
+    let block = specs.iter().map(block_length).fold(1, lcm);
+    let mut timers = specs
+        .iter()
+        .map(UpdateTimer::new)
+        .collect::<Result<Vec<_>>>()?;
+    // The first updating call warms caches and allocators up.
+    for timer in &mut timers {
+        timer.run(1)?;
+    }
+    // Per algorithm: the mean seconds per update of each of its blocks, and the totals.
+    let mut blocks = vec![Vec::new(); algos.len()];
+    let mut totals = vec![(0.0, 0u64); algos.len()];
+    while totals.iter().any(|&(_, made)| made < updates) {
+        for (i, timer) in timers.iter_mut().enumerate() {
+            let (seconds, made) = timer.run(block)?;
+            blocks[i].push(seconds / made as f64);
+            totals[i] = (totals[i].0 + seconds, totals[i].1 + made);
         }
     }
-    if per_update.is_empty() {
-        // Fewer updates than a block.
-        per_update.push(block.0 / block.1 as f64);
-    }
-    Ok(UpdateRate {
-        algo: algo.name().into(),
-        size: format!("{depth}x{width}"),
-        updates: counted,
-        updates_per_second: counted as f64 / timed,
-        median_updates_per_second: median(&per_update).map_or(f64::NAN, |t| 1.0 / t),
-    })
+    let sac = algos.iter().position(|&a| a == Algo::Sac);
+    Ok(algos
+        .iter()
+        .enumerate()
+        .map(|(i, algo)| UpdateRate {
+            algo: algo.name().into(),
+            size: format!("{depth}x{width}"),
+            updates: totals[i].1,
+            updates_per_second: totals[i].1 as f64 / totals[i].0,
+            median_updates_per_second: median(&blocks[i]).map_or(f64::NAN, |t| 1.0 / t),
+            cost_to_sac: sac.and_then(|s| {
+                let turns: Vec<f64> = blocks[i]
+                    .iter()
+                    .zip(&blocks[s])
+                    .map(|(a, b)| a / b)
+                    .collect();
+                median(&turns)
+            }),
+        })
+        .collect())
 }
 
 struct Quiet;
@@ -225,6 +279,9 @@ pub struct Comparison {
     /// PyTorch's median updates/s with the critics frozen during the actor step (SAC, DDPG),
     /// one per round: the stricter reference.
     pub torch_frozen: Vec<f64>,
+    /// An update's cost in SAC updates (see [`UpdateRate::cost_to_sac`]), one per round (empty
+    /// without SAC in the benchmark).
+    pub cost_to_sac: Vec<f64>,
 }
 
 /// A reference's figure and mtlhrl's ratio to it over the rounds.
@@ -251,18 +308,23 @@ impl Comparison {
 
     /// The summary of [`Self::ratios`] against `reference`; None without reference figures.
     pub fn ratio_summary(&self, reference: &[f64]) -> Option<RatioSummary> {
-        let ratios = self.ratios(reference);
-        let range = ratios
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
-                (lo.min(*r), hi.max(*r))
-            });
+        let (median_ratio, range) = median_range(&self.ratios(reference))?;
         Some(RatioSummary {
             reference: median(reference)?,
-            median: median(&ratios)?,
+            median: median_ratio,
             range,
         })
     }
+}
+
+/// The median of `values` with their smallest and largest; None when empty.
+fn median_range(values: &[f64]) -> Option<(f64, (f64, f64))> {
+    let range = values
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(*v), hi.max(*v))
+        });
+    Some((median(values)?, range))
 }
 
 /// The median of `values` (the upper one of an even count); None when empty.
@@ -273,8 +335,8 @@ pub fn median(values: &[f64]) -> Option<f64> {
 }
 
 /// `rounds` rounds, each PyTorch's updates (when `python` is given, for the algorithms it
-/// writes) and then mtlhrl's, `updates` timed per algorithm and size; `progress` hears each
-/// round's start.
+/// writes) and then mtlhrl's ([`update_rates`]: the algorithms in turns at each size),
+/// `updates` timed per algorithm and size; `progress` hears each round's start.
 pub fn compare(
     algos: &[Algo],
     updates: u64,
@@ -292,6 +354,7 @@ pub fn compare(
                 mtlhrl: vec![],
                 torch: vec![],
                 torch_frozen: vec![],
+                cost_to_sac: vec![],
             })
         })
         .collect();
@@ -308,13 +371,12 @@ pub fn compare(
             }
             _ => None,
         };
-        let mut row = rows.iter_mut();
-        for &algo in algos {
-            for (label, depth, width) in SIZES {
-                let row = row.next().expect("a row per algorithm and size");
-                row.mtlhrl.push(
-                    update_rate(algo, depth, width, updates, overrides)?.median_updates_per_second,
-                );
+        for (s, (label, depth, width)) in SIZES.into_iter().enumerate() {
+            let rates = update_rates(algos, depth, width, updates, overrides)?;
+            for (a, (algo, rate)) in algos.iter().zip(rates).enumerate() {
+                let row = &mut rows[a * SIZES.len() + s];
+                row.mtlhrl.push(rate.median_updates_per_second);
+                row.cost_to_sac.extend(rate.cost_to_sac);
                 let figure = |name: &str| {
                     torch.as_ref().and_then(|t| {
                         t["median_updates_per_second"][format!("{name}/{label}")].as_f64()
@@ -362,6 +424,7 @@ mod tests {
             mtlhrl: vec![60.0, 40.0, 66.0],
             torch: vec![50.0, 32.0, 44.0],
             torch_frozen: vec![],
+            cost_to_sac: vec![],
         };
         // Round by round: 1.2, 1.25, 1.5 — not the ratio of the medians (60 / 44 = 1.36).
         assert_eq!(row.ratios(&row.torch), vec![1.2, 1.25, 1.5]);
@@ -373,6 +436,21 @@ mod tests {
         // An even count takes the upper middle value.
         assert_eq!(median(&[3.0, 1.0, 4.0, 2.0]), Some(3.0));
         assert_eq!(median(&[]), None);
+    }
+
+    #[test]
+    fn algorithms_take_turns_in_whole_blocks_and_costs_are_in_sac_updates() {
+        let rates = update_rates(&[Algo::Mtlhrl, Algo::Sac], 2, 64, 100, &[]).unwrap();
+        // Turns of one block of 80 (hyperchaos8d's MTLHRL block) each until both made 100:
+        // two turns, 160 updates each.
+        assert_eq!(rates[0].updates, 160);
+        assert_eq!(rates[1].updates, 160);
+        assert_eq!(rates[1].cost_to_sac, Some(1.0));
+        let cost = rates[0].cost_to_sac.unwrap();
+        assert!(cost.is_finite() && cost > 0.0, "{cost}");
+        let alone = update_rates(&[Algo::Ddpg], 2, 64, 10, &[]).unwrap();
+        assert_eq!(alone[0].updates, 20);
+        assert_eq!(alone[0].cost_to_sac, None);
     }
 
     #[test]
@@ -449,16 +527,27 @@ impl LearnReport {
             None => ("-".into(), "-".into()),
         };
         let mut out = format!(
-            "{:<6} {:>6} {:>10} {:>10} {:>20} {:>10} {:>20}\n",
-            "algo", "size", "updates/s", "torch", "ratio [range]", "frozen", "ratio [range]"
+            "{:<6} {:>6} {:>10} {:>10} {:>20} {:>10} {:>20} {:>20}\n",
+            "algo",
+            "size",
+            "updates/s",
+            "torch",
+            "ratio [range]",
+            "frozen",
+            "ratio [range]",
+            "cost/SAC [range]"
         );
         for row in &self.rounds {
             let (torch, vs_torch) = ratio(row, &row.torch);
             let (frozen, vs_frozen) = ratio(row, &row.torch_frozen);
             let ours = median(&row.mtlhrl).map_or_else(|| "-".into(), |m| format!("{m:.1}"));
+            let cost = median_range(&row.cost_to_sac).map_or_else(
+                || "-".into(),
+                |(m, (lo, hi))| format!("{m:.2}x [{lo:.2}-{hi:.2}]"),
+            );
             out += &format!(
-                "{:<6} {:>6} {:>10} {:>10} {:>20} {:>10} {:>20}\n",
-                row.algo, row.size, ours, torch, vs_torch, frozen, vs_frozen
+                "{:<6} {:>6} {:>10} {:>10} {:>20} {:>10} {:>20} {:>20}\n",
+                row.algo, row.size, ours, torch, vs_torch, frozen, vs_frozen, cost
             );
         }
         for (algo, steps, updates) in &self.training_loop {

@@ -163,8 +163,9 @@ pub struct BenchLearnArgs {
     /// Also run benches/torch_updates.py (needs torch) and report the ratios.
     #[arg(long)]
     compare: bool,
-    /// Rounds, each PyTorch then mtlhrl back to back: figures are medians over the rounds and a
-    /// ratio the median of the rounds' ratios (this VM's speed drifts by tens of percent).
+    /// Rounds, each PyTorch then mtlhrl (its agents in turns) back to back: figures are medians
+    /// over the rounds and a ratio the median of the rounds' ratios (this VM's speed drifts by
+    /// tens of percent).
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..=100))]
     rounds: u64,
     /// Python interpreter for --compare.
