@@ -289,6 +289,19 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
             ],
         ),
         (
+            json!({"plant": "pendulum", "controller": "run:run-1", "against": "zero", "seeds": 2}),
+            vec![
+                "--plant",
+                "pendulum",
+                "--controller",
+                checkpoint.as_str(),
+                "--against",
+                "zero",
+                "--seeds",
+                "2",
+            ],
+        ),
+        (
             json!({"plant": "hyperchaos8d", "controller": "reference", "seeds": 2,
                    "config": {"plant.horizon": 1.0}}),
             vec![
@@ -320,9 +333,18 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
             &[&["eval"], &cli[..], &["--format", "json"]].concat(),
         ))
         .unwrap();
+        // With `against`, `paired` too (the CLI's controller is named by its checkpoint path,
+        // the service's by the run: the figures are compared, not the names).
         for key in ["per_seed", "mean", "std", "diverged", "config"] {
             assert_eq!(job["result"][key], expected[key], "{key}: {body}");
         }
+        for index in ["iae", "ise", "energy"] {
+            assert_eq!(
+                job["result"]["paired"][index], expected["paired"][index],
+                "{index}: {body}"
+            );
+        }
+        assert_eq!(job["against"], body["against"], "{job}");
     }
     for (body, status, code) in [
         (
@@ -334,6 +356,28 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
             json!({"plant": "pendulum", "controller": "run:run-99"}),
             404,
             "unknown_run",
+        ),
+        (
+            json!({"plant": "pendulum", "controller": "zero", "against": "lqr9"}),
+            404,
+            "unknown_controller",
+        ),
+        (
+            json!({"plant": "pendulum", "controller": "zero", "against": "run:run-99"}),
+            404,
+            "unknown_run",
+        ),
+        (
+            json!({"plant": "pendulum", "controller": "zero", "against": "reference", "seeds": 1}),
+            422,
+            "invalid_config",
+        ),
+        (
+            // Alone, 200 seeds of 7500 steps (1.5M) fit the job's 2M; with a second controller not.
+            json!({"plant": "hyperchaos8d", "controller": "zero", "against": "reference",
+                   "seeds": 200, "config": {"plant.horizon": 75.0}}),
+            422,
+            "invalid_config",
         ),
         (
             json!({"plant": "arm5dof", "controller": "reference", "config": {"plant.urdf": "/etc/passwd"}}),

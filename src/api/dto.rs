@@ -600,6 +600,13 @@ pub struct SubmitEvaluation {
     /// run's latest checkpoint).
     #[schema(example = "reference")]
     pub controller: String,
+    /// Also evaluate this controller (the names of `controller`) on the same seeds: the
+    /// report's `paired` then gives IAE, ISE and energy minus its, seed by seed (mean, standard
+    /// error, and whether it lies more than 2 standard errors below or above 0). Needs 2 seeds
+    /// or more.
+    #[serde(default)]
+    #[schema(example = "zero")]
+    pub against: Option<String>,
     /// Seeds 0..seeds-1 (1..=200; default: the plant file's `eval.seeds`, 20 on the paper's
     /// plants).
     #[serde(default, deserialize_with = "integer")]
@@ -615,6 +622,7 @@ impl From<SubmitEvaluation> for crate::runs::evaluation::EvaluationRequest {
         Self {
             plant: body.plant,
             controller: body.controller,
+            against: body.against,
             seeds: body.seeds,
             config: body.config.unwrap_or_default().into_iter().collect(),
         }
@@ -632,6 +640,9 @@ pub struct EvaluationReply {
     pub plant: String,
     /// The controller, as asked for.
     pub controller: String,
+    /// The controller it is compared with, if any.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub against: Option<String>,
     /// Submission time, seconds since the Unix epoch.
     pub created: f64,
     /// A failed job's error.
@@ -651,6 +662,7 @@ impl From<(crate::runs::evaluation::EvaluationRecord, Option<Value>)> for Evalua
             status: record.status,
             plant: record.request.plant,
             controller: record.request.controller,
+            against: record.request.against,
             created: record.created,
             error: record.error,
             result,

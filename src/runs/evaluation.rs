@@ -1,6 +1,6 @@
 //! Evaluation jobs: the protocol of `mtlhrl eval` (K seeds, the paper's indices) run by the
 //! server for a remote client, on a model-based controller or a run's trained policy
-//! (`run:ID`, its latest checkpoint). One job at a time, in submission order, in a worker
+//! (`run:ID`, its latest checkpoint), alone or paired seed by seed with another (`against`). One job at a time, in submission order, in a worker
 //! thread of the server (an evaluation draws no random numbers of burn's, so it shares the
 //! process safely). Each job lives in `DATA/evaluations/ID/`: `job.json` (request, status,
 //! error), then `result.json`, exactly the report `mtlhrl eval --format json` prints. A job left
@@ -13,6 +13,7 @@ use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+use crate::eval::paired::PairedComparison;
 use crate::eval::protocol::evaluate;
 use crate::eval::report::EvalOutput;
 use crate::eval::run::RunConfig;
@@ -33,6 +34,10 @@ pub struct EvaluationRequest {
     pub plant: String,
     /// `reference`, `pd`, `zero`, ... (`mtlhrl plants`), or `run:ID` (a run's latest checkpoint).
     pub controller: String,
+    /// Also this controller (the names of `controller`) on the same seeds: the report's
+    /// `paired` then holds IAE, ISE and energy minus its, seed by seed (`mtlhrl eval --against`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub against: Option<String>,
     /// Seeds 0..seeds-1 (the plant file's `eval.seeds` when absent).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub seeds: Option<usize>,
@@ -129,15 +134,19 @@ impl Evaluations {
         write_json(&self.dir(&record.id), "job.json", record)
     }
 
-    /// The job's controller (a model-based one, or a run's latest checkpoint).
+    /// The controller `name` (a model-based one, or a run's latest checkpoint).
     fn controller(
         &self,
-        request: &EvaluationRequest,
+        name: &str,
         plant: &dyn crate::plant::Plant,
         run: &RunConfig,
     ) -> Result<Box<dyn crate::control::Controller>> {
-        self.runs
-            .controller(&request.controller, plant, &run.controller)
+        self.runs.controller(name, plant, &run.controller)
+    }
+
+    /// The job's controllers: its own, then the one it is compared with.
+    fn names(request: &EvaluationRequest) -> impl Iterator<Item = &str> {
+        std::iter::once(request.controller.as_str()).chain(request.against.as_deref())
     }
 
     /// The job's effective config.
@@ -164,17 +173,19 @@ impl Evaluations {
     fn evaluate(&self, request: &EvaluationRequest) -> Result<serde_json::Value> {
         let run = Self::config(request)?;
         let mut plant = crate::plant::build_plant(&request.plant, &run.plant_table)?;
-        let mut controller = self.controller(request, plant.as_ref(), &run)?;
-        let (report, _) = evaluate(
-            plant.as_mut(),
-            controller.as_mut(),
-            &request.controller,
-            &run.eval,
-        )?;
+        let mut reports = Vec::new();
+        for name in Self::names(request) {
+            let mut controller = self.controller(name, plant.as_ref(), &run)?;
+            reports.push(evaluate(plant.as_mut(), controller.as_mut(), name, &run.eval)?.0);
+        }
+        let paired = match &reports[..] {
+            [ours, theirs] => Some(PairedComparison::of(ours, theirs)?),
+            _ => None,
+        };
         let output = EvalOutput {
-            report: &report,
+            report: &reports[0],
             prediction: None,
-            paired: None,
+            paired: paired.as_ref(),
             config: &run.table,
         };
         serde_json::to_value(&output).map_err(|e| Error::Io(format!("serializing the report: {e}")))
@@ -185,17 +196,25 @@ impl Evaluations {
     pub fn submit(&self, request: EvaluationRequest) -> Result<EvaluationRecord> {
         let run = Self::config(&request)?;
         let plant = crate::plant::build_plant(&request.plant, &run.plant_table)?;
-        let steps = run.eval.seeds.saturating_mul(plant.spec().max_steps);
+        let controllers = Self::names(&request).count();
+        let steps = (run.eval.seeds * controllers).saturating_mul(plant.spec().max_steps);
         if steps > MAX_STEPS {
             return Err(Error::Config(format!(
-                "{} seeds of {} steps are {steps} control steps, over the {MAX_STEPS} a job may take",
+                "{controllers} controller(s) over {} seeds of {} steps are {steps} control steps, over the {MAX_STEPS} a job may take",
                 run.eval.seeds,
                 plant.spec().max_steps
             )));
         }
-        match request.controller.strip_prefix("run:") {
-            Some(id) => drop(self.runs.checkpoint_of(id, &request.plant)?),
-            None => drop(self.controller(&request, plant.as_ref(), &run)?),
+        if request.against.is_some() && run.eval.seeds < 2 {
+            return Err(Error::Config(
+                "a paired comparison (against) needs 2 seeds or more".into(),
+            ));
+        }
+        for name in Self::names(&request) {
+            match name.strip_prefix("run:") {
+                Some(id) => drop(self.runs.checkpoint_of(id, &request.plant)?),
+                None => drop(self.controller(name, plant.as_ref(), &run)?),
+            }
         }
         let mut state = self.lock();
         let n = state.next;

@@ -55,6 +55,14 @@ def test_a_run_trains_and_its_policy_acts(daemon):
     assert report == daemon.evaluate("pendulum", f"run:{run.id}", seeds=2, timeout=120)
     reference = daemon.evaluate("hyperchaos8d", "reference", seeds=1, config={"plant.horizon": 0.5})
     assert reference["config"]["plant"]["horizon"] == 0.5 and reference["diverged"] == 0
+    # Paired with the zero controller on the same seeds: the IAE difference is the per-seed
+    # difference of the two reports, and the learned policy holds the pendulum far better.
+    paired = daemon.evaluate("pendulum", f"run:{run.id}", seeds=2, timeout=120, against="zero")
+    zero = daemon.evaluate("pendulum", "zero", seeds=2, timeout=120)
+    differences = [a["iae"] - b["iae"] for a, b in zip(report["per_seed"], zero["per_seed"])]
+    assert paired["per_seed"] == report["per_seed"]
+    assert paired["paired"]["against"] == "zero"
+    assert abs(paired["paired"]["iae"]["mean"] - sum(differences) / 2) < 1e-9
 
     with pytest.raises(MtlhrlError) as refused:
         run.stop()
