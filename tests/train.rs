@@ -450,6 +450,49 @@ fn the_stability_command_compares_the_mean_of_v_with_its_bound() {
     assert_eq!(summary["diverged"], 0);
     assert_eq!(summary["band_below_bound"], 1.0, "{summary}");
 
+    // The law's own loop: for the plant file's LQR it is the loop the yardstick is of (the same
+    // weights), so the same function; a law with no loop in closed form is refused by name.
+    let own = ok(&[
+        "stability",
+        "--plant",
+        "hyperchaos8d",
+        "--paths",
+        "20",
+        "--quadratic",
+        "own-loop",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let own: serde_json::Value = serde_json::from_str(&own).unwrap();
+    assert_eq!(
+        own["lyapunov"],
+        "the controller's closed-loop quadratic e^T P e"
+    );
+    let (floor, lqr_floor) = (
+        own["noise_floor"].as_f64().unwrap(),
+        summary["noise_floor"].as_f64().unwrap(),
+    );
+    assert!((floor - lqr_floor).abs() < 1e-9 * lqr_floor, "{own}");
+    let refused = mtlhrl(&[
+        "stability",
+        "--plant",
+        "hyperchaos8d",
+        "--controller",
+        "zero",
+        "--paths",
+        "2",
+        "--quadratic",
+        "own-loop",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!refused.status.success());
+    assert!(
+        String::from_utf8_lossy(&refused.stderr).contains("zero reports no linear closed loop"),
+        "{}",
+        String::from_utf8_lossy(&refused.stderr)
+    );
+
     let bad = mtlhrl(&[
         "stability",
         "--plant",

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use mtlhrl::learn::stability::{Certificate, stability, write_stability};
 use mtlhrl::learn::train::load_controller;
 
@@ -14,9 +14,14 @@ pub struct StabilityArgs {
     #[command(flatten)]
     config: ConfigArgs,
     /// Controller: checkpoint:DIR (V from the checkpoint when it has one), or reference, zero,
-    /// random (V = the LQR quadratic e^T P e).
+    /// random (V = a quadratic e^T P e, see --quadratic).
     #[arg(long, default_value = "reference")]
     controller: String,
+    /// V where the controller has no neural one: e^T P e with A_cl^T P + P A_cl = -I for the
+    /// closed loop of the LQR of the plant's linearization (lqr), or for the controller's own
+    /// linear closed loop (own-loop: a reference law's, or a residual policy's base law's).
+    #[arg(long, value_enum, default_value_t = Quadratic::Lqr)]
+    quadratic: Quadratic,
     /// Monte-Carlo paths (seeds 0..N-1).
     #[arg(long, default_value_t = 200)]
     paths: usize,
@@ -35,6 +40,15 @@ pub struct StabilityArgs {
     out: PathBuf,
 }
 
+/// The closed loop whose quadratic stands in for a V the controller lacks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Quadratic {
+    /// The LQR's: one yardstick for every controller.
+    Lqr,
+    /// The controller's own linear closed loop.
+    OwnLoop,
+}
+
 /// Runs the paths, prints the summary, writes the files.
 pub fn run(args: &StabilityArgs) -> Result<()> {
     let run = args.config.load(None)?;
@@ -45,7 +59,17 @@ pub fn run(args: &StabilityArgs) -> Result<()> {
     let mut plant = mtlhrl::plant::build_plant(&args.config.plant, &run.plant_table)?;
     let (mut controller, trained) =
         load_controller(&args.controller, plant.as_ref(), &run.controller)?;
-    let (certificate, constraint) = Certificate::of(trained, plant.dynamics().as_ref())?;
+    let own_loop = match args.quadratic {
+        Quadratic::Lqr => None,
+        Quadratic::OwnLoop => Some(controller.linear_closed_loop().with_context(|| {
+            format!(
+                "--quadratic own-loop: the controller {} reports no linear closed loop (use \
+                 --quadratic lqr)",
+                args.controller
+            )
+        })?),
+    };
+    let (certificate, constraint) = Certificate::of(trained, plant.dynamics().as_ref(), own_loop)?;
     let rates = (
         args.decay_rate.unwrap_or(constraint.decay_rate),
         args.bound.unwrap_or(constraint.bound),

@@ -473,7 +473,7 @@ impl LinearDesign {
         {
             Some(a_cl) if a_cl.shape() != (n, n) => {
                 return Err(Error::Config(format!(
-                    "the warm start's closed loop is {}x{}, the error state has {n} dimensions",
+                    "the controller's linear closed loop is {}x{}, the error state has {n} dimensions",
                     a_cl.nrows(),
                     a_cl.ncols()
                 )));
@@ -483,8 +483,8 @@ impl LinearDesign {
                 // NaN (eigenvalues that do not converge) is refused too.
                 if abscissa.is_nan() || abscissa >= 0.0 {
                     return Err(Error::Numerical(format!(
-                        "the warm start's linear closed loop is not stable (largest real part \
-                         {abscissa:.3e}): no e^T P e to pretrain V on"
+                        "the controller's linear closed loop is not stable (largest real part \
+                         {abscissa:.3e}): no e^T P e with A_cl^T P + P A_cl = -I for it"
                     )));
                 }
                 a_cl

@@ -14,9 +14,10 @@
 //! V past the bound, where the plant stops (for a V that grows with |e|, a floor on it there);
 //! the share of diverged paths is reported beside the mean.
 //!
-//! V is a checkpoint's neural Lyapunov function when it has one, otherwise the LQR quadratic
-//! `e^T P e` of the plant's linearization (so baselines and reference controllers can be
-//! examined with the same yardstick).
+//! V is a checkpoint's neural Lyapunov function when it has one, otherwise a quadratic
+//! `e^T P e` with `A_cl^T P + P A_cl = -I`: by default for the closed loop of the LQR of the
+//! plant's linearization (so baselines and reference controllers can be examined with the same
+//! yardstick), or for the controller's own linear closed loop (a law's own certificate).
 
 use std::path::Path;
 
@@ -35,17 +36,24 @@ use crate::plant::{Plant, ResetOptions};
 pub enum Certificate {
     /// A trained neural Lyapunov function.
     Neural(NeuralLyapunov),
-    /// `e^T P e` of the LQR design at the target.
-    Quadratic(LinearDesign),
+    /// `e^T P e` of a linear closed loop at the target.
+    Quadratic {
+        /// The loop and its P.
+        design: LinearDesign,
+        /// Whether the loop is the controller's own (else the LQR's).
+        own_loop: bool,
+    },
 }
 
 impl Certificate {
-    /// The certificate of a controller: a trained policy's own V when it has one, else the LQR
-    /// quadratic of `model`'s linearization; with the constraint the policy was trained under
-    /// (its decay rate and bound), or the defaults.
+    /// The certificate of a controller: a trained policy's own V when it has one, else the
+    /// quadratic of `own_loop` (the controller's linear closed loop, when given; it must be
+    /// stable) or of the LQR of `model`'s linearization; with the constraint the policy was
+    /// trained under (its decay rate and bound), or the defaults.
     pub fn of(
         trained: Option<crate::learn::train::Trained>,
         model: &dyn Dynamics,
+        own_loop: Option<DMatrix<f64>>,
     ) -> Result<(Self, crate::learn::mtlhrl::MtlhrlConfig)> {
         let defaults = crate::learn::mtlhrl::MtlhrlConfig::default();
         let constraint = trained
@@ -54,7 +62,16 @@ impl Certificate {
             .unwrap_or_else(|| defaults.clone());
         let certificate = match trained.and_then(|t| t.lyapunov) {
             Some(v) => Self::Neural(v),
-            None => Self::Quadratic(LinearDesign::of(model, &defaults.pretrain, None)?),
+            None => {
+                let own = crate::learn::lyapunov::PretrainConfig {
+                    closed_loop: crate::learn::lyapunov::PretrainLoop::WarmStart,
+                    ..defaults.pretrain.clone()
+                };
+                Self::Quadratic {
+                    own_loop: own_loop.is_some(),
+                    design: LinearDesign::of(model, &own, own_loop)?,
+                }
+            }
         };
         Ok((certificate, constraint))
     }
@@ -63,7 +80,12 @@ impl Certificate {
     pub fn kind(&self) -> &'static str {
         match self {
             Self::Neural(_) => "neural (from the checkpoint)",
-            Self::Quadratic(_) => "LQR quadratic e^T P e",
+            Self::Quadratic {
+                own_loop: false, ..
+            } => "LQR quadratic e^T P e",
+            Self::Quadratic { own_loop: true, .. } => {
+                "the controller's closed-loop quadratic e^T P e"
+            }
         }
     }
 
@@ -87,7 +109,7 @@ impl Certificate {
                 )?;
                 Ok((values(g.value.clone())?, values(g.lv())?))
             }
-            Self::Quadratic(design) => {
+            Self::Quadratic { design, .. } => {
                 let p = &design.lyapunov;
                 let mut value = Vec::with_capacity(rows);
                 let mut lv = Vec::with_capacity(rows);
@@ -114,7 +136,9 @@ impl Certificate {
         let rows = errors.len() / n;
         match self {
             Self::Neural(v) => values(v.value(batch(errors, rows, n, &cpu()))),
-            Self::Quadratic(design) => Ok(errors.chunks(n).map(|e| design.quadratic(e)).collect()),
+            Self::Quadratic { design, .. } => {
+                Ok(errors.chunks(n).map(|e| design.quadratic(e)).collect())
+            }
         }
     }
 }
@@ -493,7 +517,8 @@ mod tests {
         let config = crate::control::ControllerConfig::default();
         let mut controller =
             crate::control::build_controller("reference", plant.as_ref(), &config).unwrap();
-        let (certificate, constraint) = Certificate::of(None, plant.dynamics().as_ref()).unwrap();
+        let (certificate, constraint) =
+            Certificate::of(None, plant.dynamics().as_ref(), None).unwrap();
         let (_, summary) = stability(
             plant.as_mut(),
             controller.as_mut(),
@@ -531,7 +556,7 @@ mod tests {
         // hyperchaos8d's noise is additive, sigma = sqrt(0.1) I, so LV at e = 0 is
         // 1/2 tr(sigma^T 2P sigma) = 0.1 tr(P) at every state.
         let (certificate, summary) = reference_run("hyperchaos8d", "", 100);
-        let Certificate::Quadratic(design) = &certificate else {
+        let Certificate::Quadratic { design, .. } = &certificate else {
             panic!("no checkpoint: the LQR quadratic");
         };
         let expected = 0.1 * design.lyapunov.trace();
@@ -542,6 +567,61 @@ mod tests {
         );
         // No disturbance window on this plant: no split.
         assert_eq!(summary.disturbance, None);
+    }
+
+    #[test]
+    fn a_linearizing_law_s_own_quadratic_falls_by_exactly_its_squared_error() {
+        // The feedback-linearizing LQR makes the loop exactly linear where no action clips,
+        // de = A_cl e dt + sigma dW; with A_cl^T P + P A_cl = -I and hyperchaos8d's additive
+        // sigma = sqrt(0.1) I, the generator of e^T P e is LV = -|e|^2 + 0.1 tr(P) at every
+        // such state. The sampled design at R = 1e-6 (the training default) is not the loop the
+        // LQR yardstick is of, so its own quadratic is another function.
+        let plant = crate::plant::build_plant("hyperchaos8d", &Default::default()).unwrap();
+        let mut config = crate::control::ControllerConfig::default();
+        config.feedback_lqr.design = crate::control::feedback_lqr::LqrDesign::Sampled;
+        config.feedback_lqr.action_weight = 1e-6;
+        let mut law =
+            crate::control::build_controller("reference", plant.as_ref(), &config).unwrap();
+        let model = plant.dynamics();
+        let (own, _) = Certificate::of(
+            None,
+            model.as_ref(),
+            Some(law.linear_closed_loop().unwrap()),
+        )
+        .unwrap();
+        let (lqr, _) = Certificate::of(None, model.as_ref(), None).unwrap();
+        assert_eq!(own.kind(), "the controller's closed-loop quadratic e^T P e");
+        let (Certificate::Quadratic { design, .. }, Certificate::Quadratic { design: other, .. }) =
+            (&own, &lqr)
+        else {
+            panic!("no checkpoint: quadratics");
+        };
+        let floor = 0.1 * design.lyapunov.trace();
+        assert!(floor < 0.5 * 0.1 * other.lyapunov.trace(), "{floor}");
+        let n = 8;
+        let mut rng = <rand::rngs::StdRng as rand::SeedableRng>::seed_from_u64(3);
+        for _ in 0..20 {
+            let e: Vec<f64> = (0..n)
+                .map(|_| rand::RngExt::random_range(&mut rng, -0.05..0.05))
+                .collect();
+            let u = law.act(&e, 0.0).unwrap();
+            assert!(u.iter().all(|u| u.abs() < 100.0), "{u:?}");
+            let drift: Vec<f64> = model.drift(0.0, &e, &u).unwrap().iter().copied().collect();
+            let sigma = model.diffusion(0.0, &e, &u).unwrap();
+            let columns: Vec<Vec<f64>> = sigma
+                .column_iter()
+                .map(|c| c.iter().copied().collect())
+                .collect();
+            let (v, lv) = own.generator(&e, &drift, &columns, n).unwrap();
+            let squared: f64 = e.iter().map(|x| x * x).sum();
+            assert!((v[0] - design.quadratic(&e)).abs() < 1e-15, "{v:?}");
+            let expected = floor - squared;
+            assert!(
+                (lv[0] - expected).abs() < 1e-9 * floor,
+                "{} vs {expected}",
+                lv[0]
+            );
+        }
     }
 
     #[test]
