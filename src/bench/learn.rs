@@ -34,6 +34,7 @@ pub struct UpdateRate {
     pub cost_to_sac: Option<f64>,
 }
 
+/// The least common multiple of `a` and `b`.
 fn lcm(a: u64, b: u64) -> u64 {
     let (mut x, mut y) = (a, b);
     while y != 0 {

@@ -19,7 +19,8 @@ pub struct StabilityArgs {
     controller: String,
     /// V where the controller has no neural one: e^T P e with A_cl^T P + P A_cl = -I for the
     /// closed loop of the LQR of the plant's linearization (lqr), or for the controller's own
-    /// linear closed loop (own-loop: a reference law's, or a residual policy's base law's).
+    /// linear closed loop (own-loop: a model-based law's; refused for a controller with none in
+    /// closed form, such as a trained policy).
     #[arg(long, value_enum, default_value_t = Quadratic::Lqr)]
     quadratic: Quadratic,
     /// Monte-Carlo paths (seeds 0..N-1).

@@ -1,7 +1,7 @@
 //! Evaluation jobs: the protocol of `mtlhrl eval` (K seeds, the paper's indices) run by the
 //! server for a remote client, on a model-based controller or a run's trained policy
-//! (`run:ID`, its latest checkpoint), alone or paired seed by seed with another (`against`). One job at a time, in submission order, in a worker
-//! thread of the server (an evaluation draws no random numbers of burn's, so it shares the
+//! (`run:ID`, its latest checkpoint), alone or paired seed by seed with another (`against`).
+//! One job at a time, in submission order, in a worker thread of the server (an evaluation draws no random numbers of burn's, so it shares the
 //! process safely). Each job lives in `DATA/evaluations/ID/`: `job.json` (request, status,
 //! error), then `result.json`, exactly the report `mtlhrl eval --format json` prints. A job left
 //! unfinished by a stopped server runs again when the next one opens the directory.
