@@ -221,6 +221,17 @@ fn against_pairs_two_controllers_seed_by_seed() {
         csv.contains("--against reports in --format table or json"),
         "{csv}"
     );
+    // One seed has no spread to pair: refused before either controller runs.
+    let one = failure(&[
+        "eval",
+        "--plant",
+        "hyperchaos8d",
+        "--seeds",
+        "1",
+        "--against",
+        "zero",
+    ]);
+    assert!(one.contains("needs 2 seeds or more, not 1"), "{one}");
 }
 
 #[test]

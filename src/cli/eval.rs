@@ -128,8 +128,11 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         print!("{}", run.toml()?);
         return Ok(());
     }
-    if args.against.is_some() && args.format == Format::Csv {
-        bail!("--against reports in --format table or json");
+    if args.against.is_some() {
+        if args.format == Format::Csv {
+            bail!("--against reports in --format table or json");
+        }
+        PairedComparison::check_seeds(run.eval.seeds)?;
     }
     let id = &args.config.plant;
     let mut plant = args.remote.plant(id, &run.plant_table)?;
@@ -151,10 +154,13 @@ pub fn run(args: &EvalArgs) -> Result<()> {
         &run.eval,
     )?;
     let paired = match against.as_mut() {
-        Some((name, law)) => {
-            let (theirs, _) = evaluate(plant.as_mut(), law.as_mut(), name, &run.eval)?;
-            Some(PairedComparison::of(&report, &theirs)?)
-        }
+        Some((name, law)) => Some(PairedComparison::against(
+            &report,
+            plant.as_mut(),
+            law.as_mut(),
+            name,
+            &run.eval,
+        )?),
         None => None,
     };
     let prediction = prediction(args, &run)?;

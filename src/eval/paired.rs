@@ -8,9 +8,11 @@ use std::collections::BTreeMap;
 
 use serde::Serialize;
 
+use crate::control::Controller;
 use crate::error::{Error, Result};
 use crate::eval::metrics::Metrics;
-use crate::eval::protocol::{EvalReport, mean_std};
+use crate::eval::protocol::{EvalConfig, EvalReport, evaluate, mean_std};
+use crate::plant::Plant;
 
 /// Standard errors a mean difference must clear to count as below or above 0. (With 20 seeds,
 /// Student's t at 19 degrees of freedom puts a two-sided 5 % test at 2.09: "2 standard errors"
@@ -114,6 +116,29 @@ impl PairedComparison {
             ise: difference(|m| m.ise)?,
             energy: difference(|m| m.energy)?,
         })
+    }
+
+    /// Evaluates `controller` (named `name`) on `plant` over `config`'s seeds and returns
+    /// `report` minus it: what `mtlhrl eval --against` and the service's `against` run.
+    pub fn against(
+        report: &EvalReport,
+        plant: &mut dyn Plant,
+        controller: &mut dyn Controller,
+        name: &str,
+        config: &EvalConfig,
+    ) -> Result<Self> {
+        let (theirs, _) = evaluate(plant, controller, name, config)?;
+        Self::of(report, &theirs)
+    }
+
+    /// Refuses a comparison over fewer than two seeds, before anything runs.
+    pub fn check_seeds(seeds: usize) -> Result<()> {
+        if seeds < 2 {
+            return Err(Error::Config(format!(
+                "a paired comparison (against) needs 2 seeds or more, not {seeds}"
+            )));
+        }
+        Ok(())
     }
 
     /// One line per index for the terminal table.

@@ -173,17 +173,29 @@ impl Evaluations {
     fn evaluate(&self, request: &EvaluationRequest) -> Result<serde_json::Value> {
         let run = Self::config(request)?;
         let mut plant = crate::plant::build_plant(&request.plant, &run.plant_table)?;
-        let mut reports = Vec::new();
-        for name in Self::names(request) {
-            let mut controller = self.controller(name, plant.as_ref(), &run)?;
-            reports.push(evaluate(plant.as_mut(), controller.as_mut(), name, &run.eval)?.0);
-        }
-        let paired = match &reports[..] {
-            [ours, theirs] => Some(PairedComparison::of(ours, theirs)?),
-            _ => None,
+        let mut controller = self.controller(&request.controller, plant.as_ref(), &run)?;
+        let (report, _) = evaluate(
+            plant.as_mut(),
+            controller.as_mut(),
+            &request.controller,
+            &run.eval,
+        )?;
+        let paired = match &request.against {
+            Some(name) => {
+                let mut law = self.controller(name, plant.as_ref(), &run)?;
+                let paired = PairedComparison::against(
+                    &report,
+                    plant.as_mut(),
+                    law.as_mut(),
+                    name,
+                    &run.eval,
+                )?;
+                Some(paired)
+            }
+            None => None,
         };
         let output = EvalOutput {
-            report: &reports[0],
+            report: &report,
             prediction: None,
             paired: paired.as_ref(),
             config: &run.table,
@@ -205,10 +217,8 @@ impl Evaluations {
                 plant.spec().max_steps
             )));
         }
-        if request.against.is_some() && run.eval.seeds < 2 {
-            return Err(Error::Config(
-                "a paired comparison (against) needs 2 seeds or more".into(),
-            ));
+        if request.against.is_some() {
+            PairedComparison::check_seeds(run.eval.seeds)?;
         }
         for name in Self::names(&request) {
             match name.strip_prefix("run:") {
