@@ -7,9 +7,9 @@ use std::time::Instant;
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::learn::agent::{Agent, Transition};
-use crate::learn::train::{Algo, Observer, RunDir, TrainSpec, with_plant_training};
+use crate::learn::train::{ALGORITHMS, Algo, Observer, RunDir, TrainSpec, with_plant_training};
 use crate::plant::Plant;
 
 /// One figure of the update benchmark.
@@ -54,13 +54,42 @@ fn block_length(spec: &TrainSpec) -> u64 {
     })
 }
 
+/// The algorithm section an override sets, if it names one (`mtlhrl.kl_limit=0.1` → mtlhrl).
+fn algorithm_section(item: &str) -> Option<&'static str> {
+    let section = item.split(['.', '=']).next()?.trim();
+    ALGORITHMS.iter().map(|e| e.section).find(|s| *s == section)
+}
+
+/// The overrides that apply to `algo`: those of its own section and of the shared ones
+/// (`plant`, `train`, ...), so that `--set mtlhrl.x=...` tunes MTLHRL beside an untouched SAC.
+fn overrides_for(algo: Algo, overrides: &[String]) -> Vec<String> {
+    overrides
+        .iter()
+        .filter(|item| algorithm_section(item).is_none_or(|s| s == algo.section()))
+        .cloned()
+        .collect()
+}
+
+/// Refuses an override of an algorithm section that none of `algos` reads (it would be
+/// silently dropped).
+fn check_overrides(algos: &[Algo], overrides: &[String]) -> Result<()> {
+    match overrides.iter().find(|item| {
+        algorithm_section(item).is_some_and(|s| algos.iter().all(|a| a.section() != s))
+    }) {
+        Some(item) => Err(Error::Config(format!(
+            "--set '{item}' applies to none of the benchmarked algorithms"
+        ))),
+        None => Ok(()),
+    }
+}
+
 /// The sizes benchmarked: (label, depth, width).
 pub const SIZES: [(&str, usize, usize); 2] = [("2x64", 2, 64), ("3x256", 3, 256)];
 
 /// The spec of the update benchmark: hyperchaos8d's training defaults (what `mtlhrl train
 /// --plant hyperchaos8d` runs), networks `depth x width`, batch (PPO: minibatch) 256, learning
 /// from the first full batch, DDPG's actor updated every step (as the PyTorch script), then
-/// the caller's `overrides`.
+/// the caller's `overrides` that apply to `algo` ([`overrides_for`]).
 fn bench_spec(algo: Algo, depth: usize, width: usize, overrides: &[String]) -> Result<TrainSpec> {
     let name = algo.section();
     let plant = crate::plant::hyperchaos::ID;
@@ -92,7 +121,7 @@ fn bench_spec(algo: Algo, depth: usize, width: usize, overrides: &[String]) -> R
     if algo == Algo::Ddpg {
         ours.push("ddpg.policy_frequency=1".into());
     }
-    ours.extend(overrides.iter().cloned());
+    ours.extend(overrides_for(algo, overrides));
     crate::config::apply_overrides(&mut table, &ours)?;
     TrainSpec::from_table(algo, plant, &table)
 }
@@ -233,7 +262,7 @@ pub fn loop_rate(algo: Algo, steps: u64, overrides: &[String]) -> Result<(f64, f
     if algo != Algo::Ppo {
         ours.push(format!("{name}.learning_starts=256"));
     }
-    ours.extend(overrides.iter().cloned());
+    ours.extend(overrides_for(algo, overrides));
     crate::config::apply_overrides(&mut table, &ours)?;
     let spec = TrainSpec::from_table(algo, plant, &table)?;
     let mut plant = crate::plant::build_plant(&spec.plant, &spec.plant_table)?;
@@ -440,6 +469,34 @@ mod tests {
     }
 
     #[test]
+    fn an_algorithm_takes_its_own_and_the_shared_overrides_and_a_stray_one_is_refused() {
+        let overrides: Vec<String> = [
+            "mtlhrl.initial_multiplier=0",
+            "sac.tau=0.01",
+            "plant.dt=0.01",
+        ]
+        .map(String::from)
+        .into();
+        assert_eq!(
+            overrides_for(Algo::Sac, &overrides),
+            ["sac.tau=0.01", "plant.dt=0.01"]
+        );
+        // The variants read [mtlhrl].
+        assert_eq!(
+            overrides_for(Algo::Stlhrl, &overrides),
+            ["mtlhrl.initial_multiplier=0", "plant.dt=0.01"]
+        );
+        assert!(check_overrides(&[Algo::Sac, Algo::Mtlhrl], &overrides).is_ok());
+        let refused = check_overrides(&[Algo::Mtlhrl], &overrides)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            refused.contains("'sac.tau=0.01' applies to none"),
+            "{refused}"
+        );
+    }
+
+    #[test]
     fn algorithms_take_turns_in_whole_blocks_and_costs_are_in_sac_updates() {
         let rates = update_rates(&[Algo::Mtlhrl, Algo::Sac], 2, 64, 100, &[]).unwrap();
         // Turns of one block of 80 (hyperchaos8d's MTLHRL block) each until both made 100:
@@ -491,6 +548,7 @@ pub fn report(
     overrides: &[String],
     progress: impl FnMut(u64),
 ) -> Result<LearnReport> {
+    check_overrides(algos, overrides)?;
     let comparisons = compare(algos, updates, rounds, python, overrides, progress)?;
     let mut training_loop = Vec::new();
     if loop_steps > 0 {

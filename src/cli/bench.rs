@@ -175,7 +175,8 @@ pub struct BenchLearnArgs {
     #[arg(long, default_value_t = 3000)]
     loop_steps: u64,
     /// `section.key=value` over the benchmark's config (hyperchaos8d's training defaults with
-    /// the sizes benchmarked), e.g. `mtlhrl.lyapunov_period=1` (repeatable).
+    /// the sizes benchmarked), e.g. `mtlhrl.lyapunov_period=1` (repeatable); an algorithm's
+    /// section applies to that algorithm only (and is refused when none benchmarked reads it).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     overrides: Vec<String>,
     /// Output format (table or json).

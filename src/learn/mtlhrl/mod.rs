@@ -451,17 +451,22 @@ impl Mtlhrl {
         if let Some((v, _)) = self.lyapunov.as_ref().filter(|_| constrained) {
             let stored = self.stored_actions(&sample.observations, &bases, &sample.actions);
             let terms = self.model_terms(&errors, &stored, &times)?;
-            let policy_action = self.policy_action(
-                &sample.observations,
-                &bases,
-                policy_sample.squashed.clone(),
-                &actor_device,
-            );
+            // The hinge's term weighs lambda times the slack: at lambda = 0 (where the dual step
+            // keeps it while the constraint holds) it adds exactly nothing to the actor's
+            // gradient, so neither the term's graph nor V's gradient is built.
+            let actor_term = moves && self.multiplier > 0.0;
+            let squashed = if actor_term {
+                policy_sample.squashed.clone()
+            } else {
+                policy_sample.squashed.clone().detach()
+            };
+            let policy_action =
+                self.policy_action(&sample.observations, &bases, squashed, &actor_device);
             let du = policy_action - batch(&stored, rows, l.action_dim, &actor_device);
             let shift = du.clone().detach();
-            // Only a moving actor needs V's gradient (taken before the generator's graph exists:
-            // its backward pass then has less to sweep).
-            let gradient = if moves {
+            // V's gradient is taken before the generator's graph exists: its backward pass then
+            // has less to sweep.
+            let gradient = if actor_term {
                 Some(values(v.gradient(batch(
                     &errors,
                     rows,
@@ -1206,10 +1211,10 @@ mod tests {
         );
     }
 
-    #[test]
-    fn with_a_lyapunov_period_v_and_lambda_step_on_every_nth_update_only() {
-        let period = 3;
-        let config = MtlhrlConfig {
+    /// A small one-level agent with the constraint on every `period`-th update, learning from
+    /// the first 20 transitions on with its actor moving.
+    fn small_constrained(period: u64) -> MtlhrlConfig {
+        MtlhrlConfig {
             hierarchy: Hierarchy::None,
             lyapunov_period: period,
             actor: narrow(),
@@ -1233,7 +1238,13 @@ mod tests {
             },
             high_batch_size: 8,
             ..Default::default()
-        };
+        }
+    }
+
+    #[test]
+    fn with_a_lyapunov_period_v_and_lambda_step_on_every_nth_update_only() {
+        let period = 3;
+        let config = small_constrained(period);
         let mut plant = crate::plant::build_plant("hyperchaos8d", &toml::Table::new()).unwrap();
         let controllers = ControllerConfig::default();
         let mut agent =
@@ -1262,6 +1273,59 @@ mod tests {
             (observation, time) = (step.observation, step.info.time);
         }
         assert_eq!(steps_of_v, vec![0, 3, 6, 9]);
+    }
+
+    #[test]
+    fn the_constraint_s_actor_term_moves_the_actor_only_with_lambda_above_zero() {
+        // decay_rate = 100 makes the slack LV + decay V - bound positive wherever V is not
+        // small, so the hinge has rows to act on.
+        let config = MtlhrlConfig {
+            decay_rate: 100.0,
+            ..small_constrained(1)
+        };
+        let mut plant = crate::plant::build_plant("hyperchaos8d", &toml::Table::new()).unwrap();
+        let controllers = ControllerConfig::default();
+        let mut agent = Mtlhrl::new(
+            config.clone(),
+            plant.spec(),
+            plant.dynamics(),
+            &controllers,
+            6,
+        )
+        .unwrap();
+        let reset = plant.reset(Some(2), &ResetOptions::default()).unwrap();
+        let (mut observation, mut time) = (reset.observation, reset.info.time);
+        while agent.experience.updates < 2 {
+            let (step, _) =
+                explore_step(&mut agent, plant.as_mut(), &observation, time, 0.0).unwrap();
+            (observation, time) = (step.observation, step.info.time);
+        }
+        // Two copies of one agent (through a checkpoint: no second draw from burn's global
+        // RNG), one update each on the same sample, at lambda = 0 and at lambda = 50.
+        let dir = std::env::temp_dir().join(format!("mtlhrl-actor-term-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let state = agent.save(&dir).unwrap();
+        let stepped = |multiplier: f64| {
+            let mut copy = Mtlhrl::load(
+                config.clone(),
+                plant.spec(),
+                plant.dynamics(),
+                &controllers,
+                &dir,
+                state.clone(),
+            )
+            .unwrap();
+            copy.multiplier = multiplier;
+            copy.low_update(0.5).unwrap();
+            flat_parameters(&copy.low.actor)
+        };
+        let (free, held, again) = (stepped(0.0), stepped(50.0), stepped(0.0));
+        std::fs::remove_dir_all(&dir).ok();
+        assert_eq!(free, again, "an update is a function of the agent's state");
+        assert_ne!(
+            free, held,
+            "lambda = 50 adds the hinge's gradient to the actor's"
+        );
     }
 
     fn small_policy(seed: u64, device: &Device) -> GaussianPolicy {
