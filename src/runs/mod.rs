@@ -391,7 +391,7 @@ impl RunManager {
                 "run {id} was trained on {trained_on}, not {plant}"
             )));
         }
-        let checkpoint = self.root.join(id).join("train").join("checkpoint");
+        let checkpoint = self.checkpoint_dir(id);
         if !checkpoint
             .join(crate::learn::checkpoint::STATE_FILE)
             .is_file()
@@ -408,6 +408,16 @@ impl RunManager {
 
     fn dir(&self, id: &str) -> PathBuf {
         self.root.join(id)
+    }
+
+    /// Run `id`'s training directory (its `mtlhrl train --out`).
+    fn train_dir(&self, id: &str) -> PathBuf {
+        self.dir(id).join("train")
+    }
+
+    /// Run `id`'s checkpoint directory (which may not exist yet).
+    pub fn checkpoint_dir(&self, id: &str) -> PathBuf {
+        self.train_dir(id).join("checkpoint")
     }
 
     fn persist(&self, record: &RunRecord) -> Result<()> {
@@ -471,7 +481,7 @@ impl RunManager {
     /// One run and its learning curve, the curve read once for both.
     pub fn snapshot(&self, id: &str) -> Result<(RunView, Vec<CurveRow>)> {
         let record = self.record(id)?;
-        let train = self.dir(id).join("train");
+        let train = self.train_dir(id);
         let curve =
             parse_csv(&std::fs::read_to_string(train.join("curve.csv")).unwrap_or_default());
         let progress = progress(&train, &record, &curve);
@@ -479,7 +489,7 @@ impl RunManager {
     }
 
     fn view(&self, record: RunRecord) -> RunView {
-        let train = self.dir(&record.id).join("train");
+        let train = self.train_dir(&record.id);
         let curve =
             parse_csv(&std::fs::read_to_string(train.join("curve.csv")).unwrap_or_default());
         let progress = progress(&train, &record, &curve);
@@ -489,7 +499,7 @@ impl RunManager {
     /// The run's effective config (its `config.toml`), once its training has started.
     pub fn effective_config(&self, id: &str) -> Result<Option<toml::Table>> {
         self.record(id)?;
-        let path = self.dir(id).join("train").join("config.toml");
+        let path = self.train_dir(id).join("config.toml");
         match std::fs::read_to_string(&path) {
             Ok(text) => text
                 .parse()
@@ -503,7 +513,7 @@ impl RunManager {
     /// The run's learning curve so far (its evaluations), as the CSV text `curve.csv` holds.
     pub fn curve_csv(&self, id: &str) -> Result<String> {
         self.record(id)?;
-        let path = self.dir(id).join("train").join("curve.csv");
+        let path = self.train_dir(id).join("curve.csv");
         match std::fs::read_to_string(&path) {
             Ok(text) => Ok(text),
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(String::new()),
@@ -681,8 +691,7 @@ impl RunManager {
             .cloned()
             .ok_or_else(|| Self::unknown(id))?;
         let dir = self.dir(id);
-        let train = dir.join("train");
-        let checkpoint_dir = train.join("checkpoint");
+        let checkpoint_dir = self.checkpoint_dir(id);
         checkpoint::recover(&checkpoint_dir)?;
         let resume = checkpoint_dir.join(checkpoint::STATE_FILE).is_file();
         let mut args = vec!["train".to_string()];

@@ -74,7 +74,7 @@ impl Policies {
     /// The run's checkpoint directory.
     fn checkpoint(&self, run: &str) -> Result<PathBuf> {
         self.runs.record(run)?;
-        Ok(self.runs.root().join(run).join("train").join("checkpoint"))
+        Ok(self.runs.checkpoint_dir(run))
     }
 
     /// The modification time of the checkpoint's sidecar, if it has one now.
