@@ -125,24 +125,27 @@ impl RbfFeatures {
         ((squared * inverse.clone()).mul_scalar(-0.5).exp(), inverse)
     }
 
-    /// phi with its first and second derivatives along `directions`:
-    /// `D_d phi = -phi a / s^2` and `D_d^2 phi = phi (a^2 / s^4 - |d|^2 / s^2)`, `a = (e - mu) . d`.
-    fn forward_tangents(&self, e: Tensor<2>, directions: &[Tensor<2>]) -> Tangents {
+    /// phi with its first derivatives along `directions` and the sum of its second ones along
+    /// all but the first `linear`: `D_d phi = -phi a / s^2` and `D_d^2 phi = phi (a^2 / s^4 -
+    /// |d|^2 / s^2)`, `a = (e - mu) . d`.
+    fn forward_tangents(&self, e: Tensor<2>, directions: &[Tensor<2>], linear: usize) -> Tangents {
         let (phi, inverse) = self.phi(e.clone());
-        let (first, second): (Vec<_>, Vec<_>) = directions
+        let scaled: Vec<_> = directions
             .iter()
-            .map(|d| {
-                let a = self.offsets(e.clone(), d.clone()) * inverse.clone();
-                let first = -(phi.clone() * a.clone());
-                let second =
-                    phi.clone() * (a.square() - d.clone().square().sum_dim(1) * inverse.clone());
-                (first, second)
-            })
-            .unzip();
+            .map(|d| self.offsets(e.clone(), d.clone()) * inverse.clone())
+            .collect();
+        let first: Vec<_> = scaled.iter().map(|a| -(phi.clone() * a.clone())).collect();
+        let second = scaled
+            .into_iter()
+            .zip(directions)
+            .skip(linear)
+            .map(|(a, d)| a.square() - d.clone().square().sum_dim(1) * inverse.clone())
+            .reduce(|sum, term| sum + term)
+            .map_or_else(|| phi.zeros_like(), |sum| phi.clone() * sum);
         Tangents {
             value: phi,
             first: Tensor::stack(first, 0),
-            second: Tensor::stack(second, 0),
+            second,
         }
     }
 }
@@ -248,11 +251,17 @@ impl NeuralLyapunov {
         self.raw_features(Tensor::zeros([1, self.state_dim], &e.device()))
     }
 
-    /// The raw features with their tangents along `directions`.
-    fn feature_tangents(&self, e: Tensor<2>, directions: &[Tensor<2>]) -> Option<Tangents> {
+    /// The raw features with their tangents along `directions` (second ones summed, after the
+    /// first `linear`).
+    fn feature_tangents(
+        &self,
+        e: Tensor<2>,
+        directions: &[Tensor<2>],
+        linear: usize,
+    ) -> Option<Tangents> {
         match (&self.features, &self.rbf) {
-            (Some(mlp), _) => mlp.forward_tangents(e, directions),
-            (None, Some(rbf)) => Some(rbf.forward_tangents(e, directions)),
+            (Some(mlp), _) => mlp.forward_tangents(e, directions, linear),
+            (None, Some(rbf)) => Some(rbf.forward_tangents(e, directions, linear)),
             (None, None) => unreachable!("built with one form"),
         }
     }
@@ -331,7 +340,7 @@ impl NeuralLyapunov {
         let mut directions = vec![f.clone()];
         directions.extend(sigma.iter().cloned());
         let tangents = self
-            .feature_tangents(e.clone(), &directions)
+            .feature_tangents(e.clone(), &directions, 1)
             .ok_or_else(|| {
                 Error::Config("the Lyapunov features need a smooth activation".into())
             })?;
@@ -350,27 +359,25 @@ impl NeuralLyapunov {
         let drift_term = (p_psi.clone() * first_f).sum_dim(1).mul_scalar(2.0)
             + (e * f).sum_dim(1).mul_scalar(2.0 * self.eps);
         // D_d^2 V = 2 psi'^T P psi' + 2 (P psi) . psi'' + 2 eps |d|^2, summed over the columns:
-        // every column at once, on the stacked tangents.
+        // the quadratic and eps terms on the stacked first tangents, every column at once; the
+        // curvature on the features' summed second tangents, (P psi) . sum_d psi''_d.
         let columns = directions_count - 1;
         let diffusion_term = if columns == 0 {
             Tensor::zeros([rows, 1], &p_psi.device())
         } else {
             let first = tangents.first.narrow(0, 1, columns);
-            let second = tangents.second.narrow(0, 1, columns);
             let quadratic = first
                 .clone()
                 .reshape([columns * rows, features])
                 .matmul(p)
                 .reshape([columns, rows, features])
                 * first;
-            let curvature = p_psi.unsqueeze_dim::<3>(0) * second;
             let floor = Tensor::stack::<3>(sigma.to_vec(), 0)
                 .square()
                 .sum_dim(2)
                 .mul_scalar(self.eps);
-            ((quadratic + curvature).sum_dim(2) + floor)
-                .sum_dim(0)
-                .reshape([rows, 1])
+            let curvature = (p_psi * tangents.second).sum_dim(1);
+            ((quadratic.sum_dim(2) + floor).sum_dim(0).reshape([rows, 1]) + curvature)
                 .mul_scalar(weight)
         };
         Ok(Generator {

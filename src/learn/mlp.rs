@@ -160,28 +160,38 @@ fn zeroed<const D: usize>(t: Tensor<D>) -> Tensor<D> {
     t.zeros_like().set_require_grad(tracked)
 }
 
-/// The output of a feature map with its first and second directional derivatives along each of
-/// a set of input directions, the directions stacked on a leading axis (so that what is done
-/// with every direction is one tensor op, not one per direction).
+/// The output of a feature map with its first directional derivatives along each of a set of
+/// input directions, stacked on a leading axis (so that what is done with every direction is
+/// one tensor op, not one per direction), and the sum of its second directional derivatives
+/// along all but the first `linear` of them (V's generator needs the second derivatives only
+/// summed, as a trace, and none along the drift).
 pub struct Tangents {
     /// The output, `batch x outputs`.
     pub value: Tensor<2>,
     /// D_d out for every direction d, `directions x batch x outputs`.
     pub first: Tensor<3>,
-    /// D_d^2 out for every direction d, `directions x batch x outputs`.
-    pub second: Tensor<3>,
+    /// The sum over the directions after the first `linear` of D_d^2 out, `batch x outputs`.
+    pub second: Tensor<2>,
 }
 
 impl Mlp {
-    /// The output and its first and second derivatives along `directions` (at least one; each
-    /// `batch x inputs`, one direction per row), by forward-mode tangent propagation written
-    /// as ordinary tensor ops: through `z = x W + b`, `z' = x' W` and `z'' = x'' W`; through
-    /// `a = act(z)`, `a' = act'(z) z'` and `a'' = act''(z) z'^2 + act'(z) z''`. So reverse-mode
-    /// autodiff differentiates the derivatives for the parameters. The directions travel
-    /// stacked as one `(k batch) x width` tensor, so each layer costs one matmul per order
-    /// whatever their number (an autodiff graph node per op is the dominant cost at these
+    /// The output, its first derivatives along `directions` (at least one; each `batch x
+    /// inputs`, one direction per row) and the sum of its second derivatives along all but the
+    /// first `linear` of them, by forward-mode tangent propagation written as ordinary tensor
+    /// ops: through `z = x W + b`, `z' = x' W` and `S' = S W` for the sum S of second
+    /// derivatives; through `a = act(z)`, `a' = act'(z) z'` and `S'' = act''(z) sum_d z'_d^2 +
+    /// act'(z) S'` (each direction's `a'' = act''(z) z'^2 + act'(z) z''` is linear in z'', so
+    /// the sum travels as one `batch x width` tensor, not one per direction). So reverse-mode
+    /// autodiff differentiates the derivatives for the parameters. The first derivatives
+    /// travel stacked as one `(k batch) x width` tensor, so each layer costs one matmul per
+    /// order whatever their number (an autodiff graph node per op is the dominant cost at these
     /// sizes). `None` for ReLU.
-    pub fn forward_tangents(&self, mut x: Tensor<2>, directions: &[Tensor<2>]) -> Option<Tangents> {
+    pub fn forward_tangents(
+        &self,
+        mut x: Tensor<2>,
+        directions: &[Tensor<2>],
+        linear: usize,
+    ) -> Option<Tangents> {
         let k = directions.len();
         assert!(k > 0, "forward_tangents needs at least one direction");
         let rows = x.dims()[0];
@@ -197,27 +207,32 @@ impl Mlp {
             if index < last {
                 let (a, d1, d2) = self.activation.with_derivatives(x)?;
                 x = a;
-                // act'(z) and act''(z) are per row: the directions share them by broadcasting
-                // over the direction axis, not through k copies.
                 let width = first.dims()[1];
-                let by_direction = |t: Tensor<2>| t.reshape([k, rows, width]);
-                let (d1, d2) = (d1.unsqueeze_dim::<3>(0), d2.unsqueeze_dim::<3>(0));
-                let f = by_direction(first);
-                let curvature = d2 * f.clone().square();
-                let s = match second.take() {
-                    Some(s) => curvature + d1.clone() * by_direction(s),
-                    None => curvature,
-                };
-                second = Some(s.reshape([k * rows, width]));
-                first = (d1 * f).reshape([k * rows, width]);
+                let f = first.reshape([k, rows, width]);
+                if k > linear {
+                    let squares = f
+                        .clone()
+                        .narrow(0, linear, k - linear)
+                        .square()
+                        .sum_dim(0)
+                        .reshape([rows, width]);
+                    let curvature = d2 * squares;
+                    second = Some(match second.take() {
+                        Some(s) => curvature + d1.clone() * s,
+                        None => curvature,
+                    });
+                }
+                // act'(z) is per row: the directions share it by broadcasting over the
+                // direction axis, not through k copies.
+                first = (d1.unsqueeze_dim::<3>(0) * f).reshape([k * rows, width]);
             }
         }
         let outputs = first.dims()[1];
-        let second = second.unwrap_or_else(|| first.zeros_like());
+        let second = second.unwrap_or_else(|| x.zeros_like());
         Some(Tangents {
             value: x,
             first: first.reshape([k, rows, outputs]),
-            second: second.reshape([k, rows, outputs]),
+            second,
         })
     }
 
@@ -238,7 +253,7 @@ impl Mlp {
 mod tests {
     use super::*;
     use crate::learn::optim::adam;
-    use crate::learn::{autodiff, batch, seed_backend, values};
+    use crate::learn::{autodiff, batch, cpu, seed_backend, values};
     use burn::optim::GradientsParams;
 
     #[test]
@@ -303,6 +318,58 @@ mod tests {
                 "{activation:?}: {g:?}"
             );
         }
+    }
+
+    #[test]
+    fn the_summed_second_tangents_are_the_sum_of_each_curved_direction_s_own() {
+        seed_backend(3);
+        let device = cpu();
+        let net = MlpConfig {
+            width: 16,
+            depth: 2,
+            activation: Activation::Squareplus,
+        }
+        .init(3, 4, &device);
+        let (rows, n) = (5, 3);
+        let draw = |k: usize| -> Tensor<2> {
+            let v: Vec<f64> = (0..rows * n)
+                .map(|i| ((i * 7 + k * 13) % 11) as f64 / 5.0 - 1.0)
+                .collect();
+            batch(&v, rows, n, &device)
+        };
+        let (x, drift, a, b) = (draw(0), draw(1), draw(2), draw(3));
+        let alone = |d: &Tensor<2>| {
+            net.forward_tangents(x.clone(), std::slice::from_ref(d), 0)
+                .expect("smooth")
+        };
+        let all = net
+            .forward_tangents(x.clone(), &[drift.clone(), a.clone(), b.clone()], 1)
+            .expect("smooth");
+        let (got, single_a, single_b) = (
+            values(all.second).unwrap(),
+            values(alone(&a).second).unwrap(),
+            values(alone(&b).second).unwrap(),
+        );
+        // The same terms summed in another order: f32 rounding, a few ulps of the terms.
+        for k in 0..got.len() {
+            let want = single_a[k] + single_b[k];
+            let scale = single_a[k].abs() + single_b[k].abs() + 1e-6;
+            assert!(
+                (got[k] - want).abs() <= 1e-5 * scale,
+                "{k}: {} vs {want}",
+                got[k]
+            );
+        }
+        // The drift (linear) direction's first tangent is its own, and it adds no curvature.
+        let first = values(all.first.narrow(0, 0, 1).reshape([rows, 4])).unwrap();
+        let own = values(alone(&drift).first.reshape([rows, 4])).unwrap();
+        for (g, w) in first.iter().zip(&own) {
+            assert!((g - w).abs() <= 1e-6 * (1.0 + w.abs()), "{g} vs {w}");
+        }
+        let flat = net
+            .forward_tangents(x.clone(), &[drift, a], 2)
+            .expect("smooth");
+        assert!(values(flat.second).unwrap().iter().all(|s| *s == 0.0));
     }
 
     #[test]
