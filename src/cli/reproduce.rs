@@ -14,7 +14,8 @@ use mtlhrl::reproduce::{GridRequest, command_line, prepare, report};
 #[derive(clap::Args)]
 pub struct ReproduceArgs {
     /// The grid's directory (grid.toml, plan.json, runs/, anchors/, tables/, figures/,
-    /// report.md, report.html). A directory that holds a grid continues it.
+    /// report.md, report.html). A directory that holds a grid continues it; more --seeds (or
+    /// --plants / --algos extending its lists) grow it, keeping the runs done.
     #[arg(long)]
     out: PathBuf,
     /// Plants, comma-separated (default: hyperchaos8d,arm5dof).

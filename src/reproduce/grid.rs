@@ -33,6 +33,19 @@ pub struct Grid {
     pub overrides: Vec<String>,
 }
 
+impl Grid {
+    /// Whether this grid is `stored` or holds it whole: the same budget and overrides (every
+    /// run done keeps its meaning), at least its seeds, and its plants and algorithms in its
+    /// order followed by any new ones (the report's rows keep theirs).
+    pub fn grows(&self, stored: &Grid) -> bool {
+        self.budget == stored.budget
+            && self.overrides == stored.overrides
+            && self.seeds >= stored.seeds
+            && self.plants.starts_with(&stored.plants)
+            && self.algos.starts_with(&stored.algos)
+    }
+}
+
 impl Default for Grid {
     fn default() -> Self {
         Self {

@@ -38,8 +38,9 @@ pub(crate) fn io(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
 }
 
 /// The grid in `root` as `request` asks for it: a new directory gets the requested grid (the
-/// defaults filling in) and its `grid.toml`; a directory that holds one continues it, and a
-/// request that differs from it is refused (one directory, one grid). Writes `plan.json`.
+/// defaults filling in) and its `grid.toml`; a directory that holds one continues it, or grows
+/// it ([`Grid::grows`]: more seeds, plants or algorithms, the runs done kept), and a request
+/// that would change or drop what it holds is refused. Writes `plan.json`.
 pub fn prepare(root: &Path, request: &GridRequest) -> Result<Plan> {
     let path = root.join("grid.toml");
     let stored: Option<Grid> = match std::fs::read_to_string(&path) {
@@ -58,10 +59,10 @@ pub fn prepare(root: &Path, request: &GridRequest) -> Result<Plan> {
         overrides: request.overrides.clone().unwrap_or(base.overrides),
     };
     if let Some(stored) = &stored
-        && *stored != grid
+        && !grid.grows(stored)
     {
         return Err(Error::Config(format!(
-            "{} holds another grid ({}): run in it without grid options to continue it, or choose another --out",
+            "{} holds another grid ({}): run in it without grid options to continue it, with more --seeds, --plants or --algos to grow it, or choose another --out",
             root.display(),
             toml::to_string(stored)
                 .unwrap_or_default()
@@ -71,7 +72,7 @@ pub fn prepare(root: &Path, request: &GridRequest) -> Result<Plan> {
     }
     let plan = grid.plan()?;
     std::fs::create_dir_all(root).map_err(io(root))?;
-    if stored.is_none() {
+    if stored.as_ref() != Some(&grid) {
         let text = toml::to_string(&grid).map_err(|e| Error::Config(e.to_string()))?;
         std::fs::write(&path, text).map_err(io(&path))?;
     }
@@ -108,7 +109,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_directory_keeps_its_grid_and_refuses_another() {
+    fn a_directory_keeps_its_grid_grows_it_and_refuses_a_change() {
         let root = std::env::temp_dir().join(format!("mtlhrl-prepare-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&root);
         let request = GridRequest {
@@ -121,17 +122,50 @@ mod tests {
         // No options: the stored grid; the same options again: fine.
         assert_eq!(prepare(&root, &GridRequest::default()).unwrap(), plan);
         assert_eq!(prepare(&root, &request).unwrap(), plan);
-        let other = GridRequest {
-            seeds: Some(2),
+        let stored = || std::fs::read_to_string(root.join("grid.toml")).unwrap();
+        let refused = |request: GridRequest, why: &str| {
+            let before = stored();
+            let err = prepare(&root, &request).unwrap_err().to_string();
+            assert!(err.contains("another grid"), "{why}: {err}");
+            assert_eq!(stored(), before, "{why}: a refused request changes nothing");
+        };
+        // More seeds and a new algorithm after the old: the grid grows, and every task it held
+        // is still in the plan as it was (same commands, same directories).
+        let grown = prepare(
+            &root,
+            &GridRequest {
+                algos: Some(vec!["ppo".into(), "sac".into()]),
+                seeds: Some(2),
+                ..Default::default()
+            },
+        )
+        .unwrap();
+        assert!(stored().contains("seeds = 2"), "{}", stored());
+        assert_eq!(prepare(&root, &GridRequest::default()).unwrap(), grown);
+        for task in &plan.tasks {
+            assert!(
+                grown.tasks.contains(task),
+                "{} dropped or changed",
+                task.name
+            );
+        }
+        assert!(grown.tasks.len() > plan.tasks.len());
+        let seeds = |n| GridRequest {
+            seeds: Some(n),
             ..Default::default()
         };
-        let err = prepare(&root, &other).unwrap_err().to_string();
-        assert!(err.contains("another grid"), "{err}");
-        let stored = std::fs::read_to_string(root.join("grid.toml")).unwrap();
-        assert!(
-            stored.contains("seeds = 1"),
-            "a refused request changes nothing: {stored}"
-        );
+        refused(seeds(1), "fewer seeds");
+        let algos = |a: &[&str]| GridRequest {
+            algos: Some(a.iter().map(|s| s.to_string()).collect()),
+            ..Default::default()
+        };
+        refused(algos(&["sac"]), "an algorithm dropped");
+        refused(algos(&["sac", "ppo"]), "the algorithms reordered");
+        let budget = GridRequest {
+            budget: Some("smoke".into()),
+            ..Default::default()
+        };
+        refused(budget, "another budget");
         std::fs::remove_dir_all(&root).unwrap();
     }
 }
