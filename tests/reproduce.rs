@@ -289,7 +289,18 @@ fn bad_grids_are_refused_by_name_and_create_nothing() {
         err.contains("no task 'sac-arm5dof-s0'") && err.contains("ppo-arm5dof-s0"),
         "{err}"
     );
-    let err = failure(&["reproduce", "--out", out.to_str().unwrap(), "--seeds", "2"]);
-    assert!(err.contains("another grid"), "{err}");
+    // More seeds would grow the grid (and run it); another budget or a dropped algorithm
+    // changes what it holds: refused, the grid left as it was.
+    let stored = std::fs::read_to_string(out.join("grid.toml")).unwrap();
+    for change in [["--budget", "smoke"], ["--algos", "sac"]] {
+        let mut all = vec!["reproduce", "--out", out.to_str().unwrap()];
+        all.extend(change);
+        let err = failure(&all);
+        assert!(err.contains("another grid"), "{change:?}: {err}");
+        assert_eq!(
+            std::fs::read_to_string(out.join("grid.toml")).unwrap(),
+            stored
+        );
+    }
     std::fs::remove_dir_all(&out).unwrap();
 }
