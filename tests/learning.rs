@@ -209,8 +209,15 @@ fn trained(algo: Algo, overrides: &str, steps: usize) -> (Box<dyn Agent>, Unstab
         let (mut observation, mut time) = (reset.observation, reset.info.time);
         loop {
             let progress = taken as f64 / steps as f64;
-            let (step, _) =
-                explore_step(agent.as_mut(), &mut plant, &observation, time, progress).unwrap();
+            let (step, _) = explore_step(
+                agent.as_mut(),
+                &mut plant,
+                &observation,
+                time,
+                progress,
+                false,
+            )
+            .unwrap();
             taken += 1;
             if step.terminated || step.truncated {
                 break;

@@ -253,6 +253,65 @@ fn bad_training_invocations_fail_clearly_and_leave_runs_alone() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+#[test]
+fn training_episodes_follow_their_cycle_of_lengths_and_resume_bit_identically() {
+    let whole = scratch("cycle-whole");
+    let parts = scratch("cycle-parts");
+    // The pendulum's dt is 0.05 s: 2.5 s is 50 steps, 60 s beyond its 200-step horizon is 200.
+    let cycle = ["--set", "train.episode_horizons=[2.5, 60.0]"];
+    run(
+        &small("sac"),
+        &[&["--out", whole.to_str().unwrap()][..], &cycle].concat(),
+    );
+    let episodes = String::from_utf8(read(&whole.join("episodes.csv"))).unwrap();
+    let lengths: Vec<&str> = episodes
+        .lines()
+        .skip(1)
+        .map(|row| row.rsplit(',').next().unwrap())
+        .collect();
+    // 1200 steps: four cycles of 250, then a short episode; the last, cut by the budget, is
+    // not an episode end.
+    assert_eq!(
+        lengths,
+        ["50", "200", "50", "200", "50", "200", "50", "200", "50"],
+        "{episodes}"
+    );
+    // The cycle's position is the episode count the checkpoint keeps: a run stopped between
+    // cycles continues where it was.
+    run(
+        &small("sac"),
+        &[
+            &["--out", parts.to_str().unwrap(), "--until", "300"][..],
+            &cycle,
+        ]
+        .concat(),
+    );
+    ok(&["train", "--resume", parts.to_str().unwrap()]);
+    assert_same_run(
+        &whole,
+        &parts,
+        &["actor", "critic", "critic_target", "temperature"],
+    );
+    let bad = scratch("cycle-bad");
+    let refused = mtlhrl(
+        &[
+            &small("sac").iter().map(String::as_str).collect::<Vec<_>>()[..],
+            &["--out", bad.to_str().unwrap()],
+            &["--set", "train.episode_horizons=[1.0, 0.0]"],
+        ]
+        .concat(),
+    );
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        !refused.status.success() && stderr.contains("train.episode_horizons"),
+        "{stderr}"
+    );
+    assert!(!bad.join("checkpoint").exists());
+    for dir in [whole, parts, bad] {
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
+
 /// A quick MTLHRL budget on `plant`: 400 env steps, learning from step 200 with one update per
 /// step (the arm's training default holds each output for 5 steps), tiny networks.
 fn quick_mtlhrl(algo: &str, plant: &str, out: &Path, extra: &[&str]) -> Vec<String> {

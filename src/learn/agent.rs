@@ -229,16 +229,19 @@ pub trait Agent {
 
 /// One step of training: `agent` acts on `observation` at `time` with its exploration, `plant`
 /// applies the action, and the agent observes the transition with the action as the plant
-/// applied it. Returns the plant's step and the updates the agent made.
+/// applied it; with `cut` the step ends the episode as truncated, as the plant's horizon would
+/// (a shorter training episode). Returns the plant's step and the updates the agent made.
 pub fn explore_step(
     agent: &mut dyn Agent,
     plant: &mut dyn crate::plant::Plant,
     observation: &[f64],
     time: f64,
     progress: f64,
+    cut: bool,
 ) -> Result<(crate::plant::Step, Option<UpdateStats>)> {
     let action = agent.act(observation, time, true)?;
-    let step = plant.step(&action)?;
+    let mut step = plant.step(&action)?;
+    step.truncated |= cut && !step.terminated;
     let applied = step.info.applied_action.clone().unwrap_or(action);
     let stats = agent.observe(
         &Transition::of(observation, time, &applied, &step),

@@ -178,6 +178,11 @@ pub struct TrainConfig {
     pub checkpoint_every: u64,
     /// Seed of the networks, the agent's noise and the training episodes (`--seed`).
     pub seed: u64,
+    /// Lengths of the training episodes in seconds, cycled over them (episode k runs the k mod
+    /// n-th), each ended as the plant's horizon ends one (truncated: the learner bootstraps);
+    /// a length beyond the plant's horizon is the horizon. Empty: every episode runs the
+    /// plant's horizon. Evaluations always run the plant's horizon.
+    pub episode_horizons: Vec<f64>,
 }
 
 impl Default for TrainConfig {
@@ -188,6 +193,7 @@ impl Default for TrainConfig {
             eval_seeds: 5,
             checkpoint_every: 10_000,
             seed: 0,
+            episode_horizons: Vec::new(),
         }
     }
 }
@@ -205,7 +211,27 @@ impl TrainConfig {
                     .into(),
             ));
         }
+        if let Some(bad) = self
+            .episode_horizons
+            .iter()
+            .find(|h| !(h.is_finite() && **h > 0.0))
+        {
+            return Err(Error::Config(format!(
+                "train.episode_horizons: every length must be a finite number of seconds > 0, not {bad}"
+            )));
+        }
         Ok(())
+    }
+
+    /// The control steps training episode `episode` runs at most, on a plant of `max_steps`
+    /// steps of `dt` seconds.
+    pub fn episode_steps(&self, episode: u64, dt: f64, max_steps: usize) -> usize {
+        if self.episode_horizons.is_empty() {
+            return max_steps;
+        }
+        let horizon =
+            self.episode_horizons[(episode % self.episode_horizons.len() as u64) as usize];
+        ((horizon / dt).round() as usize).clamp(1, max_steps)
     }
 }
 
@@ -662,9 +688,14 @@ pub fn train(
         )?;
         let (mut observation, mut episode_return, mut length) = (reset.observation, 0.0, 0u64);
         let mut time = reset.info.time;
+        let episode_steps =
+            spec.train
+                .episode_steps(progress.episodes, plant.spec().dt, plant.spec().max_steps)
+                as u64;
         loop {
             let fraction = progress.env_steps as f64 / total as f64;
-            let (step, _) = explore_step(agent.as_mut(), plant, &observation, time, fraction)?;
+            let cut = length + 1 >= episode_steps;
+            let (step, _) = explore_step(agent.as_mut(), plant, &observation, time, fraction, cut)?;
             progress.env_steps += 1;
             length += 1;
             episode_return += step.reward;

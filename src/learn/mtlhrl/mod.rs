@@ -1192,7 +1192,8 @@ mod tests {
             let mut held = Vec::new();
             for k in 0.. {
                 let (step, _) =
-                    explore_step(&mut agent, plant.as_mut(), &observation, time, 0.0).unwrap();
+                    explore_step(&mut agent, plant.as_mut(), &observation, time, 0.0, false)
+                        .unwrap();
                 // No base and a box the outputs never leave: applied = chosen.
                 let action = step.info.applied_action.clone().unwrap();
                 if k % repeat == 0 {
@@ -1257,7 +1258,7 @@ mod tests {
         while agent.experience.updates < 12 {
             let before = agent.experience.updates;
             let (step, _) =
-                explore_step(&mut agent, plant.as_mut(), &observation, time, 0.0).unwrap();
+                explore_step(&mut agent, plant.as_mut(), &observation, time, 0.0, false).unwrap();
             if agent.experience.updates > before {
                 let now = v_of(&agent);
                 if now != v {
@@ -1297,7 +1298,7 @@ mod tests {
         let (mut observation, mut time) = (reset.observation, reset.info.time);
         while agent.experience.updates < 2 {
             let (step, _) =
-                explore_step(&mut agent, plant.as_mut(), &observation, time, 0.0).unwrap();
+                explore_step(&mut agent, plant.as_mut(), &observation, time, 0.0, false).unwrap();
             (observation, time) = (step.observation, step.info.time);
         }
         // Two copies of one agent (through a checkpoint: no second draw from burn's global
@@ -1496,7 +1497,7 @@ mod tests {
         let mut updates = 0;
         for _ in 0..96 {
             let (step, stats) =
-                explore_step(&mut agent, plant.as_mut(), &observation, time, 0.5).unwrap();
+                explore_step(&mut agent, plant.as_mut(), &observation, time, 0.5, false).unwrap();
             if let Some(stats) = stats {
                 updates += 1;
                 // The low actor's step: UpdateStats::extra is the KL of the step kept.
