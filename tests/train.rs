@@ -312,6 +312,122 @@ fn training_episodes_follow_their_cycle_of_lengths_and_resume_bit_identically() 
     }
 }
 
+/// `progress` of a checkpoint directory's sidecar.
+fn progress_of(dir: &Path) -> serde_json::Value {
+    let text = String::from_utf8(read(&dir.join("state.json"))).unwrap();
+    let state: serde_json::Value = serde_json::from_str(&text).unwrap();
+    state["progress"].clone()
+}
+
+#[test]
+fn the_best_evaluation_s_policy_is_kept_on_held_out_seeds_and_resumes_bit_identically() {
+    let whole = scratch("best-whole");
+    let parts = scratch("best-parts");
+    let keep = [
+        "--set",
+        "eval_every=200",
+        "--set",
+        "keep_best=\"return\"",
+        "--set",
+        "eval_first_seed=1000",
+    ];
+    run(
+        &small("sac"),
+        &[&["--out", whole.to_str().unwrap()][..], &keep].concat(),
+    );
+    // The curve's best row (the first of equal ones: a later one must be strictly better).
+    let curve = String::from_utf8(read(&whole.join("curve.csv"))).unwrap();
+    let rows: Vec<(u64, f64)> = curve
+        .lines()
+        .skip(1)
+        .map(|row| {
+            let cells: Vec<&str> = row.split(',').collect();
+            (cells[0].parse().unwrap(), cells[3].parse().unwrap())
+        })
+        .collect();
+    assert_eq!(rows.len(), 6, "{curve}");
+    let best = rows
+        .iter()
+        .fold(rows[0], |b, r| if r.1 > b.1 { *r } else { b });
+    // best/ is a whole checkpoint of that evaluation's agent, and the run records it.
+    let kept = progress_of(&whole.join("best"));
+    assert_eq!(kept["env_steps"].as_u64(), Some(best.0), "{kept}");
+    assert_eq!(kept["best"][0].as_u64(), Some(best.0), "{kept}");
+    assert_eq!(kept["best"][1].as_f64(), Some(best.1), "{kept}");
+    assert_eq!(progress_of(&whole.join("checkpoint"))["best"], kept["best"]);
+    // The run's policy is its best one: `checkpoint:RUN` evaluates best/, not the latest
+    // (this run's best evaluation is not its last).
+    assert_ne!(best.0, rows.last().unwrap().0);
+    let evaluated = |dir: &Path| {
+        let out = ok(&[
+            "eval",
+            "--plant",
+            "pendulum",
+            "--controller",
+            &format!("checkpoint:{}", dir.display()),
+            "--seeds",
+            "2",
+            "--format",
+            "json",
+        ]);
+        let report: serde_json::Value = serde_json::from_str(&out).unwrap();
+        report["mean"].clone()
+    };
+    assert_eq!(evaluated(&whole), evaluated(&whole.join("best")));
+    assert_ne!(evaluated(&whole), evaluated(&whole.join("checkpoint")));
+    // A run stopped with a best policy pending that its checkpoint does not record (found
+    // after it: a crash between the two writes), made here from the checkpoint with another
+    // record. The resume drops it and finds the same best again, bit for bit.
+    run(
+        &small("sac"),
+        &[
+            &["--out", parts.to_str().unwrap(), "--until", "500"][..],
+            &keep,
+        ]
+        .concat(),
+    );
+    let pending = parts.join(".best.pending");
+    std::fs::create_dir_all(&pending).unwrap();
+    for entry in std::fs::read_dir(parts.join("checkpoint")).unwrap() {
+        let entry = entry.unwrap();
+        std::fs::copy(entry.path(), pending.join(entry.file_name())).unwrap();
+    }
+    let text = String::from_utf8(read(&pending.join("state.json"))).unwrap();
+    let mut state: serde_json::Value = serde_json::from_str(&text).unwrap();
+    state["progress"]["best"] = serde_json::json!([700, 1e9]);
+    std::fs::write(pending.join("state.json"), state.to_string()).unwrap();
+    ok(&["train", "--resume", parts.to_str().unwrap()]);
+    assert_same_run(
+        &whole,
+        &parts,
+        &["actor", "critic", "critic_target", "temperature"],
+    );
+    assert_eq!(progress_of(&parts.join("best"))["best"], kept["best"]);
+    assert!(
+        tensors(&whole.join("best/actor.safetensors"))
+            == tensors(&parts.join("best/actor.safetensors"))
+    );
+    assert!(!parts.join(".best.pending").exists());
+    // Chosen on the protocol's own seeds, the best would flatter it: refused, nothing written.
+    let bad = scratch("best-bad");
+    let refused = mtlhrl(
+        &[
+            &small("sac").iter().map(String::as_str).collect::<Vec<_>>()[..],
+            &["--out", bad.to_str().unwrap(), "--set", "keep_best=\"iae\""],
+        ]
+        .concat(),
+    );
+    let stderr = String::from_utf8_lossy(&refused.stderr);
+    assert!(
+        !refused.status.success() && stderr.contains("train.eval_first_seed"),
+        "{stderr}"
+    );
+    assert!(!bad.join("checkpoint").exists());
+    for dir in [whole, parts, bad] {
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
+
 /// A quick MTLHRL budget on `plant`: 400 env steps, learning from step 200 with one update per
 /// step (the arm's training default holds each output for 5 steps), tiny networks.
 fn quick_mtlhrl(algo: &str, plant: &str, out: &Path, extra: &[&str]) -> Vec<String> {

@@ -76,7 +76,8 @@ pub fn run(args: TrainArgs) -> Result<()> {
     Ok(())
 }
 
-/// The run's end on stderr: finished or stopped, its counters, the last evaluation.
+/// The run's end on stderr: finished or stopped, its counters, the last evaluation and the
+/// best one kept (`train.keep_best`).
 fn say_where_it_stands(outcome: &TrainOutcome, spec: &TrainSpec, out: &std::path::Path) {
     let state = if outcome.finished {
         "finished"
@@ -95,6 +96,13 @@ fn say_where_it_stands(outcome: &TrainOutcome, spec: &TrainSpec, out: &std::path
         eprintln!(
             "last evaluation: return {:.3}, IAE {:.4}, ISE {:.4} over {} seeds",
             last.eval_return, last.iae, last.ise, spec.train.eval_seeds
+        );
+    }
+    if let Some((steps, score)) = p.best {
+        eprintln!(
+            "best evaluation by {:?} (score {score:.4}, higher better) at {steps} env steps; its policy in {}",
+            spec.train.keep_best,
+            out.join("best").display()
         );
     }
 }

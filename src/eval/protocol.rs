@@ -200,11 +200,29 @@ pub fn evaluate(
     controller_name: &str,
     config: &EvalConfig,
 ) -> Result<(EvalReport, Vec<Trajectory>)> {
+    let seeds = 0..config.seeds as u64;
+    evaluate_seeds(plant, controller, controller_name, config, seeds)
+}
+
+/// [`evaluate`] on the seeds `seeds` instead of `0..config.seeds` (a training run's
+/// evaluations on seeds held out from the protocol's).
+pub fn evaluate_seeds(
+    plant: &mut dyn Plant,
+    controller: &mut dyn Controller,
+    controller_name: &str,
+    config: &EvalConfig,
+    seeds: std::ops::Range<u64>,
+) -> Result<(EvalReport, Vec<Trajectory>)> {
     config.validate()?;
+    if seeds.is_empty() {
+        return Err(Error::Config(
+            "an evaluation needs at least one seed".into(),
+        ));
+    }
     let settings = config.metric_settings();
-    let mut per_seed = Vec::with_capacity(config.seeds);
-    let mut trajectories = Vec::with_capacity(config.seeds);
-    for seed in 0..config.seeds as u64 {
+    let mut per_seed = Vec::with_capacity(seeds.clone().count());
+    let mut trajectories = Vec::with_capacity(per_seed.capacity());
+    for seed in seeds {
         let trajectory = rollout(plant, controller, seed, &ResetOptions::default())?;
         per_seed.push(SeedResult {
             seed,
@@ -225,6 +243,32 @@ pub fn evaluate(
 mod tests {
     use super::*;
     use crate::control::{ControllerConfig, build_controller};
+
+    #[test]
+    fn an_evaluation_on_a_range_of_seeds_is_those_seeds_of_the_protocol_bit_for_bit() {
+        let mut plant = crate::plant::build_plant("pendulum", &toml::Table::new()).unwrap();
+        let mut random =
+            build_controller("random", plant.as_ref(), &ControllerConfig::default()).unwrap();
+        let config = EvalConfig {
+            seeds: 5,
+            ..EvalConfig::default()
+        };
+        let (all, _) = evaluate(plant.as_mut(), random.as_mut(), "random", &config).unwrap();
+        let (part, _) =
+            evaluate_seeds(plant.as_mut(), random.as_mut(), "random", &config, 3..5).unwrap();
+        assert_eq!(part.seeds, [3, 4]);
+        let returns = |r: &EvalReport| -> Vec<u64> {
+            r.per_seed
+                .iter()
+                .map(|s| s.metrics.episode_return.to_bits())
+                .collect()
+        };
+        assert_eq!(returns(&part), returns(&all)[3..]);
+        // The pendulum starts at a random angle: other seeds, other returns.
+        assert_ne!(returns(&part), returns(&all)[..2]);
+        let empty = evaluate_seeds(plant.as_mut(), random.as_mut(), "random", &config, 4..4);
+        assert!(matches!(empty, Err(Error::Config(_))));
+    }
 
     #[test]
     fn a_rollout_records_the_horizon_a_divergence_is_charged_up_to() {

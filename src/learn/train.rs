@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::{self, Controller, ControllerConfig};
 use crate::error::{Error, Result};
-use crate::eval::protocol::{EvalConfig, evaluate};
+use crate::eval::protocol::{EvalConfig, evaluate_seeds};
 use crate::learn::agent::{Agent, AlgoConfig, StabilityDiagnostics, explore_step};
 use crate::learn::checkpoint::{load_state, save_state, write_atomically};
 use crate::learn::ddpg::DdpgConfig;
@@ -164,6 +164,35 @@ impl Algo {
     }
 }
 
+/// Which in-training evaluation's policy a run keeps as its best (`train.keep_best`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum KeepBest {
+    /// None: the run's policy is its latest.
+    #[default]
+    None,
+    /// The highest mean return (the learner's objective).
+    Return,
+    /// The lowest mean IAE (the protocol's headline index).
+    Iae,
+    /// The lowest mean ISE.
+    Ise,
+}
+
+impl KeepBest {
+    /// The measure of `point`, higher better; `None` when nothing is kept (or the measure is
+    /// not finite: such an evaluation is never the best).
+    fn score(self, point: &CurvePoint) -> Option<f64> {
+        let score = match self {
+            KeepBest::None => None,
+            KeepBest::Return => Some(point.eval_return),
+            KeepBest::Iae => Some(-point.iae),
+            KeepBest::Ise => Some(-point.ise),
+        };
+        score.filter(|s| s.is_finite())
+    }
+}
+
 /// The `[train]` section of a run config.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -172,8 +201,15 @@ pub struct TrainConfig {
     pub total_steps: u64,
     /// Evaluate every this many env steps (and at the end).
     pub eval_every: u64,
-    /// Evaluation seeds 0..eval_seeds-1.
+    /// Number of seeds of the in-training evaluations.
     pub eval_seeds: usize,
+    /// First seed of the in-training evaluations (seeds `eval_first_seed..` +`eval_seeds`);
+    /// with `keep_best` they must lie outside the protocol's seeds `0..eval.seeds`.
+    pub eval_first_seed: u64,
+    /// Keep the policy of the best in-training evaluation by this measure in the run's `best/`
+    /// (as Stable-Baselines3's EvalCallback keeps its best model), updated with each
+    /// checkpoint; `checkpoint/` stays the latest.
+    pub keep_best: KeepBest,
     /// Write a checkpoint at the first episode end after every this many env steps.
     pub checkpoint_every: u64,
     /// Seed of the networks, the agent's noise and the training episodes (`--seed`).
@@ -191,6 +227,8 @@ impl Default for TrainConfig {
             total_steps: 100_000,
             eval_every: 10_000,
             eval_seeds: 5,
+            eval_first_seed: 0,
+            keep_best: KeepBest::None,
             checkpoint_every: 10_000,
             seed: 0,
             episode_horizons: Vec::new(),
@@ -223,6 +261,11 @@ impl TrainConfig {
         Ok(())
     }
 
+    /// The seeds of the in-training evaluations.
+    pub fn eval_seed_range(&self) -> std::ops::Range<u64> {
+        self.eval_first_seed..self.eval_first_seed.saturating_add(self.eval_seeds as u64)
+    }
+
     /// The control steps training episode `episode` runs at most, on a plant of `max_steps`
     /// steps of `dt` seconds.
     pub fn episode_steps(&self, episode: u64, dt: f64, max_steps: usize) -> usize {
@@ -246,7 +289,8 @@ pub struct TrainSpec {
     pub plant_table: toml::Table,
     /// `[train]`.
     pub train: TrainConfig,
-    /// `[eval]` (settling threshold, steady window; seeds come from `train.eval_seeds`).
+    /// `[eval]` (settling threshold, steady window; the in-training evaluations' seeds come
+    /// from `train.eval_first_seed` and `train.eval_seeds`).
     pub eval: EvalConfig,
     /// `[controller]`: the reference controller that anchors normalized returns.
     pub controller: ControllerConfig,
@@ -281,6 +325,14 @@ impl TrainSpec {
         };
         spec.train.validate()?;
         spec.eval.validate()?;
+        let seeds = spec.train.eval_seed_range();
+        if spec.train.keep_best != KeepBest::None && seeds.start < spec.eval.seeds as u64 {
+            // Chosen on the protocol's own seeds, the best policy's figures there would flatter.
+            return Err(Error::Config(format!(
+                "train.keep_best chooses on the in-training evaluations' seeds {}..{}, which overlap the protocol's 0..{} (eval.seeds): set train.eval_first_seed to at least {}",
+                seeds.start, seeds.end, spec.eval.seeds, spec.eval.seeds
+            )));
+        }
         Ok(spec)
     }
 
@@ -366,6 +418,10 @@ pub struct ProgressState {
     pub next_checkpoint: u64,
     /// Returns of the anchors of normalized returns on the evaluation seeds: (random, reference).
     pub anchors: Option<(f64, f64)>,
+    /// With `train.keep_best`, the best in-training evaluation so far: (env steps, its score:
+    /// the mean return, or minus the mean IAE or ISE).
+    #[serde(default)]
+    pub best: Option<(u64, f64)>,
 }
 
 /// One evaluation: a row of the learning curve.
@@ -471,6 +527,31 @@ impl RunDir {
         self.root.join("checkpoint")
     }
 
+    /// The best policy's checkpoint directory (`train.keep_best`).
+    pub fn best(&self) -> PathBuf {
+        self.root.join("best")
+    }
+
+    /// A best policy found since the last checkpoint: it becomes `best/` with the next
+    /// checkpoint, which records it, and is dropped by a resume from an earlier one.
+    fn best_pending(&self) -> PathBuf {
+        self.root.join(".best.pending")
+    }
+
+    /// Moves the pending best policy, if any, to `best/` (atomically, as a checkpoint).
+    fn promote_best(&self) -> Result<()> {
+        let pending = self.best_pending();
+        if !pending.is_dir() {
+            return Ok(());
+        }
+        write_atomically(&self.best(), |staging| {
+            // The staging directory is created empty: the pending one takes its place whole.
+            let moved =
+                std::fs::remove_dir(staging).and_then(|_| std::fs::rename(&pending, staging));
+            moved.map_err(|e| Error::Io(format!("{}: {e}", pending.display())))
+        })
+    }
+
     fn file(&self, name: &str) -> PathBuf {
         self.root.join(name)
     }
@@ -515,6 +596,11 @@ fn without_budget(text: &str) -> Option<toml::Table> {
     Some(table)
 }
 
+/// Removes directory `dir` and what it holds.
+fn remove_dir(dir: &Path) -> Result<()> {
+    std::fs::remove_dir_all(dir).map_err(|e| Error::Io(format!("{}: {e}", dir.display())))
+}
+
 /// The seed of training episode `k`.
 pub fn episode_seed(seed: u64, k: u64) -> u64 {
     1_000_000u64
@@ -527,8 +613,9 @@ fn mean_return(
     plant: &mut dyn Plant,
     controller: &mut dyn Controller,
     config: &EvalConfig,
+    seeds: std::ops::Range<u64>,
 ) -> Result<f64> {
-    Ok(evaluate(plant, controller, "anchor", config)?
+    Ok(evaluate_seeds(plant, controller, "anchor", config, seeds)?
         .0
         .mean
         .episode_return)
@@ -542,8 +629,9 @@ fn anchors(spec: &TrainSpec, plant: &mut dyn Plant) -> Result<Option<(f64, f64)>
         return Ok(None);
     };
     let mut random = control::build_controller("random", plant, &spec.controller)?;
-    let random = mean_return(plant, random.as_mut(), &config)?;
-    let reference = mean_return(plant, reference.as_mut(), &config)?;
+    let seeds = spec.train.eval_seed_range();
+    let random = mean_return(plant, random.as_mut(), &config, seeds.clone())?;
+    let reference = mean_return(plant, reference.as_mut(), &config, seeds)?;
     // A "reference" no better than random actions (the pendulum's torque-limited computed
     // torque cannot swing up) anchors nothing.
     Ok((reference > random + 1e-12).then_some((random, reference)))
@@ -592,6 +680,17 @@ pub fn train(
                 .load_agent(plant, &spec.controller, &dir.checkpoint(), state.agent)?;
         dir.trim_csv("curve.csv", CURVE_HEADER, 0, state.progress.env_steps)?;
         dir.trim_csv("episodes.csv", EPISODE_HEADER, 1, state.progress.env_steps)?;
+        // A best policy pending at the stop is this checkpoint's if the checkpoint records it
+        // (the stop came between the two writes); otherwise it is from after the checkpoint,
+        // and the run finds it again, bit for bit, or not at all (a changed budget).
+        if dir.best_pending().is_dir() {
+            let pending: CheckpointState = load_state(&dir.best_pending())?;
+            if pending.progress.best.is_some() && pending.progress.best == state.progress.best {
+                dir.promote_best()?;
+            } else {
+                remove_dir(&dir.best_pending())?;
+            }
+        }
         (agent, state.progress)
     } else {
         if dir.checkpoint().exists() {
@@ -604,6 +703,10 @@ pub fn train(
             .map_err(|e| Error::Io(format!("{}: {e}", dir.root.display())))?;
         dir.trim_csv("curve.csv", CURVE_HEADER, 0, 0)?;
         dir.trim_csv("episodes.csv", EPISODE_HEADER, 1, 0)?;
+        // Left by a run stopped before its first checkpoint.
+        if dir.best_pending().is_dir() {
+            remove_dir(&dir.best_pending())?;
+        }
         let progress = ProgressState {
             next_eval: spec.train.eval_every,
             next_checkpoint: spec.train.checkpoint_every,
@@ -618,8 +721,8 @@ pub fn train(
     let wall_before = progress.wall_seconds;
     let updates_before = agent.updates();
     let mut last = None;
-    let write_checkpoint = |agent: &dyn Agent, progress: &ProgressState| -> Result<()> {
-        write_atomically(&dir.checkpoint(), |staging| {
+    let save_to = |target: &Path, agent: &dyn Agent, progress: &ProgressState| -> Result<()> {
+        write_atomically(target, |staging| {
             let state = CheckpointState {
                 algo: spec.algo,
                 plant: spec.plant.clone(),
@@ -630,16 +733,21 @@ pub fn train(
             save_state(&state, staging)
         })
     };
+    let write_checkpoint = |agent: &dyn Agent, progress: &ProgressState| -> Result<()> {
+        save_to(&dir.checkpoint(), agent, progress)?;
+        dir.promote_best()
+    };
     let evaluate_now = |agent: &mut dyn Agent,
                         progress: &ProgressState,
                         eval_plant: &mut dyn Plant|
      -> Result<CurvePoint> {
         let mut policy = agent.policy()?;
-        let (report, _) = evaluate(
+        let (report, _) = evaluate_seeds(
             eval_plant,
             policy.as_mut(),
             spec.algo.name(),
             &spec.eval_config(),
+            spec.train.eval_seed_range(),
         )?;
         let eval_return = report.mean.episode_return;
         let point = CurvePoint {
@@ -716,6 +824,12 @@ pub fn train(
             observer.step(&progress, ended.then_some(episode_return), rate);
             if progress.env_steps >= progress.next_eval || progress.env_steps == total {
                 let point = evaluate_now(agent.as_mut(), &progress, eval_plant)?;
+                if let Some(score) = spec.train.keep_best.score(&point)
+                    && progress.best.is_none_or(|(_, best)| score > best)
+                {
+                    progress.best = Some((point.env_steps, score));
+                    save_to(&dir.best_pending(), agent.as_ref(), &progress)?;
+                }
                 observer.evaluated(&point);
                 last = Some(point);
                 progress.next_eval += spec.train.eval_every;
@@ -896,11 +1010,14 @@ pub fn load_controller(
     Ok((policy, Some(trained)))
 }
 
-/// The greedy policy of a checkpoint directory (a run's `checkpoint/`, or the run directory
-/// holding one), with the spec it was trained with and its Lyapunov function if it has one.
+/// The greedy policy of a checkpoint directory (a run's `checkpoint/` or `best/`), or of a run
+/// directory: its `best/` when it kept one (`train.keep_best`), else its `checkpoint/`; with
+/// the spec it was trained with and its Lyapunov function if it has one.
 pub fn load_policy(dir: &Path) -> Result<(Box<dyn Controller>, Trained)> {
     let dir = if dir.join(crate::learn::checkpoint::STATE_FILE).is_file() {
         dir.to_path_buf()
+    } else if dir.join("best").is_dir() {
+        dir.join("best")
     } else {
         dir.join("checkpoint")
     };
