@@ -80,6 +80,23 @@ fn read(path: &Path) -> Vec<u8> {
     std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
+/// The mean indices of `mtlhrl eval --plant PLANT --controller checkpoint:DIR --seeds SEEDS`.
+fn evaluated(plant: &str, dir: &Path, seeds: usize) -> serde_json::Value {
+    let out = ok(&[
+        "eval",
+        "--plant",
+        plant,
+        "--controller",
+        &format!("checkpoint:{}", dir.display()),
+        "--seeds",
+        &seeds.to_string(),
+        "--format",
+        "json",
+    ]);
+    let report: serde_json::Value = serde_json::from_str(&out).unwrap();
+    report["mean"].clone()
+}
+
 /// Column of `wall_seconds` in curve.csv.
 const WALL_COLUMN: usize = 8;
 
@@ -189,19 +206,12 @@ fn an_interrupted_and_resumed_run_is_bit_identical_to_an_uninterrupted_one() {
         );
 
         // The trained policy evaluates through the common protocol.
-        let report = ok(&[
-            "eval",
-            "--plant",
-            "pendulum",
-            "--controller",
-            &format!("checkpoint:{}", whole.display()),
-            "--seeds",
-            "2",
-            "--format",
-            "json",
-        ]);
-        let report: serde_json::Value = serde_json::from_str(&report).unwrap();
-        assert!(report["mean"]["iae"].as_f64().unwrap().is_finite());
+        assert!(
+            evaluated("pendulum", &whole, 2)["iae"]
+                .as_f64()
+                .unwrap()
+                .is_finite()
+        );
         let _ = std::fs::remove_dir_all(&whole);
         let _ = std::fs::remove_dir_all(&parts);
     }
@@ -292,24 +302,32 @@ fn training_episodes_follow_their_cycle_of_lengths_and_resume_bit_identically() 
         &parts,
         &["actor", "critic", "critic_target", "temperature"],
     );
-    let bad = scratch("cycle-bad");
+    assert_refused(
+        "train.episode_horizons=[1.0, 0.0]",
+        "train.episode_horizons",
+    );
+    for dir in [whole, parts] {
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
+
+/// The small SAC run with `--set SET` fails, its error naming `key`, and leaves no checkpoint.
+fn assert_refused(set: &str, key: &str) {
+    let bad = scratch(&format!("refused-{key}"));
     let refused = mtlhrl(
         &[
             &small("sac").iter().map(String::as_str).collect::<Vec<_>>()[..],
-            &["--out", bad.to_str().unwrap()],
-            &["--set", "train.episode_horizons=[1.0, 0.0]"],
+            &["--out", bad.to_str().unwrap(), "--set", set],
         ]
         .concat(),
     );
     let stderr = String::from_utf8_lossy(&refused.stderr);
     assert!(
-        !refused.status.success() && stderr.contains("train.episode_horizons"),
+        !refused.status.success() && stderr.contains(key),
         "{stderr}"
     );
     assert!(!bad.join("checkpoint").exists());
-    for dir in [whole, parts, bad] {
-        let _ = std::fs::remove_dir_all(&dir);
-    }
+    let _ = std::fs::remove_dir_all(&bad);
 }
 
 /// `progress` of a checkpoint directory's sidecar.
@@ -358,23 +376,14 @@ fn the_best_evaluation_s_policy_is_kept_on_held_out_seeds_and_resumes_bit_identi
     // The run's policy is its best one: `checkpoint:RUN` evaluates best/, not the latest
     // (this run's best evaluation is not its last).
     assert_ne!(best.0, rows.last().unwrap().0);
-    let evaluated = |dir: &Path| {
-        let out = ok(&[
-            "eval",
-            "--plant",
-            "pendulum",
-            "--controller",
-            &format!("checkpoint:{}", dir.display()),
-            "--seeds",
-            "2",
-            "--format",
-            "json",
-        ]);
-        let report: serde_json::Value = serde_json::from_str(&out).unwrap();
-        report["mean"].clone()
-    };
-    assert_eq!(evaluated(&whole), evaluated(&whole.join("best")));
-    assert_ne!(evaluated(&whole), evaluated(&whole.join("checkpoint")));
+    assert_eq!(
+        evaluated("pendulum", &whole, 2),
+        evaluated("pendulum", &whole.join("best"), 2)
+    );
+    assert_ne!(
+        evaluated("pendulum", &whole, 2),
+        evaluated("pendulum", &whole.join("checkpoint"), 2)
+    );
     // A run stopped with a best policy pending that its checkpoint does not record (found
     // after it: a crash between the two writes), made here from the checkpoint with another
     // record. The resume drops it and finds the same best again, bit for bit.
@@ -409,21 +418,8 @@ fn the_best_evaluation_s_policy_is_kept_on_held_out_seeds_and_resumes_bit_identi
     );
     assert!(!parts.join(".best.pending").exists());
     // Chosen on the protocol's own seeds, the best would flatter it: refused, nothing written.
-    let bad = scratch("best-bad");
-    let refused = mtlhrl(
-        &[
-            &small("sac").iter().map(String::as_str).collect::<Vec<_>>()[..],
-            &["--out", bad.to_str().unwrap(), "--set", "keep_best=\"iae\""],
-        ]
-        .concat(),
-    );
-    let stderr = String::from_utf8_lossy(&refused.stderr);
-    assert!(
-        !refused.status.success() && stderr.contains("train.eval_first_seed"),
-        "{stderr}"
-    );
-    assert!(!bad.join("checkpoint").exists());
-    for dir in [whole, parts, bad] {
+    assert_refused("keep_best=\"iae\"", "train.eval_first_seed");
+    for dir in [whole, parts] {
         let _ = std::fs::remove_dir_all(&dir);
     }
 }
@@ -520,19 +516,8 @@ fn every_mtlhrl_variant_trains_on_both_plants_with_stability_figures() {
                 );
             }
             // The checkpoint evaluates through the common protocol.
-            let report = ok(&[
-                "eval",
-                "--plant",
-                plant,
-                "--controller",
-                &format!("checkpoint:{}", dir.display()),
-                "--seeds",
-                "1",
-                "--format",
-                "json",
-            ]);
-            let report: serde_json::Value = serde_json::from_str(&report).unwrap();
-            assert!(report["mean"]["iae"].as_f64().is_some(), "{report}");
+            let mean = evaluated(plant, &dir, 1);
+            assert!(mean["iae"].as_f64().is_some(), "{mean}");
             let _ = std::fs::remove_dir_all(&dir);
         }
     }
