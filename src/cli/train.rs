@@ -100,8 +100,8 @@ fn say_where_it_stands(outcome: &TrainOutcome, spec: &TrainSpec, out: &std::path
     }
     if let Some((steps, score)) = p.best {
         eprintln!(
-            "best evaluation by {:?} (score {score:.4}, higher better) at {steps} env steps; its policy in {}",
-            spec.train.keep_best,
+            "best evaluation: {} at {steps} env steps; its policy in {}",
+            spec.train.keep_best.describe(score),
             out.join("best").display()
         );
     }

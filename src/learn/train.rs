@@ -191,6 +191,16 @@ impl KeepBest {
         };
         score.filter(|s| s.is_finite())
     }
+
+    /// `score` in the measure's own terms, e.g. "IAE 2.7531".
+    pub fn describe(self, score: f64) -> String {
+        match self {
+            KeepBest::None => String::new(),
+            KeepBest::Return => format!("return {score:.4}"),
+            KeepBest::Iae => format!("IAE {:.4}", -score),
+            KeepBest::Ise => format!("ISE {:.4}", -score),
+        }
+    }
 }
 
 /// The `[train]` section of a run config.
