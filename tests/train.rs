@@ -255,11 +255,23 @@ fn bad_training_invocations_fail_clearly_and_leave_runs_alone() {
         .concat(),
     );
     assert!(again.contains("already holds a run"), "{again}");
+    let changed = failure(&["train", "--resume", dir_s, "--set", "sac.tau=0.5"]);
     assert!(
-        failure(&["train", "--resume", dir_s, "--set", "sac.tau=0.5"])
-            .contains("only train.total_steps")
+        changed.contains("at sac.tau (checkpoint 0.005, this run 0.5); only train.total_steps"),
+        "{changed}"
     );
     assert_eq!(read(&dir.join("checkpoint/actor.safetensors")), before);
+    // A checkpoint written before a key existed (here without train.episode_horizons) resumes:
+    // the missing key takes its default, which is this run's value.
+    let state_path = dir.join("checkpoint/state.json");
+    let mut state: serde_json::Value = serde_json::from_slice(&read(&state_path)).unwrap();
+    let config = state["config"].as_str().unwrap().to_string();
+    let older = config.replace("episode_horizons = []\n", "");
+    assert_ne!(older, config, "the stored config has no episode_horizons line to drop");
+    state["config"] = older.into();
+    std::fs::write(&state_path, serde_json::to_vec(&state).unwrap()).unwrap();
+    ok(&["train", "--resume", dir_s, "--set", "total_steps=400"]);
+    assert_eq!(progress_of(&dir.join("checkpoint"))["env_steps"], 400);
     let _ = std::fs::remove_dir_all(&dir);
 }
 

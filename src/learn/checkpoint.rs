@@ -191,13 +191,31 @@ fn write_stopping_after(
     if stop == Some(Stage::Staged) {
         return Ok(());
     }
+    swap_in(dir, &staging, stop)
+}
+
+/// Moves the whole checkpoint directory `source` to `dir`, replacing the one there: `source`
+/// stays whole until it is renamed into place, so a crash at any point leaves it to be moved
+/// again, and `dir` whole or put back by [`recover`].
+pub fn move_in(dir: &Path, source: &Path) -> Result<()> {
+    recover(dir)?;
+    let (_, old) = siblings(dir);
+    if old.exists() {
+        std::fs::remove_dir_all(&old).map_err(|e| io(&old, e))?;
+    }
+    swap_in(dir, source, None)
+}
+
+/// The swap of both writes: `dir` aside, `source` in, the old one deleted.
+fn swap_in(dir: &Path, source: &Path, stop: Option<Stage>) -> Result<()> {
+    let (_, old) = siblings(dir);
     if dir.exists() {
         std::fs::rename(dir, &old).map_err(|e| io(dir, e))?;
     }
     if stop == Some(Stage::MovedAside) {
         return Ok(());
     }
-    std::fs::rename(&staging, dir).map_err(|e| io(dir, e))?;
+    std::fs::rename(source, dir).map_err(|e| io(dir, e))?;
     if stop == Some(Stage::SwappedIn) {
         return Ok(());
     }
@@ -256,6 +274,28 @@ mod tests {
         });
         assert!(failed.is_err());
         assert_eq!(read_version(&dir), (3, true));
+        std::fs::remove_dir_all(&root).unwrap();
+    }
+
+    #[test]
+    fn a_checkpoint_moved_in_survives_a_crash_mid_move_and_moves_in_on_the_retry() {
+        let root = std::env::temp_dir().join(format!("mtlhrl-ckpt-move-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&root);
+        let (dir, source) = (root.join("best"), root.join("pending"));
+        write_atomically(&dir, write_version(1)).unwrap();
+        write_atomically(&source, write_version(2)).unwrap();
+        // A crash after the old one went aside: it is put back, and the source is still whole.
+        swap_in(&dir, &source, Some(Stage::MovedAside)).unwrap();
+        assert!(recover(&dir).unwrap());
+        assert_eq!(read_version(&dir), (1, true));
+        assert_eq!(read_version(&source), (2, true));
+        move_in(&dir, &source).unwrap();
+        assert_eq!(read_version(&dir), (2, true));
+        let entries: Vec<_> = std::fs::read_dir(&root)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(entries, vec!["best"]);
         std::fs::remove_dir_all(&root).unwrap();
     }
 

@@ -18,7 +18,7 @@ use crate::control::{self, Controller, ControllerConfig};
 use crate::error::{Error, Result};
 use crate::eval::protocol::{EvalConfig, evaluate_seeds};
 use crate::learn::agent::{Agent, AlgoConfig, StabilityDiagnostics, explore_step};
-use crate::learn::checkpoint::{load_state, save_state, write_atomically};
+use crate::learn::checkpoint::{load_state, move_in, save_state, write_atomically};
 use crate::learn::ddpg::DdpgConfig;
 use crate::learn::mtlhrl::{Hierarchy, MtlhrlConfig};
 use crate::learn::ppo::PpoConfig;
@@ -548,18 +548,14 @@ impl RunDir {
         self.root.join(".best.pending")
     }
 
-    /// Moves the pending best policy, if any, to `best/` (atomically, as a checkpoint).
+    /// Moves the pending best policy, if any, to `best/` (a crash mid-move leaves the pending
+    /// one in place for the resume to move again).
     fn promote_best(&self) -> Result<()> {
         let pending = self.best_pending();
         if !pending.is_dir() {
             return Ok(());
         }
-        write_atomically(&self.best(), |staging| {
-            // The staging directory is created empty: the pending one takes its place whole.
-            let moved =
-                std::fs::remove_dir(staging).and_then(|_| std::fs::rename(&pending, staging));
-            moved.map_err(|e| Error::Io(format!("{}: {e}", pending.display())))
-        })
+        move_in(&self.best(), &pending)
     }
 
     fn file(&self, name: &str) -> PathBuf {
@@ -597,13 +593,37 @@ fn cell(v: Option<f64>) -> String {
     v.map_or_else(String::new, |v| format!("{v}"))
 }
 
-/// A config text without `train.total_steps`, the one key a resumed run may change.
-fn without_budget(text: &str) -> Option<toml::Table> {
-    let mut table: toml::Table = text.parse().ok()?;
-    if let Some(toml::Value::Table(train)) = table.get_mut("train") {
-        train.remove("total_steps");
+/// Where a checkpoint's config differs from `spec`'s, `train.total_steps` aside (the one key a
+/// resumed run may change): each `section.key` with both values. The stored config is read
+/// through the spec's parser first, so a key added since the checkpoint was written takes its
+/// default there instead of counting as a difference.
+fn config_differences(spec: &TrainSpec, stored: &str) -> Result<Vec<String>> {
+    let unreadable = |e: String| Error::Config(format!("the checkpoint's config: {e}"));
+    let table: toml::Table = stored.parse().map_err(|e: toml::de::Error| unreadable(e.to_string()))?;
+    let mut stored = TrainSpec::from_table(spec.algo, &spec.plant, &table)
+        .map_err(|e| unreadable(e.to_string()))?;
+    stored.train.total_steps = spec.train.total_steps;
+    let mut differences = Vec::new();
+    table_differences("", &stored.table()?, &spec.table()?, &mut differences);
+    Ok(differences)
+}
+
+/// Appends to `out` each key under `prefix` whose value differs between `a` and `b`.
+fn table_differences(prefix: &str, a: &toml::Table, b: &toml::Table, out: &mut Vec<String>) {
+    let keys: std::collections::BTreeSet<&String> = a.keys().chain(b.keys()).collect();
+    for key in keys {
+        let path = format!("{prefix}{key}");
+        match (a.get(key), b.get(key)) {
+            (Some(toml::Value::Table(x)), Some(toml::Value::Table(y))) => {
+                table_differences(&format!("{path}."), x, y, out)
+            }
+            (x, y) if x != y => {
+                let show = |v: Option<&toml::Value>| v.map_or("absent".to_string(), |v| v.to_string());
+                out.push(format!("{path} (checkpoint {}, this run {})", show(x), show(y)));
+            }
+            _ => {}
+        }
     }
-    Some(table)
 }
 
 /// Removes directory `dir` and what it holds.
@@ -678,10 +698,12 @@ pub fn train(
     let (mut agent, mut progress) = if resume {
         let state: CheckpointState = load_state(&dir.checkpoint())?;
         state.matches(spec.algo, &spec.plant)?;
-        if without_budget(&state.config) != without_budget(&config_text) {
-            return Err(Error::Config(
-                "the checkpoint's config differs from this run's; only train.total_steps may change on --resume".into(),
-            ));
+        let differences = config_differences(spec, &state.config)?;
+        if !differences.is_empty() {
+            return Err(Error::Config(format!(
+                "the checkpoint's config differs from this run's at {}; only train.total_steps may change on --resume",
+                differences.join(", ")
+            )));
         }
         std::fs::write(dir.file("config.toml"), &config_text)
             .map_err(|e| Error::Io(format!("{}: {e}", dir.root.display())))?;
