@@ -82,6 +82,10 @@ pub struct MtlhrlConfig {
     /// The dual step follows the batch's mean normalized slack, signed (lambda falls where the
     /// constraint holds), instead of its mean hinge (which can only raise lambda).
     pub signed_dual_step: bool,
+    /// Weight of V's decrease rate E[LV] / E[V] at the policy's action in the low actor's loss,
+    /// whatever lambda: the model's gradient of how fast V falls (grad V^T B along the action),
+    /// where the critic's gradient is weak; 0: off. Taken on the constraint's updates.
+    pub lyapunov_descent: f64,
     /// Weight of the term holding mean V at the mean of the pretrained e^T P e.
     pub scale_weight: f64,
     /// The low level holds each output for this many control steps (the reference law under it
@@ -160,6 +164,7 @@ impl Default for MtlhrlConfig {
             max_multiplier: 100.0,
             halve_multiplier_on_violation: false,
             signed_dual_step: true,
+            lyapunov_descent: 0.0,
             scale_weight: 1.0,
             action_repeat: 1,
             time_input: false,
@@ -223,10 +228,11 @@ impl MtlhrlConfig {
             self.max_multiplier,
             self.scale_weight,
             self.violation_priority,
+            self.lyapunov_descent,
         ];
         if non_negative.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
             return fail(
-                "subgoal_weight, bound, initial_multiplier, max_multiplier, scale_weight and violation_priority must be >= 0",
+                "subgoal_weight, bound, initial_multiplier, max_multiplier, scale_weight, violation_priority and lyapunov_descent must be >= 0",
             );
         }
         if self.kl_limit.is_some_and(|d| !(d.is_finite() && d > 0.0)) {

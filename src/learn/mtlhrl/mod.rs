@@ -452,9 +452,11 @@ impl Mtlhrl {
             let stored = self.stored_actions(&sample.observations, &bases, &sample.actions);
             let terms = self.model_terms(&errors, &stored, &times)?;
             // The hinge's term weighs lambda times the slack: at lambda = 0 (where the dual step
-            // keeps it while the constraint holds) it adds exactly nothing to the actor's
-            // gradient, so neither the term's graph nor V's gradient is built.
-            let actor_term = moves && self.multiplier > 0.0;
+            // keeps it while the constraint holds) and without the descent term it adds exactly
+            // nothing to the actor's gradient, so neither the term's graph nor V's gradient is
+            // built.
+            let descent = self.config.lyapunov_descent;
+            let actor_term = moves && (self.multiplier > 0.0 || descent > 0.0);
             let squashed = if actor_term {
                 policy_sample.squashed.clone()
             } else {
@@ -504,8 +506,17 @@ impl Mtlhrl {
                     // du - shift is 0 with du's gradient: the slack keeps its value at u_p.
                     let slack = batch(&at_policy, rows, 1, &actor_device)
                         + ((du - shift) * gain).sum_dim(1);
-                    let hinge = slack.clamp_min(0.0).mean();
-                    Some(loss + hinge.mul_scalar(self.multiplier))
+                    let hinge = slack.clone().clamp_min(0.0).mean();
+                    let mut loss = loss + hinge.mul_scalar(self.multiplier);
+                    if descent > 0.0 {
+                        // E[LV] / E[V], with E[LV] = E[slack] + bound - decay_rate E[V]: the
+                        // same gradient, in units of V's mean (a per-row LV / V would weigh the
+                        // noise-dominated states near the target most).
+                        let mean_value = value.iter().sum::<f64>() / rows as f64;
+                        let rate = slack.mean().div_scalar(mean_value.max(1e-12));
+                        loss = loss + rate.mul_scalar(descent);
+                    }
+                    Some(loss)
                 }
                 (loss, _) => loss,
             };
@@ -1277,7 +1288,7 @@ mod tests {
     }
 
     #[test]
-    fn the_constraint_s_actor_term_moves_the_actor_only_with_lambda_above_zero() {
+    fn the_constraint_s_actor_term_moves_the_actor_only_with_lambda_above_zero_or_the_descent_term() {
         // decay_rate = 100 makes the slack LV + decay V - bound positive wherever V is not
         // small, so the hinge has rows to act on.
         let config = MtlhrlConfig {
@@ -1306,9 +1317,12 @@ mod tests {
         let dir = std::env::temp_dir().join(format!("mtlhrl-actor-term-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let state = agent.save(&dir).unwrap();
-        let stepped = |multiplier: f64| {
+        let stepped = |multiplier: f64, descent: f64| {
             let mut copy = Mtlhrl::load(
-                config.clone(),
+                MtlhrlConfig {
+                    lyapunov_descent: descent,
+                    ..config.clone()
+                },
                 plant.spec(),
                 plant.dynamics(),
                 &controllers,
@@ -1320,12 +1334,17 @@ mod tests {
             copy.low_update(0.5).unwrap();
             flat_parameters(&copy.low.actor)
         };
-        let (free, held, again) = (stepped(0.0), stepped(50.0), stepped(0.0));
+        let (free, held, again) = (stepped(0.0, 0.0), stepped(50.0, 0.0), stepped(0.0, 0.0));
+        let descending = stepped(0.0, 1.0);
         std::fs::remove_dir_all(&dir).ok();
         assert_eq!(free, again, "an update is a function of the agent's state");
         assert_ne!(
             free, held,
             "lambda = 50 adds the hinge's gradient to the actor's"
+        );
+        assert_ne!(
+            free, descending,
+            "the descent term moves the actor at lambda = 0"
         );
     }
 
