@@ -267,7 +267,10 @@ fn bad_training_invocations_fail_clearly_and_leave_runs_alone() {
     let mut state: serde_json::Value = serde_json::from_slice(&read(&state_path)).unwrap();
     let config = state["config"].as_str().unwrap().to_string();
     let older = config.replace("episode_horizons = []\n", "");
-    assert_ne!(older, config, "the stored config has no episode_horizons line to drop");
+    assert_ne!(
+        older, config,
+        "the stored config has no episode_horizons line to drop"
+    );
     state["config"] = older.into();
     std::fs::write(&state_path, serde_json::to_vec(&state).unwrap()).unwrap();
     ok(&["train", "--resume", dir_s, "--set", "total_steps=400"]);

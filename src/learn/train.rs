@@ -599,7 +599,9 @@ fn cell(v: Option<f64>) -> String {
 /// default there instead of counting as a difference.
 fn config_differences(spec: &TrainSpec, stored: &str) -> Result<Vec<String>> {
     let unreadable = |e: String| Error::Config(format!("the checkpoint's config: {e}"));
-    let table: toml::Table = stored.parse().map_err(|e: toml::de::Error| unreadable(e.to_string()))?;
+    let table: toml::Table = stored
+        .parse()
+        .map_err(|e: toml::de::Error| unreadable(e.to_string()))?;
     let mut stored = TrainSpec::from_table(spec.algo, &spec.plant, &table)
         .map_err(|e| unreadable(e.to_string()))?;
     stored.train.total_steps = spec.train.total_steps;
@@ -618,8 +620,13 @@ fn table_differences(prefix: &str, a: &toml::Table, b: &toml::Table, out: &mut V
                 table_differences(&format!("{path}."), x, y, out)
             }
             (x, y) if x != y => {
-                let show = |v: Option<&toml::Value>| v.map_or("absent".to_string(), |v| v.to_string());
-                out.push(format!("{path} (checkpoint {}, this run {})", show(x), show(y)));
+                let show =
+                    |v: Option<&toml::Value>| v.map_or("absent".to_string(), |v| v.to_string());
+                out.push(format!(
+                    "{path} (checkpoint {}, this run {})",
+                    show(x),
+                    show(y)
+                ));
             }
             _ => {}
         }

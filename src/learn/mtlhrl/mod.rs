@@ -1288,7 +1288,8 @@ mod tests {
     }
 
     #[test]
-    fn the_constraint_s_actor_term_moves_the_actor_only_with_lambda_above_zero_or_the_descent_term() {
+    fn the_constraint_s_actor_term_moves_the_actor_only_with_lambda_above_zero_or_the_descent_term()
+    {
         // decay_rate = 100 makes the slack LV + decay V - bound positive wherever V is not
         // small, so the hinge has rows to act on.
         let config = MtlhrlConfig {
