@@ -279,6 +279,49 @@ fn bad_training_invocations_fail_clearly_and_leave_runs_alone() {
 }
 
 #[test]
+fn a_resume_on_another_matmul_kernel_says_so_and_the_checkpoint_records_both() {
+    let dir = scratch("kernels");
+    let dir_s = dir.to_str().unwrap();
+    run(
+        &small("sac"),
+        &[
+            "--out",
+            dir_s,
+            "--set",
+            "total_steps=200",
+            "--set",
+            "eval_every=200",
+        ],
+    );
+    let state_path = dir.join("checkpoint/state.json");
+    let kernels = |path: &Path| -> serde_json::Value {
+        serde_json::from_slice::<serde_json::Value>(&read(path)).unwrap()["kernels"].clone()
+    };
+    let here = mtlhrl::learn::matmul_kernel();
+    assert_eq!(kernels(&state_path), serde_json::json!([here]));
+    // As if the first part had run on a machine with another kernel.
+    let mut state: serde_json::Value = serde_json::from_slice(&read(&state_path)).unwrap();
+    state["kernels"] = serde_json::json!(["elsewhere"]);
+    std::fs::write(&state_path, serde_json::to_vec(&state).unwrap()).unwrap();
+    let resumed = mtlhrl(&["train", "--resume", dir_s, "--set", "total_steps=400"]);
+    assert!(resumed.status.success());
+    let stderr = String::from_utf8_lossy(&resumed.stderr);
+    let note = format!(
+        "note: the checkpoint was trained with the elsewhere matmul kernel, this machine has the {here}: the run goes on, but not bit for bit"
+    );
+    assert!(stderr.contains(&note), "{stderr}");
+    let log = String::from_utf8(read(&dir.join("train.log"))).unwrap();
+    assert!(log.contains(&note), "{log}");
+    assert_eq!(kernels(&state_path), serde_json::json!(["elsewhere", here]));
+    // A kernel the run has seen already needs no note.
+    let again = mtlhrl(&["train", "--resume", dir_s, "--set", "total_steps=600"]);
+    assert!(again.status.success());
+    assert!(!String::from_utf8_lossy(&again.stderr).contains("note:"));
+    assert_eq!(kernels(&state_path), serde_json::json!(["elsewhere", here]));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
 fn training_episodes_follow_their_cycle_of_lengths_and_resume_bit_identically() {
     let whole = scratch("cycle-whole");
     let parts = scratch("cycle-parts");

@@ -245,6 +245,7 @@ struct Quiet;
 impl Observer for Quiet {
     fn step(&mut self, _: &crate::learn::train::ProgressState, _: Option<f64>, _: f64) {}
     fn evaluated(&mut self, _: &crate::learn::train::CurvePoint) {}
+    fn note(&mut self, _: &str) {}
 }
 
 /// Env-steps/s of the whole training loop (act, plant step, observe and learn, CSV logging) of

@@ -192,6 +192,8 @@ fn learn(args: &BenchLearnArgs) -> Result<()> {
     };
     let python = args.compare.then_some(args.python.as_str());
     let rounds = args.rounds;
+    // The figures depend on it (docs/benchmarks.md: AVX-512 against AVX2).
+    eprintln!("matmul kernel: {}", mtlhrl::learn::matmul_kernel());
     let report = learn::report(
         &algos,
         args.updates,

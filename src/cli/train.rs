@@ -108,7 +108,7 @@ fn say_where_it_stands(outcome: &TrainOutcome, spec: &TrainSpec, out: &std::path
 }
 
 /// The training progress on stderr: a bar with the episode return, the last evaluation's IAE,
-/// and updates/s; a line per evaluation, also appended to `train.log`.
+/// and updates/s; a line per evaluation (and per note), also appended to `train.log`.
 struct Progress {
     bar: indicatif::ProgressBar,
     log: PathBuf,
@@ -129,6 +129,19 @@ impl Progress {
             last_return: None,
             last_iae: None,
         })
+    }
+
+    /// Appends `line` to `train.log`, warning on the bar where it cannot.
+    fn append(&self, line: &str) {
+        let appended = std::fs::OpenOptions::new()
+            .append(true)
+            .create(true)
+            .open(&self.log)
+            .and_then(|mut f| std::io::Write::write_all(&mut f, format!("{line}\n").as_bytes()));
+        if let Err(e) = appended {
+            self.bar
+                .println(format!("warning: cannot write {}: {e}", self.log.display()));
+        }
     }
 }
 
@@ -169,14 +182,12 @@ impl Observer for Progress {
             point.wall_seconds
         );
         self.bar.println(&line);
-        let appended = std::fs::OpenOptions::new()
-            .append(true)
-            .create(true)
-            .open(&self.log)
-            .and_then(|mut f| std::io::Write::write_all(&mut f, format!("{line}\n").as_bytes()));
-        if let Err(e) = appended {
-            self.bar
-                .println(format!("warning: cannot write {}: {e}", self.log.display()));
-        }
+        self.append(&line);
+    }
+
+    fn note(&mut self, line: &str) {
+        // On stderr even without a terminal, where the bar hides its own lines.
+        self.bar.suspend(|| eprintln!("{line}"));
+        self.append(line);
     }
 }

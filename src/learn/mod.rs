@@ -45,6 +45,27 @@ pub fn seed_backend(seed: u64) {
     cpu().seed(seed);
 }
 
+/// The matrix-multiply kernel burn's CPU backend runs on this machine: gemm picks it at run
+/// time (AVX-512 where the CPU has it, else AVX2 with FMA, else scalar code), and the kernels
+/// sum in different orders, so a training repeats bit for bit only on machines with the same
+/// kernel (necessary, not sufficient: gemm's blocking also follows the caches' sizes).
+pub fn matmul_kernel() -> &'static str {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            "x86_64 AVX-512"
+        } else if std::arch::is_x86_feature_detected!("fma") {
+            "x86_64 AVX2+FMA"
+        } else {
+            "x86_64 scalar"
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        std::env::consts::ARCH
+    }
+}
+
 /// A `rows x cols` tensor from row-major f64 values, in the device's float type (f32 unless a
 /// process configured f64).
 pub fn batch(values: &[f64], rows: usize, cols: usize, device: &Device) -> Tensor<2> {

@@ -395,6 +395,10 @@ pub struct CheckpointState {
     pub progress: ProgressState,
     /// The agent's own state.
     pub agent: serde_json::Value,
+    /// The matmul kernels ([`crate::learn::matmul_kernel`]) of the machines that trained the
+    /// run, in the order they joined it (empty where the checkpoint predates the record).
+    #[serde(default)]
+    pub kernels: Vec<String>,
 }
 
 impl CheckpointState {
@@ -685,6 +689,8 @@ pub trait Observer {
     );
     /// After every evaluation.
     fn evaluated(&mut self, point: &CurvePoint);
+    /// A note on the run for its log (a resume on another machine's kernels).
+    fn note(&mut self, line: &str);
 }
 
 /// Trains `spec` on `plant` (evaluating on `eval_plant`), writing into `dir`; resumes from
@@ -702,6 +708,8 @@ pub fn train(
     std::fs::create_dir_all(&dir.root)
         .map_err(|e| Error::Io(format!("{}: {e}", dir.root.display())))?;
     let config_text = toml::to_string(&spec.table()?).map_err(|e| Error::Config(e.to_string()))?;
+    let kernel = crate::learn::matmul_kernel();
+    let mut kernels = vec![kernel.to_string()];
     let (mut agent, mut progress) = if resume {
         let state: CheckpointState = load_state(&dir.checkpoint())?;
         state.matches(spec.algo, &spec.plant)?;
@@ -729,6 +737,16 @@ pub fn train(
             } else {
                 remove_dir(&dir.best_pending())?;
             }
+        }
+        if !state.kernels.is_empty() && !state.kernels.iter().any(|k| k == kernel) {
+            observer.note(&format!(
+                "note: the checkpoint was trained with the {} matmul kernel, this machine has the {kernel}: the run goes on, but not bit for bit as it would have there",
+                state.kernels.join(" and ")
+            ));
+        }
+        kernels = state.kernels;
+        if !kernels.iter().any(|k| k == kernel) {
+            kernels.push(kernel.to_string());
         }
         (agent, state.progress)
     } else {
@@ -768,6 +786,7 @@ pub fn train(
                 config: config_text.clone(),
                 progress: progress.clone(),
                 agent: agent.save(staging)?,
+                kernels: kernels.clone(),
             };
             save_state(&state, staging)
         })

@@ -400,6 +400,38 @@ fn stability_figure(
     Ok(true)
 }
 
+/// The report's line on the matmul kernels the runs were trained with: rows of different
+/// kernels differ in their last bits, and a run resumed on another kernel is neither's.
+fn kernel_line(outputs: &BTreeMap<&str, TaskOutputs>) -> String {
+    let mut runs: BTreeMap<String, usize> = BTreeMap::new();
+    let mut mixed = Vec::new();
+    for (name, output) in outputs {
+        match output.kernels.as_slice() {
+            [] => {}
+            [one] => *runs.entry(one.clone()).or_default() += 1,
+            _ => mixed.push(*name),
+        }
+    }
+    if runs.is_empty() && mixed.is_empty() {
+        return String::new();
+    }
+    let mut line = format!(
+        "\nMatmul kernels the runs were trained with (gemm picks one at run time; a run repeats bit for bit only on the same): {}.",
+        runs.iter()
+            .map(|(kernel, n)| format!("{kernel} {n}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    if !mixed.is_empty() {
+        line.push_str(&format!(
+            " Trained on more than one (resumed on another machine): {}.",
+            mixed.join(", ")
+        ));
+    }
+    line.push('\n');
+    line
+}
+
 /// Writes the tables (`tables/`), the figures (`figures/`), `report.md` and `report.html` of
 /// the grid in `root` from what its tasks have written; `command` is the command line that
 /// reproduces the grid. Returns the paths written.
@@ -432,6 +464,7 @@ pub fn write_report(root: &Path, plan: &Plan, command: &str) -> Result<Vec<Strin
         plan.eval_seeds,
         plan.stability_paths,
     );
+    md.push_str(&kernel_line(&outputs));
     for table in &plant_tables {
         let plant = table.plant.as_str();
         md.push_str(&format!("\n## {plant}\n\n{}\nAs CSV, JSON and LaTeX: `tables/table-{plant}.{{csv,json,tex}}`.\n", table.markdown()));
@@ -529,5 +562,28 @@ mod tests {
         assert_eq!(low, vec![(10.0, 1.0), (20.0, 2.0)]);
         assert_eq!(high, vec![(10.0, 3.0), (20.0, 4.0)]);
         assert!(band(&[]).is_none());
+    }
+
+    #[test]
+    fn the_kernel_line_counts_runs_per_kernel_and_names_the_mixed_ones() {
+        let with = |kernels: &[&str]| TaskOutputs {
+            eval: None,
+            stability: None,
+            trained: None,
+            kernels: kernels.iter().map(|k| k.to_string()).collect(),
+        };
+        let outputs: BTreeMap<&str, TaskOutputs> = [
+            ("sac-s0", with(&["avx2"])),
+            ("sac-s1", with(&["avx2"])),
+            ("ppo-s0", with(&["avx512"])),
+            ("ppo-s1", with(&["avx2", "avx512"])),
+            ("anchor", with(&[])),
+        ]
+        .into();
+        let line = kernel_line(&outputs);
+        assert!(line.contains("): avx2 2, avx512 1."), "{line}");
+        assert!(line.contains("another machine): ppo-s1."), "{line}");
+        // Checkpoints without the record: no line.
+        assert_eq!(kernel_line(&[("anchor", with(&[]))].into()), "");
     }
 }

@@ -111,6 +111,16 @@ pub struct TaskOutputs {
     pub stability: Option<StabilitySummary>,
     /// The last row of `curve.csv`: (env steps, wall seconds).
     pub trained: Option<(f64, f64)>,
+    /// The matmul kernels the run was trained with (its checkpoint's record; empty where it
+    /// has none).
+    pub kernels: Vec<String>,
+}
+
+/// The part of a checkpoint's `state.json` the report reads.
+#[derive(serde::Deserialize)]
+struct Kernels {
+    #[serde(default)]
+    kernels: Vec<String>,
 }
 
 fn read_json<T: serde::de::DeserializeOwned>(path: &Path) -> Result<Option<T>> {
@@ -135,10 +145,14 @@ impl TaskOutputs {
             }
             _ => None,
         };
+        let state = dir
+            .join("checkpoint")
+            .join(crate::learn::checkpoint::STATE_FILE);
         Ok(Self {
             eval: read_json(&dir.join("eval.json"))?,
             stability: read_json(&dir.join("stability").join("stability.json"))?,
             trained,
+            kernels: read_json::<Kernels>(&state)?.map_or_else(Vec::new, |k| k.kernels),
         })
     }
 }
@@ -858,6 +872,7 @@ mod tests {
                 eval: Some(serde_json::from_value(text).unwrap()),
                 stability: None,
                 trained: None,
+                kernels: Vec::new(),
             }
         };
         let runs = [
@@ -939,6 +954,7 @@ mod tests {
                 eval: Some(evaluation(seeds)),
                 stability: None,
                 trained: None,
+                kernels: Vec::new(),
             })
             .collect();
         let warm_start = evaluation(&warm);
@@ -965,6 +981,7 @@ mod tests {
             eval: Some(evaluation(&[(40, 1.0), (41, 2.0)])),
             stability: None,
             trained: None,
+            kernels: Vec::new(),
         };
         assert!(PairedDifference::of(&[&elsewhere], Some(&warm_start)).is_none());
     }
