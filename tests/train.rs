@@ -76,6 +76,21 @@ fn run(args: &[String], extra: &[&str]) {
     ok(&all);
 }
 
+/// A finished SAC run of 200 steps (one evaluation, one checkpoint) in `dir`.
+fn short_sac_run(dir: &str) {
+    run(
+        &small("sac"),
+        &[
+            "--out",
+            dir,
+            "--set",
+            "total_steps=200",
+            "--set",
+            "eval_every=200",
+        ],
+    );
+}
+
 fn read(path: &Path) -> Vec<u8> {
     std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
@@ -235,17 +250,7 @@ fn bad_training_invocations_fail_clearly_and_leave_runs_alone() {
     assert!(failure(&["train", "--resume", dir_s]).contains("no checkpoint"));
     assert!(!dir.join("checkpoint").exists());
     // A finished run refuses a second fresh start in its directory, and its checkpoint stays.
-    run(
-        &small("sac"),
-        &[
-            "--out",
-            dir_s,
-            "--set",
-            "total_steps=200",
-            "--set",
-            "eval_every=200",
-        ],
-    );
+    short_sac_run(dir_s);
     let before = read(&dir.join("checkpoint/actor.safetensors"));
     let again = failure(
         &[
@@ -282,17 +287,7 @@ fn bad_training_invocations_fail_clearly_and_leave_runs_alone() {
 fn a_resume_on_another_matmul_kernel_says_so_and_the_checkpoint_records_both() {
     let dir = scratch("kernels");
     let dir_s = dir.to_str().unwrap();
-    run(
-        &small("sac"),
-        &[
-            "--out",
-            dir_s,
-            "--set",
-            "total_steps=200",
-            "--set",
-            "eval_every=200",
-        ],
-    );
+    short_sac_run(dir_s);
     let state_path = dir.join("checkpoint/state.json");
     let kernels = |path: &Path| -> serde_json::Value {
         serde_json::from_slice::<serde_json::Value>(&read(path)).unwrap()["kernels"].clone()
