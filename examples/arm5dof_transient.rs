@@ -84,16 +84,12 @@ impl Controller for Feedforward {
 }
 
 /// The effective config: the arm's plant file with the training defaults' warm start.
-fn config(extra: &[String]) -> Result<RunConfig> {
-    let mut overrides: Vec<String> = [
-        "controller.computed_torque.natural_frequency=30",
-        "controller.computed_torque.damping_ratio=1.5",
-        "controller.computed_torque.observer.enabled=true",
-    ]
-    .map(String::from)
-    .to_vec();
-    overrides.extend_from_slice(extra);
-    Ok(RunConfig::load("arm5dof", None, &overrides, None)?)
+fn config(overrides: &[String]) -> Result<RunConfig> {
+    let table = mtlhrl::plant::with_training_plant_and_controller(
+        "arm5dof",
+        mtlhrl::plant::load_config("arm5dof", None)?,
+    )?;
+    Ok(RunConfig::from_table("arm5dof", table, overrides, None)?)
 }
 
 fn main() -> Result<()> {

@@ -53,6 +53,18 @@ pub fn from_section<T: Default + Serialize + DeserializeOwned>(table: &toml::Tab
     Ok(typed)
 }
 
+/// `top`'s keys written over `base`'s, nested tables merged key by key.
+pub fn overlay(base: &mut toml::Table, top: toml::Table) {
+    for (key, value) in top {
+        match (base.get_mut(&key), value) {
+            (Some(toml::Value::Table(inner)), toml::Value::Table(top)) => overlay(inner, top),
+            (_, value) => {
+                base.insert(key, value);
+            }
+        }
+    }
+}
+
 /// A typed config as a table, every field present (the effective config).
 pub fn to_table<T: Serialize>(config: &T) -> Result<toml::Table> {
     toml::Table::try_from(config).map_err(|e| Error::Config(e.to_string()))

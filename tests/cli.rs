@@ -97,6 +97,43 @@ fn eval_is_reproducible_and_its_printed_config_replays_it() {
 }
 
 #[test]
+fn training_defaults_evaluate_the_warm_start_law_that_set_spells_out() {
+    let with = |extra: &[&str]| {
+        // EVAL on two evaluation seeds.
+        let mut args: Vec<&str> = EVAL
+            .iter()
+            .map(|&a| if a == "20" { "2" } else { a })
+            .collect();
+        args.extend_from_slice(extra);
+        ok_json(&args)
+    };
+    let defaults = with(&["--training-defaults"]);
+    // configs/training/hyperchaos8d.toml: the LQR of the held action, R = 1e-6, and the
+    // absolute error cost.
+    let spelled = with(&[
+        "--set",
+        "controller.feedback_lqr.action_weight=0.000001",
+        "--set",
+        "controller.feedback_lqr.design=\"sampled\"",
+        "--set",
+        "plant.error_cost=\"absolute\"",
+    ]);
+    assert_eq!(defaults, spelled);
+    let plain = with(&[]);
+    assert_ne!(plain["mean"]["iae"], defaults["mean"]["iae"]);
+    // --set still goes on top of them.
+    let over = with(&[
+        "--training-defaults",
+        "--set",
+        "controller.feedback_lqr.action_weight=0.01",
+    ]);
+    assert_eq!(
+        over["config"]["controller"]["feedback_lqr"]["action_weight"],
+        0.01
+    );
+}
+
+#[test]
 fn plot_writes_labelled_png_and_svg_figures() {
     let dir = common::scratch("cli-figures").join("figures");
     let out = mtlhrl(&[

@@ -126,14 +126,23 @@ struct ConfigArgs {
     plant: String,
     #[command(flatten)]
     run: OverrideArgs,
+    /// Put the plant's training defaults' [plant] and [controller] keys
+    /// (configs/training/PLANT.toml) on top of the config, before --set: the reference is then
+    /// the warm-start law of the training runs (its tuned gains).
+    #[arg(long)]
+    training_defaults: bool,
 }
 
 impl ConfigArgs {
     /// The effective config of an evaluation-style run.
     fn load(&self, seeds: Option<usize>) -> Result<mtlhrl::eval::run::RunConfig> {
-        Ok(mtlhrl::eval::run::RunConfig::load(
+        let mut table = mtlhrl::plant::load_config(&self.plant, self.run.config.as_deref())?;
+        if self.training_defaults {
+            table = mtlhrl::plant::with_training_plant_and_controller(&self.plant, table)?;
+        }
+        Ok(mtlhrl::eval::run::RunConfig::from_table(
             &self.plant,
-            self.run.config.as_deref(),
+            table,
             &self.run.overrides,
             seeds,
         )?)

@@ -31,7 +31,21 @@ impl RunConfig {
         overrides: &[String],
         seeds: Option<usize>,
     ) -> Result<Self> {
-        let mut table = crate::plant::load_config(plant, path)?;
+        Self::from_table(
+            plant,
+            crate::plant::load_config(plant, path)?,
+            overrides,
+            seeds,
+        )
+    }
+
+    /// [`Self::load`] from a config table already read.
+    pub fn from_table(
+        plant: &str,
+        mut table: toml::Table,
+        overrides: &[String],
+        seeds: Option<usize>,
+    ) -> Result<Self> {
         config::apply_overrides(&mut table, overrides)?;
         let plant_table =
             crate::plant::effective_config(plant, &config::section(&table, "plant")?)?;

@@ -921,20 +921,6 @@ pub fn train(
     })
 }
 
-/// Per-plant training defaults (as RL Zoo's per-environment hyperparameters): each file may set
-/// `[plant]`, `[controller]` and `[train]` keys and any algorithm's section; a new run without
-/// `--config` takes the plant's file with these on top, its own algorithm's section only.
-const PLANT_TRAINING: &[(&str, &str)] = &[
-    (
-        "hyperchaos8d",
-        include_str!("../../configs/training/hyperchaos8d.toml"),
-    ),
-    (
-        "arm5dof",
-        include_str!("../../configs/training/arm5dof.toml"),
-    ),
-];
-
 /// `table` with plant `plant`'s training defaults for `algo` on top (none for a plant without
 /// a file).
 pub(crate) fn with_plant_training(
@@ -942,28 +928,11 @@ pub(crate) fn with_plant_training(
     plant: &str,
     algo: Algo,
 ) -> Result<toml::Table> {
-    let Some((_, text)) = PLANT_TRAINING.iter().find(|(id, _)| *id == plant) else {
-        return Ok(table);
-    };
-    let mut defaults: toml::Table = text.parse().map_err(|e: toml::de::Error| {
-        Error::Config(format!("built-in {plant} training defaults: {e}"))
-    })?;
+    let mut defaults = crate::plant::training_defaults(plant)?;
     defaults
         .retain(|name, _| name == algo.section() || ALGORITHMS.iter().all(|e| e.section != name));
-    overlay(&mut table, defaults);
+    crate::config::overlay(&mut table, defaults);
     Ok(table)
-}
-
-/// `top`'s keys written over `base`'s, nested tables merged key by key.
-fn overlay(base: &mut toml::Table, top: toml::Table) {
-    for (key, value) in top {
-        match (base.get_mut(&key), value) {
-            (Some(toml::Value::Table(inner)), toml::Value::Table(top)) => overlay(inner, top),
-            (_, value) => {
-                base.insert(key, value);
-            }
-        }
-    }
 }
 
 /// What a `train` invocation asks for: a new run, or the continuation of one.
@@ -1193,8 +1162,11 @@ mod tests {
 
     #[test]
     fn a_new_run_takes_its_plants_training_defaults_for_its_own_algorithm_only() {
-        for (plant, text) in PLANT_TRAINING {
-            let file: toml::Table = text.parse().unwrap();
+        let plants = crate::plant::PLANTS
+            .iter()
+            .filter(|p| p.training_defaults.is_some());
+        for plant in plants.map(|p| p.id) {
+            let file = crate::plant::training_defaults(plant).unwrap();
             for entry in ALGORITHMS {
                 let request = TrainRequest {
                     algo: Some(entry.algo),

@@ -40,6 +40,7 @@ pub const ENTRY: super::PlantEntry = super::PlantEntry {
     id: ID,
     description: DESCRIPTION,
     default_config: include_str!("../../configs/hyperchaos8d.toml"),
+    training_defaults: Some(include_str!("../../configs/training/hyperchaos8d.toml")),
     urdf: None,
     path_keys: &[],
     episode_keys: "horizon / dt",

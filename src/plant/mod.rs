@@ -299,6 +299,10 @@ pub struct PlantEntry {
     pub description: &'static str,
     /// The plant's config file (`configs/ID.toml`), every parameter documented.
     pub default_config: &'static str,
+    /// The plant's training defaults (`configs/training/ID.toml`: `[plant]`, `[controller]`
+    /// and `[train]` keys and algorithm sections that new training runs take on top of the
+    /// config file, as RL Zoo's per-environment hyperparameters), where it has them.
+    pub training_defaults: Option<&'static str>,
     /// The built-in robot description (URDF) the plant is simulated from, where it has one.
     pub urdf: Option<&'static str>,
     /// `[plant]` keys whose values name files on this machine (the service never opens such a
@@ -359,6 +363,29 @@ pub fn default_specs() -> Result<Vec<PlantSpec>> {
 pub fn load_config(id: &str, path: Option<&std::path::Path>) -> Result<toml::Table> {
     let entry = entry(id)?;
     crate::config::load(path, &format!("built-in {id} config"), entry.default_config)
+}
+
+/// Plant `id`'s training defaults as a table (empty where it has none).
+pub fn training_defaults(id: &str) -> Result<toml::Table> {
+    match entry(id)?.training_defaults {
+        Some(text) => text.parse().map_err(|e: toml::de::Error| {
+            crate::error::Error::Config(format!("built-in {id} training defaults: {e}"))
+        }),
+        None => Ok(toml::Table::new()),
+    }
+}
+
+/// `config` with plant `id`'s training defaults for its `[plant]` and `[controller]` sections
+/// on top: the plant and the warm-start law a training run of the defaults acts with (for
+/// evaluations of that law beside the runs).
+pub fn with_training_plant_and_controller(
+    id: &str,
+    mut config: toml::Table,
+) -> Result<toml::Table> {
+    let mut defaults = training_defaults(id)?;
+    defaults.retain(|name, _| name == "plant" || name == "controller");
+    crate::config::overlay(&mut config, defaults);
+    Ok(config)
 }
 
 #[cfg(test)]

@@ -36,6 +36,7 @@ pub const ENTRY: super::PlantEntry = super::PlantEntry {
     id: ID,
     description: DESCRIPTION,
     default_config: include_str!("../../configs/pendulum.toml"),
+    training_defaults: None,
     urdf: None,
     path_keys: &[],
     episode_keys: "max_steps",

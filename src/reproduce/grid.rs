@@ -470,6 +470,26 @@ pub fn algo_named(name: &str) -> Result<Algo> {
 mod tests {
     use super::*;
 
+    #[test]
+    fn each_warm_start_anchor_is_its_plant_s_training_defaults_law() {
+        use crate::eval::run::RunConfig;
+        for anchor in ANCHORS.iter().filter(|a| a.slug == WARM_START) {
+            let plant = anchor.plant;
+            let set: Vec<String> = anchor.set.iter().map(|s| s.to_string()).collect();
+            let anchored = RunConfig::load(plant, None, &set, None).unwrap();
+            let defaults = crate::plant::with_training_plant_and_controller(
+                plant,
+                crate::plant::load_config(plant, None).unwrap(),
+            )
+            .unwrap();
+            let trained = RunConfig::from_table(plant, defaults, &[], None).unwrap();
+            assert_eq!(anchored.controller, trained.controller, "{plant}");
+            // And the law differs from the plant file's, so the comparison has teeth.
+            let plain = RunConfig::load(plant, None, &[], None).unwrap();
+            assert_ne!(plain.controller, trained.controller, "{plant}");
+        }
+    }
+
     fn arg_after<'a>(step: &'a Step, flag: &str) -> Vec<&'a str> {
         step.args
             .windows(2)

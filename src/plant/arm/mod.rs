@@ -46,6 +46,7 @@ pub const ENTRY: super::PlantEntry = super::PlantEntry {
     id: ID,
     description: DESCRIPTION,
     default_config: include_str!("../../../configs/arm5dof.toml"),
+    training_defaults: Some(include_str!("../../../configs/training/arm5dof.toml")),
     urdf: Some(description::ARM5DOF_URDF),
     path_keys: &["urdf"],
     episode_keys: "horizon / dt",
