@@ -85,11 +85,7 @@ impl Controller for Feedforward {
 
 /// The effective config: the arm's plant file with the training defaults' warm start.
 fn config(overrides: &[String]) -> Result<RunConfig> {
-    let table = mtlhrl::plant::with_training_plant_and_controller(
-        "arm5dof",
-        mtlhrl::plant::load_config("arm5dof", None)?,
-    )?;
-    Ok(RunConfig::from_table("arm5dof", table, overrides, None)?)
+    Ok(RunConfig::load_training("arm5dof", None, overrides, None)?)
 }
 
 fn main() -> Result<()> {

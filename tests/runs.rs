@@ -315,6 +315,21 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
                 "plant.horizon=1.0",
             ],
         ),
+        (
+            json!({"plant": "hyperchaos8d", "controller": "reference", "seeds": 2,
+                   "training_defaults": true, "config": {"plant.horizon": 1.0}}),
+            vec![
+                "--plant",
+                "hyperchaos8d",
+                "--controller",
+                "reference",
+                "--seeds",
+                "2",
+                "--training-defaults",
+                "--set",
+                "plant.horizon=1.0",
+            ],
+        ),
     ] {
         let (status, job) = api.post("/v1/evaluations", body.clone());
         assert_eq!((status, &job["status"]), (201, &json!("queued")), "{job}");
@@ -345,6 +360,8 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
             );
         }
         assert_eq!(job["against"], body["against"], "{job}");
+        let training_defaults = body.get("training_defaults").unwrap_or(&json!(false));
+        assert_eq!(&job["training_defaults"], training_defaults, "{job}");
     }
     for (body, status, code) in [
         (

@@ -612,6 +612,11 @@ pub struct SubmitEvaluation {
     #[serde(default, deserialize_with = "integer")]
     #[schema(minimum = 1, maximum = 200)]
     pub seeds: Option<usize>,
+    /// Put the `[plant]` and `[controller]` keys of the plant's training defaults
+    /// (`configs/training/PLANT.toml`) on top of its config, under `config`: `reference` is then
+    /// the warm-start law that training runs act with (`mtlhrl eval --training-defaults`).
+    #[serde(default)]
+    pub training_defaults: bool,
     /// Overrides `{"section.key": value}` of `[plant]`, `[controller]` and `[eval]`.
     #[schema(value_type = Option<Object>)]
     pub config: Option<serde_json::Map<String, Value>>,
@@ -624,6 +629,7 @@ impl From<SubmitEvaluation> for crate::runs::evaluation::EvaluationRequest {
             controller: body.controller,
             against: body.against,
             seeds: body.seeds,
+            training_defaults: body.training_defaults,
             config: body.config.unwrap_or_default().into_iter().collect(),
         }
     }
@@ -643,6 +649,8 @@ pub struct EvaluationReply {
     /// The controller it is compared with, if any.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub against: Option<String>,
+    /// Whether the plant's training defaults are under its config.
+    pub training_defaults: bool,
     /// Submission time, seconds since the Unix epoch.
     pub created: f64,
     /// A failed job's error.
@@ -663,6 +671,7 @@ impl From<(crate::runs::evaluation::EvaluationRecord, Option<Value>)> for Evalua
             plant: record.request.plant,
             controller: record.request.controller,
             against: record.request.against,
+            training_defaults: record.request.training_defaults,
             created: record.created,
             error: record.error,
             result,

@@ -91,7 +91,9 @@ fn run_on_service(args: &EvalArgs, run: &str) -> Result<()> {
         || args.against.is_some()
         || args.config.run.print_config
     {
-        bail!("with --controller run:ID only --plant, --seeds, --set and --format apply");
+        bail!(
+            "with --controller run:ID only --plant, --seeds, --training-defaults, --set and --format apply"
+        );
     }
     let mut body = serde_json::json!({
         "plant": args.config.plant,
@@ -100,6 +102,9 @@ fn run_on_service(args: &EvalArgs, run: &str) -> Result<()> {
     });
     if let Some(seeds) = args.seeds {
         body["seeds"] = seeds.into();
+    }
+    if args.config.training_defaults {
+        body["training_defaults"] = true.into();
     }
     let result =
         mtlhrl::client::RemoteRuns::new(url, args.remote.token.clone())?.evaluate(&body)?;

@@ -136,13 +136,14 @@ struct ConfigArgs {
 impl ConfigArgs {
     /// The effective config of an evaluation-style run.
     fn load(&self, seeds: Option<usize>) -> Result<mtlhrl::eval::run::RunConfig> {
-        let mut table = mtlhrl::plant::load_config(&self.plant, self.run.config.as_deref())?;
-        if self.training_defaults {
-            table = mtlhrl::plant::with_training_plant_and_controller(&self.plant, table)?;
-        }
-        Ok(mtlhrl::eval::run::RunConfig::from_table(
+        use mtlhrl::eval::run::RunConfig;
+        let load = match self.training_defaults {
+            true => RunConfig::load_training,
+            false => RunConfig::load,
+        };
+        Ok(load(
             &self.plant,
-            table,
+            self.run.config.as_deref(),
             &self.run.overrides,
             seeds,
         )?)

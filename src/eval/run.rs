@@ -39,8 +39,25 @@ impl RunConfig {
         )
     }
 
-    /// [`Self::load`] from a config table already read.
-    pub fn from_table(
+    /// [`Self::load`] with the `[plant]` and `[controller]` keys of the plant's training defaults
+    /// (`configs/training/PLANT.toml`) on top of the config, before `overrides`: the plant and
+    /// the warm-start law that training runs of the defaults act with.
+    pub fn load_training(
+        plant: &str,
+        path: Option<&Path>,
+        overrides: &[String],
+        seeds: Option<usize>,
+    ) -> Result<Self> {
+        let table = crate::plant::load_config(plant, path)?;
+        Self::from_table(
+            plant,
+            crate::plant::with_training_plant_and_controller(plant, table)?,
+            overrides,
+            seeds,
+        )
+    }
+
+    fn from_table(
         plant: &str,
         mut table: toml::Table,
         overrides: &[String],

@@ -41,6 +41,10 @@ pub struct EvaluationRequest {
     /// Seeds 0..seeds-1 (the plant file's `eval.seeds` when absent).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub seeds: Option<usize>,
+    /// The `[plant]` and `[controller]` keys of the plant's training defaults under `config`
+    /// (`mtlhrl eval --training-defaults`).
+    #[serde(default)]
+    pub training_defaults: bool,
     /// Overrides `section.key: value` of `[plant]`, `[controller]` and `[eval]`.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub config: BTreeMap<String, serde_json::Value>,
@@ -160,7 +164,11 @@ impl Evaluations {
         if request.seeds.is_some_and(|n| !(1..=MAX_SEEDS).contains(&n)) {
             return Err(Error::Config(format!("seeds must be 1 to {MAX_SEEDS}")));
         }
-        let run = RunConfig::load(&request.plant, None, &overrides, request.seeds)?;
+        let load = match request.training_defaults {
+            true => RunConfig::load_training,
+            false => RunConfig::load,
+        };
+        let run = load(&request.plant, None, &overrides, request.seeds)?;
         if !(1..=MAX_SEEDS).contains(&run.eval.seeds) {
             return Err(Error::Config(format!(
                 "eval.seeds must be 1 to {MAX_SEEDS}"

@@ -79,13 +79,18 @@ class Client:
         return Policy(self, run_id, session)
 
     def evaluate(self, plant: str, controller: str, seeds: Optional[int] = None, config: Optional[dict] = None,
-                 timeout: Optional[float] = None, poll: float = 0.2, against: Optional[str] = None) -> dict:
+                 timeout: Optional[float] = None, poll: float = 0.2, against: Optional[str] = None,
+                 training_defaults: bool = False) -> dict:
         """Runs the evaluation protocol on the service (`POST /v1/evaluations`) and waits: the
         report `mtlhrl eval --format json` prints (`per_seed`, `mean`, `std`, `diverged`, ...).
         `controller` is a model-based one (`reference`, `pd`, ...) or `run:ID`, a run's latest
         checkpoint; `config` maps "section.key" of [plant], [controller], [eval] to values;
-        `against`, a second controller, adds `paired`: the indices minus its, seed by seed."""
+        `against`, a second controller, adds `paired`: the indices minus its, seed by seed;
+        `training_defaults` puts the plant's training defaults' [plant] and [controller] under
+        `config` (`reference` is then the training runs' warm-start law)."""
         body: dict = {"plant": plant, "controller": controller}
+        if training_defaults:
+            body["training_defaults"] = True
         for key, value in (("seeds", seeds), ("config", config), ("against", against)):
             if value is not None:
                 body[key] = value

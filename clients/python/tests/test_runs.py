@@ -55,6 +55,12 @@ def test_a_run_trains_and_its_policy_acts(daemon):
     assert report == daemon.evaluate("pendulum", f"run:{run.id}", seeds=2, timeout=120)
     reference = daemon.evaluate("hyperchaos8d", "reference", seeds=1, config={"plant.horizon": 0.5})
     assert reference["config"]["plant"]["horizon"] == 0.5 and reference["diverged"] == 0
+    # The training runs' warm start (configs/training/hyperchaos8d.toml: the LQR of the held
+    # action at R = 1e-6), faster than the plant file's R = 0.01 law over the same half second.
+    warm = daemon.evaluate("hyperchaos8d", "reference", seeds=1, config={"plant.horizon": 0.5},
+                           training_defaults=True)
+    assert warm["config"]["controller"]["feedback_lqr"]["action_weight"] == 1e-6
+    assert warm["mean"]["iae"] < reference["mean"]["iae"]
     # Paired with the zero controller on the same seeds: the IAE difference is the per-seed
     # difference of the two reports, and the learned policy holds the pendulum far better.
     paired = daemon.evaluate("pendulum", f"run:{run.id}", seeds=2, timeout=120, against="zero")
