@@ -276,6 +276,7 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
     // Evaluation jobs: the run's policy and a model-based controller, each the report
     // `mtlhrl eval --format json` gives.
     let checkpoint = format!("checkpoint:{}", data.join("runs/run-1/train").display());
+    let mut last_accepted = String::new();
     for (body, cli) in [
         (
             json!({"plant": "pendulum", "controller": "run:run-1", "seeds": 2}),
@@ -333,7 +334,8 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
     ] {
         let (status, job) = api.post("/v1/evaluations", body.clone());
         assert_eq!((status, &job["status"]), (201, &json!("queued")), "{job}");
-        let path = format!("/v1/evaluations/{}", job["evaluation_id"].as_str().unwrap());
+        last_accepted = job["evaluation_id"].as_str().unwrap().to_string();
+        let path = format!("/v1/evaluations/{last_accepted}");
         let start = Instant::now();
         let job = loop {
             let (_, job) = api.get(&path);
@@ -427,6 +429,18 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
             422,
             "invalid_config",
         ),
+        (
+            json!({"plant": "hyperchaos8d", "controller": "reference", "training_defaults": "yes"}),
+            422,
+            "invalid_body",
+        ),
+        (
+            // The training defaults' overlay goes under `config`, which still gets checked.
+            json!({"plant": "hyperchaos8d", "controller": "reference", "training_defaults": true,
+                   "config": {"controller.feedback_lqr.action_weight": -1.0}}),
+            422,
+            "invalid_config",
+        ),
     ] {
         let (got, reply) = api.post("/v1/evaluations", body.clone());
         assert_eq!(
@@ -435,6 +449,17 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
             "{body}: {reply}"
         );
     }
+    // The refused requests queued nothing: the id after the last accepted one is unknown.
+    let next: u64 = last_accepted
+        .strip_prefix("eval-")
+        .unwrap()
+        .parse()
+        .unwrap();
+    let (status, reply) = api.get(&format!("/v1/evaluations/eval-{}", next + 1));
+    assert_eq!(
+        (status, &reply["error"]["code"]),
+        (404, &json!("unknown_evaluation"))
+    );
     let (status, reply) = api.get("/v1/evaluations/eval-99");
     assert_eq!(
         (status, &reply["error"]["code"]),
