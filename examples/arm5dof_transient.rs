@@ -85,7 +85,9 @@ impl Controller for Feedforward {
 
 /// The effective config: the arm's plant file with the training defaults' warm start.
 fn config(overrides: &[String]) -> Result<RunConfig> {
-    Ok(RunConfig::load_training("arm5dof", None, overrides, None)?)
+    Ok(RunConfig::load_with(
+        "arm5dof", None, overrides, None, true,
+    )?)
 }
 
 fn main() -> Result<()> {

@@ -136,16 +136,12 @@ struct ConfigArgs {
 impl ConfigArgs {
     /// The effective config of an evaluation-style run.
     fn load(&self, seeds: Option<usize>) -> Result<mtlhrl::eval::run::RunConfig> {
-        use mtlhrl::eval::run::RunConfig;
-        let load = match self.training_defaults {
-            true => RunConfig::load_training,
-            false => RunConfig::load,
-        };
-        Ok(load(
+        Ok(mtlhrl::eval::run::RunConfig::load_with(
             &self.plant,
             self.run.config.as_deref(),
             &self.run.overrides,
             seeds,
+            self.training_defaults,
         )?)
     }
 }

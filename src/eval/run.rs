@@ -31,38 +31,26 @@ impl RunConfig {
         overrides: &[String],
         seeds: Option<usize>,
     ) -> Result<Self> {
-        Self::from_table(
-            plant,
-            crate::plant::load_config(plant, path)?,
-            overrides,
-            seeds,
-        )
+        Self::load_with(plant, path, overrides, seeds, false)
     }
 
-    /// [`Self::load`] with the `[plant]` and `[controller]` keys of the plant's training defaults
-    /// (`configs/training/PLANT.toml`) on top of the config, before `overrides`: the plant and
-    /// the warm-start law that training runs of the defaults act with.
-    pub fn load_training(
+    /// [`Self::load`], with the `[plant]` and `[controller]` keys of the plant's training
+    /// defaults (`configs/training/PLANT.toml`) on top of the config, before `overrides`, when
+    /// `training_defaults`: the plant and the warm-start law that training runs of the defaults
+    /// act with (`--training-defaults`).
+    pub fn load_with(
         plant: &str,
         path: Option<&Path>,
         overrides: &[String],
         seeds: Option<usize>,
+        training_defaults: bool,
     ) -> Result<Self> {
-        let table = crate::plant::load_config(plant, path)?;
-        Self::from_table(
-            plant,
-            crate::plant::with_training_plant_and_controller(plant, table)?,
-            overrides,
-            seeds,
-        )
-    }
-
-    fn from_table(
-        plant: &str,
-        mut table: toml::Table,
-        overrides: &[String],
-        seeds: Option<usize>,
-    ) -> Result<Self> {
+        let mut table = crate::plant::load_config(plant, path)?;
+        if training_defaults {
+            let mut defaults = crate::plant::training_defaults(plant)?;
+            defaults.retain(|name, _| name == "plant" || name == "controller");
+            config::overlay(&mut table, defaults);
+        }
         config::apply_overrides(&mut table, overrides)?;
         let plant_table =
             crate::plant::effective_config(plant, &config::section(&table, "plant")?)?;

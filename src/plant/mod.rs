@@ -375,19 +375,6 @@ pub fn training_defaults(id: &str) -> Result<toml::Table> {
     }
 }
 
-/// `config` with plant `id`'s training defaults for its `[plant]` and `[controller]` sections
-/// on top: the plant and the warm-start law a training run of the defaults acts with (for
-/// evaluations of that law beside the runs).
-pub fn with_training_plant_and_controller(
-    id: &str,
-    mut config: toml::Table,
-) -> Result<toml::Table> {
-    let mut defaults = training_defaults(id)?;
-    defaults.retain(|name, _| name == "plant" || name == "controller");
-    crate::config::overlay(&mut config, defaults);
-    Ok(config)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

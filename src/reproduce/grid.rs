@@ -477,7 +477,7 @@ mod tests {
             let plant = anchor.plant;
             let set: Vec<String> = anchor.set.iter().map(|s| s.to_string()).collect();
             let anchored = RunConfig::load(plant, None, &set, None).unwrap();
-            let trained = RunConfig::load_training(plant, None, &[], None).unwrap();
+            let trained = RunConfig::load_with(plant, None, &[], None, true).unwrap();
             assert_eq!(anchored.controller, trained.controller, "{plant}");
             // And the law differs from the plant file's, so the comparison has teeth.
             let plain = RunConfig::load(plant, None, &[], None).unwrap();

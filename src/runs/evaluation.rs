@@ -164,11 +164,13 @@ impl Evaluations {
         if request.seeds.is_some_and(|n| !(1..=MAX_SEEDS).contains(&n)) {
             return Err(Error::Config(format!("seeds must be 1 to {MAX_SEEDS}")));
         }
-        let load = match request.training_defaults {
-            true => RunConfig::load_training,
-            false => RunConfig::load,
-        };
-        let run = load(&request.plant, None, &overrides, request.seeds)?;
+        let run = RunConfig::load_with(
+            &request.plant,
+            None,
+            &overrides,
+            request.seeds,
+            request.training_defaults,
+        )?;
         if !(1..=MAX_SEEDS).contains(&run.eval.seeds) {
             return Err(Error::Config(format!(
                 "eval.seeds must be 1 to {MAX_SEEDS}"
