@@ -32,7 +32,7 @@ async fn health_plants_and_specs() {
         .iter()
         .map(|p| p["id"].as_str().unwrap())
         .collect();
-    assert_eq!(ids, ["hyperchaos8d", "arm5dof", "pendulum"]);
+    assert_eq!(ids, ["hyperchaos8d", "arm5dof", "arm", "pendulum"]);
     let (status, spec) = get(&r, "/v1/plants/arm5dof").await;
     assert_eq!(status, StatusCode::OK);
     assert_eq!(
@@ -625,7 +625,7 @@ async fn the_openapi_document_is_served_and_its_schemas_can_fail() {
     assert_eq!(served, *OPENAPI);
     assert_eq!(served["openapi"], "3.1.0");
     let paths: Vec<&String> = served["paths"].as_object().unwrap().keys().collect();
-    assert_eq!(paths.len(), 23, "{paths:?}");
+    assert_eq!(paths.len(), 25, "{paths:?}");
     // Public routes carry no security requirement; all others name the bearer scheme.
     for (path, item) in served["paths"].as_object().unwrap() {
         for operation in item.as_object().unwrap().values() {

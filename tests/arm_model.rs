@@ -1,14 +1,14 @@
 //! The arm's rigid-body model against rapier's multibody simulation of the same URDF.
 
-use mtlhrl::plant::arm::Arm5dofConfig;
-use mtlhrl::plant::arm::description::ArmDescription;
+use mtlhrl::plant::arm::ArmConfig;
+use mtlhrl::plant::arm::description::{ArmDescription, JointKind};
 use mtlhrl::plant::arm::rigid_body::RigidBodyModel;
 use mtlhrl::plant::arm::sim::RapierArm;
 use mtlhrl::plant::noise::{GaussianStream, StreamId};
 
 /// The benchmark arm as the plant builds it (URDF damping and the config's armature).
 fn arm() -> ArmDescription {
-    Arm5dofConfig::default().description().unwrap()
+    ArmConfig::default().description().unwrap()
 }
 
 /// Rapier's joint acceleration over one step of size h from (q, qd) under tau.
@@ -28,29 +28,38 @@ fn rapier_acceleration(
         .collect()
 }
 
-#[test]
-fn model_accelerations_agree_with_rapier() {
-    let arm = arm();
-    let model = RigidBodyModel::new(&arm, 9.81);
+/// The worst relative gap between the model's forward dynamics and rapier's one-step
+/// acceleration over 100 random states and torques: (one step of 1e-5 s, extrapolated to h = 0).
+/// Positions are drawn inside each joint's limits, torques at a fifth of each effort limit.
+fn acceleration_gaps(arm: &ArmDescription) -> (f64, f64) {
+    let model = RigidBodyModel::new(arm, 9.81);
+    let n = arm.dof();
     let mut rng = GaussianStream::new(11, StreamId::Process);
-    let uniform =
-        |rng: &mut GaussianStream, half: f64| (half * rng.standard_normal()).clamp(-2.5, 2.5);
     let (mut worst_single, mut worst_extrapolated) = (0.0f64, 0.0f64);
     for _ in 0..100 {
-        let q: Vec<f64> = (0..5).map(|_| uniform(&mut rng, 1.2)).collect();
-        let qd: Vec<f64> = (0..5).map(|_| rng.standard_normal()).collect();
-        let tau: Vec<f64> = [20.0, 40.0, 20.0, 5.0, 1.0]
+        let q: Vec<f64> = arm
+            .joints
             .iter()
-            .map(|s| s * rng.standard_normal())
+            .map(|j| {
+                let (lower, upper) = (j.lower.max(-3.0), j.upper.min(3.0));
+                let (centre, half) = (0.5 * (lower + upper), 0.5 * (upper - lower));
+                centre + (0.4 * half * rng.standard_normal()).clamp(-0.9 * half, 0.9 * half)
+            })
+            .collect();
+        let qd: Vec<f64> = (0..n).map(|_| rng.standard_normal()).collect();
+        let tau: Vec<f64> = arm
+            .joints
+            .iter()
+            .map(|j| 0.2 * j.effort * rng.standard_normal())
             .collect();
         let expected = model.forward_dynamics(&q, &qd, &tau).unwrap();
         let (h1, h2) = (2e-5, 1e-5);
         let (a1, a2) = (
-            rapier_acceleration(&arm, &q, &qd, &tau, h1),
-            rapier_acceleration(&arm, &q, &qd, &tau, h2),
+            rapier_acceleration(arm, &q, &qd, &tau, h1),
+            rapier_acceleration(arm, &q, &qd, &tau, h2),
         );
         let scale = expected.amax().max(1.0);
-        for i in 0..5 {
+        for i in 0..n {
             // Rapier's step is first order in h (semi-implicit Euler with implicit joint damping),
             // so its one-step acceleration is off by O(h); Richardson extrapolation to h = 0
             // removes that term and leaves O(h^2).
@@ -62,12 +71,82 @@ fn model_accelerations_agree_with_rapier() {
     eprintln!(
         "worst relative error: one step of 1e-5 s {worst_single:.3e}, extrapolated to h = 0 {worst_extrapolated:.3e}"
     );
-    // Measured: 3.8e-5 and 2.0e-9 (without armature, whose inertia hides the damping's
+    (worst_single, worst_extrapolated)
+}
+
+/// A shipped robot as the generic plant builds it (its armature 0.1).
+fn robot(name: &str) -> ArmDescription {
+    ArmConfig {
+        robot: Some(name.into()),
+        ..ArmConfig::generic()
+    }
+    .description()
+    .unwrap()
+}
+
+/// The paper's arm with its elbow a prismatic joint sliding along y (+-0.3 m), read from a file.
+fn arm_with_a_prismatic_elbow() -> ArmDescription {
+    let urdf = mtlhrl::plant::arm::description::ARM5DOF_URDF
+        .replace(
+            r#"<joint name="elbow_pitch" type="revolute">"#,
+            r#"<joint name="elbow_pitch" type="prismatic">"#,
+        )
+        .replace(
+            r#"<limit lower="-3.0" upper="3.0" effort="80" velocity="6.0"/>
+    <dynamics damping="0.05" friction="0"/>
+  </joint>
+
+  <link name="forearm">"#,
+            r#"<limit lower="-0.3" upper="0.3" effort="80" velocity="6.0"/>
+    <dynamics damping="0.05" friction="0"/>
+  </joint>
+
+  <link name="forearm">"#,
+        );
+    let dir = std::env::temp_dir().join(format!("mtlhrl-prismatic-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("arm.urdf");
+    std::fs::write(&path, urdf).unwrap();
+    let arm = ArmConfig {
+        urdf: Some(path),
+        ..ArmConfig::default()
+    }
+    .description()
+    .unwrap();
+    std::fs::remove_dir_all(dir).unwrap();
+    assert_eq!(arm.joints[2].kind, JointKind::Prismatic);
+    assert_eq!((arm.joints[2].lower, arm.joints[2].upper), (-0.3, 0.3));
+    arm
+}
+
+#[test]
+fn model_accelerations_agree_with_rapier() {
+    let (single, extrapolated) = acceleration_gaps(&arm());
+    // Measured: 2.5e-5 and 2.0e-9 (without armature, whose inertia hides the damping's
     // implicit term: 1.2e-3 and 2.8e-6, and 10x and 100x that at ten times the step: the
     // orders 1 and 2 the integrator implies). A wrong inertia, Coriolis, gravity or armature
     // term would stay put as h shrinks; the bounds leave about five times the measured values.
-    assert!(worst_single < 2e-4, "{worst_single}");
-    assert!(worst_extrapolated < 1e-8, "{worst_extrapolated}");
+    assert!(single < 2e-4, "{single}");
+    assert!(extrapolated < 1e-8, "{extrapolated}");
+}
+
+#[test]
+fn model_accelerations_agree_with_rapier_on_every_shipped_robot_and_a_prismatic_joint() {
+    // The same check as above on the published arms (meshes, fixed joints merged, fingers
+    // welded) and on a prismatic joint, whose RNEA terms are its own (and whose force rapier
+    // takes as a force pair about the bodies' centres of mass: sim.rs). Measured: UR5 3.3e-5 and
+    // 2.3e-9, Panda 4.7e-5 and 4.3e-9, the prismatic elbow 7.7e-5 and 4.6e-9 (7.5e-2 at both
+    // before the bodies' mass properties were filled in before the first step).
+    for (name, arm) in [
+        ("ur5", robot("ur5")),
+        ("panda", robot("panda")),
+        ("prismatic elbow", arm_with_a_prismatic_elbow()),
+    ] {
+        let (single, extrapolated) = acceleration_gaps(&arm);
+        eprintln!("{name}: {single:.3e} {extrapolated:.3e}");
+        assert!(single < 2e-4, "{name}: {single}");
+        assert!(extrapolated < 1e-8, "{name}: {extrapolated}");
+    }
 }
 
 #[test]

@@ -4,11 +4,11 @@
 use mtlhrl::Error;
 use mtlhrl::plant::arm::description::Primitive;
 use mtlhrl::plant::arm::rigid_body::RigidBodyModel;
-use mtlhrl::plant::arm::{Arm5dof, Arm5dofConfig, ContactMode, Obstacle};
+use mtlhrl::plant::arm::{Arm, ArmConfig, ContactMode, ID, Obstacle, PerJoint};
 use mtlhrl::plant::{ActionBounds, Plant, ResetOptions, Step};
 
-fn plant(config: Arm5dofConfig) -> Arm5dof {
-    Arm5dof::new(config).unwrap()
+fn plant(config: ArmConfig) -> Arm {
+    Arm::new(ID, config).unwrap()
 }
 
 /// A fixed torque sequence that roughly holds the arm up and wiggles every joint.
@@ -18,7 +18,7 @@ fn action(k: usize) -> Vec<f64> {
         .collect()
 }
 
-fn run(plant: &mut Arm5dof, seed: u64, steps: usize) -> Vec<Step> {
+fn run(plant: &mut Arm, seed: u64, steps: usize) -> Vec<Step> {
     plant.reset(Some(seed), &ResetOptions::default()).unwrap();
     (0..steps)
         .map(|k| plant.step(&action(k)).unwrap())
@@ -35,23 +35,23 @@ fn state_bits(steps: &[Step]) -> Vec<u64> {
 
 #[test]
 fn same_seed_same_actions_replay_bit_for_bit() {
-    let a = run(&mut plant(Arm5dofConfig::default()), 4, 200);
-    let b = run(&mut plant(Arm5dofConfig::default()), 4, 200);
+    let a = run(&mut plant(ArmConfig::default()), 4, 200);
+    let b = run(&mut plant(ArmConfig::default()), 4, 200);
     assert_eq!(a, b);
-    let c = run(&mut plant(Arm5dofConfig::default()), 5, 200);
+    let c = run(&mut plant(ArmConfig::default()), 5, 200);
     assert_ne!(state_bits(&a), state_bits(&c));
     // A reused plant forgets its previous episode at a seeded reset.
-    let mut reused = plant(Arm5dofConfig::default());
+    let mut reused = plant(ArmConfig::default());
     run(&mut reused, 9, 30);
     assert_eq!(run(&mut reused, 4, 200), a);
 }
 
 #[test]
 fn switching_one_noise_off_leaves_the_others_draws_unchanged() {
-    let full = run(&mut plant(Arm5dofConfig::default()), 1, 100);
+    let full = run(&mut plant(ArmConfig::default()), 1, 100);
     // Sensor noise only touches the observation: the true trajectory is the same, bit for bit.
     let no_sensor = run(
-        &mut plant(Arm5dofConfig {
+        &mut plant(ArmConfig {
             sensor_noise_variance: 0.0,
             ..Default::default()
         }),
@@ -65,8 +65,8 @@ fn switching_one_noise_off_leaves_the_others_draws_unchanged() {
     );
     // Process noise off: the sensor draws are unchanged, so observation - true error is too.
     let no_process = run(
-        &mut plant(Arm5dofConfig {
-            process_noise_variance: 0.0,
+        &mut plant(ArmConfig {
+            process_noise_variance: Some(0.0.into()),
             ..Default::default()
         }),
         1,
@@ -93,11 +93,11 @@ fn switching_one_noise_off_leaves_the_others_draws_unchanged() {
 
 #[test]
 fn the_disturbance_acts_only_from_10_s_on() {
-    let calm = Arm5dofConfig {
+    let calm = ArmConfig {
         disturbance_amplitude: 0.0,
         ..Default::default()
     };
-    let a = run(&mut plant(Arm5dofConfig::default()), 2, 1100);
+    let a = run(&mut plant(ArmConfig::default()), 2, 1100);
     let b = run(&mut plant(calm), 2, 1100);
     // Steps 1..=1000 end at t <= 10 s and integrate over [0, 10): identical, bit for bit.
     assert_eq!(state_bits(&a[..1000]), state_bits(&b[..1000]));
@@ -115,9 +115,9 @@ fn the_disturbance_acts_only_from_10_s_on() {
 fn the_disturbance_window_closes_at_20_s() {
     // Against the same plant whose window stays open to 30 s: identical, bit for bit, through
     // the step ending at 20 s, different from the first step after it.
-    let shut = run(&mut plant(Arm5dofConfig::default()), 3, 2100);
+    let shut = run(&mut plant(ArmConfig::default()), 3, 2100);
     let open = run(
-        &mut plant(Arm5dofConfig {
+        &mut plant(ArmConfig {
             disturbance_end: 30.0,
             ..Default::default()
         }),
@@ -131,7 +131,7 @@ fn the_disturbance_window_closes_at_20_s() {
 
 #[test]
 fn the_horizon_truncates_at_3000_steps() {
-    let mut p = plant(Arm5dofConfig::default());
+    let mut p = plant(ArmConfig::default());
     let steps = run(&mut p, 0, 3000);
     assert!(steps[..2999].iter().all(|s| !s.truncated && !s.terminated));
     assert!(steps[2999].truncated && (steps[2999].info.time - 30.0).abs() < 1e-9);
@@ -141,7 +141,7 @@ fn the_horizon_truncates_at_3000_steps() {
 #[test]
 fn a_runaway_joint_terminates_as_diverged_without_nan() {
     // Full torque on the light wrist roll spins it past a tight velocity bound quickly.
-    let mut p = plant(Arm5dofConfig {
+    let mut p = plant(ArmConfig {
         divergence_velocity: 5.0,
         ..Default::default()
     });
@@ -165,8 +165,8 @@ fn a_runaway_joint_terminates_as_diverged_without_nan() {
 
 #[test]
 fn bad_actions_are_refused_and_change_nothing() {
-    let mut p = plant(Arm5dofConfig::default());
-    let mut twin = plant(Arm5dofConfig::default());
+    let mut p = plant(ArmConfig::default());
+    let mut twin = plant(ArmConfig::default());
     run(&mut p, 6, 20);
     run(&mut twin, 6, 20);
     let before = p.info().unwrap();
@@ -185,7 +185,7 @@ fn bad_actions_are_refused_and_change_nothing() {
         "noise streams untouched"
     );
 
-    let mut reject = plant(Arm5dofConfig {
+    let mut reject = plant(ArmConfig {
         action_bounds: ActionBounds::Reject,
         ..Default::default()
     });
@@ -200,7 +200,7 @@ fn bad_actions_are_refused_and_change_nothing() {
             high: 150.0
         }
     );
-    let mut clip = plant(Arm5dofConfig::default());
+    let mut clip = plant(ArmConfig::default());
     clip.reset(Some(0), &ResetOptions::default()).unwrap();
     let step = clip.step(&[0.0, 0.0, 0.0, 0.0, -12.0]).unwrap();
     assert!(step.info.action_clipped && step.info.applied_action.unwrap()[4] == -10.0);
@@ -208,23 +208,23 @@ fn bad_actions_are_refused_and_change_nothing() {
 
 #[test]
 fn bad_configs_and_urdfs_are_refused_with_the_reason() {
-    let err = |config: Arm5dofConfig| Arm5dof::new(config).err().expect("refused").to_string();
+    let err = |config: ArmConfig| Arm::new(ID, config).err().expect("refused").to_string();
     assert!(
-        err(Arm5dofConfig {
+        err(ArmConfig {
             substeps: 0,
             ..Default::default()
         })
         .contains("substeps")
     );
     assert!(
-        err(Arm5dofConfig {
-            initial_position: [0.0, -3.5, 0.0, 0.0, 0.0],
+        err(ArmConfig {
+            initial_position: Some(vec![0.0, -3.5, 0.0, 0.0, 0.0]),
             ..Default::default()
         })
         .contains("shoulder_pitch")
     );
     assert!(
-        err(Arm5dofConfig {
+        err(ArmConfig {
             urdf: Some("/nonexistent.urdf".into()),
             ..Default::default()
         })
@@ -237,22 +237,22 @@ fn bad_configs_and_urdfs_are_refused_with_the_reason() {
     let cut = text.find("  <joint name=\"wrist_roll\"").unwrap();
     std::fs::write(&four, format!("{}</robot>\n", &text[..cut])).unwrap();
     assert!(
-        err(Arm5dofConfig {
+        err(ArmConfig {
             urdf: Some(four),
             ..Default::default()
         })
-        .contains("needs 5 joints, the URDF has 4")
+        .contains("armature: 5 values for a robot of 4 joints")
     );
 }
 
 #[test]
 fn observation_is_noisy_error_then_reference() {
-    let mut p = plant(Arm5dofConfig {
+    let mut p = plant(ArmConfig {
         sensor_noise_variance: 0.0,
         ..Default::default()
     });
     let reset = p.reset(Some(0), &ResetOptions::default()).unwrap();
-    let c = Arm5dofConfig::default();
+    let c = p.resolved();
     let [qd, vd, _] = c.reference(0.0);
     for i in 0..5 {
         assert_eq!(reset.observation[i], qd[i] - c.initial_position[i]);
@@ -265,12 +265,12 @@ fn observation_is_noisy_error_then_reference() {
 
 #[test]
 fn reporting_contacts_changes_no_bit_of_the_physics_and_reports_the_closest_pair() {
-    let report = Arm5dofConfig {
+    let report = ArmConfig {
         contacts: ContactMode::Report,
         ..Default::default()
     };
     let (off, on) = (
-        run(&mut plant(Arm5dofConfig::default()), 3, 300),
+        run(&mut plant(ArmConfig::default()), 3, 300),
         run(&mut plant(report.clone()), 3, 300),
     );
     assert_eq!(state_bits(&off), state_bits(&on));
@@ -312,12 +312,12 @@ fn reporting_contacts_changes_no_bit_of_the_physics_and_reports_the_closest_pair
 }
 
 /// The arm alone under gravity from rest at `q0`: no noise, no disturbance.
-fn quiet(contacts: ContactMode, q0: [f64; 5]) -> Arm5dofConfig {
-    Arm5dofConfig {
+fn quiet(contacts: ContactMode, q0: [f64; 5]) -> ArmConfig {
+    ArmConfig {
         contacts,
-        initial_position: q0,
-        initial_velocity: [0.0; 5],
-        process_noise_variance: 0.0,
+        initial_position: Some(q0.to_vec()),
+        initial_velocity: PerJoint::Same(0.0),
+        process_noise_variance: Some(0.0.into()),
         actuator_noise_std: 0.0,
         sensor_noise_variance: 0.0,
         disturbance_scale: 0.0,
@@ -327,7 +327,7 @@ fn quiet(contacts: ContactMode, q0: [f64; 5]) -> Arm5dofConfig {
 
 /// Runs `steps` control periods of `policy(k, q, q')`; returns every step.
 fn drive(
-    config: Arm5dofConfig,
+    config: ArmConfig,
     steps: usize,
     policy: impl Fn(usize, &[f64], &[f64]) -> Vec<f64>,
 ) -> Vec<Step> {
@@ -359,7 +359,7 @@ fn simulated_contacts_change_nothing_but_rounding_while_nothing_touches() {
     // colliders, their groups and the ground are in the world, but no pair comes within
     // rapier's prediction distance, so nothing of the physics may change.
     let q0 = [0.5, 0.4, 0.6, 0.3, 0.2];
-    let model = RigidBodyModel::new(&Arm5dofConfig::default().description().unwrap(), 9.81);
+    let model = RigidBodyModel::new(&ArmConfig::default().description().unwrap(), 9.81);
     let hold = |k: usize, q: &[f64], v: &[f64]| -> Vec<f64> {
         let g = model.gravity_torques(q).unwrap();
         (0..5)
@@ -397,7 +397,7 @@ fn a_dropped_arm_comes_to_rest_on_the_ground_without_gaining_energy() {
     // From rest, leaning, no torque: the arm falls under gravity. Without contacts it passes
     // through the floor; with them it lands and lies still on it.
     let q0 = [0.0, 1.0, 0.5, 0.0, 0.0];
-    let model = RigidBodyModel::new(&Arm5dofConfig::default().description().unwrap(), 9.81);
+    let model = RigidBodyModel::new(&ArmConfig::default().description().unwrap(), 9.81);
     let limp = |_: usize, _: &[f64], _: &[f64]| vec![0.0; 5];
     let through = drive(quiet(ContactMode::Report, q0), 400, limp);
     let deepest = clearances(&through)
@@ -421,7 +421,7 @@ fn a_dropped_arm_comes_to_rest_on_the_ground_without_gaining_energy() {
         .iter()
         .fold(0.0f64, |m, v| m.max(v.abs()));
     assert!(speed < 1e-2, "joint speeds at the end {speed}");
-    let description = Arm5dofConfig::default().description().unwrap();
+    let description = ArmConfig::default().description().unwrap();
     let geometry = mtlhrl::plant::arm::clearance::ArmGeometry::new(&description, &[]).unwrap();
     let on_ground = geometry
         .clearances(&model.link_poses(&last.info.state[..5]))
@@ -455,7 +455,7 @@ fn a_dropped_arm_comes_to_rest_on_the_ground_without_gaining_energy() {
 fn obstacles_are_reported_and_simulated_by_name() {
     // A table under the elbow's fall: the falling arm lands on it, not on the floor.
     let q0 = [0.0, 1.0, 0.5, 0.0, 0.0];
-    let model = RigidBodyModel::new(&Arm5dofConfig::default().description().unwrap(), 9.81);
+    let model = RigidBodyModel::new(&ArmConfig::default().description().unwrap(), 9.81);
     let elbow = model.link_poses(&q0)[2].translation.vector;
     let table = Obstacle {
         name: "table".into(),
@@ -466,7 +466,7 @@ fn obstacles_are_reported_and_simulated_by_name() {
         },
     };
     let limp = |_: usize, _: &[f64], _: &[f64]| vec![0.0; 5];
-    let config = Arm5dofConfig {
+    let config = ArmConfig {
         obstacles: vec![table],
         ..quiet(ContactMode::Simulate, q0)
     };
@@ -477,7 +477,7 @@ fn obstacles_are_reported_and_simulated_by_name() {
     assert!(clearances(&landed).iter().all(|c| *c >= -0.005));
     // Reported only, it falls through the table.
     let through = drive(
-        Arm5dofConfig {
+        ArmConfig {
             contacts: ContactMode::Report,
             ..config.clone()
         },
@@ -486,7 +486,7 @@ fn obstacles_are_reported_and_simulated_by_name() {
     );
     assert!(clearances(&through).iter().any(|c| *c < -0.05));
     // With contacts off an obstacle would be read by nothing: refused, as are bad ones.
-    let err = |config: Arm5dofConfig| Arm5dof::new(config).err().expect("refused").to_string();
+    let err = |config: ArmConfig| Arm::new(ID, config).err().expect("refused").to_string();
     let mut bad = config.clone();
     bad.contacts = ContactMode::Off;
     assert!(err(bad).contains("obstacles: need contacts"));

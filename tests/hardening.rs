@@ -129,6 +129,93 @@ async fn no_config_key_names_a_server_path_unless_served_from_the_urdf_dir() {
 }
 
 #[tokio::test]
+async fn a_served_urdf_reads_only_meshes_inside_the_urdf_dir_and_no_error_shows_a_server_path() {
+    // ROS's layout under the served directory: pkg/urdf/arm.urdf beside pkg/meshes/link.stl; a
+    // mesh and a secret outside it.
+    let root = common::scratch("urdf-meshes");
+    let dir = root.join("served");
+    std::fs::create_dir_all(dir.join("pkg/urdf")).unwrap();
+    std::fs::create_dir_all(dir.join("pkg/meshes")).unwrap();
+    let stl = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("urdf/example-robot-data/robots/ur_description/meshes/ur5/collision/wrist3.stl");
+    std::fs::copy(&stl, dir.join("pkg/meshes/link.stl")).unwrap();
+    std::fs::copy(&stl, root.join("outside.stl")).unwrap();
+    let turret = r#"<geometry><cylinder radius="0.06" length="0.15"/></geometry>"#;
+    let arm = mtlhrl::plant::arm::description::ARM5DOF_URDF;
+    assert!(arm.contains(turret));
+    let write = |file: &str, mesh: &str| {
+        let urdf = arm.replace(
+            turret,
+            &format!(r#"<geometry><mesh filename="{mesh}"/></geometry>"#),
+        );
+        std::fs::write(dir.join("pkg/urdf").join(file), urdf).unwrap();
+    };
+    write("good.urdf", "package://pkg/meshes/link.stl");
+    write("relative.urdf", "../meshes/link.stl");
+    write("up.urdf", "../../../outside.stl");
+    write("absolute.urdf", root.join("outside.stl").to_str().unwrap());
+    write("url.urdf", "file:///etc/passwd");
+    write("missing.urdf", "package://pkg/meshes/none.stl");
+    let r = with_limits(Limits::new(10.0, Some(&dir)).unwrap());
+    let create = |urdf: &str| {
+        json!({"plant": "arm5dof", "seed": 0,
+               "config": {"urdf": format!("pkg/urdf/{urdf}"), "contacts": "report"}})
+    };
+    for good in ["good.urdf", "relative.urdf"] {
+        let (status, reply) = post(&r, "/v1/envs", create(good)).await;
+        assert_eq!(status, StatusCode::CREATED, "{good}: {reply}");
+    }
+    for (urdf, mesh) in [
+        ("up.urdf", "../../../outside.stl".to_string()),
+        (
+            "absolute.urdf",
+            root.join("outside.stl").display().to_string(),
+        ),
+        ("url.urdf", "file:///etc/passwd".to_string()),
+        ("missing.urdf", "package://pkg/meshes/none.stl".to_string()),
+    ] {
+        for (path, body) in [
+            ("/v1/envs", create(urdf)),
+            (
+                "/v1/plants/arm5dof/model",
+                json!({"states": [vec![0.0; 10]], "actions": [vec![0.0; 5]],
+                       "config": {"urdf": format!("pkg/urdf/{urdf}")}}),
+            ),
+        ] {
+            let (status, reply) = post(&r, path, body).await;
+            assert_error(
+                status,
+                &reply,
+                StatusCode::UNPROCESSABLE_ENTITY,
+                "invalid_config",
+            );
+            let message = reply["error"]["message"].as_str().unwrap();
+            assert!(
+                message.contains(&format!(
+                    "names the mesh '{mesh}', which is not a file inside"
+                )),
+                "{urdf}: {message}"
+            );
+            assert!(!message.contains(dir.to_str().unwrap()), "{message}");
+        }
+    }
+    // A mesh inside that does not parse: the error names it relative to the directory.
+    std::fs::write(dir.join("pkg/meshes/link.stl"), "solid nothing").unwrap();
+    let (status, reply) = post(&r, "/v1/envs", create("good.urdf")).await;
+    assert_error(
+        status,
+        &reply,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        "invalid_config",
+    );
+    let message = reply["error"]["message"].as_str().unwrap();
+    assert!(message.contains("pkg/meshes/link.stl"), "{message}");
+    assert!(!message.contains(dir.to_str().unwrap()), "{message}");
+    assert_eq!(live_plants(&r).await, 2, "only the two good envs");
+    std::fs::remove_dir_all(root).unwrap();
+}
+
+#[tokio::test]
 async fn work_per_request_is_bounded_and_the_refusal_names_the_key_and_the_limit() {
     let r = router();
     for (config, num_envs, key, limit) in [
@@ -371,7 +458,7 @@ async fn every_route_but_health_and_the_document_needs_the_token() {
     assert_eq!(status, StatusCode::CREATED);
     let id = created["env_id"].as_str().unwrap();
     let routes = operations(id);
-    assert_eq!(routes.len(), 27, "{routes:?}");
+    assert_eq!(routes.len(), 29, "{routes:?}");
     let mut open = Vec::new();
     for (method, path) in &routes {
         // A plausible body, so that only the token can be what refuses the request.

@@ -199,7 +199,7 @@ fn closed_loop_jacobian(
 fn each_reference_law_reports_the_closed_loop_it_makes() {
     use mtlhrl::control::computed_torque::{ComputedTorque, ComputedTorqueConfig, ObserverConfig};
     use mtlhrl::control::feedback_lqr::LqrDesign;
-    use mtlhrl::plant::arm::{Arm5dof, Arm5dofConfig};
+    use mtlhrl::plant::arm::{Arm, ArmConfig, ID};
     // The closed loop V is pretrained on (`mtlhrl.pretrain.closed_loop = "warm_start"`) must be
     // the one the law closes: against the model's drift under the law's own actions.
     let (plant, _) = design();
@@ -218,7 +218,7 @@ fn each_reference_law_reports_the_closed_loop_it_makes() {
         let gap = (&claimed - &measured).abs().max();
         assert!(gap < 1e-6 * claimed.abs().max(), "{design:?}: {gap}");
     }
-    let mut arm = Arm5dof::new(Arm5dofConfig::default()).unwrap();
+    let mut arm = Arm::new(ID, ArmConfig::default()).unwrap();
     let observation = arm
         .reset(Some(0), &ResetOptions::default())
         .unwrap()

@@ -100,6 +100,48 @@ pub struct PlantList {
     pub plants: Vec<PlantSpec>,
 }
 
+/// Reply of `GET /v1/robots`.
+#[derive(Serialize, ToSchema)]
+pub struct RobotList {
+    /// Every shipped robot, its chain as the `arm` plant actuates it by default.
+    pub robots: Vec<RobotInfo>,
+}
+
+/// A shipped robot (`{"plant": "arm", "config": {"robot": NAME}}`).
+#[derive(Serialize, ToSchema)]
+pub struct RobotInfo {
+    /// Its name, `plant.robot`.
+    pub name: String,
+    /// Maker, model, where the description was published.
+    pub description: String,
+    /// The licence of its description.
+    pub licence: String,
+    /// The chain's root link (fixed to the world).
+    pub root_link: String,
+    /// The chain's tip link.
+    pub tip_link: String,
+    /// The actuated joints, from the base outwards.
+    pub joints: Vec<RobotJoint>,
+}
+
+/// One actuated joint of a shipped robot.
+#[derive(Serialize, ToSchema)]
+pub struct RobotJoint {
+    /// Joint name.
+    pub name: String,
+    /// `revolute`, `continuous` or `prismatic`.
+    #[schema(value_type = String)]
+    pub kind: crate::plant::arm::description::JointKind,
+    /// Lower position limit, rad or m (null for a continuous joint).
+    pub lower: Option<f64>,
+    /// Upper position limit, rad or m (null for a continuous joint).
+    pub upper: Option<f64>,
+    /// Effort limit: the action bound, N m or N.
+    pub effort: f64,
+    /// The URDF's velocity limit, rad/s or m/s (0 where it gives none).
+    pub velocity: f64,
+}
+
 /// Dimensions of a plant's error-state SDE.
 #[derive(Serialize, ToSchema)]
 pub struct ModelDims {
@@ -352,6 +394,36 @@ pub struct ModelQuery {
 #[derive(Serialize, ToSchema)]
 #[serde(transparent)]
 pub struct Matrix(Vec<Vec<f64>>);
+
+/// Body of `POST /v1/plants/{plant}/kinematics`.
+#[derive(Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct KinematicsQuery {
+    /// Joint positions q, one list per point (1..=4096 points).
+    #[schema(min_items = 1, max_items = 4096)]
+    pub positions: Vec<Vec<f64>>,
+    /// Overrides of the plant's config, as in `POST /v1/envs`.
+    #[schema(value_type = Option<Object>)]
+    pub config: Option<serde_json::Map<String, Value>>,
+}
+
+/// A rigid pose in the world (the base's frame, z up).
+#[derive(Serialize, ToSchema)]
+pub struct Pose {
+    /// Position, m.
+    pub translation: [f64; 3],
+    /// Rotation matrix, as its rows.
+    pub rotation: [[f64; 3]; 3],
+}
+
+/// Reply of a kinematics query: the tip's pose at each point.
+#[derive(Serialize, ToSchema)]
+pub struct KinematicsReply {
+    /// The tip link's name (`plant.tip_link`, or the chain's end).
+    pub tip_link: String,
+    /// Its world pose at each point.
+    pub tip: Vec<Pose>,
+}
 
 /// The Jacobians of the drift at each point.
 #[derive(Serialize, ToSchema, Default)]

@@ -115,9 +115,14 @@ impl Limits {
                     invalid_config(format!("config.{key}: must be a file name (a string)"))
                 })?;
                 let resolved = self.resolve(key, &name)?;
+                self.check_named_files(plant, key, &name, &resolved)?;
                 *value = Value::String(resolved.clone());
                 names.push((resolved, name));
             }
+        }
+        if let (Some(dir), false) = (&self.urdf_dir, names.is_empty()) {
+            // Mesh errors name files beside the URDF: shown relative to the directory.
+            names.push((format!("{}/", dir.display()), String::new()));
         }
         let table = serde::Deserialize::deserialize(Value::Object(config))
             .map_err(|e: serde_json::Error| invalid_config(format!("config: {e}")))?;
@@ -158,6 +163,40 @@ impl Limits {
             return Err(missing());
         }
         Ok(resolved.to_string_lossy().into_owned())
+    }
+
+    /// Refuses the file `name` (resolved at `resolved`) when a file it names (a URDF's mesh)
+    /// lies outside the URDF directory or is missing: no served file reads another elsewhere.
+    fn check_named_files(
+        &self,
+        plant: &PlantEntry,
+        key: &str,
+        name: &str,
+        resolved: &str,
+    ) -> Result<(), ApiError> {
+        let Some(dir) = &self.urdf_dir else {
+            return Ok(());
+        };
+        let files = (plant.named_files)(Path::new(resolved)).map_err(|e| {
+            let message = e.to_string().replace(resolved, name);
+            invalid_config(format!(
+                "config.{key}: {}",
+                message.replace(&format!("{}/", dir.display()), "")
+            ))
+        })?;
+        for (mesh, path) in files {
+            let inside = path
+                .canonicalize()
+                .is_ok_and(|p| p.starts_with(dir) && p.is_file());
+            if !inside {
+                return Err(invalid_config(format!(
+                    "config.{key}: '{name}' names the mesh '{mesh}', which is not a file inside \
+                     the URDF directory (a served URDF reads only files beside it: no '..', \
+                     absolute or file:// name that leaves the directory)"
+                )));
+            }
+        }
+        Ok(())
     }
 
     /// Checks that an env of `plants` sub-envs with this spec stays within the limits: the

@@ -6,12 +6,13 @@ use axum::Json;
 use axum::extract::{Path, State};
 use axum::http::StatusCode;
 
-use crate::api::dto::{ModelQuery, ModelReply, PlantId};
+use crate::api::dto::{KinematicsQuery, KinematicsReply, ModelQuery, ModelReply, PlantId, Pose};
 use crate::api::error::{ApiError, ApiJson, BodyErrors, ErrorReply, TokenErrors};
 use crate::api::limits::MAX_MODEL_BATCH;
 use crate::api::{AppState, PLANTS_TAG, blocking};
 use crate::model::{Evaluation, Points, Quantity};
 use crate::plant;
+use crate::plant::arm::ArmModel;
 
 /// `POST /v1/plants/{plant}/model`: drift, diffusion and Jacobians of the error-state SDE at a
 /// batch of (state, action, time) points.
@@ -80,5 +81,67 @@ pub async fn model_query(
     Ok(Json(ModelReply {
         unmodelled,
         ..evaluation.into()
+    }))
+}
+
+/// `POST /v1/plants/{plant}/kinematics`: the arm's forward kinematics, the tip link's world pose
+/// at a batch of joint positions (the rigid-body model's, which the simulation shares).
+#[utoipa::path(post, path = "/v1/plants/{plant}/kinematics", tag = PLANTS_TAG, security(("bearer" = [])),
+    params(("plant" = PlantId, Path, description = "Plant id (an arm)")),
+    request_body(content = KinematicsQuery, example = json!({
+        "positions": [[0.0, -1.0, 1.0, 0.5, 0.0]]})),
+    responses(
+        (status = 200, description = "The tip's pose at every point", body = KinematicsReply),
+        BodyErrors,
+        TokenErrors,
+        (status = 404, description = "Unknown plant, or one that is not an arm (`unknown_plant`, `no_kinematics`)", body = ErrorReply),
+        (status = 422, description = "Wrong shapes, non-finite values or a bad config (`wrong_shape`, `non_finite`, `invalid_config`)", body = ErrorReply),
+    ))]
+pub async fn kinematics_query(
+    State(state): State<AppState>,
+    Path(id): Path<String>,
+    ApiJson(query): ApiJson<KinematicsQuery>,
+) -> Result<Json<KinematicsReply>, ApiError> {
+    let entry = plant::entry(&id)?;
+    let config = state.limits.config(entry, query.config)?;
+    let n = query.positions.len();
+    if !(1..=MAX_MODEL_BATCH).contains(&n) {
+        return Err(ApiError::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "wrong_shape",
+            format!("positions must hold 1..={MAX_MODEL_BATCH} points"),
+        ));
+    }
+    let models = state.models.clone();
+    let model = blocking(move || {
+        models
+            .get(entry.id, &config.table)
+            .map_err(|e| config.in_client_terms(e.into()))
+    })
+    .await?;
+    let Some(arm) = model.as_any().downcast_ref::<ArmModel>() else {
+        return Err(ApiError::new(
+            StatusCode::NOT_FOUND,
+            "no_kinematics",
+            format!("plant '{id}' is not an arm: it has no kinematics"),
+        ));
+    };
+    let rigid_body = arm.rigid_body();
+    let tip = query
+        .positions
+        .iter()
+        .map(|q| {
+            let pose = rigid_body.tip_pose(q)?;
+            let r = pose.rotation.to_rotation_matrix();
+            let t = pose.translation.vector;
+            Ok(Pose {
+                translation: [t.x, t.y, t.z],
+                rotation: std::array::from_fn(|i| std::array::from_fn(|j| r[(i, j)])),
+            })
+        })
+        .collect::<crate::error::Result<_>>()?;
+    Ok(Json(KinematicsReply {
+        tip_link: arm.tip_link().to_string(),
+        tip,
     }))
 }

@@ -6,7 +6,9 @@ use axum::http::{StatusCode, header};
 use axum::response::{IntoResponse, Response};
 
 use crate::api::PLANTS_TAG;
-use crate::api::dto::{ModelDims, PlantDetail, PlantId, PlantList};
+use crate::api::dto::{
+    ModelDims, PlantDetail, PlantId, PlantList, RobotInfo, RobotJoint, RobotList,
+};
 use crate::api::error::{ApiError, ErrorReply, TokenErrors};
 use crate::plant;
 
@@ -20,6 +22,45 @@ pub async fn plants() -> Result<Json<PlantList>, ApiError> {
     Ok(Json(PlantList {
         plants: plant::default_specs()?,
     }))
+}
+
+/// `GET /v1/robots`: the shipped robots the `arm` plant simulates by name, with their joints.
+#[utoipa::path(get, path = "/v1/robots", tag = PLANTS_TAG, security(("bearer" = [])),
+    responses(
+        (status = 200, description = "The shipped robots", body = RobotList),
+        TokenErrors,
+    ))]
+pub async fn robots() -> Result<Json<RobotList>, ApiError> {
+    let finite = |x: f64| x.is_finite().then_some(x);
+    let robots = plant::arm::robots::ROBOTS
+        .iter()
+        .map(|robot| {
+            let arm = plant::arm::description::ArmDescription::from_urdf_str(
+                robot.urdf,
+                &Default::default(),
+            )?;
+            Ok(RobotInfo {
+                name: robot.name.into(),
+                description: robot.description.into(),
+                licence: robot.licence.into(),
+                root_link: arm.base.clone(),
+                tip_link: arm.tip.clone(),
+                joints: arm
+                    .joints
+                    .iter()
+                    .map(|j| RobotJoint {
+                        name: j.name.clone(),
+                        kind: j.kind,
+                        lower: finite(j.lower),
+                        upper: finite(j.upper),
+                        effort: j.effort,
+                        velocity: j.velocity,
+                    })
+                    .collect(),
+            })
+        })
+        .collect::<crate::error::Result<_>>()?;
+    Ok(Json(RobotList { robots }))
 }
 
 /// `GET /v1/plants/{plant}`: the spec, the default config, and the model's dimensions.

@@ -131,9 +131,9 @@ pub fn reference_throughput(
 
 /// Control steps per second of the arm's rapier physics alone (no noise, observation or
 /// reward; its colliders with `contacts = "simulate"`): `substeps` rapier steps per control
-/// period with a constant torque, best of `repetitions`.
+/// period with a constant torque (gravity's at the start), best of `repetitions`.
 pub fn arm_physics_throughput(
-    config: &crate::plant::arm::Arm5dofConfig,
+    config: &crate::plant::arm::ArmConfig,
     steps: u64,
     repetitions: usize,
 ) -> Result<f64> {
@@ -141,7 +141,9 @@ pub fn arm_physics_throughput(
     let geometry = (config.contacts == crate::plant::arm::ContactMode::Simulate)
         .then(|| crate::plant::arm::clearance::ArmGeometry::new(&arm, &config.obstacles))
         .transpose()?;
-    let torque = [0.0, -20.0, -8.0, -1.0, 0.0];
+    let resolved = config.resolve(&arm)?;
+    let torque = crate::plant::arm::rigid_body::RigidBodyModel::new(&arm, config.gravity)
+        .gravity_torques(&resolved.initial_position)?;
     let h = config.dt / config.substeps as f64;
     let mut best = 0.0f64;
     for _ in 0..repetitions.max(1) {
@@ -149,13 +151,13 @@ pub fn arm_physics_throughput(
             &arm,
             config.gravity,
             h,
-            &config.initial_position,
-            &config.initial_velocity,
+            &resolved.initial_position,
+            &resolved.initial_velocity,
             geometry.as_ref(),
         );
         let start = Instant::now();
         for _ in 0..steps * config.substeps as u64 {
-            sim.step(&torque);
+            sim.step(torque.as_slice());
         }
         best = best.max(steps as f64 / start.elapsed().as_secs_f64());
     }
@@ -221,7 +223,7 @@ pub fn plant_report(
     let action = holding_action(plant.as_ref())?;
     let rust = plant_throughput(plant.as_mut(), &action, steps, repetitions)?;
     let physics = match id {
-        crate::plant::arm::ID => Some(arm_physics_throughput(
+        crate::plant::arm::ID | crate::plant::arm::GENERIC_ID => Some(arm_physics_throughput(
             &crate::config::from_table(plant_table)?,
             steps / 10,
             repetitions,

@@ -1,4 +1,4 @@
-//! `mtlhrl plants`: the plants, their specs, and the controllers.
+//! `mtlhrl plants`: the plants, their specs, the shipped robots, and the controllers.
 
 use anyhow::Result;
 
@@ -33,6 +33,16 @@ pub fn run(args: &PlantsArgs) -> Result<()> {
             s.substeps,
             s.horizon,
             s.description
+        );
+    }
+    println!("\nrobots for `--plant arm --set plant.robot=NAME` (GET /v1/robots, docs/robots.md):");
+    for robot in mtlhrl::plant::arm::robots::ROBOTS {
+        let arm = robot.description(&Default::default())?;
+        println!(
+            "  {:<10} {} joints  {}",
+            robot.name,
+            arm.dof(),
+            robot.description
         );
     }
     println!("\ncontrollers for `mtlhrl eval --controller`:");

@@ -380,10 +380,10 @@ mod tests {
     use super::*;
     use crate::control::Controller;
     use crate::eval::protocol::{EvalConfig, evaluate};
-    use crate::plant::arm::{Arm5dof, Arm5dofConfig};
+    use crate::plant::arm::{Arm, ArmConfig, ID};
     use crate::plant::{Plant, ResetOptions};
 
-    fn law(plant: &Arm5dof, observer: bool) -> ComputedTorque {
+    fn law(plant: &Arm, observer: bool) -> ComputedTorque {
         let config = ComputedTorqueConfig {
             natural_frequency: 30.0,
             damping_ratio: 1.5,
@@ -399,7 +399,7 @@ mod tests {
     /// second on the sums of squares of (observation - true error) and (estimate - true error)
     /// over every component.
     fn episode(
-        plant: &mut Arm5dof,
+        plant: &mut Arm,
         law: &mut ComputedTorque,
         seed: u64,
         steps: usize,
@@ -429,7 +429,7 @@ mod tests {
 
     #[test]
     fn the_observer_estimates_the_arm_position_error_closer_than_the_sensor_reads_it() {
-        let mut plant = Arm5dof::new(Arm5dofConfig::default()).unwrap();
+        let mut plant = Arm::new(ID, ArmConfig::default()).unwrap();
         let mut law = law(&plant, true);
         // 1 to 15 s: quiet tracking and the first half of the disturbance window.
         let (_, sensor, estimate) = episode(&mut plant, &mut law, 3, 1500);
@@ -459,7 +459,7 @@ mod tests {
 
     #[test]
     fn the_observer_starts_over_with_each_episode() {
-        let mut plant = Arm5dof::new(Arm5dofConfig::default()).unwrap();
+        let mut plant = Arm::new(ID, ArmConfig::default()).unwrap();
         let mut fresh = law(&plant, true);
         let (first, _, _) = episode(&mut plant, &mut fresh, 7, 50);
         // A law that ran another episode before acts bit for bit as a fresh one, whether the new
@@ -483,13 +483,16 @@ mod tests {
     fn the_observer_predicts_with_the_torque_applied_not_its_own() {
         // No noise and no disturbance: the only acceleration the model does not know of is the
         // rapier integration's own difference from it.
-        let mut plant = Arm5dof::new(Arm5dofConfig {
-            process_noise_variance: 0.0,
-            actuator_noise_std: 0.0,
-            sensor_noise_variance: 0.0,
-            disturbance_amplitude: 0.0,
-            ..Default::default()
-        })
+        let mut plant = Arm::new(
+            ID,
+            ArmConfig {
+                process_noise_variance: Some(0.0.into()),
+                actuator_noise_std: 0.0,
+                sensor_noise_variance: 0.0,
+                disturbance_amplitude: 0.0,
+                ..Default::default()
+            },
+        )
         .unwrap();
         let space = plant.spec().action_space.clone();
         // A residual of 3 N m on every joint, as a residual policy adds it; returns the
@@ -528,7 +531,7 @@ mod tests {
 
     #[test]
     fn an_observer_with_a_bad_noise_is_refused_by_name() {
-        let plant = Arm5dof::new(Arm5dofConfig::default()).unwrap();
+        let plant = Arm::new(ID, ArmConfig::default()).unwrap();
         // Refused whether the observer is on or off: a bad setting is an error before it is used.
         for (bad, enabled) in [0.0, -1.0, f64::NAN, f64::INFINITY]
             .into_iter()
@@ -549,16 +552,19 @@ mod tests {
 
     #[test]
     fn acting_on_the_estimate_lowers_the_arm_iae() {
-        let mut plant = Arm5dof::new(Arm5dofConfig {
-            horizon: 12.0,
-            ..Default::default()
-        })
+        let mut plant = Arm::new(
+            ID,
+            ArmConfig {
+                horizon: 12.0,
+                ..Default::default()
+            },
+        )
         .unwrap();
         let config = EvalConfig {
             seeds: 2,
             ..Default::default()
         };
-        let iae = |observer: bool, plant: &mut Arm5dof| {
+        let iae = |observer: bool, plant: &mut Arm| {
             let mut law = law(plant, observer);
             evaluate(plant, &mut law, "computed_torque", &config)
                 .unwrap()

@@ -65,11 +65,11 @@ pub const CONTROLLERS: &[(&str, &str)] = &[
     ),
     (
         "computed_torque",
-        "computed torque with PD error dynamics (arm5dof)",
+        "computed torque with PD error dynamics (arm5dof, arm)",
     ),
     (
         "pd",
-        "PD + gravity compensation, inertia-scaled gains (arm5dof, in process)",
+        "PD + gravity compensation, inertia-scaled gains (arm5dof, arm; in process)",
     ),
     ("zero", "u = 0 always"),
     (

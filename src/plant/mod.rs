@@ -308,6 +308,9 @@ pub struct PlantEntry {
     /// `[plant]` keys whose values name files on this machine (the service never opens such a
     /// path as a client spells it).
     pub path_keys: &'static [&'static str],
+    /// The files that a file given by a path key names in turn (a URDF's meshes), as written and
+    /// where they resolve: a server serves a file only if these lie beside it.
+    pub named_files: fn(&std::path::Path) -> Result<Vec<(String, std::path::PathBuf)>>,
     /// The `[plant]` keys that set the episode's length, as error messages name them.
     pub episode_keys: &'static str,
     /// Nominal single-core cost of one integrator substep of one env, nanoseconds (measured with
@@ -325,7 +328,12 @@ pub struct PlantEntry {
 }
 
 /// The plants this build knows.
-pub const PLANTS: &[PlantEntry] = &[hyperchaos::ENTRY, arm::ENTRY, pendulum::ENTRY];
+pub const PLANTS: &[PlantEntry] = &[
+    hyperchaos::ENTRY,
+    arm::ENTRY,
+    arm::GENERIC_ENTRY,
+    pendulum::ENTRY,
+];
 
 /// The registry entry of plant `id`.
 pub fn entry(id: &str) -> Result<&'static PlantEntry> {
@@ -383,16 +391,16 @@ mod tests {
 
     fn check_file<T: DeserializeOwned + Serialize + Default + PartialEq + std::fmt::Debug>(
         plant: &str,
+        defaults: T,
     ) {
         let table = load_config(plant, None).unwrap();
         let from_file: T = from_table(&section(&table, "plant").unwrap()).unwrap();
         assert_eq!(
-            from_file,
-            T::default(),
+            from_file, defaults,
             "{plant}: the file must say what the code does"
         );
         let file_keys: Vec<_> = section(&table, "plant").unwrap().keys().cloned().collect();
-        let all_keys: Vec<_> = to_table(&T::default()).unwrap().keys().cloned().collect();
+        let all_keys: Vec<_> = to_table(&defaults).unwrap().keys().cloned().collect();
         assert_eq!(
             file_keys, all_keys,
             "{plant}: the file must list every plant parameter"
@@ -545,8 +553,9 @@ mod tests {
     #[test]
     fn the_documented_files_are_the_defaults() {
         // configs/*.toml document every field; they must say what the code does.
-        check_file::<hyperchaos::Hyperchaos8dConfig>("hyperchaos8d");
-        check_file::<arm::Arm5dofConfig>("arm5dof");
-        check_file::<pendulum::PendulumConfig>("pendulum");
+        check_file("hyperchaos8d", hyperchaos::Hyperchaos8dConfig::default());
+        check_file("arm5dof", arm::ArmConfig::default());
+        check_file("arm", arm::ArmConfig::generic());
+        check_file("pendulum", pendulum::PendulumConfig::default());
     }
 }

@@ -106,6 +106,17 @@ class Client:
                 raise TimeoutError(f"evaluation {job['evaluation_id']} still {job['status']} after {timeout} s")
             time.sleep(poll)
 
+    def robots(self) -> list:
+        """The shipped robots the `arm` plant simulates by name (`GET /v1/robots`)."""
+        return self._call("GET", "/v1/robots")["robots"]
+
+    def kinematics(self, plant: str, positions, config=None) -> dict:
+        """The arm's tip pose at each joint-position list (`POST /v1/plants/{plant}/kinematics`)."""
+        body: dict = {"positions": positions}
+        if config is not None:
+            body["config"] = config
+        return self._call("POST", f"/v1/plants/{plant}/kinematics", body)
+
     def model(self, plant: str, states, actions, t=None, quantities=None, config=None) -> dict:
         body: dict = {"states": states, "actions": actions}
         for key, value in (("t", t), ("quantities", quantities), ("config", config)):

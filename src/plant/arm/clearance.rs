@@ -366,10 +366,10 @@ mod tests {
     use super::*;
     use crate::plant::arm::description::ARM5DOF_URDF;
     use crate::plant::arm::rigid_body::RigidBodyModel;
-    use crate::plant::arm::{Arm5dofConfig, Obstacle};
+    use crate::plant::arm::{ArmConfig, Obstacle};
 
     fn at(q: [f64; 5]) -> (ArmGeometry, Vec<Isometry3<f64>>) {
-        let arm = Arm5dofConfig::default().description().unwrap();
+        let arm = ArmConfig::default().description().unwrap();
         let poses = RigidBodyModel::new(&arm, 9.81).link_poses(&q);
         (ArmGeometry::new(&arm, &[]).unwrap(), poses)
     }
@@ -402,7 +402,7 @@ mod tests {
     fn an_obstacle_is_reported_against_the_moving_links_by_name() {
         // A 0.1 m ball 0.2 m beside the upright upper arm's axis (radius 0.05, z 0.25 to 0.70):
         // 0.05 m of clearance, closer than the forearm and the hand (0.10).
-        let arm = Arm5dofConfig::default().description().unwrap();
+        let arm = ArmConfig::default().description().unwrap();
         let ball = Obstacle {
             name: "ball".into(),
             xyz: [0.2, 0.0, 0.5],
@@ -431,7 +431,7 @@ mod tests {
         // Over configurations across the joint ranges, with a box and a ball in the workspace:
         // the pruned search (what every step pays for) names the same distance as the minimum
         // of all pairs, bit for bit.
-        let arm = Arm5dofConfig::default().description().unwrap();
+        let arm = ArmConfig::default().description().unwrap();
         let obstacles = [
             Obstacle {
                 name: "table".into(),
@@ -511,8 +511,8 @@ mod tests {
         assert_ne!(text, ARM5DOF_URDF);
         let urdf = urdf_dir.join("arm.urdf");
         std::fs::write(&urdf, &text).unwrap();
-        let meshed = ArmDescription::from_urdf_file(&urdf).unwrap();
-        let boxed = Arm5dofConfig::default().description().unwrap();
+        let meshed = ArmDescription::from_urdf_file(&urdf, &Default::default()).unwrap();
+        let boxed = ArmConfig::default().description().unwrap();
         let (mesh, cube) = (
             ArmGeometry::new(&meshed, &[]).unwrap(),
             ArmGeometry::new(&boxed, &[]).unwrap(),
@@ -534,7 +534,7 @@ mod tests {
         // A missing file and a format it does not read are named.
         let err = |text: String| {
             std::fs::write(&urdf, text).unwrap();
-            let arm = ArmDescription::from_urdf_file(&urdf).unwrap();
+            let arm = ArmDescription::from_urdf_file(&urdf, &Default::default()).unwrap();
             ArmGeometry::new(&arm, &[]).err().unwrap().to_string()
         };
         let missing = err(text.replace("meshes/hand.stl", "meshes/gone.stl"));

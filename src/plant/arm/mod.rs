@@ -1,19 +1,23 @@
-//! `arm5dof`: the paper's 5-DOF manipulator (§"5-DOF Robot Manipulator"), from
-//! `urdf/arm5dof.urdf`, simulated by rapier3d-f64 as a torque-controlled multibody:
+//! The arm plants: any serial manipulator from its URDF (`arm`), and the paper's 5-DOF
+//! manipulator (§"5-DOF Robot Manipulator", `arm5dof`, on `urdf/arm5dof.urdf`) as one instance
+//! of it, simulated by rapier3d-f64 as a torque-controlled multibody of N joints:
 //!
 //! ```text
 //! M(q) q'' + C(q, q') q' + G(q) + D q' = u (1 + sigma_a xi) + w + Dist(t)
 //! ```
-//! with actuator noise xi ~ N(0, I) and process noise w ~ N(0, var_w I) drawn once per control
-//! period and held over it, Dist(t) the paper's windowed disturbance (active for 10 <= t < 20 s),
-//! and sensor noise v ~ N(0, var_v I) on the observed error. The reference is
-//! q_d(t) = A sin(f t + phi); the error state is e = [q_d - q, q_d' - q'] (10-D), the tracked
-//! error (for rewards and metrics) is q_d - q, and the observation is
-//! `[e + v (10), q_d (5), q_d' (5)]`.
+//! with actuator noise xi ~ N(0, I) and process noise w ~ N(0, diag(var_w)) drawn once per
+//! control period and held over it, Dist(t) the paper's windowed disturbance (active for
+//! 10 <= t < 20 s), and sensor noise v ~ N(0, var_v I) on the observed error. The reference is
+//! q_d(t) = c + A ⊙ sin(f t + phi) (the paper's arm: c = 0); the error state is
+//! e = [q_d - q, q_d' - q'] (2N), the tracked error (for rewards and metrics) is q_d - q, and the
+//! observation is `[e + v (2N), q_d (N), q_d' (N)]`. The keys that depend on the robot (the
+//! reference, the start, the disturbance's gains and phases, the process noise) are derived
+//! from its URDF where a config leaves them out (`configs/arm.toml` says how).
 
 pub mod clearance;
 pub mod description;
 pub mod rigid_body;
+pub mod robots;
 pub mod sim;
 
 use std::f64::consts::PI;
@@ -32,16 +36,20 @@ use crate::plant::{
     ResetOptions, Step, StepInfo, apply_action_bounds, tracking_reward,
 };
 use clearance::{ArmGeometry, Clearance};
-use description::{ARM5DOF_URDF, ArmDescription};
+use description::{ARM5DOF_URDF, ArmDescription, Chain, JointKind};
 use rigid_body::RigidBodyModel;
 use sim::RapierArm;
 
-/// Plant id.
+/// Plant id of the paper's arm.
 pub const ID: &str = "arm5dof";
-/// One line on the plant.
+/// One line on the paper's arm.
 pub const DESCRIPTION: &str = "5-DOF URDF arm in rapier3d (paper §5-DOF), torque control, actuator/process/sensor noise, windowed disturbance";
+/// Plant id of any serial manipulator.
+pub const GENERIC_ID: &str = "arm";
+/// One line on the generic arm.
+pub const GENERIC_DESCRIPTION: &str = "any serial manipulator from its URDF (a shipped robot, or plant.urdf) in rapier3d, N joints, torque control, the paper's noises and windowed disturbance sized per joint";
 
-/// The registry entry.
+/// The registry entry of the paper's arm.
 pub const ENTRY: super::PlantEntry = super::PlantEntry {
     id: ID,
     description: DESCRIPTION,
@@ -49,63 +57,146 @@ pub const ENTRY: super::PlantEntry = super::PlantEntry {
     training_defaults: Some(include_str!("../../../configs/training/arm5dof.toml")),
     urdf: Some(description::ARM5DOF_URDF),
     path_keys: &["urdf"],
+    named_files: description::mesh_files,
     episode_keys: "horizon / dt",
     substep_ns: 8_000.0,
     model_point_ns: 70_000.0,
-    build: |config| Ok(Box::new(Arm5dof::new(crate::config::from_table(config)?)?)),
-    model: |config| {
-        Ok(Arc::new(ArmModel::new(&crate::config::from_table(
-            config,
-        )?)?))
-    },
-    effective_config: |config| {
-        let typed: Arm5dofConfig = crate::config::from_table(config)?;
-        typed.description()?;
-        typed.validate()?;
-        crate::config::to_table(&typed)
-    },
+    build: |config| Ok(Box::new(Arm::new(ID, typed(ID, config)?)?)),
+    model: |config| Ok(Arc::new(ArmModel::new(&typed(ID, config)?)?)),
+    effective_config: |config| effective(ID, config),
 };
-/// Joints.
-pub const DOF: usize = 5;
 
-/// Every parameter of the plant; `configs/arm5dof.toml` documents each one.
+/// The registry entry of any serial manipulator (its defaults those of `configs/arm.toml`).
+pub const GENERIC_ENTRY: super::PlantEntry = super::PlantEntry {
+    id: GENERIC_ID,
+    description: GENERIC_DESCRIPTION,
+    default_config: include_str!("../../../configs/arm.toml"),
+    training_defaults: None,
+    urdf: None,
+    path_keys: &["urdf"],
+    named_files: description::mesh_files,
+    episode_keys: "horizon / dt",
+    // Per joint as arm5dof's, for the 7 joints of the largest shipped robot.
+    substep_ns: 12_000.0,
+    model_point_ns: 140_000.0,
+    build: |config| Ok(Box::new(Arm::new(GENERIC_ID, typed(GENERIC_ID, config)?)?)),
+    model: |config| Ok(Arc::new(ArmModel::new(&typed(GENERIC_ID, config)?)?)),
+    effective_config: |config| effective(GENERIC_ID, config),
+};
+
+/// The typed config of plant `id` (`arm5dof` or `arm`): `config`'s keys over the plant's defaults.
+fn typed(id: &str, config: &toml::Table) -> Result<ArmConfig> {
+    let defaults = if id == ID {
+        ArmConfig::default()
+    } else {
+        ArmConfig::generic()
+    };
+    let mut table = crate::config::to_table(&defaults)?;
+    if config.contains_key("urdf") {
+        // A URDF file in place of the default robot.
+        table.remove("robot");
+    }
+    table.extend(config.clone());
+    crate::config::from_table(&table)
+}
+
+/// The effective `[plant]` section: every default filled in, the robot's derived values too.
+fn effective(id: &str, config: &toml::Table) -> Result<toml::Table> {
+    let mut typed = typed(id, config)?;
+    typed.validate()?;
+    let arm = typed.description()?;
+    let resolved = typed.resolve(&arm)?;
+    typed.fill(&resolved);
+    crate::config::to_table(&typed)
+}
+
+/// A value per joint: one number for every joint, or a list of one per joint.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct Arm5dofConfig {
-    /// URDF file of the arm; `None` uses the built-in `urdf/arm5dof.urdf`.
+#[serde(untagged)]
+pub enum PerJoint {
+    /// The same value for every joint.
+    Same(f64),
+    /// One value per joint, from the base outwards.
+    Each(Vec<f64>),
+}
+
+impl From<f64> for PerJoint {
+    fn from(value: f64) -> Self {
+        Self::Same(value)
+    }
+}
+
+impl PerJoint {
+    /// The values for `n` joints (a list of another length is refused, naming `field`).
+    fn values(&self, field: &str, n: usize) -> Result<Vec<f64>> {
+        match self {
+            Self::Same(v) => Ok(vec![*v; n]),
+            Self::Each(v) if v.len() == n => Ok(v.clone()),
+            Self::Each(v) => Err(Error::Config(format!(
+                "{field}: {} values for a robot of {n} joints",
+                v.len()
+            ))),
+        }
+    }
+}
+
+/// Every parameter of the arm plants; `configs/arm5dof.toml` and `configs/arm.toml` document
+/// each one. `Default` is the paper's arm; a key missing from a table takes
+/// [`ArmConfig::derived`]'s value (each robot-dependent key derived), so the plants' entries lay
+/// a table over their own defaults.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default = "ArmConfig::derived")]
+pub struct ArmConfig {
+    /// A shipped robot by name (`GET /v1/robots`, `urdf/README.md`); `None` (and no `urdf`):
+    /// the paper's arm.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub robot: Option<String>,
+    /// URDF file of the arm (in place of `robot`).
     pub urdf: Option<PathBuf>,
+    /// The chain's root link (fixed to the world); `None`: the URDF tree's root.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub root_link: Option<String>,
+    /// The chain's tip link; `None`: where the chain from the root branches or ends.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tip_link: Option<String>,
     /// Gravity along -Z, m/s^2.
     pub gravity: f64,
     /// Factor on every joint's URDF damping (0 switches joint friction off).
     pub damping_scale: f64,
     /// Reflected rotor inertia of each joint's geared actuator, kg m^2.
-    pub armature: [f64; DOF],
-    /// q(0), rad.
-    pub initial_position: [f64; DOF],
+    pub armature: PerJoint,
+    /// q(0), rad (m for a prismatic joint); `None`: the reference's centre.
+    pub initial_position: Option<Vec<f64>>,
     /// q'(0), rad/s.
-    pub initial_velocity: [f64; DOF],
-    /// A of the reference q_d = A sin(f t + phi).
-    pub reference_amplitude: f64,
+    pub initial_velocity: PerJoint,
+    /// c of the reference q_d = c + A sin(f t + phi); `None`: each joint's mid-range (0 for a
+    /// continuous joint).
+    pub reference_center: Option<Vec<f64>>,
+    /// A of the reference; `None`: a quarter of each joint's half-range, at most 0.5 rad
+    /// (0.5 rad for a continuous joint).
+    pub reference_amplitude: Option<PerJoint>,
     /// f of the reference, rad/s.
     pub reference_frequency: f64,
-    /// phi of the reference per joint, rad.
-    pub reference_phases: [f64; DOF],
+    /// phi of the reference per joint, rad; `None`: 2 pi i / N for joint i.
+    pub reference_phases: Option<Vec<f64>>,
     /// A of Dist(t), N m.
     pub disturbance_amplitude: f64,
     /// The factor in front of Dist(t).
     pub disturbance_scale: f64,
     /// f of Dist(t), rad/s.
     pub disturbance_frequency: f64,
-    /// The per-joint factors of Dist(t) (the paper's 1 and 0.9).
-    pub disturbance_gains: [f64; DOF],
-    /// The per-joint phases of Dist(t), rad, as printed in the paper.
-    pub disturbance_phases: [f64; DOF],
+    /// The per-joint factors of Dist(t) (the paper's 1 and 0.9); `None`: each joint's effort
+    /// over the largest effort.
+    pub disturbance_gains: Option<Vec<f64>>,
+    /// The per-joint phases of Dist(t), rad, as printed in the paper; `None`: 2 pi i / N.
+    pub disturbance_phases: Option<Vec<f64>>,
     /// Dist(t) is active for disturbance_start <= t < disturbance_end, s.
     pub disturbance_start: f64,
     /// End of the disturbance window, s.
     pub disturbance_end: f64,
-    /// Variance of the process-noise torque w per joint, drawn once per control period, N^2 m^2.
-    pub process_noise_variance: f64,
+    /// Variance of the process-noise torque w per joint, drawn once per control period, N^2 m^2;
+    /// `None`: 0.05 (the paper's) times the square of each joint's effort over the largest.
+    pub process_noise_variance: Option<PerJoint>,
     /// sigma_a of the multiplicative actuator noise u (1 + sigma_a xi).
     pub actuator_noise_std: f64,
     /// Variance of the sensor noise on each observed error component.
@@ -161,38 +252,42 @@ pub struct Obstacle {
     pub geometry: description::Primitive,
 }
 
-impl Default for Arm5dofConfig {
+impl Default for ArmConfig {
     fn default() -> Self {
         Self {
+            robot: None,
             urdf: None,
+            root_link: None,
+            tip_link: None,
             gravity: 9.81,
             damping_scale: 1.0,
-            armature: [0.3, 0.3, 0.2, 0.05, 0.05],
-            initial_position: [-1.0, -2.0, 2.0, 1.0, 0.0],
-            initial_velocity: [0.5, 1.0, -1.0, -0.5, 0.0],
-            reference_amplitude: 2.0,
+            armature: PerJoint::Each(vec![0.3, 0.3, 0.2, 0.05, 0.05]),
+            initial_position: Some(vec![-1.0, -2.0, 2.0, 1.0, 0.0]),
+            initial_velocity: PerJoint::Each(vec![0.5, 1.0, -1.0, -0.5, 0.0]),
+            reference_center: None,
+            reference_amplitude: Some(PerJoint::Same(2.0)),
             reference_frequency: 0.5,
-            reference_phases: [
+            reference_phases: Some(vec![
                 PI / 5.0,
                 2.0 * PI / 5.0,
                 3.0 * PI / 5.0,
                 4.0 * PI / 5.0,
                 6.0 * PI / 5.0,
-            ],
+            ]),
             disturbance_amplitude: 6.5,
             disturbance_scale: 0.5,
             disturbance_frequency: 4.0,
-            disturbance_gains: [1.0, 0.9, 1.0, 0.9, 1.0],
-            disturbance_phases: [
+            disturbance_gains: Some(vec![1.0, 0.9, 1.0, 0.9, 1.0]),
+            disturbance_phases: Some(vec![
                 PI / 5.0,
                 2.0 * PI / 5.0,
                 3.0 * PI / 5.0,
                 2.0 * PI / 5.0,
                 2.0 * PI / 5.0,
-            ],
+            ]),
             disturbance_start: 10.0,
             disturbance_end: 20.0,
-            process_noise_variance: 0.05,
+            process_noise_variance: Some(PerJoint::Same(0.05)),
             actuator_noise_std: 0.05,
             sensor_noise_variance: 0.01,
             dt: 0.01,
@@ -208,30 +303,74 @@ impl Default for Arm5dofConfig {
     }
 }
 
-impl Arm5dofConfig {
-    /// Checks every field, naming the first bad one.
+/// The per-joint values of a config for one robot, every derived default filled in.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Resolved {
+    /// Reflected rotor inertia per joint.
+    pub armature: Vec<f64>,
+    /// q(0).
+    pub initial_position: Vec<f64>,
+    /// q'(0).
+    pub initial_velocity: Vec<f64>,
+    /// c of the reference.
+    pub reference_center: Vec<f64>,
+    /// A of the reference per joint.
+    pub reference_amplitude: Vec<f64>,
+    /// f of the reference, rad/s.
+    pub reference_frequency: f64,
+    /// phi of the reference.
+    pub reference_phases: Vec<f64>,
+    /// scale · A of Dist(t).
+    pub disturbance_amplitude: f64,
+    /// f of Dist(t), rad/s.
+    pub disturbance_frequency: f64,
+    /// The per-joint factors of Dist(t).
+    pub disturbance_gains: Vec<f64>,
+    /// The per-joint phases of Dist(t).
+    pub disturbance_phases: Vec<f64>,
+    /// Dist(t)'s window [start, end), s.
+    pub disturbance_window: (f64, f64),
+    /// Process-noise variance per joint.
+    pub process_noise_variance: Vec<f64>,
+}
+
+impl ArmConfig {
+    /// The paper's arm with every robot-dependent key derived (no armature, at rest at start).
+    pub fn derived() -> Self {
+        Self {
+            armature: PerJoint::Same(0.0),
+            initial_position: None,
+            initial_velocity: PerJoint::Same(0.0),
+            reference_amplitude: None,
+            reference_phases: None,
+            disturbance_gains: None,
+            disturbance_phases: None,
+            process_noise_variance: None,
+            ..Self::default()
+        }
+    }
+
+    /// The defaults of the generic `arm` plant (`configs/arm.toml`): a shipped UR5, every
+    /// robot-dependent key derived.
+    pub fn generic() -> Self {
+        Self {
+            robot: Some("ur5".into()),
+            armature: PerJoint::Same(0.1),
+            ..Self::derived()
+        }
+    }
+
+    /// Checks every field that does not depend on the robot, naming the first bad one.
     pub fn validate(&self) -> Result<()> {
         let bad = |field: &str, why: &str| Err(Error::Config(format!("{field}: {why}")));
-        let vectors = [
-            &self.initial_position,
-            &self.initial_velocity,
-            &self.reference_phases,
-            &self.disturbance_gains,
-            &self.disturbance_phases,
-            &self.armature,
-        ];
-        if !vectors.iter().all(|v| v.iter().all(|x| x.is_finite())) {
+        if self.robot.is_some() && self.urdf.is_some() {
             return bad(
-                "initial_position/initial_velocity/phases/gains/armature",
-                "must be finite",
+                "robot",
+                "names a shipped robot; leave it out with urdf, or urdf out",
             );
-        }
-        if self.armature.iter().any(|a| *a < 0.0) {
-            return bad("armature", "must be >= 0");
         }
         let scalars = [
             ("gravity", self.gravity),
-            ("reference_amplitude", self.reference_amplitude),
             ("reference_frequency", self.reference_frequency),
             ("disturbance_amplitude", self.disturbance_amplitude),
             ("disturbance_scale", self.disturbance_scale),
@@ -243,7 +382,6 @@ impl Arm5dofConfig {
             return bad(name, "must be finite");
         }
         for (name, v) in [
-            ("process_noise_variance", self.process_noise_variance),
             ("actuator_noise_std", self.actuator_noise_std),
             ("sensor_noise_variance", self.sensor_noise_variance),
             ("action_cost", self.action_cost),
@@ -267,23 +405,8 @@ impl Arm5dofConfig {
         }
         // Bounded so that squared errors, and so rewards, stay finite (the velocity bound does
         // that for the state; these do it for the reference and the start).
-        for (name, v) in [
-            ("reference_amplitude", self.reference_amplitude),
-            ("reference_frequency", self.reference_frequency),
-        ] {
-            if v.abs() > 1e3 {
-                return bad(name, "must be in [-1e3, 1e3]");
-            }
-        }
-        if self.initial_position.iter().any(|q| q.abs() > 1e3) {
-            return bad("initial_position", "must be in [-1e3, 1e3] rad");
-        }
-        if self
-            .initial_velocity
-            .iter()
-            .any(|v| v.abs() >= self.divergence_velocity)
-        {
-            return bad("initial_velocity", "lies beyond divergence_velocity");
+        if self.reference_frequency.abs() > 1e3 {
+            return bad("reference_frequency", "must be in [-1e3, 1e3]");
         }
         if self.action_cost > 1e6 {
             return bad("action_cost", "must be in [0, 1e6]");
@@ -293,10 +416,6 @@ impl Arm5dofConfig {
                 "obstacles",
                 "need contacts = \"report\" or \"simulate\" (with \"off\" nothing reads them)",
             );
-        }
-        // Rapier's collision groups are 32 bits: the arm's 6 bodies, the ground, and these.
-        if self.obstacles.len() > 31 - (DOF + 1) {
-            return bad("obstacles", "at most 25 (one collision group each)");
         }
         for (k, obstacle) in self.obstacles.iter().enumerate() {
             let field = format!("obstacles[{k}] ('{}')", obstacle.name);
@@ -343,60 +462,211 @@ impl Arm5dofConfig {
         (self.horizon / self.dt).round() as usize
     }
 
-    /// Reads and checks the arm description this config names.
+    /// Reads and checks the arm description this config names, its damping scaled and its
+    /// armature set.
     pub fn description(&self) -> Result<ArmDescription> {
-        let mut arm = match &self.urdf {
-            Some(path) => ArmDescription::from_urdf_file(path)?,
-            None => ArmDescription::from_urdf_str(ARM5DOF_URDF)?,
+        let chain = Chain {
+            root: self.root_link.clone(),
+            tip: self.tip_link.clone(),
         };
-        for (joint, armature) in arm.joints.iter_mut().zip(self.armature) {
+        let mut arm = match (&self.urdf, &self.robot) {
+            (Some(path), _) => ArmDescription::from_urdf_file(path, &chain)?,
+            (None, Some(name)) => robots::find(name)?.description(&chain)?,
+            (None, None) => ArmDescription::from_urdf_str(ARM5DOF_URDF, &chain)?,
+        };
+        let armature = self.armature.values("armature", arm.dof())?;
+        if armature.iter().any(|a| !(a.is_finite() && *a >= 0.0)) {
+            return Err(Error::Config("armature: must be finite and >= 0".into()));
+        }
+        for (joint, armature) in arm.joints.iter_mut().zip(armature) {
             joint.damping *= self.damping_scale;
             joint.armature = armature;
         }
-        if arm.dof() != DOF {
-            return Err(Error::Urdf(format!(
-                "arm5dof needs 5 joints, the URDF has {}",
-                arm.dof()
+        // Rapier's collision groups are 32 bits: the arm's bodies, the ground, and the obstacles.
+        if self.obstacles.len() > 31 - (arm.dof() + 1) {
+            return Err(Error::Config(format!(
+                "obstacles: at most {} with {} links (one collision group each)",
+                31 - (arm.dof() + 1),
+                arm.dof() + 1
             )));
         }
-        for (joint, q0) in arm.joints.iter().zip(self.initial_position) {
-            if q0 <= joint.lower || q0 >= joint.upper {
+        if self.contacts != ContactMode::Off && arm.dof() + 1 + self.obstacles.len() > 31 {
+            return Err(Error::Config(format!(
+                "contacts: at most 30 links (rapier's collision groups), not {}",
+                arm.dof() + 1
+            )));
+        }
+        Ok(arm)
+    }
+
+    /// The per-joint values for `arm`, each left-out key derived from it; lists of the wrong
+    /// length, non-finite values and a start outside the limits are refused by name.
+    pub fn resolve(&self, arm: &ArmDescription) -> Result<Resolved> {
+        let n = arm.dof();
+        let bad = |field: &str, why: String| Err(Error::Config(format!("{field}: {why}")));
+        let list =
+            |field: &str, values: &Option<Vec<f64>>, derived: &dyn Fn() -> Vec<f64>| match values {
+                Some(v) => PerJoint::Each(v.clone()).values(field, n),
+                None => Ok(derived()),
+            };
+        let largest_effort = arm.joints.iter().map(|j| j.effort).fold(0.0, f64::max);
+        let effort_share = || -> Vec<f64> {
+            arm.joints
+                .iter()
+                .map(|j| j.effort / largest_effort)
+                .collect()
+        };
+        let spread = || (0..n).map(|i| 2.0 * PI * i as f64 / n as f64).collect();
+        let center = list("reference_center", &self.reference_center, &|| {
+            arm.joints
+                .iter()
+                .map(|j| match j.kind {
+                    JointKind::Continuous => 0.0,
+                    _ => 0.5 * (j.lower + j.upper),
+                })
+                .collect()
+        })?;
+        let amplitude = match &self.reference_amplitude {
+            Some(a) => a.values("reference_amplitude", n)?,
+            None => arm
+                .joints
+                .iter()
+                .map(|j| match j.kind {
+                    JointKind::Continuous => 0.5,
+                    JointKind::Revolute => (0.125 * (j.upper - j.lower)).min(0.5),
+                    JointKind::Prismatic => 0.125 * (j.upper - j.lower),
+                })
+                .collect(),
+        };
+        let resolved = Resolved {
+            armature: self.armature.values("armature", n)?,
+            initial_position: list("initial_position", &self.initial_position, &|| {
+                center.clone()
+            })?,
+            initial_velocity: self.initial_velocity.values("initial_velocity", n)?,
+            reference_amplitude: amplitude,
+            reference_center: center.clone(),
+            reference_frequency: self.reference_frequency,
+            reference_phases: list("reference_phases", &self.reference_phases, &spread)?,
+            disturbance_amplitude: self.disturbance_scale * self.disturbance_amplitude,
+            disturbance_frequency: self.disturbance_frequency,
+            disturbance_gains: list("disturbance_gains", &self.disturbance_gains, &effort_share)?,
+            disturbance_phases: list("disturbance_phases", &self.disturbance_phases, &spread)?,
+            disturbance_window: (self.disturbance_start, self.disturbance_end),
+            process_noise_variance: match &self.process_noise_variance {
+                Some(v) => v.values("process_noise_variance", n)?,
+                None => effort_share().iter().map(|s| 0.05 * s * s).collect(),
+            },
+        };
+        let vectors = [
+            ("initial_position", &resolved.initial_position),
+            ("initial_velocity", &resolved.initial_velocity),
+            ("reference_center", &resolved.reference_center),
+            ("reference_amplitude", &resolved.reference_amplitude),
+            ("reference_phases", &resolved.reference_phases),
+            ("disturbance_gains", &resolved.disturbance_gains),
+            ("disturbance_phases", &resolved.disturbance_phases),
+        ];
+        if let Some((name, _)) = vectors
+            .iter()
+            .find(|(_, v)| !v.iter().all(|x| x.is_finite()))
+        {
+            return bad(name, "must be finite".into());
+        }
+        if resolved
+            .process_noise_variance
+            .iter()
+            .any(|v| !(v.is_finite() && *v >= 0.0))
+        {
+            return bad("process_noise_variance", "must be >= 0".into());
+        }
+        for (name, v) in [
+            ("reference_amplitude", &resolved.reference_amplitude),
+            ("reference_center", &resolved.reference_center),
+            ("initial_position", &resolved.initial_position),
+        ] {
+            if v.iter().any(|x| x.abs() > 1e3) {
+                return bad(name, "must be in [-1e3, 1e3]".into());
+            }
+        }
+        if resolved
+            .initial_velocity
+            .iter()
+            .any(|v| v.abs() >= self.divergence_velocity)
+        {
+            return bad("initial_velocity", "lies beyond divergence_velocity".into());
+        }
+        for (joint, q0) in arm.joints.iter().zip(&resolved.initial_position) {
+            if *q0 <= joint.lower || *q0 >= joint.upper {
                 return Err(Error::Config(format!(
                     "initial_position of '{}' lies outside its limits",
                     joint.name
                 )));
             }
         }
-        Ok(arm)
+        Ok(resolved)
+    }
+
+    /// Writes the derived values of `resolved` into the keys this config leaves out.
+    fn fill(&mut self, resolved: &Resolved) {
+        let fill = |slot: &mut Option<Vec<f64>>, values: &Vec<f64>| {
+            slot.get_or_insert_with(|| values.clone());
+        };
+        fill(&mut self.initial_position, &resolved.initial_position);
+        fill(&mut self.reference_center, &resolved.reference_center);
+        fill(&mut self.reference_phases, &resolved.reference_phases);
+        fill(&mut self.disturbance_gains, &resolved.disturbance_gains);
+        fill(&mut self.disturbance_phases, &resolved.disturbance_phases);
+        self.reference_amplitude
+            .get_or_insert_with(|| PerJoint::Each(resolved.reference_amplitude.clone()));
+        self.process_noise_variance
+            .get_or_insert_with(|| PerJoint::Each(resolved.process_noise_variance.clone()));
+    }
+}
+
+impl Resolved {
+    /// Number of joints.
+    pub fn dof(&self) -> usize {
+        self.reference_phases.len()
     }
 
     /// The reference q_d(t), q_d'(t), q_d''(t).
-    pub fn reference(&self, t: f64) -> [[f64; DOF]; 3] {
-        let (a, f) = (self.reference_amplitude, self.reference_frequency);
+    pub fn reference(&self, t: f64) -> [Vec<f64>; 3] {
+        let f = self.reference_frequency;
+        let n = self.dof();
         let phase = |i: usize| f * t + self.reference_phases[i];
+        let a = &self.reference_amplitude;
+        // The centre is added only where it is not 0, so that the paper's arm keeps its bits
+        // (a sign of zero included).
+        let centred = |i: usize, x: f64| {
+            let c = self.reference_center[i];
+            if c == 0.0 { x } else { c + x }
+        };
         [
-            std::array::from_fn(|i| a * phase(i).sin()),
-            std::array::from_fn(|i| a * f * phase(i).cos()),
-            std::array::from_fn(|i| -a * f * f * phase(i).sin()),
+            (0..n).map(|i| centred(i, a[i] * phase(i).sin())).collect(),
+            (0..n).map(|i| a[i] * f * phase(i).cos()).collect(),
+            (0..n).map(|i| -a[i] * f * f * phase(i).sin()).collect(),
         ]
     }
 
     /// Whether the disturbance window contains t.
     pub fn disturbance_active(&self, t: f64) -> bool {
-        self.disturbance_start <= t && t < self.disturbance_end
+        self.disturbance_window.0 <= t && t < self.disturbance_window.1
     }
 
     /// The paper's Dist(t): scale · A · [g_i w(t) sin(f t + phi_i)], w the window.
-    pub fn disturbance(&self, t: f64) -> [f64; DOF] {
+    pub fn disturbance(&self, t: f64) -> Vec<f64> {
+        let n = self.dof();
         if !self.disturbance_active(t) {
-            return [0.0; DOF];
+            return vec![0.0; n];
         }
-        let amplitude = self.disturbance_scale * self.disturbance_amplitude;
-        std::array::from_fn(|i| {
-            amplitude
-                * self.disturbance_gains[i]
-                * (self.disturbance_frequency * t + self.disturbance_phases[i]).sin()
-        })
+        (0..n)
+            .map(|i| {
+                self.disturbance_amplitude
+                    * self.disturbance_gains[i]
+                    * (self.disturbance_frequency * t + self.disturbance_phases[i]).sin()
+            })
+            .collect()
     }
 }
 
@@ -406,16 +676,21 @@ impl Arm5dofConfig {
 /// The disturbance is external: it is not part of the nominal model.
 #[derive(Clone, Debug)]
 pub struct ArmModel {
-    config: Arm5dofConfig,
+    config: ArmConfig,
+    resolved: Resolved,
     rigid_body: RigidBodyModel,
+    tip_link: String,
 }
 
 impl ArmModel {
     /// The model of a plant with this config.
-    pub fn new(config: &Arm5dofConfig) -> Result<Self> {
+    pub fn new(config: &ArmConfig) -> Result<Self> {
         config.validate()?;
+        let arm = config.description()?;
         Ok(Self {
-            rigid_body: RigidBodyModel::new(&config.description()?, config.gravity),
+            resolved: config.resolve(&arm)?,
+            rigid_body: RigidBodyModel::new(&arm, config.gravity),
+            tip_link: arm.tip.clone(),
             config: config.clone(),
         })
     }
@@ -425,19 +700,34 @@ impl ArmModel {
         &self.rigid_body
     }
 
+    /// The config's per-joint values (reference, disturbance, noise).
+    pub fn resolved(&self) -> &Resolved {
+        &self.resolved
+    }
+
+    /// The tip link's name.
+    pub fn tip_link(&self) -> &str {
+        &self.tip_link
+    }
+
+    fn dof(&self) -> usize {
+        self.rigid_body.dof()
+    }
+
     /// The joint state (q, q') of an error state at time t.
-    pub fn joint_state(&self, t: f64, e: &[f64]) -> ([f64; DOF], [f64; DOF]) {
-        let [qd, vd, _] = self.config.reference(t);
+    pub fn joint_state(&self, t: f64, e: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        let n = self.dof();
+        let [qd, vd, _] = self.resolved.reference(t);
         (
-            std::array::from_fn(|i| qd[i] - e[i]),
-            std::array::from_fn(|i| vd[i] - e[DOF + i]),
+            (0..n).map(|i| qd[i] - e[i]).collect(),
+            (0..n).map(|i| vd[i] - e[n + i]).collect(),
         )
     }
 }
 
 impl Dynamics for ArmModel {
     fn state_dim(&self) -> usize {
-        2 * DOF
+        2 * self.dof()
     }
     fn unmodelled(&self) -> Vec<String> {
         match self.config.contacts {
@@ -451,22 +741,23 @@ impl Dynamics for ArmModel {
         }
     }
     fn action_dim(&self) -> usize {
-        DOF
+        self.dof()
     }
     fn noise_dim(&self) -> usize {
-        DOF
+        self.dof()
     }
 
     fn drift(&self, t: f64, e: &[f64], u: &[f64]) -> Result<DVector<f64>> {
         self.check_point(e, u)?;
+        let n = self.dof();
         let (q, v) = self.joint_state(t, e);
         let acceleration = self.rigid_body.forward_dynamics(&q, &v, u)?;
-        let [_, _, ad] = self.config.reference(t);
-        Ok(DVector::from_fn(2 * DOF, |k, _| {
-            if k < DOF {
-                e[DOF + k]
+        let [_, _, ad] = self.resolved.reference(t);
+        Ok(DVector::from_fn(2 * n, |k, _| {
+            if k < n {
+                e[n + k]
             } else {
-                ad[k - DOF] - acceleration[k - DOF]
+                ad[k - n] - acceleration[k - n]
             }
         }))
     }
@@ -474,15 +765,16 @@ impl Dynamics for ArmModel {
     fn diffusion(&self, t: f64, e: &[f64], u: &[f64]) -> Result<DMatrix<f64>> {
         let b = self.input_matrix(t, e, u)?;
         let c = &self.config;
-        let scale = DVector::from_fn(DOF, |i, _| {
-            ((c.process_noise_variance + (c.actuator_noise_std * u[i]).powi(2)) * c.dt).sqrt()
+        let variance = &self.resolved.process_noise_variance;
+        let scale = DVector::from_fn(self.dof(), |i, _| {
+            ((variance[i] + (c.actuator_noise_std * u[i]).powi(2)) * c.dt).sqrt()
         });
         Ok(b * DMatrix::from_diagonal(&scale))
     }
 
     fn jacobians(&self, t: f64, e: &[f64], u: &[f64]) -> Result<(DMatrix<f64>, DMatrix<f64>)> {
         // df/de by central differences (step 1e-6: truncation ~1e-12, rounding ~1e-10 relative).
-        let n = 2 * DOF;
+        let n = 2 * self.dof();
         let step = 1e-6;
         let mut a = DMatrix::zeros(n, n);
         let mut point = e.to_vec();
@@ -499,6 +791,7 @@ impl Dynamics for ArmModel {
 
     fn input_matrix(&self, t: f64, e: &[f64], u: &[f64]) -> Result<DMatrix<f64>> {
         self.check_point(e, u)?;
+        let n = self.dof();
         // de_v/du = -M(q)^-1.
         let (q, _) = self.joint_state(t, e);
         let m_inv = self
@@ -506,8 +799,8 @@ impl Dynamics for ArmModel {
             .mass_matrix(&q)?
             .try_inverse()
             .ok_or_else(|| Error::Numerical("M(q) is singular".into()))?;
-        let mut b = DMatrix::zeros(2 * DOF, DOF);
-        b.view_mut((DOF, 0), (DOF, DOF)).copy_from(&(-m_inv));
+        let mut b = DMatrix::zeros(2 * n, n);
+        b.view_mut((n, 0), (n, n)).copy_from(&(-m_inv));
         Ok(b)
     }
 
@@ -517,10 +810,10 @@ impl Dynamics for ArmModel {
 
     fn error_state(&self, t: f64, state: &[f64]) -> Option<Vec<f64>> {
         // state = [q, q']: e = [q_d - q, q_d' - q'].
-        if state.len() != 2 * DOF {
+        if state.len() != 2 * self.dof() {
             return None;
         }
-        let [qd, vd, _] = self.config.reference(t);
+        let [qd, vd, _] = self.resolved.reference(t);
         Some(
             qd.iter()
                 .chain(&vd)
@@ -532,7 +825,7 @@ impl Dynamics for ArmModel {
 
     fn observed_error(&self, observation: &[f64]) -> Option<Vec<f64>> {
         // [q_d - q + v, q_d' - q' + v, q_d, q_d']: the error state leads.
-        observation.get(..2 * DOF).map(<[f64]>::to_vec)
+        observation.get(..2 * self.dof()).map(<[f64]>::to_vec)
     }
 }
 
@@ -553,19 +846,19 @@ impl Streams {
     }
 }
 
-/// The `arm5dof` plant.
-pub struct Arm5dof {
-    config: Arm5dofConfig,
+/// An arm plant (`arm5dof`, or `arm` on any serial manipulator).
+pub struct Arm {
+    config: ArmConfig,
     arm: ArmDescription,
     spec: PlantSpec,
     model: Arc<ArmModel>,
     sim: RapierArm,
-    q: [f64; DOF],
-    v: [f64; DOF],
+    q: Vec<f64>,
+    v: Vec<f64>,
     episode: Episode,
     streams: Streams,
     observation: Vec<f64>,
-    last_action: Option<[f64; DOF]>,
+    last_action: Option<Vec<f64>>,
     action_clipped: bool,
     diverged: bool,
     /// The collision geometry, with `contacts` other than `off`.
@@ -574,25 +867,36 @@ pub struct Arm5dof {
     contact: Option<(Clearance, usize)>,
 }
 
-impl Arm5dof {
-    /// A plant with this config (validated; the URDF read and checked).
-    pub fn new(config: Arm5dofConfig) -> Result<Self> {
+impl Arm {
+    /// Plant `id` (`arm5dof` or `arm`) with this config (validated; the URDF read and checked).
+    pub fn new(id: &str, config: ArmConfig) -> Result<Self> {
         let model = Arc::new(ArmModel::new(&config)?);
         let arm = config.description()?;
+        let n = arm.dof();
+        let resolved = model.resolved();
         let efforts: Vec<f64> = arm.joints.iter().map(|j| j.effort).collect();
-        let unbounded = BoxSpace::uniform(4 * DOF, f64::NEG_INFINITY, f64::INFINITY);
-        let std = |var: f64| var.sqrt();
+        let unbounded = BoxSpace::uniform(4 * n, f64::NEG_INFINITY, f64::INFINITY);
+        let largest_variance = resolved
+            .process_noise_variance
+            .iter()
+            .copied()
+            .fold(0.0, f64::max);
+        let description = if id == ID {
+            DESCRIPTION
+        } else {
+            GENERIC_DESCRIPTION
+        };
         let spec = PlantSpec {
-            id: ID.into(),
-            description: DESCRIPTION.into(),
+            id: id.into(),
+            description: description.into(),
             observation_space: unbounded,
             action_space: BoxSpace {
-                shape: vec![DOF],
+                shape: vec![n],
                 low: efforts.iter().map(|e| -e).collect(),
                 high: efforts.clone(),
                 dtype: "float64".into(),
             },
-            state_dim: 2 * DOF,
+            state_dim: 2 * n,
             dt: config.dt,
             substeps: config.substeps,
             horizon: config.horizon,
@@ -601,9 +905,10 @@ impl Arm5dof {
             noise: vec![
                 NoiseSource {
                     name: "process".into(),
-                    description: "torque w ~ N(0, scale^2) per joint, drawn per control period"
+                    description: "torque w ~ N(0, scale^2) per joint, drawn per control period \
+                                  (scale: the largest joint's)"
                         .into(),
-                    scale: std(config.process_noise_variance),
+                    scale: largest_variance.sqrt(),
                 },
                 NoiseSource {
                     name: "actuator".into(),
@@ -615,7 +920,7 @@ impl Arm5dof {
                 NoiseSource {
                     name: "sensor".into(),
                     description: "N(0, scale^2) on each observed error component".into(),
-                    scale: std(config.sensor_noise_variance),
+                    scale: config.sensor_noise_variance.sqrt(),
                 },
             ],
         };
@@ -625,26 +930,30 @@ impl Arm5dof {
                 Some(ArmGeometry::new(&arm, &config.obstacles)?)
             }
         };
+        let (q, v) = (
+            resolved.initial_position.clone(),
+            resolved.initial_velocity.clone(),
+        );
         let sim = RapierArm::new(
             &arm,
             config.gravity,
             config.dt / config.substeps as f64,
-            &config.initial_position,
-            &config.initial_velocity,
+            &q,
+            &v,
             geometry
                 .as_ref()
                 .filter(|_| config.contacts == ContactMode::Simulate),
         );
         Ok(Self {
-            q: config.initial_position,
-            v: config.initial_velocity,
+            q,
+            v,
             sim,
             arm,
             spec,
             model,
             episode: Episode::default(),
             streams: Streams::new(0),
-            observation: vec![0.0; 4 * DOF],
+            observation: vec![0.0; 4 * n],
             last_action: None,
             action_clipped: false,
             diverged: false,
@@ -652,6 +961,11 @@ impl Arm5dof {
             contact: None,
             config,
         })
+    }
+
+    /// Number of joints.
+    fn dof(&self) -> usize {
+        self.arm.dof()
     }
 
     /// The geometry rapier resolves contacts of (with `contacts = "simulate"`).
@@ -668,8 +982,18 @@ impl Arm5dof {
     }
 
     /// The plant's config.
-    pub fn config(&self) -> &Arm5dofConfig {
+    pub fn config(&self) -> &ArmConfig {
         &self.config
+    }
+
+    /// The checked description the plant simulates.
+    pub fn description(&self) -> &ArmDescription {
+        &self.arm
+    }
+
+    /// The config's per-joint values for this robot.
+    pub fn resolved(&self) -> &Resolved {
+        self.model.resolved()
     }
 
     fn time(&self) -> f64 {
@@ -677,20 +1001,21 @@ impl Arm5dof {
     }
 
     fn tracking_error(&self) -> Vec<f64> {
-        let [qd, ..] = self.config.reference(self.time());
-        (0..DOF).map(|i| qd[i] - self.q[i]).collect()
+        let [qd, ..] = self.resolved().reference(self.time());
+        (0..self.dof()).map(|i| qd[i] - self.q[i]).collect()
     }
 
     /// Draws the sensor noise and forms the observation [e + v, q_d, q_d'].
     fn observe(&mut self) -> Vec<f64> {
-        let [qd, vd, _] = self.config.reference(self.time());
+        let n = self.dof();
+        let [qd, vd, _] = self.resolved().reference(self.time());
         let sensor = self.config.sensor_noise_variance.sqrt();
-        let mut obs = Vec::with_capacity(4 * DOF);
-        for i in 0..2 * DOF {
-            let e = if i < DOF {
+        let mut obs = Vec::with_capacity(4 * n);
+        for i in 0..2 * n {
+            let e = if i < n {
                 qd[i] - self.q[i]
             } else {
-                vd[i - DOF] - self.v[i - DOF]
+                vd[i - n] - self.v[i - n]
             };
             let noise = if sensor > 0.0 {
                 sensor * self.streams.sensor.standard_normal()
@@ -707,15 +1032,16 @@ impl Arm5dof {
 
     fn current_info(&self) -> StepInfo {
         let t = self.time();
+        let [reference, ..] = self.resolved().reference(t);
         StepInfo {
             time: t,
             step: self.episode.step,
             state: self.q.iter().chain(&self.v).copied().collect(),
-            reference: self.config.reference(t)[0].to_vec(),
+            reference,
             error: self.tracking_error(),
-            applied_action: self.last_action.map(|u| u.to_vec()),
+            applied_action: self.last_action.clone(),
             action_clipped: self.action_clipped,
-            disturbance_active: self.config.disturbance_active(t),
+            disturbance_active: self.resolved().disturbance_active(t),
             diverged: self.diverged,
             episode_seed: self.episode.seed,
             contacts: self
@@ -730,15 +1056,16 @@ impl Arm5dof {
     }
 }
 
-impl Plant for Arm5dof {
+impl Plant for Arm {
     fn spec(&self) -> &PlantSpec {
         &self.spec
     }
 
     fn reset(&mut self, seed: Option<u64>, options: &ResetOptions) -> Result<Reset> {
+        let n = self.dof();
         let (q0, v0) = match &options.initial_state {
             Some(x0) => {
-                check_vector("initial_state", x0, 2 * DOF)?;
+                check_vector("initial_state", x0, 2 * n)?;
                 for (i, joint) in self.arm.joints.iter().enumerate() {
                     if x0[i] <= joint.lower || x0[i] >= joint.upper {
                         return Err(Error::InitialState(format!(
@@ -747,7 +1074,7 @@ impl Plant for Arm5dof {
                         )));
                     }
                 }
-                if x0[DOF..]
+                if x0[n..]
                     .iter()
                     .any(|v| v.abs() > self.config.divergence_velocity)
                 {
@@ -755,12 +1082,12 @@ impl Plant for Arm5dof {
                         "a velocity exceeds divergence_velocity".into(),
                     ));
                 }
-                (
-                    std::array::from_fn(|i| x0[i]),
-                    std::array::from_fn(|i| x0[DOF + i]),
-                )
+                (x0[..n].to_vec(), x0[n..].to_vec())
             }
-            None => (self.config.initial_position, self.config.initial_velocity),
+            None => (
+                self.resolved().initial_position.clone(),
+                self.resolved().initial_velocity.clone(),
+            ),
         };
         if let Some(seed) = self.episode.begin(seed) {
             self.streams = Streams::new(seed);
@@ -789,31 +1116,38 @@ impl Plant for Arm5dof {
     fn step(&mut self, action: &[f64]) -> Result<Step> {
         self.episode.check_running()?;
         let (applied, clipped) = apply_action_bounds(&self.spec, action)?;
+        let n = self.dof();
+        let model = self.model.clone();
+        let resolved = model.resolved();
         let c = &self.config;
-        let process = c.process_noise_variance.sqrt();
         // One draw per joint and period from each stream, whatever the scales, so that setting one
         // scale to 0 leaves the other noises' draws as they were.
-        let torque: [f64; DOF] = std::array::from_fn(|i| {
-            let xi = self.streams.actuator.standard_normal();
-            let w = self.streams.process.standard_normal();
-            applied[i] * (1.0 + c.actuator_noise_std * xi) + process * w
-        });
+        let torque: Vec<f64> = (0..n)
+            .map(|i| {
+                let xi = self.streams.actuator.standard_normal();
+                let w = self.streams.process.standard_normal();
+                applied[i] * (1.0 + c.actuator_noise_std * xi)
+                    + resolved.process_noise_variance[i].sqrt() * w
+            })
+            .collect();
         let h = c.dt / c.substeps as f64;
         let start = self.time();
+        let mut total = vec![0.0; n];
         for s in 0..c.substeps {
-            let disturbance = c.disturbance(start + s as f64 * h);
-            let total: [f64; DOF] = std::array::from_fn(|i| torque[i] + disturbance[i]);
+            let disturbance = resolved.disturbance(start + s as f64 * h);
+            for i in 0..n {
+                total[i] = torque[i] + disturbance[i];
+            }
             self.sim.step(&total);
         }
         let (q, v) = (self.sim.positions(), self.sim.velocities());
         let finite =
             q.iter().all(|x| x.is_finite()) && v.iter().all(|x| x.abs() <= c.divergence_velocity);
         if finite {
-            self.q = std::array::from_fn(|i| q[i]);
-            self.v = std::array::from_fn(|i| v[i]);
+            (self.q, self.v) = (q, v);
         }
         let (terminated, truncated) = self.episode.end_step(!finite, self.spec.max_steps);
-        self.last_action = Some(std::array::from_fn(|i| applied[i]));
+        self.last_action = Some(applied[..n].to_vec());
         self.action_clipped = clipped;
         self.diverged = !finite;
         if let Some(closest) = self.closest_pair() {
@@ -858,9 +1192,10 @@ mod tests {
 
     #[test]
     fn disturbance_is_the_papers_inside_the_window_only() {
-        let c = Arm5dofConfig::default();
+        let c = ArmConfig::default();
+        let c = c.resolve(&c.description().unwrap()).unwrap();
         for t in [0.0, 5.0, 9.999, 20.0, 25.0, 29.99] {
-            assert_eq!(c.disturbance(t), [0.0; DOF], "t = {t}");
+            assert_eq!(c.disturbance(t), vec![0.0; 5], "t = {t}");
         }
         for t in [10.0, 12.345, 19.999] {
             let d = c.disturbance(t);
@@ -872,7 +1207,7 @@ mod tests {
                 3.25 * 0.9 * (4.0 * t + 2.0 * PI / 5.0).sin(),
                 3.25 * (4.0 * t + 2.0 * PI / 5.0).sin(),
             ];
-            for i in 0..DOF {
+            for i in 0..5 {
                 assert!((d[i] - paper[i]).abs() < 1e-12, "t = {t}, joint {i}");
             }
         }
@@ -880,12 +1215,13 @@ mod tests {
 
     #[test]
     fn reference_derivatives_are_consistent() {
-        let c = Arm5dofConfig::default();
+        let c = ArmConfig::default();
+        let c = c.resolve(&c.description().unwrap()).unwrap();
         let t = 3.7;
         let [_, v, a] = c.reference(t);
         let [p_plus, v_plus, _] = c.reference(t + 1e-6);
         let [p_minus, v_minus, _] = c.reference(t - 1e-6);
-        for i in 0..DOF {
+        for i in 0..5 {
             assert!(((p_plus[i] - p_minus[i]) / 2e-6 - v[i]).abs() < 1e-8);
             assert!(((v_plus[i] - v_minus[i]) / 2e-6 - a[i]).abs() < 1e-8);
         }

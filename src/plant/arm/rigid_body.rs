@@ -1,5 +1,6 @@
 //! The arm's rigid-body model in f64: recursive Newton–Euler inverse dynamics (Featherstone,
-//! *Rigid Body Dynamics Algorithms*, §5.3, written with 3-vectors in each link's frame), the
+//! *Rigid Body Dynamics Algorithms*, §5.3, written with 3-vectors in each link's frame, as
+//! Craig's *Introduction to Robotics* §6.5 for revolute and prismatic joints), the
 //! joint-space inertia M(q) from it column by column, the bias C(q, q')q' + G(q), forward
 //! dynamics q'' = M^-1 (tau - C q' - G - D q'), and the mechanical energy.
 //!
@@ -8,14 +9,19 @@
 use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Rotation3, Unit, Vector3};
 
 use crate::error::{Error, Result};
-use crate::plant::arm::description::ArmDescription;
+use crate::plant::arm::description::{ArmDescription, JointKind};
 
-/// The rigid-body model of a serial revolute arm under gravity `-gravity · z`.
+/// The rigid-body model of a serial arm of revolute and prismatic joints under gravity
+/// `-gravity · z`.
 #[derive(Clone, Debug)]
 pub struct RigidBodyModel {
     /// Joint origins (parent -> joint frame at q = 0).
     origins: Vec<Isometry3<f64>>,
     axes: Vec<Unit<Vector3<f64>>>,
+    /// Which joints translate along their axis (the others turn about it).
+    prismatic: Vec<bool>,
+    /// The tip link's pose in the last body's frame.
+    tip_offset: Isometry3<f64>,
     masses: Vec<f64>,
     coms: Vec<Vector3<f64>>,
     inertias: Vec<Matrix3<f64>>,
@@ -34,6 +40,12 @@ impl RigidBodyModel {
                 .iter()
                 .map(|j| Unit::new_normalize(j.axis))
                 .collect(),
+            prismatic: arm
+                .joints
+                .iter()
+                .map(|j| j.kind == JointKind::Prismatic)
+                .collect(),
+            tip_offset: arm.tip_offset,
             masses: arm.links.iter().map(|l| l.mass).collect(),
             coms: arm.links.iter().map(|l| l.com).collect(),
             inertias: arm.links.iter().map(|l| l.inertia).collect(),
@@ -53,13 +65,33 @@ impl RigidBodyModel {
         &self.damping
     }
 
-    /// Parent-to-child rotation and the child origin in the parent frame, for joint i at angle q.
+    /// Parent-to-child rotation and the child origin in the parent frame, for joint i at
+    /// coordinate q (an angle, or a displacement along the axis).
     fn joint_transform(&self, i: usize, q: f64) -> (Rotation3<f64>, Vector3<f64>) {
-        let motion = Rotation3::from_axis_angle(&self.axes[i], q);
         let origin = &self.origins[i];
+        if self.prismatic[i] {
+            let rotation = origin.rotation.to_rotation_matrix();
+            return (
+                rotation,
+                origin.translation.vector + rotation * (self.axes[i].into_inner() * q),
+            );
+        }
+        let motion = Rotation3::from_axis_angle(&self.axes[i], q);
         (
             origin.rotation.to_rotation_matrix() * motion,
             origin.translation.vector,
+        )
+    }
+
+    /// Joint i's motion at coordinate q, in its joint frame.
+    fn motion(&self, i: usize, q: f64) -> Isometry3<f64> {
+        if self.prismatic[i] {
+            let d = self.axes[i].into_inner() * q;
+            return Isometry3::translation(d.x, d.y, d.z);
+        }
+        Isometry3::from_parts(
+            nalgebra::Translation3::identity(),
+            nalgebra::UnitQuaternion::from_axis_angle(&self.axes[i], q),
         )
     }
 
@@ -80,8 +112,22 @@ impl RigidBodyModel {
             let rt = r.transpose();
             let a_i = rt * (a + wd.cross(&p) + w.cross(&w.cross(&p)));
             let w_parent = rt * w;
-            let w_i = w_parent + z * qd[i];
-            let wd_i = rt * wd + z * qdd[i] + w_parent.cross(&(z * qd[i]));
+            let (w_i, wd_i, a_i) = if self.prismatic[i] {
+                // The slide adds its acceleration and the Coriolis term 2 w x (z d').
+                let slide = z * qd[i];
+                (
+                    w_parent,
+                    rt * wd,
+                    a_i + w_parent.cross(&slide) * 2.0 + z * qdd[i],
+                )
+            } else {
+                let w_i = w_parent + z * qd[i];
+                (
+                    w_i,
+                    rt * wd + z * qdd[i] + w_parent.cross(&(z * qd[i])),
+                    a_i,
+                )
+            };
             let c = self.coms[i];
             let a_com = a_i + wd_i.cross(&c) + w_i.cross(&w_i.cross(&c));
             forces.push(self.masses[i] * a_com);
@@ -103,7 +149,11 @@ impl RigidBodyModel {
                 } else {
                     Vector3::zeros()
                 };
-            tau[i] = moment.dot(&self.axes[i]);
+            tau[i] = if self.prismatic[i] {
+                f.dot(&self.axes[i])
+            } else {
+                moment.dot(&self.axes[i])
+            };
             f_next = rotations[i] * f;
             n_next = rotations[i] * moment;
         }
@@ -170,11 +220,16 @@ impl RigidBodyModel {
         let mut pose = Isometry3::identity();
         (0..self.dof())
             .map(|i| {
-                pose *= self.origins[i]
-                    * nalgebra::UnitQuaternion::from_axis_angle(&self.axes[i], q[i]);
+                pose *= self.origins[i] * self.motion(i, q[i]);
                 pose
             })
             .collect()
+    }
+
+    /// The tip link's world pose at q (forward kinematics).
+    pub fn tip_pose(&self, q: &[f64]) -> Result<Isometry3<f64>> {
+        self.check("q", q)?;
+        Ok(self.link_poses(q).last().copied().unwrap_or_default() * self.tip_offset)
     }
 
     /// Kinetic plus gravitational potential energy at (q, q'), J (potential zero at z = 0).
@@ -198,7 +253,10 @@ mod tests {
     use crate::plant::arm::description::ARM5DOF_URDF;
 
     fn model() -> RigidBodyModel {
-        RigidBodyModel::new(&ArmDescription::from_urdf_str(ARM5DOF_URDF).unwrap(), 9.81)
+        RigidBodyModel::new(
+            &ArmDescription::from_urdf_str(ARM5DOF_URDF, &Default::default()).unwrap(),
+            9.81,
+        )
     }
 
     #[test]

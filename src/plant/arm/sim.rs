@@ -6,7 +6,9 @@
 //! Rapier facts this relies on (DESIGN §3): joint torques are applied as couples (+tau·axis on
 //! the child, -tau·axis on the parent) and reset before every substep; the multibody's hidden
 //! default damping (0.1) is replaced by the URDF's; gravity is set along -Z (rapier's default is
-//! -Y); forward kinematics runs right after insertion; revolute joints carry their limits. One
+//! -Y); forward kinematics runs right after insertion; revolute and prismatic joints carry their
+//! limits (continuous joints none); a prismatic joint's force is applied as equal and opposite
+//! forces at one point of the child and the parent, which moves that joint alone. One
 //! rapier step per substep with one solver iteration, so the multibody's mass matrix and
 //! Coriolis terms are refreshed every substep. Colliders only with `contacts = "simulate"`
 //! (then the geometry's shapes, collision groups and ground); otherwise the links never touch.
@@ -18,7 +20,7 @@ use rapier3d_f64::prelude::{
 };
 
 use crate::plant::arm::clearance::ArmGeometry;
-use crate::plant::arm::description::ArmDescription;
+use crate::plant::arm::description::{ArmDescription, JointKind};
 
 /// rapier's pose of an nalgebra isometry.
 pub(crate) fn pose(iso: &nalgebra::Isometry3<f64>) -> Pose {
@@ -39,6 +41,8 @@ pub struct RapierArm {
     world: PhysicsWorld,
     links: Vec<RigidBodyHandle>,
     axes: Vec<Vector>,
+    /// Which joints slide (their coordinate a displacement, their effort a force).
+    prismatic: Vec<bool>,
     root_joint: MultibodyJointHandle,
 }
 
@@ -76,15 +80,23 @@ impl RapierArm {
                     ))
                     .can_sleep(false),
             );
-            // The joint frame's X is the rotation axis, in both bodies' frames.
+            // The joint frame's X is the rotation (or sliding) axis, in both bodies' frames.
             let align =
                 Pose::from_rotation(Rotation::from_rotation_arc(Vector::X, vector(&joint.axis)));
-            let data = GenericJointBuilder::new(JointAxesMask::LOCKED_REVOLUTE_AXES)
+            let (locked, free) = match joint.kind {
+                JointKind::Prismatic => (JointAxesMask::LOCKED_PRISMATIC_AXES, JointAxis::LinX),
+                JointKind::Revolute | JointKind::Continuous => {
+                    (JointAxesMask::LOCKED_REVOLUTE_AXES, JointAxis::AngX)
+                }
+            };
+            let mut builder = GenericJointBuilder::new(locked)
                 .local_frame1(pose(&joint.origin) * align)
                 .local_frame2(align)
-                .limits(JointAxis::AngX, [joint.lower, joint.upper])
-                .contacts_enabled(false)
-                .build();
+                .contacts_enabled(false);
+            if joint.kind != JointKind::Continuous {
+                builder = builder.limits(free, [joint.lower, joint.upper]);
+            }
+            let data = builder.build();
             let handle = world
                 .insert_multibody_joint(parent, body, data)
                 .expect("a serial chain is a valid multibody");
@@ -96,10 +108,21 @@ impl RapierArm {
             let parent = body.map(|b| if b == 0 { base } else { links[b - 1] });
             world.insert_collider(collider, parent);
         }
+        // Rapier fills a body's mass properties in at its first step; a force applied before it
+        // (a prismatic joint's) would take its moment about the body's origin, not its centre of
+        // mass. Filled in now, they are the values that step would compute.
+        for &handle in &links {
+            world.bodies[handle].recompute_mass_properties_from_colliders(&world.colliders);
+        }
         let mut sim = Self {
             world,
             links,
             axes: arm.joints.iter().map(|j| vector(&j.axis)).collect(),
+            prismatic: arm
+                .joints
+                .iter()
+                .map(|j| j.kind == JointKind::Prismatic)
+                .collect(),
             root_joint: root_joint.expect("at least one joint"),
         };
         let damping: Vec<f64> = arm.joints.iter().map(|j| j.damping).collect();
@@ -146,12 +169,20 @@ impl RapierArm {
         mb.update_rigid_bodies(&mut self.world.bodies, true);
     }
 
-    /// Joint positions, rad.
+    /// Joint positions, rad (m for a prismatic joint).
     pub fn positions(&self) -> Vec<f64> {
         let mb = self.multibody();
-        // Link 0 is the fixed base; a revolute joint's coordinate is its free angular axis (X).
+        // Link 0 is the fixed base; a joint's coordinate is its free axis X: angular (index 3)
+        // for a revolute joint, linear (index 0) for a prismatic one.
         (1..mb.num_links())
-            .map(|i| mb.link(i).expect("link").joint().coords()[3])
+            .map(|i| {
+                let coords = mb.link(i).expect("link").joint().coords();
+                if self.prismatic[i - 1] {
+                    coords[0]
+                } else {
+                    coords[3]
+                }
+            })
             .collect()
     }
 
@@ -164,12 +195,24 @@ impl RapierArm {
             .collect()
     }
 
-    /// Advances one rapier step with joint torques `tau` held.
+    /// Advances one rapier step with joint efforts `tau` (torques, forces on prismatic joints)
+    /// held.
     pub fn step(&mut self, tau: &[f64]) {
         for &handle in &self.links {
             self.world.bodies[handle].reset_torques(false);
+            self.world.bodies[handle].reset_forces(false);
         }
         for (i, &handle) in self.links.iter().enumerate() {
+            if self.prismatic[i] {
+                // At the child's frame origin, on the child and (oppositely) on the parent.
+                let body = &self.world.bodies[handle];
+                let (force, point) = (*body.rotation() * self.axes[i] * tau[i], body.translation());
+                self.world.bodies[handle].add_force_at_point(force, point, false);
+                if i > 0 {
+                    self.world.bodies[self.links[i - 1]].add_force_at_point(-force, point, false);
+                }
+                continue;
+            }
             let couple = *self.world.bodies[handle].rotation() * self.axes[i] * tau[i];
             self.world.bodies[handle].add_torque(couple, false);
             // The first joint's parent is the fixed base, which takes no torque.
