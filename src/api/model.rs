@@ -34,30 +34,18 @@ pub async fn model_query(
     Path(id): Path<String>,
     ApiJson(query): ApiJson<ModelQuery>,
 ) -> Result<Json<ModelReply>, ApiError> {
-    let entry = plant::entry(&id)?;
-    let config = state.limits.config(entry, query.config)?;
     let n = query.states.len();
-    if !(1..=MAX_MODEL_BATCH).contains(&n) {
-        return Err(ApiError::new(
-            StatusCode::UNPROCESSABLE_ENTITY,
-            "wrong_shape",
-            format!("states must hold 1..={MAX_MODEL_BATCH} points"),
-        ));
-    }
+    let (entry, model) = batch_model(&state, &id, query.config, "states", n, |n| {
+        let times = query.t.clone().unwrap_or_else(|| vec![0.0; n]);
+        Points::new(&times, &query.states, &query.actions).map(|_| ())
+    })
+    .await?;
     let times = query.t.unwrap_or_else(|| vec![0.0; n]);
-    Points::new(&times, &query.states, &query.actions)?;
     let quantities: Arc<[Quantity]> = query
         .quantities
         .unwrap_or_else(|| vec![Quantity::Drift, Quantity::Diffusion, Quantity::Jacobians])
         .into();
     let batch = Arc::new((times, query.states, query.actions));
-    let models = state.models.clone();
-    let model = blocking(move || {
-        models
-            .get(entry.id, &config.table)
-            .map_err(|e| config.in_client_terms(e.into()))
-    })
-    .await?;
     let unmodelled = model.unmodelled();
     // The batch in slices of the work budget, each its own blocking task: no request holds a
     // blocking thread longer than a budget's worth of model evaluations.
@@ -102,23 +90,8 @@ pub async fn kinematics_query(
     Path(id): Path<String>,
     ApiJson(query): ApiJson<KinematicsQuery>,
 ) -> Result<Json<KinematicsReply>, ApiError> {
-    let entry = plant::entry(&id)?;
-    let config = state.limits.config(entry, query.config)?;
     let n = query.positions.len();
-    if !(1..=MAX_MODEL_BATCH).contains(&n) {
-        return Err(ApiError::new(
-            StatusCode::UNPROCESSABLE_ENTITY,
-            "wrong_shape",
-            format!("positions must hold 1..={MAX_MODEL_BATCH} points"),
-        ));
-    }
-    let models = state.models.clone();
-    let model = blocking(move || {
-        models
-            .get(entry.id, &config.table)
-            .map_err(|e| config.in_client_terms(e.into()))
-    })
-    .await?;
+    let (_, model) = batch_model(&state, &id, query.config, "positions", n, |_| Ok(())).await?;
     let Some(arm) = model.as_any().downcast_ref::<ArmModel>() else {
         return Err(ApiError::new(
             StatusCode::NOT_FOUND,
@@ -144,4 +117,34 @@ pub async fn kinematics_query(
         tip_link: arm.tip_link().to_string(),
         tip,
     }))
+}
+
+/// The model of plant `id` under a client's config for a batch of `n` points (`field` names the
+/// batch): the batch's size and `check` (the points' shapes) refused before the model is built.
+async fn batch_model(
+    state: &AppState,
+    id: &str,
+    config: Option<serde_json::Map<String, serde_json::Value>>,
+    field: &str,
+    n: usize,
+    check: impl FnOnce(usize) -> crate::error::Result<()>,
+) -> Result<(&'static plant::PlantEntry, Arc<dyn crate::model::Dynamics>), ApiError> {
+    let entry = plant::entry(id)?;
+    let config = state.limits.config(entry, config)?;
+    if !(1..=MAX_MODEL_BATCH).contains(&n) {
+        return Err(ApiError::new(
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "wrong_shape",
+            format!("{field} must hold 1..={MAX_MODEL_BATCH} points"),
+        ));
+    }
+    check(n)?;
+    let models = state.models.clone();
+    let model = blocking(move || {
+        models
+            .get(entry.id, &config.table)
+            .map_err(|e| config.in_client_terms(e.into()))
+    })
+    .await?;
+    Ok((entry, model))
 }

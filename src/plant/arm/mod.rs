@@ -169,8 +169,8 @@ pub struct ArmConfig {
     pub initial_position: Option<Vec<f64>>,
     /// q'(0), rad/s.
     pub initial_velocity: PerJoint,
-    /// c of the reference q_d = c + A sin(f t + phi); `None`: each joint's mid-range (0 for a
-    /// continuous joint).
+    /// c of the reference q_d = c + A sin(f t + phi); `None`: a shipped robot's home pose, else
+    /// each joint's mid-range (0 for a continuous joint).
     pub reference_center: Option<Vec<f64>>,
     /// A of the reference; `None`: a quarter of each joint's half-range, at most 0.5 rad
     /// (0.5 rad for a continuous joint).
@@ -517,14 +517,23 @@ impl ArmConfig {
                 .collect()
         };
         let spread = || (0..n).map(|i| 2.0 * PI * i as f64 / n as f64).collect();
-        let center = list("reference_center", &self.reference_center, &|| {
-            arm.joints
+        // A shipped robot's published home pose (on its default chain), else mid-range.
+        let home = self
+            .robot
+            .as_deref()
+            .filter(|_| self.root_link.is_none() && self.tip_link.is_none())
+            .and_then(|name| robots::find(name).ok()?.home)
+            .filter(|home| home.len() == n);
+        let center = list("reference_center", &self.reference_center, &|| match home {
+            Some(home) => home.to_vec(),
+            None => arm
+                .joints
                 .iter()
                 .map(|j| match j.kind {
                     JointKind::Continuous => 0.0,
                     _ => 0.5 * (j.lower + j.upper),
                 })
-                .collect()
+                .collect(),
         })?;
         let amplitude = match &self.reference_amplitude {
             Some(a) => a.values("reference_amplitude", n)?,
@@ -1211,6 +1220,52 @@ mod tests {
                 assert!((d[i] - paper[i]).abs() < 1e-12, "t = {t}, joint {i}");
             }
         }
+    }
+
+    #[test]
+    fn a_shipped_robots_derived_keys_follow_its_home_pose_and_its_joints() {
+        let resolved = |config: ArmConfig| config.resolve(&config.description().unwrap());
+        let panda = |extra: ArmConfig| ArmConfig {
+            robot: Some("panda".into()),
+            ..extra
+        };
+        let home = resolved(panda(ArmConfig::generic())).unwrap();
+        assert_eq!(
+            home.reference_center,
+            [0.0, -0.785398, 0.0, -2.35619, 0.0, 1.5707, 0.785398]
+        );
+        assert_eq!(home.initial_position, home.reference_center);
+        // An eighth of each range, at most 0.5 rad (joint 4: -3.0718 .. -0.0698).
+        assert_eq!(home.reference_amplitude[0], 0.5);
+        assert_eq!(home.reference_amplitude[3], 0.125 * (-0.0698 + 3.0718));
+        // Efforts 87 x 4 and 12 x 3: the disturbance and the noise scale with them.
+        assert_eq!(home.disturbance_gains[6], 12.0 / 87.0);
+        assert_eq!(
+            home.process_noise_variance[6],
+            0.05 * (12.0f64 / 87.0).powi(2)
+        );
+        assert_eq!(home.process_noise_variance[0], 0.05);
+        // Another chain of the same length is not the one the home pose was published for.
+        let other_chain = resolved(panda(ArmConfig {
+            tip_link: Some("panda_link7".into()),
+            ..ArmConfig::generic()
+        }))
+        .unwrap();
+        assert_eq!(other_chain.reference_center[3], 0.5 * (-3.0718 - 0.0698));
+        assert_eq!(
+            resolved(ArmConfig::generic()).unwrap().reference_center,
+            [-1.5708, -1.5708, 1.5708, -1.5708, -1.5708, 0.0]
+        );
+        let err = resolved(panda(ArmConfig {
+            reference_phases: Some(vec![0.0; 6]),
+            ..ArmConfig::generic()
+        }))
+        .unwrap_err()
+        .to_string();
+        assert!(
+            err.contains("reference_phases: 6 values for a robot of 7 joints"),
+            "{err}"
+        );
     }
 
     #[test]

@@ -20,6 +20,9 @@ pub struct Robot {
     pub path: &'static str,
     /// The licence it was published under.
     pub licence: &'static str,
+    /// A published home pose, one value per joint of its default chain: the reference's centre
+    /// unless the config gives one (`None`: each joint's mid-range).
+    pub home: Option<&'static [f64]>,
 }
 
 /// The shipped robots.
@@ -30,6 +33,7 @@ pub const ROBOTS: &[Robot] = &[
         urdf: ARM5DOF_URDF,
         path: "arm5dof.urdf",
         licence: "MIT OR Apache-2.0",
+        home: None,
     },
     Robot {
         name: "ur5",
@@ -40,6 +44,9 @@ pub const ROBOTS: &[Robot] = &[
         ),
         path: "example-robot-data/robots/ur_description/urdf/ur5_robot.urdf",
         licence: "BSD",
+        // MuJoCo Menagerie's UR5e keyframe `home` (its SRDF has no group state): upright, the
+        // forearm level; the URDF's mid-range (all 0) lays the arm along the floor.
+        home: Some(&[-1.5708, -1.5708, 1.5708, -1.5708, -1.5708, 0.0]),
     },
     Robot {
         name: "panda",
@@ -50,6 +57,8 @@ pub const ROBOTS: &[Robot] = &[
         ),
         path: "example-robot-data/robots/panda_description/urdf/panda.urdf",
         licence: "Apache-2.0",
+        // Its SRDF's group state `default`.
+        home: Some(&[0.0, -0.785398, 0.0, -2.35619, 0.0, 1.5707, 0.785398]),
     },
 ];
 
