@@ -8,15 +8,22 @@ the URDF's damping, the config's armature [0.3, 0.3, 0.2, 0.05, 0.05], contacts 
 * env: a Python plant step as a researcher would write it over MuJoCo (the torque noises drawn
   per period, the paper's disturbance per substep, the error, observation and reward), in
   control steps per second;
-* physics: MuJoCo's own C loop (`mj_step(..., nstep=4)` with a constant torque), in control
-  steps per second: the physics alone, without Python per substep.
+* physics: MuJoCo's own C loop (`mj_step(..., nstep=4)` holding gravity's torque at q(0)), in
+  control steps per second: the physics alone, without Python per substep.
 Also the cost of one forward-dynamics evaluation (mj_forward from Python), in microseconds.
 Prints one JSON object.
+
+`--physics-only --urdf FILE --armature A... --q0 Q... --actuated JOINT...`: the physics figures
+alone for any arm
+(the `arm` plant's robots): the URDF's <visual> and <collision> elements are dropped (contacts
+are off, and MuJoCo reads no Collada), the armature and the start are the plant's, and the
+constant torque is gravity's at the start (as `mtlhrl bench plant` holds it).
 """
 
 import argparse
 import json
 import pathlib
+import re
 import time
 
 import mujoco
@@ -33,12 +40,50 @@ EFFORT = np.array([80.0, 150.0, 80.0, 30.0, 10.0])
 HOLD = np.array([0.0, -20.0, -8.0, -1.0, 0.0])
 
 
-def load(urdf):
-    model = mujoco.MjModel.from_xml_path(str(urdf))
+def load(urdf, armature=ARMATURE, geometry=True, actuated=None):
+    if geometry:
+        model = mujoco.MjModel.from_xml_path(str(urdf))
+    else:
+        text = pathlib.Path(urdf).read_text()
+        text = re.sub(r"<(visual|collision)\b.*?</\1>", "", text, flags=re.DOTALL)
+        if actuated is not None:  # the others welded, as the plant welds the branches off its chain
+            moving = r'(<joint name="([^"]+)" type=)"(revolute|continuous|prismatic)"'
+            weld = lambda m: m.group(0) if m.group(2) in actuated else f'{m.group(1)}"fixed"'
+            text = re.sub(moving, weld, text)
+        text = re.sub(r"<mimic\b[^>]*/>", "", text)
+        model = mujoco.MjModel.from_xml_string(text)
     model.opt.timestep = DT / SUBSTEPS
     model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
-    model.dof_armature[:] = ARMATURE
+    model.dof_armature[:] = armature
     return model, mujoco.MjData(model)
+
+
+def physics_figures(model, data, q0, v0, steps, repetitions):
+    """MuJoCo's C loop from (q0, v0) holding gravity's torque at q0 (as `mtlhrl bench plant`
+    holds it), and one mj_forward from Python."""
+    data.qpos[:], data.qvel[:] = q0, 0.0
+    mujoco.mj_forward(model, data)
+    hold = data.qfrc_bias.copy()
+
+    def physics():
+        mujoco.mj_resetData(model, data)
+        data.qpos[:], data.qvel[:] = q0, v0
+        data.qfrc_applied[:] = hold
+        mujoco.mj_step(model, data, nstep=SUBSTEPS * steps)
+        return steps
+
+    def forward():
+        for _ in range(steps):
+            mujoco.mj_forward(model, data)
+        return steps
+
+    physics_best, physics_median = timed(physics, repetitions)
+    forward_best, _ = timed(forward, repetitions)
+    return {
+        "physics_steps_per_second": physics_best,
+        "physics_median_steps_per_second": physics_median,
+        "forward_dynamics_us": 1e6 / forward_best,
+    }
 
 
 class Arm:
@@ -88,7 +133,16 @@ def main():
     parser.add_argument("--steps", type=int, default=5000)
     parser.add_argument("--repetitions", type=int, default=5)
     parser.add_argument("--urdf", default=str(root / "urdf" / "arm5dof.urdf"))
+    parser.add_argument("--physics-only", action="store_true")
+    parser.add_argument("--armature", type=float, nargs="+", default=ARMATURE)
+    parser.add_argument("--q0", type=float, nargs="+", default=list(Q0))
+    parser.add_argument("--actuated", nargs="*", help="--physics-only: the joints the plant actuates (others welded)")
     args = parser.parse_args()
+    if args.physics_only:
+        model, data = load(args.urdf, args.armature, geometry=False, actuated=args.actuated)
+        figures = physics_figures(model, data, np.array(args.q0), 0.0, args.steps, args.repetitions)
+        print(json.dumps({"dof": model.nv, "steps": args.steps, **figures, "mujoco": mujoco.__version__}))
+        return
     model, data = load(args.urdf)
     arm = Arm(model, data, 0)
 
@@ -99,29 +153,14 @@ def main():
                 arm.reset()
         return args.steps
 
-    def physics():
-        mujoco.mj_resetData(model, data)
-        data.qpos[:], data.qvel[:] = Q0, V0
-        data.qfrc_applied[:] = HOLD
-        mujoco.mj_step(model, data, nstep=SUBSTEPS * args.steps)
-        return args.steps
-
-    def forward():
-        for _ in range(args.steps):
-            mujoco.mj_forward(model, data)
-        return args.steps
-
     env()  # warm-up
     best, median = timed(env, args.repetitions)
-    physics_best, physics_median = timed(physics, args.repetitions)
-    forward_best, _ = timed(forward, args.repetitions)
+    figures = physics_figures(model, data, Q0, V0, args.steps, args.repetitions)
     print(json.dumps({
         "steps": args.steps,
         "steps_per_second": best,
         "median_steps_per_second": median,
-        "physics_steps_per_second": physics_best,
-        "physics_median_steps_per_second": physics_median,
-        "forward_dynamics_us": 1e6 / forward_best,
+        **figures,
         "mujoco": mujoco.__version__,
     }))
 

@@ -57,6 +57,24 @@ async fn no_config_key_names_a_server_path_unless_served_from_the_urdf_dir() {
             );
         }
     }
+    // The SRDF is a path key as the URDF is.
+    let (status, reply) = post(
+        &r,
+        "/v1/envs",
+        json!({"plant": "arm", "config": {"srdf": "/etc/passwd"}}),
+    )
+    .await;
+    assert_error(
+        status,
+        &reply,
+        StatusCode::UNPROCESSABLE_ENTITY,
+        "invalid_config",
+    );
+    let message = reply["error"]["message"].as_str().unwrap();
+    assert!(
+        message.starts_with("config.srdf: this server opens no file a client names"),
+        "{message}"
+    );
     assert_eq!(live_plants(&r).await, 0);
 
     // With --urdf-dir, clients name files inside it, and only those.

@@ -177,7 +177,7 @@ impl Limits {
         let Some(dir) = &self.urdf_dir else {
             return Ok(());
         };
-        let files = (plant.named_files)(Path::new(resolved)).map_err(|e| {
+        let files = (plant.named_files)(key, Path::new(resolved)).map_err(|e| {
             let message = e.to_string().replace(resolved, name);
             invalid_config(format!(
                 "config.{key}: {}",

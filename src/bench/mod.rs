@@ -80,10 +80,13 @@ pub fn plant_throughput(
 pub struct ReferenceRun {
     /// Control steps timed per repetition.
     pub steps: u64,
-    /// Control steps per second of the whole plant step, best of the repetitions.
-    pub steps_per_second: f64,
+    /// Control steps per second of the whole plant step, best of the repetitions (`None`: the
+    /// reference times the physics alone, as for the `arm` plant's robots).
+    #[serde(default)]
+    pub steps_per_second: Option<f64>,
     /// The same, median.
-    pub median_steps_per_second: f64,
+    #[serde(default)]
+    pub median_steps_per_second: Option<f64>,
     /// Control steps per second of the physics alone (the engine's own loop), best.
     #[serde(default)]
     pub physics_steps_per_second: Option<f64>,
@@ -96,9 +99,39 @@ pub struct ReferenceRun {
 pub fn reference_script(plant: &str) -> Option<(&'static str, &'static str)> {
     match plant {
         crate::plant::hyperchaos::ID => Some(("hyperchaos8d_numpy.py", "numpy")),
-        crate::plant::arm::ID => Some(("arm5dof_mujoco.py", "mujoco")),
+        crate::plant::arm::ID | crate::plant::arm::GENERIC_ID => {
+            Some(("arm5dof_mujoco.py", "mujoco"))
+        }
         _ => None,
     }
+}
+
+/// The reference script's arguments beyond the step counts: for the `arm` plant, MuJoCo's
+/// physics alone on the same URDF, armature, start and actuated joints (the others welded).
+fn reference_args(id: &str, plant_table: &toml::Table) -> Result<Vec<String>> {
+    if id != crate::plant::arm::GENERIC_ID {
+        return Ok(Vec::new());
+    }
+    let config: crate::plant::arm::ArmConfig = crate::config::from_table(plant_table)?;
+    let arm = config.description()?;
+    let resolved = config.resolve(&arm)?;
+    let urdf = match (&config.urdf, &config.robot) {
+        (Some(path), _) => path.clone(),
+        (None, name) => {
+            let robot = crate::plant::arm::robots::find(name.as_deref().unwrap_or("arm5dof"))?;
+            crate::plant::arm::robots::robots_dir().join(robot.path)
+        }
+    };
+    let numbers = |v: &[f64]| v.iter().map(f64::to_string).collect::<Vec<_>>();
+    let mut args = vec!["--physics-only".into(), "--urdf".into()];
+    args.push(urdf.display().to_string());
+    args.push("--armature".into());
+    args.extend(numbers(&resolved.armature));
+    args.push("--q0".into());
+    args.extend(numbers(&resolved.initial_position));
+    args.push("--actuated".into());
+    args.extend(arm.joints.iter().map(|j| j.name.clone()));
+    Ok(args)
 }
 
 /// Runs a reference script and reads its JSON result.
@@ -107,6 +140,7 @@ pub fn reference_throughput(
     script: &Path,
     steps: u64,
     repetitions: usize,
+    extra: &[String],
 ) -> Result<ReferenceRun> {
     let output = Command::new(python)
         .arg(script)
@@ -116,6 +150,7 @@ pub fn reference_throughput(
             "--repetitions",
             &repetitions.to_string(),
         ])
+        .args(extra)
         .output()
         .map_err(|e| Error::Io(format!("cannot run {python} {}: {e}", script.display())))?;
     if !output.status.success() {
@@ -243,13 +278,15 @@ pub fn plant_report(
                 &path,
                 with.steps,
                 repetitions,
+                &reference_args(id, plant_table)?,
             )?)
         }
         None => None,
     };
     let ratio = reference
         .as_ref()
-        .map(|r| rust.steps_per_second / r.steps_per_second);
+        .and_then(|r| r.steps_per_second)
+        .map(|theirs| rust.steps_per_second / theirs);
     let physics_ratio = physics
         .zip(reference.as_ref().and_then(|r| r.physics_steps_per_second))
         .map(|(ours, theirs)| ours / theirs);
@@ -281,11 +318,14 @@ impl PlantReport {
             out += &format!("{id}: rust physics alone {physics:.0} control steps/s\n");
         }
         out += &format!("{id}: model drift evaluation {:.3} us\n", self.drift_us);
-        if let (Some(r), Some(ratio)) = (&self.reference, self.ratio) {
-            out += &format!(
-                "{id}: {name} {:.0} control steps/s (best; median {:.0}) -> rust/{name} = {ratio:.2}x\n",
-                r.steps_per_second, r.median_steps_per_second
-            );
+        if let Some(r) = &self.reference {
+            if let (Some(theirs), Some(median), Some(ratio)) =
+                (r.steps_per_second, r.median_steps_per_second, self.ratio)
+            {
+                out += &format!(
+                    "{id}: {name} {theirs:.0} control steps/s (best; median {median:.0}) -> rust/{name} = {ratio:.2}x\n"
+                );
+            }
             if let (Some(theirs), Some(ratio)) = (r.physics_steps_per_second, self.physics_ratio) {
                 out += &format!(
                     "{id}: {name} physics alone {theirs:.0} control steps/s -> rust/{name} = {ratio:.2}x\n"

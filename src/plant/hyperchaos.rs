@@ -43,7 +43,7 @@ pub const ENTRY: super::PlantEntry = super::PlantEntry {
     training_defaults: Some(include_str!("../../configs/training/hyperchaos8d.toml")),
     urdf: None,
     path_keys: &[],
-    named_files: |_| Ok(Vec::new()),
+    named_files: |_, _| Ok(Vec::new()),
     episode_keys: "horizon / dt",
     substep_ns: 60.0,
     model_point_ns: 1_000.0,

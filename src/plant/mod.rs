@@ -308,9 +308,10 @@ pub struct PlantEntry {
     /// `[plant]` keys whose values name files on this machine (the service never opens such a
     /// path as a client spells it).
     pub path_keys: &'static [&'static str],
-    /// The files that a file given by a path key names in turn (a URDF's meshes), as written and
-    /// where they resolve: a server serves a file only if these lie beside it.
-    pub named_files: fn(&std::path::Path) -> Result<Vec<(String, std::path::PathBuf)>>,
+    /// The files that the file given by a path key (the key, the path) names in turn (a URDF's
+    /// meshes), as written and where they resolve: a server serves a file only if these lie
+    /// beside it.
+    pub named_files: fn(&str, &std::path::Path) -> Result<Vec<(String, std::path::PathBuf)>>,
     /// The `[plant]` keys that set the episode's length, as error messages name them.
     pub episode_keys: &'static str,
     /// Nominal single-core cost of one integrator substep of one env, nanoseconds (measured with

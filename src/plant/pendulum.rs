@@ -39,7 +39,7 @@ pub const ENTRY: super::PlantEntry = super::PlantEntry {
     training_defaults: None,
     urdf: None,
     path_keys: &[],
-    named_files: |_| Ok(Vec::new()),
+    named_files: |_, _| Ok(Vec::new()),
     episode_keys: "max_steps",
     substep_ns: 100.0,
     model_point_ns: 1_000.0,

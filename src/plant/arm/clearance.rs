@@ -6,7 +6,10 @@
 //!
 //! Left out, and why: neighbouring links (a joint holds their shapes together by design); the
 //! base and its child against the ground (the base stands on it; its child turns on the base);
-//! the base against the obstacles (neither moves).
+//! the base against the obstacles (neither moves); two bodies whose every pair of links with
+//! shapes a published SRDF's `disable_collisions` names (MoveIt's "never in contact" and
+//! "adjacent" pairs; a shipped robot's own, or `plant.srdf`). Without an SRDF every other pair
+//! is checked.
 
 use nalgebra::{Isometry3, Vector3};
 use rapier3d_f64::math::{Pose, Vector};
@@ -164,14 +167,20 @@ impl ArmGeometry {
                 vec![Collision {
                     origin: urdf_pose(o.xyz, o.rpy),
                     primitive: o.geometry.clone(),
+                    link: o.name.clone(),
                 }]
             })
             .collect();
         let bodies = std::iter::once(&arm.base_collisions)
             .chain(arm.links.iter().map(|l| &l.collisions))
             .chain(&placed);
+        // The links with shapes on each body: a body pair is left out when an SRDF disables
+        // every pair of those links between the two bodies.
+        let mut shaped: Vec<std::collections::BTreeSet<&str>> =
+            vec![Default::default(); names.len()];
         let mut shapes = Vec::new();
         for (body, collisions) in bodies.enumerate() {
+            shaped[body].extend(collisions.iter().map(|c| c.link.as_str()));
             for collision in collisions {
                 let (shape, origin) = shape(collision, &names[body])?;
                 let sphere = shape.compute_local_bounding_sphere();
@@ -184,8 +193,20 @@ impl ArmGeometry {
             }
         }
         let chain = links + 1;
+        let disabled = |a: &str, b: &str| {
+            arm.disabled_collisions
+                .iter()
+                .any(|[x, y]| (x == a && y == b) || (x == b && y == a))
+        };
+        let checked = |&(i, j): &(usize, usize)| {
+            let (first, second) = (&shaped[i], &shaped[j]);
+            first.is_empty()
+                || second.is_empty()
+                || !first.iter().all(|a| second.iter().all(|b| disabled(a, b)))
+        };
         let mut pairs: Vec<(usize, usize)> = (0..chain)
             .flat_map(|i| (i + 2..chain).map(move |j| (i, j)))
+            .filter(checked)
             .collect();
         pairs.extend((1..chain).flat_map(|i| (chain..names.len()).map(move |k| (i, k))));
         Ok(Self {
@@ -378,6 +399,79 @@ mod tests {
         all.iter()
             .find(|c| c.between == [a.to_string(), b.to_string()])
             .unwrap_or_else(|| panic!("no pair {a}-{b} in {all:?}"))
+    }
+
+    /// The checked link-link pairs of a shipped robot at its home pose, with and without its
+    /// SRDF's disabled pairs.
+    fn checked_pairs(robot: &str) -> [std::collections::BTreeSet<[String; 2]>; 2] {
+        let config = ArmConfig {
+            robot: Some(robot.into()),
+            ..ArmConfig::generic()
+        };
+        let arm = config.description().unwrap();
+        let q = config.resolve(&arm).unwrap().initial_position;
+        let poses = RigidBodyModel::new(&arm, 9.81).link_poses(&q);
+        let mut bare = arm.clone();
+        bare.disabled_collisions.clear();
+        [&arm, &bare].map(|arm| {
+            let geometry = ArmGeometry::new(arm, &[]).unwrap();
+            geometry
+                .clearances(&poses)
+                .into_iter()
+                .map(|c| c.between)
+                .filter(|[_, b]| b != GROUND)
+                .collect()
+        })
+    }
+
+    #[test]
+    fn a_shipped_srdf_leaves_out_the_pairs_it_disables_and_only_those() {
+        let pair = |a: &str, b: &str| [a.to_string(), b.to_string()];
+        // UR5: 7 bodies, 15 non-adjacent pairs. Its SRDF disables base-upper arm and
+        // forearm-wrist 2 (the base body is `world` with base_link welded); it disables forearm-
+        // wrist 3 and wrist 1-wrist 3 too, but the wrist 3 body also holds ee_link's 1 cm box,
+        // which the SRDF does not name: those two stay checked.
+        let [with, without] = checked_pairs("ur5");
+        assert_eq!(without.len(), 15, "{without:?}");
+        let left_out: Vec<_> = without.difference(&with).cloned().collect();
+        assert_eq!(
+            left_out,
+            [
+                pair("forearm_link", "wrist_2_link"),
+                pair("world", "upper_arm_link"),
+            ]
+        );
+        // Panda: link 3 and the hand body (link 7, the hand, both fingers) are disabled pairwise,
+        // so left out; link 5 and the hand body stay, as the SRDF leaves link 5 and the fingers.
+        let [with, without] = checked_pairs("panda");
+        assert!(without.contains(&pair("panda_link3", "panda_link7")));
+        assert!(!with.contains(&pair("panda_link3", "panda_link7")));
+        assert!(!with.contains(&pair("panda_link0", "panda_link2")));
+        assert!(with.contains(&pair("panda_link5", "panda_link7")));
+        assert!(with.is_subset(&without));
+    }
+
+    #[test]
+    fn an_srdf_naming_a_link_the_arm_lacks_is_refused() {
+        let mut arm = ArmConfig::default().description().unwrap();
+        let err = arm
+            .disable_collisions_from_srdf(
+                r#"<robot name="a"><disable_collisions link1="turret" link2="elbow"/></robot>"#,
+            )
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains("names 'elbow', which is not a link of the arm"),
+            "{err}"
+        );
+        arm.disable_collisions_from_srdf(
+            r#"<robot name="a"><group name="g"/><disable_collisions link1="turret" link2="forearm" reason="Never"/></robot>"#,
+        )
+        .unwrap();
+        assert_eq!(
+            arm.disabled_collisions,
+            [["turret".to_string(), "forearm".to_string()]]
+        );
     }
 
     #[test]

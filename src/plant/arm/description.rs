@@ -110,6 +110,8 @@ pub struct Collision {
     pub origin: Isometry3<f64>,
     /// The shape.
     pub primitive: Primitive,
+    /// The URDF link it belongs to (a welded link's own name; an obstacle's name).
+    pub link: String,
 }
 
 /// The inertial data of one moving body (a link and the links welded to it), in the link's frame.
@@ -150,6 +152,9 @@ pub struct ArmDescription {
     pub joints: Vec<ArmJoint>,
     /// The moving links, `links[i]` the child of `joints[i]`.
     pub links: Vec<ArmLink>,
+    /// Link pairs never checked for contact: a published SRDF's `disable_collisions` (empty
+    /// without one).
+    pub disabled_collisions: Vec<[String; 2]>,
 }
 
 /// The URDF of the benchmark arm, compiled in.
@@ -222,6 +227,7 @@ fn collisions(link: &urdf_rs::Link, frame: Option<&Isometry3<f64>>) -> Result<Ve
             Ok(Collision {
                 origin: frame.map_or(origin, |f| f * origin),
                 primitive,
+                link: link.name.clone(),
             })
         })
         .collect()
@@ -626,12 +632,55 @@ impl ArmDescription {
             tip_offset,
             joints,
             links,
+            disabled_collisions: Vec::new(),
         })
     }
 
     /// Number of joints.
     pub fn dof(&self) -> usize {
         self.joints.len()
+    }
+
+    /// Every URDF link of the arm: the base, the moving links, and the links welded to them.
+    pub fn link_names(&self) -> impl Iterator<Item = &str> {
+        let bodies = std::iter::once((&self.base, &self.base_welded))
+            .chain(self.links.iter().map(|l| (&l.name, &l.welded)));
+        bodies.flat_map(|(name, welded)| {
+            std::iter::once(name.as_str()).chain(welded.iter().map(|(w, _)| w.as_str()))
+        })
+    }
+
+    /// Reads the `disable_collisions` pairs of an SRDF (MoveIt's semantic description) into
+    /// [`ArmDescription::disabled_collisions`]; a pair naming a link the arm lacks is refused.
+    pub fn disable_collisions_from_srdf(&mut self, srdf: &str) -> Result<()> {
+        #[derive(serde::Deserialize)]
+        struct Srdf {
+            #[serde(default)]
+            disable_collisions: Vec<Pair>,
+        }
+        #[derive(serde::Deserialize)]
+        struct Pair {
+            #[serde(rename = "@link1")]
+            link1: String,
+            #[serde(rename = "@link2")]
+            link2: String,
+        }
+        let parsed: Srdf =
+            quick_xml::de::from_str(srdf).map_err(|e| Error::Urdf(format!("SRDF: {e}")))?;
+        let known: std::collections::BTreeSet<&str> = self.link_names().collect();
+        let mut pairs = Vec::new();
+        for pair in parsed.disable_collisions {
+            for link in [&pair.link1, &pair.link2] {
+                if !known.contains(link.as_str()) {
+                    return Err(Error::Urdf(format!(
+                        "SRDF: disable_collisions names '{link}', which is not a link of the arm"
+                    )));
+                }
+            }
+            pairs.push([pair.link1, pair.link2]);
+        }
+        self.disabled_collisions = pairs;
+        Ok(())
     }
 }
 

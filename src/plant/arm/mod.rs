@@ -56,8 +56,8 @@ pub const ENTRY: super::PlantEntry = super::PlantEntry {
     default_config: include_str!("../../../configs/arm5dof.toml"),
     training_defaults: Some(include_str!("../../../configs/training/arm5dof.toml")),
     urdf: Some(description::ARM5DOF_URDF),
-    path_keys: &["urdf"],
-    named_files: description::mesh_files,
+    path_keys: &["urdf", "srdf"],
+    named_files,
     episode_keys: "horizon / dt",
     substep_ns: 8_000.0,
     model_point_ns: 70_000.0,
@@ -73,8 +73,8 @@ pub const GENERIC_ENTRY: super::PlantEntry = super::PlantEntry {
     default_config: include_str!("../../../configs/arm.toml"),
     training_defaults: None,
     urdf: None,
-    path_keys: &["urdf"],
-    named_files: description::mesh_files,
+    path_keys: &["urdf", "srdf"],
+    named_files,
     episode_keys: "horizon / dt",
     // Per joint as arm5dof's, for the 7 joints of the largest shipped robot.
     substep_ns: 12_000.0,
@@ -83,6 +83,14 @@ pub const GENERIC_ENTRY: super::PlantEntry = super::PlantEntry {
     model: |config| Ok(Arc::new(ArmModel::new(&typed(GENERIC_ID, config)?)?)),
     effective_config: |config| effective(GENERIC_ID, config),
 };
+
+/// The meshes a file of path key `key` names: a URDF's; an SRDF names none.
+fn named_files(key: &str, path: &std::path::Path) -> Result<Vec<(String, PathBuf)>> {
+    match key {
+        "urdf" => description::mesh_files(path),
+        _ => Ok(Vec::new()),
+    }
+}
 
 /// The typed config of plant `id` (`arm5dof` or `arm`): `config`'s keys over the plant's defaults.
 fn typed(id: &str, config: &toml::Table) -> Result<ArmConfig> {
@@ -153,6 +161,10 @@ pub struct ArmConfig {
     pub robot: Option<String>,
     /// URDF file of the arm (in place of `robot`).
     pub urdf: Option<PathBuf>,
+    /// SRDF file whose `disable_collisions` pairs contacts leave out (in place of a shipped
+    /// robot's own); `None`: the robot's, or none for a URDF file.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub srdf: Option<PathBuf>,
     /// The chain's root link (fixed to the world); `None`: the URDF tree's root.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub root_link: Option<String>,
@@ -257,6 +269,7 @@ impl Default for ArmConfig {
         Self {
             robot: None,
             urdf: None,
+            srdf: None,
             root_link: None,
             tip_link: None,
             gravity: 9.81,
@@ -474,6 +487,12 @@ impl ArmConfig {
             (None, Some(name)) => robots::find(name)?.description(&chain)?,
             (None, None) => ArmDescription::from_urdf_str(ARM5DOF_URDF, &chain)?,
         };
+        if let Some(path) = &self.srdf {
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| Error::Config(format!("srdf: cannot read {}: {e}", path.display())))?;
+            arm.disable_collisions_from_srdf(&text)
+                .map_err(|e| Error::Config(format!("srdf {}: {e}", path.display())))?;
+        }
         let armature = self.armature.values("armature", arm.dof())?;
         if armature.iter().any(|a| !(a.is_finite() && *a >= 0.0)) {
             return Err(Error::Config("armature: must be finite and >= 0".into()));

@@ -20,6 +20,9 @@ pub struct Robot {
     pub path: &'static str,
     /// The licence it was published under.
     pub licence: &'static str,
+    /// Its published SRDF (MoveIt's semantic description): the link pairs never checked for
+    /// contact.
+    pub srdf: Option<&'static str>,
     /// A published home pose, one value per joint of its default chain: the reference's centre
     /// unless the config gives one (`None`: each joint's mid-range).
     pub home: Option<&'static [f64]>,
@@ -33,6 +36,7 @@ pub const ROBOTS: &[Robot] = &[
         urdf: ARM5DOF_URDF,
         path: "arm5dof.urdf",
         licence: "MIT OR Apache-2.0",
+        srdf: None,
         home: None,
     },
     Robot {
@@ -44,6 +48,9 @@ pub const ROBOTS: &[Robot] = &[
         ),
         path: "example-robot-data/robots/ur_description/urdf/ur5_robot.urdf",
         licence: "BSD",
+        srdf: Some(include_str!(
+            "../../../urdf/example-robot-data/robots/ur_description/srdf/ur5.srdf"
+        )),
         // MuJoCo Menagerie's UR5e keyframe `home` (its SRDF has no group state): upright, the
         // forearm level; the URDF's mid-range (all 0) lays the arm along the floor.
         home: Some(&[-1.5708, -1.5708, 1.5708, -1.5708, -1.5708, 0.0]),
@@ -57,6 +64,9 @@ pub const ROBOTS: &[Robot] = &[
         ),
         path: "example-robot-data/robots/panda_description/urdf/panda.urdf",
         licence: "Apache-2.0",
+        srdf: Some(include_str!(
+            "../../../urdf/example-robot-data/robots/panda_description/srdf/panda.srdf"
+        )),
         // Its SRDF's group state `default`.
         home: Some(&[0.0, -0.785398, 0.0, -2.35619, 0.0, 1.5707, 0.785398]),
     },
@@ -80,8 +90,14 @@ pub fn find(name: &str) -> Result<&'static Robot> {
 }
 
 impl Robot {
-    /// Its description on `chain`, the meshes' file names resolved under the robots directory.
+    /// Its description on `chain`, the meshes' file names resolved under the robots directory,
+    /// its SRDF's pairs disabled.
     pub fn description(&self, chain: &Chain) -> Result<ArmDescription> {
-        ArmDescription::from_urdf_text_at(self.urdf, &robots_dir().join(self.path), chain)
+        let mut arm =
+            ArmDescription::from_urdf_text_at(self.urdf, &robots_dir().join(self.path), chain)?;
+        if let Some(srdf) = self.srdf {
+            arm.disable_collisions_from_srdf(srdf)?;
+        }
+        Ok(arm)
     }
 }
