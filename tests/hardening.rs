@@ -451,6 +451,7 @@ fn operations(env_id: &str) -> Vec<(String, String)> {
             let path = template
                 .replace("{env_id}", env_id)
                 .replace("{plant}", "hyperchaos8d")
+                .replace("{robot}", "ur5")
                 .replace("{run_id}", "run-1")
                 .replace("{evaluation_id}", "eval-1");
             out.push((method.to_uppercase(), path));
@@ -476,7 +477,7 @@ async fn every_route_but_health_and_the_document_needs_the_token() {
     assert_eq!(status, StatusCode::CREATED);
     let id = created["env_id"].as_str().unwrap();
     let routes = operations(id);
-    assert_eq!(routes.len(), 29, "{routes:?}");
+    assert_eq!(routes.len(), 30, "{routes:?}");
     let mut open = Vec::new();
     for (method, path) in &routes {
         // A plausible body, so that only the token can be what refuses the request.

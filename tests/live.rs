@@ -350,6 +350,47 @@ async fn the_page_and_the_urdf_it_draws_are_served_and_only_the_data_needs_the_t
     )
     .await;
     assert_error(status, &reply, StatusCode::NOT_FOUND, "no_urdf");
+    // A shipped robot's URDF names each of its meshes by a URL of the service, which serves the
+    // robot's own files there without the token (the page's mesh loader sends none), and no
+    // other: a wrong index, name or robot is a 404.
+    let (status, urdf) = call(&r, "GET", "/v1/robots/panda/urdf", None, Some("secret")).await;
+    assert_eq!(status, StatusCode::OK);
+    let urdf = urdf.as_str().unwrap();
+    assert!(!urdf.contains("package://"), "every mesh renamed");
+    let robot = mtlhrl::plant::arm::robots::find("panda").unwrap();
+    let meshes = robot.meshes().unwrap();
+    // 10 visual meshes (the fingers share one) and 9 collision meshes.
+    assert_eq!(meshes.len(), 19, "{meshes:?}");
+    let raw = |path: String| {
+        let r = r.clone();
+        async move {
+            let response = r
+                .oneshot(Request::get(&path).body(Body::empty()).unwrap())
+                .await
+                .unwrap();
+            let status = response.status();
+            let bytes = response.into_body().collect().await.unwrap().to_bytes();
+            (status, bytes)
+        }
+    };
+    for (index, (name, path)) in meshes.iter().enumerate() {
+        let file = name.rsplit('/').next().unwrap();
+        let url = format!("/robots/panda/meshes/{index}/{file}");
+        assert!(urdf.contains(&format!("filename=\"{url}\"")), "{url}");
+        let (status, bytes) = raw(url).await;
+        assert_eq!(status, StatusCode::OK);
+        assert_eq!(bytes.as_ref(), std::fs::read(path).unwrap(), "{name}");
+    }
+    for path in [
+        "/robots/panda/meshes/0/link0.stl",
+        "/robots/panda/meshes/20/hand.dae",
+        "/robots/nope/meshes/0/finger.dae",
+        "/robots/panda/meshes/0/..%2F..%2FCargo.toml",
+    ] {
+        assert_eq!(raw(path.into()).await.0, StatusCode::NOT_FOUND, "{path}");
+    }
+    let (status, reply) = call(&r, "GET", "/v1/robots/nope/urdf", None, Some("secret")).await;
+    assert_error(status, &reply, StatusCode::NOT_FOUND, "unknown_robot");
     let (status, reply) = call(&r, "POST", "/v1/envs/x/live", Some("{}".into()), None).await;
     assert_error(status, &reply, StatusCode::UNAUTHORIZED, "unauthorized");
 }

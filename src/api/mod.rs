@@ -286,6 +286,7 @@ fn documented_routes(state: &AppState) -> OpenApiRouter<AppState> {
         ))
         .routes(routes!(live::live_events))
         .routes(routes!(plants::plant_urdf))
+        .routes(routes!(plants::robot_urdf))
         .routes(routes!(runs::submit_run, runs::list_runs))
         .routes(routes!(runs::get_run, runs::delete_run))
         .routes(routes!(runs::run_curve))

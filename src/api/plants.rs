@@ -104,3 +104,63 @@ pub async fn plant_urdf(Path(id): Path<String>) -> Result<Response, ApiError> {
     })?;
     Ok(([(header::CONTENT_TYPE, "application/xml")], urdf).into_response())
 }
+
+/// The shipped robot `name`, or 404 `unknown_robot`.
+fn shipped(name: &str) -> Result<&'static plant::arm::robots::Robot, ApiError> {
+    plant::arm::robots::find(name)
+        .map_err(|e| ApiError::new(StatusCode::NOT_FOUND, "unknown_robot", e.to_string()))
+}
+
+/// Where the page fetches mesh `index` of robot `robot` (named `file`): `web.rs` serves it.
+pub fn mesh_url(robot: &str, index: usize, file: &str) -> String {
+    format!("/robots/{robot}/meshes/{index}/{file}")
+}
+
+/// The last component of a mesh's name.
+pub fn file_name(mesh: &str) -> &str {
+    mesh.rsplit('/').next().unwrap_or(mesh)
+}
+
+/// `GET /v1/robots/{robot}/urdf`: a shipped robot's URDF as the browser client draws it, each
+/// mesh named by the URL the service serves it at (`/robots/{robot}/meshes/...`).
+#[utoipa::path(get, path = "/v1/robots/{robot}/urdf", tag = PLANTS_TAG, security(("bearer" = [])),
+    params(("robot" = String, Path, description = "A shipped robot (`GET /v1/robots`)")),
+    responses(
+        (status = 200, description = "The URDF file, its meshes' names rewritten", body = String, content_type = "application/xml"),
+        TokenErrors,
+        (status = 404, description = "Not a shipped robot (`unknown_robot`)", body = ErrorReply),
+    ))]
+pub async fn robot_urdf(Path(name): Path<String>) -> Result<Response, ApiError> {
+    let robot = shipped(&name)?;
+    let mut urdf = robot.urdf.to_string();
+    for (index, (mesh, _)) in robot.meshes()?.iter().enumerate() {
+        let url = mesh_url(robot.name, index, file_name(mesh));
+        urdf = urdf.replace(
+            &format!("filename=\"{mesh}\""),
+            &format!("filename=\"{url}\""),
+        );
+    }
+    Ok(([(header::CONTENT_TYPE, "application/xml")], urdf).into_response())
+}
+
+/// The bytes of mesh `index` of shipped robot `name` if it is named `file` and lies in the
+/// robots directory (a file the robot's own URDF names, never one a request names).
+pub fn robot_mesh(name: &str, index: usize, file: &str) -> Result<Vec<u8>, ApiError> {
+    let missing = || {
+        ApiError::new(
+            StatusCode::NOT_FOUND,
+            "not_found",
+            format!("robot '{name}' has no mesh {index} named '{file}'"),
+        )
+    };
+    let meshes = shipped(name)?.meshes()?;
+    let (mesh, path) = meshes.get(index).ok_or_else(missing)?;
+    let root = plant::arm::robots::robots_dir()
+        .canonicalize()
+        .map_err(|_| missing())?;
+    let path = path.canonicalize().map_err(|_| missing())?;
+    if file_name(mesh) != file || !path.starts_with(&root) {
+        return Err(missing());
+    }
+    std::fs::read(path).map_err(|_| missing())
+}

@@ -1,7 +1,8 @@
 //! The browser client (`web-client/`): its built files, embedded at compile time from
 //! `web-client/dist` (rebuilt by `npm run build` there), served at `/` and `/assets/`. They hold
 //! no data, so they are served without the token; everything the page shows comes from the
-//! protected routes, with the token the page asks for.
+//! protected routes, with the token the page asks for. The shipped robots' meshes are served
+//! beside them (`/robots/...`), published files the page's URDF names.
 
 use axum::Router;
 use axum::extract::Path;
@@ -23,6 +24,28 @@ pub fn routes() -> Router<AppState> {
             "/assets/{*path}",
             get(|Path(path): Path<String>| async move { file(&format!("assets/{path}")) }),
         )
+        .route("/robots/{robot}/meshes/{index}/{file}", get(robot_mesh))
+}
+
+/// A shipped robot's mesh, as the page's URDF (`GET /v1/robots/{robot}/urdf`) names it:
+/// published files, served without the token as the page's own are (the page's mesh loader
+/// sends none).
+async fn robot_mesh(Path((robot, index, name)): Path<(String, usize, String)>) -> Response {
+    let bytes = crate::api::blocking(move || {
+        crate::api::plants::robot_mesh(&robot, index, &name).map(|b| (name, b))
+    })
+    .await;
+    match bytes {
+        Ok((name, bytes)) => (
+            [
+                (header::CONTENT_TYPE, content_type(&name)),
+                (header::CACHE_CONTROL, "public, max-age=86400"),
+            ],
+            bytes,
+        )
+            .into_response(),
+        Err(e) => e.into_response(),
+    }
 }
 
 fn content_type(path: &str) -> &'static str {
@@ -32,6 +55,8 @@ fn content_type(path: &str) -> &'static str {
         Some("css") => "text/css; charset=utf-8",
         Some("svg") => "image/svg+xml",
         Some("png") => "image/png",
+        Some("stl") | Some("STL") => "model/stl",
+        Some("dae") => "model/vnd.collada+xml",
         _ => "application/octet-stream",
     }
 }

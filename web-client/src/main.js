@@ -18,16 +18,19 @@ const TRAIL_POINTS = 600;
 const COLORS = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e', '#17becf', '#8c564b', '#e377c2'];
 
 // Controllers per plant, as `mtlhrl plants` lists them; `manual` is `zero` with the sliders.
+const ARM_CONTROLLERS = ['reference', 'computed_torque', 'pd', 'manual', 'zero', 'random'];
 const CONTROLLERS = {
-  arm5dof: ['reference', 'computed_torque', 'pd', 'manual', 'zero', 'random'],
+  arm5dof: ARM_CONTROLLERS,
+  arm: ARM_CONTROLLERS,
   hyperchaos8d: ['reference', 'feedback_lqr', 'zero', 'random'],
 };
 // What the noise and disturbance switches set when off (the plant file's keys).
-const QUIET = {
-  arm5dof: { process_noise_variance: 0, actuator_noise_std: 0, sensor_noise_variance: 0 },
-  hyperchaos8d: { process_noise_variance: 0 },
-};
-const CALM = { arm5dof: { disturbance_amplitude: 0 }, hyperchaos8d: {} };
+const ARM_QUIET = { process_noise_variance: 0, actuator_noise_std: 0, sensor_noise_variance: 0 };
+const QUIET = { arm5dof: ARM_QUIET, arm: ARM_QUIET, hyperchaos8d: { process_noise_variance: 0 } };
+const CALM = { arm5dof: { disturbance_amplitude: 0 }, arm: { disturbance_amplitude: 0 }, hyperchaos8d: {} };
+// The paper's arm's joints by their role; another robot's by their URDF names.
+const ARM5DOF_JOINTS = ['base yaw', 'shoulder pitch', 'elbow pitch', 'wrist pitch', 'wrist roll'];
+const isArm = (plant) => plant === 'arm5dof' || plant === 'arm';
 
 /** An error reply of the API: its HTTP status, `code` and `message`. */
 class ApiFailure extends Error {
@@ -198,31 +201,63 @@ function polyline(color, capacity) {
   };
 }
 
-let urdfText = null;
-async function armScene() {
-  urdfText ??= await (await call('GET', '/v1/plants/arm5dof/urdf', undefined, 'application/xml')).text();
-  const loader = new URDFLoader();
-  loader.parseVisual = false;
-  loader.parseCollision = true;
+/**
+ * The arm to draw: the paper's from its plant's URDF, a shipped robot from its own (whose meshes
+ * the server serves at the URLs that URDF names): its URDF text, actuated joints (the plant's,
+ * from the base outwards), tip link and effort limits.
+ */
+async function armDescription(plant, robot) {
+  const xml = (path) => call('GET', path, undefined, 'application/xml').then((r) => r.text());
+  if (plant === 'arm5dof') {
+    const limits = (await json('GET', '/v1/plants/arm5dof')).spec.action_space.high;
+    return { urdf: await xml('/v1/plants/arm5dof/urdf'), joints: null, labels: ARM5DOF_JOINTS, tip: 'hand', limits };
+  }
+  const info = (await json('GET', '/v1/robots')).robots.find((r) => r.name === robot);
+  const joints = info.joints.map((j) => j.name);
+  return {
+    urdf: await xml(`/v1/robots/${robot}/urdf`), joints, labels: joints, tip: info.tip_link,
+    limits: info.joints.map((j) => j.effort),
+  };
+}
+
+async function armScene(arm) {
+  // Published robots draw their visual meshes (Collada, STL); the paper's arm its primitive
+  // collision shapes, the ones its contacts are computed from.
+  const meshed = arm.urdf.includes('<mesh');
+  const manager = new THREE.LoadingManager();
+  const loaded = new Promise((resolve) => { manager.onLoad = resolve; });
+  const loader = new URDFLoader(manager);
+  loader.parseVisual = meshed;
+  loader.parseCollision = !meshed;
+  const isShape = (o) => (meshed ? o.isURDFVisual : o.isURDFCollider);
+  const robots = [];
   const build = (material) => {
-    const robot = loader.parse(urdfText);
-    robot.traverse((o) => {
-      if (o.isURDFCollider) o.visible = true;
-      if (o.isMesh) o.material = material;
-    });
+    const robot = loader.parse(arm.urdf);
+    robots.push([robot, material]);
     world.add(robot);
     return robot;
+  };
+  // The meshes arrive after parsing: painted once they all have.
+  const paint = () => {
+    for (const [robot, material] of robots) {
+      robot.traverse((o) => {
+        if (isShape(o)) o.visible = true;
+        if (o.isMesh) o.material = material;
+      });
+    }
   };
   const blue = new THREE.MeshStandardMaterial({ color: '#3b6fb6', roughness: 0.55, metalness: 0.1 });
   const red = new THREE.MeshStandardMaterial({ color: '#d62728', roughness: 0.55, metalness: 0.1 });
   const actual = build(blue);
+  const ghost = build(new THREE.MeshStandardMaterial({ color: '#e8833a', transparent: true, opacity: 0.28, depthWrite: false }));
+  if (meshed) await loaded;
+  paint();
   // Each link's own meshes (not its child links'), to colour the links in contact.
   const linkMeshes = Object.fromEntries(Object.entries(actual.links).map(([name, link]) => {
     const meshes = [];
-    for (const child of link.children) if (child.isURDFCollider) child.traverse((o) => { if (o.isMesh) meshes.push(o); });
+    for (const child of link.children) if (isShape(child)) child.traverse((o) => { if (o.isMesh) meshes.push(o); });
     return [name, meshes];
   }));
-  const ghost = build(new THREE.MeshStandardMaterial({ color: '#e8833a', transparent: true, opacity: 0.28, depthWrite: false }));
   const grid = new THREE.GridHelper(2.4, 12, '#9aa3b2', '#c9ced8');
   grid.rotation.x = Math.PI / 2;
   world.add(grid);
@@ -230,8 +265,8 @@ async function armScene() {
   camera.position.set(1.5, 1.2, 1.6);
   orbit.target.set(0, 0.45, 0);
   orbit.update();
-  const joints = Object.values(actual.joints).filter((j) => j.jointType !== 'fixed').map((j) => j.name);
-  const hand = actual.links.hand;
+  const joints = arm.joints ?? Object.values(actual.joints).filter((j) => j.jointType !== 'fixed').map((j) => j.name);
+  const hand = actual.links[arm.tip];
   return {
     joints,
     draw(frame) {
@@ -330,8 +365,8 @@ function onFrames(frames) {
     view.frames += 1;
     view.last = frame;
     const t = frame.time;
-    if (view.plant === 'arm5dof') {
-      const e = frame.error.slice(0, 5);
+    if (isArm(view.plant)) {
+      const e = frame.error.slice(0, frame.error.length / 2);
       push(view.plots.error, t, [...e, Math.hypot(...e)]);
       if (frame.action) push(view.plots.torque, t, frame.action);
     } else {
@@ -395,10 +430,12 @@ async function startEpisode() {
   const choice = $('controller').value;
   const controller = choice === 'manual' ? 'zero' : choice;
   const seed = Number($('seed').value) || 0;
+  const robot = $('robot').value;
   const config = {
+    ...(plant === 'arm' ? { robot } : {}),
     ...($('noise').checked ? {} : QUIET[plant]),
     ...($('disturbance').checked ? {} : CALM[plant]),
-    ...(plant === 'arm5dof' && $('contacts').checked ? { contacts: 'report' } : {}),
+    ...(isArm(plant) && $('contacts').checked ? { contacts: 'report' } : {}),
   };
   view.stream?.abort();
   if (view.envId) await call('DELETE', `/v1/envs/${view.envId}`).catch(() => {});
@@ -412,9 +449,9 @@ async function startEpisode() {
   $('plots').replaceChildren();
   clearWorld();
   const started = await live({ controller, seed, playing: false, ...pace() });
-  if (plant === 'arm5dof') {
-    const joints = ['base yaw', 'shoulder pitch', 'elbow pitch', 'wrist pitch', 'wrist roll'];
-    const limits = (await json('GET', `/v1/plants/${plant}`)).spec.action_space.high;
+  if (isArm(plant)) {
+    const arm = await armDescription(plant, robot);
+    const { labels: joints, limits } = arm;
     view.plots = {
       error: makePlot('error', 'joint errors (rad) and their norm', [...joints, '|e_q|']),
       torque: makePlot('torque', 'torques (N m), limits dashed', joints, {
@@ -422,7 +459,7 @@ async function startEpisode() {
       }),
       reward: makePlot('reward', 'reward', ['reward']),
     };
-    view.drawer = await armScene();
+    view.drawer = await armScene(arm);
     readoutRows(joints);
     buildSliders(joints, limits);
   } else {
@@ -439,7 +476,7 @@ async function startEpisode() {
   }
   $('play').disabled = false;
   $('step').disabled = false;
-  status(`env ${view.envId}: ${plant}, ${choice}, seed ${seed}`);
+  status(`env ${view.envId}: ${plant === 'arm' ? `arm (${robot})` : plant}, ${choice}, seed ${seed}`);
   const abort = new AbortController();
   view.stream = abort;
   readStream(view.envId, abort.signal).catch((e) => { if (!abort.signal.aborted) status(String(e), true); });
@@ -463,7 +500,7 @@ function buildSliders(joints, limits) {
 
 function sliderValues() {
   const inputs = $('sliders').querySelectorAll('input');
-  return view.plant === 'arm5dof' && inputs.length ? Array.from(inputs, (i) => Number(i.value)) : undefined;
+  return isArm(view.plant) && inputs.length ? Array.from(inputs, (i) => Number(i.value)) : undefined;
 }
 
 // At most one offset request in flight; the latest values win.
@@ -487,6 +524,7 @@ async function sendOffsets() {
 
 function fillControllers() {
   const plant = $('plant').value;
+  $('robot-choice').hidden = plant !== 'arm';
   const select = $('controller');
   select.replaceChildren(...CONTROLLERS[plant].map((name) => new Option(name, name)));
   // The daemon's runs of this plant with a checkpoint, when the server trains.
@@ -611,6 +649,11 @@ function frame() {
   renderer.render(scene, camera);
   requestAnimationFrame(frame);
 }
+
+// The shipped robots the `arm` plant offers.
+json('GET', '/v1/robots').then(({ robots }) => {
+  $('robot').replaceChildren(...robots.filter((r) => r.name !== 'arm5dof').map((r) => new Option(`${r.name} (${r.joints.length} joints)`, r.name)));
+}).catch((e) => console.warn(e));
 
 resize();
 fillControllers();

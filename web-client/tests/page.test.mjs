@@ -1,7 +1,8 @@
 // The browser client in a real browser (Debian's Chromium, driven by playwright-core), against
 // a server this test starts: an arm episode with the reference controller must draw the arm
 // (its blue in the arm's screen box, pixels changing as it moves), show exactly the joint
-// angles `GET /v1/envs/{id}/state` reports, and plot every step; the hyperchaos8d view must plot
+// angles `GET /v1/envs/{id}/state` reports, and plot every step; a published robot (the Panda,
+// through the `arm` plant) must be drawn from its meshes with its 7 joints; the hyperchaos8d view must plot
 // its 8 states; a training run's learning curve must be the run's; nothing may log an error or a
 // warning, or fail a request.
 //
@@ -68,6 +69,19 @@ const readCanvas = () => {
   return { width: copy.width, height: copy.height, pixels: Array.from(context.getImageData(0, 0, copy.width, copy.height).data) };
 };
 
+/** The arm's blue (not the ghost's orange nor the background) in `box` of a canvas image. */
+function bluePixels(image, box) {
+  let blue = 0;
+  for (let y = Math.max(0, box.top); y < Math.min(image.height, box.bottom); y++) {
+    for (let x = Math.max(0, box.left); x < Math.min(image.width, box.right); x++) {
+      const k = 4 * (y * image.width + x);
+      const [r, g, b] = image.pixels.slice(k, k + 3);
+      if (b > r + 40 && b > g + 10) blue++;
+    }
+  }
+  return blue;
+}
+
 async function main() {
   const { server, url: pending, data } = startServer();
   const browser = await chromium.launch({
@@ -80,7 +94,13 @@ async function main() {
     const run = await api(url, '/v1/runs', SHORT_RUN);
     const page = await browser.newPage({ viewport: { width: 1400, height: 900 } });
     const problems = [];
-    page.on('console', (m) => { if (['error', 'warning'].includes(m.type())) problems.push(`console ${m.type()}: ${m.text()}`); });
+    // three's ColladaLoader notes every Z-up Collada file it turns to three's Y-up; urdf-loader
+    // places the result in the URDF's (Z-up) link frames: the Panda stands upright
+    // (docs/figures/web-panda.png).
+    const notice = /^THREE\.ColladaLoader: You are loading an asset with a Z-UP coordinate system/;
+    page.on('console', (m) => {
+      if (['error', 'warning'].includes(m.type()) && !notice.test(m.text())) problems.push(`console ${m.type()}: ${m.text()}`);
+    });
     page.on('pageerror', (e) => problems.push(`page error: ${e.message}`));
     page.on('requestfailed', (r) => {
       // Leaving a page cancels its open event stream: not a failure.
@@ -116,14 +136,7 @@ async function main() {
     // changes as it plays.
     const box = await page.evaluate(() => window.mtlhrl.drawer.screenBox());
     const before = await page.evaluate(readCanvas);
-    let blue = 0;
-    for (let y = Math.max(0, box.top); y < Math.min(before.height, box.bottom); y++) {
-      for (let x = Math.max(0, box.left); x < Math.min(before.width, box.right); x++) {
-        const k = 4 * (y * before.width + x);
-        const [r, g, b] = before.pixels.slice(k, k + 3);
-        if (b > r + 40 && b > g + 10) blue++;
-      }
-    }
+    const blue = bluePixels(before, box);
     assert.ok(blue > 500, `the arm's box ${JSON.stringify(box)} holds ${blue} blue pixels`);
     // The env reports contacts (the page's default): the caption shows the env's clearance,
     // and the links in contact are drawn red. Step on until some are (the paper's trajectory
@@ -157,7 +170,26 @@ async function main() {
     await page.click('#play');
     await page.screenshot({ path: path.join(shots, 'web-arm.png') });
 
-    // (d) hyperchaos8d: 8 state series, plotted.
+    // (d) A published robot through the `arm` plant: the Panda drawn from its Collada meshes
+    // (served by the binary), its 7 joints shown as the server's state.
+    await page.selectOption('#plant', 'arm');
+    await page.selectOption('#robot', 'panda');
+    await page.selectOption('#controller', 'reference');
+    await page.click('#start');
+    await page.waitForFunction(() => window.mtlhrl.plant === 'arm' && window.mtlhrl.frames >= 1);
+    await page.fill('#step-count', '50');
+    await page.click('#step');
+    await page.waitForFunction(() => window.mtlhrl.last && window.mtlhrl.last.step === 50);
+    const pandaId = await page.evaluate(() => window.mtlhrl.envId);
+    const pandaShown = await page.$$eval('#readout td[data-col=actual]', (cells) => cells.map((c) => Number(c.dataset.value)));
+    const pandaState = (await api(url, `/v1/envs/${pandaId}/state`)).state;
+    assert.equal(pandaShown.length, 7);
+    pandaShown.forEach((q, i) => assert.ok(Math.abs(q - pandaState[i]) <= 1e-9, `panda joint ${i}: shown ${q}, state ${pandaState[i]}`));
+    const pandaBlue = bluePixels(await page.evaluate(readCanvas), await page.evaluate(() => window.mtlhrl.drawer.screenBox()));
+    assert.ok(pandaBlue > 500, `the Panda's box holds ${pandaBlue} blue pixels`);
+    await page.screenshot({ path: path.join(shots, 'web-panda.png') });
+
+    // (e) hyperchaos8d: 8 state series, plotted.
     await page.selectOption('#plant', 'hyperchaos8d');
     await page.selectOption('#controller', 'reference');
     await page.click('#start');
@@ -181,9 +213,9 @@ async function main() {
     const served = (await api(url, `/v1/runs/${run.run_id}/curve`)).points;
     assert.deepEqual(curve, [served.map((p) => p.env_steps), served.map((p) => p.iae)]);
 
-    // (e) Nothing went wrong on the way.
+    // (f) Nothing went wrong on the way.
     assert.deepEqual(problems, []);
-    console.log(`page test passed: ${points} error points, ${blue} blue arm pixels, ${touching.join(' and ')} drawn in contact, ${changed} changed, ${states.points} state points, a run's curve of ${curve[0].length} points; screenshots in ${shots}`);
+    console.log(`page test passed: ${points} error points, ${blue} blue arm pixels (the Panda's ${pandaBlue}), ${touching.join(' and ')} drawn in contact, ${changed} changed, ${states.points} state points, a run's curve of ${curve[0].length} points; screenshots in ${shots}`);
   } finally {
     await browser.close();
     server.kill('SIGTERM');

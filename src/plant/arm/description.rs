@@ -273,7 +273,15 @@ fn mesh_path(urdf: &std::path::Path, name: &str) -> Result<std::path::PathBuf> {
 pub fn mesh_files(path: &std::path::Path) -> Result<Vec<(String, std::path::PathBuf)>> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| Error::Urdf(format!("cannot read {}: {e}", path.display())))?;
-    let robot = urdf_rs::read_from_string(&text)
+    mesh_files_of(&text, path)
+}
+
+/// [`mesh_files`] of the URDF text of the file at `path` (not read).
+pub fn mesh_files_of(
+    text: &str,
+    path: &std::path::Path,
+) -> Result<Vec<(String, std::path::PathBuf)>> {
+    let robot = urdf_rs::read_from_string(text)
         .map_err(|e| Error::Urdf(format!("{}: {e}", path.display())))?;
     let names: std::collections::BTreeSet<&String> = robot
         .links

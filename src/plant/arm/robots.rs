@@ -90,6 +90,12 @@ pub fn find(name: &str) -> Result<&'static Robot> {
 }
 
 impl Robot {
+    /// Every mesh its URDF names, as written and where it lies (under the robots directory),
+    /// sorted by name: what the browser client draws it from.
+    pub fn meshes(&self) -> Result<Vec<(String, PathBuf)>> {
+        crate::plant::arm::description::mesh_files_of(self.urdf, &robots_dir().join(self.path))
+    }
+
     /// Its description on `chain`, the meshes' file names resolved under the robots directory,
     /// its SRDF's pairs disabled.
     pub fn description(&self, chain: &Chain) -> Result<ArmDescription> {
