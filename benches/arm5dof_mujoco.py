@@ -23,8 +23,8 @@ constant torque is gravity's at the start (as `mtlhrl bench plant` holds it).
 import argparse
 import json
 import pathlib
-import re
 import time
+from xml.etree import ElementTree
 
 import mujoco
 import numpy as np
@@ -44,13 +44,17 @@ def load(urdf, armature=ARMATURE, geometry=True, actuated=None):
     if geometry:
         model = mujoco.MjModel.from_xml_path(str(urdf))
     else:
-        text = pathlib.Path(urdf).read_text()
-        text = re.sub(r"<(visual|collision)\b.*?</\1>", "", text, flags=re.DOTALL)
-        if actuated is not None:  # the others welded, as the plant welds the branches off its chain
-            moving = r'(<joint name="([^"]+)" type=)"(revolute|continuous|prismatic)"'
-            weld = lambda m: m.group(0) if m.group(2) in actuated else f'{m.group(1)}"fixed"'
-            text = re.sub(moving, weld, text)
-        text = re.sub(r"<mimic\b[^>]*/>", "", text)
+        robot = ElementTree.parse(urdf).getroot()
+        for link in robot.iter("link"):
+            for shape in link.findall("visual") + link.findall("collision"):
+                link.remove(shape)
+        for joint in robot.iter("joint"):
+            # The joints off the plant's chain welded, as the plant welds them.
+            if actuated is not None and joint.get("type") != "fixed" and joint.get("name") not in actuated:
+                joint.set("type", "fixed")
+                for mimic in joint.findall("mimic"):
+                    joint.remove(mimic)
+        text = ElementTree.tostring(robot, encoding="unicode")
         model = mujoco.MjModel.from_xml_string(text)
     model.opt.timestep = DT / SUBSTEPS
     model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
