@@ -1,9 +1,10 @@
 //! The arm's rigid-body model against rapier's multibody simulation of the same URDF.
 
-use mtlhrl::plant::arm::ArmConfig;
+use mtlhrl::model::Dynamics;
 use mtlhrl::plant::arm::description::{ArmDescription, JointKind};
 use mtlhrl::plant::arm::rigid_body::RigidBodyModel;
 use mtlhrl::plant::arm::sim::RapierArm;
+use mtlhrl::plant::arm::{ArmConfig, ArmModel};
 use mtlhrl::plant::noise::{GaussianStream, StreamId};
 
 /// The benchmark arm as the plant builds it (URDF damping and the config's armature).
@@ -248,4 +249,69 @@ fn energy_drift_of_free_motion_stays_under_the_documented_bound() {
     // 0.55 %), and halving the step must reduce it (measured: halved; first-order integrator).
     assert!(drifts[0] < 0.01, "{drifts:?}");
     assert!(drifts[1] < drifts[0], "{drifts:?}");
+}
+
+/// The paper's arm with Coulomb friction `friction` on its base yaw, read from a file, and what
+/// its model says it leaves out.
+fn arm_with_yaw_friction(friction: f64) -> (ArmDescription, Vec<String>) {
+    let urdf = mtlhrl::plant::arm::description::ARM5DOF_URDF.replacen(
+        r#"<dynamics damping="0.05" friction="0"/>"#,
+        &format!(r#"<dynamics damping="0.05" friction="{friction}"/>"#),
+        1,
+    );
+    let dir = std::env::temp_dir().join(format!("mtlhrl-friction-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("arm.urdf");
+    std::fs::write(&path, urdf).unwrap();
+    let config = ArmConfig {
+        urdf: Some(path),
+        ..ArmConfig::default()
+    };
+    let arm = config.description().unwrap();
+    let unmodelled = ArmModel::new(&config).unwrap().unmodelled();
+    std::fs::remove_dir_all(dir).unwrap();
+    assert_eq!(arm.joints[0].friction, friction);
+    (arm, unmodelled)
+}
+
+#[test]
+fn coulomb_friction_holds_a_joint_below_it_and_takes_its_share_above_it() {
+    // Without gravity the yaw joint feels only its own torque. Below the friction (2 N m) it
+    // stays at rest; above it, it accelerates as the model says under the torque less the
+    // friction. The friction is the simulation's, not the model's, and the model says so.
+    let (arm, unmodelled) = arm_with_yaw_friction(2.0);
+    assert!(
+        unmodelled
+            .iter()
+            .any(|u| u.starts_with("friction:") && u.contains("base_yaw")),
+        "{unmodelled:?}"
+    );
+    let (_, frictionless) = arm_with_yaw_friction(0.0);
+    assert!(frictionless.is_empty(), "{frictionless:?}");
+    let model = RigidBodyModel::new(&arm, 0.0);
+    let q = [0.4, -0.9, 1.3, 0.6, -0.5];
+    let h = 1e-4;
+    let run = |yaw: f64, steps: usize| {
+        let mut sim = RapierArm::new(&arm, 0.0, h, &q, &[0.0; 5], None);
+        for _ in 0..steps {
+            sim.step(&[yaw, 0.0, 0.0, 0.0, 0.0]);
+        }
+        sim.velocities()
+    };
+    // 1.5 N m for 10 ms without friction would turn the yaw at ~0.03 rad/s; measured 6.6e-10.
+    let held = run(1.5, 100);
+    assert!(held.iter().all(|v| v.abs() < 1e-8), "{held:?}");
+    // One step of 5 N m: the model's acceleration under 3 N m, to the step's O(h) (measured
+    // 1e-5 of the largest component; under the full 5 N m the yaw's would be 67 % higher).
+    let expected = model
+        .forward_dynamics(&q, &[0.0; 5], &[3.0, 0.0, 0.0, 0.0, 0.0])
+        .unwrap();
+    let measured: Vec<f64> = run(5.0, 1).iter().map(|v| v / h).collect();
+    for (m, e) in measured.iter().zip(expected.iter()) {
+        assert!(
+            (m - e).abs() < 1e-4 * expected.amax(),
+            "{measured:?} vs {:?}",
+            expected.as_slice()
+        );
+    }
 }

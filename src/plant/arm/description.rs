@@ -5,7 +5,7 @@
 //! parent, its mass, centre of mass and inertia merged exactly into the parent body's and its
 //! shapes moved onto it. Each moving body needs a positive mass and a positive-definite inertia,
 //! each actuated joint an axis and an effort limit. Floating, planar and spherical joints, closed
-//! loops, mimic joints on the actuated chain and Coulomb friction are refused, naming the joint.
+//! loops and mimic joints on the actuated chain are refused, naming the joint.
 //! Both the rapier simulation and the rigid-body model are built from this one description.
 
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
@@ -54,6 +54,9 @@ pub struct ArmJoint {
     pub velocity: f64,
     /// Viscous damping, N m s / rad or N s / m.
     pub damping: f64,
+    /// Coulomb (dry) friction, N m or N: the largest torque or force friction gives (URDF's
+    /// `<dynamics friction>`), simulated by rapier, left out of the rigid-body model.
+    pub friction: f64,
     /// Reflected rotor inertia of the joint's actuator, kg m^2 (URDF has no such tag: 0 unless
     /// a plant config sets it). It adds to the diagonal of M(q).
     pub armature: f64,
@@ -760,10 +763,9 @@ fn actuated_joint(joint: &urdf_rs::Joint) -> Result<ArmJoint> {
             "joint '{name}' has a negative or non-finite damping"
         ));
     }
-    if friction != 0.0 {
+    if !(friction.is_finite() && friction >= 0.0) {
         return bad(format!(
-            "joint '{name}' has Coulomb friction {friction}: not simulated (remove it, or fold \
-             it into the viscous damping)"
+            "joint '{name}' has a negative or non-finite friction"
         ));
     }
     if !finite(&joint.origin.xyz.0) || !finite(&joint.origin.rpy.0) {
@@ -779,6 +781,7 @@ fn actuated_joint(joint: &urdf_rs::Joint) -> Result<ArmJoint> {
         effort: limit.effort,
         velocity,
         damping,
+        friction,
         armature: 0.0,
     })
 }
@@ -1127,9 +1130,9 @@ mod tests {
         assert!(
             broken(
                 r#"<dynamics damping="0.05" friction="0"/>"#,
-                r#"<dynamics damping="0.05" friction="0.3"/>"#
+                r#"<dynamics damping="0.05" friction="-0.3"/>"#
             )
-            .contains("joint 'base_yaw' has Coulomb friction 0.3")
+            .contains("joint 'base_yaw' has a negative or non-finite friction")
         );
         assert!(
             broken(

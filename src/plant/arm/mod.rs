@@ -173,7 +173,7 @@ pub struct ArmConfig {
     pub tip_link: Option<String>,
     /// Gravity along -Z, m/s^2.
     pub gravity: f64,
-    /// Factor on every joint's URDF damping (0 switches joint friction off).
+    /// Factor on every joint's URDF viscous damping (0 switches it off).
     pub damping_scale: f64,
     /// Reflected rotor inertia of each joint's geared actuator, kg m^2.
     pub armature: PerJoint,
@@ -708,6 +708,8 @@ pub struct ArmModel {
     resolved: Resolved,
     rigid_body: RigidBodyModel,
     tip_link: String,
+    /// The joints with Coulomb friction (simulated, not modelled).
+    dry_friction: Vec<String>,
 }
 
 impl ArmModel {
@@ -719,6 +721,12 @@ impl ArmModel {
             resolved: config.resolve(&arm)?,
             rigid_body: RigidBodyModel::new(&arm, config.gravity),
             tip_link: arm.tip.clone(),
+            dry_friction: arm
+                .joints
+                .iter()
+                .filter(|j| j.friction > 0.0)
+                .map(|j| j.name.clone())
+                .collect(),
             config: config.clone(),
         })
     }
@@ -758,15 +766,23 @@ impl Dynamics for ArmModel {
         2 * self.dof()
     }
     fn unmodelled(&self) -> Vec<String> {
-        match self.config.contacts {
-            ContactMode::Simulate => vec![
+        let mut out = Vec::new();
+        if self.config.contacts == ContactMode::Simulate {
+            out.push(
                 "contacts: the simulation (plant.contacts = \"simulate\") resolves contacts \
                  between the links, the ground and the obstacles; the model has no contact \
                  forces"
                     .into(),
-            ],
-            ContactMode::Off | ContactMode::Report => Vec::new(),
+            );
         }
+        if !self.dry_friction.is_empty() {
+            out.push(format!(
+                "friction: the simulation applies the URDF's Coulomb friction on {:?}; the \
+                 model has viscous damping only",
+                self.dry_friction
+            ));
+        }
+        out
     }
     fn action_dim(&self) -> usize {
         self.dof()

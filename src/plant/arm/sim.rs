@@ -125,9 +125,15 @@ impl RapierArm {
                 .collect(),
             root_joint: root_joint.expect("at least one joint"),
         };
-        let damping: Vec<f64> = arm.joints.iter().map(|j| j.damping).collect();
-        let armature: Vec<f64> = arm.joints.iter().map(|j| j.armature).collect();
-        sim.set_state(q, qd, Some((&damping, &armature)));
+        let per_joint = |f: fn(&crate::plant::arm::description::ArmJoint) -> f64| {
+            arm.joints.iter().map(f).collect::<Vec<f64>>()
+        };
+        let joints = [
+            per_joint(|j| j.damping),
+            per_joint(|j| j.armature),
+            per_joint(|j| j.friction),
+        ];
+        sim.set_state(q, qd, Some(&joints));
         sim
     }
 
@@ -139,8 +145,9 @@ impl RapierArm {
             .0
     }
 
-    /// Sets the joint positions and velocities (and, optionally, the joint damping and armature).
-    fn set_state(&mut self, q: &[f64], qd: &[f64], joints: Option<(&[f64], &[f64])>) {
+    /// Sets the joint positions and velocities (and, optionally, each joint's damping, armature
+    /// and dry friction).
+    fn set_state(&mut self, q: &[f64], qd: &[f64], joints: Option<&[Vec<f64>; 3]>) {
         let (mb, _) = self
             .world
             .multibody_joints
@@ -154,9 +161,10 @@ impl RapierArm {
             .multibody_joints
             .get_mut(self.root_joint)
             .expect("the arm's multibody");
-        if let Some((damping, armature)) = joints {
+        if let Some([damping, armature, friction]) = joints {
             mb.damping_mut().copy_from_slice(damping);
             mb.armature_mut().copy_from_slice(armature);
+            mb.frictions_mut().copy_from_slice(friction);
         }
         let displacement: Vec<f64> = q
             .iter()
