@@ -19,6 +19,7 @@ pub mod description;
 pub mod rigid_body;
 pub mod robots;
 pub mod sim;
+pub mod waypoints;
 
 use std::f64::consts::PI;
 use std::path::PathBuf;
@@ -189,6 +190,12 @@ pub struct ArmConfig {
     pub reference_amplitude: Option<PerJoint>,
     /// f of the reference, rad/s.
     pub reference_frequency: f64,
+    /// A reference through waypoints in place of the sinusoid: rows `[t, q_1, .., q_N]`, t in s
+    /// strictly increasing; per joint the cubic spline through them that starts and ends at rest,
+    /// held at the first row before it and at the last after it (`waypoints.rs`). Empty: the
+    /// sinusoid.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub reference_waypoints: Vec<Vec<f64>>,
     /// phi of the reference per joint, rad; `None`: 2 pi i / N for joint i.
     pub reference_phases: Option<Vec<f64>>,
     /// A of Dist(t), N m.
@@ -280,6 +287,7 @@ impl Default for ArmConfig {
             reference_center: None,
             reference_amplitude: Some(PerJoint::Same(2.0)),
             reference_frequency: 0.5,
+            reference_waypoints: Vec::new(),
             reference_phases: Some(vec![
                 PI / 5.0,
                 2.0 * PI / 5.0,
@@ -333,6 +341,8 @@ pub struct Resolved {
     pub reference_frequency: f64,
     /// phi of the reference.
     pub reference_phases: Vec<f64>,
+    /// The waypoints' splines, in place of the sinusoid.
+    pub reference_waypoints: Option<waypoints::Waypoints>,
     /// scale · A of Dist(t).
     pub disturbance_amplitude: f64,
     /// f of Dist(t), rad/s.
@@ -566,16 +576,41 @@ impl ArmConfig {
                 })
                 .collect(),
         };
+        let through = (!self.reference_waypoints.is_empty())
+            .then(|| waypoints::Waypoints::new(&self.reference_waypoints, n))
+            .transpose()?;
+        if let Some(through) = &through {
+            for (k, q) in through.positions().iter().enumerate() {
+                if let Some(joint) = arm
+                    .joints
+                    .iter()
+                    .zip(q)
+                    .find(|(j, q)| **q < j.lower || **q > j.upper)
+                    .map(|(j, _)| j)
+                {
+                    return bad(
+                        "reference_waypoints",
+                        format!("row {k} puts '{}' outside its limits", joint.name),
+                    );
+                }
+            }
+        }
+        // The start: the first waypoint, else the sinusoid's centre.
+        let start = match &through {
+            Some(w) => w.positions()[0].clone(),
+            None => center.clone(),
+        };
         let resolved = Resolved {
             armature: self.armature.values("armature", n)?,
             initial_position: list("initial_position", &self.initial_position, &|| {
-                center.clone()
+                start.clone()
             })?,
             initial_velocity: self.initial_velocity.values("initial_velocity", n)?,
             reference_amplitude: amplitude,
             reference_center: center.clone(),
             reference_frequency: self.reference_frequency,
             reference_phases: list("reference_phases", &self.reference_phases, &spread)?,
+            reference_waypoints: through,
             disturbance_amplitude: self.disturbance_scale * self.disturbance_amplitude,
             disturbance_frequency: self.disturbance_frequency,
             disturbance_gains: list("disturbance_gains", &self.disturbance_gains, &effort_share)?,
@@ -660,6 +695,9 @@ impl Resolved {
 
     /// The reference q_d(t), q_d'(t), q_d''(t).
     pub fn reference(&self, t: f64) -> [Vec<f64>; 3] {
+        if let Some(through) = &self.reference_waypoints {
+            return through.at(t);
+        }
         let f = self.reference_frequency;
         let n = self.dof();
         let phase = |i: usize| f * t + self.reference_phases[i];
@@ -1299,6 +1337,47 @@ mod tests {
         .to_string();
         assert!(
             err.contains("reference_phases: 6 values for a robot of 7 joints"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn waypoints_replace_the_sinusoid_and_start_the_arm_at_the_first() {
+        let home = [-1.5708, -1.5708, 1.5708, -1.5708, -1.5708, 0.0];
+        let row = |t: f64, lift: f64| {
+            let mut r = vec![t];
+            r.extend(
+                home.iter()
+                    .enumerate()
+                    .map(|(i, q)| if i == 1 { q + lift } else { *q }),
+            );
+            r
+        };
+        let rows = vec![row(0.0, 0.0), row(2.0, 0.4), row(4.0, 0.0)];
+        let config = ArmConfig {
+            reference_waypoints: rows.clone(),
+            ..ArmConfig::generic()
+        };
+        let resolved = config.resolve(&config.description().unwrap()).unwrap();
+        assert_eq!(resolved.initial_position, home);
+        let spline = waypoints::Waypoints::new(&rows, 6).unwrap();
+        for t in [0.0, 0.7, 2.0, 3.3, 9.0] {
+            assert_eq!(resolved.reference(t), spline.at(t), "t = {t}");
+        }
+        assert!((resolved.reference(2.0)[0][1] - (home[1] + 0.4)).abs() < 1e-12);
+        // A waypoint beyond a joint's limits (the UR5's are +-2 pi) is refused by name.
+        let far = ArmConfig {
+            reference_waypoints: vec![row(0.0, 0.0), row(1.0, 9.0)],
+            ..ArmConfig::generic()
+        };
+        let err = far
+            .resolve(&far.description().unwrap())
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains(
+                "reference_waypoints: row 1 puts 'shoulder_lift_joint' outside its limits"
+            ),
             "{err}"
         );
     }
