@@ -423,6 +423,19 @@ pub struct KinematicsReply {
     pub tip_link: String,
     /// Its world pose at each point.
     pub tip: Vec<Pose>,
+    /// With `config.contacts` `report` or `simulate`: at each point, the signed distance of
+    /// every pair the contacts check (links, ground, obstacles).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub clearances: Option<Vec<Vec<PairDistance>>>,
+}
+
+/// The signed distance of one checked pair.
+#[derive(Serialize, ToSchema)]
+pub struct PairDistance {
+    /// The two bodies (a link and `ground` or an obstacle), by name.
+    pub between: [String; 2],
+    /// The gap between their closest shapes, m, or minus the deepest penetration.
+    pub distance: f64,
 }
 
 /// The Jacobians of the drift at each point.

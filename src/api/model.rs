@@ -6,7 +6,9 @@ use axum::Json;
 use axum::extract::{Path, State};
 use axum::http::StatusCode;
 
-use crate::api::dto::{KinematicsQuery, KinematicsReply, ModelQuery, ModelReply, PlantId, Pose};
+use crate::api::dto::{
+    KinematicsQuery, KinematicsReply, ModelQuery, ModelReply, PairDistance, PlantId, Pose,
+};
 use crate::api::error::{ApiError, ApiJson, BodyErrors, ErrorReply, TokenErrors};
 use crate::api::limits::MAX_MODEL_BATCH;
 use crate::api::{AppState, PLANTS_TAG, blocking};
@@ -99,23 +101,47 @@ pub async fn kinematics_query(
             format!("plant '{id}' is not an arm: it has no kinematics"),
         ));
     };
-    let rigid_body = arm.rigid_body();
-    let tip = query
-        .positions
-        .iter()
-        .map(|q| {
-            let pose = rigid_body.tip_pose(q)?;
-            let r = pose.rotation.to_rotation_matrix();
-            let t = pose.translation.vector;
-            Ok(Pose {
-                translation: [t.x, t.y, t.z],
-                rotation: std::array::from_fn(|i| std::array::from_fn(|j| r[(i, j)])),
+    let tip_link = arm.tip_link().to_string();
+    let positions = query.positions;
+    let (tip, clearances) = blocking(move || {
+        let arm = model
+            .as_any()
+            .downcast_ref::<ArmModel>()
+            .ok_or_else(ApiError::internal)?;
+        let tip = positions
+            .iter()
+            .map(|q| {
+                let pose = arm.rigid_body().tip_pose(q)?;
+                let r = pose.rotation.to_rotation_matrix();
+                let t = pose.translation.vector;
+                Ok(Pose {
+                    translation: [t.x, t.y, t.z],
+                    rotation: std::array::from_fn(|i| std::array::from_fn(|j| r[(i, j)])),
+                })
             })
-        })
-        .collect::<crate::error::Result<_>>()?;
+            .collect::<crate::error::Result<Vec<_>>>()?;
+        let clearances = positions
+            .iter()
+            .map(|q| {
+                let pairs = arm.clearances(q)?;
+                Ok(pairs.map(|pairs| {
+                    pairs
+                        .into_iter()
+                        .map(|c| PairDistance {
+                            between: c.between,
+                            distance: c.distance,
+                        })
+                        .collect()
+                }))
+            })
+            .collect::<crate::error::Result<Option<Vec<_>>>>()?;
+        Ok((tip, clearances))
+    })
+    .await?;
     Ok(Json(KinematicsReply {
-        tip_link: arm.tip_link().to_string(),
+        tip_link,
         tip,
+        clearances,
     }))
 }
 

@@ -41,6 +41,7 @@ pub struct Clearance {
 }
 
 /// One shape of one body (0 = the base, i = the child of joint i - 1, then the obstacles).
+#[derive(Debug)]
 struct BodyShape {
     body: usize,
     /// The shape's pose in its body's frame (an obstacle's: in the world).
@@ -59,6 +60,7 @@ struct Candidate<'a> {
 }
 
 /// The arm's collision geometry, its obstacles, and the pairs it checks.
+#[derive(Debug)]
 pub struct ArmGeometry {
     /// The base, the moving links, the obstacles.
     names: Vec<String>,

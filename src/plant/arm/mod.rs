@@ -748,6 +748,8 @@ pub struct ArmModel {
     tip_link: String,
     /// The joints with Coulomb friction (simulated, not modelled).
     dry_friction: Vec<String>,
+    /// The collision geometry, with contacts other than `off`.
+    geometry: Option<Arc<ArmGeometry>>,
 }
 
 impl ArmModel {
@@ -759,6 +761,10 @@ impl ArmModel {
             resolved: config.resolve(&arm)?,
             rigid_body: RigidBodyModel::new(&arm, config.gravity),
             tip_link: arm.tip.clone(),
+            geometry: match config.contacts {
+                ContactMode::Off => None,
+                _ => Some(Arc::new(ArmGeometry::new(&arm, &config.obstacles)?)),
+            },
             dry_friction: arm
                 .joints
                 .iter()
@@ -782,6 +788,16 @@ impl ArmModel {
     /// The tip link's name.
     pub fn tip_link(&self) -> &str {
         &self.tip_link
+    }
+
+    /// The signed distance of every pair the contacts check, at joint positions q (`None` with
+    /// contacts off).
+    pub fn clearances(&self, q: &[f64]) -> Result<Option<Vec<Clearance>>> {
+        let Some(geometry) = &self.geometry else {
+            return Ok(None);
+        };
+        check_vector("q", q, self.dof())?;
+        Ok(Some(geometry.clearances(&self.rigid_body.link_poses(q))))
     }
 
     fn dof(&self) -> usize {
