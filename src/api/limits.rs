@@ -216,10 +216,11 @@ impl Limits {
             )));
         }
         let budget_ns = self.max_step_ms * 1e6;
-        let cost_ns = plants as f64 * spec.substeps as f64 * plant.substep_ns;
+        let substep_ns = plant.substep_ns * (plant.cost_scale)(spec.action_space.dim());
+        let cost_ns = plants as f64 * spec.substeps as f64 * substep_ns;
         if cost_ns > budget_ns {
-            let per_env = spec.substeps as f64 * plant.substep_ns;
-            let max_substeps = (budget_ns / (plants as f64 * plant.substep_ns)).floor();
+            let per_env = spec.substeps as f64 * substep_ns;
+            let max_substeps = (budget_ns / (plants as f64 * substep_ns)).floor();
             let max_envs = (budget_ns / per_env).floor();
             let key = if plants > 1 {
                 "substeps / num_envs"
@@ -233,7 +234,7 @@ impl Limits {
                  at most {max_envs} envs at substeps = {}",
                 cost_ns / 1e6,
                 spec.substeps,
-                plant.substep_ns / 1e3,
+                substep_ns / 1e3,
                 plant.id,
                 self.max_step_ms,
                 spec.substeps,
@@ -242,9 +243,11 @@ impl Limits {
         Ok(cost_ns)
     }
 
-    /// How many model-query points one blocking slice evaluates: the budget's worth, at least 1.
-    pub fn model_slice(&self, plant: &PlantEntry) -> usize {
-        ((self.max_step_ms * 1e6 / plant.model_point_ns).floor() as usize).clamp(1, MAX_MODEL_BATCH)
+    /// How many model-query points of a plant of `inputs` inputs one blocking slice evaluates:
+    /// the budget's worth, at least 1.
+    pub fn model_slice(&self, plant: &PlantEntry, inputs: usize) -> usize {
+        let point_ns = plant.model_point_ns * (plant.cost_scale)(inputs).powi(2);
+        ((self.max_step_ms * 1e6 / point_ns).floor() as usize).clamp(1, MAX_MODEL_BATCH)
     }
 }
 

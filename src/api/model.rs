@@ -51,7 +51,7 @@ pub async fn model_query(
     let unmodelled = model.unmodelled();
     // The batch in slices of the work budget, each its own blocking task: no request holds a
     // blocking thread longer than a budget's worth of model evaluations.
-    let slice = state.limits.model_slice(entry);
+    let slice = state.limits.model_slice(entry, model.action_dim());
     let mut evaluation = Evaluation::default();
     for start in (0..n).step_by(slice) {
         let (batch, model, quantities) = (batch.clone(), model.clone(), quantities.clone());

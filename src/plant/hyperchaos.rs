@@ -47,6 +47,7 @@ pub const ENTRY: super::PlantEntry = super::PlantEntry {
     episode_keys: "horizon / dt",
     substep_ns: 60.0,
     model_point_ns: 1_000.0,
+    cost_scale: |_| 1.0,
     build: |config| {
         Ok(Box::new(Hyperchaos8d::new(crate::config::from_table(
             config,

@@ -319,6 +319,9 @@ pub struct PlantEntry {
     pub substep_ns: f64,
     /// Nominal cost of one point of a model query (drift, diffusion and Jacobians), nanoseconds.
     pub model_point_ns: f64,
+    /// The factor on `substep_ns` for a plant of this many inputs (1 but for the arms, whose
+    /// cost grows with the joints); a model point costs its square (Jacobians by differences).
+    pub cost_scale: fn(usize) -> f64,
     /// Builds the plant from its `[plant]` table (missing keys take their defaults, unknown
     /// keys are an error).
     pub build: fn(&toml::Table) -> Result<Box<dyn Plant>>,

@@ -43,6 +43,7 @@ pub const ENTRY: super::PlantEntry = super::PlantEntry {
     episode_keys: "max_steps",
     substep_ns: 100.0,
     model_point_ns: 1_000.0,
+    cost_scale: |_| 1.0,
     build: |config| Ok(Box::new(Pendulum::new(crate::config::from_table(config)?)?)),
     model: |config| {
         let config: PendulumConfig = crate::config::from_table(config)?;

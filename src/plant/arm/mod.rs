@@ -62,6 +62,7 @@ pub const ENTRY: super::PlantEntry = super::PlantEntry {
     episode_keys: "horizon / dt",
     substep_ns: 8_000.0,
     model_point_ns: 70_000.0,
+    cost_scale: |_| 1.0,
     build: |config| Ok(Box::new(Arm::new(ID, typed(ID, config)?)?)),
     model: |config| Ok(Arc::new(ArmModel::new(&typed(ID, config)?)?)),
     effective_config: |config| effective(ID, config),
@@ -77,9 +78,11 @@ pub const GENERIC_ENTRY: super::PlantEntry = super::PlantEntry {
     path_keys: &["urdf", "srdf"],
     named_files,
     episode_keys: "horizon / dt",
-    // Per joint as arm5dof's, for the 7 joints of the largest shipped robot.
+    // For the 7 joints of the largest shipped robot (measured: 10.5 us a substep on the Panda,
+    // release), and in proportion beyond.
     substep_ns: 12_000.0,
     model_point_ns: 140_000.0,
+    cost_scale: |joints| (joints as f64 / 7.0).max(1.0),
     build: |config| Ok(Box::new(Arm::new(GENERIC_ID, typed(GENERIC_ID, config)?)?)),
     model: |config| Ok(Arc::new(ArmModel::new(&typed(GENERIC_ID, config)?)?)),
     effective_config: |config| effective(GENERIC_ID, config),
