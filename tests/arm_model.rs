@@ -85,6 +85,20 @@ fn robot(name: &str) -> ArmDescription {
     .unwrap()
 }
 
+/// `build` of the paper's arm's config read from a file holding `urdf` (removed afterwards).
+fn with_urdf_file<T>(tag: &str, urdf: &str, build: impl FnOnce(ArmConfig) -> T) -> T {
+    let dir = std::env::temp_dir().join(format!("mtlhrl-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("arm.urdf");
+    std::fs::write(&path, urdf).unwrap();
+    let built = build(ArmConfig {
+        urdf: Some(path),
+        ..ArmConfig::default()
+    });
+    std::fs::remove_dir_all(dir).unwrap();
+    built
+}
+
 /// The paper's arm with its elbow a prismatic joint sliding along y (+-0.3 m), read from a file.
 fn arm_with_a_prismatic_elbow() -> ArmDescription {
     let urdf = mtlhrl::plant::arm::description::ARM5DOF_URDF
@@ -104,17 +118,7 @@ fn arm_with_a_prismatic_elbow() -> ArmDescription {
 
   <link name="forearm">"#,
         );
-    let dir = std::env::temp_dir().join(format!("mtlhrl-prismatic-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("arm.urdf");
-    std::fs::write(&path, urdf).unwrap();
-    let arm = ArmConfig {
-        urdf: Some(path),
-        ..ArmConfig::default()
-    }
-    .description()
-    .unwrap();
-    std::fs::remove_dir_all(dir).unwrap();
+    let arm = with_urdf_file("prismatic", &urdf, |config| config.description().unwrap());
     assert_eq!(arm.joints[2].kind, JointKind::Prismatic);
     assert_eq!((arm.joints[2].lower, arm.joints[2].upper), (-0.3, 0.3));
     arm
@@ -259,17 +263,10 @@ fn arm_with_yaw_friction(friction: f64) -> (ArmDescription, Vec<String>) {
         &format!(r#"<dynamics damping="0.05" friction="{friction}"/>"#),
         1,
     );
-    let dir = std::env::temp_dir().join(format!("mtlhrl-friction-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("arm.urdf");
-    std::fs::write(&path, urdf).unwrap();
-    let config = ArmConfig {
-        urdf: Some(path),
-        ..ArmConfig::default()
-    };
-    let arm = config.description().unwrap();
-    let unmodelled = ArmModel::new(&config).unwrap().unmodelled();
-    std::fs::remove_dir_all(dir).unwrap();
+    let (arm, unmodelled) = with_urdf_file(&format!("friction-{friction}"), &urdf, |config| {
+        let model = ArmModel::new(&config).unwrap();
+        (config.description().unwrap(), model.unmodelled())
+    });
     assert_eq!(arm.joints[0].friction, friction);
     (arm, unmodelled)
 }
