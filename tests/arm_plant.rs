@@ -284,9 +284,12 @@ fn reporting_contacts_changes_no_bit_of_the_physics_and_reports_the_closest_pair
     }
     // Each step's report is the clearance of that step's joint positions, and the count of
     // steps in contact never falls within the episode.
-    let geometry =
-        mtlhrl::plant::arm::clearance::ArmGeometry::new(&report.description().unwrap(), &[])
-            .unwrap();
+    let geometry = mtlhrl::plant::arm::clearance::ArmGeometry::new(
+        &report.description().unwrap(),
+        &[],
+        &[0.0; 5],
+    )
+    .unwrap();
     let model = RigidBodyModel::new(&report.description().unwrap(), 9.81);
     let mut before = 0;
     for step in &on {
@@ -422,7 +425,8 @@ fn a_dropped_arm_comes_to_rest_on_the_ground_without_gaining_energy() {
         .fold(0.0f64, |m, v| m.max(v.abs()));
     assert!(speed < 1e-2, "joint speeds at the end {speed}");
     let description = ArmConfig::default().description().unwrap();
-    let geometry = mtlhrl::plant::arm::clearance::ArmGeometry::new(&description, &[]).unwrap();
+    let geometry =
+        mtlhrl::plant::arm::clearance::ArmGeometry::new(&description, &[], &[0.0; 5]).unwrap();
     let on_ground = geometry
         .clearances(&model.link_poses(&last.info.state[..5]))
         .into_iter()

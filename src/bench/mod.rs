@@ -173,10 +173,16 @@ pub fn arm_physics_throughput(
     repetitions: usize,
 ) -> Result<f64> {
     let arm = config.description()?;
-    let geometry = (config.contacts == crate::plant::arm::ContactMode::Simulate)
-        .then(|| crate::plant::arm::clearance::ArmGeometry::new(&arm, &config.obstacles))
-        .transpose()?;
     let resolved = config.resolve(&arm)?;
+    let geometry = (config.contacts == crate::plant::arm::ContactMode::Simulate)
+        .then(|| {
+            crate::plant::arm::clearance::ArmGeometry::new(
+                &arm,
+                &config.obstacles,
+                &resolved.reference_center,
+            )
+        })
+        .transpose()?;
     let torque = crate::plant::arm::rigid_body::RigidBodyModel::new(&arm, config.gravity)
         .gravity_torques(&resolved.initial_position)?;
     let h = config.dt / config.substeps as f64;

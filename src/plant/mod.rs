@@ -290,6 +290,9 @@ pub fn tracking_reward(
     -(error_sq + action_cost * action_sq) * dt
 }
 
+/// Files a file names, as written and where they resolve.
+pub type NamedFiles = Vec<(String, std::path::PathBuf)>;
+
 /// One plant this build knows: what listing, configuring, building and serving it needs. A new
 /// plant is one entry here plus its own module.
 pub struct PlantEntry {
@@ -311,7 +314,7 @@ pub struct PlantEntry {
     /// The files that the file given by a path key (the key, the path) names in turn (a URDF's
     /// meshes), as written and where they resolve: a server serves a file only if these lie
     /// beside it.
-    pub named_files: fn(&str, &std::path::Path) -> Result<Vec<(String, std::path::PathBuf)>>,
+    pub named_files: fn(&str, &std::path::Path) -> Result<NamedFiles>,
     /// The `[plant]` keys that set the episode's length, as error messages name them.
     pub episode_keys: &'static str,
     /// Nominal single-core cost of one integrator substep of one env, nanoseconds (measured with

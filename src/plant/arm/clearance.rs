@@ -8,8 +8,10 @@
 //! base and its child against the ground (the base stands on it; its child turns on the base);
 //! the base against the obstacles (neither moves); two bodies whose every pair of links with
 //! shapes a published SRDF's `disable_collisions` names (MoveIt's "never in contact" and
-//! "adjacent" pairs; a shipped robot's own, or `plant.srdf`). Without an SRDF every other pair
-//! is checked.
+//! "adjacent" pairs; a shipped robot's own, or `plant.srdf`); without an SRDF, two links whose
+//! shapes already touch or overlap at the home pose (the reference's centre), as MoveIt's setup
+//! assistant leaves out pairs "in collision by default": a published mesh often overlaps its
+//! neighbour's neighbour where they meet, and reporting it at every step would say nothing.
 
 use nalgebra::{Isometry3, Vector3};
 use rapier3d_f64::math::{Pose, Vector};
@@ -22,6 +24,7 @@ use rapier3d_f64::prelude::{
 use crate::error::{Error, Result};
 use crate::plant::arm::Obstacle;
 use crate::plant::arm::description::{ArmDescription, Collision, Primitive, urdf_pose};
+use crate::plant::arm::rigid_body::RigidBodyModel;
 use crate::plant::arm::sim::pose;
 
 /// The name the reports give the ground.
@@ -100,25 +103,53 @@ fn shape(collision: &Collision, owner: &str) -> Result<(SharedShape, Isometry3<f
     })
 }
 
-/// The convex hull of an STL mesh's vertices, scaled (as MuJoCo collides meshes: a concave
-/// link collides as its hull).
+/// The convex hull of a mesh's vertices (STL, Wavefront OBJ or Collada DAE), scaled (as MuJoCo
+/// collides meshes: a concave link collides as its hull). A Collada file's `<unit>` and node
+/// transforms apply; its `up_axis` must be Z_UP (ROS's convention: such a file is read as it
+/// stands), other axes are refused rather than guessed. An OBJ's material library is not read.
 fn mesh_hull(filename: &str, scale: &[f64; 3], owner: &str) -> Result<SharedShape> {
     let bad = |why: String| Error::Urdf(format!("link '{owner}': mesh '{filename}': {why}"));
-    if !filename.to_ascii_lowercase().ends_with(".stl") {
+    let extension = std::path::Path::new(filename)
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    let Some(extension) = extension.filter(|e| ["stl", "obj", "dae"].contains(&e.as_str())) else {
         return Err(bad(
-            "only STL meshes are read (convert the file, or give the link a primitive)".into(),
+            "only STL, OBJ and Collada (.dae) meshes are read (convert the file, or give the \
+             link a primitive)"
+                .into(),
         ));
+    };
+    let bytes = std::fs::read(filename).map_err(|e| bad(format!("cannot read: {e}")))?;
+    if extension == "dae" {
+        // `<asset>` comes first in a COLLADA document: its up_axis is near the top.
+        let head = String::from_utf8_lossy(&bytes[..bytes.len().min(1 << 16)]);
+        let axis = head
+            .split_once("<up_axis>")
+            .and_then(|(_, rest)| rest.split_once('<'))
+            .map(|(axis, _)| axis.trim());
+        if let Some(axis) = axis.filter(|a| *a != "Z_UP") {
+            return Err(bad(format!(
+                "its up_axis is {axis}; only Z_UP Collada files are read (export it Z up)"
+            )));
+        }
     }
-    let mut file = std::fs::File::open(filename).map_err(|e| bad(format!("cannot read: {e}")))?;
-    let mesh = stl_io::read_stl(&mut file).map_err(|e| bad(format!("not an STL file: {e}")))?;
-    let points: Vec<Vector> = mesh
-        .vertices
+    // A stand-in name: the loader picks the format by it and names it in its errors (never the
+    // server's path), and the refusing reader keeps an OBJ's `mtllib` from opening files.
+    let scene = mesh_loader::Loader::default()
+        .load_from_slice_with_reader(&bytes, format!("mesh.{extension}"), |_| {
+            Err::<Vec<u8>, _>(std::io::Error::other("not read"))
+        })
+        .map_err(|e| bad(format!("not a readable {extension} file: {e}")))?;
+    let points: Vec<Vector> = scene
+        .meshes
         .iter()
+        .flat_map(|m| &m.vertices)
         .map(|v| {
             Vector::new(
-                f64::from(v.0[0]) * scale[0],
-                f64::from(v.0[1]) * scale[1],
-                f64::from(v.0[2]) * scale[2],
+                f64::from(v[0]) * scale[0],
+                f64::from(v[1]) * scale[1],
+                f64::from(v[2]) * scale[2],
             )
         })
         .collect();
@@ -143,9 +174,10 @@ fn signed_distance(p1: &Pose, s1: &SharedShape, p2: &Pose, s2: &SharedShape) -> 
 }
 
 impl ArmGeometry {
-    /// The geometry of `arm`'s `<collision>` primitives (meshes read from their STL files) and
-    /// of `obstacles` (an obstacle named as a link is refused).
-    pub fn new(arm: &ArmDescription, obstacles: &[Obstacle]) -> Result<Self> {
+    /// The geometry of `arm`'s `<collision>` primitives (meshes read from their files) and of
+    /// `obstacles` (an obstacle named as a link is refused); without an SRDF, the link pairs that
+    /// touch at the joint positions `home` are left out.
+    pub fn new(arm: &ArmDescription, obstacles: &[Obstacle], home: &[f64]) -> Result<Self> {
         let mut names = vec![arm.base.clone()];
         names.extend(arm.links.iter().map(|l| l.name.clone()));
         let links = arm.links.len();
@@ -211,14 +243,23 @@ impl ArmGeometry {
             .filter(checked)
             .collect();
         pairs.extend((1..chain).flat_map(|i| (chain..names.len()).map(move |k| (i, k))));
-        Ok(Self {
+        let mut geometry = Self {
             names,
             links,
             shapes,
             pairs,
             grounded: (2..chain).collect(),
             ground: SharedShape::new(HalfSpace::new(Vector::Z)),
-        })
+        };
+        if arm.disabled_collisions.is_empty() {
+            let poses = RigidBodyModel::new(arm, 0.0).link_poses(home);
+            let at_home = geometry.closest_per_pair(&poses);
+            let mut distances = at_home.into_iter();
+            geometry
+                .pairs
+                .retain(|&(_, j)| distances.next().is_some_and(|d| d > 0.0) || j >= chain);
+        }
+        Ok(geometry)
     }
 
     /// The world frame of `body` given the moving links' frames.
@@ -291,15 +332,21 @@ impl ArmGeometry {
         }
     }
 
-    /// The signed distance of every checked pair at the link poses `links` (the world frames of
-    /// the moving links, as `RigidBodyModel::link_poses` gives them; the base at the origin).
-    pub fn clearances(&self, links: &[Isometry3<f64>]) -> Vec<Clearance> {
+    /// The signed distance of each checked pair (in [`ArmGeometry::pairs`]' order, then the
+    /// grounded bodies'), infinite for a pair without shapes.
+    fn closest_per_pair(&self, links: &[Isometry3<f64>]) -> Vec<f64> {
         let mut closest = vec![f64::INFINITY; self.pairs.len() + self.grounded.len()];
         for candidate in self.candidates(links) {
             let d = self.distance(&candidate);
             closest[candidate.pair] = closest[candidate.pair].min(d);
         }
         closest
+    }
+
+    /// The signed distance of every checked pair at the link poses `links` (the world frames of
+    /// the moving links, as `RigidBodyModel::link_poses` gives them; the base at the origin).
+    pub fn clearances(&self, links: &[Isometry3<f64>]) -> Vec<Clearance> {
+        self.closest_per_pair(links)
             .into_iter()
             .enumerate()
             .filter(|(_, d)| d.is_finite())
@@ -394,7 +441,7 @@ mod tests {
     fn at(q: [f64; 5]) -> (ArmGeometry, Vec<Isometry3<f64>>) {
         let arm = ArmConfig::default().description().unwrap();
         let poses = RigidBodyModel::new(&arm, 9.81).link_poses(&q);
-        (ArmGeometry::new(&arm, &[]).unwrap(), poses)
+        (ArmGeometry::new(&arm, &[], &[0.0; 5]).unwrap(), poses)
     }
 
     fn pair<'a>(all: &'a [Clearance], a: &str, b: &str) -> &'a Clearance {
@@ -416,7 +463,7 @@ mod tests {
         let mut bare = arm.clone();
         bare.disabled_collisions.clear();
         [&arm, &bare].map(|arm| {
-            let geometry = ArmGeometry::new(arm, &[]).unwrap();
+            let geometry = ArmGeometry::new(arm, &[], &q).unwrap();
             geometry
                 .clearances(&poses)
                 .into_iter()
@@ -505,7 +552,7 @@ mod tests {
             rpy: [0.0; 3],
             geometry: Primitive::Sphere { radius: 0.1 },
         };
-        let geometry = ArmGeometry::new(&arm, std::slice::from_ref(&ball)).unwrap();
+        let geometry = ArmGeometry::new(&arm, std::slice::from_ref(&ball), &[0.0; 5]).unwrap();
         let poses = RigidBodyModel::new(&arm, 9.81).link_poses(&[0.0; 5]);
         let all = geometry.clearances(&poses);
         // 14 pairs as without it, and the ball against each of the 5 moving links (not the base).
@@ -518,7 +565,10 @@ mod tests {
             name: "hand".into(),
             ..ball
         };
-        let err = ArmGeometry::new(&arm, &[clash]).err().unwrap().to_string();
+        let err = ArmGeometry::new(&arm, &[clash], &[0.0; 5])
+            .err()
+            .unwrap()
+            .to_string();
         assert!(err.contains("'hand' is the name of a link"), "{err}");
     }
 
@@ -544,7 +594,7 @@ mod tests {
                 geometry: Primitive::Sphere { radius: 0.15 },
             },
         ];
-        let geometry = ArmGeometry::new(&arm, &obstacles).unwrap();
+        let geometry = ArmGeometry::new(&arm, &obstacles, &[0.0; 5]).unwrap();
         let model = RigidBodyModel::new(&arm, 9.81);
         let mut pairs = std::collections::BTreeSet::new();
         for k in 0..400 {
@@ -565,12 +615,12 @@ mod tests {
         );
     }
 
-    /// Writes a unit cube, [-0.5, 0.5]^3, as binary STL.
-    fn unit_cube(path: &std::path::Path) {
-        let corner =
-            |i: usize| stl_io::Vertex::new(std::array::from_fn(|k| ((i >> k) & 1) as f32 - 0.5));
-        // Two triangles per face; the hull needs only the corners, not consistent windings.
-        let faces = [
+    /// The corners of the cube [-0.5, 0.5]^3 times `side`, and its faces, two triangles each
+    /// (the hull needs only the corners, not consistent windings).
+    fn cube(side: f32) -> ([[f32; 3]; 8], Vec<[usize; 3]>) {
+        let corners =
+            std::array::from_fn(|i| std::array::from_fn(|k| side * (((i >> k) & 1) as f32 - 0.5)));
+        let quads = [
             [0, 1, 3, 2],
             [4, 5, 7, 6],
             [0, 1, 5, 4],
@@ -578,68 +628,156 @@ mod tests {
             [0, 2, 6, 4],
             [1, 3, 7, 5],
         ];
-        let triangles: Vec<stl_io::Triangle> = faces
+        let faces = quads
             .iter()
             .flat_map(|f| [[f[0], f[1], f[2]], [f[0], f[2], f[3]]])
-            .map(|t| stl_io::Triangle {
-                normal: stl_io::Normal::new([0.0; 3]),
-                vertices: t.map(corner),
-            })
             .collect();
-        let mut file = std::fs::File::create(path).unwrap();
-        stl_io::write_stl(&mut file, triangles.iter()).unwrap();
+        (corners, faces)
+    }
+
+    /// Writes a unit cube as `format`: binary STL; Wavefront OBJ with a material library it must
+    /// not open; Collada in centimetres (a 100-unit cube, `<unit meter="0.01">`) under a
+    /// translated node under a rotated one, so that only the unit and the nodes' transforms,
+    /// composed in the right order, make it the unit cube.
+    fn unit_cube(path: &std::path::Path, format: &str) {
+        match format {
+            "stl" => {
+                let (corners, faces) = cube(1.0);
+                let triangles: Vec<stl_io::Triangle> = faces
+                    .iter()
+                    .map(|t| stl_io::Triangle {
+                        normal: stl_io::Normal::new([0.0; 3]),
+                        vertices: t.map(|i| stl_io::Vertex::new(corners[i])),
+                    })
+                    .collect();
+                let mut file = std::fs::File::create(path).unwrap();
+                stl_io::write_stl(&mut file, triangles.iter()).unwrap();
+            }
+            "obj" => {
+                let (corners, faces) = cube(1.0);
+                let mut text = String::from("mtllib ../../../outside.mtl\n");
+                for [x, y, z] in corners {
+                    text += &format!("v {x} {y} {z}\n");
+                }
+                for [a, b, c] in faces {
+                    text += &format!("f {} {} {}\n", a + 1, b + 1, c + 1);
+                }
+                std::fs::write(path, text).unwrap();
+            }
+            "dae" => {
+                // Its vertices at 100 x (the cube + (1, 0, 0)); the inner node moves them back by
+                // -100, then the outer turns the cube a quarter about z onto itself (turned
+                // first, it would end at x = -100 instead).
+                let (corners, faces) = cube(100.0);
+                let positions: Vec<String> = corners
+                    .iter()
+                    .map(|[x, y, z]| format!("{} {y} {z}", x + 100.0))
+                    .collect();
+                let indices: Vec<String> = faces
+                    .iter()
+                    .map(|[a, b, c]| format!("{a} {b} {c}"))
+                    .collect();
+                let text = format!(
+                    r##"<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit meter="0.01" name="centimeter"/><up_axis>Z_UP</up_axis></asset>
+  <library_geometries>
+    <geometry id="cube" name="cube"><mesh>
+      <source id="cube-positions">
+        <float_array id="cube-positions-array" count="24">{}</float_array>
+        <technique_common><accessor source="#cube-positions-array" count="8" stride="3">
+          <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+        </accessor></technique_common>
+      </source>
+      <vertices id="cube-vertices"><input semantic="POSITION" source="#cube-positions"/></vertices>
+      <triangles count="12"><input semantic="VERTEX" source="#cube-vertices" offset="0"/><p>{}</p></triangles>
+    </mesh></geometry>
+  </library_geometries>
+  <library_visual_scenes>
+    <visual_scene id="scene" name="scene">
+      <node id="turn" name="turn"><rotate>0 0 1 90</rotate>
+        <node id="cube-node" name="cube"><translate>-100 0 0</translate><instance_geometry url="#cube"/></node>
+      </node>
+    </visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>
+"##,
+                    positions.join(" "),
+                    indices.join(" ")
+                );
+                std::fs::write(path, text).unwrap();
+            }
+            _ => unreachable!("a format the test writes"),
+        }
     }
 
     #[test]
     fn a_mesh_collides_as_its_convex_hull_found_as_ros_packages_are() {
-        // The hand's box (0.08 x 0.04 x 0.12) as a unit-cube STL scaled to it, in ROS's layout:
-        // pkg/urdf/arm.urdf names package://pkg/meshes/hand.stl. Every pair's clearance equals
-        // the box's, to GJK's tolerance on a polyhedron.
+        // The hand's box (0.08 x 0.04 x 0.12) as a unit cube scaled to it, in each format, in
+        // ROS's layout: pkg/urdf/arm.urdf names package://pkg/meshes/hand.FORMAT. Every pair's
+        // clearance equals the box's, to GJK's tolerance on a polyhedron.
         let root = std::env::temp_dir().join(format!("mtlhrl-mesh-{}", std::process::id()));
         let (urdf_dir, mesh_dir) = (root.join("pkg/urdf"), root.join("pkg/meshes"));
         std::fs::create_dir_all(&urdf_dir).unwrap();
         std::fs::create_dir_all(&mesh_dir).unwrap();
-        unit_cube(&mesh_dir.join("hand.stl"));
-        let text = ARM5DOF_URDF.replace(
-            r#"<box size="0.08 0.04 0.12"/>"#,
-            r#"<mesh filename="package://pkg/meshes/hand.stl" scale="0.08 0.04 0.12"/>"#,
-        );
-        assert_ne!(text, ARM5DOF_URDF);
         let urdf = urdf_dir.join("arm.urdf");
-        std::fs::write(&urdf, &text).unwrap();
-        let meshed = ArmDescription::from_urdf_file(&urdf, &Default::default()).unwrap();
         let boxed = ArmConfig::default().description().unwrap();
-        let (mesh, cube) = (
-            ArmGeometry::new(&meshed, &[]).unwrap(),
-            ArmGeometry::new(&boxed, &[]).unwrap(),
-        );
+        let cube = ArmGeometry::new(&boxed, &[], &[0.0; 5]).unwrap();
         let model = RigidBodyModel::new(&boxed, 9.81);
-        for k in 0..50 {
-            let q: [f64; 5] = std::array::from_fn(|i| 2.9 * ((k * (i + 2)) as f64 * 0.41).sin());
-            let poses = model.link_poses(&q);
-            let (meshed, boxed) = (mesh.clearances(&poses), cube.clearances(&poses));
-            assert_eq!(meshed.len(), boxed.len());
-            for (a, b) in meshed.iter().zip(boxed) {
-                assert_eq!(a.between, b.between);
-                assert!(
-                    (a.distance - b.distance).abs() < 1e-6,
-                    "q = {q:?}: {a:?} vs {b:?}"
-                );
+        let mut text = String::new();
+        for format in ["stl", "obj", "dae"] {
+            unit_cube(&mesh_dir.join(format!("hand.{format}")), format);
+            text = ARM5DOF_URDF.replace(
+                r#"<box size="0.08 0.04 0.12"/>"#,
+                &format!(
+                    r#"<mesh filename="package://pkg/meshes/hand.{format}" scale="0.08 0.04 0.12"/>"#
+                ),
+            );
+            assert_ne!(text, ARM5DOF_URDF);
+            std::fs::write(&urdf, &text).unwrap();
+            let meshed = ArmDescription::from_urdf_file(&urdf, &Default::default()).unwrap();
+            let mesh = ArmGeometry::new(&meshed, &[], &[0.0; 5]).unwrap();
+            for k in 0..50 {
+                let q: [f64; 5] =
+                    std::array::from_fn(|i| 2.9 * ((k * (i + 2)) as f64 * 0.41).sin());
+                let poses = model.link_poses(&q);
+                let (meshed, boxed) = (mesh.clearances(&poses), cube.clearances(&poses));
+                assert_eq!(meshed.len(), boxed.len());
+                for (a, b) in meshed.iter().zip(boxed) {
+                    assert_eq!(a.between, b.between);
+                    assert!(
+                        (a.distance - b.distance).abs() < 1e-6,
+                        "{format}, q = {q:?}: {a:?} vs {b:?}"
+                    );
+                }
             }
         }
-        // A missing file and a format it does not read are named.
+        // A missing file, a format it does not read, a Y-up Collada file and a broken one are
+        // named (over HTTP, the service says the mesh as the URDF names it: api/limits.rs).
         let err = |text: String| {
             std::fs::write(&urdf, text).unwrap();
             let arm = ArmDescription::from_urdf_file(&urdf, &Default::default()).unwrap();
-            ArmGeometry::new(&arm, &[]).err().unwrap().to_string()
+            ArmGeometry::new(&arm, &[], &[0.0; 5])
+                .err()
+                .unwrap()
+                .to_string()
         };
-        let missing = err(text.replace("meshes/hand.stl", "meshes/gone.stl"));
+        let missing = err(text.replace("meshes/hand.dae", "meshes/gone.stl"));
         assert!(
             missing.contains("link 'hand'") && missing.contains("cannot read"),
             "{missing}"
         );
-        let dae = err(text.replace("meshes/hand.stl", "meshes/hand.dae"));
-        assert!(dae.contains("only STL meshes"), "{dae}");
+        std::fs::write(mesh_dir.join("hand.ply"), "ply").unwrap();
+        let ply = err(text.replace("meshes/hand.dae", "meshes/hand.ply"));
+        assert!(ply.contains("only STL, OBJ and Collada"), "{ply}");
+        let dae = std::fs::read_to_string(mesh_dir.join("hand.dae")).unwrap();
+        std::fs::write(mesh_dir.join("up.dae"), dae.replace("Z_UP", "Y_UP")).unwrap();
+        let up = err(text.replace("meshes/hand.dae", "meshes/up.dae"));
+        assert!(up.contains("up_axis is Y_UP"), "{up}");
+        std::fs::write(mesh_dir.join("broken.dae"), &dae[..dae.len() / 2]).unwrap();
+        let broken = err(text.replace("meshes/hand.dae", "meshes/broken.dae"));
+        assert!(broken.contains("not a readable dae file"), "{broken}");
         std::fs::remove_dir_all(&root).unwrap();
     }
 
@@ -653,6 +791,46 @@ mod tests {
         assert!(wrist < 0.0, "upper arm to wrist {wrist}");
         // Nothing the report names is clearer than that pair.
         assert!(geometry.clearance(&poses).unwrap().distance <= wrist);
+    }
+
+    #[test]
+    fn without_an_srdf_the_pairs_touching_at_home_are_left_out_and_only_those() {
+        // At home with the elbow folded (the pose above), the wrist overlaps the upper arm and
+        // the hand reaches the base: exactly the link pairs at or below zero distance there are
+        // left out, the ground's pairs kept. Only in the chain: an obstacle touching the arm at
+        // home stays reported.
+        let arm = ArmConfig::default().description().unwrap();
+        let folded = [0.0, 0.0, 3.0, 0.0, 0.0];
+        let ball = Obstacle {
+            name: "ball".into(),
+            xyz: [0.0, 0.0, 0.5],
+            rpy: [0.0; 3],
+            geometry: Primitive::Sphere { radius: 0.1 },
+        };
+        let upright = ArmGeometry::new(&arm, std::slice::from_ref(&ball), &[0.0; 5]).unwrap();
+        let at_home = ArmGeometry::new(&arm, &[ball], &folded).unwrap();
+        let poses = RigidBodyModel::new(&arm, 9.81).link_poses(&folded);
+        let names = |all: &[Clearance]| -> std::collections::BTreeSet<[String; 2]> {
+            all.iter().map(|c| c.between.clone()).collect()
+        };
+        let every = upright.clearances(&poses);
+        let touching: std::collections::BTreeSet<_> = every
+            .iter()
+            .filter(|c| c.distance <= 0.0 && c.between[1] != GROUND && c.between[1] != "ball")
+            .map(|c| c.between.clone())
+            .collect();
+        let kept = at_home.clearances(&poses);
+        let left_out: std::collections::BTreeSet<_> =
+            names(&every).difference(&names(&kept)).cloned().collect();
+        assert_eq!(left_out, touching);
+        assert!(touching.contains(&["upper_arm".to_string(), "wrist".to_string()]));
+        assert!(pair(&kept, "upper_arm", "ball").distance < 0.0);
+        assert!(kept.iter().any(|c| c.between[1] == GROUND));
+        // With an SRDF, its pairs decide, not the home pose.
+        let mut listed = arm.clone();
+        listed.disabled_collisions = vec![["turret".into(), "forearm".into()]];
+        let with_srdf = ArmGeometry::new(&listed, &[], &folded).unwrap();
+        assert!(pair(&with_srdf.clearances(&poses), "upper_arm", "wrist").distance < 0.0);
     }
 
     #[test]

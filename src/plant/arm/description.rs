@@ -91,7 +91,7 @@ pub enum Primitive {
         /// Radius, m.
         radius: f64,
     },
-    /// `<mesh>`: an STL file, read only when contacts are on (as its convex hull).
+    /// `<mesh>`: an STL, OBJ or Collada file, read only when contacts are on (as its convex hull).
     Mesh {
         /// The file: as the URDF names it, or resolved against the URDF file's directory when
         /// the description was read from a file (`ArmDescription::from_urdf_file`).
@@ -382,6 +382,260 @@ struct Body {
     collisions: Vec<Collision>,
 }
 
+impl Body {
+    /// The body of link `own` alone.
+    fn of(own: &urdf_rs::Link) -> Result<Self> {
+        Ok(Self {
+            inertial: Inertial::of(own),
+            welded: Vec::new(),
+            collisions: collisions(own, None)?,
+        })
+    }
+
+    /// Welds link `own` into this body at `frame` (in the body's frame).
+    fn weld(&mut self, own: &urdf_rs::Link, frame: Isometry3<f64>) -> Result<()> {
+        let inertial = Inertial::of(own);
+        check_member_inertial(&own.name, &inertial)?;
+        let empty = Inertial {
+            mass: 0.0,
+            com: Vector3::zeros(),
+            inertia: Matrix3::zeros(),
+        };
+        self.inertial = std::mem::replace(&mut self.inertial, empty).merged(inertial.moved(&frame));
+        self.welded.push((own.name.clone(), frame));
+        self.collisions.extend(collisions(own, Some(&frame))?);
+        Ok(())
+    }
+
+    /// The moving link `name` this body makes, its mass and inertia checked.
+    fn into_link(self, name: &str) -> Result<ArmLink> {
+        let Inertial { mass, com, inertia } = self.inertial;
+        let with = if self.welded.is_empty() {
+            String::new()
+        } else {
+            format!(
+                " (with the links welded to it: {:?})",
+                self.welded.iter().map(|w| w.0.as_str()).collect::<Vec<_>>()
+            )
+        };
+        if !(mass.is_finite() && mass > 0.0) {
+            return Err(Error::Urdf(format!(
+                "link '{name}' needs a positive mass{with} (got {mass}); is its <inertial> \
+                 missing?"
+            )));
+        }
+        if !finite(inertia.as_slice()) || inertia.cholesky().is_none() {
+            return Err(Error::Urdf(format!(
+                "link '{name}' has an inertia tensor that is not positive definite{with}"
+            )));
+        }
+        Ok(ArmLink {
+            name: name.to_string(),
+            welded: self.welded,
+            mass,
+            com,
+            inertia,
+            collisions: self.collisions,
+        })
+    }
+}
+
+/// Whether a joint moves (anything but `fixed`).
+fn movable(joint: &urdf_rs::Joint) -> bool {
+    !matches!(joint.joint_type, urdf_rs::JointType::Fixed)
+}
+
+/// A URDF's kinematic tree, checked: every joint names links that exist, and no link has two
+/// parents.
+struct Tree<'a> {
+    robot: &'a urdf_rs::Robot,
+}
+
+impl<'a> Tree<'a> {
+    fn new(robot: &'a urdf_rs::Robot) -> Result<Self> {
+        let tree = Self { robot };
+        if robot.joints.is_empty() {
+            return Err(Error::Urdf("no joints".into()));
+        }
+        for joint in &robot.joints {
+            for (role, name) in [("parent", &joint.parent.link), ("child", &joint.child.link)] {
+                if tree.link(name).is_none() {
+                    return Err(Error::Urdf(format!(
+                        "joint '{}' names {role} link '{name}', which does not exist",
+                        joint.name
+                    )));
+                }
+            }
+            let parents: Vec<&str> = robot
+                .joints
+                .iter()
+                .filter(|j| j.child.link == joint.child.link)
+                .map(|j| j.name.as_str())
+                .collect();
+            if parents.len() > 1 {
+                return Err(Error::Urdf(format!(
+                    "link '{}' is the child of joints {parents:?}: closed loops are not supported",
+                    joint.child.link
+                )));
+            }
+        }
+        Ok(tree)
+    }
+
+    fn link(&self, name: &str) -> Option<&'a urdf_rs::Link> {
+        self.robot.links.iter().find(|l| l.name == name)
+    }
+
+    fn children(&self, parent: &str) -> Vec<&'a urdf_rs::Joint> {
+        self.robot
+            .joints
+            .iter()
+            .filter(|j| j.parent.link == parent)
+            .collect()
+    }
+
+    /// The chain's root: `root_link` when named, else the one link that is no joint's child.
+    fn root(&self, named: Option<&str>) -> Result<&'a str> {
+        if let Some(root) = named {
+            return self.link(root).map(|l| l.name.as_str()).ok_or_else(|| {
+                Error::Urdf(format!("root_link '{root}' is not a link of the URDF"))
+            });
+        }
+        let roots: Vec<&str> = self
+            .robot
+            .links
+            .iter()
+            .map(|l| l.name.as_str())
+            .filter(|n| !self.robot.joints.iter().any(|j| j.child.link == *n))
+            .collect();
+        match roots[..] {
+            [root] => Ok(root),
+            _ => Err(Error::Urdf(format!(
+                "expected exactly one root link, found {roots:?} (a closed loop, or separate \
+                 trees: name one as root_link)"
+            ))),
+        }
+    }
+
+    /// The joints below `root`, parents before children; a joint met twice closes a loop, and
+    /// a floating, planar or spherical joint is refused by name.
+    fn subtree(&self, root: &'a str) -> Result<Vec<&'a urdf_rs::Joint>> {
+        let mut subtree: Vec<&urdf_rs::Joint> = Vec::new();
+        let mut frontier = vec![root];
+        while let Some(parent) = frontier.pop() {
+            for joint in self.children(parent) {
+                if subtree.len() > self.robot.joints.len() || joint.child.link == root {
+                    return Err(Error::Urdf(format!("joint '{}' closes a loop", joint.name)));
+                }
+                subtree.push(joint);
+                frontier.push(&joint.child.link);
+            }
+        }
+        for joint in &subtree {
+            use urdf_rs::JointType as T;
+            if matches!(joint.joint_type, T::Floating | T::Planar | T::Spherical) {
+                return Err(Error::Urdf(format!(
+                    "joint '{}' is {:?}: only revolute, continuous, prismatic and fixed joints \
+                     are supported",
+                    joint.name, joint.joint_type
+                )));
+            }
+        }
+        Ok(subtree)
+    }
+
+    /// Whether any joint below `link` moves.
+    fn moves_below(&self, link: &str) -> bool {
+        let mut frontier = vec![link];
+        while let Some(parent) = frontier.pop() {
+            for joint in self.children(parent) {
+                if movable(joint) {
+                    return true;
+                }
+                frontier.push(&joint.child.link);
+            }
+        }
+        false
+    }
+
+    /// The joints from `root` to `tip` (fixed ones included); without a tip, down while one
+    /// child alone leads to motion (a gripper's fingers, two moving subtrees, end it).
+    fn path(
+        &self,
+        root: &str,
+        tip: Option<&str>,
+        subtree: &[&'a urdf_rs::Joint],
+    ) -> Result<Vec<&'a urdf_rs::Joint>> {
+        let mut path = Vec::new();
+        if let Some(tip) = tip {
+            let mut at = tip;
+            while at != root {
+                let Some(joint) = subtree.iter().find(|j| j.child.link == at) else {
+                    return Err(Error::Urdf(format!(
+                        "tip_link '{tip}' is not a link below '{root}'"
+                    )));
+                };
+                path.push(*joint);
+                at = &joint.parent.link;
+            }
+            path.reverse();
+            return Ok(path);
+        }
+        let mut at = root;
+        loop {
+            let onward: Vec<&urdf_rs::Joint> = self
+                .children(at)
+                .into_iter()
+                .filter(|j| movable(j) || self.moves_below(&j.child.link))
+                .collect();
+            let [joint] = onward[..] else { break };
+            path.push(joint);
+            at = &joint.child.link;
+        }
+        Ok(path)
+    }
+
+    /// Every link of `subtree` joined to a body: the base (0), or the body of the actuated joint
+    /// above it (k + 1), at the pose its fixed joints (and other joints at rest) compose; each
+    /// actuated joint's origin set in its parent body's frame. Also the tip's pose in its body.
+    fn weld(
+        &self,
+        root: &'a str,
+        subtree: &[&'a urdf_rs::Joint],
+        actuated: &[&urdf_rs::Joint],
+        joints: &mut [ArmJoint],
+        tip: &str,
+    ) -> Result<(Vec<Body>, Isometry3<f64>)> {
+        let link = |name: &str| self.link(name).expect("a checked link");
+        let mut bodies: Vec<Body> = std::iter::once(root)
+            .chain(actuated.iter().map(|j| j.child.link.as_str()))
+            .map(|name| Body::of(link(name)))
+            .collect::<Result<_>>()?;
+        let mut placed: Vec<(&str, usize, Isometry3<f64>)> = vec![(root, 0, Isometry3::identity())];
+        for joint in subtree {
+            let &(_, body, at) = placed
+                .iter()
+                .find(|(name, ..)| *name == joint.parent.link)
+                .expect("parents come first");
+            let child = joint.child.link.as_str();
+            if let Some(k) = actuated.iter().position(|j| j.name == joint.name) {
+                joints[k].origin = at * pose(&joint.origin);
+                placed.push((child, k + 1, Isometry3::identity()));
+                continue;
+            }
+            let frame = at * pose(&joint.origin) * rest_motion(joint)?;
+            bodies[body].weld(link(child), frame)?;
+            placed.push((child, body, frame));
+        }
+        let tip_offset = placed
+            .iter()
+            .find(|(name, ..)| *name == tip)
+            .map(|p| p.2)
+            .expect("the tip is in the subtree");
+        Ok((bodies, tip_offset))
+    }
+}
+
 impl ArmDescription {
     /// Parses and checks a URDF document, actuating `chain`.
     pub fn from_urdf_str(text: &str, chain: &Chain) -> Result<Self> {
@@ -415,231 +669,38 @@ impl ArmDescription {
         Ok(arm)
     }
 
+    /// The arm of a parsed URDF: the tree checked, the chain chosen, every other link of the
+    /// subtree welded into the body it rides on.
     fn from_robot(robot: &urdf_rs::Robot, chain: &Chain) -> Result<Self> {
-        let bad = |msg: String| Err(Error::Urdf(msg));
-        if robot.joints.is_empty() {
-            return bad("no joints".into());
-        }
-        let link = |name: &str| robot.links.iter().find(|l| l.name == name);
-        for joint in &robot.joints {
-            for (role, name) in [("parent", &joint.parent.link), ("child", &joint.child.link)] {
-                if link(name).is_none() {
-                    return bad(format!(
-                        "joint '{}' names {role} link '{name}', which does not exist",
-                        joint.name
-                    ));
-                }
-            }
-            let parents: Vec<&str> = robot
-                .joints
-                .iter()
-                .filter(|j| j.child.link == joint.child.link)
-                .map(|j| j.name.as_str())
-                .collect();
-            if parents.len() > 1 {
-                return bad(format!(
-                    "link '{}' is the child of joints {parents:?}: closed loops are not supported",
-                    joint.child.link
-                ));
-            }
-        }
-        let children = |parent: &str| -> Vec<&urdf_rs::Joint> {
-            robot
-                .joints
-                .iter()
-                .filter(|j| j.parent.link == parent)
-                .collect()
-        };
-        let root = match &chain.root {
-            Some(root) if link(root).is_none() => {
-                return bad(format!("root_link '{root}' is not a link of the URDF"));
-            }
-            Some(root) => root.as_str(),
-            None => {
-                // The tree's root is the one link that is no joint's child.
-                let roots: Vec<&str> = robot
-                    .links
-                    .iter()
-                    .map(|l| l.name.as_str())
-                    .filter(|n| !robot.joints.iter().any(|j| j.child.link == *n))
-                    .collect();
-                let [root] = roots[..] else {
-                    return bad(format!(
-                        "expected exactly one root link, found {roots:?} (a closed loop, or \
-                         separate trees: name one as root_link)"
-                    ));
-                };
-                root
-            }
-        };
-        // The subtree below the root, parents before children; a joint met twice closes a loop.
-        let mut subtree: Vec<&urdf_rs::Joint> = Vec::new();
-        let mut frontier = vec![root];
-        while let Some(parent) = frontier.pop() {
-            for joint in children(parent) {
-                if subtree.len() > robot.joints.len() || joint.child.link == root {
-                    return bad(format!("joint '{}' closes a loop", joint.name));
-                }
-                subtree.push(joint);
-                frontier.push(&joint.child.link);
-            }
-        }
-        for joint in &subtree {
-            use urdf_rs::JointType as T;
-            if matches!(joint.joint_type, T::Floating | T::Planar | T::Spherical) {
-                return bad(format!(
-                    "joint '{}' is {:?}: only revolute, continuous, prismatic and fixed joints \
-                     are supported",
-                    joint.name, joint.joint_type
-                ));
-            }
-        }
-        let movable = |j: &urdf_rs::Joint| !matches!(j.joint_type, urdf_rs::JointType::Fixed);
-        let moves_below = |link: &str| {
-            let mut frontier = vec![link];
-            while let Some(parent) = frontier.pop() {
-                for joint in children(parent) {
-                    if movable(joint) {
-                        return true;
-                    }
-                    frontier.push(&joint.child.link);
-                }
-            }
-            false
-        };
-        // The actuated path: root to tip.
-        let path: Vec<&urdf_rs::Joint> = match &chain.tip {
-            Some(tip) => {
-                let mut path = Vec::new();
-                let mut at = tip.as_str();
-                while at != root {
-                    let Some(joint) = subtree.iter().find(|j| j.child.link == at) else {
-                        return bad(format!("tip_link '{tip}' is not a link below '{root}'"));
-                    };
-                    path.push(*joint);
-                    at = &joint.parent.link;
-                }
-                path.reverse();
-                path
-            }
-            None => {
-                let mut path = Vec::new();
-                let mut at = root;
-                loop {
-                    let onward: Vec<&urdf_rs::Joint> = children(at)
-                        .into_iter()
-                        .filter(|j| movable(j) || moves_below(&j.child.link))
-                        .collect();
-                    let [joint] = onward[..] else { break };
-                    path.push(joint);
-                    at = &joint.child.link;
-                }
-                path
-            }
-        };
-        let tip = path
-            .last()
-            .map_or(root, |j| j.child.link.as_str())
-            .to_string();
-        let actuated: Vec<&urdf_rs::Joint> = path.iter().copied().filter(|j| movable(j)).collect();
+        let tree = Tree::new(robot)?;
+        let root = tree.root(chain.root.as_deref())?;
+        let subtree = tree.subtree(root)?;
+        let path = tree.path(root, chain.tip.as_deref(), &subtree)?;
+        let tip = path.last().map_or(root, |j| j.child.link.as_str());
+        let actuated: Vec<&urdf_rs::Joint> = path.into_iter().filter(|j| movable(j)).collect();
         if actuated.is_empty() {
-            return bad(format!(
+            return Err(Error::Urdf(format!(
                 "no revolute, continuous or prismatic joint on the chain from '{root}' to '{tip}'"
-            ));
+            )));
         }
-        let mut joints = Vec::new();
-        for joint in &actuated {
-            joints.push(actuated_joint(joint)?);
-        }
-        // Every link of the subtree joins a body: the base (0), or the body of the actuated joint
-        // above it (k + 1), at the pose its fixed joints (and welded joints at their rest) compose.
-        let mut bodies: Vec<Body> = std::iter::once(root)
-            .chain(actuated.iter().map(|j| j.child.link.as_str()))
-            .map(|name| {
-                let own = link(name).expect("a checked link");
-                Ok(Body {
-                    inertial: Inertial::of(own),
-                    welded: Vec::new(),
-                    collisions: collisions(own, None)?,
-                })
-            })
-            .collect::<Result<_>>()?;
-        let mut placed: Vec<(&str, usize, Isometry3<f64>)> = vec![(root, 0, Isometry3::identity())];
-        for joint in &subtree {
-            let &(_, body, at) = placed
-                .iter()
-                .find(|(name, ..)| *name == joint.parent.link)
-                .expect("parents come first");
-            let child = joint.child.link.as_str();
-            if let Some(k) = actuated.iter().position(|j| j.name == joint.name) {
-                joints[k].origin = at * pose(&joint.origin);
-                placed.push((child, k + 1, Isometry3::identity()));
-                continue;
-            }
-            let frame = at * pose(&joint.origin) * rest_motion(joint)?;
-            let own = link(child).expect("a checked link");
-            let target = &mut bodies[body];
-            let inertial = Inertial::of(own);
-            check_member_inertial(child, &inertial)?;
-            let moved = inertial.moved(&frame);
-            target.inertial = std::mem::replace(
-                &mut target.inertial,
-                Inertial {
-                    mass: 0.0,
-                    com: Vector3::zeros(),
-                    inertia: Matrix3::zeros(),
-                },
-            )
-            .merged(moved);
-            target.welded.push((child.to_string(), frame));
-            target.collisions.extend(collisions(own, Some(&frame))?);
-            placed.push((child, body, frame));
-        }
-        let tip_offset = placed
+        let mut joints = actuated
             .iter()
-            .find(|(name, ..)| *name == tip)
-            .map(|p| p.2)
-            .expect("the tip is in the subtree");
+            .map(|j| actuated_joint(j))
+            .collect::<Result<Vec<_>>>()?;
+        let (bodies, tip_offset) = tree.weld(root, &subtree, &actuated, &mut joints, tip)?;
         let mut bodies = bodies.into_iter();
         let base = bodies.next().expect("the base body");
-        let mut links = Vec::new();
-        for (joint, body) in actuated.iter().zip(bodies) {
-            let name = &joint.child.link;
-            let Inertial { mass, com, inertia } = body.inertial;
-            let with = if body.welded.is_empty() {
-                String::new()
-            } else {
-                format!(
-                    " (with the links welded to it: {:?})",
-                    body.welded.iter().map(|w| w.0.as_str()).collect::<Vec<_>>()
-                )
-            };
-            if !(mass.is_finite() && mass > 0.0) {
-                return bad(format!(
-                    "link '{name}' needs a positive mass{with} (got {mass}); is its <inertial> \
-                     missing?"
-                ));
-            }
-            if !finite(inertia.as_slice()) || inertia.cholesky().is_none() {
-                return bad(format!(
-                    "link '{name}' has an inertia tensor that is not positive definite{with}"
-                ));
-            }
-            links.push(ArmLink {
-                name: name.clone(),
-                welded: body.welded,
-                mass,
-                com,
-                inertia,
-                collisions: body.collisions,
-            });
-        }
+        let links = actuated
+            .iter()
+            .zip(bodies)
+            .map(|(joint, body)| body.into_link(&joint.child.link))
+            .collect::<Result<_>>()?;
         Ok(Self {
             name: robot.name.clone(),
             base: root.to_string(),
             base_welded: base.welded,
             base_collisions: base.collisions,
-            tip,
+            tip: tip.to_string(),
             tip_offset,
             joints,
             links,
@@ -697,10 +758,11 @@ impl ArmDescription {
 
 /// A welded link's own inertial must be physical (its body's sum is checked as a whole).
 fn check_member_inertial(name: &str, inertial: &Inertial) -> Result<()> {
-    if !(inertial.mass.is_finite() && inertial.mass >= 0.0)
-        || !finite(inertial.inertia.as_slice())
-        || !finite(inertial.com.as_slice())
-    {
+    let physical = inertial.mass.is_finite()
+        && inertial.mass >= 0.0
+        && finite(inertial.inertia.as_slice())
+        && finite(inertial.com.as_slice());
+    if !physical {
         return Err(Error::Urdf(format!(
             "link '{name}' needs a finite, non-negative mass and a finite inertia"
         )));

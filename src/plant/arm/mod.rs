@@ -760,14 +760,19 @@ impl ArmModel {
     pub fn new(config: &ArmConfig) -> Result<Self> {
         config.validate()?;
         let arm = config.description()?;
+        let resolved = config.resolve(&arm)?;
         Ok(Self {
-            resolved: config.resolve(&arm)?,
             rigid_body: RigidBodyModel::new(&arm, config.gravity),
             tip_link: arm.tip.clone(),
             geometry: match config.contacts {
                 ContactMode::Off => None,
-                _ => Some(Arc::new(ArmGeometry::new(&arm, &config.obstacles)?)),
+                _ => Some(Arc::new(ArmGeometry::new(
+                    &arm,
+                    &config.obstacles,
+                    &resolved.reference_center,
+                )?)),
             },
+            resolved,
             dry_friction: arm
                 .joints
                 .iter()
@@ -1027,9 +1032,11 @@ impl Arm {
         };
         let geometry = match config.contacts {
             ContactMode::Off => None,
-            ContactMode::Report | ContactMode::Simulate => {
-                Some(ArmGeometry::new(&arm, &config.obstacles)?)
-            }
+            ContactMode::Report | ContactMode::Simulate => Some(ArmGeometry::new(
+                &arm,
+                &config.obstacles,
+                &resolved.reference_center,
+            )?),
         };
         let (q, v) = (
             resolved.initial_position.clone(),
@@ -1288,6 +1295,8 @@ impl Plant for Arm {
 }
 
 #[cfg(test)]
+// The tests compare with the robots' published home poses, digit for digit.
+#[allow(clippy::approx_constant)]
 mod tests {
     use super::*;
 

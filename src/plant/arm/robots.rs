@@ -29,6 +29,8 @@ pub struct Robot {
 }
 
 /// The shipped robots.
+// The home poses are the published numbers (to 4-6 decimals), not approximations of pi's.
+#[allow(clippy::approx_constant)]
 pub const ROBOTS: &[Robot] = &[
     Robot {
         name: "arm5dof",
