@@ -625,7 +625,7 @@ async fn the_openapi_document_is_served_and_its_schemas_can_fail() {
     assert_eq!(served, *OPENAPI);
     assert_eq!(served["openapi"], "3.1.0");
     let paths: Vec<&String> = served["paths"].as_object().unwrap().keys().collect();
-    assert_eq!(paths.len(), 26, "{paths:?}");
+    assert_eq!(paths.len(), 30, "{paths:?}");
     // Public routes carry no security requirement; all others name the bearer scheme.
     for (path, item) in served["paths"].as_object().unwrap() {
         for operation in item.as_object().unwrap().values() {

@@ -234,6 +234,142 @@ async fn a_served_urdf_reads_only_meshes_inside_the_urdf_dir_and_no_error_shows_
 }
 
 #[tokio::test]
+async fn the_urdf_dir_is_listed_and_drawn_from_its_own_files_only() {
+    // The shipped UR5 copied into a served directory as example-robot-data lays it out (its URDF
+    // names its meshes package://example-robot-data/robots/ur_description/...), beside a URDF
+    // that names a mesh outside it.
+    let root = common::scratch("urdf-files");
+    let dir = root.join("served");
+    let shipped = Path::new(env!("CARGO_MANIFEST_DIR")).join("urdf/example-robot-data/robots");
+    let copy = |from: &Path, to: &Path| {
+        for entry in walk(from) {
+            let target = to.join(entry.strip_prefix(from).unwrap());
+            std::fs::create_dir_all(target.parent().unwrap()).unwrap();
+            std::fs::copy(&entry, target).unwrap();
+        }
+    };
+    let ur = "example-robot-data/robots/ur_description";
+    copy(&shipped.join("ur_description"), &dir.join(ur));
+    std::fs::write(root.join("secret.stl"), "solid secret").unwrap();
+    let arm = mtlhrl::plant::arm::description::ARM5DOF_URDF.replace(
+        r#"<geometry><cylinder radius="0.06" length="0.15"/></geometry>"#,
+        r#"<geometry><mesh filename="../secret.stl"/></geometry>"#,
+    );
+    std::fs::write(dir.join("outside.urdf"), arm).unwrap();
+    let r = with_limits(Limits::new(10.0, Some(&dir)).unwrap());
+    let (status, list) = get(&r, "/v1/urdf-files").await;
+    assert_eq!(status, StatusCode::OK);
+    assert_eq!(
+        list["files"],
+        json!([
+            "example-robot-data/robots/ur_description/urdf/ur5_robot.urdf",
+            "outside.urdf"
+        ])
+    );
+    // Its chain, as the shipped robot's: the same joints and tip.
+    let file = "example-robot-data%2Frobots%2Fur_description%2Furdf%2Fur5_robot.urdf";
+    let (status, info) = get(&r, &format!("/v1/urdf-files/{file}")).await;
+    assert_eq!(status, StatusCode::OK, "{info}");
+    let (_, robots) = get(&r, "/v1/robots").await;
+    let ur5 = robots["robots"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["name"] == "ur5")
+        .unwrap();
+    assert_eq!(info["joints"], ur5["joints"]);
+    assert_eq!(info["tip_link"], ur5["tip_link"]);
+    assert_eq!(
+        info["name"],
+        "example-robot-data/robots/ur_description/urdf/ur5_robot.urdf"
+    );
+    // Its text names each mesh by the URL that serves that file's bytes.
+    let (status, urdf) = get(&r, &format!("/v1/urdf-files/{file}/urdf")).await;
+    assert_eq!(status, StatusCode::OK);
+    let urdf = urdf.as_str().unwrap();
+    assert!(!urdf.contains("package://"), "every mesh renamed");
+    let path = dir.join(ur).join("urdf/ur5_robot.urdf");
+    let meshes = mtlhrl::plant::arm::description::mesh_files(&path).unwrap();
+    assert!(meshes.len() >= 12, "{meshes:?}");
+    for (index, (name, on_disk)) in meshes.iter().enumerate() {
+        let mesh = name.rsplit('/').next().unwrap();
+        let url = format!("/v1/urdf-files/{file}/meshes/{index}/{mesh}");
+        assert!(urdf.contains(&format!("filename=\"{url}\"")), "{url}");
+        let (status, bytes) = raw_get(&r, &url).await;
+        assert_eq!(status, StatusCode::OK, "{url}");
+        assert_eq!(bytes, std::fs::read(on_disk).unwrap(), "{name}");
+    }
+    // Nothing else: a wrong index or name, a name that leaves the directory, a URDF there that
+    // names a mesh outside it; no reply shows where the server keeps its files.
+    for (path, code) in [
+        (
+            format!("/v1/urdf-files/{file}/meshes/0/secret.stl"),
+            "not_found",
+        ),
+        (
+            format!("/v1/urdf-files/{file}/meshes/99/base.dae"),
+            "not_found",
+        ),
+        (
+            format!("/v1/urdf-files/{file}/meshes/-1/base.dae"),
+            "not_found",
+        ),
+        ("/v1/urdf-files/outside.urdf".into(), "unknown_urdf_file"),
+        (
+            "/v1/urdf-files/outside.urdf/urdf".into(),
+            "unknown_urdf_file",
+        ),
+        (
+            "/v1/urdf-files/outside.urdf/meshes/0/secret.stl".into(),
+            "unknown_urdf_file",
+        ),
+        ("/v1/urdf-files/..%2Fsecret.stl".into(), "unknown_urdf_file"),
+        ("/v1/urdf-files/nope.urdf".into(), "unknown_urdf_file"),
+    ] {
+        let (status, reply) = get(&r, &path).await;
+        assert_error(status, &reply, StatusCode::NOT_FOUND, code);
+        let message = reply["error"]["message"].as_str().unwrap();
+        assert!(
+            !message.contains(root.to_str().unwrap()),
+            "{path}: {message}"
+        );
+    }
+    // A server without --urdf-dir lists none and serves none.
+    let (_, list) = get(&router(), "/v1/urdf-files").await;
+    assert_eq!(list["files"], json!([]));
+    let (status, reply) = get(&router(), &format!("/v1/urdf-files/{file}")).await;
+    assert_error(status, &reply, StatusCode::NOT_FOUND, "unknown_urdf_file");
+    std::fs::remove_dir_all(root).unwrap();
+}
+
+/// Every file under `dir`.
+fn walk(dir: &Path) -> Vec<std::path::PathBuf> {
+    let mut files = Vec::new();
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_dir() {
+            files.extend(walk(&path));
+        } else {
+            files.push(path);
+        }
+    }
+    files
+}
+
+/// A GET through the router without the document check (a mesh is bytes, not JSON).
+async fn raw_get(r: &axum::Router, path: &str) -> (StatusCode, Vec<u8>) {
+    use http_body_util::BodyExt;
+    use tower::ServiceExt;
+    let request = axum::http::Request::get(path)
+        .body(axum::body::Body::empty())
+        .unwrap();
+    let response = r.clone().oneshot(request).await.unwrap();
+    let status = response.status();
+    let bytes = response.into_body().collect().await.unwrap().to_bytes();
+    (status, bytes.to_vec())
+}
+
+#[tokio::test]
 async fn work_per_request_is_bounded_and_the_refusal_names_the_key_and_the_limit() {
     let r = router();
     for (config, num_envs, key, limit) in [
@@ -452,6 +588,9 @@ fn operations(env_id: &str) -> Vec<(String, String)> {
                 .replace("{env_id}", env_id)
                 .replace("{plant}", "hyperchaos8d")
                 .replace("{robot}", "ur5")
+                .replace("{file}", "arm.urdf")
+                .replace("{index}", "0")
+                .replace("{name}", "link.stl")
                 .replace("{run_id}", "run-1")
                 .replace("{evaluation_id}", "eval-1");
             out.push((method.to_uppercase(), path));
@@ -477,7 +616,7 @@ async fn every_route_but_health_and_the_document_needs_the_token() {
     assert_eq!(status, StatusCode::CREATED);
     let id = created["env_id"].as_str().unwrap();
     let routes = operations(id);
-    assert_eq!(routes.len(), 30, "{routes:?}");
+    assert_eq!(routes.len(), 34, "{routes:?}");
     let mut open = Vec::new();
     for (method, path) in &routes {
         // A plausible body, so that only the token can be what refuses the request.

@@ -107,6 +107,14 @@ pub struct RobotList {
     pub robots: Vec<RobotInfo>,
 }
 
+/// Reply of `GET /v1/urdf-files`.
+#[derive(Serialize, ToSchema)]
+pub struct UrdfFileList {
+    /// The URDF files of the server's `--urdf-dir` (`{"plant": "arm", "config": {"urdf":
+    /// NAME}}`), by their names relative to it, sorted; empty when it serves none.
+    pub files: Vec<String>,
+}
+
 /// A shipped robot (`{"plant": "arm", "config": {"robot": NAME}}`).
 #[derive(Serialize, ToSchema)]
 pub struct RobotInfo {

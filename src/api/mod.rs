@@ -13,6 +13,7 @@ pub mod plants;
 pub mod runs;
 pub mod service;
 pub mod store;
+pub mod urdf_files;
 pub mod web;
 
 use std::net::SocketAddr;
@@ -272,6 +273,10 @@ fn documented_routes(state: &AppState) -> OpenApiRouter<AppState> {
         .routes(routes!(plants::plants))
         .routes(routes!(plants::plant_spec))
         .routes(routes!(plants::robots))
+        .routes(routes!(urdf_files::urdf_files))
+        .routes(routes!(urdf_files::urdf_file))
+        .routes(routes!(urdf_files::urdf_file_text))
+        .routes(routes!(urdf_files::urdf_file_mesh))
         .routes(routes!(model::model_query))
         .routes(routes!(model::kinematics_query))
         .routes(routes!(envs::create_env))

@@ -31,7 +31,6 @@ pub async fn plants() -> Result<Json<PlantList>, ApiError> {
         TokenErrors,
     ))]
 pub async fn robots() -> Result<Json<RobotList>, ApiError> {
-    let finite = |x: f64| x.is_finite().then_some(x);
     let robots = plant::arm::robots::ROBOTS
         .iter()
         .map(|robot| {
@@ -39,28 +38,44 @@ pub async fn robots() -> Result<Json<RobotList>, ApiError> {
                 robot.urdf,
                 &Default::default(),
             )?;
-            Ok(RobotInfo {
-                name: robot.name.into(),
-                description: robot.description.into(),
-                licence: robot.licence.into(),
-                root_link: arm.base.clone(),
-                tip_link: arm.tip.clone(),
-                joints: arm
-                    .joints
-                    .iter()
-                    .map(|j| RobotJoint {
-                        name: j.name.clone(),
-                        kind: j.kind,
-                        lower: finite(j.lower),
-                        upper: finite(j.upper),
-                        effort: j.effort,
-                        velocity: j.velocity,
-                    })
-                    .collect(),
-            })
+            Ok(robot_info(
+                robot.name,
+                robot.description,
+                robot.licence,
+                &arm,
+            ))
         })
         .collect::<crate::error::Result<_>>()?;
     Ok(Json(RobotList { robots }))
+}
+
+/// What `GET /v1/robots` says of a robot: `arm` as the `arm` plant actuates it by default.
+pub fn robot_info(
+    name: &str,
+    description: &str,
+    licence: &str,
+    arm: &plant::arm::description::ArmDescription,
+) -> RobotInfo {
+    let finite = |x: f64| x.is_finite().then_some(x);
+    RobotInfo {
+        name: name.into(),
+        description: description.into(),
+        licence: licence.into(),
+        root_link: arm.base.clone(),
+        tip_link: arm.tip.clone(),
+        joints: arm
+            .joints
+            .iter()
+            .map(|j| RobotJoint {
+                name: j.name.clone(),
+                kind: j.kind,
+                lower: finite(j.lower),
+                upper: finite(j.upper),
+                effort: j.effort,
+                velocity: j.velocity,
+            })
+            .collect(),
+    }
 }
 
 /// `GET /v1/plants/{plant}`: the spec, the default config, and the model's dimensions.
@@ -132,19 +147,49 @@ pub fn file_name(mesh: &str) -> &str {
     ))]
 pub async fn robot_urdf(Path(name): Path<String>) -> Result<Response, ApiError> {
     let robot = shipped(&name)?;
-    let mut urdf = robot.urdf.to_string();
-    for (index, (mesh, _)) in robot.meshes()?.iter().enumerate() {
-        let url = mesh_url(robot.name, index, file_name(mesh));
-        urdf = urdf.replace(
-            &format!("filename=\"{mesh}\""),
-            &format!("filename=\"{url}\""),
-        );
-    }
+    let urdf = with_mesh_urls(robot.urdf, &robot.meshes()?, |index, file| {
+        mesh_url(robot.name, index, file)
+    });
     Ok(([(header::CONTENT_TYPE, "application/xml")], urdf).into_response())
 }
 
+/// `urdf` with every mesh of `meshes` (as [`plant::arm::description::mesh_files`] lists them)
+/// named by `url(index, file name)`.
+pub fn with_mesh_urls(
+    urdf: &str,
+    meshes: &[(String, std::path::PathBuf)],
+    url: impl Fn(usize, &str) -> String,
+) -> String {
+    let mut urdf = urdf.to_string();
+    for (index, (mesh, _)) in meshes.iter().enumerate() {
+        urdf = urdf.replace(
+            &format!("filename=\"{mesh}\""),
+            &format!("filename=\"{}\"", url(index, file_name(mesh))),
+        );
+    }
+    urdf
+}
+
+/// The bytes of mesh `index` of `meshes` if it is named `file` and lies under `root` (a file
+/// the URDF names, never one a request names); `missing` otherwise.
+pub fn mesh_bytes(
+    meshes: &[(String, std::path::PathBuf)],
+    index: usize,
+    file: &str,
+    root: &std::path::Path,
+    missing: impl Fn() -> ApiError,
+) -> Result<Vec<u8>, ApiError> {
+    let (mesh, path) = meshes.get(index).ok_or_else(&missing)?;
+    let root = root.canonicalize().map_err(|_| missing())?;
+    let path = path.canonicalize().map_err(|_| missing())?;
+    if file_name(mesh) != file || !path.starts_with(&root) {
+        return Err(missing());
+    }
+    std::fs::read(path).map_err(|_| missing())
+}
+
 /// The bytes of mesh `index` of shipped robot `name` if it is named `file` and lies in the
-/// robots directory (a file the robot's own URDF names, never one a request names).
+/// robots directory.
 pub fn robot_mesh(name: &str, index: usize, file: &str) -> Result<Vec<u8>, ApiError> {
     let missing = || {
         ApiError::new(
@@ -154,13 +199,11 @@ pub fn robot_mesh(name: &str, index: usize, file: &str) -> Result<Vec<u8>, ApiEr
         )
     };
     let meshes = shipped(name)?.meshes()?;
-    let (mesh, path) = meshes.get(index).ok_or_else(missing)?;
-    let root = plant::arm::robots::robots_dir()
-        .canonicalize()
-        .map_err(|_| missing())?;
-    let path = path.canonicalize().map_err(|_| missing())?;
-    if file_name(mesh) != file || !path.starts_with(&root) {
-        return Err(missing());
-    }
-    std::fs::read(path).map_err(|_| missing())
+    mesh_bytes(
+        &meshes,
+        index,
+        file,
+        &plant::arm::robots::robots_dir(),
+        missing,
+    )
 }

@@ -4,6 +4,8 @@
 // errors, actions and rewards as plots. The page never simulates anything itself.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+import { STLLoader } from 'three/examples/jsm/loaders/STLLoader.js';
+import { ColladaLoader } from 'three/examples/jsm/loaders/ColladaLoader.js';
 import URDFLoader from 'urdf-loader';
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
@@ -201,10 +203,14 @@ function polyline(color, capacity) {
   };
 }
 
+// The robot select's values: a shipped robot's name, or FILE_PREFIX and a URDF file of the
+// server's --urdf-dir.
+const FILE_PREFIX = 'file:';
+
 /**
- * The arm to draw: the paper's from its plant's URDF, a shipped robot from its own (whose meshes
- * the server serves at the URLs that URDF names): its URDF text, actuated joints (the plant's,
- * from the base outwards), tip link and effort limits.
+ * The arm to draw: the paper's from its plant's URDF, a shipped robot or a file of the server's
+ * URDF directory from its own (whose meshes the server serves at the URLs that URDF names): its
+ * URDF text, actuated joints (the plant's, from the base outwards), tip link and effort limits.
  */
 async function armDescription(plant, robot) {
   const xml = (path) => call('GET', path, undefined, 'application/xml').then((r) => r.text());
@@ -212,12 +218,30 @@ async function armDescription(plant, robot) {
     const limits = (await json('GET', '/v1/plants/arm5dof')).spec.action_space.high;
     return { urdf: await xml('/v1/plants/arm5dof/urdf'), joints: null, labels: ARM5DOF_JOINTS, tip: 'hand', limits };
   }
-  const info = (await json('GET', '/v1/robots')).robots.find((r) => r.name === robot);
+  const file = robot.startsWith(FILE_PREFIX) ? encodeURIComponent(robot.slice(FILE_PREFIX.length)) : null;
+  const info = file
+    ? await json('GET', `/v1/urdf-files/${file}`)
+    : (await json('GET', '/v1/robots')).robots.find((r) => r.name === robot);
   const joints = info.joints.map((j) => j.name);
   return {
-    urdf: await xml(`/v1/robots/${robot}/urdf`), joints, labels: joints, tip: info.tip_link,
-    limits: info.joints.map((j) => j.effort),
+    urdf: await xml(file ? `/v1/urdf-files/${file}/urdf` : `/v1/robots/${robot}/urdf`),
+    joints, labels: joints, tip: info.tip_link, limits: info.joints.map((j) => j.effort),
   };
+}
+
+/**
+ * urdf-loader's mesh loading (STL, Collada), sending the token: the meshes of the server's URDF
+ * directory are the operator's files, served only with it.
+ */
+function loadMeshWithToken(path, manager, material, done) {
+  const stl = /\.stl$/i.test(path);
+  if (!stl && !/\.dae$/i.test(path)) {
+    done(null, new Error(`no loader for the mesh ${path} (the page draws STL and Collada)`));
+    return;
+  }
+  const loader = stl ? new STLLoader(manager) : new ColladaLoader(manager);
+  if (token) loader.setRequestHeader({ Authorization: `Bearer ${token}` });
+  loader.load(path, (loaded) => done(stl ? new THREE.Mesh(loaded, material || new THREE.MeshPhongMaterial()) : loaded.scene), null, (err) => done(null, err));
 }
 
 async function armScene(arm) {
@@ -227,6 +251,7 @@ async function armScene(arm) {
   const manager = new THREE.LoadingManager();
   const loaded = new Promise((resolve) => { manager.onLoad = resolve; });
   const loader = new URDFLoader(manager);
+  loader.loadMeshCb = loadMeshWithToken;
   loader.parseVisual = meshed;
   loader.parseCollision = !meshed;
   const isShape = (o) => (meshed ? o.isURDFVisual : o.isURDFCollider);
@@ -432,7 +457,7 @@ async function startEpisode() {
   const seed = Number($('seed').value) || 0;
   const robot = $('robot').value;
   const config = {
-    ...(plant === 'arm' ? { robot } : {}),
+    ...(plant === 'arm' ? (robot.startsWith(FILE_PREFIX) ? { urdf: robot.slice(FILE_PREFIX.length) } : { robot }) : {}),
     ...($('noise').checked ? {} : QUIET[plant]),
     ...($('disturbance').checked ? {} : CALM[plant]),
     ...(isArm(plant) && $('contacts').checked ? { contacts: 'report' } : {}),
@@ -650,9 +675,14 @@ function frame() {
   requestAnimationFrame(frame);
 }
 
-// The shipped robots the `arm` plant offers.
-json('GET', '/v1/robots').then(({ robots }) => {
-  $('robot').replaceChildren(...robots.filter((r) => r.name !== 'arm5dof').map((r) => new Option(`${r.name} (${r.joints.length} joints)`, r.name)));
+// The robots the `arm` plant offers: the shipped ones, then the server's URDF files (when it
+// serves a --urdf-dir).
+Promise.all([json('GET', '/v1/robots'), json('GET', '/v1/urdf-files')]).then(([{ robots }, { files }]) => {
+  const shipped = robots.filter((r) => r.name !== 'arm5dof').map((r) => new Option(`${r.name} (${r.joints.length} joints)`, r.name));
+  const served = document.createElement('optgroup');
+  served.label = "the server's URDF files";
+  served.append(...files.map((f) => new Option(f, FILE_PREFIX + f)));
+  $('robot').replaceChildren(...shipped, ...(files.length ? [served] : []));
 }).catch((e) => console.warn(e));
 
 resize();

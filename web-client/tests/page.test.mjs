@@ -2,7 +2,8 @@
 // a server this test starts: an arm episode with the reference controller must draw the arm
 // (its blue in the arm's screen box, pixels changing as it moves), show exactly the joint
 // angles `GET /v1/envs/{id}/state` reports, and plot every step; a published robot (the Panda,
-// through the `arm` plant) must be drawn from its meshes with its 7 joints; the hyperchaos8d view must plot
+// through the `arm` plant) must be drawn from its meshes with its 7 joints, and a URDF file of the
+// server's --urdf-dir (the UR5's) from its own with its 6; the hyperchaos8d view must plot
 // its 8 states; a training run's learning curve must be the run's; nothing may log an error or a
 // warning, or fail a request.
 //
@@ -26,7 +27,10 @@ const STEPS = 200;
 
 function startServer() {
   const data = mkdtempSync(path.join(tmpdir(), 'mtlhrl-page-'));
-  const server = spawn(binary, ['serve', '--bind', '127.0.0.1:0', '--token', TOKEN, '--data-dir', data, '--max-runs', '1'], {
+  // The shipped descriptions double as the operator's URDF directory: the page draws the UR5
+  // from its file there as a client's own robot.
+  const server = spawn(binary, ['serve', '--bind', '127.0.0.1:0', '--token', TOKEN, '--data-dir', data, '--max-runs', '1',
+    '--urdf-dir', path.join(root, 'urdf')], {
     stdio: ['ignore', 'ignore', 'pipe'],
   });
   const url = new Promise((resolve, reject) => {
@@ -189,6 +193,25 @@ async function main() {
     assert.ok(pandaBlue > 500, `the Panda's box holds ${pandaBlue} blue pixels`);
     await page.screenshot({ path: path.join(shots, 'web-panda.png') });
 
+    // (d') A URDF file of the server's --urdf-dir (the UR5's, as a client's own robot): listed,
+    // drawn from its meshes (fetched with the token), its 6 joints shown as the server's state.
+    const ur5File = 'example-robot-data/robots/ur_description/urdf/ur5_robot.urdf';
+    assert.ok((await api(url, '/v1/urdf-files')).files.includes(ur5File));
+    await page.selectOption('#robot', `file:${ur5File}`);
+    await page.click('#start');
+    await page.waitForFunction((id) => window.mtlhrl.envId !== id && window.mtlhrl.frames >= 1, pandaId);
+    await page.fill('#step-count', '50');
+    await page.click('#step');
+    await page.waitForFunction(() => window.mtlhrl.last && window.mtlhrl.last.step === 50);
+    const fileId = await page.evaluate(() => window.mtlhrl.envId);
+    const fileShown = await page.$$eval('#readout td[data-col=actual]', (cells) => cells.map((c) => Number(c.dataset.value)));
+    const fileState = (await api(url, `/v1/envs/${fileId}/state`)).state;
+    assert.equal(fileShown.length, 6);
+    fileShown.forEach((q, i) => assert.ok(Math.abs(q - fileState[i]) <= 1e-9, `UR5 file joint ${i}: shown ${q}, state ${fileState[i]}`));
+    const fileBlue = bluePixels(await page.evaluate(readCanvas), await page.evaluate(() => window.mtlhrl.drawer.screenBox()));
+    assert.ok(fileBlue > 500, `the UR5 file's box holds ${fileBlue} blue pixels`);
+    await page.screenshot({ path: path.join(shots, 'web-urdf-file.png') });
+
     // (e) hyperchaos8d: 8 state series, plotted.
     await page.selectOption('#plant', 'hyperchaos8d');
     await page.selectOption('#controller', 'reference');
@@ -215,7 +238,7 @@ async function main() {
 
     // (f) Nothing went wrong on the way.
     assert.deepEqual(problems, []);
-    console.log(`page test passed: ${points} error points, ${blue} blue arm pixels (the Panda's ${pandaBlue}), ${touching.join(' and ')} drawn in contact, ${changed} changed, ${states.points} state points, a run's curve of ${curve[0].length} points; screenshots in ${shots}`);
+    console.log(`page test passed: ${points} error points, ${blue} blue arm pixels (the Panda's ${pandaBlue}, the UR5 file's ${fileBlue}), ${touching.join(' and ')} drawn in contact, ${changed} changed, ${states.points} state points, a run's curve of ${curve[0].length} points; screenshots in ${shots}`);
   } finally {
     await browser.close();
     server.kill('SIGTERM');
