@@ -140,6 +140,22 @@ const ANCHORS: &[AnchorRow] = &[
             "controller.computed_torque.observer.enabled=true",
         ],
     },
+    AnchorRow {
+        plant: "arm",
+        slug: "reference",
+        label: "reference: computed torque, omega = 10, zeta = 1 (plant file)",
+        set: &[],
+    },
+    AnchorRow {
+        plant: "arm",
+        slug: WARM_START,
+        label: "reference, tuned: computed torque on a Kalman filter's estimate, omega = 20, zeta = 1 (MTLHRL's warm start)",
+        set: &[
+            "controller.computed_torque.natural_frequency=20",
+            "controller.computed_torque.damping_ratio=1",
+            "controller.computed_torque.observer.enabled=true",
+        ],
+    },
 ];
 
 /// What a task is.

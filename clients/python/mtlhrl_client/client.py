@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+import urllib.parse
 from typing import Any, Optional
 
 import requests
@@ -109,6 +110,16 @@ class Client:
     def robots(self) -> list:
         """The shipped robots the `arm` plant simulates by name (`GET /v1/robots`)."""
         return self._call("GET", "/v1/robots")["robots"]
+
+    def urdf_files(self) -> list:
+        """The URDF files of the server's `--urdf-dir`, the names `config={"urdf": NAME}` takes
+        (`GET /v1/urdf-files`; empty when it serves none)."""
+        return self._call("GET", "/v1/urdf-files")["files"]
+
+    def urdf_file(self, name: str) -> dict:
+        """One such file's arm as `robots()` describes a robot: root and tip links, joints
+        (`GET /v1/urdf-files/{file}`)."""
+        return self._call("GET", f"/v1/urdf-files/{urllib.parse.quote(name, safe='')}")
 
     def kinematics(self, plant: str, positions, config=None) -> dict:
         """The arm's tip pose at each joint-position list (`POST /v1/plants/{plant}/kinematics`)."""

@@ -1,7 +1,8 @@
 """The served arm model against an independent rigid-body library: Pinocchio (`pip install pin`)
 reads each shipped robot's URDF itself, and at 200 random states and torques per robot its
 joint-space inertia, gravity, bias, inverse and forward dynamics must agree with what the
-service's model route answers.
+service's model route answers; and the simulation itself, one control period of rapier's
+steps, converges to Pinocchio's motion at the integrator's order (first).
 
 What the route gives: the error-state drift f(t, e, u) and the input matrix df/du of
 e = [q_d - q, q_d' - q']. With the reference held at q_d = 0 (amplitude 0, centre 0), e = [-q, -v],
@@ -41,6 +42,9 @@ WELDED = {"panda": ["panda_finger_joint1", "panda_finger_joint2"]}
 ARMATURE = 0.1
 POINTS = 200
 TOLERANCE = 1e-9
+# The served plant's noises and disturbance off: its step is the physics alone.
+QUIET = {"process_noise_variance": 0.0, "actuator_noise_std": 0.0, "sensor_noise_variance": 0.0,
+         "disturbance_amplitude": 0.0}
 
 
 def prismatic_elbow():
@@ -166,3 +170,76 @@ def test_the_tip_pose_is_pinocchios(served, urdf_dir, robot):
         )
     print(f"{robot}: tip {reply['tip_link']} off by at most {worst:.1e}")
     assert worst < 1e-12, f"{robot}: tip {reply['tip_link']} off by {worst}"
+
+
+def test_the_served_directory_lists_the_variant_and_its_prismatic_elbow(served):
+    # The file the server serves by name is listed, and described as the model uses it: one
+    # joint slides, within the +-0.3 m the variant gives it.
+    client = Client(served)
+    assert client.urdf_files() == [PRISMATIC]
+    joints = client.urdf_file(PRISMATIC)["joints"]
+    sliding = [j for j in joints if j["kind"] == "prismatic"]
+    assert len(joints) == 5 and len(sliding) == 1, joints
+    assert (sliding[0]["lower"], sliding[0]["upper"]) == (-0.3, 0.3)
+
+
+def pinocchio_motion(model, q, v, tau, duration, steps=1000):
+    """q, v after `duration` under the constant torque `tau`, the URDF's damping acting, by RK4
+    on Pinocchio's forward dynamics (ABA) at `steps` steps: its error, O(h^4) at h = 1e-5 s, is
+    far below the first-order step it is compared with."""
+    data = model.createData()
+
+    def f(q, v):
+        return v, pin.aba(model, data, q, v, tau - model.damping * v)
+
+    h = duration / steps
+    for _ in range(steps):
+        k1 = f(q, v)
+        k2 = f(q + 0.5 * h * k1[0], v + 0.5 * h * k1[1])
+        k3 = f(q + 0.5 * h * k2[0], v + 0.5 * h * k2[1])
+        k4 = f(q + h * k3[0], v + h * k3[1])
+        q = q + h / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0])
+        v = v + h / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])
+    return q, v
+
+
+@pytest.mark.parametrize("robot", sorted(ROBOTS))
+def test_the_simulated_step_converges_to_pinocchios_motion_at_first_order(served, urdf_dir, robot):
+    # One control period of rapier's simulation (noises and the disturbance off) from random
+    # states under a constant torque, against Pinocchio's motion integrated finely. Rapier's
+    # step is first order (semi-implicit Euler): doubling the substeps must halve its error.
+    model = oracle(robot, urdf_dir)
+    data = model.createData()
+    n = model.nv
+    rng = np.random.default_rng(5)
+    lower, upper = model.lowerPositionLimit, model.upperPositionLimit
+    efforts = model.effortLimit
+    client = Client(served)
+    worst = {}
+    for trial in range(3):
+        # Well inside the limits, which the 10 ms period cannot reach at these speeds.
+        q0 = 0.5 * (lower + upper) + 0.1 * (upper - lower) * rng.uniform(-1.0, 1.0, n)
+        v0 = rng.normal(0.0, 0.5, n)
+        tau = pin.computeGeneralizedGravity(model, data, q0) + 0.2 * efforts * rng.uniform(-1.0, 1.0, n)
+        tau = np.clip(tau, -0.9 * efforts, 0.9 * efforts)
+        errors = []
+        for substeps in (4, 8, 16):
+            config = {
+                **named(robot), **QUIET, "armature": ARMATURE, "substeps": substeps,
+                "initial_position": q0.tolist(), "initial_velocity": v0.tolist(),
+            }
+            env = client.create_env("arm", seed=0, config=config)["env_id"]
+            client.step(env, tau.tolist())
+            state = np.array(client.state(env)["state"])
+            client.delete(env)
+            dt = client.plant("arm")["spec"]["dt"]
+            q, v = pinocchio_motion(model, q0, v0, tau, dt)
+            errors.append(max(np.abs(state[:n] - q).max(), np.abs(state[n:] - v).max()))
+        worst[trial] = errors
+        # Each halving of h halves the error (first order; measured 1.99-2.01 on every robot):
+        # the ratio within [1.9, 2.1], which a wrong term (an error that does not shrink with
+        # h, ratio ~1) or a second-order step (ratio 4) falls outside of.
+        for coarse, fine in zip(errors, errors[1:]):
+            assert 1.9 < coarse / fine < 2.1, f"{robot}: errors at 4, 8, 16 substeps {errors}"
+    print(f"{robot}: errors at 4, 8, 16 substeps " + "; ".join(
+        ", ".join(f"{e:.2e}" for e in errors) for errors in worst.values()))

@@ -73,7 +73,7 @@ pub const GENERIC_ENTRY: super::PlantEntry = super::PlantEntry {
     id: GENERIC_ID,
     description: GENERIC_DESCRIPTION,
     default_config: include_str!("../../../configs/arm.toml"),
-    training_defaults: None,
+    training_defaults: Some(include_str!("../../../configs/training/arm.toml")),
     urdf: None,
     path_keys: &["urdf", "srdf"],
     named_files,
