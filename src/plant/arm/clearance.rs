@@ -14,7 +14,7 @@
 //! neighbour's neighbour where they meet, and reporting it at every step would say nothing.
 
 use nalgebra::{Isometry3, Vector3};
-use rapier3d_f64::math::{Pose, Vector};
+use rapier3d_f64::math::{Pose, Rotation, Vector};
 use rapier3d_f64::parry::query;
 use rapier3d_f64::parry::shape::{Ball, Capsule, Cuboid, Cylinder, HalfSpace, SharedShape};
 use rapier3d_f64::prelude::{
@@ -25,7 +25,6 @@ use crate::error::{Error, Result};
 use crate::plant::arm::Obstacle;
 use crate::plant::arm::description::{ArmDescription, Collision, Primitive, urdf_pose};
 use crate::plant::arm::rigid_body::RigidBodyModel;
-use crate::plant::arm::sim::pose;
 
 /// The name the reports give the ground.
 pub const GROUND: &str = "ground";
@@ -158,6 +157,16 @@ fn mesh_hull(filename: &str, scale: &[f64; 3], owner: &str) -> Result<SharedShap
     }
     SharedShape::convex_hull(&points)
         .ok_or_else(|| bad(format!("its {} vertices span no volume", points.len())))
+}
+
+/// rapier's pose of an nalgebra isometry.
+pub(crate) fn pose(iso: &nalgebra::Isometry3<f64>) -> Pose {
+    let t = iso.translation.vector;
+    let q = iso.rotation.quaternion();
+    Pose::from_parts(
+        Vector::new(t.x, t.y, t.z),
+        Rotation::from_xyzw(q.i, q.j, q.k, q.w),
+    )
 }
 
 /// The signed distance between two posed shapes (negative: the penetration depth).

@@ -19,18 +19,8 @@ use rapier3d_f64::prelude::{
     PhysicsWorld, RigidBodyBuilder, RigidBodyHandle,
 };
 
-use crate::plant::arm::clearance::ArmGeometry;
+use crate::plant::arm::clearance::{ArmGeometry, pose};
 use crate::plant::arm::description::{ArmDescription, JointKind};
-
-/// rapier's pose of an nalgebra isometry.
-pub(crate) fn pose(iso: &nalgebra::Isometry3<f64>) -> Pose {
-    let t = iso.translation.vector;
-    let q = iso.rotation.quaternion();
-    Pose::from_parts(
-        Vector::new(t.x, t.y, t.z),
-        Rotation::from_xyzw(q.i, q.j, q.k, q.w),
-    )
-}
 
 fn vector(v: &nalgebra::Vector3<f64>) -> Vector {
     Vector::new(v.x, v.y, v.z)
