@@ -441,16 +441,17 @@ async function live(body) {
   return reply;
 }
 
-async function newEpisode() {
+async function newEpisode(playing = false) {
   $('start').disabled = true;
   try {
-    return await startEpisode();
+    return await startEpisode(playing);
   } finally {
     $('start').disabled = false;
   }
 }
 
-async function startEpisode() {
+/** A new episode of the chosen plant and controller, playing when `playing`. */
+async function startEpisode(playing = false) {
   const plant = $('plant').value;
   const choice = $('controller').value;
   const controller = choice === 'manual' ? 'zero' : choice;
@@ -473,7 +474,7 @@ async function startEpisode() {
   view.plots = {};
   $('plots').replaceChildren();
   clearWorld();
-  const started = await live({ controller, seed, playing: false, ...pace() });
+  const started = await live({ controller, seed, playing, ...pace() });
   if (isArm(plant)) {
     const arm = await armDescription(plant, robot);
     const { labels: joints, limits } = arm;
@@ -653,7 +654,7 @@ function guard(action) {
 }
 
 $('plant').addEventListener('change', fillControllers);
-$('start').addEventListener('click', guard(newEpisode));
+$('start').addEventListener('click', guard(() => newEpisode()));
 $('play').addEventListener('click', guard(() => live({ playing: !view.playing, ...pace() })));
 $('step').addEventListener('click', guard(() => live({ steps: Number($('step-count').value) || 1 })));
 $('speed').addEventListener('change', guard(() => (view.envId ? live(pace()) : Promise.resolve())));
@@ -687,6 +688,9 @@ Promise.all([json('GET', '/v1/robots'), json('GET', '/v1/urdf-files')]).then(([{
 
 resize();
 fillControllers();
+// A newcomer sees the paper's arm track its reference at once: an episode with the reference
+// controller, playing in real time (New episode replaces it).
+guard(() => newEpisode(true))();
 listRuns();
 setInterval(listRuns, 5000);
 requestAnimationFrame(frame);

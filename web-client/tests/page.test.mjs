@@ -1,5 +1,6 @@
 // The browser client in a real browser (Debian's Chromium, driven by playwright-core), against
-// a server this test starts: an arm episode with the reference controller must draw the arm
+// a server this test starts: the page must play an arm episode on load; an arm episode with the
+// reference controller must draw the arm
 // (its blue in the arm's screen box, pixels changing as it moves), show exactly the joint
 // angles `GET /v1/envs/{id}/state` reports, and plot every step; a published robot (the Panda,
 // through the `arm` plant) must be drawn from its meshes with its 7 joints, and a URDF file of the
@@ -114,11 +115,16 @@ async function main() {
 
     await page.goto(`${url}/#token=${TOKEN}`);
     assert.equal(new URL(page.url()).hash, '', 'the token leaves the address bar');
+    // On load the page plays an episode of the paper's arm with the reference controller.
+    await page.waitForFunction(() => window.mtlhrl.envId && window.mtlhrl.playing && window.mtlhrl.frames >= 20, null, { timeout: 30_000 });
+    const first = await page.evaluate(() => ({ plant: window.mtlhrl.plant, controller: document.getElementById('controller').value, envId: window.mtlhrl.envId }));
+    assert.deepEqual([first.plant, first.controller], ['arm5dof', 'reference']);
     // An arm episode with the reference controller, stepped STEPS times while paused.
     await page.selectOption('#plant', 'arm5dof');
     await page.selectOption('#controller', 'reference');
     await page.click('#start');
-    await page.waitForFunction(() => window.mtlhrl.envId && window.mtlhrl.frames >= 1);
+    await page.waitForFunction((id) => window.mtlhrl.envId && window.mtlhrl.envId !== id && window.mtlhrl.frames >= 1, first.envId);
+    assert.equal(await page.evaluate(() => window.mtlhrl.playing), false, 'a new episode starts paused');
     await page.fill('#step-count', String(STEPS));
     await page.click('#step');
     await page.waitForFunction((n) => window.mtlhrl.last && window.mtlhrl.last.step === n, STEPS);
