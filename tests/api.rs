@@ -41,6 +41,36 @@ async fn health_plants_and_specs() {
     );
     assert_eq!(spec["spec"]["observation_space"]["low"][0], Value::Null);
     assert_eq!(spec["config"]["substeps"], 4);
+    // Its controllers, from the one table (src/control/mod.rs), and each one runs a live
+    // episode; hyperchaos8d's are its own.
+    let names = |spec: &Value| -> Vec<String> {
+        spec["controllers"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c["name"].as_str().unwrap().to_string())
+            .collect()
+    };
+    assert_eq!(
+        names(&spec),
+        ["reference", "computed_torque", "pd", "zero", "random"]
+    );
+    for controller in names(&spec) {
+        let id = create(&r, json!({"plant": "arm5dof"})).await;
+        let (status, reply) = post(
+            &r,
+            &format!("/v1/envs/{id}/live"),
+            json!({"controller": controller, "steps": 2}),
+        )
+        .await;
+        assert_eq!(status, StatusCode::CREATED, "{controller}: {reply}");
+        assert_eq!(reply["frame"]["step"], 2, "{controller}: {reply}");
+    }
+    let (_, chaos) = get(&r, "/v1/plants/hyperchaos8d").await;
+    assert_eq!(
+        names(&chaos),
+        ["reference", "feedback_lqr", "zero", "random"]
+    );
     let (status, reply) = get(&r, "/v1/plants/nope").await;
     assert_error(status, &reply, StatusCode::NOT_FOUND, "unknown_plant");
     let (status, reply) = get(&r, "/nowhere").await;

@@ -171,6 +171,18 @@ pub struct PlantDetail {
     pub config: toml::Table,
     /// The model's dimensions.
     pub model: ModelDims,
+    /// The controllers that apply to it (`"controller"` of a live episode or an evaluation;
+    /// also a run of this plant, `run:ID`), as `mtlhrl plants` lists them.
+    pub controllers: Vec<ControllerInfo>,
+}
+
+/// A controller of `GET /v1/plants/{plant}`.
+#[derive(Serialize, ToSchema)]
+pub struct ControllerInfo {
+    /// Its name.
+    pub name: String,
+    /// What it is.
+    pub description: String,
 }
 
 /// Body of `POST /v1/envs`.

@@ -7,7 +7,7 @@ use axum::response::{IntoResponse, Response};
 
 use crate::api::PLANTS_TAG;
 use crate::api::dto::{
-    ModelDims, PlantDetail, PlantId, PlantList, RobotInfo, RobotJoint, RobotList,
+    ControllerInfo, ModelDims, PlantDetail, PlantId, PlantList, RobotInfo, RobotJoint, RobotList,
 };
 use crate::api::error::{ApiError, ErrorReply, TokenErrors};
 use crate::plant;
@@ -89,7 +89,15 @@ pub fn robot_info(
 pub async fn plant_spec(Path(id): Path<String>) -> Result<Json<PlantDetail>, ApiError> {
     let plant = plant::build_plant(&id, &toml::Table::new())?;
     let model = plant.dynamics();
+    let controllers = crate::control::controllers_for(plant.as_ref(), &Default::default())
+        .into_iter()
+        .map(|entry| ControllerInfo {
+            name: entry.name.into(),
+            description: entry.description.into(),
+        })
+        .collect();
     Ok(Json(PlantDetail {
+        controllers,
         spec: plant.spec().clone(),
         config: plant::effective_config(&id, &toml::Table::new())?,
         model: ModelDims {

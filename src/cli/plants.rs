@@ -46,8 +46,8 @@ pub fn run(args: &PlantsArgs) -> Result<()> {
         );
     }
     println!("\ncontrollers for `mtlhrl eval --controller`:");
-    for (name, what) in mtlhrl::control::CONTROLLERS {
-        println!("  {name:<10} {what}");
+    for entry in mtlhrl::control::CONTROLLERS {
+        println!("  {:<15} {}", entry.name, entry.description);
     }
     Ok(())
 }

@@ -53,30 +53,86 @@ pub fn check_times(observations: &[Vec<f64>], times: &[f64]) -> Result<()> {
     Ok(())
 }
 
-/// The controllers `build_controller` knows, with one line on each.
-pub const CONTROLLERS: &[(&str, &str)] = &[
-    (
-        "reference",
-        "the plant's model-based reference: feedback_lqr (fully actuated) or computed_torque (second order)",
-    ),
-    (
-        "feedback_lqr",
-        "feedback linearization + LQR on the linearization (hyperchaos8d)",
-    ),
-    (
-        "computed_torque",
-        "computed torque with PD error dynamics (arm5dof, arm)",
-    ),
-    (
-        "pd",
-        "PD + gravity compensation, inertia-scaled gains (arm5dof, arm; in process)",
-    ),
-    ("zero", "u = 0 always"),
-    (
-        "random",
-        "actions uniform in the action space (the 0 of normalized returns)",
-    ),
+/// One controller [`build_controller`] knows: the one place to add a controller.
+pub struct ControllerEntry {
+    /// Its name (`--controller NAME`, the API's `"controller"`).
+    pub name: &'static str,
+    /// One line on what it is.
+    pub description: &'static str,
+    /// Builds it for a plant; an error where it does not apply to that plant.
+    pub build: fn(&dyn Plant, &ControllerConfig) -> Result<Box<dyn Controller>>,
+}
+
+/// Every controller, in the order listings show them.
+pub const CONTROLLERS: &[ControllerEntry] = &[
+    ControllerEntry {
+        name: "reference",
+        description: "the plant's model-based reference: feedback_lqr (fully actuated) or computed_torque (second order)",
+        build: |plant, config| model_based("reference", plant, config),
+    },
+    ControllerEntry {
+        name: "feedback_lqr",
+        description: "feedback linearization + LQR on the linearization (hyperchaos8d)",
+        build: |plant, config| model_based("feedback_lqr", plant, config),
+    },
+    ControllerEntry {
+        name: "computed_torque",
+        description: "computed torque with PD error dynamics (arm5dof, arm)",
+        build: |plant, config| model_based("computed_torque", plant, config),
+    },
+    ControllerEntry {
+        name: "pd",
+        description: "PD + gravity compensation, inertia-scaled gains (arm5dof, arm; in process)",
+        build: |plant, config| {
+            let space = &plant.spec().action_space;
+            Ok(Box::new(computed_torque::PdGravity::new(
+                plant.dynamics(),
+                space,
+                &config.pd,
+            )?))
+        },
+    },
+    ControllerEntry {
+        name: "zero",
+        description: "u = 0 always",
+        build: |plant, _| {
+            Ok(Box::new(Zero {
+                dim: plant.spec().action_space.dim(),
+            }))
+        },
+    },
+    ControllerEntry {
+        name: "random",
+        description: "actions uniform in the action space (the 0 of normalized returns)",
+        build: |plant, _| {
+            Ok(Box::new(UniformRandom {
+                space: plant.spec().action_space.clone(),
+                stream: GaussianStream::new(0, StreamId::Controller),
+            }))
+        },
+    },
 ];
+
+/// The model-based controller `name` for `plant`, as [`build_model_based`] builds it.
+fn model_based(
+    name: &str,
+    plant: &dyn Plant,
+    config: &ControllerConfig,
+) -> Result<Box<dyn Controller>> {
+    let spec = plant.spec();
+    build_model_based(name, plant.dynamics(), &spec.action_space, spec.dt, config)
+}
+
+/// The controllers that apply to `plant` with `config`: those that build for it.
+pub fn controllers_for(
+    plant: &dyn Plant,
+    config: &ControllerConfig,
+) -> Vec<&'static ControllerEntry> {
+    CONTROLLERS
+        .iter()
+        .filter(|entry| (entry.build)(plant, config).is_ok())
+        .collect()
+}
 
 /// Configs of the controllers, the `[controller]` section of a run config.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -97,30 +153,19 @@ pub fn build_controller(
     plant: &dyn Plant,
     config: &ControllerConfig,
 ) -> Result<Box<dyn Controller>> {
-    let space = plant.spec().action_space.clone();
-    let model = plant.dynamics();
-    match name {
-        "reference" | "feedback_lqr" | "computed_torque" => {
-            build_model_based(name, model, &space, plant.spec().dt, config)
-        }
-        "pd" => Ok(Box::new(computed_torque::PdGravity::new(
-            model, &space, &config.pd,
-        )?)),
-        "zero" => Ok(Box::new(Zero { dim: space.dim() })),
-        "random" => Ok(Box::new(UniformRandom {
-            space,
-            stream: GaussianStream::new(0, StreamId::Controller),
-        })),
-        other => Err(Error::UnknownController {
-            name: other.into(),
+    let entry = CONTROLLERS
+        .iter()
+        .find(|entry| entry.name == name)
+        .ok_or_else(|| Error::UnknownController {
+            name: name.into(),
             plant: plant.spec().id.clone(),
             available: CONTROLLERS
                 .iter()
-                .map(|(n, _)| *n)
+                .map(|entry| entry.name)
                 .collect::<Vec<_>>()
                 .join(", "),
-        }),
-    }
+        })?;
+    (entry.build)(plant, config)
 }
 
 /// The model-based controller `name` (`reference`, `feedback_lqr` or `computed_torque`) for a
@@ -193,5 +238,39 @@ impl Controller for UniformRandom {
 pub(crate) fn clip_to(space: &BoxSpace, u: &mut [f64]) {
     for (i, v) in u.iter_mut().enumerate() {
         *v = v.clamp(space.low[i], space.high[i]);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_plant_lists_the_controllers_that_build_for_it() {
+        let names = |id: &str| -> Vec<&str> {
+            let plant = crate::plant::build_plant(id, &toml::Table::new()).unwrap();
+            controllers_for(plant.as_ref(), &ControllerConfig::default())
+                .into_iter()
+                .map(|entry| entry.name)
+                .collect()
+        };
+        // Fully actuated: its feedback linearization; second order: computed torque and PD.
+        assert_eq!(
+            names("hyperchaos8d"),
+            ["reference", "feedback_lqr", "zero", "random"]
+        );
+        let arm = ["reference", "computed_torque", "pd", "zero", "random"];
+        assert_eq!(names("arm5dof"), arm);
+        assert_eq!(names("arm"), arm);
+        // Every name once, and each one builds by name.
+        let mut all: Vec<&str> = CONTROLLERS.iter().map(|e| e.name).collect();
+        all.sort();
+        all.dedup();
+        assert_eq!(all.len(), CONTROLLERS.len());
+        let plant = crate::plant::build_plant("arm5dof", &toml::Table::new()).unwrap();
+        let err = build_controller("lqg", plant.as_ref(), &ControllerConfig::default())
+            .err()
+            .unwrap();
+        assert!(matches!(err, Error::UnknownController { .. }), "{err}");
     }
 }

@@ -20,12 +20,6 @@ const TRAIL_POINTS = 600;
 const COLORS = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e', '#17becf', '#8c564b', '#e377c2'];
 
 // Controllers per plant, as `mtlhrl plants` lists them; `manual` is `zero` with the sliders.
-const ARM_CONTROLLERS = ['reference', 'computed_torque', 'pd', 'manual', 'zero', 'random'];
-const CONTROLLERS = {
-  arm5dof: ARM_CONTROLLERS,
-  arm: ARM_CONTROLLERS,
-  hyperchaos8d: ['reference', 'feedback_lqr', 'zero', 'random'],
-};
 // What the noise and disturbance switches set when off (the plant file's keys).
 const ARM_QUIET = { process_noise_variance: 0, actuator_noise_std: 0, sensor_noise_variance: 0 };
 const QUIET = { arm5dof: ARM_QUIET, arm: ARM_QUIET, hyperchaos8d: { process_noise_variance: 0 } };
@@ -548,11 +542,19 @@ async function sendOffsets() {
   }
 }
 
-function fillControllers() {
+// Each plant's controllers as the server lists them (`GET /v1/plants/{plant}`), asked once.
+const plantControllers = {};
+
+async function fillControllers() {
   const plant = $('plant').value;
   $('robot-choice').hidden = plant !== 'arm';
+  plantControllers[plant] ??= json('GET', `/v1/plants/${plant}`).then((d) => d.controllers.map((c) => c.name));
+  const names = [...await plantControllers[plant]];
+  if ($('plant').value !== plant) return;
+  // `manual` is the page's own: zero torque plus the sliders' (the arms), before the baselines.
+  if (isArm(plant)) names.splice(names.includes('zero') ? names.indexOf('zero') : names.length, 0, 'manual');
   const select = $('controller');
-  select.replaceChildren(...CONTROLLERS[plant].map((name) => new Option(name, name)));
+  select.replaceChildren(...names.map((name) => new Option(name, name)));
   // The daemon's runs of this plant with a checkpoint, when the server trains.
   json('GET', '/v1/runs').then(({ runs }) => {
     for (const run of runs) {
@@ -653,7 +655,7 @@ function guard(action) {
   return () => action().catch((e) => status(e instanceof ApiFailure ? e.message : String(e), true));
 }
 
-$('plant').addEventListener('change', fillControllers);
+$('plant').addEventListener('change', guard(fillControllers));
 $('start').addEventListener('click', guard(() => newEpisode()));
 $('play').addEventListener('click', guard(() => live({ playing: !view.playing, ...pace() })));
 $('step').addEventListener('click', guard(() => live({ steps: Number($('step-count').value) || 1 })));
@@ -687,10 +689,12 @@ Promise.all([json('GET', '/v1/robots'), json('GET', '/v1/urdf-files')]).then(([{
 }).catch((e) => console.warn(e));
 
 resize();
-fillControllers();
 // A newcomer sees the paper's arm track its reference at once: an episode with the reference
 // controller, playing in real time (New episode replaces it).
-guard(() => newEpisode(true))();
+guard(async () => {
+  await fillControllers();
+  await newEpisode(true);
+})();
 listRuns();
 setInterval(listRuns, 5000);
 requestAnimationFrame(frame);

@@ -119,6 +119,11 @@ async function main() {
     await page.waitForFunction(() => window.mtlhrl.envId && window.mtlhrl.playing && window.mtlhrl.frames >= 20, null, { timeout: 30_000 });
     const first = await page.evaluate(() => ({ plant: window.mtlhrl.plant, controller: document.getElementById('controller').value, envId: window.mtlhrl.envId }));
     assert.deepEqual([first.plant, first.controller], ['arm5dof', 'reference']);
+    // The controllers offered are the server's for the plant, and the page's own `manual`.
+    const listed = await page.$$eval('#controller option', (options) => options.map((o) => o.value));
+    const offered = (await api(url, '/v1/plants/arm5dof')).controllers.map((c) => c.name);
+    assert.deepEqual(listed.filter((n) => n !== 'manual' && !n.startsWith('run:')), offered);
+    assert.ok(listed.includes('manual'), `${listed}`);
     // An arm episode with the reference controller, stepped STEPS times while paused.
     await page.selectOption('#plant', 'arm5dof');
     await page.selectOption('#controller', 'reference');
