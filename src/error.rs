@@ -87,13 +87,60 @@ pub enum Error {
         /// The service's message.
         message: String,
     },
-    /// Reading or writing a file (checkpoint, replay buffer, plot, report, run log) failed.
+    /// Reading or writing a file (checkpoint, replay buffer, plot, report, run log) failed:
+    /// the operating system's error kept as the source.
+    #[error("I/O error: {path}: {source}")]
+    File {
+        /// The file or directory (with what was being done to it, where that helps).
+        path: String,
+        /// What the operating system said.
+        #[source]
+        source: IoError,
+    },
+    /// Another exchange with the outside world failed: a child process, a serialization, a
+    /// benchmark's peer.
     #[error("I/O error: {0}")]
     Io(String),
     /// A reset's `initial_state` lies outside what the plant admits (joint limits, the
     /// divergence bound).
     #[error("initial_state: {0}")]
     InitialState(String),
+}
+
+/// An operating system's I/O error, shared so that [`Error`] stays `Clone`; two are equal when
+/// their kinds and messages are.
+#[derive(Clone, Debug)]
+pub struct IoError(pub std::sync::Arc<std::io::Error>);
+
+impl std::fmt::Display for IoError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.0.fmt(f)
+    }
+}
+
+impl std::error::Error for IoError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        self.0.source()
+    }
+}
+
+impl PartialEq for IoError {
+    fn eq(&self, other: &Self) -> bool {
+        self.0.kind() == other.0.kind() && self.0.to_string() == other.0.to_string()
+    }
+}
+
+/// The [`Error::File`] of an I/O error on `path` (`.map_err(io_at(&path))`).
+pub fn io_at(path: &std::path::Path) -> impl Fn(std::io::Error) -> Error + '_ {
+    move |e| io_on(path.display(), e)
+}
+
+/// The [`Error::File`] of an I/O error on `what` (a path and what was done to it).
+pub fn io_on(what: impl std::fmt::Display, e: std::io::Error) -> Error {
+    Error::File {
+        path: what.to_string(),
+        source: IoError(std::sync::Arc::new(e)),
+    }
 }
 
 /// Shorthand for results with the library's error.
@@ -115,5 +162,29 @@ pub fn check_vector(what: &'static str, values: &[f64], want: usize) -> Result<(
             value: values[index].to_string(),
         }),
         None => Ok(()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_file_error_keeps_the_operating_system_s_error_as_its_source() {
+        let read = std::fs::read("/nonexistent/mtlhrl/checkpoint").unwrap_err();
+        let error = io_at(std::path::Path::new("/nonexistent/mtlhrl/checkpoint"))(read);
+        assert_eq!(
+            error.to_string(),
+            "I/O error: /nonexistent/mtlhrl/checkpoint: No such file or directory (os error 2)"
+        );
+        let source = std::error::Error::source(&error).expect("a source");
+        let io = source.downcast_ref::<IoError>().expect("the I/O error");
+        assert_eq!(io.0.kind(), std::io::ErrorKind::NotFound);
+        assert_eq!(error.clone(), error);
+        let other = io_on(
+            "elsewhere",
+            std::io::Error::from(std::io::ErrorKind::NotFound),
+        );
+        assert_ne!(other, error);
     }
 }

@@ -135,9 +135,8 @@ impl AppState {
         if let Some(dir) = &config.data_dir {
             let exe = match &config.runner {
                 Some(exe) => exe.clone(),
-                None => std::env::current_exe().map_err(|e| {
-                    crate::Error::Io(format!("cannot find the running binary: {e}"))
-                })?,
+                None => std::env::current_exe()
+                    .map_err(|e| crate::error::io_on("cannot find the running binary", e))?,
             };
             let runs = crate::runs::RunManager::open(dir, exe, config.max_runs)?;
             runs.start();

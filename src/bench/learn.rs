@@ -431,7 +431,7 @@ pub fn torch_rates(python: &str, updates: u64, algos: &[&str]) -> Result<serde_j
         .args(["--updates", &updates.to_string()])
         .args(["--algos", &algos.join(",")])
         .output()
-        .map_err(|e| crate::Error::Io(format!("cannot run {python} {}: {e}", script.display())))?;
+        .map_err(|e| crate::error::io_on(format!("cannot run {python} {}", script.display()), e))?;
     if !out.status.success() {
         return Err(crate::Error::Io(format!(
             "{} failed: {}",
@@ -439,8 +439,7 @@ pub fn torch_rates(python: &str, updates: u64, algos: &[&str]) -> Result<serde_j
             String::from_utf8_lossy(&out.stderr)
         )));
     }
-    serde_json::from_slice(&out.stdout)
-        .map_err(|e| crate::Error::Io(format!("{}: {e}", script.display())))
+    serde_json::from_slice(&out.stdout).map_err(|e| Error::Io(format!("{}: {e}", script.display())))
 }
 
 #[cfg(test)]

@@ -152,7 +152,7 @@ pub fn reference_throughput(
         ])
         .args(extra)
         .output()
-        .map_err(|e| Error::Io(format!("cannot run {python} {}: {e}", script.display())))?;
+        .map_err(|e| crate::error::io_on(format!("cannot run {python} {}", script.display()), e))?;
     if !output.status.success() {
         return Err(Error::Io(format!(
             "{} failed: {}",

@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 use crate::error::{Error, Result};
 
 fn io_error(e: std::io::Error) -> Error {
-    Error::Io(format!("benchmark connection: {e}"))
+    crate::error::io_on("benchmark connection", e)
 }
 
 /// One HTTP/1.1 connection, kept alive unless the server closes it (werkzeug's development
@@ -463,7 +463,7 @@ pub fn start_python_server(python: &str, script: &str, args: &[String]) -> Resul
         .stdout(Stdio::piped())
         .stderr(Stdio::null())
         .spawn()
-        .map_err(|e| Error::Io(format!("cannot run {python} {}: {e}", script.display())))?;
+        .map_err(|e| crate::error::io_on(format!("cannot run {python} {}", script.display()), e))?;
     let mut line = String::new();
     BufReader::new(child.stdout.take().expect("piped"))
         .read_line(&mut line)

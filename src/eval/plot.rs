@@ -2,6 +2,7 @@
 //! Euclidean error norm over seeds, and the control signals. Text uses the DejaVu Sans font
 //! compiled into the binary, so a bare machine without system fonts still draws labels.
 
+use crate::error::io_on;
 use std::path::Path;
 use std::sync::Once;
 
@@ -192,7 +193,7 @@ pub fn plot_evaluation(
         .first()
         .ok_or_else(|| Error::Io("nothing to plot".into()))?;
     std::fs::create_dir_all(dir)
-        .map_err(|e| Error::Io(format!("cannot create {}: {e}", dir.display())))?;
+        .map_err(|e| io_on(format!("cannot create {}", dir.display()), e))?;
     let blue = BLUE.to_rgba();
     let red = RED.to_rgba();
     // One panel per tracked component (the arm's joint positions, the 8-D plant's states).
@@ -361,7 +362,7 @@ pub fn plot_learning_curves(
     runs: &[LearningCurve],
 ) -> Result<()> {
     std::fs::create_dir_all(dir)
-        .map_err(|e| Error::Io(format!("cannot create {}: {e}", dir.display())))?;
+        .map_err(|e| io_on(format!("cannot create {}", dir.display()), e))?;
     let panel = |x: usize, x_label: &str| Panel {
         title: format!("{y_label} against {x_label}"),
         x_label: x_label.into(),
@@ -424,7 +425,7 @@ pub fn plot_overlay(
     columns: usize,
 ) -> Result<()> {
     std::fs::create_dir_all(dir)
-        .map_err(|e| Error::Io(format!("cannot create {}: {e}", dir.display())))?;
+        .map_err(|e| io_on(format!("cannot create {}", dir.display()), e))?;
     let dashed = |points, color, width, label| Line {
         points,
         color,

@@ -4,6 +4,7 @@
 //! and renamed into it, so a crash never leaves a half-written checkpoint behind (nor, with
 //! [`recover`], none at all).
 
+use crate::error::io_at;
 use std::path::{Path, PathBuf};
 
 use burn::module::{Module, ModuleMapper, Param, ParamId};
@@ -19,7 +20,8 @@ use crate::learn::target::parameter_ids;
 /// The sidecar's file name.
 pub const STATE_FILE: &str = "state.json";
 
-fn io(path: &Path, e: impl std::fmt::Display) -> Error {
+/// A file that was read or written but whose contents do not fit (a record, a state).
+fn bad_file(path: &Path, e: impl std::fmt::Display) -> Error {
     Error::Io(format!("{}: {e}", path.display()))
 }
 
@@ -32,7 +34,9 @@ pub fn save_network<M: Module + ModuleSnapshot>(
 ) -> Result<(String, Vec<u64>)> {
     let path = dir.join(format!("{name}.safetensors"));
     let mut store = SafetensorsStore::from_file(&path);
-    network.save_into(&mut store).map_err(|e| io(&path, e))?;
+    network
+        .save_into(&mut store)
+        .map_err(|e| bad_file(&path, e))?;
     let ids = parameter_ids(network).iter().map(|id| id.val()).collect();
     Ok((name.to_string(), ids))
 }
@@ -47,15 +51,20 @@ pub fn load_network<M: Module + ModuleSnapshot>(
 ) -> Result<M> {
     let path = dir.join(format!("{name}.safetensors"));
     if !path.is_file() {
-        return Err(io(&path, "missing from the checkpoint"));
+        return Err(bad_file(&path, "missing from the checkpoint"));
     }
     let mut store = SafetensorsStore::from_file(&path);
-    let result = network.load_from(&mut store).map_err(|e| io(&path, e))?;
+    let result = network
+        .load_from(&mut store)
+        .map_err(|e| bad_file(&path, e))?;
     if !result.is_success() || !result.missing.is_empty() || !result.unused.is_empty() {
-        return Err(io(&path, format!("does not fit the network: {result:?}")));
+        return Err(bad_file(
+            &path,
+            format!("does not fit the network: {result:?}"),
+        ));
     }
     if ids.len() != parameter_ids(&network).len() {
-        return Err(io(
+        return Err(bad_file(
             &path,
             "parameter ids in state.json do not fit the network",
         ));
@@ -77,7 +86,7 @@ pub fn named_ids<'a>(ids: &'a [(String, Vec<u64>)], name: &str, dir: &Path) -> R
         .find(|(n, _)| n == name)
         .map(|(_, ids)| ids.as_slice())
         .ok_or_else(|| {
-            io(
+            bad_file(
                 &dir.join(STATE_FILE),
                 format!("no parameter ids for {name}"),
             )
@@ -89,8 +98,8 @@ pub fn save_optimizer(optimizer: &ModuleOptimizer, dir: &Path, name: &str) -> Re
     let path = dir.join(format!("{name}.optim"));
     let bytes = optimizer
         .into_bytes()
-        .map_err(|e| io(&path, format!("{e:?}")))?;
-    std::fs::write(&path, &bytes[..]).map_err(|e| io(&path, e))
+        .map_err(|e| bad_file(&path, format!("{e:?}")))?;
+    std::fs::write(&path, &bytes[..]).map_err(io_at(&path))
 }
 
 /// Loads an optimizer's state from `dir/name.optim` into `optimizer` (built with the same config).
@@ -100,17 +109,17 @@ pub fn load_optimizer(
     name: &str,
 ) -> Result<ModuleOptimizer> {
     let path = dir.join(format!("{name}.optim"));
-    let bytes = std::fs::read(&path).map_err(|e| io(&path, e))?;
+    let bytes = std::fs::read(&path).map_err(io_at(&path))?;
     optimizer
         .from_bytes(burn::tensor::Bytes::from_bytes_vec(bytes))
-        .map_err(|e| io(&path, format!("{e:?}")))
+        .map_err(|e| bad_file(&path, format!("{e:?}")))
 }
 
 /// Writes `state` as the sidecar of `dir`.
 pub fn save_state<T: Serialize>(state: &T, dir: &Path) -> Result<()> {
     let path = dir.join(STATE_FILE);
-    let text = serde_json::to_string_pretty(state).map_err(|e| io(&path, e))?;
-    std::fs::write(&path, text).map_err(|e| io(&path, e))
+    let text = serde_json::to_string_pretty(state).map_err(|e| bad_file(&path, e))?;
+    std::fs::write(&path, text).map_err(io_at(&path))
 }
 
 /// Reads the sidecar of `dir`, first putting back the previous checkpoint if a write was cut off
@@ -124,8 +133,8 @@ pub fn load_state<T: DeserializeOwned>(dir: &Path) -> Result<T> {
 /// process, its writer, may be swapping right now (a recovery there would undo its swap).
 pub fn read_state<T: DeserializeOwned>(dir: &Path) -> Result<T> {
     let path = dir.join(STATE_FILE);
-    let text = std::fs::read_to_string(&path).map_err(|e| io(&path, e))?;
-    serde_json::from_str(&text).map_err(|e| io(&path, e))
+    let text = std::fs::read_to_string(&path).map_err(io_at(&path))?;
+    serde_json::from_str(&text).map_err(|e| bad_file(&path, e))
 }
 
 /// The staging directory and the previous checkpoint's place beside checkpoint `dir`:
@@ -149,7 +158,7 @@ pub fn recover(dir: &Path) -> Result<bool> {
     if dir.exists() || !old.is_dir() {
         return Ok(false);
     }
-    std::fs::rename(&old, dir).map_err(|e| io(&old, e))?;
+    std::fs::rename(&old, dir).map_err(io_at(&old))?;
     Ok(true)
 }
 
@@ -180,13 +189,13 @@ fn write_stopping_after(
     recover(dir)?;
     let (staging, old) = siblings(dir);
     let parent = dir.parent().unwrap_or(Path::new("."));
-    std::fs::create_dir_all(parent).map_err(|e| io(parent, e))?;
+    std::fs::create_dir_all(parent).map_err(io_at(parent))?;
     for stale in [&staging, &old] {
         if stale.exists() {
-            std::fs::remove_dir_all(stale).map_err(|e| io(stale, e))?;
+            std::fs::remove_dir_all(stale).map_err(io_at(stale))?;
         }
     }
-    std::fs::create_dir_all(&staging).map_err(|e| io(&staging, e))?;
+    std::fs::create_dir_all(&staging).map_err(io_at(&staging))?;
     write(&staging)?;
     if stop == Some(Stage::Staged) {
         return Ok(());
@@ -201,7 +210,7 @@ pub fn move_in(dir: &Path, source: &Path) -> Result<()> {
     recover(dir)?;
     let (_, old) = siblings(dir);
     if old.exists() {
-        std::fs::remove_dir_all(&old).map_err(|e| io(&old, e))?;
+        std::fs::remove_dir_all(&old).map_err(io_at(&old))?;
     }
     swap_in(dir, source, None)
 }
@@ -210,17 +219,17 @@ pub fn move_in(dir: &Path, source: &Path) -> Result<()> {
 fn swap_in(dir: &Path, source: &Path, stop: Option<Stage>) -> Result<()> {
     let (_, old) = siblings(dir);
     if dir.exists() {
-        std::fs::rename(dir, &old).map_err(|e| io(dir, e))?;
+        std::fs::rename(dir, &old).map_err(io_at(dir))?;
     }
     if stop == Some(Stage::MovedAside) {
         return Ok(());
     }
-    std::fs::rename(source, dir).map_err(|e| io(dir, e))?;
+    std::fs::rename(source, dir).map_err(io_at(dir))?;
     if stop == Some(Stage::SwappedIn) {
         return Ok(());
     }
     if old.exists() {
-        std::fs::remove_dir_all(&old).map_err(|e| io(&old, e))?;
+        std::fs::remove_dir_all(&old).map_err(io_at(&old))?;
     }
     Ok(())
 }
@@ -232,7 +241,7 @@ mod tests {
     fn write_version(version: u64) -> impl FnOnce(&Path) -> Result<()> {
         move |staging| {
             std::fs::write(staging.join("weights.bin"), vec![version as u8; 64])
-                .map_err(|e| io(staging, e))?;
+                .map_err(|e| bad_file(staging, e))?;
             save_state(&version, staging)
         }
     }
@@ -269,7 +278,7 @@ mod tests {
         }
         // A write that fails half-way leaves the previous checkpoint as it was.
         let failed = write_atomically(&dir, |staging| {
-            std::fs::write(staging.join("weights.bin"), [9u8; 8]).map_err(|e| io(staging, e))?;
+            std::fs::write(staging.join("weights.bin"), [9u8; 8]).map_err(io_at(staging))?;
             Err(Error::Io("disk full".into()))
         });
         assert!(failed.is_err());

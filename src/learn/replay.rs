@@ -389,7 +389,7 @@ impl Replay {
     /// Reads a buffer written by [`Replay::save`].
     pub fn load(path: &std::path::Path) -> crate::Result<Self> {
         let io = |e: String| crate::Error::Io(format!("{}: {e}", path.display()));
-        let raw = std::fs::read(path).map_err(|e| io(e.to_string()))?;
+        let raw = std::fs::read(path).map_err(crate::error::io_at(path))?;
         let (_, header) =
             safetensors::SafeTensors::read_metadata(&raw).map_err(|e| io(e.to_string()))?;
         let meta: SavedMeta = header

@@ -19,6 +19,7 @@
 //! plant's linearization (so baselines and reference controllers can be examined with the same
 //! yardstick), or for the controller's own linear closed loop (a law's own certificate).
 
+use crate::error::io_at;
 use std::path::Path;
 
 use nalgebra::{DMatrix, DVector};
@@ -465,8 +466,8 @@ pub fn write_stability(
     points: &[StabilityPoint],
     summary: &StabilitySummary,
 ) -> Result<Vec<String>> {
-    std::fs::create_dir_all(dir).map_err(|e| Error::Io(format!("{}: {e}", dir.display())))?;
-    let io = |e: std::io::Error| Error::Io(format!("{}: {e}", dir.display()));
+    std::fs::create_dir_all(dir).map_err(io_at(dir))?;
+    let io = io_at(dir);
     let mut csv = String::from("t,diverged,mean_v,ci_low,ci_high,bound\n");
     for p in points {
         csv.push_str(&format!(
@@ -474,9 +475,9 @@ pub fn write_stability(
             p.t, p.diverged, p.mean, p.low, p.high, p.bound
         ));
     }
-    std::fs::write(dir.join("stability.csv"), csv).map_err(io)?;
+    std::fs::write(dir.join("stability.csv"), csv).map_err(&io)?;
     let json = serde_json::to_string_pretty(summary).map_err(|e| Error::Io(e.to_string()))?;
-    std::fs::write(dir.join("stability.json"), json).map_err(io)?;
+    std::fs::write(dir.join("stability.json"), json).map_err(&io)?;
     let series = |f: &dyn Fn(&StabilityPoint) -> f64| -> Vec<(f64, f64)> {
         points.iter().map(|p| (p.t, f(p))).collect()
     };

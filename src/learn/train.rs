@@ -8,6 +8,7 @@
 //! episode k is reset with seed `1_000_000 (seed + 1) + k`, disjoint from the evaluation seeds
 //! 0..K-1.
 
+use crate::error::io_at;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -579,7 +580,7 @@ impl RunDir {
                 out.push('\n');
             }
         }
-        std::fs::write(&path, out).map_err(|e| Error::Io(format!("{}: {e}", path.display())))
+        std::fs::write(&path, out).map_err(io_at(&path))
     }
 
     fn append(&self, name: &str, line: &str) -> Result<()> {
@@ -588,8 +589,8 @@ impl RunDir {
             .append(true)
             .create(true)
             .open(&path)
-            .map_err(|e| Error::Io(format!("{}: {e}", path.display())))?;
-        writeln!(file, "{line}").map_err(|e| Error::Io(format!("{}: {e}", path.display())))
+            .map_err(io_at(&path))?;
+        writeln!(file, "{line}").map_err(io_at(&path))
     }
 }
 
@@ -639,7 +640,7 @@ fn table_differences(prefix: &str, a: &toml::Table, b: &toml::Table, out: &mut V
 
 /// Removes directory `dir` and what it holds.
 fn remove_dir(dir: &Path) -> Result<()> {
-    std::fs::remove_dir_all(dir).map_err(|e| Error::Io(format!("{}: {e}", dir.display())))
+    std::fs::remove_dir_all(dir).map_err(io_at(dir))
 }
 
 /// The seed of training episode `k`.
@@ -705,8 +706,7 @@ pub fn train(
     until: Option<u64>,
     observer: &mut dyn Observer,
 ) -> Result<TrainOutcome> {
-    std::fs::create_dir_all(&dir.root)
-        .map_err(|e| Error::Io(format!("{}: {e}", dir.root.display())))?;
+    std::fs::create_dir_all(&dir.root).map_err(io_at(&dir.root))?;
     let config_text = toml::to_string(&spec.table()?).map_err(|e| Error::Config(e.to_string()))?;
     let kernel = crate::learn::matmul_kernel();
     let mut kernels = vec![kernel.to_string()];
@@ -720,8 +720,7 @@ pub fn train(
                 differences.join(", ")
             )));
         }
-        std::fs::write(dir.file("config.toml"), &config_text)
-            .map_err(|e| Error::Io(format!("{}: {e}", dir.root.display())))?;
+        std::fs::write(dir.file("config.toml"), &config_text).map_err(io_at(&dir.root))?;
         let agent =
             spec.algorithm
                 .load_agent(plant, &spec.controller, &dir.checkpoint(), state.agent)?;
@@ -756,8 +755,7 @@ pub fn train(
                 dir.root.display()
             )));
         }
-        std::fs::write(dir.file("config.toml"), &config_text)
-            .map_err(|e| Error::Io(format!("{}: {e}", dir.root.display())))?;
+        std::fs::write(dir.file("config.toml"), &config_text).map_err(io_at(&dir.root))?;
         dir.trim_csv("curve.csv", CURVE_HEADER, 0, 0)?;
         dir.trim_csv("episodes.csv", EPISODE_HEADER, 1, 0)?;
         // Left by a run stopped before its first checkpoint.

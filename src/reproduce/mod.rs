@@ -13,7 +13,7 @@ pub mod table;
 
 use std::path::Path;
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, io_at};
 use grid::{Grid, Plan};
 
 /// The grid a command asks for; `None` fields take the directory's grid, or the defaults in a
@@ -32,11 +32,6 @@ pub struct GridRequest {
     pub overrides: Option<Vec<String>>,
 }
 
-/// An I/O error on `path`, as the module's errors name it.
-pub(crate) fn io(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
-    move |e| Error::Io(format!("{}: {e}", path.display()))
-}
-
 /// The grid in `root` as `request` asks for it: a new directory gets the requested grid (the
 /// defaults filling in) and its `grid.toml`; a directory that holds one continues it, or grows
 /// it ([`Grid::grows`]: more seeds, plants or algorithms, the runs done kept), and a request
@@ -48,7 +43,7 @@ pub fn prepare(root: &Path, request: &GridRequest) -> Result<Plan> {
             toml::from_str(&text).map_err(|e| Error::Config(format!("{}: {e}", path.display())))?,
         ),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => None,
-        Err(e) => return Err(io(&path)(e)),
+        Err(e) => return Err(io_at(&path)(e)),
     };
     let base = stored.clone().unwrap_or_default();
     let grid = Grid {
@@ -71,10 +66,10 @@ pub fn prepare(root: &Path, request: &GridRequest) -> Result<Plan> {
         )));
     }
     let plan = grid.plan()?;
-    std::fs::create_dir_all(root).map_err(io(root))?;
+    std::fs::create_dir_all(root).map_err(io_at(root))?;
     if stored.as_ref() != Some(&grid) {
         let text = toml::to_string(&grid).map_err(|e| Error::Config(e.to_string()))?;
-        std::fs::write(&path, text).map_err(io(&path))?;
+        std::fs::write(&path, text).map_err(io_at(&path))?;
     }
     // Every task's process prepares the grid too: the plan is written only when it changes,
     // and then whole (renamed into place), so that executors side by side never see half a file.
@@ -82,8 +77,8 @@ pub fn prepare(root: &Path, request: &GridRequest) -> Result<Plan> {
     let json = serde_json::to_string_pretty(&plan).map_err(|e| Error::Io(e.to_string()))? + "\n";
     if std::fs::read_to_string(&plan_path).ok().as_deref() != Some(json.as_str()) {
         let staged = root.join(format!(".plan.json.{}", std::process::id()));
-        std::fs::write(&staged, json).map_err(io(&staged))?;
-        std::fs::rename(&staged, &plan_path).map_err(io(&plan_path))?;
+        std::fs::write(&staged, json).map_err(io_at(&staged))?;
+        std::fs::rename(&staged, &plan_path).map_err(io_at(&plan_path))?;
     }
     Ok(plan)
 }

@@ -3,6 +3,7 @@
 //! (Figures 3–6), stability per algorithm — and `report.md` with a self-contained
 //! `report.html` that show them with every run's commands.
 
+use crate::error::io_at;
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -510,10 +511,9 @@ pub fn write_report(root: &Path, plan: &Plan, command: &str) -> Result<Vec<Strin
         }
     }
     let md_path = root.join("report.md");
-    std::fs::write(&md_path, &md).map_err(|e| Error::Io(format!("{}: {e}", md_path.display())))?;
+    std::fs::write(&md_path, &md).map_err(io_at(&md_path))?;
     let html_path = root.join("report.html");
-    std::fs::write(&html_path, html(&md, &figures))
-        .map_err(|e| Error::Io(format!("{}: {e}", html_path.display())))?;
+    std::fs::write(&html_path, html(&md, &figures)).map_err(io_at(&html_path))?;
     written.extend([md_path, html_path].map(|p| p.display().to_string()));
     Ok(written)
 }

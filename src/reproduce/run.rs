@@ -10,9 +10,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, io_at};
 use crate::reproduce::grid::{Step, Task};
-use crate::reproduce::io;
 
 /// `OUTPUT.partial`, where a step writes before its output is renamed into place.
 fn partial(output: &Path) -> PathBuf {
@@ -28,7 +27,7 @@ fn remove(path: &Path) -> Result<()> {
         std::fs::remove_file(path)
     };
     match removed {
-        Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(io(path)(e)),
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(io_at(path)(e)),
         _ => Ok(()),
     }
 }
@@ -52,18 +51,18 @@ fn run_step(exe: &Path, root: &Path, step: &Step, log: &Path) -> Result<()> {
         .create(true)
         .append(true)
         .open(log)
-        .map_err(io(log))?;
+        .map_err(io_at(log))?;
     std::io::Write::write_all(
         &mut log_file,
         format!("$ mtlhrl {}\n", args.join(" ")).as_bytes(),
     )
-    .map_err(io(log))?;
+    .map_err(io_at(log))?;
     let stdout = match (&output, step.stdout) {
         (Some(output), true) => {
             let path = partial(output);
-            Stdio::from(std::fs::File::create(&path).map_err(io(&path))?)
+            Stdio::from(std::fs::File::create(&path).map_err(io_at(&path))?)
         }
-        _ => Stdio::from(log_file.try_clone().map_err(io(log))?),
+        _ => Stdio::from(log_file.try_clone().map_err(io_at(log))?),
     };
     let mut command = Command::new(exe);
     command
@@ -87,7 +86,7 @@ fn run_step(exe: &Path, root: &Path, step: &Step, log: &Path) -> Result<()> {
     }
     let status = command
         .status()
-        .map_err(|e| Error::Io(format!("cannot start {}: {e}", exe.display())))?;
+        .map_err(|e| crate::error::io_on(format!("cannot start {}", exe.display()), e))?;
     if !status.success() {
         return Err(Error::Io(format!(
             "`mtlhrl {}` failed ({status}); its output is in {}",
@@ -96,7 +95,7 @@ fn run_step(exe: &Path, root: &Path, step: &Step, log: &Path) -> Result<()> {
         )));
     }
     if let Some(output) = &output {
-        std::fs::rename(partial(output), output).map_err(io(output))?;
+        std::fs::rename(partial(output), output).map_err(io_at(output))?;
     }
     Ok(())
 }
@@ -107,12 +106,12 @@ fn run_step(exe: &Path, root: &Path, step: &Step, log: &Path) -> Result<()> {
 /// checkpoint, bit for bit).
 pub fn run_task(exe: &Path, root: &Path, task: &Task) -> Result<()> {
     let dir = root.join(&task.dir);
-    std::fs::create_dir_all(&dir).map_err(io(&dir))?;
+    std::fs::create_dir_all(&dir).map_err(io_at(&dir))?;
     // One executor of a task at a time: a second one (a retry started while the first still
     // runs, two pools on one grid) waits here, then finds the first one's outputs.
     let lock_path = dir.join(".lock");
-    let lock = std::fs::File::create(&lock_path).map_err(io(&lock_path))?;
-    lock.lock().map_err(io(&lock_path))?;
+    let lock = std::fs::File::create(&lock_path).map_err(io_at(&lock_path))?;
+    lock.lock().map_err(io_at(&lock_path))?;
     let log = dir.join("log.txt");
     for step in &task.steps[task.first_pending(root)..] {
         run_step(exe, root, step, &log).map_err(|e| Error::Io(format!("{}: {e}", task.name)))?;

@@ -3,6 +3,7 @@
 //! evaluation-seed mean), the analytic floor where one exists, and the paper's claims in their
 //! own columns. Written as Markdown, CSV, JSON and a LaTeX `booktabs` table.
 
+use crate::error::io_at;
 use std::path::Path;
 
 use serde::{Deserialize, Serialize};
@@ -129,7 +130,7 @@ fn read_json<T: serde::de::DeserializeOwned>(path: &Path) -> Result<Option<T>> {
             .map(Some)
             .map_err(|e| Error::Config(format!("{}: {e}", path.display()))),
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
-        Err(e) => Err(Error::Io(format!("{}: {e}", path.display()))),
+        Err(e) => Err(io_at(path)(e)),
     }
 }
 
@@ -753,7 +754,7 @@ impl PlantTable {
 /// Writes each plant's table into `dir` as `table-PLANT.md`, `.csv`, `.json` and `.tex`, and
 /// its headline as `table-PLANT.headline.md`; returns the paths.
 pub fn write_tables(dir: &Path, tables: &[PlantTable]) -> Result<Vec<String>> {
-    std::fs::create_dir_all(dir).map_err(|e| Error::Io(format!("{}: {e}", dir.display())))?;
+    std::fs::create_dir_all(dir).map_err(io_at(dir))?;
     let mut written = Vec::new();
     for table in tables {
         let json = serde_json::to_string_pretty(table).map_err(|e| Error::Io(e.to_string()))?;
@@ -765,8 +766,7 @@ pub fn write_tables(dir: &Path, tables: &[PlantTable]) -> Result<Vec<String>> {
             ("tex", table.latex()),
         ] {
             let path = dir.join(format!("table-{}.{ext}", table.plant));
-            std::fs::write(&path, text)
-                .map_err(|e| Error::Io(format!("{}: {e}", path.display())))?;
+            std::fs::write(&path, text).map_err(io_at(&path))?;
             written.push(path.display().to_string());
         }
     }

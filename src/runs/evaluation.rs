@@ -12,12 +12,12 @@ use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, io_at};
 use crate::eval::paired::PairedComparison;
 use crate::eval::protocol::evaluate;
 use crate::eval::report::EvalOutput;
 use crate::eval::run::RunConfig;
-use crate::runs::{RunManager, RunStatus, io, now, toml_value, write_json};
+use crate::runs::{RunManager, RunStatus, now, toml_value, write_json};
 
 /// Most seeds one job may ask for.
 pub const MAX_SEEDS: usize = 200;
@@ -90,14 +90,14 @@ impl Evaluations {
     /// queues jobs without running them, as it does training runs).
     pub fn open(data_dir: &Path, runs: Arc<RunManager>, work: bool) -> Result<Arc<Self>> {
         let root = data_dir.join("evaluations");
-        std::fs::create_dir_all(&root).map_err(io(&root))?;
+        std::fs::create_dir_all(&root).map_err(io_at(&root))?;
         let mut jobs = BTreeMap::new();
-        for entry in std::fs::read_dir(&root).map_err(io(&root))? {
-            let file = entry.map_err(io(&root))?.path().join("job.json");
+        for entry in std::fs::read_dir(&root).map_err(io_at(&root))? {
+            let file = entry.map_err(io_at(&root))?.path().join("job.json");
             if !file.is_file() {
                 continue;
             }
-            let text = std::fs::read_to_string(&file).map_err(io(&file))?;
+            let text = std::fs::read_to_string(&file).map_err(io_at(&file))?;
             let mut record: EvaluationRecord = serde_json::from_str(&text)
                 .map_err(|e| Error::Io(format!("{}: {e}", file.display())))?;
             if record.status == RunStatus::Running {
@@ -263,7 +263,7 @@ impl Evaluations {
         let result = match record.status {
             RunStatus::Finished => {
                 let path = self.dir(id).join("result.json");
-                let text = std::fs::read_to_string(&path).map_err(io(&path))?;
+                let text = std::fs::read_to_string(&path).map_err(io_at(&path))?;
                 Some(
                     serde_json::from_str(&text)
                         .map_err(|e| Error::Io(format!("{}: {e}", path.display())))?,

@@ -22,7 +22,7 @@ use std::time::{Duration, SystemTime, UNIX_EPOCH};
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, io_at};
 use crate::learn::checkpoint;
 use crate::learn::train::{Algo, TrainRequest};
 
@@ -246,10 +246,6 @@ const NEXT_ID: &str = "next_id.json";
 /// The prefix of a deleted run's directory until its files are removed.
 const TRASH: &str = ".deleted-";
 
-pub(crate) fn io(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
-    move |e| Error::Io(format!("{}: {e}", path.display()))
-}
-
 pub(crate) fn now() -> f64 {
     SystemTime::now()
         .duration_since(UNIX_EPOCH)
@@ -259,19 +255,19 @@ pub(crate) fn now() -> f64 {
 /// Writes `value` as JSON to `dir/name` (creating `dir`) through a temporary file and a rename:
 /// a reader (or a restarted server) sees the old file or the new one, never a part.
 pub(crate) fn write_json(dir: &Path, name: &str, value: &impl Serialize) -> Result<()> {
-    std::fs::create_dir_all(dir).map_err(io(dir))?;
+    std::fs::create_dir_all(dir).map_err(io_at(dir))?;
     let json = serde_json::to_vec_pretty(value)
         .map_err(|e| Error::Io(format!("serializing {}: {e}", dir.join(name).display())))?;
     let (path, tmp) = (dir.join(name), dir.join(format!("{name}.partial")));
-    let mut file = std::fs::File::create(&tmp).map_err(io(&tmp))?;
-    std::io::Write::write_all(&mut file, &json).map_err(io(&tmp))?;
+    let mut file = std::fs::File::create(&tmp).map_err(io_at(&tmp))?;
+    std::io::Write::write_all(&mut file, &json).map_err(io_at(&tmp))?;
     // On the disk before the rename, and the rename itself after it: a power cut leaves the
     // old file or the new one.
-    file.sync_all().map_err(io(&tmp))?;
-    std::fs::rename(&tmp, &path).map_err(io(&path))?;
+    file.sync_all().map_err(io_at(&tmp))?;
+    std::fs::rename(&tmp, &path).map_err(io_at(&path))?;
     std::fs::File::open(dir)
         .and_then(|d| d.sync_all())
-        .map_err(io(dir))
+        .map_err(io_at(dir))
 }
 
 impl RunManager {
@@ -280,12 +276,12 @@ impl RunManager {
     /// are queued again, oldest first. Call [`Self::start`] to begin training them.
     pub fn open(data_dir: &Path, exe: PathBuf, max_runs: usize) -> Result<Arc<Self>> {
         let root = data_dir.join("runs");
-        std::fs::create_dir_all(&root).map_err(io(&root))?;
+        std::fs::create_dir_all(&root).map_err(io_at(&root))?;
         let mut runs = BTreeMap::new();
         let mut next_id = 1;
         let mut requeued = Vec::new();
-        for entry in std::fs::read_dir(&root).map_err(io(&root))? {
-            let dir = entry.map_err(io(&root))?.path();
+        for entry in std::fs::read_dir(&root).map_err(io_at(&root))? {
+            let dir = entry.map_err(io_at(&root))?.path();
             if dir
                 .file_name()
                 .is_some_and(|n| n.to_string_lossy().starts_with(TRASH))
@@ -299,7 +295,7 @@ impl RunManager {
                 continue;
             }
             let read = std::fs::read_to_string(&file)
-                .map_err(io(&file))
+                .map_err(io_at(&file))
                 .and_then(|text| {
                     serde_json::from_str::<RunRecord>(&text)
                         .map_err(|e| Error::Io(format!("{}: {e}", file.display())))
@@ -506,7 +502,7 @@ impl RunManager {
                 .map(Some)
                 .map_err(|e| Error::Io(format!("{}: {e}", path.display()))),
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
-            Err(e) => Err(io(&path)(e)),
+            Err(e) => Err(io_at(&path)(e)),
         }
     }
 
@@ -517,7 +513,7 @@ impl RunManager {
         match std::fs::read_to_string(&path) {
             Ok(text) => Ok(text),
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(String::new()),
-            Err(e) => Err(io(&path)(e)),
+            Err(e) => Err(io_at(&path)(e)),
         }
     }
 
@@ -610,7 +606,7 @@ impl RunManager {
         // checkpoint beside its record), then removed outside the lock.
         let dir = self.dir(id);
         let trash = self.root.join(format!("{TRASH}{id}"));
-        std::fs::rename(&dir, &trash).map_err(io(&dir))?;
+        std::fs::rename(&dir, &trash).map_err(io_at(&dir))?;
         state.queue.retain(|q| q != id);
         if let Some(mut running) = state.running.remove(id) {
             let _ = running.child.kill();
@@ -618,7 +614,7 @@ impl RunManager {
         }
         state.runs.remove(id);
         drop(state);
-        std::fs::remove_dir_all(&trash).map_err(io(&trash))
+        std::fs::remove_dir_all(&trash).map_err(io_at(&trash))
     }
 
     /// Whether [`Self::shutdown`] was called (the event streams end then).
@@ -716,23 +712,23 @@ impl RunManager {
             .create(true)
             .append(true)
             .open(&log_path)
-            .map_err(io(&log_path))?;
+            .map_err(io_at(&log_path))?;
         std::io::Write::write_all(
             &mut log,
             format!("$ mtlhrl {}\n", args.join(" ")).as_bytes(),
         )
-        .map_err(io(&log_path))?;
+        .map_err(io_at(&log_path))?;
         let mut command = Command::new(&self.exe);
         command
             .args(&args)
             .current_dir(&dir)
             .stdin(Stdio::null())
-            .stdout(Stdio::from(log.try_clone().map_err(io(&log_path))?))
+            .stdout(Stdio::from(log.try_clone().map_err(io_at(&log_path))?))
             .stderr(Stdio::from(log));
         die_with_parent(&mut command);
         let child = command
             .spawn()
-            .map_err(|e| Error::Io(format!("cannot start {}: {e}", self.exe.display())))?;
+            .map_err(|e| crate::error::io_on(format!("cannot start {}", self.exe.display()), e))?;
         if let Err(e) = self.set_status(state, id, RunStatus::Running, None) {
             // No run may train that its record does not say runs.
             let mut child = child;

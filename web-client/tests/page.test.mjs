@@ -185,43 +185,36 @@ async function main() {
     await page.click('#play');
     await page.screenshot({ path: path.join(shots, 'web-arm.png') });
 
+    // An episode of `robot` (the robot select's value) under the reference controller, stepped
+    // 50 times: its `joints` rows show the server's state, and its blue shows; the blue count.
+    const drawnRobot = async (robot, joints, name, shot) => {
+      const before = await page.evaluate(() => window.mtlhrl.envId);
+      await page.selectOption('#robot', robot);
+      await page.selectOption('#controller', 'reference');
+      await page.click('#start');
+      await page.waitForFunction((id) => window.mtlhrl.plant === 'arm' && window.mtlhrl.envId !== id && window.mtlhrl.frames >= 1, before);
+      await page.fill('#step-count', '50');
+      await page.click('#step');
+      await page.waitForFunction(() => window.mtlhrl.last && window.mtlhrl.last.step === 50);
+      const envId = await page.evaluate(() => window.mtlhrl.envId);
+      const shown = await page.$$eval('#readout td[data-col=actual]', (cells) => cells.map((c) => Number(c.dataset.value)));
+      const { state } = await api(url, `/v1/envs/${envId}/state`);
+      assert.equal(shown.length, joints, name);
+      shown.forEach((q, i) => assert.ok(Math.abs(q - state[i]) <= 1e-9, `${name} joint ${i}: shown ${q}, state ${state[i]}`));
+      const blue = bluePixels(await page.evaluate(readCanvas), await page.evaluate(() => window.mtlhrl.drawer.screenBox()));
+      assert.ok(blue > 500, `${name}'s box holds ${blue} blue pixels`);
+      await page.screenshot({ path: path.join(shots, shot) });
+      return blue;
+    };
     // (d) A published robot through the `arm` plant: the Panda drawn from its Collada meshes
     // (served by the binary), its 7 joints shown as the server's state.
     await page.selectOption('#plant', 'arm');
-    await page.selectOption('#robot', 'panda');
-    await page.selectOption('#controller', 'reference');
-    await page.click('#start');
-    await page.waitForFunction(() => window.mtlhrl.plant === 'arm' && window.mtlhrl.frames >= 1);
-    await page.fill('#step-count', '50');
-    await page.click('#step');
-    await page.waitForFunction(() => window.mtlhrl.last && window.mtlhrl.last.step === 50);
-    const pandaId = await page.evaluate(() => window.mtlhrl.envId);
-    const pandaShown = await page.$$eval('#readout td[data-col=actual]', (cells) => cells.map((c) => Number(c.dataset.value)));
-    const pandaState = (await api(url, `/v1/envs/${pandaId}/state`)).state;
-    assert.equal(pandaShown.length, 7);
-    pandaShown.forEach((q, i) => assert.ok(Math.abs(q - pandaState[i]) <= 1e-9, `panda joint ${i}: shown ${q}, state ${pandaState[i]}`));
-    const pandaBlue = bluePixels(await page.evaluate(readCanvas), await page.evaluate(() => window.mtlhrl.drawer.screenBox()));
-    assert.ok(pandaBlue > 500, `the Panda's box holds ${pandaBlue} blue pixels`);
-    await page.screenshot({ path: path.join(shots, 'web-panda.png') });
-
+    const pandaBlue = await drawnRobot('panda', 7, 'the Panda', 'web-panda.png');
     // (d') A URDF file of the server's --urdf-dir (the UR5's, as a client's own robot): listed,
     // drawn from its meshes (fetched with the token), its 6 joints shown as the server's state.
     const ur5File = 'example-robot-data/robots/ur_description/urdf/ur5_robot.urdf';
     assert.ok((await api(url, '/v1/urdf-files')).files.includes(ur5File));
-    await page.selectOption('#robot', `file:${ur5File}`);
-    await page.click('#start');
-    await page.waitForFunction((id) => window.mtlhrl.envId !== id && window.mtlhrl.frames >= 1, pandaId);
-    await page.fill('#step-count', '50');
-    await page.click('#step');
-    await page.waitForFunction(() => window.mtlhrl.last && window.mtlhrl.last.step === 50);
-    const fileId = await page.evaluate(() => window.mtlhrl.envId);
-    const fileShown = await page.$$eval('#readout td[data-col=actual]', (cells) => cells.map((c) => Number(c.dataset.value)));
-    const fileState = (await api(url, `/v1/envs/${fileId}/state`)).state;
-    assert.equal(fileShown.length, 6);
-    fileShown.forEach((q, i) => assert.ok(Math.abs(q - fileState[i]) <= 1e-9, `UR5 file joint ${i}: shown ${q}, state ${fileState[i]}`));
-    const fileBlue = bluePixels(await page.evaluate(readCanvas), await page.evaluate(() => window.mtlhrl.drawer.screenBox()));
-    assert.ok(fileBlue > 500, `the UR5 file's box holds ${fileBlue} blue pixels`);
-    await page.screenshot({ path: path.join(shots, 'web-urdf-file.png') });
+    const fileBlue = await drawnRobot(`file:${ur5File}`, 6, 'the UR5 file', 'web-urdf-file.png');
 
     // (e) hyperchaos8d: 8 state series, plotted.
     await page.selectOption('#plant', 'hyperchaos8d');

@@ -8,15 +8,10 @@ from typing import Any, Optional
 
 import requests
 
+from .errors import MtlhrlError
 from .runs import Policy, Runs, _through_restarts
 
-
-class MtlhrlError(RuntimeError):
-    """An error reply of the service: HTTP status, error code and message."""
-
-    def __init__(self, status: int, code: str, message: str):
-        super().__init__(f"{code} (HTTP {status}): {message}")
-        self.status, self.code, self.message = status, code, message
+__all__ = ["Client", "MtlhrlError"]
 
 
 class Client:

@@ -5,6 +5,8 @@ from __future__ import annotations
 import time as _time
 from typing import TYPE_CHECKING, Any, Optional, Sequence
 
+from .errors import MtlhrlError
+
 if TYPE_CHECKING:
     from .client import Client
 
@@ -22,8 +24,6 @@ def _through_restarts(read, start: float, timeout: Optional[float], poll: float)
     """`read()`, tried again while the service is unreachable or answers 5xx (a restarted
     server resumes its runs and jobs), until `timeout` seconds after `start`."""
     import requests
-
-    from .client import MtlhrlError
 
     while True:
         try:
