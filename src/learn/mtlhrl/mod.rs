@@ -53,10 +53,10 @@ use crate::learn::checkpoint::{
 use crate::learn::lyapunov::{LinearDesign, NeuralLyapunov, PretrainReport};
 use crate::learn::normalize::RunningNorm;
 use crate::learn::optim::adam;
-use crate::learn::policy::GaussianPolicy;
+use crate::learn::policy::{GaussianPolicy, Sample};
 use crate::learn::replay::Replay;
 use crate::learn::residual::ActionMap;
-use crate::learn::soft::{SoftActorCritic, SoftShape};
+use crate::learn::soft::{CriticStep, SoftActorCritic, SoftShape};
 use crate::learn::{autodiff, batch, cpu, values};
 use crate::model::Dynamics;
 use crate::plant::PlantSpec;
@@ -108,6 +108,25 @@ pub struct Mtlhrl {
     hold: Option<Hold>,
     observation_norm: Option<RunningNorm>,
 }
+
+/// A low-level update's sampled rows, split as the low level reads them.
+struct LowRows {
+    sample: crate::learn::replay::Batch,
+    /// The low level's normalized inputs, `rows x low_inputs`.
+    inputs: Vec<f64>,
+    errors: Vec<f64>,
+    times: Vec<f64>,
+    bases: Vec<f64>,
+}
+
+/// What V's and lambda's steps take from the Lagrangian term: V's generator at the policy's
+/// action, and per row the constraint's violation, slack and V.
+type LyapunovTerms = (
+    crate::learn::lyapunov::Generator,
+    Vec<f64>,
+    Vec<f64>,
+    Vec<f64>,
+);
 
 impl Mtlhrl {
     /// A fresh agent for `spec` with `model`'s f and sigma; V is pretrained (when the
@@ -371,217 +390,41 @@ impl Mtlhrl {
 
     /// One low-level update (critic, actor with the Lagrangian term and the trust region,
     /// temperature, V, lambda, targets).
+    /// One low-level update: the critic's step, the actor's with the Lagrangian term through
+    /// the model's drift, the trust region and temperature, then V's and lambda's steps and the
+    /// replay's priorities, in that order (the noise stream's draws follow it).
     fn low_update(&mut self, progress: f64) -> Result<UpdateStats> {
-        let l = self.layout.clone();
-        let (rows, inputs) = (self.config.off_policy.batch_size, l.low_inputs());
         let k = self.experience.updates;
         let (low_lr, lyapunov_lr) = if self.config.multiscale {
             (self.config.low_lr.at(k), self.config.lyapunov_lr.at(k))
         } else {
             (self.config.low_lr.at(k), self.config.low_lr.at(k))
         };
-        let sample = self
-            .experience
-            .replay
-            .sample(rows, progress, self.experience.noise.rng());
-        let (device, plain) = (autodiff(), cpu());
-        let Rows {
-            inputs: input_rows,
-            errors,
-            times,
-            bases,
-        } = l.split_rows(&sample.observations);
-        let input_rows = self.inputs(input_rows, inputs);
-
-        // Critic.
-        let next_inputs = batch(
-            &self.inputs(l.columns(&sample.next_observations, 0, inputs), inputs),
-            rows,
-            inputs,
-            &plain,
-        );
-        let soft_next = self.low.soft_next_value(
-            next_inputs,
-            self.experience.noise.tensor(rows, l.low_dim, &plain),
-        )?;
-        // A transition spans action_repeat steps (an episode's last one may be shorter; it is
-        // discounted as a whole one).
-        let discount = self
-            .config
-            .off_policy
-            .gamma
-            .powi(self.config.action_repeat as i32);
-        let targets: Vec<f64> = (0..rows)
-            .map(|k| sample.rewards[k] + discount * (1.0 - sample.terminals[k]) * soft_next[k])
-            .collect();
-        let low_inputs = batch(&input_rows, rows, inputs, &device);
-        // The replay stores the low level's squashed outputs.
-        let stored_low = batch(&sample.actions, rows, l.low_dim, &device);
-        let critic = self.low.critic_step(
-            low_inputs.clone(),
-            stored_low,
-            batch(&targets, rows, 1, &device),
-            batch(&sample.weights, rows, 1, &device),
-            low_lr,
-        )?;
-
-        // Actor: soft loss + lambda E[hinge] through the model's drift at the policy's action.
+        let rows = self.low_rows(progress);
+        let critic = self.low_critic_step(&rows, low_lr)?;
         // During the critics' burn-in the actor does not step, and no actor graph is built: a
         // graph never backpropagated stays in burn's graph store and slows every later
         // backward pass.
         let moves = self.actors_move();
         let before = self.low.actor.valid();
-        let actor_device = if moves { device.clone() } else { plain.clone() };
-        let noise = self.experience.noise.tensor(rows, l.low_dim, &actor_device);
-        let (policy_sample, mut actor_loss) = if moves {
-            let (sample, q) = self.low.policy_value(low_inputs.clone(), noise);
-            let loss = self.low.soft_actor_terms(&sample, q)?.mean();
-            let loss = self.config.warm_start.penalized(loss, sample.mean.clone());
-            (sample, Some(loss))
+        let actor_device = if moves { autodiff() } else { cpu() };
+        let (policy_sample, actor_loss) =
+            self.low_actor_loss(&rows, moves, &before, &actor_device)?;
+        let constrained = k.is_multiple_of(self.config.lyapunov_period) && self.lyapunov.is_some();
+        let (actor_loss, lyapunov_terms) = if constrained {
+            self.lagrangian_term(&rows, &policy_sample, actor_loss, moves, &actor_device)?
         } else {
-            let x = batch(&input_rows, rows, inputs, &plain);
-            (before.sample(x, noise), None)
+            (actor_loss, None)
         };
-        // f is affine in u and sigma is taken at the stored action u_s, so at the policy's
-        // action u_p = u_s + du the slack is s(u_p) = LV + decay V - bound with f + B du, and its
-        // gradient for the actor is g . d(du), g = grad V^T B: V's generator is taken once, at
-        // u_p (with V's graph, for V's step below), and the actor's term is first order (cheap).
-        let mut lyapunov_terms = None;
-        let constrained = k.is_multiple_of(self.config.lyapunov_period);
-        if let Some((v, _)) = self.lyapunov.as_ref().filter(|_| constrained) {
-            let stored = self.stored_actions(&sample.observations, &bases, &sample.actions);
-            let terms = self.model_terms(&errors, &stored, &times)?;
-            // The hinge's term weighs lambda times the slack: at lambda = 0 (where the dual step
-            // keeps it while the constraint holds) and without the descent term it adds exactly
-            // nothing to the actor's gradient, so neither the term's graph nor V's gradient is
-            // built.
-            let descent = self.config.lyapunov_descent;
-            let actor_term = moves && (self.multiplier > 0.0 || descent > 0.0);
-            let squashed = if actor_term {
-                policy_sample.squashed.clone()
-            } else {
-                policy_sample.squashed.clone().detach()
-            };
-            let policy_action =
-                self.policy_action(&sample.observations, &bases, squashed, &actor_device);
-            let du = policy_action - batch(&stored, rows, l.action_dim, &actor_device);
-            let shift = du.clone().detach();
-            // V's gradient is taken before the generator's graph exists: its backward pass then
-            // has less to sweep.
-            let gradient = if actor_term {
-                Some(values(v.gradient(batch(
-                    &errors,
-                    rows,
-                    l.state_dim,
-                    &plain,
-                ))?)?)
-            } else {
-                None
-            };
-            let generator = lyapunov_generator(
-                v,
-                (
-                    batch(&errors, rows, l.state_dim, &device),
-                    batch(
-                        &terms.drift_shifted(&values(shift.clone())?),
-                        rows,
-                        l.state_dim,
-                        &device,
-                    ),
-                    &terms.sigma(&device),
-                ),
-                self.config.hutchinson_probes,
-                &mut self.experience.noise,
-            )?;
-            let value = values(generator.value.clone().detach())?;
-            let at_policy = values(self.slack(&generator).detach())?;
-            actor_loss = match (actor_loss, gradient) {
-                (Some(loss), Some(gradient)) => {
-                    let gain = batch(
-                        &terms.along_input(&gradient),
-                        rows,
-                        l.action_dim,
-                        &actor_device,
-                    );
-                    // du - shift is 0 with du's gradient: the slack keeps its value at u_p.
-                    let slack = batch(&at_policy, rows, 1, &actor_device)
-                        + ((du - shift) * gain).sum_dim(1);
-                    let hinge = slack.clone().clamp_min(0.0).mean();
-                    let mut loss = loss + hinge.mul_scalar(self.multiplier);
-                    if descent > 0.0 {
-                        // E[LV] / E[V], with E[LV] = E[slack] + bound - decay_rate E[V]: the
-                        // same gradient, in units of V's mean (a per-row LV / V would weigh the
-                        // noise-dominated states near the target most).
-                        let mean_value = value.iter().sum::<f64>() / rows as f64;
-                        let rate = slack.mean().div_scalar(mean_value.max(1e-12));
-                        loss = loss + rate.mul_scalar(descent);
-                    }
-                    Some(loss)
-                }
-                (loss, _) => loss,
-            };
-            let violation = at_policy.iter().map(|s| s.max(0.0)).collect::<Vec<_>>();
-            lyapunov_terms = Some((generator, violation, at_policy, value));
-        }
-        // The actors wait for the critics to learn the warm-start policy's values first (the
-        // loss and KL figures are 0 until then).
-        let (actor_loss, kl) = match actor_loss {
-            Some(loss) => {
-                let loss = self.low.actor_step(loss, low_lr)?;
-                let kl = self.trust_region(
-                    &before,
-                    &policy_sample.distribution,
-                    &input_rows,
-                    inputs,
-                    false,
-                )?;
-                let mean_log_prob =
-                    values(policy_sample.log_prob.detach())?.iter().sum::<f64>() / rows as f64;
-                self.low.temperature_step(
-                    mean_log_prob,
-                    -(l.low_dim as f64),
-                    self.config.alpha_lr,
-                )?;
-                (loss, kl)
-            }
-            None => (0.0, 0.0),
-        };
-
-        // V and lambda.
+        let (actor_loss, kl) =
+            self.low_actor_step(&rows, actor_loss, &before, &policy_sample, low_lr)?;
         let mut priorities = critic.td.clone();
-        if let Some((generator, violation, slack, value)) = lyapunov_terms {
-            let (v, mut optimizer) = self.lyapunov.take().expect("the constraint is on");
-            let quadratic: Vec<f64> = errors
-                .chunks(l.state_dim)
-                .map(|e| self.design.quadratic(e))
-                .collect();
-            let scale = quadratic.iter().sum::<f64>() / rows as f64;
-            let v_loss = self.slack(&generator).clamp_min(0.0).square().mean()
-                + (generator
-                    .value
-                    .mean()
-                    .div_scalar(scale.max(1e-12))
-                    .sub_scalar(1.0))
-                .square()
-                .mul_scalar(self.config.scale_weight);
-            let grads = GradientsParams::from_grads(v_loss.backward(), &v);
-            let v = optimizer.step(lyapunov_lr, v, grads);
-            self.lyapunov = Some((v, optimizer));
-
-            self.multiplier = dual_step(
-                &self.config,
-                self.multiplier,
-                self.config.dual_lr.at(k),
-                &slack,
-                &value,
-            );
-            for (p, h) in priorities.iter_mut().zip(&violation) {
-                *p += self.config.violation_priority * h;
-            }
+        if let Some(terms) = lyapunov_terms {
+            self.lyapunov_and_dual_step(&rows, terms, lyapunov_lr, &mut priorities)?;
         }
         self.experience
             .replay
-            .update_priorities(&sample.indices, &priorities);
+            .update_priorities(&rows.sample.indices, &priorities);
         self.low.polyak(self.config.off_policy.tau);
         self.experience.updates += 1;
         Ok(UpdateStats {
@@ -590,6 +433,273 @@ impl Mtlhrl {
             actor_loss,
             extra: kl,
         })
+    }
+
+    /// A low-level batch from the replay, split as the low level reads it.
+    fn low_rows(&mut self, progress: f64) -> LowRows {
+        let l = &self.layout;
+        let sample = self.experience.replay.sample(
+            self.config.off_policy.batch_size,
+            progress,
+            self.experience.noise.rng(),
+        );
+        let Rows {
+            inputs,
+            errors,
+            times,
+            bases,
+        } = l.split_rows(&sample.observations);
+        let inputs = self.inputs(inputs, self.layout.low_inputs());
+        LowRows {
+            sample,
+            inputs,
+            errors,
+            times,
+            bases,
+        }
+    }
+
+    /// The low critic's step towards the soft targets of the rows' next observations.
+    fn low_critic_step(&mut self, rows: &LowRows, low_lr: f64) -> Result<CriticStep> {
+        let l = self.layout.clone();
+        let (n, inputs) = (self.config.off_policy.batch_size, l.low_inputs());
+        let (device, plain) = (autodiff(), cpu());
+        let sample = &rows.sample;
+        let next_inputs = batch(
+            &self.inputs(l.columns(&sample.next_observations, 0, inputs), inputs),
+            n,
+            inputs,
+            &plain,
+        );
+        let soft_next = self.low.soft_next_value(
+            next_inputs,
+            self.experience.noise.tensor(n, l.low_dim, &plain),
+        )?;
+        // A transition spans action_repeat steps (an episode's last one may be shorter; it is
+        // discounted as a whole one).
+        let discount = self
+            .config
+            .off_policy
+            .gamma
+            .powi(self.config.action_repeat as i32);
+        let targets: Vec<f64> = (0..n)
+            .map(|k| sample.rewards[k] + discount * (1.0 - sample.terminals[k]) * soft_next[k])
+            .collect();
+        // The replay stores the low level's squashed outputs.
+        self.low.critic_step(
+            batch(&rows.inputs, n, inputs, &device),
+            batch(&sample.actions, n, l.low_dim, &device),
+            batch(&targets, n, 1, &device),
+            batch(&sample.weights, n, 1, &device),
+            low_lr,
+        )
+    }
+
+    /// The policy's sample at the rows and, once the actors move, the soft actor loss (with the
+    /// warm start's penalty) on `device`.
+    fn low_actor_loss(
+        &mut self,
+        rows: &LowRows,
+        moves: bool,
+        before: &GaussianPolicy,
+        device: &Device,
+    ) -> Result<(Sample, Option<Tensor<1>>)> {
+        let (n, inputs, low_dim) = (
+            self.config.off_policy.batch_size,
+            self.layout.low_inputs(),
+            self.layout.low_dim,
+        );
+        let noise = self.experience.noise.tensor(n, low_dim, device);
+        let x = batch(&rows.inputs, n, inputs, device);
+        if !moves {
+            return Ok((before.sample(x, noise), None));
+        }
+        let (sample, q) = self.low.policy_value(x, noise);
+        let loss = self.low.soft_actor_terms(&sample, q)?.mean();
+        let loss = self.config.warm_start.penalized(loss, sample.mean.clone());
+        Ok((sample, Some(loss)))
+    }
+
+    /// lambda E[hinge] (and the descent term) added to the actor's loss through the model's
+    /// drift at the policy's action, and the constraint's terms for V's and lambda's steps.
+    ///
+    /// f is affine in u and sigma is taken at the stored action u_s, so at the policy's action
+    /// u_p = u_s + du the slack is s(u_p) = LV + decay V - bound with f + B du, and its gradient
+    /// for the actor is g . d(du), g = grad V^T B: V's generator is taken once, at u_p (with V's
+    /// graph, for V's step), and the actor's term is first order (cheap).
+    fn lagrangian_term(
+        &mut self,
+        rows: &LowRows,
+        policy_sample: &Sample,
+        actor_loss: Option<Tensor<1>>,
+        moves: bool,
+        actor_device: &Device,
+    ) -> Result<(Option<Tensor<1>>, Option<LyapunovTerms>)> {
+        let l = self.layout.clone();
+        let n = self.config.off_policy.batch_size;
+        let stored =
+            self.stored_actions(&rows.sample.observations, &rows.bases, &rows.sample.actions);
+        let terms = self.model_terms(&rows.errors, &stored, &rows.times)?;
+        // The hinge's term weighs lambda times the slack: at lambda = 0 (where the dual step
+        // keeps it while the constraint holds) and without the descent term it adds exactly
+        // nothing to the actor's gradient, so neither the term's graph nor V's gradient is
+        // built.
+        let descent = self.config.lyapunov_descent;
+        let actor_term = moves && (self.multiplier > 0.0 || descent > 0.0);
+        let squashed = if actor_term {
+            policy_sample.squashed.clone()
+        } else {
+            policy_sample.squashed.clone().detach()
+        };
+        let policy_action = self.policy_action(
+            &rows.sample.observations,
+            &rows.bases,
+            squashed,
+            actor_device,
+        );
+        let du = policy_action - batch(&stored, n, l.action_dim, actor_device);
+        let shift = du.clone().detach();
+        let (gradient, generator) =
+            self.generator_at(rows, &terms, &values(shift.clone())?, actor_term)?;
+        let value = values(generator.value.clone().detach())?;
+        let at_policy = values(self.slack(&generator).detach())?;
+        let actor_loss = match (actor_loss, gradient) {
+            (Some(loss), Some(gradient)) => {
+                let gain = batch(&terms.along_input(&gradient), n, l.action_dim, actor_device);
+                // du - shift is 0 with du's gradient: the slack keeps its value at u_p.
+                let slack =
+                    batch(&at_policy, n, 1, actor_device) + ((du - shift) * gain).sum_dim(1);
+                let hinge = slack.clone().clamp_min(0.0).mean();
+                let mut loss = loss + hinge.mul_scalar(self.multiplier);
+                if descent > 0.0 {
+                    // E[LV] / E[V], with E[LV] = E[slack] + bound - decay_rate E[V]: the same
+                    // gradient, in units of V's mean (a per-row LV / V would weigh the
+                    // noise-dominated states near the target most).
+                    let mean_value = value.iter().sum::<f64>() / n as f64;
+                    let rate = slack.mean().div_scalar(mean_value.max(1e-12));
+                    loss = loss + rate.mul_scalar(descent);
+                }
+                Some(loss)
+            }
+            (loss, _) => loss,
+        };
+        let violation = at_policy.iter().map(|s| s.max(0.0)).collect::<Vec<_>>();
+        Ok((actor_loss, Some((generator, violation, at_policy, value))))
+    }
+
+    /// V's gradient at the rows' errors (where the actor's term needs it) and V's generator
+    /// with the drift shifted by the policy's action change `shift`.
+    fn generator_at(
+        &mut self,
+        rows: &LowRows,
+        terms: &ModelTerms,
+        shift: &[f64],
+        actor_term: bool,
+    ) -> Result<(Option<Vec<f64>>, crate::learn::lyapunov::Generator)> {
+        let (n, state_dim) = (self.config.off_policy.batch_size, self.layout.state_dim);
+        let (device, plain) = (autodiff(), cpu());
+        let (v, _) = self.lyapunov.as_ref().expect("the constraint is on");
+        // V's gradient is taken before the generator's graph exists: its backward pass then
+        // has less to sweep.
+        let gradient = if actor_term {
+            Some(values(v.gradient(batch(
+                &rows.errors,
+                n,
+                state_dim,
+                &plain,
+            ))?)?)
+        } else {
+            None
+        };
+        let generator = lyapunov_generator(
+            v,
+            (
+                batch(&rows.errors, n, state_dim, &device),
+                batch(&terms.drift_shifted(shift), n, state_dim, &device),
+                &terms.sigma(&device),
+            ),
+            self.config.hutchinson_probes,
+            &mut self.experience.noise,
+        )?;
+        Ok((gradient, generator))
+    }
+
+    /// The actor's step once the actors move (the actors wait for the critics to learn the
+    /// warm-start policy's values first: the loss and KL figures are 0 until then), its trust
+    /// region and the temperature's step: the loss and the KL.
+    fn low_actor_step(
+        &mut self,
+        rows: &LowRows,
+        actor_loss: Option<Tensor<1>>,
+        before: &GaussianPolicy,
+        policy_sample: &Sample,
+        low_lr: f64,
+    ) -> Result<(f64, f64)> {
+        let Some(loss) = actor_loss else {
+            return Ok((0.0, 0.0));
+        };
+        let (n, inputs, low_dim) = (
+            self.config.off_policy.batch_size,
+            self.layout.low_inputs(),
+            self.layout.low_dim,
+        );
+        let loss = self.low.actor_step(loss, low_lr)?;
+        let kl = self.trust_region(
+            before,
+            &policy_sample.distribution,
+            &rows.inputs,
+            inputs,
+            false,
+        )?;
+        let mean_log_prob = values(policy_sample.log_prob.clone().detach())?
+            .iter()
+            .sum::<f64>()
+            / n as f64;
+        self.low
+            .temperature_step(mean_log_prob, -(low_dim as f64), self.config.alpha_lr)?;
+        Ok((loss, kl))
+    }
+
+    /// V's step on the constraint's hinge and scale terms, lambda's dual step, and the rows'
+    /// priorities raised by their violations.
+    fn lyapunov_and_dual_step(
+        &mut self,
+        rows: &LowRows,
+        (generator, violation, slack, value): LyapunovTerms,
+        lyapunov_lr: f64,
+        priorities: &mut [f64],
+    ) -> Result<()> {
+        let n = self.config.off_policy.batch_size;
+        let k = self.experience.updates;
+        let (v, mut optimizer) = self.lyapunov.take().expect("the constraint is on");
+        let quadratic: Vec<f64> = rows
+            .errors
+            .chunks(self.layout.state_dim)
+            .map(|e| self.design.quadratic(e))
+            .collect();
+        let scale = quadratic.iter().sum::<f64>() / n as f64;
+        let v_loss = self.slack(&generator).clamp_min(0.0).square().mean()
+            + (generator
+                .value
+                .mean()
+                .div_scalar(scale.max(1e-12))
+                .sub_scalar(1.0))
+            .square()
+            .mul_scalar(self.config.scale_weight);
+        let grads = GradientsParams::from_grads(v_loss.backward(), &v);
+        let v = optimizer.step(lyapunov_lr, v, grads);
+        self.lyapunov = Some((v, optimizer));
+        self.multiplier = dual_step(
+            &self.config,
+            self.multiplier,
+            self.config.dual_lr.at(k),
+            &slack,
+            &value,
+        );
+        for (p, h) in priorities.iter_mut().zip(&violation) {
+            *p += self.config.violation_priority * h;
+        }
+        Ok(())
     }
 
     /// Network inputs from rows whose leading components are observations: those normalized.
