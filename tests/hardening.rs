@@ -651,3 +651,90 @@ async fn every_route_but_health_and_the_document_needs_the_token() {
         "{state}"
     );
 }
+
+/// A URDF of `joints` revolute joints in a line, alternately about z and y, each link a
+/// 10 cm box of 1 kg.
+fn serial_urdf(joints: usize) -> String {
+    let mut text = String::from(r#"<robot name="line"><link name="l0"/>"#);
+    for i in 1..=joints {
+        let axis = if i % 2 == 1 { "0 0 1" } else { "0 1 0" };
+        text += &format!(
+            r#"<link name="l{i}"><inertial><mass value="1"/>
+              <inertia ixx="0.002" iyy="0.002" izz="0.002" ixy="0" ixz="0" iyz="0"/></inertial>
+              <collision><geometry><box size="0.1 0.1 0.1"/></geometry></collision></link>
+            <joint name="j{i}" type="revolute"><parent link="l{p}"/><child link="l{i}"/>
+              <origin xyz="0 0 0.1"/><axis xyz="{axis}"/>
+              <limit lower="-2" upper="2" effort="50" velocity="3"/></joint>"#,
+            p = i - 1
+        );
+    }
+    text + "</robot>"
+}
+
+/// The spec of a served `arm` of that URDF (`joints` joints, the default 4 substeps).
+fn spec(joints: usize) -> mtlhrl::plant::PlantSpec {
+    let path = std::env::temp_dir().join(format!(
+        "mtlhrl-limits-{}-{joints}.urdf",
+        std::process::id()
+    ));
+    std::fs::write(&path, serial_urdf(joints)).unwrap();
+    let mut table = toml::Table::new();
+    table.insert("urdf".into(), path.to_str().unwrap().into());
+    let plant = (mtlhrl::plant::arm::GENERIC_ENTRY.build)(&table).unwrap();
+    std::fs::remove_file(&path).unwrap();
+    let spec = plant.spec();
+    assert_eq!(spec.action_space.dim(), joints);
+    spec.clone()
+}
+
+#[test]
+fn an_arm_of_more_joints_than_seven_costs_in_proportion_to_them() {
+    // The arm's nominal costs were measured on the 7-joint Panda: up to 7 joints a substep
+    // counts 12 us and a model point 140 us; at 14 joints twice and four times that.
+    let limits = Limits::default();
+    let cost = |joints| {
+        limits
+            .check_env(&mtlhrl::plant::arm::GENERIC_ENTRY, &spec(joints), 1)
+            .unwrap()
+    };
+    let substeps = spec(7).substeps as f64;
+    assert_eq!(cost(3), substeps * 12_000.0);
+    assert_eq!(cost(7), substeps * 12_000.0);
+    assert_eq!(cost(14), 2.0 * substeps * 12_000.0);
+    // 10 ms over 140 us a point: 71 points a slice; over 560 us: 17.
+    assert_eq!(
+        limits.model_slice(&mtlhrl::plant::arm::GENERIC_ENTRY, 7),
+        71
+    );
+    assert_eq!(
+        limits.model_slice(&mtlhrl::plant::arm::GENERIC_ENTRY, 14),
+        17
+    );
+    // A budget that holds 100 envs of 7 joints (4 substeps x 12 us each: 4.8 ms, exactly
+    // 4.8e6 ns in floating point) holds 50 of 14, and says so.
+    assert_eq!(substeps, 4.0);
+    let tight = Limits {
+        max_step_ms: 4.8,
+        ..Limits::default()
+    };
+    assert!(
+        tight
+            .check_env(&mtlhrl::plant::arm::GENERIC_ENTRY, &spec(7), 100)
+            .is_ok()
+    );
+    let refused = tight
+        .check_env(&mtlhrl::plant::arm::GENERIC_ENTRY, &spec(14), 51)
+        .unwrap_err();
+    assert_eq!(refused.code, "invalid_config");
+    assert!(
+        refused.message.contains("24.00 us per arm substep")
+            && refused.message.contains("or at most 50 envs"),
+        "{}",
+        refused.message
+    );
+    assert!(
+        tight
+            .check_env(&mtlhrl::plant::arm::GENERIC_ENTRY, &spec(14), 50)
+            .is_ok()
+    );
+}
