@@ -14,8 +14,8 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
 
 use crate::error::Result;
-use crate::learn::agent::NoiseStream;
 use crate::learn::lyapunov::{LyapunovConfig, NeuralLyapunov};
+use crate::learn::off_policy::NoiseStream;
 use crate::learn::{autodiff, batch, seed_backend};
 
 /// One row of the generator benchmark.

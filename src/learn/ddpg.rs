@@ -13,14 +13,14 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::{Controller, ControllerConfig};
 use crate::error::{Error, Result};
-use crate::learn::agent::{
-    Actor, Agent, Experience, OffPolicyConfig, PolicyController, Transition, UpdateStats,
-    critic_input,
-};
+use crate::learn::agent::{Agent, Transition, UpdateStats};
 use crate::learn::checkpoint::{
     load_network, load_optimizer, named_ids, save_network, save_optimizer,
 };
 use crate::learn::mlp::{Mlp, MlpConfig};
+use crate::learn::off_policy::{
+    Actor, Experience, OffPolicyConfig, PolicyController, critic_input,
+};
 use crate::learn::optim::adam;
 use crate::learn::policy::DeterministicPolicy;
 use crate::learn::residual::{ActionMap, WarmStart};

@@ -12,8 +12,8 @@ use nalgebra::DMatrix;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::learn::agent::NoiseStream;
 use crate::learn::mlp::{Activation, Mlp, MlpConfig, Tangents};
+use crate::learn::off_policy::NoiseStream;
 use crate::learn::optim::adam;
 use crate::learn::{autodiff, batch, scalar};
 use crate::linalg::{lqr, solve_continuous_lyapunov, spectral_abscissa};

@@ -12,6 +12,7 @@ pub mod lyapunov;
 pub mod mlp;
 pub mod mtlhrl;
 pub mod normalize;
+pub mod off_policy;
 pub mod optim;
 pub mod policy;
 pub mod ppo;

@@ -19,13 +19,14 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::{Controller, ControllerConfig};
 use crate::error::{Error, Result};
-use crate::learn::agent::{Actor, Agent, NoiseStream, PolicyController, Transition, UpdateStats};
+use crate::learn::agent::{Agent, Transition, UpdateStats};
 use crate::learn::checkpoint::{
     load_network, load_optimizer, named_ids, save_network, save_optimizer,
 };
 use crate::learn::gae::{GaeStep, gae};
 use crate::learn::mlp::{Activation, Mlp, MlpConfig};
 use crate::learn::normalize::RunningNorm;
+use crate::learn::off_policy::{Actor, NoiseStream, PolicyController};
 use crate::learn::optim::{adam, clip_global_norm};
 use crate::learn::residual::{ActionMap, WarmStart};
 use crate::learn::{autodiff, batch, cpu, scalar, values};

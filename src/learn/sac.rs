@@ -15,11 +15,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::control::{Controller, ControllerConfig};
 use crate::error::{Error, Result};
-use crate::learn::agent::{
-    Actor, Agent, Experience, OffPolicyConfig, PolicyController, Transition, UpdateStats,
-};
+use crate::learn::agent::{Agent, Transition, UpdateStats};
 use crate::learn::checkpoint::{load_network, named_ids};
 use crate::learn::mlp::MlpConfig;
+use crate::learn::off_policy::{Actor, Experience, OffPolicyConfig, PolicyController};
 use crate::learn::policy::GaussianPolicy;
 use crate::learn::residual::{ActionMap, WarmStart};
 use crate::learn::soft::{SoftActorCritic, SoftShape};

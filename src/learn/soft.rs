@@ -10,11 +10,11 @@ use burn::optim::{GradientsParams, ModuleOptimizer};
 use burn::tensor::{Device, Tensor};
 
 use crate::error::Result;
-use crate::learn::agent::critic_input;
 use crate::learn::checkpoint::{
     load_network, load_optimizer, named_ids, save_network, save_optimizer,
 };
 use crate::learn::mlp::{Mlp, MlpConfig};
+use crate::learn::off_policy::critic_input;
 use crate::learn::optim::adam;
 use crate::learn::policy::{GaussianPolicy, Sample};
 use crate::learn::target::{fresh_copy, frozen, polyak_update};

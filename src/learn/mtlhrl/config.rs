@@ -4,9 +4,9 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::learn::agent::OffPolicyConfig;
 use crate::learn::lyapunov::{LyapunovConfig, PretrainConfig};
 use crate::learn::mlp::MlpConfig;
+use crate::learn::off_policy::OffPolicyConfig;
 use crate::learn::replay::PrioritizedConfig;
 use crate::learn::residual::WarmStart;
 use crate::learn::schedule::Schedule;

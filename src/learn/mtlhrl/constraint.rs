@@ -5,8 +5,8 @@ use burn::module::Module;
 use burn::tensor::{Device, Tensor};
 
 use crate::error::Result;
-use crate::learn::agent::NoiseStream;
 use crate::learn::lyapunov::{Generator, NeuralLyapunov};
+use crate::learn::off_policy::NoiseStream;
 use crate::learn::policy::GaussianPolicy;
 use crate::learn::target::interpolate;
 use crate::learn::{autodiff, batch, scalar};

@@ -34,7 +34,7 @@ impl Controller for HierarchicalController {
     }
 
     fn act(&mut self, plant_observation: &[f64], time: f64) -> Result<Vec<f64>> {
-        use crate::learn::agent::Actor;
+        use crate::learn::off_policy::Actor;
         let l = &self.layout;
         crate::error::check_vector("observation", plant_observation, l.plant_obs_dim)?;
         let e = observed_error(self.model.as_ref(), plant_observation)?;

@@ -44,14 +44,14 @@ use serde::{Deserialize, Serialize};
 use crate::control::{Controller, ControllerConfig};
 use crate::error::{Error, Result};
 use crate::learn::agent::{
-    Agent, AlgoConfig, Experience, NoiseStream, RestoredPolicy, StabilityDiagnostics, Transition,
-    UpdateStats,
+    Agent, AlgoConfig, RestoredPolicy, StabilityDiagnostics, Transition, UpdateStats,
 };
 use crate::learn::checkpoint::{
     load_network, load_optimizer, named_ids, save_network, save_optimizer,
 };
 use crate::learn::lyapunov::{LinearDesign, NeuralLyapunov, PretrainReport};
 use crate::learn::normalize::RunningNorm;
+use crate::learn::off_policy::{Experience, NoiseStream};
 use crate::learn::optim::adam;
 use crate::learn::policy::{GaussianPolicy, Sample};
 use crate::learn::replay::Replay;
@@ -334,7 +334,7 @@ impl Mtlhrl {
                     .sample(x, noise.tensor(1, learner.actions, &plain))
                     .squashed
             }
-            None => crate::learn::agent::Actor::greedy(&actor, x),
+            None => crate::learn::off_policy::Actor::greedy(&actor, x),
         };
         values(y)
     }
@@ -867,7 +867,7 @@ impl Mtlhrl {
             bases,
         } = l.split_rows(&sample.observations);
         let input_rows = self.inputs(input_rows, inputs);
-        let low = crate::learn::agent::Actor::greedy(
+        let low = crate::learn::off_policy::Actor::greedy(
             &self.low.actor.valid(),
             batch(&input_rows, rows, inputs, &plain),
         );
@@ -1149,9 +1149,10 @@ impl AlgoConfig for MtlhrlConfig {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::learn::agent::{OffPolicyConfig, explore_step};
+    use crate::learn::agent::explore_step;
     use crate::learn::lyapunov::{LyapunovConfig, PretrainConfig};
     use crate::learn::mlp::MlpConfig;
+    use crate::learn::off_policy::OffPolicyConfig;
     use crate::learn::residual::WarmStart;
     use crate::learn::scalar;
     use crate::learn::seed_backend;
