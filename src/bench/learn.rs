@@ -49,9 +49,7 @@ fn lcm(a: u64, b: u64) -> u64 {
 /// of both periods (80 on hyperchaos8d's training defaults: 10 and 16); a PPO call (a whole
 /// update phase) is a block.
 fn block_length(spec: &TrainSpec) -> u64 {
-    spec.algorithm.constraint().map_or(20, |m| {
-        lcm(lcm(20, m.high_period as u64), m.lyapunov_period)
-    })
+    spec.algorithm.update_periods().into_iter().fold(20, lcm)
 }
 
 /// The algorithm section an override sets, if it names one (`mtlhrl.kl_limit=0.1` → mtlhrl).

@@ -74,8 +74,13 @@ pub trait AlgoConfig: std::fmt::Debug + Send + Sync {
         state: serde_json::Value,
     ) -> Result<RestoredPolicy>;
     /// The Lyapunov constraint it trains under, for the algorithms that have one.
-    fn constraint(&self) -> Option<&crate::learn::mtlhrl::MtlhrlConfig> {
+    fn constraint(&self) -> Option<crate::learn::lyapunov::LyapunovConstraint> {
         None
+    }
+    /// The update periods of work it does only every few updates (MTLHRL's high level, its
+    /// constraint): a benchmark's block of updates is a multiple of each.
+    fn update_periods(&self) -> Vec<u64> {
+        Vec::new()
     }
     /// A boxed copy.
     fn clone_box(&self) -> Box<dyn AlgoConfig>;

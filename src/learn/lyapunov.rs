@@ -19,6 +19,16 @@ use crate::learn::{autodiff, batch, scalar};
 use crate::linalg::{lqr, solve_continuous_lyapunov, spectral_abscissa};
 use crate::model::{Dynamics, equilibrium_action};
 
+/// The Lyapunov condition an algorithm trains under, LV + decay_rate V <= bound: what a
+/// stability check of its policy takes from it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LyapunovConstraint {
+    /// The decay rate (the paper's alpha of the condition).
+    pub decay_rate: f64,
+    /// The bound (the paper's beta).
+    pub bound: f64,
+}
+
 /// The shape of a neural Lyapunov function.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]

@@ -28,7 +28,7 @@ use serde::{Deserialize, Serialize};
 use crate::control::Controller;
 use crate::error::{Error, Result};
 use crate::eval::protocol::rollout;
-use crate::learn::lyapunov::{LinearDesign, NeuralLyapunov};
+use crate::learn::lyapunov::{LinearDesign, LyapunovConstraint, NeuralLyapunov};
 use crate::learn::{batch, cpu, values};
 use crate::model::Dynamics;
 use crate::plant::{Plant, ResetOptions};
@@ -55,12 +55,15 @@ impl Certificate {
         trained: Option<crate::learn::train::Trained>,
         model: &dyn Dynamics,
         own_loop: Option<DMatrix<f64>>,
-    ) -> Result<(Self, crate::learn::mtlhrl::MtlhrlConfig)> {
+    ) -> Result<(Self, LyapunovConstraint)> {
         let defaults = crate::learn::mtlhrl::MtlhrlConfig::default();
         let constraint = trained
             .as_ref()
-            .and_then(|t| t.spec.algorithm.constraint().cloned())
-            .unwrap_or_else(|| defaults.clone());
+            .and_then(|t| t.spec.algorithm.constraint())
+            .unwrap_or(LyapunovConstraint {
+                decay_rate: defaults.decay_rate,
+                bound: defaults.bound,
+            });
         let certificate = match trained.and_then(|t| t.lyapunov) {
             Some(v) => Self::Neural(v),
             None => {

@@ -1137,8 +1137,15 @@ impl AlgoConfig for MtlhrlConfig {
         Mtlhrl::load_policy(self.clone(), spec, model, controllers, dir, state)
     }
 
-    fn constraint(&self) -> Option<&MtlhrlConfig> {
-        Some(self)
+    fn update_periods(&self) -> Vec<u64> {
+        vec![self.high_period as u64, self.lyapunov_period]
+    }
+
+    fn constraint(&self) -> Option<crate::learn::lyapunov::LyapunovConstraint> {
+        Some(crate::learn::lyapunov::LyapunovConstraint {
+            decay_rate: self.decay_rate,
+            bound: self.bound,
+        })
     }
 
     fn clone_box(&self) -> Box<dyn AlgoConfig> {
