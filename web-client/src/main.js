@@ -548,7 +548,9 @@ const plantControllers = {};
 async function fillControllers() {
   const plant = $('plant').value;
   $('robot-choice').hidden = plant !== 'arm';
-  plantControllers[plant] ??= json('GET', `/v1/plants/${plant}`).then((d) => d.controllers.map((c) => c.name));
+  // A failed request is asked again next time, not kept.
+  plantControllers[plant] ??= json('GET', `/v1/plants/${plant}`).then((d) => d.controllers.map((c) => c.name))
+    .catch((e) => { delete plantControllers[plant]; throw e; });
   const names = [...await plantControllers[plant]];
   if ($('plant').value !== plant) return;
   // `manual` is the page's own: zero torque plus the sliders' (the arms), before the baselines.
