@@ -10,7 +10,8 @@
 //! every step and is told the torque applied. The objective is the noise-free IAE over the
 //! first `--horizon` seconds, long enough that the law has taken over again. The torques found
 //! are then evaluated on the protocol itself (noise on, 30 s, `--seeds` evaluation seeds),
-//! paired against the law alone (docs/learning.md).
+//! paired against the law alone (measured in
+//! docs/experiments/arm5dof-what-a-controller-could-take-from-the.md).
 
 use anyhow::{Context, Result};
 use clap::Parser;

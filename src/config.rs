@@ -207,9 +207,8 @@ mod tests {
         // A bare key is a [train] key, checked (and named) when the section is read.
         apply_overrides(&mut table, &["total_stepz=1".into()]).unwrap();
         assert_eq!(table["train"]["total_stepz"].as_integer(), Some(1));
-        let err =
-            from_table::<crate::learn::train::TrainConfig>(&section(&table, "train").unwrap())
-                .unwrap_err();
+        let err = from_table::<crate::learn::run::TrainConfig>(&section(&table, "train").unwrap())
+            .unwrap_err();
         assert!(err.to_string().contains("total_stepz"), "{err}");
         assert!(apply_overrides(&mut table, &["plant.dt".into()]).is_err());
     }

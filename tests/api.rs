@@ -279,15 +279,19 @@ async fn limits_on_bodies_envs_and_tokens() {
     };
     let (status, reply) = post(&r, "/v1/envs", json!({"plant": "hyperchaos8d"})).await;
     assert_error(status, &reply, StatusCode::UNAUTHORIZED, "unauthorized");
-    let (status, reply) = call(
-        &r,
-        "POST",
-        "/v1/envs",
-        Some(json!({"plant": "hyperchaos8d"}).to_string()),
-        Some("wrong"),
-    )
-    .await;
-    assert_error(status, &reply, StatusCode::UNAUTHORIZED, "unauthorized");
+    // A wrong token, and the right one's prefix, extension and the empty one (what a
+    // constant-time comparison of unequal lengths must still refuse).
+    for wrong in ["wrong", "s3cre", "s3cret!", ""] {
+        let (status, reply) = call(
+            &r,
+            "POST",
+            "/v1/envs",
+            Some(json!({"plant": "hyperchaos8d"}).to_string()),
+            Some(wrong),
+        )
+        .await;
+        assert_error(status, &reply, StatusCode::UNAUTHORIZED, "unauthorized");
+    }
     assert_eq!(
         get(&r, "/v1/health").await.0,
         StatusCode::OK,
@@ -333,6 +337,45 @@ async fn limits_on_bodies_envs_and_tokens() {
             .status(),
         StatusCode::OK
     );
+}
+
+#[tokio::test]
+async fn every_post_route_refuses_a_body_over_the_limit() {
+    let data = common::scratch("api-body-limit");
+    let r = router_with(ServeConfig {
+        max_body_bytes: 1024,
+        data_dir: Some(data.clone()),
+        max_runs: 0,
+        ..Default::default()
+    });
+    // A well-formed JSON object of 2 kB: only its size is wrong.
+    let body = json!({"padding": "x".repeat(2048)}).to_string();
+    let document = mtlhrl::api::openapi().to_json().unwrap();
+    let document: Value = serde_json::from_str(&document).unwrap();
+    let mut posts = 0;
+    for (path, item) in document["paths"].as_object().unwrap() {
+        // The routes that read a body (`stop` takes none and never reads one).
+        if item.pointer("/post/requestBody").is_none() {
+            continue;
+        }
+        posts += 1;
+        // Every path parameter an id that exists nowhere: the size is refused before it is read.
+        let concrete = path
+            .split('/')
+            .map(|part| if part.starts_with('{') { "x" } else { part })
+            .collect::<Vec<_>>()
+            .join("/");
+        let (status, reply) = call(&r, "POST", &concrete, Some(body.clone()), None).await;
+        assert_eq!(
+            (status, &reply["error"]["code"]),
+            (StatusCode::PAYLOAD_TOO_LARGE, &json!("too_large")),
+            "POST {path}: {reply}"
+        );
+    }
+    // The envs, their steps and resets, live episodes, evaluations, kinematics, the model, the
+    // policies' actions, new and resumed runs: a document that lost them would pass the loop.
+    assert_eq!(posts, 10, "POST routes with a body");
+    let _ = std::fs::remove_dir_all(&data);
 }
 
 #[tokio::test]

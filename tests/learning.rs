@@ -11,8 +11,9 @@ use std::sync::Arc;
 
 use mtlhrl::Result;
 use mtlhrl::control::ControllerConfig;
+use mtlhrl::learn::agent::Algo;
 use mtlhrl::learn::agent::{Agent, explore_step};
-use mtlhrl::learn::train::{ALGORITHMS, Algo};
+use mtlhrl::learn::{ddpg::DDPG, mtlhrl::MTLHRL, ppo::PPO, sac::SAC};
 use mtlhrl::model::Dynamics;
 use mtlhrl::plant::episode::Episode;
 use mtlhrl::plant::noise::{GaussianStream, StreamId};
@@ -192,9 +193,8 @@ fn learned_final_error(algo: Algo, overrides: &str, steps: usize) -> f64 {
 /// `algo` with `overrides` trained for `steps` env steps on the unstable plant (callers hold
 /// [`ONE_AT_A_TIME`]), with the plant.
 fn trained(algo: Algo, overrides: &str, steps: usize) -> (Box<dyn Agent>, Unstable) {
-    let entry = ALGORITHMS.iter().find(|e| e.algo == algo).unwrap();
     let table: toml::Table = overrides.parse().unwrap();
-    let config = (entry.config)(&table).unwrap();
+    let config = algo.config(&table).unwrap();
     let mut plant = Unstable::new();
     let mut agent: Box<dyn Agent> = config
         .agent(&plant, &ControllerConfig::default(), 7)
@@ -237,20 +237,20 @@ const SMALL: &str = "actor = { width = 32 }\ncritic = { width = 32 }\nlearning_s
 
 #[test]
 fn sac_stabilizes_an_unstable_linear_plant() {
-    let error = learned_final_error(Algo::Sac, SMALL, 6000);
+    let error = learned_final_error(SAC, SMALL, 6000);
     assert!(error < LEARNED, "final |x| {error}");
 }
 
 #[test]
 fn ddpg_stabilizes_an_unstable_linear_plant() {
-    let error = learned_final_error(Algo::Ddpg, SMALL, 6000);
+    let error = learned_final_error(DDPG, SMALL, 6000);
     assert!(error < LEARNED, "final |x| {error}");
 }
 
 #[test]
 fn ppo_stabilizes_an_unstable_linear_plant() {
     let config = "rollout_steps = 400\nminibatches = 4\n";
-    let error = learned_final_error(Algo::Ppo, config, 40_000);
+    let error = learned_final_error(PPO, config, 40_000);
     assert!(error < LEARNED, "final |x| {error}");
 }
 
@@ -259,7 +259,7 @@ fn mtlhrl_stabilizes_an_unstable_linear_plant() {
     let config = format!(
         "{SMALL}policy_base = \"none\"\nbatch_size = 64\npretrain = {{ steps = 200 }}\nlyapunov = {{ features = {{ width = 16 }} }}\n"
     );
-    let error = learned_final_error(Algo::Mtlhrl, &config, 3000);
+    let error = learned_final_error(MTLHRL, &config, 3000);
     assert!(error < LEARNED, "final |x| {error}");
 }
 
@@ -271,14 +271,13 @@ fn every_baseline_can_start_as_a_residual_on_the_reference_law() {
     // residual_scale half widths around it.
     let _serial = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let controllers = ControllerConfig::default();
-    for algo in [Algo::Sac, Algo::Ddpg, Algo::Ppo] {
+    for algo in [SAC, DDPG, PPO] {
         for name in ["hyperchaos8d", "arm5dof"] {
-            let entry = ALGORITHMS.iter().find(|e| e.algo == algo).unwrap();
             let table: toml::Table =
                 format!("{SMALL_NETS}policy_base = \"reference\"\nresidual_scale = 0.1\n")
                     .parse()
                     .unwrap();
-            let config = (entry.config)(&table).unwrap();
+            let config = algo.config(&table).unwrap();
             let mut plant = mtlhrl::plant::build_plant(name, &toml::Table::new()).unwrap();
             let mut agent = config.agent(plant.as_ref(), &controllers, 3).unwrap();
             let mut policy = agent.policy().unwrap();
@@ -319,9 +318,9 @@ fn a_residual_penalty_holds_each_baseline_nearer_its_warm_start() {
     // against 0.18, DDPG 0.0004 against 0.037, PPO 0.0003 against 0.051.
     let _serial = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     for (algo, extra, steps) in [
-        (Algo::Sac, SMALL, 2000),
-        (Algo::Ddpg, SMALL, 2000),
-        (Algo::Ppo, "rollout_steps = 400\nminibatches = 4\n", 4000),
+        (SAC, SMALL, 2000),
+        (DDPG, SMALL, 2000),
+        (PPO, "rollout_steps = 400\nminibatches = 4\n", 4000),
     ] {
         let residual = |penalty: f64| {
             let overrides = format!(
@@ -360,17 +359,16 @@ fn a_batch_of_fresh_actions_is_each_rows_own_action_bit_for_bit() {
     let _serial = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let mut controllers = ControllerConfig::default();
     controllers.computed_torque.observer.enabled = true;
-    for algo in [Algo::Sac, Algo::Ddpg, Algo::Ppo] {
+    for algo in [SAC, DDPG, PPO] {
         for (name, base) in [
             ("hyperchaos8d", "none"),
             ("arm5dof", "none"),
             ("arm5dof", "reference"),
         ] {
-            let entry = ALGORITHMS.iter().find(|e| e.algo == algo).unwrap();
             let table: toml::Table = format!("policy_base = \"{base}\"\nresidual_scale = 0.1\n")
                 .parse()
                 .unwrap();
-            let config = (entry.config)(&table).unwrap();
+            let config = algo.config(&table).unwrap();
             let mut plant = mtlhrl::plant::build_plant(name, &toml::Table::new()).unwrap();
             let agent = config.agent(plant.as_ref(), &controllers, 5).unwrap();
             let mut policy = agent.policy().unwrap();

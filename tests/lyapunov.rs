@@ -109,12 +109,12 @@ fn rbf_pretraining_fits_the_quadratic() {
         ..Default::default()
     };
     let net = NeuralLyapunov::new(&rbf, N, &autodiff()).unwrap();
-    let mut noise = mtlhrl::learn::off_policy::NoiseStream::new(1);
+    let mut noise = mtlhrl::learn::noise::NoiseStream::new(1);
     let (net, report) = net.pretrain(&design, &config, &mut noise).unwrap();
     let net = net.valid();
     let rows = 500;
     let points = sample_ball(
-        &mut mtlhrl::learn::off_policy::NoiseStream::new(77),
+        &mut mtlhrl::learn::noise::NoiseStream::new(77),
         rows,
         N,
         1.0,
@@ -348,7 +348,7 @@ fn the_hutchinson_estimate_is_unbiased_for_the_trace() {
             .diffusion_term,
     )
     .unwrap();
-    let mut noise = mtlhrl::learn::off_policy::NoiseStream::new(9);
+    let mut noise = mtlhrl::learn::noise::NoiseStream::new(9);
     let draws = 400;
     let mut samples = vec![Vec::new(); BATCH];
     for _ in 0..draws {
@@ -393,7 +393,7 @@ fn pretraining_fits_the_lqr_quadratic_and_decreases_along_the_closed_loop() {
 
     seed_backend(3);
     let net = NeuralLyapunov::new(&LyapunovConfig::default(), N, &autodiff()).unwrap();
-    let mut noise = mtlhrl::learn::off_policy::NoiseStream::new(1);
+    let mut noise = mtlhrl::learn::noise::NoiseStream::new(1);
     let (net, report) = net.pretrain(&design, &config, &mut noise).unwrap();
     let net = net.valid();
     assert_eq!(report.steps, 1500);
@@ -402,7 +402,7 @@ fn pretraining_fits_the_lqr_quadratic_and_decreases_along_the_closed_loop() {
     // every point with |e| >= 0.05 (the linear closed loop's e^T P e decreases at rate |e|^2).
     let rows = 1000;
     let points = sample_ball(
-        &mut mtlhrl::learn::off_policy::NoiseStream::new(77),
+        &mut mtlhrl::learn::noise::NoiseStream::new(77),
         rows,
         N,
         1.0,

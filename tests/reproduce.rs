@@ -112,7 +112,7 @@ fn the_smoke_grid_runs_every_algorithm_and_its_tables_are_its_evaluations() {
                 assert_eq!(row["runs"], serde_json::json!([1, 1]));
             }
         }
-        // The tuned warm start beats the plant file's gains on both plants (docs/learning.md:
+        // The tuned warm start beats the plant file's gains on both plants (docs/results.md:
         // 2.15 against 5.18 and 2.87 against 9.79 over 20 seeds; 3 seeds keep the order).
         let iae = |label_start: &str| {
             rows.iter()

@@ -159,6 +159,98 @@ fn parse_events(stream: &str) -> Vec<(String, Value)> {
         .collect()
 }
 
+/// The evaluation job `body`, submitted and waited for until it finishes (within two minutes).
+fn evaluation(api: &Api, body: Value) -> Value {
+    let (status, job) = api.post("/v1/evaluations", body.clone());
+    assert_eq!((status, &job["status"]), (201, &json!("queued")), "{job}");
+    let path = format!("/v1/evaluations/{}", job["evaluation_id"].as_str().unwrap());
+    let start = Instant::now();
+    loop {
+        let (_, job) = api.get(&path);
+        if job["status"] == "finished" {
+            return job;
+        }
+        assert_ne!(job["status"], "failed", "{job}");
+        assert!(start.elapsed() < Duration::from_secs(120), "{job}");
+        std::thread::sleep(Duration::from_millis(50));
+    }
+}
+
+#[test]
+fn a_run_that_keeps_its_best_policy_serves_and_evaluates_the_one_checkpoint_dir_loads() {
+    let data = common::scratch("runs-keep-best");
+    let server = common::Server::start(&["--data-dir", data.to_str().unwrap(), "--max-runs", "1"]);
+    let api = Api::new(&server);
+    let mut body = short_run(1500);
+    body["config"]["train.keep_best"] = json!("return");
+    body["config"]["train.eval_first_seed"] = json!(100);
+    let (status, run) = api.post("/v1/runs", body);
+    assert_eq!(status, 201, "{run}");
+    api.wait_for("run-1", Duration::from_secs(300), finished);
+    let train = data.join("runs/run-1/train");
+    // The best evaluation is not the last (the first's return is the highest on this seed), so
+    // the kept policy and the latest checkpoint act apart: the test can tell them apart.
+    let state: Value =
+        serde_json::from_str(&std::fs::read_to_string(train.join("best/state.json")).unwrap())
+            .unwrap();
+    assert_eq!(state["progress"]["best"][0], 500, "{}", state["progress"]);
+    let observation = [0.6, -0.8, 0.3];
+    let act = |dir: &Path| {
+        let (mut policy, _) = mtlhrl::learn::run::load_policy(dir).unwrap();
+        policy.reset(0);
+        policy.act(&observation, 0.0).unwrap()
+    };
+    let (kept, latest) = (act(&train), act(&train.join("checkpoint")));
+    assert_eq!(
+        kept,
+        act(&train.join("best")),
+        "checkpoint:DIR on a run is its best"
+    );
+    assert_ne!(kept, latest);
+    // The act route and a session act with the kept policy, bit for bit.
+    let (status, reply) = api.post(
+        "/v1/policies/run-1/act",
+        json!({"observation": observation}),
+    );
+    assert_eq!((status, &reply), (200, &json!({"action": kept})));
+    let (_, reply) = api.post(
+        "/v1/policies/run-1/act",
+        json!({"observation": observation, "time": 0.0, "session": "s", "reset": true}),
+    );
+    assert_eq!(reply, json!({"action": kept}));
+    // An evaluation of run:run-1 is `mtlhrl eval --controller checkpoint:TRAIN_DIR`'s report.
+    let job = evaluation(
+        &api,
+        json!({"plant": "pendulum", "controller": "run:run-1", "seeds": 2}),
+    );
+    let checkpoint = format!("checkpoint:{}", train.display());
+    let args = [
+        "eval",
+        "--plant",
+        "pendulum",
+        "--controller",
+        &checkpoint,
+        "--seeds",
+        "2",
+    ];
+    let expected: Value =
+        serde_json::from_str(&common::ok(&[&args[..], &["--format", "json"]].concat())).unwrap();
+    assert_eq!(job["result"]["per_seed"], expected["per_seed"], "{job}");
+    let latest_dir = format!("checkpoint:{}", train.join("checkpoint").display());
+    let args = [
+        "eval",
+        "--plant",
+        "pendulum",
+        "--controller",
+        &latest_dir,
+        "--seeds",
+        "2",
+    ];
+    let latest: Value =
+        serde_json::from_str(&common::ok(&[&args[..], &["--format", "json"]].concat())).unwrap();
+    assert_ne!(job["result"]["per_seed"], latest["per_seed"]);
+}
+
 #[test]
 fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
     let data = common::scratch("runs-basic");
@@ -223,7 +315,7 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
     // Its policy acts over HTTP as the checkpoint does in process, bit for bit.
     let observation = [0.6, -0.8, 0.3];
     let (mut policy, _) =
-        mtlhrl::learn::train::load_policy(&data.join("runs/run-1/train/checkpoint")).unwrap();
+        mtlhrl::learn::run::load_policy(&data.join("runs/run-1/train/checkpoint")).unwrap();
     policy.reset(0);
     let expected = policy.act(&observation, 0.0).unwrap();
     let (status, reply) = api.post(
@@ -332,20 +424,8 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
             ],
         ),
     ] {
-        let (status, job) = api.post("/v1/evaluations", body.clone());
-        assert_eq!((status, &job["status"]), (201, &json!("queued")), "{job}");
+        let job = evaluation(&api, body.clone());
         last_accepted = job["evaluation_id"].as_str().unwrap().to_string();
-        let path = format!("/v1/evaluations/{last_accepted}");
-        let start = Instant::now();
-        let job = loop {
-            let (_, job) = api.get(&path);
-            if job["status"] == "finished" {
-                break job;
-            }
-            assert_ne!(job["status"], "failed", "{job}");
-            assert!(start.elapsed() < Duration::from_secs(120), "{job}");
-            std::thread::sleep(Duration::from_millis(50));
-        };
         let expected: Value = serde_json::from_str(&common::ok(
             &[&["eval"], &cli[..], &["--format", "json"]].concat(),
         ))
@@ -484,6 +564,54 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
         (status, &body["error"]["code"]),
         (404, &json!("unknown_run"))
     );
+    drop(server);
+    std::fs::remove_dir_all(&data).unwrap();
+}
+
+#[test]
+fn an_unreadable_evaluation_record_is_reported_and_keeps_neither_the_server_nor_the_others_down() {
+    let data = common::scratch("runs-broken-job");
+    let serve = ["--data-dir", data.to_str().unwrap(), "--max-runs", "1"];
+    let job = json!({"plant": "hyperchaos8d", "controller": "reference", "seeds": 2,
+                     "config": {"plant.horizon": 0.5}});
+    let server = common::Server::start(&serve);
+    let api = Api::new(&server);
+    let first = evaluation(&api, job.clone());
+    let second = evaluation(&api, job.clone());
+    drop(server);
+    let broken = data
+        .join("evaluations")
+        .join(first["evaluation_id"].as_str().unwrap());
+    std::fs::write(
+        broken.join("job.json"),
+        "{\"id\": \"eval-1\", \"request\": ",
+    )
+    .unwrap();
+    let server = common::Server::start(&serve);
+    let api = Api::new(&server);
+    // The other job is kept, report and all.
+    let (status, kept) = api.get(&format!(
+        "/v1/evaluations/{}",
+        second["evaluation_id"].as_str().unwrap()
+    ));
+    assert_eq!((status, &kept), (200, &second));
+    // The broken one is reported as such, without the server's paths.
+    let (status, reply) = api.get(&format!(
+        "/v1/evaluations/{}",
+        first["evaluation_id"].as_str().unwrap()
+    ));
+    assert_eq!(
+        (status, &reply["error"]["code"]),
+        (409, &json!("conflict")),
+        "{reply}"
+    );
+    let message = reply["error"]["message"].as_str().unwrap();
+    assert!(message.contains("could not be read"), "{message}");
+    assert!(!message.contains(data.to_str().unwrap()), "{message}");
+    // A new job takes a new id: the broken one's is never given out again.
+    let third = evaluation(&api, job);
+    assert_eq!(third["evaluation_id"], "eval-3", "{third}");
+    assert_eq!(third["result"], second["result"]);
     drop(server);
     std::fs::remove_dir_all(&data).unwrap();
 }

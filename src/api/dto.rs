@@ -55,7 +55,7 @@ impl utoipa::PartialSchema for AlgoName {
     fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
         utoipa::openapi::schema::ObjectBuilder::new()
             .schema_type(utoipa::openapi::schema::Type::String)
-            .enum_values(Some(crate::learn::train::ALGORITHMS.iter().map(|a| a.name)))
+            .enum_values(Some(crate::learn::algorithms::names()))
             .description(Some("Algorithm"))
             .into()
     }
@@ -702,7 +702,7 @@ pub struct SubmitEvaluation {
     #[schema(value_type = PlantId)]
     pub plant: String,
     /// `reference`, `feedback_lqr`, `computed_torque`, `pd`, `zero`, `random`, or `run:ID` (the
-    /// run's latest checkpoint).
+    /// run's policy: its kept best, else its latest checkpoint).
     #[schema(example = "reference")]
     pub controller: String,
     /// Also evaluate this controller (the names of `controller`) on the same seeds: the

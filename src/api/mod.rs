@@ -158,7 +158,15 @@ async fn authorize(State(state): State<AppState>, request: Request, next: Next) 
             .headers()
             .get(header::AUTHORIZATION)
             .and_then(|v| v.to_str().ok());
-        if given.and_then(|v| v.strip_prefix("Bearer ")) != Some(token) {
+        // Compared in constant time: how long a refusal takes says nothing of how much of a
+        // guess was right (the length aside).
+        let given = given
+            .and_then(|v| v.strip_prefix("Bearer "))
+            .unwrap_or_default();
+        if !bool::from(subtle::ConstantTimeEq::ct_eq(
+            given.as_bytes(),
+            token.as_bytes(),
+        )) {
             return ApiError::new(
                 StatusCode::UNAUTHORIZED,
                 "unauthorized",

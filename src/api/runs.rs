@@ -320,7 +320,8 @@ fn invalid_body(message: impl Into<String>) -> ApiError {
     ApiError::new(StatusCode::UNPROCESSABLE_ENTITY, "invalid_body", message)
 }
 
-/// `POST /v1/policies/{run_id}/act`: the greedy action(s) of the run's latest checkpoint.
+/// `POST /v1/policies/{run_id}/act`: the greedy action(s) of the run's policy (its kept best,
+/// else its latest checkpoint).
 #[utoipa::path(post, path = "/v1/policies/{run_id}/act", tag = RUNS, security(("bearer" = [])),
     params(("run_id" = String, Path, description = "Run id")),
     request_body(content = ActRequest, example = json!({"observation": [0.5, -0.2, 0.1], "time": 0.0})),
@@ -451,6 +452,7 @@ pub async fn submit_evaluation(
         (status = 200, description = "The job, with its report once finished", body = EvaluationReply),
         TokenErrors,
         (status = 404, description = "Unknown evaluation (`unknown_evaluation`)", body = ErrorReply),
+        (status = 409, description = "The job's record could not be read when the server started (`conflict`); the server kept every other job", body = ErrorReply),
         (status = 503, description = "The server trains nothing (`no_runs`)", body = ErrorReply),
     ))]
 pub async fn get_evaluation(

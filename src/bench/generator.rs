@@ -15,7 +15,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::Result;
 use crate::learn::lyapunov::{LyapunovConfig, NeuralLyapunov};
-use crate::learn::off_policy::NoiseStream;
+use crate::learn::noise::NoiseStream;
 use crate::learn::{autodiff, batch, seed_backend};
 
 /// One row of the generator benchmark.

@@ -8,8 +8,12 @@ use std::time::Instant;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+use crate::learn::agent::Algo;
 use crate::learn::agent::{Agent, Transition};
-use crate::learn::train::{ALGORITHMS, Algo, Observer, RunDir, TrainSpec, with_plant_training};
+use crate::learn::algorithms::ALGORITHMS;
+use crate::learn::run::spec::with_plant_training;
+use crate::learn::run::{Observer, RunDir, TrainSpec};
+use crate::learn::{ddpg::DDPG, ppo::PPO, sac::SAC};
 use crate::plant::Plant;
 
 /// One figure of the update benchmark.
@@ -55,7 +59,10 @@ fn block_length(spec: &TrainSpec) -> u64 {
 /// The algorithm section an override sets, if it names one (`mtlhrl.kl_limit=0.1` → mtlhrl).
 fn algorithm_section(item: &str) -> Option<&'static str> {
     let section = item.split(['.', '=']).next()?.trim();
-    ALGORITHMS.iter().map(|e| e.section).find(|s| *s == section)
+    ALGORITHMS
+        .iter()
+        .map(|a| a.section())
+        .find(|s| *s == section)
 }
 
 /// The overrides that apply to `algo`: those of its own section and of the shared ones
@@ -97,17 +104,14 @@ fn bench_spec(algo: Algo, depth: usize, width: usize, overrides: &[String]) -> R
         ours.push(format!("{name}.{net}.width={width}"));
         ours.push(format!("{name}.{net}.depth={depth}"));
     }
-    match algo {
-        Algo::Ppo => {
-            ours.push("ppo.rollout_steps=2048".into());
-            ours.push("ppo.minibatches=8".into());
-        }
-        _ => {
-            ours.push(format!("{name}.batch_size=256"));
-            ours.push(format!("{name}.learning_starts=256"));
-        }
+    if algo == PPO {
+        ours.push("ppo.rollout_steps=2048".into());
+        ours.push("ppo.minibatches=8".into());
+    } else {
+        ours.push(format!("{name}.batch_size=256"));
+        ours.push(format!("{name}.learning_starts=256"));
     }
-    if algo.is_mtlhrl() {
+    if name == "mtlhrl" {
         // Pretraining V happens once, before learning, and during the critics' burn-in the
         // actors stand still: the cost timed is the steady state's, every actor stepping (as
         // SAC's), both levels learning from the first timed update (the high level starts once
@@ -116,7 +120,7 @@ fn bench_spec(algo: Algo, depth: usize, width: usize, overrides: &[String]) -> R
         ours.push("mtlhrl.actor_delay=0".into());
         ours.push("mtlhrl.learning_starts=640".into());
     }
-    if algo == Algo::Ddpg {
+    if algo == DDPG {
         ours.push("ddpg.policy_frequency=1".into());
     }
     ours.extend(overrides_for(algo, overrides));
@@ -216,7 +220,7 @@ pub fn update_rates(
             totals[i] = (totals[i].0 + seconds, totals[i].1 + made);
         }
     }
-    let sac = algos.iter().position(|&a| a == Algo::Sac);
+    let sac = algos.iter().position(|&a| a == SAC);
     Ok(algos
         .iter()
         .enumerate()
@@ -241,8 +245,8 @@ pub fn update_rates(
 struct Quiet;
 
 impl Observer for Quiet {
-    fn step(&mut self, _: &crate::learn::train::ProgressState, _: Option<f64>, _: f64) {}
-    fn evaluated(&mut self, _: &crate::learn::train::CurvePoint) {}
+    fn step(&mut self, _: &crate::learn::run::ProgressState, _: Option<f64>, _: f64) {}
+    fn evaluated(&mut self, _: &crate::learn::run::CurvePoint) {}
     fn note(&mut self, _: &str) {}
 }
 
@@ -258,7 +262,7 @@ pub fn loop_rate(algo: Algo, steps: u64, overrides: &[String]) -> Result<(f64, f
         format!("train.eval_every={}", steps * 10),
         format!("train.checkpoint_every={}", steps * 10),
     ];
-    if algo != Algo::Ppo {
+    if algo != PPO {
         ours.push(format!("{name}.learning_starts=256"));
     }
     ours.extend(overrides_for(algo, overrides));
@@ -271,7 +275,7 @@ pub fn loop_rate(algo: Algo, steps: u64, overrides: &[String]) -> Result<(f64, f
     let _ = std::fs::remove_dir_all(&root);
     let dir = RunDir { root: root.clone() };
     let start = Instant::now();
-    let outcome = crate::learn::train::train(
+    let outcome = crate::learn::run::train(
         &spec,
         plant.as_mut(),
         eval_plant.as_mut(),
@@ -291,7 +295,7 @@ pub fn loop_rate(algo: Algo, steps: u64, overrides: &[String]) -> Result<(f64, f
 }
 
 /// The algorithms `benches/torch_updates.py` writes.
-const TORCH_ALGOS: [Algo; 3] = [Algo::Sac, Algo::Ddpg, Algo::Ppo];
+const TORCH_ALGOS: [Algo; 3] = [SAC, DDPG, PPO];
 
 /// Every round's figures of one algorithm at one size.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -443,6 +447,7 @@ pub fn torch_rates(python: &str, updates: u64, algos: &[&str]) -> Result<serde_j
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::learn::mtlhrl;
 
     #[test]
     fn ratios_pair_rounds_and_summaries_take_medians() {
@@ -476,16 +481,16 @@ mod tests {
         .map(String::from)
         .into();
         assert_eq!(
-            overrides_for(Algo::Sac, &overrides),
+            overrides_for(SAC, &overrides),
             ["sac.tau=0.01", "plant.dt=0.01"]
         );
         // The variants read [mtlhrl].
         assert_eq!(
-            overrides_for(Algo::Stlhrl, &overrides),
+            overrides_for(mtlhrl::STLHRL, &overrides),
             ["mtlhrl.initial_multiplier=0", "plant.dt=0.01"]
         );
-        assert!(check_overrides(&[Algo::Sac, Algo::Mtlhrl], &overrides).is_ok());
-        let refused = check_overrides(&[Algo::Mtlhrl], &overrides)
+        assert!(check_overrides(&[SAC, mtlhrl::MTLHRL], &overrides).is_ok());
+        let refused = check_overrides(&[mtlhrl::MTLHRL], &overrides)
             .unwrap_err()
             .to_string();
         assert!(
@@ -496,7 +501,7 @@ mod tests {
 
     #[test]
     fn algorithms_take_turns_in_whole_blocks_and_costs_are_in_sac_updates() {
-        let rates = update_rates(&[Algo::Mtlhrl, Algo::Sac], 2, 64, 100, &[]).unwrap();
+        let rates = update_rates(&[mtlhrl::MTLHRL, SAC], 2, 64, 100, &[]).unwrap();
         // Turns of one block of 80 (hyperchaos8d's MTLHRL block) each until both made 100:
         // two turns, 160 updates each.
         assert_eq!(rates[0].updates, 160);
@@ -504,7 +509,7 @@ mod tests {
         assert_eq!(rates[1].cost_to_sac, Some(1.0));
         let cost = rates[0].cost_to_sac.unwrap();
         assert!(cost.is_finite() && cost > 0.0, "{cost}");
-        let alone = update_rates(&[Algo::Ddpg], 2, 64, 10, &[]).unwrap();
+        let alone = update_rates(&[DDPG], 2, 64, 10, &[]).unwrap();
         assert_eq!(alone[0].updates, 20);
         assert_eq!(alone[0].cost_to_sac, None);
     }
@@ -516,10 +521,10 @@ mod tests {
             block_length(&bench_spec(algo, 2, 64, &set).unwrap())
         };
         // hyperchaos8d's defaults: the high level every 10 steps, the constraint every 16th.
-        assert_eq!(block(Algo::Mtlhrl, &[]), 80);
-        assert_eq!(block(Algo::Mtlhrl, &["mtlhrl.lyapunov_period=1"]), 20);
-        assert_eq!(block(Algo::Mtlhrl, &["mtlhrl.lyapunov_period=7"]), 140);
-        assert_eq!(block(Algo::Sac, &[]), 20);
+        assert_eq!(block(mtlhrl::MTLHRL, &[]), 80);
+        assert_eq!(block(mtlhrl::MTLHRL, &["mtlhrl.lyapunov_period=1"]), 20);
+        assert_eq!(block(mtlhrl::MTLHRL, &["mtlhrl.lyapunov_period=7"]), 140);
+        assert_eq!(block(SAC, &[]), 20);
     }
 }
 

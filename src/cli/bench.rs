@@ -3,7 +3,8 @@
 
 use anyhow::Result;
 use mtlhrl::bench::{self, CompareWith, generator, learn, service};
-use mtlhrl::learn::train::Algo;
+use mtlhrl::learn::agent::Algo;
+use mtlhrl::learn::{ddpg::DDPG, ppo::PPO, sac::SAC};
 
 use super::{ConfigArgs, Format};
 
@@ -186,7 +187,7 @@ pub struct BenchLearnArgs {
 
 fn learn(args: &BenchLearnArgs) -> Result<()> {
     let algos = if args.algo.is_empty() {
-        vec![Algo::Sac, Algo::Ddpg, Algo::Ppo]
+        vec![SAC, DDPG, PPO]
     } else {
         args.algo.clone()
     };

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use anyhow::Result;
 use mtlhrl::eval::plot::{log10_curves, plot_learning_curves};
-use mtlhrl::learn::train::read_curve;
+use mtlhrl::learn::run::read_curve;
 
 /// Options of `mtlhrl curves`.
 #[derive(clap::Args)]

@@ -9,7 +9,7 @@ use mtlhrl::eval::prediction::{OuPrediction, predict_hyperchaos_reference};
 use mtlhrl::eval::protocol::evaluate;
 use mtlhrl::eval::report::{self, EvalOutput};
 use mtlhrl::eval::run::RunConfig;
-use mtlhrl::learn::train::load_controller;
+use mtlhrl::learn::run::load_controller;
 use mtlhrl::plant::hyperchaos;
 
 use super::{ConfigArgs, Format, RemoteArgs};

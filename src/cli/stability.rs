@@ -3,8 +3,8 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, Result};
+use mtlhrl::learn::run::load_controller;
 use mtlhrl::learn::stability::{Certificate, stability, write_stability};
-use mtlhrl::learn::train::load_controller;
 
 use super::ConfigArgs;
 

@@ -3,8 +3,9 @@
 use std::path::PathBuf;
 
 use anyhow::{Context, Result};
-use mtlhrl::learn::train::{
-    Algo, CurvePoint, Observer, ProgressState, RunDir, TrainOutcome, TrainRequest, TrainSpec,
+use mtlhrl::learn::agent::Algo;
+use mtlhrl::learn::run::{
+    CurvePoint, Observer, ProgressState, RunDir, TrainOutcome, TrainRequest, TrainSpec,
 };
 
 use super::{OverrideArgs, RemoteArgs};
@@ -62,7 +63,7 @@ pub fn run(args: TrainArgs) -> Result<()> {
     let mut eval_plant = mtlhrl::plant::build_plant(&spec.plant, &spec.plant_table)?;
     let mut progress = Progress::new(spec.train.total_steps, out.join("train.log"))?;
     let dir = RunDir { root: out.clone() };
-    let outcome = mtlhrl::learn::train::train(
+    let outcome = mtlhrl::learn::run::train(
         &spec,
         plant.as_mut(),
         eval_plant.as_mut(),

@@ -41,9 +41,78 @@ pub type RestoredPolicy = (
     Option<crate::learn::lyapunov::NeuralLyapunov>,
 );
 
+/// One training algorithm: what `--algo` names, what it is, the config section it reads, and
+/// how that section becomes its typed config (which builds and restores its agents). Each
+/// algorithm's file defines its own (`sac::SAC`, ...); `algorithms::ALGORITHMS` lists them.
+pub struct AlgoEntry {
+    /// Its name on the command line, in the API, in checkpoints and in reports.
+    pub name: &'static str,
+    /// What it is, in one line (`mtlhrl train --help`).
+    pub description: &'static str,
+    /// Its config section (the MTLHRL variants share `[mtlhrl]`).
+    pub section: &'static str,
+    /// The typed config of its section (missing keys take their defaults; a variant's switches
+    /// applied), validated.
+    pub config: fn(&toml::Table) -> Result<Box<dyn AlgoConfig>>,
+}
+
+/// An algorithm: a handle on its entry, copied, compared and written by its name.
+#[derive(Clone, Copy)]
+pub struct Algo(pub &'static AlgoEntry);
+
+impl Algo {
+    /// Its name on the command line and in reports.
+    pub fn name(self) -> &'static str {
+        self.0.name
+    }
+
+    /// Its config section (the MTLHRL variants share `[mtlhrl]`).
+    pub fn section(self) -> &'static str {
+        self.0.section
+    }
+
+    /// Its typed config from its section `table`, validated.
+    pub fn config(self, table: &toml::Table) -> Result<Box<dyn AlgoConfig>> {
+        (self.0.config)(table)
+    }
+}
+
+impl PartialEq for Algo {
+    fn eq(&self, other: &Self) -> bool {
+        self.name() == other.name()
+    }
+}
+
+impl Eq for Algo {}
+
+impl std::fmt::Debug for Algo {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl Serialize for Algo {
+    fn serialize<S: serde::Serializer>(
+        &self,
+        serializer: S,
+    ) -> std::result::Result<S::Ok, S::Error> {
+        serializer.serialize_str(self.name())
+    }
+}
+
+/// A config section as algorithm config `T`, validated: an [`AlgoEntry`]'s `config` for an
+/// algorithm that reads its section as it is.
+pub fn typed_config<T: AlgoConfig + Default + Serialize + serde::de::DeserializeOwned + 'static>(
+    table: &toml::Table,
+) -> Result<Box<dyn AlgoConfig>> {
+    let config: T = crate::config::from_section(table)?;
+    config.validate()?;
+    Ok(Box::new(config))
+}
+
 /// An algorithm's typed config section and what the training loop builds from it: a fresh
 /// agent, an agent continued from a checkpoint, or the greedy policy alone. Each algorithm's
-/// file implements it for its config; `train::ALGORITHMS` lists them.
+/// file implements it for its config.
 pub trait AlgoConfig: std::fmt::Debug + Send + Sync {
     /// Checks every field.
     fn validate(&self) -> Result<()>;

@@ -150,6 +150,12 @@ fn siblings(dir: &Path) -> (PathBuf, PathBuf) {
     )
 }
 
+/// Whether checkpoint `dir` is there, or being swapped for a newer one (its previous copy
+/// aside, the new one not yet in): a reader that waits for the swap finds it.
+pub fn is_present(dir: &Path) -> bool {
+    dir.is_dir() || siblings(dir).1.is_dir()
+}
+
 /// Puts the previous checkpoint back at `dir` when a write stopped between moving it aside and
 /// moving the new one in (only `.NAME.old` is there); returns whether it did. Without this a run
 /// killed at that moment would have no checkpoint, and its next write would delete the old one.

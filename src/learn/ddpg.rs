@@ -343,4 +343,13 @@ impl Agent for Ddpg {
     }
 }
 
+/// Deep deterministic policy gradient: `--algo ddpg`, section `[ddpg]`.
+pub const DDPG: crate::learn::agent::Algo =
+    crate::learn::agent::Algo(&crate::learn::agent::AlgoEntry {
+        name: "ddpg",
+        description: "Deep deterministic policy gradient",
+        section: "ddpg",
+        config: crate::learn::agent::typed_config::<DdpgConfig>,
+    });
+
 crate::learn::agent::spec_only_algo_config!(DdpgConfig, Ddpg);

@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::learn::mlp::{Activation, Mlp, MlpConfig, Tangents};
-use crate::learn::off_policy::NoiseStream;
+use crate::learn::noise::NoiseStream;
 use crate::learn::optim::adam;
 use crate::learn::{autodiff, batch, scalar};
 use crate::linalg::{lqr, solve_continuous_lyapunov, spectral_abscissa};

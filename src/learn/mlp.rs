@@ -252,9 +252,8 @@ impl Mlp {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::learn::optim::adam;
     use crate::learn::{autodiff, batch, cpu, seed_backend, values};
-    use burn::optim::GradientsParams;
+    use burn::optim::{AdamConfig, GradientsParams};
 
     #[test]
     fn smooth_activations_and_their_derivatives_are_exact_and_finite_over_the_whole_range() {
@@ -384,11 +383,11 @@ mod tests {
         .zero_output();
         let x = || batch(&[0.5, -1.0, 2.0, 0.1, 0.2, -0.3], 2, 3, &device);
         assert_eq!(values(net.forward(x())).unwrap(), vec![0.0; 4]);
-        // One Adam step on |out - 1|^2 must move the output: the zeroed layer's parameters
-        // are still trainable (a fresh zero tensor is not tracked unless marked).
+        // One (burn's own) Adam step on |out - 1|^2 must move the output: the zeroed layer's
+        // parameters are still trainable (a fresh zero tensor is not tracked unless marked).
         let loss = net.forward(x()).sub_scalar(1.0).square().mean();
         let grads = GradientsParams::from_grads(loss.backward(), &net);
-        let net = adam(None).step(1e-2, net, grads);
+        let net = AdamConfig::new().init().step(1e-2, net, grads);
         let out = values(net.forward(x())).unwrap();
         assert!(out.iter().all(|y| *y > 1e-3), "{out:?}");
     }

@@ -5,12 +5,14 @@
 //! Networks run in f32 (burn's default float); plants, rewards and statistics stay f64.
 
 pub mod agent;
+pub mod algorithms;
 pub mod checkpoint;
 pub mod ddpg;
 pub mod gae;
 pub mod lyapunov;
 pub mod mlp;
 pub mod mtlhrl;
+pub mod noise;
 pub mod normalize;
 pub mod off_policy;
 pub mod optim;
@@ -18,12 +20,12 @@ pub mod policy;
 pub mod ppo;
 pub mod replay;
 pub mod residual;
+pub mod run;
 pub mod sac;
 pub mod schedule;
 pub mod soft;
 pub mod stability;
 pub mod target;
-pub mod train;
 
 use burn::tensor::{Device, Tensor, TensorData};
 

@@ -1,18 +1,15 @@
-//! The pieces the agents share below their interface (`agent.rs`): the seeded noise stream, the
-//! critic's input, a policy as a controller, and the off-policy agents' experience (replay,
+//! The pieces the agents share below their interface (`agent.rs`): the critic's input, a policy as a controller, and the off-policy agents' experience (replay,
 //! normalization, warm-up) with its config.
 
 use std::path::Path;
 
 use burn::module::Module;
-use burn::tensor::{Device, Tensor, TensorData};
-use rand::SeedableRng;
-use rand_distr::{Distribution, StandardNormal};
-use rand_xoshiro::Xoshiro256PlusPlus;
+use burn::tensor::{Device, Tensor};
 use serde::{Deserialize, Serialize};
 
 use crate::control::Controller;
 use crate::error::{Error, Result};
+use crate::learn::noise::NoiseStream;
 use crate::learn::normalize::RunningNorm;
 use crate::learn::replay::{PrioritizedConfig, Replay};
 use crate::learn::residual::ActionMap;
@@ -54,41 +51,6 @@ impl<'a> Transition<'a> {
             truncated: step.truncated,
             time,
         }
-    }
-}
-
-/// A seeded standard-normal stream whose state a checkpoint can save.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct NoiseStream {
-    rng: Xoshiro256PlusPlus,
-}
-
-impl NoiseStream {
-    /// A stream from `seed`.
-    pub fn new(seed: u64) -> Self {
-        Self {
-            rng: Xoshiro256PlusPlus::seed_from_u64(seed),
-        }
-    }
-
-    /// `n` standard normal draws.
-    pub fn normals(&mut self, n: usize) -> Vec<f64> {
-        (0..n)
-            .map(|_| StandardNormal.sample(&mut self.rng))
-            .collect()
-    }
-
-    /// An `rows x cols` tensor of standard normal draws.
-    pub fn tensor(&mut self, rows: usize, cols: usize, device: &Device) -> Tensor<2> {
-        let draws: Vec<f32> = (0..rows * cols)
-            .map(|_| StandardNormal.sample(&mut self.rng))
-            .collect();
-        Tensor::from_data(TensorData::new(draws, [rows, cols]), device)
-    }
-
-    /// The generator itself (uniform draws, replay sampling).
-    pub fn rng(&mut self) -> &mut Xoshiro256PlusPlus {
-        &mut self.rng
     }
 }
 

@@ -175,7 +175,7 @@ impl GaussianPolicy {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::learn::off_policy::NoiseStream;
+    use crate::learn::noise::NoiseStream;
     use crate::learn::{autodiff, batch, cpu, seed_backend, values};
 
     #[test]

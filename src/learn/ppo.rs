@@ -25,8 +25,9 @@ use crate::learn::checkpoint::{
 };
 use crate::learn::gae::{GaeStep, gae};
 use crate::learn::mlp::{Activation, Mlp, MlpConfig};
+use crate::learn::noise::NoiseStream;
 use crate::learn::normalize::RunningNorm;
-use crate::learn::off_policy::{Actor, NoiseStream, PolicyController};
+use crate::learn::off_policy::{Actor, PolicyController};
 use crate::learn::optim::{adam, clip_global_norm};
 use crate::learn::residual::{ActionMap, WarmStart};
 use crate::learn::{autodiff, batch, cpu, scalar, values};
@@ -337,7 +338,42 @@ impl Ppo {
 
     /// Learns from the full rollout, then clears it.
     fn update(&mut self, progress: f64) -> Result<UpdateStats> {
-        let (n, o, m) = (self.rollout.len(), self.obs_dim, self.action_dim);
+        let n = self.rollout.len();
+        let targets = self.targets()?;
+        let lr = if self.config.anneal_lr {
+            self.config.learning_rate * (1.0 - progress).max(0.0)
+        } else {
+            self.config.learning_rate
+        };
+        let minibatch = n / self.config.minibatches;
+        let mut order: Vec<usize> = (0..n).collect();
+        let (mut sums, mut count) = ([0.0f64; 3], 0.0f64);
+        'epochs: for _ in 0..self.config.epochs {
+            order.shuffle(self.noise.rng());
+            for chunk in order.chunks(minibatch).filter(|c| c.len() == minibatch) {
+                let [value_loss, policy_loss, approx_kl] =
+                    self.minibatch_step(chunk, &targets, lr)?;
+                sums[0] += value_loss;
+                sums[1] += policy_loss;
+                sums[2] += approx_kl;
+                count += 1.0;
+                if self.config.target_kl.is_some_and(|k| approx_kl > k) {
+                    break 'epochs;
+                }
+            }
+        }
+        self.rollout = Rollout::default();
+        Ok(UpdateStats {
+            updates: count as u64,
+            critic_loss: sums[0] / count.max(1.0),
+            actor_loss: sums[1] / count.max(1.0),
+            extra: sums[2] / count.max(1.0),
+        })
+    }
+
+    /// The rollout's GAE advantages and returns, with the values they start from.
+    fn targets(&self) -> Result<Targets> {
+        let (n, o) = (self.rollout.len(), self.obs_dim);
         let plain = cpu();
         let frozen = self.model.valid();
         let values_now = values(frozen.value(batch(&self.rollout.observations, n, o, &plain)))?;
@@ -353,86 +389,82 @@ impl Ppo {
             })
             .collect();
         let (advantages, returns) = gae(&steps, self.config.gamma, self.config.gae_lambda);
-
-        let lr = if self.config.anneal_lr {
-            self.config.learning_rate * (1.0 - progress).max(0.0)
-        } else {
-            self.config.learning_rate
-        };
-        let device = autodiff();
-        let minibatch = n / self.config.minibatches;
-        let mut order: Vec<usize> = (0..n).collect();
-        let (mut sums, mut count) = ([0.0f64; 3], 0.0f64);
-        'epochs: for _ in 0..self.config.epochs {
-            order.shuffle(self.noise.rng());
-            for chunk in order.chunks(minibatch).filter(|c| c.len() == minibatch) {
-                let rows = |data: &[f64], width: usize| -> Vec<f64> {
-                    chunk
-                        .iter()
-                        .flat_map(|&k| data[k * width..(k + 1) * width].iter().copied())
-                        .collect()
-                };
-                let obs = batch(&rows(&self.rollout.observations, o), minibatch, o, &device);
-                let samples = batch(&rows(&self.rollout.samples, m), minibatch, m, &device);
-                let old_log_prob = batch(&rows(&self.rollout.log_probs, 1), minibatch, 1, &device);
-                let mut adv = rows(&advantages, 1);
-                if self.config.normalize_advantages {
-                    let mean = adv.iter().sum::<f64>() / minibatch as f64;
-                    let sd = (adv.iter().map(|a| (a - mean).powi(2)).sum::<f64>()
-                        / (minibatch as f64 - 1.0).max(1.0))
-                    .sqrt();
-                    adv.iter_mut().for_each(|a| *a = (*a - mean) / (sd + 1e-8));
-                }
-                let adv = batch(&adv, minibatch, 1, &device);
-                let ret = batch(&rows(&returns, 1), minibatch, 1, &device);
-                let old_value = batch(&rows(&values_now, 1), minibatch, 1, &device);
-
-                let (log_prob, mean) = self.model.log_prob(obs.clone(), samples);
-                let log_ratio = log_prob - old_log_prob;
-                let ratio = log_ratio.clone().exp();
-                let clip = self.config.clip;
-                let surrogate = (adv.clone().neg() * ratio.clone())
-                    .max_pair(adv.neg() * ratio.clone().clamp(1.0 - clip, 1.0 + clip));
-                let policy_loss = self.config.warm_start.penalized(surrogate.mean(), mean);
-                let value = self.model.value(obs);
-                let value_loss = if self.config.clip_value_loss {
-                    let clipped =
-                        old_value.clone() + (value.clone() - old_value).clamp(-clip, clip);
-                    (value - ret.clone())
-                        .square()
-                        .max_pair((clipped - ret).square())
-                        .mean()
-                        .mul_scalar(0.5)
-                } else {
-                    (value - ret).square().mean().mul_scalar(0.5)
-                };
-                // Entropy of the Gaussian: sum(log sigma) + m/2 (1 + log 2 pi).
-                let entropy = self.model.log_std.val().sum();
-                let loss = policy_loss.clone()
-                    + value_loss.clone().mul_scalar(self.config.value_coef)
-                    - entropy.mul_scalar(self.config.entropy_coef);
-                let approx_kl = scalar(((ratio - 1.0) - log_ratio).mean().detach())?;
-                sums[0] += scalar(value_loss.detach())?;
-                sums[1] += scalar(policy_loss.detach())?;
-                sums[2] += approx_kl;
-                count += 1.0;
-                let mut grads = GradientsParams::from_grads(loss.backward(), &self.model);
-                clip_global_norm(&mut grads, &self.model, self.config.max_grad_norm)?;
-                self.model = self.optimizer.step(lr, self.model.clone(), grads);
-                self.updates += 1;
-                if self.config.target_kl.is_some_and(|k| approx_kl > k) {
-                    break 'epochs;
-                }
-            }
-        }
-        self.rollout = Rollout::default();
-        Ok(UpdateStats {
-            updates: count as u64,
-            critic_loss: sums[0] / count.max(1.0),
-            actor_loss: sums[1] / count.max(1.0),
-            extra: sums[2] / count.max(1.0),
+        Ok(Targets {
+            advantages,
+            returns,
+            values: values_now,
         })
     }
+
+    /// One gradient step on the rollout's rows `chunk` (the clipped surrogate, the value loss,
+    /// the entropy bonus) at learning rate `lr`. Returns the value loss, the policy loss and
+    /// the approximate KL.
+    fn minibatch_step(&mut self, chunk: &[usize], targets: &Targets, lr: f64) -> Result<[f64; 3]> {
+        let (o, m, minibatch) = (self.obs_dim, self.action_dim, chunk.len());
+        let device = autodiff();
+        let rows = |data: &[f64], width: usize| -> Vec<f64> {
+            chunk
+                .iter()
+                .flat_map(|&k| data[k * width..(k + 1) * width].iter().copied())
+                .collect()
+        };
+        let obs = batch(&rows(&self.rollout.observations, o), minibatch, o, &device);
+        let samples = batch(&rows(&self.rollout.samples, m), minibatch, m, &device);
+        let old_log_prob = batch(&rows(&self.rollout.log_probs, 1), minibatch, 1, &device);
+        let mut adv = rows(&targets.advantages, 1);
+        if self.config.normalize_advantages {
+            let mean = adv.iter().sum::<f64>() / minibatch as f64;
+            let sd = (adv.iter().map(|a| (a - mean).powi(2)).sum::<f64>()
+                / (minibatch as f64 - 1.0).max(1.0))
+            .sqrt();
+            adv.iter_mut().for_each(|a| *a = (*a - mean) / (sd + 1e-8));
+        }
+        let adv = batch(&adv, minibatch, 1, &device);
+        let ret = batch(&rows(&targets.returns, 1), minibatch, 1, &device);
+        let old_value = batch(&rows(&targets.values, 1), minibatch, 1, &device);
+
+        let (log_prob, mean) = self.model.log_prob(obs.clone(), samples);
+        let log_ratio = log_prob - old_log_prob;
+        let ratio = log_ratio.clone().exp();
+        let clip = self.config.clip;
+        let surrogate = (adv.clone().neg() * ratio.clone())
+            .max_pair(adv.neg() * ratio.clone().clamp(1.0 - clip, 1.0 + clip));
+        let policy_loss = self.config.warm_start.penalized(surrogate.mean(), mean);
+        let value = self.model.value(obs);
+        let value_loss = if self.config.clip_value_loss {
+            let clipped = old_value.clone() + (value.clone() - old_value).clamp(-clip, clip);
+            (value - ret.clone())
+                .square()
+                .max_pair((clipped - ret).square())
+                .mean()
+                .mul_scalar(0.5)
+        } else {
+            (value - ret).square().mean().mul_scalar(0.5)
+        };
+        // Entropy of the Gaussian: sum(log sigma) + m/2 (1 + log 2 pi).
+        let entropy = self.model.log_std.val().sum();
+        let loss = policy_loss.clone() + value_loss.clone().mul_scalar(self.config.value_coef)
+            - entropy.mul_scalar(self.config.entropy_coef);
+        let approx_kl = scalar(((ratio - 1.0) - log_ratio).mean().detach())?;
+        let figures = [
+            scalar(value_loss.detach())?,
+            scalar(policy_loss.detach())?,
+            approx_kl,
+        ];
+        let mut grads = GradientsParams::from_grads(loss.backward(), &self.model);
+        clip_global_norm(&mut grads, &self.model, self.config.max_grad_norm)?;
+        self.model = self.optimizer.step(lr, self.model.clone(), grads);
+        self.updates += 1;
+        Ok(figures)
+    }
+}
+
+/// What PPO's minibatch steps fit: per rollout row, the advantage, the return and the value
+/// it was estimated from (the clipped value loss's anchor).
+struct Targets {
+    advantages: Vec<f64>,
+    returns: Vec<f64>,
+    values: Vec<f64>,
 }
 
 impl Agent for Ppo {
@@ -533,5 +565,14 @@ impl Agent for Ppo {
         self.updates
     }
 }
+
+/// Proximal policy optimization: `--algo ppo`, section `[ppo]`.
+pub const PPO: crate::learn::agent::Algo =
+    crate::learn::agent::Algo(&crate::learn::agent::AlgoEntry {
+        name: "ppo",
+        description: "Proximal policy optimization",
+        section: "ppo",
+        config: crate::learn::agent::typed_config::<PpoConfig>,
+    });
 
 crate::learn::agent::spec_only_algo_config!(PpoConfig, Ppo);

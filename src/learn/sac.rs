@@ -288,4 +288,13 @@ impl Agent for Sac {
     }
 }
 
+/// Soft actor-critic: `--algo sac`, section `[sac]`.
+pub const SAC: crate::learn::agent::Algo =
+    crate::learn::agent::Algo(&crate::learn::agent::AlgoEntry {
+        name: "sac",
+        description: "Soft actor-critic",
+        section: "sac",
+        config: crate::learn::agent::typed_config::<SacConfig>,
+    });
+
 crate::learn::agent::spec_only_algo_config!(SacConfig, Sac);

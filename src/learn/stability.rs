@@ -52,7 +52,7 @@ impl Certificate {
     /// stable) or of the LQR of `model`'s linearization; with the constraint the policy was
     /// trained under (its decay rate and bound), or the defaults.
     pub fn of(
-        trained: Option<crate::learn::train::Trained>,
+        trained: Option<crate::learn::run::Trained>,
         model: &dyn Dynamics,
         own_loop: Option<DMatrix<f64>>,
     ) -> Result<(Self, LyapunovConstraint)> {
@@ -242,67 +242,35 @@ pub fn stability(
             "stability: need paths >= 2, stride >= 1, decay_rate > 0, bound >= 0".into(),
         ));
     }
-    let model = plant.dynamics();
-    let n = model.state_dim();
-    // The horizon's time points: t_k = k dt, k = 0..=max_steps, as the plants count them.
+    let checks = (0..paths as u64)
+        .map(|seed| {
+            check_path(
+                plant,
+                controller,
+                certificate,
+                (decay_rate, bound),
+                seed,
+                stride,
+            )
+        })
+        .collect::<Result<Vec<PathCheck>>>()?;
     let instants = plant.spec().max_steps + 1;
-    let mut per_path: Vec<HeldPath> = Vec::with_capacity(paths);
-    let mut times = Vec::new();
-    // Whether the disturbance acts at each of `times` (a function of time, the same on every
-    // path).
-    let mut window = Vec::new();
-    // Checked and satisfied states, [outside, inside] the disturbance window.
-    let (mut checked, mut satisfied) = ([0usize; 2], [0usize; 2]);
-    let mut noise_floor = 0.0;
-    for seed in 0..paths as u64 {
-        let trajectory = rollout(plant, controller, seed, &ResetOptions::default())?;
-        let mut errors = Vec::with_capacity(trajectory.states.len() * n);
-        for (t, x) in trajectory.times.iter().zip(&trajectory.states) {
-            let e = model.error_state(*t, x).ok_or_else(|| {
-                Error::Config(format!(
-                    "{}: no error state for its states",
-                    plant.spec().id
-                ))
-            })?;
-            errors.extend(e);
-        }
-        let states = visited(model.as_ref(), &trajectory, &errors, stride)?;
-        if !states.errors.is_empty() {
-            let (v, lv) =
-                certificate.generator(&states.errors, &states.drifts, &states.sigma, n)?;
-            for ((v, lv), inside) in v.iter().zip(&lv).zip(&states.disturbed) {
-                let part = usize::from(*inside);
-                checked[part] += 1;
-                satisfied[part] += usize::from(lv + decay_rate * v <= bound);
-            }
-            // LV at e = 0 (no drift term: V's gradient vanishes at its minimum) with the
-            // diffusion of each checked state: the noise term alone.
-            let zeros = vec![0.0; states.errors.len()];
-            let (_, at_target) = certificate.generator(&zeros, &zeros, &states.sigma, n)?;
-            noise_floor += at_target.iter().sum::<f64>();
-        }
-        if trajectory.times.len() > times.len() {
-            times = trajectory.times.clone();
-            window = trajectory.disturbed.clone();
-        }
-        per_path.push(held_path(
-            certificate.value(&errors, n)?,
-            trajectory.diverged,
-            instants,
-        )?);
-    }
-    // When every path diverged, no recorded path spans the horizon.
-    let dt = plant.spec().dt;
-    for k in times.len()..instants {
-        times.push(k as f64 * dt);
-    }
-    window.resize(times.len(), false);
+    let (times, window) = horizon(&checks, instants, plant.spec().dt);
+    let per_path: Vec<HeldPath> = checks.iter().map(|c| c.held.clone()).collect();
     let initial_value = per_path.iter().map(|p| p.values[0]).sum::<f64>() / paths as f64;
     let points = curve(&per_path, &times, initial_value, (decay_rate, bound));
     let diverged = per_path
         .iter()
         .filter(|p| p.diverged_from < instants)
         .count();
+    let tally = |f: fn(&PathCheck) -> [usize; 2]| {
+        checks
+            .iter()
+            .map(f)
+            .fold([0, 0], |t, c| [t[0] + c[0], t[1] + c[1]])
+    };
+    let (checked, satisfied) = (tally(|c| c.checked), tally(|c| c.satisfied));
+    let noise_floor: f64 = checks.iter().map(|c| c.noise_floor).sum();
     // The share of the time points `keep` selects where `f` holds.
     let share = |keep: &dyn Fn(usize) -> bool, f: &dyn Fn(&StabilityPoint) -> bool| {
         let kept: Vec<&StabilityPoint> = (0..points.len())
@@ -347,7 +315,90 @@ pub fn stability(
     Ok((points, summary))
 }
 
+/// What one closed-loop path shows: V along it, and the tallies of its checked states.
+struct PathCheck {
+    held: HeldPath,
+    times: Vec<f64>,
+    /// Whether the disturbance acts at each of `times`.
+    disturbed: Vec<bool>,
+    /// Checked and satisfied states, [outside, inside] the disturbance window.
+    checked: [usize; 2],
+    satisfied: [usize; 2],
+    /// The sum over the checked states of LV at e = 0 with the diffusion found there.
+    noise_floor: f64,
+}
+
+/// The horizon's time points, t_k = k dt, k = 0..`instants`, as the plants count them, and
+/// whether the disturbance acts at each (a function of time, the same on every path): the
+/// longest path's, continued (when every path diverged, none spans the horizon).
+fn horizon(checks: &[PathCheck], instants: usize, dt: f64) -> (Vec<f64>, Vec<bool>) {
+    let longest = checks
+        .iter()
+        .reduce(|a, b| if b.times.len() > a.times.len() { b } else { a });
+    let (mut times, mut window) =
+        longest.map_or_else(Default::default, |p| (p.times.clone(), p.disturbed.clone()));
+    for k in times.len()..instants {
+        times.push(k as f64 * dt);
+    }
+    window.resize(times.len(), false);
+    (times, window)
+}
+
+/// Path `seed` of `controller` on `plant`, V along it and LV + decay_rate V <= bound checked at
+/// every `stride`-th visited state.
+fn check_path(
+    plant: &mut dyn Plant,
+    controller: &mut dyn Controller,
+    certificate: &Certificate,
+    (decay_rate, bound): (f64, f64),
+    seed: u64,
+    stride: usize,
+) -> Result<PathCheck> {
+    let model = plant.dynamics();
+    let n = model.state_dim();
+    let trajectory = rollout(plant, controller, seed, &ResetOptions::default())?;
+    let mut errors = Vec::with_capacity(trajectory.states.len() * n);
+    for (t, x) in trajectory.times.iter().zip(&trajectory.states) {
+        let e = model.error_state(*t, x).ok_or_else(|| {
+            Error::Config(format!(
+                "{}: no error state for its states",
+                plant.spec().id
+            ))
+        })?;
+        errors.extend(e);
+    }
+    let states = visited(model.as_ref(), &trajectory, &errors, stride)?;
+    let (mut checked, mut satisfied, mut noise_floor) = ([0usize; 2], [0usize; 2], 0.0);
+    if !states.errors.is_empty() {
+        let (v, lv) = certificate.generator(&states.errors, &states.drifts, &states.sigma, n)?;
+        for ((v, lv), inside) in v.iter().zip(&lv).zip(&states.disturbed) {
+            let part = usize::from(*inside);
+            checked[part] += 1;
+            satisfied[part] += usize::from(lv + decay_rate * v <= bound);
+        }
+        // LV at e = 0 (no drift term: V's gradient vanishes at its minimum) with the
+        // diffusion of each checked state: the noise term alone.
+        let zeros = vec![0.0; states.errors.len()];
+        let (_, at_target) = certificate.generator(&zeros, &zeros, &states.sigma, n)?;
+        noise_floor = at_target.iter().sum::<f64>();
+    }
+    let instants = plant.spec().max_steps + 1;
+    Ok(PathCheck {
+        held: held_path(
+            certificate.value(&errors, n)?,
+            trajectory.diverged,
+            instants,
+        )?,
+        times: trajectory.times,
+        disturbed: trajectory.disturbed,
+        checked,
+        satisfied,
+        noise_floor,
+    })
+}
+
 /// V along one path at the horizon's time points.
+#[derive(Clone)]
 struct HeldPath {
     /// V while the path runs and V is finite, then held.
     values: Vec<f64>,

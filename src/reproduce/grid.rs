@@ -8,7 +8,8 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::learn::train::{ALGORITHMS, Algo};
+use crate::learn::agent::Algo;
+use crate::learn::algorithms::{self, ALGORITHMS};
 
 /// The built-in budgets (`configs/reproduce.toml`).
 const BUDGETS: &str = include_str!("../../configs/reproduce.toml");
@@ -50,7 +51,7 @@ impl Default for Grid {
     fn default() -> Self {
         Self {
             plants: PAPER_PLANTS.iter().map(|p| p.to_string()).collect(),
-            algos: ALGORITHMS.iter().map(|e| e.name.to_string()).collect(),
+            algos: ALGORITHMS.iter().map(|a| a.name().to_string()).collect(),
             seeds: 3,
             budget: "default".into(),
             overrides: Vec::new(),
@@ -265,7 +266,7 @@ fn section_of(item: &str) -> &str {
 /// algorithms that read it, every other key to all.
 fn applies_to(item: &str, algo: Algo) -> bool {
     let section = section_of(item);
-    !ALGORITHMS.iter().any(|e| e.section == section) || section == algo.section()
+    !algorithms::is_section(section) || section == algo.section()
 }
 
 /// The overrides an evaluation of the grid's plant takes from the grid's: `[plant]` and
@@ -333,7 +334,7 @@ impl Grid {
             crate::plant::entry(plant)?;
         }
         for name in &self.algos {
-            algo_named(name)?;
+            algorithms::named(name)?;
         }
         for (list, what) in [(&self.plants, "plant"), (&self.algos, "algorithm")] {
             let mut sorted = list.clone();
@@ -389,7 +390,7 @@ impl Grid {
         for plant in &self.plants {
             let plant_steps = budget.steps.get(plant.as_str());
             for name in &self.algos {
-                let algo = algo_named(name)?;
+                let algo = algorithms::named(name)?;
                 let total_steps = match fixed_steps {
                     Some(n) => n,
                     None => plant_steps
@@ -468,18 +469,6 @@ impl Grid {
 /// The built-in budgets, parsed.
 fn budget_file() -> Result<BudgetFile> {
     toml::from_str(BUDGETS).map_err(|e| Error::Config(format!("configs/reproduce.toml: {e}")))
-}
-
-/// The algorithm `mtlhrl train --algo` calls `name`.
-pub fn algo_named(name: &str) -> Result<Algo> {
-    ALGORITHMS
-        .iter()
-        .find(|e| e.name == name)
-        .map(|e| e.algo)
-        .ok_or_else(|| {
-            let names: Vec<&str> = ALGORITHMS.iter().map(|e| e.name).collect();
-            Error::Config(format!("unknown algorithm '{name}': one of {names:?}"))
-        })
 }
 
 #[cfg(test)]

@@ -106,8 +106,8 @@ fn learning_curves(
         for task in runs(plan, plant, algo) {
             let dir = root.join(&task.dir);
             let (Ok(points), Ok(episodes)) = (
-                crate::learn::train::read_curve(&dir, figure.column),
-                crate::learn::train::read_curve(&dir, "episodes"),
+                crate::learn::run::read_curve(&dir, figure.column),
+                crate::learn::run::read_curve(&dir, "episodes"),
             ) else {
                 continue;
             };

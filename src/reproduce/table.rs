@@ -140,7 +140,7 @@ impl TaskOutputs {
         let dir = root.join(&task.dir);
         let trained = match task.kind {
             TaskKind::Run { .. } if dir.join("curve.csv").exists() => {
-                crate::learn::train::read_curve(&dir, "iae")
+                crate::learn::run::read_curve(&dir, "iae")
                     .ok()
                     .and_then(|c| c.last().map(|p| (p[0], p[1])))
             }
@@ -781,7 +781,7 @@ mod tests {
     fn a_stat_is_the_mean_and_the_sample_deviation() {
         let s = Stat::of(vec![2.8613, 2.8513, 2.8597]).unwrap();
         assert!((s.mean - 2.857433).abs() < 1e-6);
-        // docs/learning.md's "2.8574 ± 0.0054" over these seeds: the n - 1 deviation.
+        // An earlier grid reported "2.8574 ± 0.0054" over these seeds: the n - 1 deviation.
         assert!((s.std.unwrap() - 0.00537).abs() < 1e-5);
         assert_eq!(Stat::of(vec![1.5]).unwrap().std, None);
         assert!(Stat::of(vec![]).is_none());

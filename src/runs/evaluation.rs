@@ -68,6 +68,9 @@ pub struct EvaluationRecord {
 
 struct State {
     jobs: BTreeMap<u64, EvaluationRecord>,
+    /// The jobs whose `job.json` the server could not read when it opened the directory, with
+    /// why: reported by `get`, their ids never given out again.
+    unreadable: BTreeMap<u64, String>,
     queue: std::collections::VecDeque<u64>,
     next: u64,
 }
@@ -86,20 +89,37 @@ fn number(id: &str) -> Option<u64> {
 
 impl Evaluations {
     /// The jobs in `data_dir/evaluations` (created if missing), unfinished ones queued again;
-    /// `runs` resolves `run:ID`. Starts the worker when `work` (a server with `--max-runs 0`
+    /// one whose record cannot be read is skipped (with a message) and reported by `get`, the
+    /// others kept; `runs` resolves `run:ID`. Starts the worker when `work` (a server with `--max-runs 0`
     /// queues jobs without running them, as it does training runs).
     pub fn open(data_dir: &Path, runs: Arc<RunManager>, work: bool) -> Result<Arc<Self>> {
         let root = data_dir.join("evaluations");
         std::fs::create_dir_all(&root).map_err(io_at(&root))?;
-        let mut jobs = BTreeMap::new();
+        let (mut jobs, mut unreadable) = (BTreeMap::new(), BTreeMap::new());
         for entry in std::fs::read_dir(&root).map_err(io_at(&root))? {
-            let file = entry.map_err(io_at(&root))?.path().join("job.json");
+            let dir = entry.map_err(io_at(&root))?.path();
+            let file = dir.join("job.json");
             if !file.is_file() {
                 continue;
             }
-            let text = std::fs::read_to_string(&file).map_err(io_at(&file))?;
-            let mut record: EvaluationRecord = serde_json::from_str(&text)
-                .map_err(|e| Error::Io(format!("{}: {e}", file.display())))?;
+            let read = std::fs::read_to_string(&file)
+                .map_err(|e| e.to_string())
+                .and_then(|text| {
+                    serde_json::from_str::<EvaluationRecord>(&text).map_err(|e| e.to_string())
+                });
+            // One unreadable record does not keep the server (and every other job) down.
+            let mut record = match read {
+                Ok(record) => record,
+                Err(e) => {
+                    tracing::error!(error = %e, "skipping an evaluation whose record cannot be read");
+                    eprintln!("mtlhrl serve: skipping {}: {e}", file.display());
+                    let name = dir.file_name().map(|n| n.to_string_lossy().to_string());
+                    if let Some(n) = name.as_deref().and_then(number) {
+                        unreadable.insert(n, e);
+                    }
+                    continue;
+                }
+            };
             if record.status == RunStatus::Running {
                 record.status = RunStatus::Queued;
             }
@@ -112,11 +132,17 @@ impl Evaluations {
             .filter(|(_, r)| r.status == RunStatus::Queued)
             .map(|(n, _)| *n)
             .collect();
-        let next = jobs.keys().next_back().map_or(1, |n| n + 1);
+        let last = jobs.keys().chain(unreadable.keys()).max();
+        let next = last.map_or(1, |n| n + 1);
         let evaluations = Arc::new(Self {
             root,
             runs,
-            state: Mutex::new(State { jobs, queue, next }),
+            state: Mutex::new(State {
+                jobs,
+                unreadable,
+                queue,
+                next,
+            }),
             queued: Condvar::new(),
         });
         if work {
@@ -232,7 +258,7 @@ impl Evaluations {
         }
         for name in Self::names(&request) {
             match name.strip_prefix("run:") {
-                Some(id) => drop(self.runs.checkpoint_of(id, &request.plant)?),
+                Some(id) => drop(self.runs.policy_of(id, &request.plant)?),
                 None => drop(self.controller(name, plant.as_ref(), &run)?),
             }
         }
@@ -257,9 +283,15 @@ impl Evaluations {
     /// A job and, once it has finished, its report.
     pub fn get(&self, id: &str) -> Result<(EvaluationRecord, Option<serde_json::Value>)> {
         let unknown = || Error::UnknownEvaluation(id.to_string());
-        let record = number(id)
-            .and_then(|n| self.lock().jobs.get(&n).cloned())
-            .ok_or_else(unknown)?;
+        let n = number(id).ok_or_else(unknown)?;
+        let state = self.lock();
+        if let Some(why) = state.unreadable.get(&n) {
+            return Err(Error::Conflict(format!(
+                "evaluation {id}'s record (job.json) could not be read when the server started ({why}); the server kept every other job"
+            )));
+        }
+        let record = state.jobs.get(&n).cloned().ok_or_else(unknown)?;
+        drop(state);
         let result = match record.status {
             RunStatus::Finished => {
                 let path = self.dir(id).join("result.json");

@@ -24,7 +24,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result, io_at};
 use crate::learn::checkpoint;
-use crate::learn::train::{Algo, TrainRequest};
+use crate::learn::run::TrainRequest;
 
 /// What a client asks for: a training run of `algo` on `plant`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -52,17 +52,7 @@ impl RunRequest {
     /// makes, so a bad config is refused here and not after the run is queued). Returns them
     /// with the run's effective budget.
     fn train_args(&self) -> Result<(Vec<String>, u64)> {
-        let algo = <Algo as clap::ValueEnum>::from_str(&self.algo, false).map_err(|_| {
-            let known: Vec<&str> = crate::learn::train::ALGORITHMS
-                .iter()
-                .map(|a| a.name)
-                .collect();
-            Error::Config(format!(
-                "unknown algorithm '{}' (known: {})",
-                self.algo,
-                known.join(", ")
-            ))
-        })?;
+        let algo = crate::learn::algorithms::named(&self.algo)?;
         let entry = crate::plant::entry(&self.plant)?;
         refuse_paths(entry, &self.config)?;
         let mut overrides = Vec::new();
@@ -362,8 +352,8 @@ impl RunManager {
     }
 
     /// The controller `name` for `plant`: a model-based one with `config`, or `run:ID`, run
-    /// ID's latest checkpoint read as its training process may be writing it
-    /// (`load_live_policy`).
+    /// ID's policy ([`RunDir::policy`](crate::learn::run::RunDir::policy): its kept best, else its
+    /// latest checkpoint) read as its training process may be writing it (`load_live_policy`).
     pub fn controller(
         &self,
         name: &str,
@@ -372,15 +362,16 @@ impl RunManager {
     ) -> Result<Box<dyn crate::control::Controller>> {
         match name.strip_prefix("run:") {
             Some(id) => {
-                let dir = self.checkpoint_of(id, &plant.spec().id)?;
-                Ok(crate::learn::train::load_live_policy(&dir)?.0)
+                let dir = self.policy_of(id, &plant.spec().id)?;
+                Ok(crate::learn::run::load_live_policy(&dir)?.0)
             }
             None => crate::control::build_controller(name, plant, config),
         }
     }
 
-    /// The checkpoint of run `id`, which must exist, have written one, and be of `plant`.
-    pub fn checkpoint_of(&self, id: &str, plant: &str) -> Result<PathBuf> {
+    /// The policy directory of run `id` ([`RunManager::policy_dir`]), which must exist, have
+    /// written a checkpoint, and be of `plant`.
+    pub fn policy_of(&self, id: &str, plant: &str) -> Result<PathBuf> {
         let trained_on = self.record(id)?.request.plant;
         if trained_on != plant {
             return Err(Error::Config(format!(
@@ -394,7 +385,7 @@ impl RunManager {
         {
             return Err(Error::Conflict(format!("run {id} has no checkpoint yet")));
         }
-        Ok(checkpoint)
+        Ok(self.policy_dir(id))
     }
 
     fn lock(&self) -> MutexGuard<'_, State> {
@@ -414,6 +405,15 @@ impl RunManager {
     /// Run `id`'s checkpoint directory (which may not exist yet).
     pub fn checkpoint_dir(&self, id: &str) -> PathBuf {
         self.train_dir(id).join("checkpoint")
+    }
+
+    /// Run `id`'s policy: its kept best when it keeps one, else its latest checkpoint (the rule
+    /// of [`RunDir::policy`](crate::learn::run::RunDir::policy), which `checkpoint:DIR` follows).
+    pub fn policy_dir(&self, id: &str) -> PathBuf {
+        crate::learn::run::RunDir {
+            root: self.train_dir(id),
+        }
+        .policy()
     }
 
     fn persist(&self, record: &RunRecord) -> Result<()> {

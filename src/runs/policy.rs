@@ -1,5 +1,6 @@
-//! Serving the runs' trained policies: the greedy action of a run's latest checkpoint for an
-//! observation, with the loaded policy cached in memory until the run writes a newer checkpoint.
+//! Serving the runs' trained policies: the greedy action of a run's policy (its kept best, else its
+//! latest checkpoint: the rule `checkpoint:DIR` follows) for an observation, with the loaded
+//! policy cached in memory until the run writes a newer one.
 //!
 //! A policy may keep state between actions (the arm's warm start filters the error; MTLHRL's
 //! high level holds a subgoal for a segment). A request without a session acts from a fresh
@@ -26,6 +27,8 @@ pub const MAX_SESSIONS: usize = 1024;
 /// A loaded policy and the checkpoint it came from.
 struct Loaded {
     controller: Box<dyn Controller>,
+    /// The checkpoint directory it was read from (the run's best, or its latest).
+    dir: PathBuf,
     /// The checkpoint's `state.json` modification time when it was loaded.
     stamp: SystemTime,
     /// When a request last used it (sessions only).
@@ -71,10 +74,10 @@ impl Policies {
         }
     }
 
-    /// The run's checkpoint directory.
+    /// The run's policy directory: its kept best, else its latest checkpoint.
     fn checkpoint(&self, run: &str) -> Result<PathBuf> {
         self.runs.record(run)?;
-        Ok(self.runs.checkpoint_dir(run))
+        Ok(self.runs.policy_dir(run))
     }
 
     /// The modification time of the checkpoint's sidecar, if it has one now.
@@ -84,9 +87,15 @@ impl Policies {
             .ok()
     }
 
+    /// Whether `loaded` is not the policy in `dir` now: read from another directory (the run
+    /// has kept a best since), or from an older checkpoint there.
+    fn stale(loaded: &Loaded, dir: &std::path::Path) -> bool {
+        loaded.dir != dir || Self::stamp(dir).is_some_and(|s| s != loaded.stamp)
+    }
+
     fn load(run: &str, dir: &std::path::Path) -> Result<Loaded> {
         let (controller, _, stamp) =
-            crate::learn::train::load_live_policy(dir).map_err(|e| match e {
+            crate::learn::run::load_live_policy(dir).map_err(|e| match e {
                 Error::Conflict(_) => Error::Conflict(format!(
                     "run {run} has no checkpoint yet (its first is written at train.checkpoint_every env steps)"
                 )),
@@ -94,12 +103,13 @@ impl Policies {
             })?;
         Ok(Loaded {
             controller,
+            dir: dir.to_path_buf(),
             stamp,
             used: 0,
         })
     }
 
-    /// The greedy action(s) of the run's latest checkpoint; with `session`, continuing that
+    /// The greedy action(s) of the run's policy; with `session`, continuing that
     /// session's episode on the checkpoint it began with (`reset` starts it over, on the latest).
     pub fn act(
         &self,
@@ -115,7 +125,7 @@ impl Policies {
                 let key = (run.to_string(), session.to_string());
                 let fresh_start = match sessions.get(&key) {
                     None => true,
-                    Some(loaded) => reset && Self::stamp(&dir) != Some(loaded.stamp),
+                    Some(loaded) => reset && Self::stale(loaded, &dir),
                 };
                 if fresh_start {
                     let mut loaded = Self::load(run, &dir)?;
@@ -144,8 +154,7 @@ impl Policies {
             )),
             (None, request) => {
                 let mut fresh = self.fresh.lock().unwrap_or_else(|e| e.into_inner());
-                let current = fresh.get(run).map(|l| l.stamp);
-                if current.is_none() || Self::stamp(&dir).is_some_and(|s| Some(s) != current) {
+                if fresh.get(run).is_none_or(|l| Self::stale(l, &dir)) {
                     fresh.insert(run.to_string(), Self::load(run, &dir)?);
                 }
                 let controller = &mut fresh.get_mut(run).expect("inserted above").controller;

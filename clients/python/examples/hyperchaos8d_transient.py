@@ -11,7 +11,8 @@ started from the warm start's own actions.
 The objective is the protocol's IAE of the first K periods (the trapezoid of |e|_1 over the
 samples) plus |e_K|_1 dt / 2, the last error charged as one ideal deadbeat period: the warm start
 reaches the target within 3 periods, after which the plant's noise alone sets the IAE. Prints the
-warm start's objective, the search's, and the actions it found (docs/learning.md).
+warm start's objective, the search's, and the actions it found
+(docs/experiments/hyperchaos8d-what-any-controller-could-take-from-the.md).
 """
 
 import argparse

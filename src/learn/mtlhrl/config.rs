@@ -4,6 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+use crate::learn::agent::{Algo, AlgoEntry};
 use crate::learn::lyapunov::{LyapunovConfig, PretrainConfig};
 use crate::learn::mlp::MlpConfig;
 use crate::learn::off_policy::OffPolicyConfig;
@@ -141,7 +142,7 @@ impl Default for MtlhrlConfig {
             multiscale: true,
             high_every_step: false,
             // 2 x 64: the generator's cost per update leaves 2 x 256 networks ~25 env steps/s
-            // on two cores, too few for the budgets of docs/learning.md.
+            // on two cores, too few for the training defaults' budgets (docs/results.md).
             actor: MlpConfig {
                 width: 64,
                 ..Default::default()
@@ -253,3 +254,58 @@ impl MtlhrlConfig {
         self.off_policy.validate("mtlhrl")
     }
 }
+/// `[mtlhrl]` with a variant's `switches` fixed, whatever the section says.
+fn variant(
+    table: &toml::Table,
+    switches: fn(&mut MtlhrlConfig),
+) -> Result<Box<dyn crate::learn::agent::AlgoConfig>> {
+    let mut config: MtlhrlConfig = crate::config::from_section(table)?;
+    switches(&mut config);
+    config.validate()?;
+    Ok(Box::new(config))
+}
+
+/// MTLHRL as configured: `--algo mtlhrl`.
+pub const MTLHRL: Algo = Algo(&AlgoEntry {
+    name: "mtlhrl",
+    description: "MTLHRL: hierarchical, multi-timescale, Lyapunov-constrained (the `[mtlhrl]` defaults)",
+    section: "mtlhrl",
+    config: crate::learn::agent::typed_config::<MtlhrlConfig>,
+});
+
+/// The single-timescale variant (the paper's STLHRL).
+pub const STLHRL: Algo = Algo(&AlgoEntry {
+    name: "stlhrl",
+    description: "Single-timescale variant: every learner on one schedule, the high level updated every step",
+    section: "mtlhrl",
+    config: |t| {
+        variant(t, |c| {
+            c.multiscale = false;
+            c.high_every_step = true;
+        })
+    },
+});
+
+/// The ablation without the hierarchy.
+pub const NO_HIERARCHY: Algo = Algo(&AlgoEntry {
+    name: "mtlhrl-no-hierarchy",
+    description: "Ablation: one level (no hierarchy)",
+    section: "mtlhrl",
+    config: |t| variant(t, |c| c.hierarchy = Hierarchy::None),
+});
+
+/// The ablation without the Lyapunov constraint.
+pub const NO_LYAPUNOV: Algo = Algo(&AlgoEntry {
+    name: "mtlhrl-no-lyapunov",
+    description: "Ablation: no Lyapunov constraint",
+    section: "mtlhrl",
+    config: |t| variant(t, |c| c.lyapunov_constraint = false),
+});
+
+/// The ablation on one timescale.
+pub const NO_MULTISCALE: Algo = Algo(&AlgoEntry {
+    name: "mtlhrl-no-multiscale",
+    description: "Ablation: one timescale (the high level still updated every T_h steps)",
+    section: "mtlhrl",
+    config: |t| variant(t, |c| c.multiscale = false),
+});

@@ -6,7 +6,7 @@ use burn::tensor::{Device, Tensor};
 
 use crate::error::Result;
 use crate::learn::lyapunov::{Generator, NeuralLyapunov};
-use crate::learn::off_policy::NoiseStream;
+use crate::learn::noise::NoiseStream;
 use crate::learn::policy::GaussianPolicy;
 use crate::learn::target::interpolate;
 use crate::learn::{autodiff, batch, scalar};

@@ -50,8 +50,9 @@ use crate::learn::checkpoint::{
     load_network, load_optimizer, named_ids, save_network, save_optimizer,
 };
 use crate::learn::lyapunov::{LinearDesign, NeuralLyapunov, PretrainReport};
+use crate::learn::noise::NoiseStream;
 use crate::learn::normalize::RunningNorm;
-use crate::learn::off_policy::{Experience, NoiseStream};
+use crate::learn::off_policy::Experience;
 use crate::learn::optim::adam;
 use crate::learn::policy::{GaussianPolicy, Sample};
 use crate::learn::replay::Replay;
@@ -66,7 +67,9 @@ mod constraint;
 mod controller;
 mod layout;
 
-pub use config::{Hierarchy, MtlhrlConfig};
+pub use config::{
+    Hierarchy, MTLHRL, MtlhrlConfig, NO_HIERARCHY, NO_LYAPUNOV, NO_MULTISCALE, STLHRL,
+};
 use constraint::{ModelTerms, dual_step, line_search, lyapunov_generator};
 pub use controller::HierarchicalController;
 use layout::{Hold, Layout, Rows, Segment, normalized, observed_error, repeat, segment_due};
@@ -162,14 +165,6 @@ impl Mtlhrl {
         config.validate()?;
         let layout = Layout::of(&config, spec, model.as_ref())?;
         crate::learn::seed_backend(seed);
-        let shape = |inputs, actions| SoftShape {
-            actor: &config.actor,
-            critic: &config.critic,
-            inputs,
-            actions,
-            initial_alpha: config.initial_alpha,
-            grad_clip_norm: config.off_policy.grad_clip_norm,
-        };
         let actions = ActionMap::new(
             config.warm_start.policy_base,
             config.warm_start.residual_scale,
@@ -182,23 +177,7 @@ impl Mtlhrl {
             &config.pretrain,
             actions.linear_closed_loop(),
         )?;
-        // Residual policies start at y = 0: the reference law, and subgoals of 0 (converge).
-        let start = |mut learner: SoftActorCritic| {
-            if actions.is_residual() {
-                learner.actor = learner.actor.zero_output();
-            }
-            learner
-        };
-        let low = start(SoftActorCritic::new(&shape(
-            layout.low_inputs(),
-            layout.low_dim,
-        )));
-        let high = (layout.hierarchy != Hierarchy::None).then(|| {
-            start(SoftActorCritic::new(&shape(
-                layout.obs_dim,
-                layout.high_dim,
-            )))
-        });
+        let (low, high) = Self::learners(&config, &layout, actions.is_residual());
         let lyapunov = if config.lyapunov_constraint {
             let v = NeuralLyapunov::new(&config.lyapunov, layout.state_dim, &autodiff())?;
             Some((v, adam(config.off_policy.grad_clip_norm)))
@@ -206,19 +185,7 @@ impl Mtlhrl {
             None
         };
         let low_row = layout.row();
-        let high_replay = match &config.off_policy.prioritized {
-            Some(p) => Replay::prioritized(
-                layout.obs_dim,
-                layout.high_dim.max(1),
-                config.off_policy.buffer_size,
-                p.clone(),
-            ),
-            None => Replay::uniform(
-                layout.obs_dim,
-                layout.high_dim.max(1),
-                config.off_policy.buffer_size,
-            ),
-        };
+        let high_replay = Self::high_replay(&config, &layout);
         Ok(Self {
             actions,
             dt: spec.dt,
@@ -242,6 +209,57 @@ impl Mtlhrl {
             layout,
             config,
         })
+    }
+
+    /// The two levels' soft actor-critics (the high one only with a hierarchy), a residual
+    /// policy's actors starting at y = 0: the reference law, and subgoals of 0 (converge).
+    fn learners(
+        config: &MtlhrlConfig,
+        layout: &Layout,
+        residual: bool,
+    ) -> (SoftActorCritic, Option<SoftActorCritic>) {
+        let shape = |inputs, actions| SoftShape {
+            actor: &config.actor,
+            critic: &config.critic,
+            inputs,
+            actions,
+            initial_alpha: config.initial_alpha,
+            grad_clip_norm: config.off_policy.grad_clip_norm,
+        };
+        let start = |mut learner: SoftActorCritic| {
+            if residual {
+                learner.actor = learner.actor.zero_output();
+            }
+            learner
+        };
+        let low = start(SoftActorCritic::new(&shape(
+            layout.low_inputs(),
+            layout.low_dim,
+        )));
+        let high = (layout.hierarchy != Hierarchy::None).then(|| {
+            start(SoftActorCritic::new(&shape(
+                layout.obs_dim,
+                layout.high_dim,
+            )))
+        });
+        (low, high)
+    }
+
+    /// The high level's replay of SMDP transitions.
+    fn high_replay(config: &MtlhrlConfig, layout: &Layout) -> Replay {
+        match &config.off_policy.prioritized {
+            Some(p) => Replay::prioritized(
+                layout.obs_dim,
+                layout.high_dim.max(1),
+                config.off_policy.buffer_size,
+                p.clone(),
+            ),
+            None => Replay::uniform(
+                layout.obs_dim,
+                layout.high_dim.max(1),
+                config.off_policy.buffer_size,
+            ),
+        }
     }
 
     /// An agent restored from a checkpoint directory written by [`Agent::save`].
@@ -887,6 +905,102 @@ impl Mtlhrl {
             mean_value: value.iter().sum::<f64>() / rows as f64,
         }))
     }
+    /// Adds step `t` to the low level's held action (its goal fixed over the step; the reward
+    /// less the subgoal miss); when the hold ends (after `action_repeat` steps or at the
+    /// episode's end) records it as one transition. Returns whether a low-level update is due.
+    fn hold_low_step(&mut self, t: &Transition<'_>, next_observation: &[f64]) -> Result<bool> {
+        let l = self.layout.clone();
+        let ended = t.terminated || t.truncated;
+        let (e, next_e) = (
+            self.error_of(t.observation)?,
+            self.error_of(t.next_observation)?,
+        );
+        // (The next row's base is never read: next rows feed only the critic's bootstrap
+        // input.)
+        let base = self.actions.take_chosen()?;
+        let row_of = |observation: &[f64], e: &[f64], time: f64, base: &[f64]| -> Vec<f64> {
+            let mut row = observation.to_vec();
+            row.extend(l.goal_input(e, self.segment.as_ref()));
+            row.extend_from_slice(e);
+            row.push(time);
+            row.extend_from_slice(base);
+            row
+        };
+        let next_time = t.time + self.dt;
+        let mut reward = t.reward;
+        if let (Hierarchy::Subgoal, Some(segment)) = (l.hierarchy, self.segment.as_ref()) {
+            let miss: f64 = segment
+                .subgoal
+                .iter()
+                .zip(&next_e)
+                .map(|(g, e)| (g - e) * (g - e))
+                .sum();
+            reward -= self.config.subgoal_weight * miss * self.dt;
+        }
+        let hold = self
+            .hold
+            .as_mut()
+            .expect("the act of this step holds an output");
+        if hold.first.is_none() {
+            let row = row_of(
+                &l.observation_input(t.observation, t.time),
+                &e,
+                t.time,
+                &base,
+            );
+            let low = self.actions.squashed(&base, t.action)[l.action_dim - l.low_dim..].to_vec();
+            hold.first = Some((row, low, t.time));
+        }
+        hold.reward += hold.discount * reward;
+        hold.discount *= self.config.off_policy.gamma;
+        hold.steps += 1;
+        if hold.steps < self.config.action_repeat && !ended {
+            return Ok(false);
+        }
+        let hold = self.hold.take().expect("checked");
+        let (row, low_action, time) = hold.first.expect("set at the first step");
+        let next_row = row_of(
+            next_observation,
+            &next_e,
+            next_time,
+            &vec![0.0; l.action_dim],
+        );
+        Ok(self.experience.record(&Transition {
+            observation: &row,
+            action: &low_action,
+            reward: hold.reward,
+            next_observation: &next_row,
+            terminated: t.terminated,
+            truncated: t.truncated,
+            time,
+        }))
+    }
+
+    /// Adds step `t` to the high level's SMDP transition, which closes (into the high replay)
+    /// after T_h steps or at the episode's end. Returns whether it closed.
+    fn advance_segment(&mut self, t: &Transition<'_>, next_observation: &[f64]) -> bool {
+        let ended = t.terminated || t.truncated;
+        let Some(segment) = self.segment.as_mut() else {
+            return false;
+        };
+        segment.reward += segment.discount * t.reward;
+        segment.discount *= self.config.off_policy.gamma;
+        segment.steps += 1;
+        if segment.steps < self.layout.high_period && !ended {
+            return false;
+        }
+        self.high_replay.push(
+            &segment.observation,
+            &segment.output,
+            segment.reward,
+            next_observation,
+            t.terminated,
+        );
+        if ended {
+            self.segment = None;
+        }
+        true
+    }
 }
 
 impl Agent for Mtlhrl {
@@ -938,94 +1052,11 @@ impl Agent for Mtlhrl {
     }
 
     fn observe(&mut self, t: &Transition<'_>, progress: f64) -> Result<Option<UpdateStats>> {
-        let l = self.layout.clone();
-        let ended = t.terminated || t.truncated;
-        let (e, next_e) = (
-            self.error_of(t.observation)?,
-            self.error_of(t.next_observation)?,
-        );
-        // The low level's transition, its goal fixed over the step. (The next row's base is
-        // never read: next rows feed only the critic's bootstrap input.)
-        let base = self.actions.take_chosen()?;
-        let row_of = |observation: &[f64], e: &[f64], time: f64, base: &[f64]| -> Vec<f64> {
-            let mut row = observation.to_vec();
-            row.extend(l.goal_input(e, self.segment.as_ref()));
-            row.extend_from_slice(e);
-            row.push(time);
-            row.extend_from_slice(base);
-            row
-        };
-        let next_time = t.time + self.dt;
-        let next_observation = l.observation_input(t.next_observation, next_time);
-        let mut reward = t.reward;
-        if let (Hierarchy::Subgoal, Some(segment)) = (l.hierarchy, self.segment.as_ref()) {
-            let miss: f64 = segment
-                .subgoal
-                .iter()
-                .zip(&next_e)
-                .map(|(g, e)| (g - e) * (g - e))
-                .sum();
-            reward -= self.config.subgoal_weight * miss * self.dt;
-        }
-        let hold = self
-            .hold
-            .as_mut()
-            .expect("the act of this step holds an output");
-        if hold.first.is_none() {
-            let row = row_of(
-                &l.observation_input(t.observation, t.time),
-                &e,
-                t.time,
-                &base,
-            );
-            let low = self.actions.squashed(&base, t.action)[l.action_dim - l.low_dim..].to_vec();
-            hold.first = Some((row, low, t.time));
-        }
-        hold.reward += hold.discount * reward;
-        hold.discount *= self.config.off_policy.gamma;
-        hold.steps += 1;
-        let due = if hold.steps >= self.config.action_repeat || ended {
-            let hold = self.hold.take().expect("checked");
-            let (row, low_action, time) = hold.first.expect("set at the first step");
-            let next_row = row_of(
-                &next_observation,
-                &next_e,
-                next_time,
-                &vec![0.0; l.action_dim],
-            );
-            self.experience.record(&Transition {
-                observation: &row,
-                action: &low_action,
-                reward: hold.reward,
-                next_observation: &next_row,
-                terminated: t.terminated,
-                truncated: t.truncated,
-                time,
-            })
-        } else {
-            false
-        };
-
-        // The high level's SMDP transition closes after T_h steps or at the episode's end.
-        let mut segment_closed = false;
-        if let Some(segment) = self.segment.as_mut() {
-            segment.reward += segment.discount * t.reward;
-            segment.discount *= self.config.off_policy.gamma;
-            segment.steps += 1;
-            if segment.steps >= l.high_period || ended {
-                self.high_replay.push(
-                    &segment.observation,
-                    &segment.output,
-                    segment.reward,
-                    &next_observation,
-                    t.terminated,
-                );
-                segment_closed = true;
-                if ended {
-                    self.segment = None;
-                }
-            }
-        }
+        let next_observation = self
+            .layout
+            .observation_input(t.next_observation, t.time + self.dt);
+        let due = self.hold_low_step(t, &next_observation)?;
+        let segment_closed = self.advance_segment(t, &next_observation);
         if let Some(norm) = self.observation_norm.as_mut() {
             norm.update(t.observation, 1);
         }
@@ -1222,6 +1253,32 @@ mod tests {
         let broken = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 0.0];
         let step = dual_step(&config, 1.0, 0.1, &broken, &VALUE);
         assert!((0.9..=1.1).contains(&step), "{step}");
+    }
+
+    #[test]
+    fn the_dual_step_is_its_formula_on_worked_values() {
+        // alpha = 0.1, beta = 0.05; rows (s, V) = (0.5, 1) and (-0.3, 2): LV = s + beta - alpha V
+        // = 0.45 and -0.45, scales |LV| + alpha |V| + beta = 0.6 and 0.7, so the signed step's
+        // direction is (0.5 / 0.6 - 0.3 / 0.7) / 2 = 17 / 84, the hinge's (0.5 + 0) / 2.
+        let config = MtlhrlConfig {
+            decay_rate: 0.1,
+            bound: 0.05,
+            max_multiplier: 10.0,
+            halve_multiplier_on_violation: false,
+            ..Default::default()
+        };
+        let (slack, value) = ([0.5, -0.3], [1.0, 2.0]);
+        let signed = dual_step(&config, 1.0, 0.1, &slack, &value);
+        assert!(
+            (signed - (1.0 + 0.1 * 17.0 / 84.0)).abs() < 1e-12,
+            "{signed}"
+        );
+        let hinge = MtlhrlConfig {
+            signed_dual_step: false,
+            ..config
+        };
+        let step = dual_step(&hinge, 1.0, 0.1, &slack, &value);
+        assert!((step - 1.025).abs() < 1e-12, "{step}");
     }
 
     #[test]
