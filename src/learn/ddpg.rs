@@ -19,7 +19,7 @@ use crate::learn::checkpoint::{
 };
 use crate::learn::mlp::{Mlp, MlpConfig};
 use crate::learn::off_policy::{
-    Actor, Experience, OffPolicyConfig, PolicyController, critic_input,
+    Actor, Experience, OffPolicyConfig, PolicyController, checkpoint_policy, critic_input,
 };
 use crate::learn::optim::adam;
 use crate::learn::policy::DeterministicPolicy;
@@ -204,13 +204,7 @@ impl Ddpg {
         let spec = plant.spec();
         let (obs_dim, action_dim) = (spec.observation_space.dim(), spec.action_space.dim());
         let actor = DeterministicPolicy::new(&config.actor, obs_dim, action_dim, &cpu());
-        let saved = Experience::saved_ids(dir, state)?;
-        let actor = load_network(actor, dir, "actor", named_ids(&saved, "actor", dir)?)?;
-        Ok(Box::new(PolicyController::new(
-            &actor,
-            config.warm_start.action_map(plant, controllers)?,
-            obs_dim,
-        )))
+        checkpoint_policy(actor, &config.warm_start, plant, controllers, dir, state)
     }
 
     fn update(&mut self, progress: f64) -> Result<UpdateStats> {
@@ -232,12 +226,7 @@ impl Ddpg {
             self.critic_target
                 .forward(critic_input(next_obs, next_actions)),
         )?;
-        let targets: Vec<f64> = (0..n)
-            .map(|k| {
-                sample.rewards[k]
-                    + self.config.off_policy.gamma * (1.0 - sample.terminals[k]) * next_q[k]
-            })
-            .collect();
+        let targets = sample.td_targets(self.config.off_policy.gamma, &next_q);
 
         let obs = batch(&sample.observations, n, o, &device);
         let actions = batch(&sample.actions, n, m, &device);

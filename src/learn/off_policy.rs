@@ -4,16 +4,19 @@
 use std::path::Path;
 
 use burn::module::Module;
+use burn::store::ModuleSnapshot;
 use burn::tensor::{Device, Tensor};
 use serde::{Deserialize, Serialize};
 
-use crate::control::Controller;
+use crate::control::{Controller, ControllerConfig};
 use crate::error::{Error, Result};
+use crate::learn::checkpoint::{load_network, named_ids};
 use crate::learn::noise::NoiseStream;
 use crate::learn::normalize::RunningNorm;
 use crate::learn::replay::{PrioritizedConfig, Replay};
-use crate::learn::residual::ActionMap;
+use crate::learn::residual::{ActionMap, WarmStart};
 use crate::learn::{batch, cpu, values};
+use crate::plant::Plant;
 
 /// One environment transition, as the loop hands it to the agent.
 #[derive(Clone, Copy, Debug)]
@@ -351,4 +354,24 @@ impl Experience {
     pub fn saved_ids(dir: &Path, state: serde_json::Value) -> Result<Vec<(String, Vec<u64>)>> {
         Ok(ExperienceState::parse(state, dir)?.ids)
     }
+}
+
+/// The greedy policy of a single-actor off-policy checkpoint (SAC's, DDPG's): `actor`, built in
+/// the saved shape, loaded from the checkpoint's network `actor`, its outputs mapped to actions
+/// by `warm_start` on `plant`'s reference law (configured by `controllers`).
+pub fn checkpoint_policy<A: Actor + ModuleSnapshot>(
+    actor: A,
+    warm_start: &WarmStart,
+    plant: &dyn Plant,
+    controllers: &ControllerConfig,
+    dir: &Path,
+    state: serde_json::Value,
+) -> Result<Box<dyn Controller>> {
+    let saved = Experience::saved_ids(dir, state)?;
+    let actor = load_network(actor, dir, "actor", named_ids(&saved, "actor", dir)?)?;
+    Ok(Box::new(PolicyController::new(
+        &actor,
+        warm_start.action_map(plant, controllers)?,
+        plant.spec().observation_space.dim(),
+    )))
 }

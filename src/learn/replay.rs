@@ -45,6 +45,17 @@ pub struct Batch {
     pub weights: Vec<f64>,
 }
 
+impl Batch {
+    /// The critics' regression targets, one a row: r + gamma (1 - terminal) next_value, where
+    /// `next_values` holds the (soft) value of each row's next observation. A terminal row
+    /// does not bootstrap.
+    pub fn td_targets(&self, gamma: f64, next_values: &[f64]) -> Vec<f64> {
+        (0..self.rewards.len())
+            .map(|k| self.rewards[k] + gamma * (1.0 - self.terminals[k]) * next_values[k])
+            .collect()
+    }
+}
+
 impl Transitions {
     /// An empty ring.
     pub fn new(obs_dim: usize, action_dim: usize, capacity: usize) -> Self {
@@ -455,6 +466,15 @@ mod tests {
     use rand_xoshiro::Xoshiro256PlusPlus;
 
     use super::*;
+
+    #[test]
+    fn td_targets_bootstrap_only_rows_that_did_not_terminate() {
+        let mut ring = Transitions::new(1, 1, 2);
+        ring.push(&[0.0], &[0.0], 1.0, &[1.0], false);
+        ring.push(&[1.0], &[0.0], -2.0, &[2.0], true);
+        let batch = ring.gather(vec![0, 1], vec![1.0; 2]);
+        assert_eq!(batch.td_targets(0.5, &[4.0, 8.0]), vec![3.0, -2.0]);
+    }
 
     #[test]
     fn the_ring_keeps_the_last_capacity_transitions() {

@@ -16,9 +16,10 @@ use serde::{Deserialize, Serialize};
 use crate::control::{Controller, ControllerConfig};
 use crate::error::{Error, Result};
 use crate::learn::agent::{Agent, Transition, UpdateStats};
-use crate::learn::checkpoint::{load_network, named_ids};
 use crate::learn::mlp::MlpConfig;
-use crate::learn::off_policy::{Actor, Experience, OffPolicyConfig, PolicyController};
+use crate::learn::off_policy::{
+    Actor, Experience, OffPolicyConfig, PolicyController, checkpoint_policy,
+};
 use crate::learn::policy::GaussianPolicy;
 use crate::learn::residual::{ActionMap, WarmStart};
 use crate::learn::soft::{SoftActorCritic, SoftShape};
@@ -166,14 +167,7 @@ impl Sac {
         let spec = plant.spec();
         let (obs_dim, action_dim) = (spec.observation_space.dim(), spec.action_space.dim());
         let actor = GaussianPolicy::new(&config.actor, obs_dim, action_dim, &cpu());
-        let saved = Experience::saved_ids(dir, state)?;
-        let ids = named_ids(&saved, "actor", dir)?;
-        let actor = load_network(actor, dir, "actor", ids)?;
-        Ok(Box::new(PolicyController::new(
-            &actor,
-            config.warm_start.action_map(plant, controllers)?,
-            obs_dim,
-        )))
+        checkpoint_policy(actor, &config.warm_start, plant, controllers, dir, state)
     }
 
     fn update(&mut self, progress: f64) -> Result<UpdateStats> {
@@ -193,12 +187,7 @@ impl Sac {
         let soft_next = self
             .learner
             .soft_next_value(next_obs, self.experience.noise.tensor(n, m, &plain))?;
-        let targets: Vec<f64> = (0..n)
-            .map(|k| {
-                sample.rewards[k]
-                    + self.config.off_policy.gamma * (1.0 - sample.terminals[k]) * soft_next[k]
-            })
-            .collect();
+        let targets = sample.td_targets(self.config.off_policy.gamma, &soft_next);
 
         // Critic step on the importance-weighted squared TD errors of both critics.
         let obs = batch(&sample.observations, n, o, &device);

@@ -24,7 +24,7 @@ use crate::plant::noise::{GaussianStream, StreamId};
 use crate::plant::sde::{euler_maruyama_step, within_bound};
 use crate::plant::{
     ActionBounds, BoxSpace, ErrorCost, NoiseSource, Plant, PlantSpec, Reset, ResetOptions, Step,
-    StepInfo, apply_action_bounds, tracking_reward,
+    StepInfo, apply_action_bounds, check_timing, tracking_reward,
 };
 
 /// Plant id.
@@ -136,15 +136,7 @@ impl Hyperchaos8dConfig {
         if !all_finite {
             return bad("gamma/initial_state/target", "must be finite");
         }
-        if !(self.dt.is_finite() && self.dt > 0.0) {
-            return bad("dt", "must be a positive number of seconds");
-        }
-        if self.substeps == 0 {
-            return bad("substeps", "must be at least 1");
-        }
-        if !(self.horizon.is_finite() && self.horizon >= self.dt) {
-            return bad("horizon", "must be at least one control period");
-        }
+        check_timing(self.dt, self.substeps, self.horizon)?;
         if !(self.process_noise_variance.is_finite() && self.process_noise_variance >= 0.0) {
             return bad("process_noise_variance", "must be >= 0");
         }

@@ -290,6 +290,23 @@ pub fn tracking_reward(
     -(error_sq + action_cost * action_sq) * dt
 }
 
+/// Checks the timing keys both integrated plants' configs have (`dt`, `substeps`, `horizon`),
+/// with the same messages: a positive control period, at least one substep, and a horizon of
+/// at least one period.
+pub fn check_timing(dt: f64, substeps: usize, horizon: f64) -> Result<()> {
+    let bad = |field: &str, why: &str| Err(Error::Config(format!("{field}: {why}")));
+    if !(dt.is_finite() && dt > 0.0) {
+        return bad("dt", "must be a positive number of seconds");
+    }
+    if substeps == 0 {
+        return bad("substeps", "must be at least 1");
+    }
+    if !(horizon.is_finite() && horizon >= dt) {
+        return bad("horizon", "must be at least one control period");
+    }
+    Ok(())
+}
+
 /// Files a file names, as written and where they resolve.
 pub type NamedFiles = Vec<(String, std::path::PathBuf)>;
 

@@ -500,9 +500,7 @@ impl Mtlhrl {
             .off_policy
             .gamma
             .powi(self.config.action_repeat as i32);
-        let targets: Vec<f64> = (0..n)
-            .map(|k| sample.rewards[k] + discount * (1.0 - sample.terminals[k]) * soft_next[k])
-            .collect();
+        let targets = sample.td_targets(discount, &soft_next);
         // The replay stores the low level's squashed outputs.
         self.low.critic_step(
             batch(&rows.inputs, n, inputs, &device),
@@ -824,12 +822,7 @@ impl Mtlhrl {
             batch(&next_observations, rows, o, &plain),
             self.experience.noise.tensor(rows, h, &plain),
         )?;
-        let targets: Vec<f64> = (0..rows)
-            .map(|k| {
-                sample.rewards[k]
-                    + self.config.high_gamma * (1.0 - sample.terminals[k]) * soft_next[k]
-            })
-            .collect();
+        let targets = sample.td_targets(self.config.high_gamma, &soft_next);
         let obs = batch(&observations, rows, o, &device);
         let critic = high.critic_step(
             obs.clone(),

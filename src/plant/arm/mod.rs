@@ -34,7 +34,7 @@ use crate::plant::episode::Episode;
 use crate::plant::noise::{GaussianStream, StreamId};
 use crate::plant::{
     ActionBounds, BoxSpace, ContactReport, ErrorCost, NoiseSource, Plant, PlantSpec, Reset,
-    ResetOptions, Step, StepInfo, apply_action_bounds, tracking_reward,
+    ResetOptions, Step, StepInfo, apply_action_bounds, check_timing, tracking_reward,
 };
 use clearance::{ArmGeometry, Clearance};
 use description::{ARM5DOF_URDF, ArmDescription, Chain, JointKind};
@@ -417,15 +417,7 @@ impl ArmConfig {
                 return bad(name, "must be >= 0");
             }
         }
-        if !(self.dt.is_finite() && self.dt > 0.0) {
-            return bad("dt", "must be a positive number of seconds");
-        }
-        if self.substeps == 0 {
-            return bad("substeps", "must be at least 1");
-        }
-        if !(self.horizon.is_finite() && self.horizon >= self.dt) {
-            return bad("horizon", "must be at least one control period");
-        }
+        check_timing(self.dt, self.substeps, self.horizon)?;
         if !(self.divergence_velocity > 0.0 && self.divergence_velocity <= 1e6) {
             return bad("divergence_velocity", "must be in (0, 1e6]");
         }
