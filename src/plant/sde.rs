@@ -1,7 +1,7 @@
 //! Integrators for SDEs with additive noise, `dx = f(x) dt + sigma dW`.
 //!
 //! Euler–Maruyama: `x <- x + h f(x) + sigma dW`, `dW ~ N(0, h I)`. For additive noise it has
-//! strong order 1 (Milstein's correction vanishes), which `tests/em_convergence.rs` measures.
+//! strong order 1 (Milstein's correction vanishes), which `tests/it/em_convergence.rs` measures.
 //! The Brownian increments are passed in, so a test can drive several step sizes with one path.
 
 /// One Euler–Maruyama substep of size `h` in place: `x += h·drift(x) + noise_increment`, where

@@ -56,7 +56,7 @@ async function api(url, route, body) {
   return JSON.parse(text);
 }
 
-// A training run of about a second (tests/runs.rs's short run): three evaluations.
+// A training run of about a second (tests/it/runs.rs's short run): three evaluations.
 const SHORT_RUN = {
   algo: 'sac', plant: 'pendulum', seed: 4, total_steps: 1500,
   config: { 'train.eval_every': 500, 'train.checkpoint_every': 500, 'train.eval_seeds': 2, 'sac.learning_starts': 200,

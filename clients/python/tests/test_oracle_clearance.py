@@ -9,7 +9,7 @@ pair's distance is the least over the two bodies' shapes. Tolerance: 1e-6 m, the
 convex shapes: both sides run GJK on the same polytopes to ~1e-9; a mis-posed shape or a wrong
 hull is off by millimetres. Pairs in contact (distance <= 1 mm) compare penetration depths,
 which the two estimate differently (EPA), and are left out; the ground pairs are a plane's, left
-to tests/arm_plant.rs.
+to tests/it/arm_plant.rs.
 """
 
 import pathlib

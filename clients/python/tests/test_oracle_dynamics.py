@@ -48,7 +48,7 @@ QUIET = {"process_noise_variance": 0.0, "actuator_noise_std": 0.0, "sensor_noise
 
 
 def prismatic_elbow():
-    """arm5dof.urdf with its elbow sliding along y: the text tests/arm_model.rs builds too."""
+    """arm5dof.urdf with its elbow sliding along y: the text tests/it/arm_model.rs builds too."""
     text = (ROOT / "urdf" / "arm5dof.urdf").read_text()
     joint = '<joint name="elbow_pitch" type="revolute">'
     limit = '<limit lower="-3.0" upper="3.0" effort="80" velocity="6.0"/>'

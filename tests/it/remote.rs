@@ -1,7 +1,7 @@
 //! The remote client: `mtlhrl eval --remote URL` against a running `mtlhrl serve` prints the
 //! same report as the in-process evaluation, bit for bit, for both plants.
 
-mod common;
+use crate::common;
 
 use common::Server;
 

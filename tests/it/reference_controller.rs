@@ -159,7 +159,7 @@ fn the_sampled_design_stays_within_a_held_action_and_beats_the_best_continuous_o
         held <= deadbeat + 1e-3,
         "|K11| dt {held} vs deadbeat {deadbeat}"
     );
-    // The exact sampled-data prediction of the protocol's mean IAE (tests/ou_statistics.rs
+    // The exact sampled-data prediction of the protocol's mean IAE (tests/it/ou_statistics.rs
     // checks it against simulation for both designs, within 0.1 % of IAE); measured over 20
     // seeds: 2.1731 (continuous) and 2.1486 (sampled).
     let plant_config = Hyperchaos8dConfig::default();

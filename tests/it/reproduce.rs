@@ -2,7 +2,7 @@
 //! against the evaluations they summarize), skipping what is done, resuming a killed grid bit
 //! for bit, and refusing bad grids without touching anything.
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};

@@ -12,7 +12,7 @@ use mtlhrl::plant::{Plant, ResetOptions};
 
 const PATHS: u64 = 4000;
 /// Samples per path, one per second from t = 1 s: the slowest closed-loop mode decays at
-/// 10.05 /s (see tests/reference_controller.rs), so samples 1 s apart correlate by e^-10 and
+/// 10.05 /s (see tests/it/reference_controller.rs), so samples 1 s apart correlate by e^-10 and
 /// the start (e = 0) is forgotten by t = 1 s (covariance within e^-20 of stationary).
 const SAMPLES_PER_PATH: usize = 10;
 

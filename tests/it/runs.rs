@@ -3,7 +3,7 @@
 //! `kill -9` mid-run resumes the run when it starts again, ending bit for bit as the same run
 //! trained without a break.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 use std::time::{Duration, Instant};

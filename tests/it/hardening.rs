@@ -2,7 +2,7 @@
 //! with one request, or reach a protected route without the token; and what the document
 //! promises about numbers, the server keeps (`4095.0` is an integer, `[]` is under `minItems`).
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

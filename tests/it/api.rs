@@ -5,7 +5,7 @@
 //! must validate against the documented schema, and every accepted request body must validate
 //! against the documented request schema.
 
-mod common;
+use crate::common;
 
 use axum::Router;
 use axum::body::Body;

@@ -1,7 +1,7 @@
 //! The `mtlhrl` binary as a user runs it: the eval JSON schema of docs/cli.md, determinism,
 //! the effective config round trip, figures, and clear errors for bad input.
 
-mod common;
+use crate::common;
 
 use common::{failure, mtlhrl};
 use serde_json::Value;

@@ -1,7 +1,7 @@
 //! `mtlhrl serve` as a process: it binds an ephemeral loopback port, answers HTTP/1.1 with
 //! keep-alive, and shuts down cleanly on SIGTERM.
 
-mod common;
+use crate::common;
 
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::TcpStream;

@@ -3,7 +3,7 @@
 //! each answer is a success or an error the document lists for the route (the harness checks
 //! status and schema on every exchange), never a 500; and after an error the env is as before.
 
-mod common;
+use crate::common;
 
 use axum::Router;
 use axum::http::StatusCode;

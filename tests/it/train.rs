@@ -4,7 +4,7 @@
 //! evaluates the trained policy, and bad invocations fail clearly without touching a run.
 
 use std::path::Path;
-mod common;
+use crate::common;
 
 use common::{mtlhrl, ok, scratch};
 
