@@ -74,6 +74,9 @@ pub enum Error {
     /// The request does not fit the thing's current state (a finished run asked to stop, ...).
     #[error("{0}")]
     Conflict(String),
+    /// The service holds as many queued requests of this kind as it takes (HTTP 429).
+    #[error("{0}")]
+    QueueFull(String),
     /// A numerical routine failed (singular matrix, no stabilizing solution, ...).
     #[error("numerical failure: {0}")]
     Numerical(String),

@@ -68,6 +68,7 @@ impl From<Error> for ApiError {
             Error::UnknownRun(_) => (StatusCode::NOT_FOUND, "unknown_run"),
             Error::UnknownEvaluation(_) => (StatusCode::NOT_FOUND, "unknown_evaluation"),
             Error::Conflict(_) => (StatusCode::CONFLICT, "conflict"),
+            Error::QueueFull(_) => (StatusCode::TOO_MANY_REQUESTS, "queue_full"),
             Error::Numerical(_) => (StatusCode::UNPROCESSABLE_ENTITY, "numerical"),
             _ => (StatusCode::INTERNAL_SERVER_ERROR, "internal"),
         };

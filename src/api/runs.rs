@@ -54,7 +54,8 @@ pub(crate) fn manager(state: &AppState) -> Result<Arc<RunManager>, ApiError> {
         BodyErrors,
         TokenErrors,
         (status = 404, description = "Unknown plant (`unknown_plant`)", body = ErrorReply),
-        (status = 422, description = "Bad body, algorithm or config (`invalid_body`, `invalid_config`)", body = ErrorReply),
+        (status = 422, description = "Bad body, algorithm or config, or a budget over the service's bounds (`invalid_body`, `invalid_config`)", body = ErrorReply),
+        (status = 429, description = "As many runs queued as the service holds (`queue_full`)", body = ErrorReply),
         (status = 503, description = "The server trains nothing (`no_runs`)", body = ErrorReply),
     ))]
 pub async fn submit_run(
@@ -175,7 +176,8 @@ pub async fn stop_run(
         TokenErrors,
         (status = 404, description = "Unknown run (`unknown_run`)", body = ErrorReply),
         (status = 409, description = "The run is queued or running, or finished at its budget (`conflict`)", body = ErrorReply),
-        (status = 422, description = "Bad body, or a budget below the run's (`invalid_body`, `invalid_config`)", body = ErrorReply),
+        (status = 422, description = "Bad body, or a budget below the run's or over the service's bounds (`invalid_body`, `invalid_config`)", body = ErrorReply),
+        (status = 429, description = "As many runs queued as the service holds (`queue_full`)", body = ErrorReply),
         (status = 503, description = "The server trains nothing (`no_runs`)", body = ErrorReply),
     ))]
 pub async fn resume_run(
@@ -428,7 +430,8 @@ fn evaluations(state: &AppState) -> Result<Arc<Evaluations>, ApiError> {
         TokenErrors,
         (status = 404, description = "Unknown plant, controller or run (`unknown_plant`, `unknown_controller`, `unknown_run`)", body = ErrorReply),
         (status = 409, description = "The run has no checkpoint yet (`conflict`)", body = ErrorReply),
-        (status = 422, description = "Bad body or config (`invalid_body`, `invalid_config`)", body = ErrorReply),
+        (status = 422, description = "Bad body or config, or a job over the service's bounds (`invalid_body`, `invalid_config`)", body = ErrorReply),
+        (status = 429, description = "As many evaluations queued as the service holds (`queue_full`)", body = ErrorReply),
         (status = 503, description = "The server trains nothing (`no_runs`)", body = ErrorReply),
     ))]
 pub async fn submit_evaluation(

@@ -351,6 +351,14 @@ pub struct PlantEntry {
     pub effective_config: fn(&toml::Table) -> Result<toml::Table>,
 }
 
+impl PlantEntry {
+    /// Nominal single-core cost of one control step (every substep) of one env of `spec`,
+    /// nanoseconds: what the service's work budgets count.
+    pub fn step_ns(&self, spec: &PlantSpec) -> f64 {
+        spec.substeps as f64 * self.substep_ns * (self.cost_scale)(spec.action_space.dim())
+    }
+}
+
 /// The plants this build knows.
 pub const PLANTS: &[PlantEntry] = &[
     hyperchaos::ENTRY,

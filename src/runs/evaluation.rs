@@ -26,6 +26,14 @@ pub const MAX_SEEDS: usize = 200;
 /// episodes are 600 000): a long horizon through `config` cannot hold the one worker for hours.
 pub const MAX_STEPS: usize = 2_000_000;
 
+/// Most nominal physics one job may take over all its seeds, seconds (its control steps times
+/// the plant's nominal cost of one with its substeps: the terms of `--max-step-ms`), so that
+/// `plant.substeps` cannot hold the one worker for hours either.
+pub const MAX_PHYSICS_SECONDS: f64 = 120.0;
+
+/// Most jobs queued at once.
+pub const MAX_QUEUED: usize = 64;
+
 /// What a client asks for: `controller` on `plant` over `seeds` seeds.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -253,6 +261,15 @@ impl Evaluations {
                 plant.spec().max_steps
             )));
         }
+        let step_ns = crate::plant::entry(&request.plant)?.step_ns(plant.spec());
+        let seconds = steps as f64 * step_ns / 1e9;
+        if seconds > MAX_PHYSICS_SECONDS {
+            return Err(Error::Config(format!(
+                "{steps} control steps of about {:.1} us of physics each (the plant's {} substeps included) are {seconds:.0} s of physics, over the {MAX_PHYSICS_SECONDS} s a job may take: fewer seeds, a shorter horizon or fewer substeps",
+                step_ns / 1e3,
+                plant.spec().substeps
+            )));
+        }
         if request.against.is_some() {
             PairedComparison::check_seeds(run.eval.seeds)?;
         }
@@ -263,6 +280,12 @@ impl Evaluations {
             }
         }
         let mut state = self.lock();
+        if state.queue.len() >= MAX_QUEUED {
+            return Err(Error::QueueFull(format!(
+                "{} evaluations are queued, the most this service holds ({MAX_QUEUED}): wait for one to finish",
+                state.queue.len()
+            )));
+        }
         let n = state.next;
         let record = EvaluationRecord {
             id: format!("eval-{n}"),

@@ -26,6 +26,14 @@ use crate::error::{Error, Result, io_at};
 use crate::learn::checkpoint;
 use crate::learn::run::TrainRequest;
 
+/// Most env steps one run may take (its `total_steps`, also on a resume).
+pub const MAX_RUN_STEPS: u64 = 10_000_000;
+/// Most nominal physics one run may take, seconds (its `total_steps` times the plant's nominal
+/// cost of a control step with its substeps: the terms of `--max-step-ms`).
+pub const MAX_RUN_PHYSICS_SECONDS: f64 = 4.0 * 3600.0;
+/// Most runs queued at once (submitted or resumed and not yet started).
+pub const MAX_QUEUED_RUNS: usize = 64;
+
 /// What a client asks for: a training run of `algo` on `plant`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -81,6 +89,8 @@ impl RunRequest {
             resume: None,
         };
         let (spec, _) = request.resolve()?;
+        let plant = crate::plant::build_plant(&spec.plant, &spec.plant_table)?;
+        check_budget(spec.train.total_steps, entry.step_ns(plant.spec()))?;
         let mut args = vec![
             "--algo".to_string(),
             algo.name().to_string(),
@@ -94,6 +104,25 @@ impl RunRequest {
         }
         Ok((args, spec.train.total_steps))
     }
+}
+
+/// Refuses a budget of `total_steps` env steps of `step_ns` nominal physics each over the
+/// service's bounds ([`MAX_RUN_STEPS`], [`MAX_RUN_PHYSICS_SECONDS`]), naming the bound.
+fn check_budget(total_steps: u64, step_ns: f64) -> Result<()> {
+    if total_steps > MAX_RUN_STEPS {
+        return Err(Error::Config(format!(
+            "total_steps: {total_steps} env steps, over the {MAX_RUN_STEPS} a run may take on this service"
+        )));
+    }
+    let seconds = total_steps as f64 * step_ns / 1e9;
+    if seconds > MAX_RUN_PHYSICS_SECONDS {
+        return Err(Error::Config(format!(
+            "total_steps: {total_steps} env steps of about {:.1} us of physics each (the plant's substeps included) are {seconds:.0} s of physics, over the {MAX_RUN_PHYSICS_SECONDS} s a run may take on this service: at most {} env steps with these settings",
+            step_ns / 1e3,
+            (MAX_RUN_PHYSICS_SECONDS * 1e9 / step_ns).floor()
+        )));
+    }
+    Ok(())
 }
 
 /// Refuses overrides of the plant's path keys (the arm's `urdf`): the service opens no file a
@@ -424,6 +453,7 @@ impl RunManager {
     pub fn submit(&self, request: RunRequest) -> Result<RunView> {
         let (_, total_steps) = request.train_args()?;
         let mut state = self.lock();
+        Self::check_queue(&state)?;
         let id = format!("run-{}", state.next_id);
         let record = RunRecord {
             id: id.clone(),
@@ -441,6 +471,17 @@ impl RunManager {
         drop(state);
         self.changed.notify_all();
         Ok(self.view(record))
+    }
+
+    /// Refuses another queued run when [`MAX_QUEUED_RUNS`] wait already.
+    fn check_queue(state: &State) -> Result<()> {
+        if state.queue.len() >= MAX_QUEUED_RUNS {
+            return Err(Error::QueueFull(format!(
+                "{} runs are queued, the most this service holds ({MAX_QUEUED_RUNS}): wait for one to start, or stop one",
+                state.queue.len()
+            )));
+        }
+        Ok(())
     }
 
     fn unknown(id: &str) -> Error {
@@ -584,6 +625,13 @@ impl RunManager {
                 "run {id} is finished at its budget of {steps} env steps: resume it with a larger total_steps"
             )));
         }
+        // The larger budget within the service's bounds, as a new run's.
+        RunRequest {
+            total_steps: Some(steps),
+            ..record.request.clone()
+        }
+        .train_args()?;
+        Self::check_queue(&state)?;
         let mut record = record.clone();
         record.total_steps = steps;
         record.status = RunStatus::Queued;

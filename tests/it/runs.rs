@@ -617,6 +617,82 @@ fn an_unreadable_evaluation_record_is_reported_and_keeps_neither_the_server_nor_
 }
 
 #[test]
+fn the_runs_and_evaluations_a_service_takes_are_bounded_at_their_limits() {
+    use mtlhrl::runs::evaluation::{MAX_PHYSICS_SECONDS, MAX_QUEUED};
+    use mtlhrl::runs::{MAX_QUEUED_RUNS, MAX_RUN_PHYSICS_SECONDS, MAX_RUN_STEPS};
+    let data = common::scratch("runs-bounds");
+    // Nothing runs with --max-runs 0: every accepted run and job stays queued.
+    let server = common::Server::start(&["--data-dir", data.to_str().unwrap(), "--max-runs", "0"]);
+    let api = Api::new(&server);
+    let refused = |path: &str, body: Value, status: u16, code: &str| {
+        let (got, reply) = api.post(path, body.clone());
+        assert_eq!(
+            (got, &reply["error"]["code"]),
+            (status, &json!(code)),
+            "{body}: {reply}"
+        );
+        reply["error"]["message"].as_str().unwrap().to_string()
+    };
+    // The env steps of a run.
+    let message = refused(
+        "/v1/runs",
+        short_run(MAX_RUN_STEPS + 1),
+        422,
+        "invalid_config",
+    );
+    assert!(message.contains(&MAX_RUN_STEPS.to_string()), "{message}");
+    // Its physics: arm5dof at 1000 substeps a control step, one step over the most that fit.
+    let entry = mtlhrl::plant::entry("arm5dof").unwrap();
+    let mut table = toml::Table::new();
+    table.insert("substeps".into(), 1000.into());
+    let plant = mtlhrl::plant::build_plant("arm5dof", &table).unwrap();
+    let step_ns = entry.step_ns(plant.spec());
+    let most = (MAX_RUN_PHYSICS_SECONDS * 1e9 / step_ns).floor() as u64;
+    let heavy = |steps: u64| {
+        json!({"algo": "sac", "plant": "arm5dof", "total_steps": steps,
+               "config": {"plant.substeps": 1000}})
+    };
+    let message = refused("/v1/runs", heavy(most + 1), 422, "invalid_config");
+    assert!(
+        message.contains(&format!("at most {most} env steps")),
+        "{message}"
+    );
+    let (status, reply) = api.post("/v1/runs", heavy(most));
+    assert_eq!(status, 201, "{reply}");
+    // The queue: full at MAX_QUEUED_RUNS, the one above them refused, nothing written for it.
+    for _ in 1..MAX_QUEUED_RUNS {
+        let (status, reply) = api.post("/v1/runs", short_run(1500));
+        assert_eq!(status, 201, "{reply}");
+    }
+    let message = refused("/v1/runs", short_run(1500), 429, "queue_full");
+    assert!(message.contains(&MAX_QUEUED_RUNS.to_string()), "{message}");
+    let (_, list) = api.get("/v1/runs");
+    assert_eq!(list["runs"].as_array().unwrap().len(), MAX_QUEUED_RUNS);
+    // An evaluation's physics: the seeds of arm5dof episodes at 1000 substeps that fit, and one
+    // more seed.
+    let episode_ns = plant.spec().max_steps as f64 * step_ns;
+    let seeds = (MAX_PHYSICS_SECONDS * 1e9 / episode_ns).floor() as u64;
+    assert!((2..200).contains(&seeds), "{seeds}");
+    let job = |seeds: u64| {
+        json!({"plant": "arm5dof", "controller": "reference", "seeds": seeds,
+               "config": {"plant.substeps": 1000}})
+    };
+    let message = refused("/v1/evaluations", job(seeds + 1), 422, "invalid_config");
+    assert!(message.contains("s of physics"), "{message}");
+    let (status, reply) = api.post("/v1/evaluations", job(seeds));
+    assert_eq!(status, 201, "{reply}");
+    // The evaluation queue.
+    let light = json!({"plant": "hyperchaos8d", "controller": "reference", "seeds": 2});
+    for _ in 1..MAX_QUEUED {
+        let (status, reply) = api.post("/v1/evaluations", light.clone());
+        assert_eq!(status, 201, "{reply}");
+    }
+    refused("/v1/evaluations", light, 429, "queue_full");
+    drop(server);
+    std::fs::remove_dir_all(&data).unwrap();
+}
+
+#[test]
 fn bad_submissions_are_refused_and_change_nothing() {
     let data = common::scratch("runs-bad");
     let server = common::Server::start(&["--data-dir", data.to_str().unwrap(), "--max-runs", "0"]);

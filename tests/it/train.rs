@@ -3,8 +3,8 @@
 //! curve and checkpoints have their documented shape, `eval --controller checkpoint:DIR`
 //! evaluates the trained policy, and bad invocations fail clearly without touching a run.
 
-use std::path::Path;
 use crate::common;
+use std::path::Path;
 
 use common::{mtlhrl, ok, scratch};
 
