@@ -569,6 +569,56 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
 }
 
 #[test]
+fn the_act_route_follows_a_resumed_run_while_a_session_keeps_its_checkpoint_until_evicted() {
+    use mtlhrl::runs::policy::MAX_SESSIONS;
+    let data = common::scratch("runs-policy-cache");
+    let server = common::Server::start(&["--data-dir", data.to_str().unwrap(), "--max-runs", "1"]);
+    let api = Api::new(&server);
+    let (status, run) = api.post("/v1/runs", short_run(1000));
+    assert_eq!(status, 201, "{run}");
+    api.wait_for("run-1", Duration::from_secs(300), finished);
+    let checkpoint = data.join("runs/run-1/train/checkpoint");
+    let observation = [0.6, -0.8, 0.3];
+    let act_of = |dir: &Path| {
+        let (mut policy, _) = mtlhrl::learn::run::load_policy(dir).unwrap();
+        policy.reset(0);
+        json!({"action": policy.act(&observation, 0.0).unwrap()})
+    };
+    let act = |session: Option<&str>, reset: bool| {
+        let mut body = json!({"observation": observation, "time": 0.0});
+        if let Some(session) = session {
+            body["session"] = json!(session);
+            body["reset"] = json!(reset);
+        }
+        let (status, reply) = api.post("/v1/policies/run-1/act", body);
+        assert_eq!(status, 200, "{reply}");
+        reply
+    };
+    let first = act_of(&checkpoint);
+    assert_eq!(act(None, false), first);
+    assert_eq!(act(Some("kept"), true), first);
+    // The run trains on: a newer checkpoint, which acts otherwise.
+    let (status, body) = api.post("/v1/runs/run-1/resume", json!({"total_steps": 1500}));
+    assert_eq!(status, 200, "{body}");
+    let run = api.wait_for("run-1", Duration::from_secs(300), finished);
+    assert_eq!(run["progress"]["env_steps"], 1500, "{run}");
+    let second = act_of(&checkpoint);
+    assert_ne!(first, second);
+    // A request without a session acts with the newest checkpoint (the cache is stale) ...
+    assert_eq!(act(None, false), second);
+    // ... a session goes on with the one it began on ...
+    assert_eq!(act(Some("kept"), false), first);
+    // ... until MAX_SESSIONS newer sessions evict it, the least recently used: it then begins
+    // again, on the newest.
+    for k in 0..MAX_SESSIONS {
+        assert_eq!(act(Some(&format!("s{k}")), true), second);
+    }
+    assert_eq!(act(Some("kept"), false), second);
+    drop(server);
+    std::fs::remove_dir_all(&data).unwrap();
+}
+
+#[test]
 fn an_unreadable_evaluation_record_is_reported_and_keeps_neither_the_server_nor_the_others_down() {
     let data = common::scratch("runs-broken-job");
     let serve = ["--data-dir", data.to_str().unwrap(), "--max-runs", "1"];
