@@ -619,6 +619,61 @@ fn the_act_route_follows_a_resumed_run_while_a_session_keeps_its_checkpoint_unti
 }
 
 #[test]
+fn a_running_run_stops_resumes_within_its_budget_and_deletes_with_its_process() {
+    let data = common::scratch("runs-running");
+    let server = common::Server::start(&["--data-dir", data.to_str().unwrap(), "--max-runs", "1"]);
+    let api = Api::new(&server);
+    let (status, run) = api.post("/v1/runs", short_run(200_000));
+    assert_eq!(status, 201, "{run}");
+    let checkpointed = |run: &Value| {
+        run["status"] == "running" && run["progress"]["env_steps"].as_u64() >= Some(500)
+    };
+    api.wait_for("run-1", Duration::from_secs(120), checkpointed);
+    // Running, it does not resume; it stops, and stays where it stopped.
+    let (status, body) = api.post("/v1/runs/run-1/resume", json!({}));
+    assert_eq!(
+        (status, &body["error"]["code"]),
+        (409, &json!("conflict")),
+        "{body}"
+    );
+    let (status, run) = api.post("/v1/runs/run-1/stop", json!({}));
+    assert_eq!((status, &run["status"]), (200, &json!("stopped")), "{run}");
+    let stopped_at = api.get("/v1/runs/run-1").1["progress"]["env_steps"].clone();
+    std::thread::sleep(Duration::from_millis(500));
+    let (_, later) = api.get("/v1/runs/run-1");
+    assert_eq!(later["progress"]["env_steps"], stopped_at, "{later}");
+    assert!(stopped_at.as_u64().unwrap() < 200_000, "{later}");
+    // A resume below the run's budget is refused and changes nothing.
+    let (status, body) = api.post("/v1/runs/run-1/resume", json!({"total_steps": 1000}));
+    assert_eq!(
+        (status, &body["error"]["code"]),
+        (422, &json!("invalid_config")),
+        "{body}"
+    );
+    assert_eq!(api.get("/v1/runs/run-1").1["status"], "stopped");
+    // Resumed, it trains on from its checkpoint; deleted while running, its process goes with
+    // it: nothing writes into its directory again.
+    let (status, body) = api.post("/v1/runs/run-1/resume", json!({}));
+    assert_eq!(status, 200, "{body}");
+    let beyond = |run: &Value| {
+        run["status"] == "running" && run["progress"]["env_steps"].as_u64() > stopped_at.as_u64()
+    };
+    api.wait_for("run-1", Duration::from_secs(120), beyond);
+    let (status, _) = api.call(reqwest::Method::DELETE, "/v1/runs/run-1", None);
+    assert_eq!(status, 204);
+    std::thread::sleep(Duration::from_millis(500));
+    assert!(!data.join("runs/run-1").exists());
+    let (status, body) = api.get("/v1/runs/run-1");
+    assert_eq!(
+        (status, &body["error"]["code"]),
+        (404, &json!("unknown_run")),
+        "{body}"
+    );
+    drop(server);
+    std::fs::remove_dir_all(&data).unwrap();
+}
+
+#[test]
 fn an_unreadable_evaluation_record_is_reported_and_keeps_neither_the_server_nor_the_others_down() {
     let data = common::scratch("runs-broken-job");
     let serve = ["--data-dir", data.to_str().unwrap(), "--max-runs", "1"];
