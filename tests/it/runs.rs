@@ -147,6 +147,38 @@ fn without_wall_time(csv: &str) -> String {
         .join("\n")
 }
 
+/// The greedy action of a SAC checkpoint's actor on the pendulum, computed here from its
+/// SafeTensors weights and nothing of the crate's: `2 tanh(mean)` of the ReLU MLP's output
+/// (burn stores a weight `[inputs, outputs]`), with that mean.
+fn sac_greedy_by_hand(checkpoint: &Path, observation: &[f64]) -> (f64, f64) {
+    let bytes = std::fs::read(checkpoint.join("actor.safetensors")).unwrap();
+    let tensors = safetensors::SafeTensors::deserialize(&bytes).unwrap();
+    let read = |name: &str| -> (Vec<f64>, Vec<usize>) {
+        let t = tensors.tensor(name).unwrap();
+        let values = t
+            .data()
+            .chunks_exact(4)
+            .map(|b| f64::from(f32::from_le_bytes([b[0], b[1], b[2], b[3]])))
+            .collect();
+        (values, t.shape().to_vec())
+    };
+    let mut x = observation.to_vec();
+    for layer in 0..3 {
+        let (w, shape) = read(&format!("net.layers.{layer}.weight"));
+        let (b, _) = read(&format!("net.layers.{layer}.bias"));
+        let (inputs, outputs) = (shape[0], shape[1]);
+        assert_eq!(inputs, x.len());
+        x = (0..outputs)
+            .map(|j| {
+                let y = b[j] + (0..inputs).map(|i| x[i] * w[i * outputs + j]).sum::<f64>();
+                if layer < 2 { y.max(0.0) } else { y }
+            })
+            .collect();
+    }
+    // The output holds the mean and the log standard deviation of the one action.
+    (2.0 * x[0].tanh(), x[0])
+}
+
 /// The (event, data) pairs of a Server-Sent Events body.
 fn parse_events(stream: &str) -> Vec<(String, Value)> {
     stream
@@ -339,6 +371,29 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
             "{reply}"
         );
     }
+    // The route's actions are an independent computation's, out to where the squash saturates
+    // (a policy that left out its tanh, or clipped instead, would answer otherwise there).
+    let checkpoint = data.join("runs/run-1/train/checkpoint");
+    let mut saturated = 0;
+    for scale in [1.0, 3.0, 10.0, 30.0, 100.0] {
+        let observation = [0.6 * scale, -0.8 * scale, 0.3 * scale];
+        let (expected, mean) = sac_greedy_by_hand(&checkpoint, &observation);
+        saturated += usize::from(mean.abs() >= 1.5);
+        let (_, reply) = api.post(
+            "/v1/policies/run-1/act",
+            json!({"observation": observation}),
+        );
+        let got = reply["action"][0].as_f64().unwrap();
+        // f32 networks: a few ulps of the pre-activations, well under 1e-5 of the box.
+        assert!(
+            (got - expected).abs() < 1e-5,
+            "x{scale}: {got} against {expected}"
+        );
+    }
+    assert!(
+        saturated >= 1,
+        "no input reached |mean| >= 1.5: the check would be vacuous"
+    );
     for (body, code) in [
         (json!({"observation": [0.6, -0.8]}), "wrong_shape"),
         (
