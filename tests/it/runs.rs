@@ -729,6 +729,53 @@ fn a_running_run_stops_resumes_within_its_budget_and_deletes_with_its_process() 
 }
 
 #[test]
+fn an_evaluation_left_queued_by_a_stopped_server_runs_under_the_next() {
+    let data = common::scratch("runs-job-requeued");
+    let job = json!({"plant": "hyperchaos8d", "controller": "reference", "seeds": 2,
+                     "config": {"plant.horizon": 0.5}});
+    // A server that runs nothing queues the job, and stops.
+    let server = common::Server::start(&["--data-dir", data.to_str().unwrap(), "--max-runs", "0"]);
+    let (status, queued) = Api::new(&server).post("/v1/evaluations", job);
+    assert_eq!(
+        (status, &queued["status"]),
+        (201, &json!("queued")),
+        "{queued}"
+    );
+    drop(server);
+    // The next one runs it to the report `mtlhrl eval` gives.
+    let server = common::Server::start(&["--data-dir", data.to_str().unwrap(), "--max-runs", "1"]);
+    let api = Api::new(&server);
+    let path = format!(
+        "/v1/evaluations/{}",
+        queued["evaluation_id"].as_str().unwrap()
+    );
+    let start = Instant::now();
+    let done = loop {
+        let (_, job) = api.get(&path);
+        if job["status"] == "finished" {
+            break job;
+        }
+        assert!(start.elapsed() < Duration::from_secs(120), "{job}");
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    let args = [
+        "eval",
+        "--plant",
+        "hyperchaos8d",
+        "--controller",
+        "reference",
+        "--seeds",
+        "2",
+    ];
+    let set = ["--set", "plant.horizon=0.5", "--format", "json"];
+    let expected: Value =
+        serde_json::from_str(&common::ok(&[&args[..], &set[..]].concat())).unwrap();
+    assert_eq!(done["result"]["per_seed"], expected["per_seed"], "{done}");
+    drop(server);
+    std::fs::remove_dir_all(&data).unwrap();
+}
+
+#[test]
 fn an_unreadable_evaluation_record_is_reported_and_keeps_neither_the_server_nor_the_others_down() {
     let data = common::scratch("runs-broken-job");
     let serve = ["--data-dir", data.to_str().unwrap(), "--max-runs", "1"];
