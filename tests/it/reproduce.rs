@@ -217,6 +217,13 @@ fn a_killed_grid_resumes_to_the_same_bytes_as_an_uninterrupted_one() {
     );
 
     reproduce(&killed, &[]);
+    // Resumed from its checkpoint, not trained again from the start (which would end in the
+    // same bytes): the second executor ran `train --resume`.
+    let log = std::fs::read_to_string(run.join("log.txt")).unwrap();
+    assert!(
+        log.contains("$ mtlhrl train --resume runs/ppo-hyperchaos8d-s0"),
+        "{log}"
+    );
     for file in [
         "episodes.csv",
         "eval.json",

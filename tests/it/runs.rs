@@ -1182,6 +1182,9 @@ fn sigterm_stops_a_followed_run_and_the_next_server_resumes_it() {
             .is_ok()
     });
     std::thread::sleep(Duration::from_millis(300));
+    let before = api.get("/v1/runs/run-1").1["progress"]["env_steps"]
+        .as_u64()
+        .unwrap();
     let term = std::process::Command::new("kill")
         .args(["-TERM", &server.pid().to_string()])
         .status()
@@ -1198,10 +1201,13 @@ fn sigterm_stops_a_followed_run_and_the_next_server_resumes_it() {
     // The run stayed `running` on disk: the next server trains it on.
     let server = common::Server::start(&serve);
     let api = Api::new(&server);
+    // ... from its checkpoint (`train --resume`, not a fresh start), past where it stood.
     let run = api.wait_for("run-1", Duration::from_secs(60), |run| {
-        run["status"] == "running"
+        run["status"] == "running" && run["progress"]["env_steps"].as_u64() > Some(before)
     });
     assert_eq!(run["run_id"], "run-1");
+    let log = std::fs::read_to_string(data.join("runs/run-1/log.txt")).unwrap();
+    assert!(log.contains("train --resume train"), "{log}");
     assert_eq!(api.post("/v1/runs/run-1/stop", json!({})).0, 200);
     drop(server);
     std::fs::remove_dir_all(&data).unwrap();
