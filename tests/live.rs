@@ -95,6 +95,37 @@ async fn a_live_episode_steps_as_its_controller_does_in_process_bit_for_bit() {
 }
 
 #[tokio::test]
+async fn a_live_episode_plays_at_its_speed() {
+    // Simulated seconds per wall second: at speed 10 an episode covers about ten times the
+    // simulated time it covers at speed 1 in the same wall time. The window is long against a
+    // tick and the bounds loose (a factor 2 either way), so a loaded machine's late ticks cannot
+    // make it fail, and a speed that were ignored (a ratio of 1) still does.
+    let r = router();
+    let played = |speed: f64| {
+        let r = r.clone();
+        async move {
+            let id = create(&r, json!({"plant": "arm5dof"})).await;
+            let live = format!("/v1/envs/{id}/live");
+            post(&r, &live, json!({"controller": "reference", "seed": 1})).await;
+            let (_, start) = post(&r, &live, json!({"playing": true, "speed": speed})).await;
+            tokio::time::sleep(std::time::Duration::from_millis(600)).await;
+            let (_, end) = post(&r, &live, json!({"playing": false})).await;
+            end["frame"]["time"].as_f64().unwrap() - start["frame"]["time"].as_f64().unwrap()
+        }
+    };
+    let slow = played(1.0).await;
+    let fast = played(10.0).await;
+    assert!(
+        slow > 0.3 && slow < 1.2,
+        "speed 1 covered {slow} s in 0.6 s"
+    );
+    assert!(
+        fast > 5.0 * slow && fast < 20.0 * slow,
+        "{fast} s against {slow} s"
+    );
+}
+
+#[tokio::test]
 async fn bad_live_requests_get_clear_errors_and_change_nothing() {
     let r = router();
     let id = create(&r, json!({"plant": "arm5dof"})).await;
