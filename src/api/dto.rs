@@ -63,6 +63,77 @@ impl utoipa::PartialSchema for AlgoName {
 
 impl ToSchema for AlgoName {}
 
+/// A run's config overrides: keys of letters, digits, `_` and `.`, each value a number, a
+/// boolean, a string or an array of them.
+pub struct ConfigOverrides;
+
+impl utoipa::PartialSchema for ConfigOverrides {
+    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+        use utoipa::openapi::schema::{AnyOfBuilder, ArrayBuilder, ObjectBuilder, Type};
+        let scalar = || {
+            AnyOfBuilder::new()
+                .item(ObjectBuilder::new().schema_type(Type::Number))
+                .item(ObjectBuilder::new().schema_type(Type::Boolean))
+                .item(ObjectBuilder::new().schema_type(Type::String))
+        };
+        let value = scalar().item(ArrayBuilder::new().items(scalar()));
+        ObjectBuilder::new()
+            .schema_type(Type::Object)
+            .property_names(Some(
+                ObjectBuilder::new()
+                    .schema_type(Type::String)
+                    .pattern(Some("^[A-Za-z0-9_.]+$")),
+            ))
+            .additional_properties(Some(utoipa::openapi::schema::AdditionalProperties::RefOr(
+                utoipa::openapi::RefOr::T(value.into()),
+            )))
+            .into()
+    }
+}
+
+impl ToSchema for ConfigOverrides {}
+
+/// One event of a Server-Sent Events stream as a client's parser gives it: `event`, one of the
+/// stream's `names`, and `data`, its text.
+fn sse_event(names: &[&str]) -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+    use utoipa::openapi::schema::{ObjectBuilder, Type};
+    ObjectBuilder::new()
+        .property(
+            "event",
+            ObjectBuilder::new()
+                .schema_type(Type::String)
+                .enum_values(Some(names.iter().copied())),
+        )
+        .property("data", ObjectBuilder::new().schema_type(Type::String))
+        .required("event")
+        .required("data")
+        .into()
+}
+
+/// An event of a run's stream: `status` (the run, as JSON), `progress` (its progress),
+/// `evaluation` (a curve point) or `deleted` (the run id).
+pub struct RunEvent;
+
+impl utoipa::PartialSchema for RunEvent {
+    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+        sse_event(&["status", "progress", "evaluation", "deleted"])
+    }
+}
+
+impl ToSchema for RunEvent {}
+
+/// An event of a live episode's stream: `frames` (a JSON array of frames), `failed` (why the
+/// episode paused) or `lagged` (how many updates a slow reader missed).
+pub struct LiveEvent;
+
+impl utoipa::PartialSchema for LiveEvent {
+    fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
+        sse_event(&["frames", "failed", "lagged"])
+    }
+}
+
+impl ToSchema for LiveEvent {}
+
 /// A seed's schema: the integers of u64's range (JSON Schema counts `3.0` among them, and so does
 /// the server).
 pub struct Seed;
@@ -520,17 +591,19 @@ pub struct SubmitRun {
     /// Plant id.
     #[schema(value_type = PlantId)]
     pub plant: String,
-    /// The run's seed (`train.seed`, default 0).
+    /// The run's seed (`train.seed`, default 0): at most `runs::MAX_SEED`, the largest double
+    /// below 2^63 (`train.seed` is a TOML integer).
     #[serde(default, deserialize_with = "integer")]
-    #[schema(value_type = Option<Seed>)]
+    #[schema(minimum = 0, maximum = 9_223_372_036_854_774_784_u64)]
     pub seed: Option<u64>,
     /// Overrides `{"section.key": value}` as `mtlhrl train --set` takes them (numbers,
     /// booleans, strings or arrays of them; a key without a section is a `[train]` key).
-    #[schema(value_type = Option<Object>)]
+    #[schema(value_type = Option<ConfigOverrides>)]
     pub config: Option<serde_json::Map<String, Value>>,
-    /// The env-step budget (the plant's training default when absent).
+    /// The env-step budget (the plant's training default when absent; at most
+    /// `runs::MAX_RUN_STEPS`, and within the service's physics bound).
     #[serde(default, deserialize_with = "integer")]
-    #[schema(minimum = 1)]
+    #[schema(minimum = 1, maximum = 10_000_000)]
     pub total_steps: Option<u64>,
 }
 
@@ -550,9 +623,10 @@ impl From<SubmitRun> for crate::runs::RunRequest {
 #[derive(Deserialize, ToSchema, Default)]
 #[serde(deny_unknown_fields)]
 pub struct ResumeRun {
-    /// A larger env-step budget (a finished run needs one; default: the run's budget).
+    /// A larger env-step budget (a finished run needs one; default: the run's budget; at most
+    /// `runs::MAX_RUN_STEPS`).
     #[serde(default, deserialize_with = "integer")]
-    #[schema(minimum = 1)]
+    #[schema(minimum = 1, maximum = 10_000_000)]
     pub total_steps: Option<u64>,
 }
 

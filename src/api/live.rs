@@ -14,7 +14,9 @@ use axum::http::StatusCode;
 use axum::response::sse::{Event, KeepAlive, Sse};
 use tokio::sync::{Notify, broadcast};
 
-use crate::api::dto::{EnvId, LiveFrame, LiveReply, LiveRequest, MAX_LIVE_SPEED, MAX_LIVE_STEPS};
+use crate::api::dto::{
+    EnvId, LiveEvent, LiveFrame, LiveReply, LiveRequest, MAX_LIVE_SPEED, MAX_LIVE_STEPS,
+};
 use crate::api::error::{ApiError, ApiJson, BodyErrors, ErrorReply, TokenErrors};
 use crate::api::store::{Env, EnvStore, SessionHandle, lock};
 use crate::api::{AppState, ENVS, blocking};
@@ -645,7 +647,7 @@ pub async fn stop_live(
 #[utoipa::path(get, path = "/v1/envs/{env_id}/live/events", tag = ENVS, security(("bearer" = [])),
     params(EnvId),
     responses(
-        (status = 200, description = "The event stream", body = String, content_type = "text/event-stream"),
+        (status = 200, description = "The event stream", body = LiveEvent, content_type = "text/event-stream"),
         TokenErrors,
         (status = 404, description = "Unknown env, or none live (`unknown_env`, `no_live_episode`)", body = ErrorReply),
     ))]

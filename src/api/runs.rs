@@ -11,8 +11,8 @@ use axum::response::sse::{Event, KeepAlive, Sse};
 use axum::response::{IntoResponse, Response};
 
 use crate::api::dto::{
-    ActReply, ActRequest, EvaluationReply, MAX_ACT_BATCH, ResumeRun, RunCurve, RunFilter, RunList,
-    RunReply, SubmitEvaluation, SubmitRun,
+    ActReply, ActRequest, EvaluationReply, MAX_ACT_BATCH, ResumeRun, RunCurve, RunEvent, RunFilter,
+    RunList, RunReply, SubmitEvaluation, SubmitRun,
 };
 use crate::api::error::{ApiError, ApiJson, BodyErrors, ErrorReply, TokenErrors};
 use crate::api::{AppState, RUNS, blocking};
@@ -278,7 +278,7 @@ fn json_event(name: &str, data: &impl serde::Serialize) -> Event {
 #[utoipa::path(get, path = "/v1/runs/{run_id}/events", tag = RUNS, security(("bearer" = [])),
     params(("run_id" = String, Path, description = "Run id")),
     responses(
-        (status = 200, description = "The event stream", body = String, content_type = "text/event-stream"),
+        (status = 200, description = "The event stream: each event's data is its JSON document", body = RunEvent, content_type = "text/event-stream"),
         TokenErrors,
         (status = 404, description = "Unknown run (`unknown_run`)", body = ErrorReply),
         (status = 503, description = "The server trains nothing (`no_runs`)", body = ErrorReply),

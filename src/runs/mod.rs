@@ -31,6 +31,9 @@ pub const MAX_RUN_STEPS: u64 = 10_000_000;
 /// Most nominal physics one run may take, seconds (its `total_steps` times the plant's nominal
 /// cost of a control step with its substeps: the terms of `--max-step-ms`).
 pub const MAX_RUN_PHYSICS_SECONDS: f64 = 4.0 * 3600.0;
+/// The largest seed a run takes: `train.seed` is a TOML integer (below 2^63), and this is the
+/// largest double below that, so that the document's `maximum` states it exactly.
+pub const MAX_SEED: u64 = 9_223_372_036_854_774_784;
 /// Most runs queued at once (submitted or resumed and not yet started).
 pub const MAX_QUEUED_RUNS: usize = 64;
 
@@ -61,6 +64,11 @@ impl RunRequest {
     /// with the run's effective budget.
     fn train_args(&self) -> Result<(Vec<String>, u64)> {
         let algo = crate::learn::algorithms::named(&self.algo)?;
+        if let Some(seed) = self.seed.filter(|s| *s > MAX_SEED) {
+            return Err(Error::Config(format!(
+                "seed: {seed} is over {MAX_SEED} (train.seed is a TOML integer, below 2^63)"
+            )));
+        }
         let entry = crate::plant::entry(&self.plant)?;
         refuse_paths(entry, &self.config)?;
         let mut overrides = Vec::new();

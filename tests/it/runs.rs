@@ -928,6 +928,8 @@ fn bad_submissions_are_refused_and_change_nothing() {
             "invalid_config",
         ),
         (with("total_steps", json!(-5)), 422, "invalid_body"),
+        // train.seed is a TOML integer: at most 2^63 - 1.
+        (with("seed", json!(u64::MAX)), 422, "invalid_config"),
         (with("extra", json!(1)), 422, "invalid_body"),
         // The service opens no path a client names.
         (
