@@ -524,3 +524,39 @@ fn obstacles_are_reported_and_simulated_by_name() {
     bad.obstacles[0].xyz[2] = f64::NAN;
     assert!(err(bad).contains("finite pose"));
 }
+
+#[test]
+fn simulated_links_block_each_other_where_reported_ones_pass_through() {
+    // Driven from upright to a pose that folds the hand into the upper arm (4 cm deep there,
+    // the ground 25 cm away): with contacts only reported the links pass through each other;
+    // simulated, the pair (not adjacent, so in rapier's collision groups) stops at contact.
+    let target = [0.0, 0.0, -2.5, -2.5, 0.0];
+    let description = ArmConfig::default().description().unwrap();
+    let model = RigidBodyModel::new(&description, 9.81);
+    let geometry =
+        mtlhrl::plant::arm::clearance::ArmGeometry::new(&description, &[], &[0.0; 5]).unwrap();
+    let pair = |step: &Step| {
+        geometry
+            .clearances(&model.link_poses(&step.info.state[..5]))
+            .into_iter()
+            .find(|c| c.between == ["upper_arm", "hand"])
+            .expect("the pair is checked")
+            .distance
+    };
+    let fold = |_: usize, q: &[f64], v: &[f64]| -> Vec<f64> {
+        let g = model.gravity_torques(q).unwrap();
+        (0..5)
+            .map(|i| g[i] + 40.0 * (target[i] - q[i]) - 8.0 * v[i])
+            .collect()
+    };
+    let deepest = |steps: &[Step]| steps.iter().map(pair).fold(f64::INFINITY, f64::min);
+    let through = drive(quiet(ContactMode::Report, [0.0; 5]), 300, fold);
+    assert!(deepest(&through) < -0.02, "reported: {}", deepest(&through));
+    let blocked = drive(quiet(ContactMode::Simulate, [0.0; 5]), 300, fold);
+    // rapier's allowed linear error (5 mm, as for the ground) is the most a contact may sink.
+    assert!(
+        deepest(&blocked) >= -0.005,
+        "simulated: {}",
+        deepest(&blocked)
+    );
+}
