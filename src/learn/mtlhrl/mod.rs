@@ -1700,4 +1700,49 @@ mod tests {
         }
         assert!(updates >= 60, "{updates} updates");
     }
+
+    #[test]
+    fn training_under_violation_raises_lambda_and_without_it_leaves_lambda_at_zero() {
+        // decay_rate = 100 puts LV + decay_rate V - bound above 0 wherever V is not small, so
+        // the dual steps of a training run must raise lambda from 0; at decay_rate = 1e-6 the
+        // condition holds almost everywhere and the signed steps keep lambda at its floor.
+        let multipliers = |decay_rate: f64| {
+            let config = MtlhrlConfig {
+                decay_rate,
+                initial_multiplier: 0.0,
+                ..small_constrained(1)
+            };
+            let mut plant = crate::plant::build_plant("hyperchaos8d", &toml::Table::new()).unwrap();
+            let mut agent = Mtlhrl::new(
+                config,
+                plant.spec(),
+                plant.dynamics(),
+                &ControllerConfig::default(),
+                4,
+            )
+            .unwrap();
+            assert_eq!(agent.multiplier, 0.0);
+            let reset = plant.reset(Some(1), &ResetOptions::default()).unwrap();
+            let (mut observation, mut time) = (reset.observation, reset.info.time);
+            let mut seen = vec![];
+            while agent.experience.updates < 20 {
+                let (step, stats) =
+                    explore_step(&mut agent, plant.as_mut(), &observation, time, 0.5, false)
+                        .unwrap();
+                if stats.is_some() {
+                    seen.push(agent.multiplier);
+                }
+                (observation, time) = (step.observation, step.info.time);
+            }
+            seen
+        };
+        let violated = multipliers(100.0);
+        assert!(*violated.last().unwrap() > 0.0, "{violated:?}");
+        assert!(
+            violated.windows(2).filter(|w| w[1] > w[0]).count() >= 10,
+            "{violated:?}"
+        );
+        let held = multipliers(1e-6);
+        assert!(held.iter().all(|m| *m < 1e-3), "{held:?}");
+    }
 }
