@@ -99,7 +99,15 @@ where
                 filled: false,
                 stroke_width: line.width,
             };
-            let drawn = if line.dashed {
+            // A line of one point draws nothing: a single evaluation (a short run's learning
+            // curve) shows as a dot.
+            let drawn = if line.points.len() == 1 {
+                chart.draw_series(
+                    line.points
+                        .iter()
+                        .map(|&point| Circle::new(point, 3, style.filled())),
+                )
+            } else if line.dashed {
                 chart.draw_series(DashedLineSeries::new(
                     line.points.iter().copied(),
                     6,

@@ -136,10 +136,31 @@ fn the_smoke_grid_runs_every_algorithm_and_its_tables_are_its_evaluations() {
             "controls",
             "stability",
         ] {
+            // A PNG of a real size, and beside it an SVG that draws data: lines of more than
+            // the two points an axis or a grid line has, or the dots of one-point curves.
+            let png = std::fs::read(out.join(format!("figures/{figure}-{plant}.png"))).unwrap();
+            assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "{figure}-{plant}");
+            let size =
+                |at: usize| u32::from_be_bytes([png[at], png[at + 1], png[at + 2], png[at + 3]]);
             assert!(
-                out.join(format!("figures/{figure}-{plant}.png")).is_file(),
-                "{figure}-{plant}"
+                size(16) >= 400 && size(20) >= 300,
+                "{figure}-{plant}: {}x{}",
+                size(16),
+                size(20)
             );
+            let svg =
+                std::fs::read_to_string(out.join(format!("figures/{figure}-{plant}.svg"))).unwrap();
+            let lines = svg
+                .split("<polyline")
+                .skip(1)
+                .filter(|l| {
+                    let points = l.split("points=\"").nth(1).unwrap_or("");
+                    let points = &points[..points.find('"').unwrap_or(0)];
+                    points.split_whitespace().count() > 2
+                })
+                .count();
+            let dots = svg.matches("<circle").count();
+            assert!(lines + dots >= 1, "{figure}-{plant}: no data drawn");
         }
     }
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();

@@ -308,11 +308,15 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
     // Evaluations every 500 env steps.
     let steps: Vec<&Value> = points.iter().map(|p| &p["env_steps"]).collect();
     assert_eq!(steps, [&json!(500), &json!(1000), &json!(1500)], "{curve}");
-    assert!(
-        points
-            .iter()
-            .all(|p| p["iae"].as_f64().is_some_and(f64::is_finite))
-    );
+    // Each point's IAE is the curve file's, to the last digit.
+    let file = std::fs::read_to_string(data.join("runs/run-1/train/curve.csv")).unwrap();
+    let iae: Vec<f64> = file
+        .lines()
+        .skip(1)
+        .map(|line| line.split(',').nth(5).unwrap().parse().unwrap())
+        .collect();
+    let served: Vec<f64> = points.iter().map(|p| p["iae"].as_f64().unwrap()).collect();
+    assert_eq!(served, iae);
     // The CSV is the run's file, and the JSON its rows.
     let csv = api
         .http
@@ -1207,7 +1211,6 @@ fn sigterm_stops_a_followed_run_and_the_next_server_resumes_it() {
     let run = api.wait_for("run-1", Duration::from_secs(60), |run| {
         run["status"] == "running" && run["progress"]["env_steps"].as_u64() > Some(before)
     });
-    assert_eq!(run["run_id"], "run-1");
     let log = std::fs::read_to_string(data.join("runs/run-1/log.txt")).unwrap();
     assert!(log.contains("train --resume train"), "{log}");
     assert_eq!(api.post("/v1/runs/run-1/stop", json!({})).0, 200);
