@@ -1208,7 +1208,7 @@ fn sigterm_stops_a_followed_run_and_the_next_server_resumes_it() {
     let server = common::Server::start(&serve);
     let api = Api::new(&server);
     // ... from its checkpoint (`train --resume`, not a fresh start), past where it stood.
-    let run = api.wait_for("run-1", Duration::from_secs(60), |run| {
+    api.wait_for("run-1", Duration::from_secs(60), |run| {
         run["status"] == "running" && run["progress"]["env_steps"].as_u64() > Some(before)
     });
     let log = std::fs::read_to_string(data.join("runs/run-1/log.txt")).unwrap();
