@@ -859,6 +859,17 @@ impl Mtlhrl {
         if self.lyapunov.is_none() || self.experience.replay.is_empty() {
             return Ok(None);
         }
+        let (hinge, value) = self.greedy_hinge(rows)?;
+        Ok(Some(StabilityDiagnostics {
+            satisfied: hinge.iter().filter(|h| **h <= 0.0).count() as f64 / rows as f64,
+            multiplier: self.multiplier,
+            mean_value: value.iter().sum::<f64>() / rows as f64,
+        }))
+    }
+
+    /// `max(0, LV + decay_rate V - bound)` and V at the greedy actions on `rows` replayed states
+    /// (drawn from a generator of their own, seeded by the update count).
+    fn greedy_hinge(&mut self, rows: usize) -> Result<(Vec<f64>, Vec<f64>)> {
         let l = self.layout.clone();
         let inputs = l.low_inputs();
         // A generator of its own, so evaluating leaves the training's streams alone.
@@ -891,12 +902,7 @@ impl Mtlhrl {
             &terms.sigma(&plain),
         )?;
         let hinge = values(self.slack(&generator).clamp_min(0.0))?;
-        let value = values(generator.value)?;
-        Ok(Some(StabilityDiagnostics {
-            satisfied: hinge.iter().filter(|h| **h <= 0.0).count() as f64 / rows as f64,
-            multiplier: self.multiplier,
-            mean_value: value.iter().sum::<f64>() / rows as f64,
-        }))
+        Ok((hinge, values(generator.value)?))
     }
     /// Adds step `t` to the low level's held action (its goal fixed over the step; the reward
     /// less the subgoal miss); when the hold ends (after `action_repeat` steps or at the
@@ -1501,10 +1507,18 @@ mod tests {
             .unwrap();
             copy.multiplier = multiplier;
             copy.low_update(0.5).unwrap();
-            flat_parameters(&copy.low.actor)
+            let (hinge, _) = copy.greedy_hinge(64).unwrap();
+            (
+                flat_parameters(&copy.low.actor),
+                hinge.iter().sum::<f64>() / 64.0,
+            )
         };
-        let (free, held, again) = (stepped(0.0, 0.0), stepped(50.0, 0.0), stepped(0.0, 0.0));
-        let descending = stepped(0.0, 1.0);
+        let ((free, free_hinge), (held, held_hinge)) = (stepped(0.0, 0.0), stepped(50.0, 0.0));
+        let ((again, _), (descending, _)) = (stepped(0.0, 0.0), stepped(0.0, 1.0));
+        // The term's direction: the constrained step lowers the violation at the greedy actions
+        // below the free step's (measured: mean hinge 2.88025 against 2.88046; with the term's
+        // sign flipped 2.88938 against 2.88922).
+        assert!(held_hinge < free_hinge, "{held_hinge} against {free_hinge}");
         std::fs::remove_dir_all(&dir).ok();
         assert_eq!(free, again, "an update is a function of the agent's state");
         assert_ne!(
