@@ -242,23 +242,15 @@ pub fn stability(
             "stability: need paths >= 2, stride >= 1, decay_rate > 0, bound >= 0".into(),
         ));
     }
+    let constraint = (decay_rate, bound);
     let checks = (0..paths as u64)
-        .map(|seed| {
-            check_path(
-                plant,
-                controller,
-                certificate,
-                (decay_rate, bound),
-                seed,
-                stride,
-            )
-        })
+        .map(|seed| check_path(plant, controller, certificate, constraint, seed, stride))
         .collect::<Result<Vec<PathCheck>>>()?;
     let instants = plant.spec().max_steps + 1;
     let (times, window) = horizon(&checks, instants, plant.spec().dt);
     let per_path: Vec<HeldPath> = checks.iter().map(|c| c.held.clone()).collect();
     let initial_value = per_path.iter().map(|p| p.values[0]).sum::<f64>() / paths as f64;
-    let points = curve(&per_path, &times, initial_value, (decay_rate, bound));
+    let points = curve(&per_path, &times, initial_value, constraint);
     let diverged = per_path
         .iter()
         .filter(|p| p.diverged_from < instants)
@@ -271,13 +263,8 @@ pub fn stability(
     };
     let (checked, satisfied) = (tally(|c| c.checked), tally(|c| c.satisfied));
     let noise_floor: f64 = checks.iter().map(|c| c.noise_floor).sum();
-    // The share of the time points `keep` selects where `f` holds.
     let share = |keep: &dyn Fn(usize) -> bool, f: &dyn Fn(&StabilityPoint) -> bool| {
-        let kept: Vec<&StabilityPoint> = (0..points.len())
-            .filter(|&k| keep(k))
-            .map(|k| &points[k])
-            .collect();
-        kept.iter().filter(|p| f(p)).count() as f64 / kept.len().max(1) as f64
+        share_of(&points, keep, f)
     };
     let part = |inside: bool| {
         let k = usize::from(inside);
@@ -313,6 +300,19 @@ pub fn stability(
         }),
     };
     Ok((points, summary))
+}
+
+/// The share of the time points `keep` selects where `f` holds.
+fn share_of(
+    points: &[StabilityPoint],
+    keep: &dyn Fn(usize) -> bool,
+    f: &dyn Fn(&StabilityPoint) -> bool,
+) -> f64 {
+    let kept: Vec<&StabilityPoint> = (0..points.len())
+        .filter(|&k| keep(k))
+        .map(|k| &points[k])
+        .collect();
+    kept.iter().filter(|p| f(p)).count() as f64 / kept.len().max(1) as f64
 }
 
 /// What one closed-loop path shows: V along it, and the tallies of its checked states.

@@ -1399,6 +1399,20 @@ mod tests {
 
     /// A small one-level agent with the constraint on every `period`-th update, learning from
     /// the first 20 transitions on with its actor moving.
+    /// A fresh agent of `config` on plant `plant` (its built-in config), seeded with `seed`.
+    fn agent_on(plant: &str, config: MtlhrlConfig, seed: u64) -> (Mtlhrl, Box<dyn Plant>) {
+        let plant = crate::plant::build_plant(plant, &toml::Table::new()).unwrap();
+        let agent = Mtlhrl::new(
+            config,
+            plant.spec(),
+            plant.dynamics(),
+            &ControllerConfig::default(),
+            seed,
+        )
+        .unwrap();
+        (agent, plant)
+    }
+
     fn small_constrained(period: u64) -> MtlhrlConfig {
         MtlhrlConfig {
             hierarchy: Hierarchy::None,
@@ -1684,16 +1698,7 @@ mod tests {
             },
             ..Default::default()
         };
-        let mut plant: Box<dyn Plant> =
-            crate::plant::build_plant("pendulum", &toml::Table::new()).unwrap();
-        let mut agent = Mtlhrl::new(
-            config,
-            plant.spec(),
-            plant.dynamics(),
-            &ControllerConfig::default(),
-            3,
-        )
-        .unwrap();
+        let (mut agent, mut plant) = agent_on("pendulum", config, 3);
         let reset = plant.reset(Some(0), &ResetOptions::default()).unwrap();
         let (mut observation, mut time) = (reset.observation, reset.info.time);
         let mut updates = 0;
@@ -1726,15 +1731,7 @@ mod tests {
                 initial_multiplier: 0.0,
                 ..small_constrained(1)
             };
-            let mut plant = crate::plant::build_plant("hyperchaos8d", &toml::Table::new()).unwrap();
-            let mut agent = Mtlhrl::new(
-                config,
-                plant.spec(),
-                plant.dynamics(),
-                &ControllerConfig::default(),
-                4,
-            )
-            .unwrap();
+            let (mut agent, mut plant) = agent_on("hyperchaos8d", config, 4);
             assert_eq!(agent.multiplier, 0.0);
             let reset = plant.reset(Some(1), &ResetOptions::default()).unwrap();
             let (mut observation, mut time) = (reset.observation, reset.info.time);
