@@ -375,6 +375,32 @@ fn a_run_trains_to_its_budget_and_serves_its_curve_and_config() {
             "{reply}"
         );
     }
+    // A live episode driven by the run's policy steps as the policy does in process.
+    let (status, env) = api.post("/v1/envs", json!({"plant": "pendulum"}));
+    assert_eq!(status, 201, "{env}");
+    let live = format!("/v1/envs/{}/live", env["env_id"].as_str().unwrap());
+    let (status, played) = api.post(
+        &live,
+        json!({"controller": "run:run-1", "seed": 5, "steps": 30}),
+    );
+    assert_eq!(status, 201, "{played}");
+    let (mut policy, _) = mtlhrl::learn::run::load_policy(&data.join("runs/run-1/train")).unwrap();
+    let mut plant = mtlhrl::plant::build_plant("pendulum", &toml::Table::new()).unwrap();
+    let reset = plant
+        .reset(Some(5), &mtlhrl::plant::ResetOptions::default())
+        .unwrap();
+    policy.reset(5);
+    let mut observation = reset.observation;
+    let mut state = reset.info.state;
+    for _ in 0..30 {
+        let time = plant.info().unwrap().time;
+        let step = plant
+            .step(&policy.act(&observation, time).unwrap())
+            .unwrap();
+        (observation, state) = (step.observation, step.info.state);
+    }
+    assert_eq!(played["frame"]["step"], 30, "{played}");
+    assert_eq!(played["frame"]["state"], json!(state));
     // The route's actions are an independent computation's, out to where the squash saturates
     // (a policy that left out its tanh, or clipped instead, would answer otherwise there).
     let checkpoint = data.join("runs/run-1/train/checkpoint");
