@@ -61,8 +61,8 @@ impl RunRequest {
     /// The request as `mtlhrl train` arguments after `--out DIR`, checked: a known algorithm and
     /// plant, scalar or array values, and a config `train` accepts (the same resolution it
     /// makes, so a bad config is refused here and not after the run is queued). Returns them
-    /// with the run's effective budget.
-    fn train_args(&self) -> Result<(Vec<String>, u64)> {
+    /// with the run's effective spec.
+    fn train_args(&self) -> Result<(Vec<String>, crate::learn::run::TrainSpec)> {
         let algo = crate::learn::algorithms::named(&self.algo)?;
         if let Some(seed) = self.seed.filter(|s| *s > MAX_SEED) {
             return Err(Error::Config(format!(
@@ -97,8 +97,6 @@ impl RunRequest {
             resume: None,
         };
         let (spec, _) = request.resolve()?;
-        let plant = crate::plant::build_plant(&spec.plant, &spec.plant_table)?;
-        check_budget(spec.train.total_steps, entry.step_ns(plant.spec()))?;
         let mut args = vec![
             "--algo".to_string(),
             algo.name().to_string(),
@@ -110,7 +108,18 @@ impl RunRequest {
         for o in overrides {
             args.extend(["--set".to_string(), o]);
         }
-        Ok((args, spec.train.total_steps))
+        Ok((args, spec))
+    }
+
+    /// The request checked as [`RunRequest::train_args`] does and its budget within the
+    /// service's bounds (what a submission or a resume must pass; a queued run starting needs
+    /// neither again). Returns the budget.
+    fn checked_budget(&self) -> Result<u64> {
+        let (_, spec) = self.train_args()?;
+        let plant = crate::plant::build_plant(&spec.plant, &spec.plant_table)?;
+        let step_ns = crate::plant::entry(&spec.plant)?.step_ns(plant.spec());
+        check_budget(spec.train.total_steps, step_ns)?;
+        Ok(spec.train.total_steps)
     }
 }
 
@@ -459,7 +468,7 @@ impl RunManager {
 
     /// Checks `request` and queues it as a new run; a bad request changes nothing.
     pub fn submit(&self, request: RunRequest) -> Result<RunView> {
-        let (_, total_steps) = request.train_args()?;
+        let total_steps = request.checked_budget()?;
         let mut state = self.lock();
         Self::check_queue(&state)?;
         let id = format!("run-{}", state.next_id);
@@ -638,7 +647,7 @@ impl RunManager {
             total_steps: Some(steps),
             ..record.request.clone()
         }
-        .train_args()?;
+        .checked_budget()?;
         Self::check_queue(&state)?;
         let mut record = record.clone();
         record.total_steps = steps;

@@ -75,7 +75,7 @@ impl Policies {
     }
 
     /// The run's policy directory: its kept best, else its latest checkpoint.
-    fn checkpoint(&self, run: &str) -> Result<PathBuf> {
+    fn policy_dir(&self, run: &str) -> Result<PathBuf> {
         self.runs.record(run)?;
         Ok(self.runs.policy_dir(run))
     }
@@ -118,7 +118,7 @@ impl Policies {
         session: Option<&str>,
         reset: bool,
     ) -> Result<Vec<Vec<f64>>> {
-        let dir = self.checkpoint(run)?;
+        let dir = self.policy_dir(run)?;
         match (session, request) {
             (Some(session), Request::One { observation, time }) => {
                 let mut sessions = self.sessions.lock().unwrap_or_else(|e| e.into_inner());

@@ -195,6 +195,11 @@ fn parse_events(stream: &str) -> Vec<(String, Value)> {
 fn evaluation(api: &Api, body: Value) -> Value {
     let (status, job) = api.post("/v1/evaluations", body.clone());
     assert_eq!((status, &job["status"]), (201, &json!("queued")), "{job}");
+    finished_evaluation(api, &job)
+}
+
+/// Evaluation `job` once it has finished (within two minutes; failing it fails the test).
+fn finished_evaluation(api: &Api, job: &Value) -> Value {
     let path = format!("/v1/evaluations/{}", job["evaluation_id"].as_str().unwrap());
     let start = Instant::now();
     loop {
@@ -775,19 +780,7 @@ fn an_evaluation_left_queued_by_a_stopped_server_runs_under_the_next() {
     // The next one runs it to the report `mtlhrl eval` gives.
     let server = common::Server::start(&["--data-dir", data.to_str().unwrap(), "--max-runs", "1"]);
     let api = Api::new(&server);
-    let path = format!(
-        "/v1/evaluations/{}",
-        queued["evaluation_id"].as_str().unwrap()
-    );
-    let start = Instant::now();
-    let done = loop {
-        let (_, job) = api.get(&path);
-        if job["status"] == "finished" {
-            break job;
-        }
-        assert!(start.elapsed() < Duration::from_secs(120), "{job}");
-        std::thread::sleep(Duration::from_millis(50));
-    };
+    let done = finished_evaluation(&api, &queued);
     let args = [
         "eval",
         "--plant",
