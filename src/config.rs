@@ -26,6 +26,25 @@ pub const SECTIONS: &[&str] = &[
     "mtlhrl",
 ];
 
+/// A JSON config value with every number that JSON Schema counts as an integer (no fractional
+/// part, within i64) written as one: `3.0` is a valid `usize` key, as the document says, and a
+/// float key takes an integer all the same.
+pub fn integral_numbers(value: &mut serde_json::Value) {
+    match value {
+        serde_json::Value::Number(n) => {
+            // Within i64 an integral f64 converts exactly, and back.
+            if let Some(f) = n.as_f64().filter(|f| n.is_f64() && f.fract() == 0.0)
+                && (-9.2e18..9.2e18).contains(&f)
+            {
+                *value = (f as i64).into();
+            }
+        }
+        serde_json::Value::Array(items) => items.iter_mut().for_each(integral_numbers),
+        serde_json::Value::Object(map) => map.values_mut().for_each(integral_numbers),
+        _ => {}
+    }
+}
+
 /// Deserializes a typed config from a table, with an error that names the bad key.
 pub fn from_table<T: DeserializeOwned>(table: &toml::Table) -> Result<T> {
     T::deserialize(toml::Value::Table(table.clone()))

@@ -63,8 +63,9 @@ impl utoipa::PartialSchema for AlgoName {
 
 impl ToSchema for AlgoName {}
 
-/// A run's config overrides: keys of letters, digits, `_` and `.`, each value a number, a
-/// boolean, a string or an array of them.
+/// A run's config overrides: keys `section.name` with a section of [`crate::config::SECTIONS`]
+/// (or a bare `name`, a `[train]` key), each value a number, a boolean, a string or an array of
+/// them.
 pub struct ConfigOverrides;
 
 impl utoipa::PartialSchema for ConfigOverrides {
@@ -82,7 +83,10 @@ impl utoipa::PartialSchema for ConfigOverrides {
             .property_names(Some(
                 ObjectBuilder::new()
                     .schema_type(Type::String)
-                    .pattern(Some("^[A-Za-z0-9_.]+$")),
+                    .pattern(Some(format!(
+                        "^(({})(\\.[A-Za-z0-9_]+)+|[A-Za-z0-9_]+)$",
+                        crate::config::SECTIONS.join("|")
+                    ))),
             ))
             .additional_properties(Some(utoipa::openapi::schema::AdditionalProperties::RefOr(
                 utoipa::openapi::RefOr::T(value.into()),
@@ -797,7 +801,7 @@ pub struct SubmitEvaluation {
     #[serde(default)]
     pub training_defaults: bool,
     /// Overrides `{"section.key": value}` of `[plant]`, `[controller]` and `[eval]`.
-    #[schema(value_type = Option<Object>)]
+    #[schema(value_type = Option<ConfigOverrides>)]
     pub config: Option<serde_json::Map<String, Value>>,
 }
 

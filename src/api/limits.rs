@@ -126,7 +126,9 @@ impl Limits {
             // Mesh errors name files beside the URDF: shown relative to the directory.
             names.push((format!("{}/", dir.display()), String::new()));
         }
-        let table = serde::Deserialize::deserialize(Value::Object(config))
+        let mut config = Value::Object(config);
+        crate::config::integral_numbers(&mut config);
+        let table = serde::Deserialize::deserialize(config)
             .map_err(|e: serde_json::Error| invalid_config(format!("config: {e}")))?;
         Ok(NetworkConfig { table, names })
     }

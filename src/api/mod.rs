@@ -30,6 +30,8 @@ use utoipa::OpenApi;
 use utoipa_axum::router::OpenApiRouter;
 use utoipa_axum::routes;
 
+use crate::plant::{PLANTS, PlantEntry};
+
 use error::ApiError;
 use metrics::Metrics;
 use store::EnvStore;
@@ -240,15 +242,42 @@ impl utoipa::Modify for BodyRules {
         let Some(components) = openapi.components.as_mut() else {
             return;
         };
-        // `autoreset_mode` needs `num_envs` (a single env has no autoreset). One extension key
-        // (`allOf`), so that the document serializes the same every time.
-        if let Some(RefOr::T(Schema::Object(create))) = components.schemas.get_mut("CreateEnv") {
-            let rule = serde_json::json!([{
-                "if": {"required": ["autoreset_mode"], "properties": {"autoreset_mode": {"type": "string"}}},
-                "then": {"required": ["num_envs"], "properties": {"num_envs": {"type": "integer"}}},
-            }]);
-            create.extensions = Some(std::iter::once(("allOf", rule)).collect());
-        }
+        let mut rule = |name: &str, rules: serde_json::Value| {
+            // One extension key (`allOf`), so that the document serializes the same every time.
+            if let Some(RefOr::T(Schema::Object(body))) = components.schemas.get_mut(name) {
+                body.extensions = Some(std::iter::once(("allOf", rules)).collect());
+            }
+        };
+        // `autoreset_mode` needs `num_envs` (a single env has no autoreset), and the config is
+        // the named plant's.
+        let autoreset = serde_json::json!({
+            "if": {"required": ["autoreset_mode"], "properties": {"autoreset_mode": {"type": "string"}}},
+            "then": {"required": ["num_envs"], "properties": {"num_envs": {"type": "integer"}}},
+        });
+        rule(
+            "CreateEnv",
+            serde_json::json!([autoreset, by_plant(|p| (p.config_schema)())]),
+        );
+        // The plant is the path's: the config is one of the plants'.
+        let mut schemas = plant_schemas();
+        schemas.insert(0, serde_json::json!({"type": "null"}));
+        let any_plant = serde_json::json!([{"properties": {"config": {"anyOf": schemas}}}]);
+        rule("ModelQuery", any_plant.clone());
+        rule("KinematicsQuery", any_plant);
+        // `section.key` overrides: the `plant.` keys are the named plant's; a paired comparison
+        // needs 2 seeds.
+        rule(
+            "SubmitRun",
+            serde_json::json!([by_plant(dotted_plant_keys)]),
+        );
+        rule(
+            "SubmitEvaluation",
+            serde_json::json!([
+                by_plant(dotted_plant_keys),
+                {"properties": {"config": {"propertyNames": {"pattern": "^(plant|controller|eval)\\."}}}},
+                {"dependentSchemas": {"against": {"properties": {"seeds": {"minimum": 2}}}}},
+            ]),
+        );
         // Which members of a policy request go together (`runs::act` checks the same).
         if let Some(RefOr::T(Schema::Object(act))) = components.schemas.get_mut("ActRequest") {
             let one = serde_json::json!({"required": ["observation"],
@@ -272,6 +301,51 @@ impl utoipa::Modify for BodyRules {
             single.min_items = Some(1);
         }
     }
+}
+
+/// A rule on a body that names a plant (`plant`): one branch per plant, with `config` as
+/// `schema` gives it for that plant.
+fn by_plant(schema: impl Fn(&PlantEntry) -> serde_json::Value) -> serde_json::Value {
+    let branches: Vec<_> = PLANTS
+        .iter()
+        .map(|p| {
+            // `null` is an absent config.
+            let config = serde_json::json!({"anyOf": [{"type": "null"}, schema(p)]});
+            serde_json::json!({"properties": {"plant": {"const": p.id}, "config": config}})
+        })
+        .collect();
+    serde_json::json!({"oneOf": branches})
+}
+
+/// Every plant's config schema, each once (the arms share theirs).
+fn plant_schemas() -> Vec<serde_json::Value> {
+    let mut schemas: Vec<serde_json::Value> = Vec::new();
+    for schema in PLANTS.iter().map(|p| (p.config_schema)()) {
+        if !schemas.contains(&schema) {
+            schemas.push(schema);
+        }
+    }
+    schemas
+}
+
+/// A plant's config keys as `section.key` overrides name them: each `plant.KEY` with its type,
+/// and no other key in the `plant.` section (nor a path key: runs and evaluations open no file
+/// a client names).
+fn dotted_plant_keys(plant: &PlantEntry) -> serde_json::Value {
+    let schema = (plant.config_schema)();
+    let properties: serde_json::Map<String, serde_json::Value> = schema
+        .get("properties")
+        .and_then(serde_json::Value::as_object)
+        .into_iter()
+        .flatten()
+        .filter(|(key, _)| !plant.path_keys.contains(&key.as_str()))
+        .map(|(key, value)| (format!("plant.{key}"), value.clone()))
+        .collect();
+    let names: Vec<&String> = properties.keys().collect();
+    serde_json::json!({
+        "propertyNames": {"anyOf": [{"enum": names}, {"not": {"pattern": "^plant\\."}}]},
+        "properties": properties,
+    })
 }
 
 /// The routes with their OpenAPI paths, one source for both.

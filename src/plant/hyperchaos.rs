@@ -63,19 +63,23 @@ pub const ENTRY: super::PlantEntry = super::PlantEntry {
         typed.validate()?;
         crate::config::to_table(&typed)
     },
+    config_schema: super::config_schema::<Hyperchaos8dConfig>,
 };
 
 /// Every parameter of the plant; `configs/hyperchaos8d.toml` documents each one.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct Hyperchaos8dConfig {
     /// The paper's gamma_1..gamma_7.
+    #[schema(min_items = 7, max_items = 7)]
     pub gamma: [f64; 7],
     /// Variance per unit time of each component of the Wiener noise (sigma = sqrt of it).
     pub process_noise_variance: f64,
     /// x(0).
+    #[schema(min_items = 8, max_items = 8)]
     pub initial_state: [f64; N],
     /// The constant target x_d.
+    #[schema(min_items = 8, max_items = 8)]
     pub target: [f64; N],
     /// Control period in seconds.
     pub dt: f64,

@@ -55,6 +55,7 @@ pub const ENTRY: super::PlantEntry = super::PlantEntry {
         typed.validate()?;
         crate::config::to_table(&typed)
     },
+    config_schema: super::config_schema::<PendulumConfig>,
 };
 
 /// Gymnasium's constants; only the episode length and bounds handling are configurable.
@@ -66,7 +67,7 @@ const MAX_SPEED: f64 = 8.0;
 const MAX_TORQUE: f64 = 2.0;
 
 /// The plant's parameters; `configs/pendulum.toml` documents each one.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct PendulumConfig {
     /// Episode length in control steps (Gymnasium's TimeLimit: 200).

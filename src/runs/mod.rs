@@ -169,7 +169,11 @@ pub(crate) fn toml_value(key: &str, value: &serde_json::Value) -> Result<String>
     };
     let converted: toml::Value = match value {
         serde_json::Value::Null | serde_json::Value::Object(_) => return Err(bad()),
-        other => serde_json::from_value(other.clone()).map_err(|_| bad())?,
+        other => {
+            let mut other = other.clone();
+            crate::config::integral_numbers(&mut other);
+            serde_json::from_value(other).map_err(|_| bad())?
+        }
     };
     if let toml::Value::Array(items) = &converted
         && items.iter().any(|v| v.is_table() || v.is_array())

@@ -727,6 +727,88 @@ async fn the_openapi_document_is_served_and_its_schemas_can_fail() {
     assert!(!schema_errors(&created, &json!({"spec": served["paths"]})).is_empty());
 }
 
+#[test]
+fn the_document_states_each_plants_config_keys_and_types() {
+    let create = json!({"$ref": "#/components/schemas/CreateEnv"});
+    let accepts = |body: Value| schema_errors(&create, &body).is_empty();
+    // Every plant's every key, as its effective config fills them in (every shipped robot's
+    // for the arm), is a config the document accepts for that plant.
+    let mut configs: Vec<(&str, toml::Table)> = mtlhrl::plant::PLANTS
+        .iter()
+        .map(|p| {
+            (
+                p.id,
+                mtlhrl::plant::effective_config(p.id, &toml::Table::new()).unwrap(),
+            )
+        })
+        .collect();
+    for robot in mtlhrl::plant::arm::robots::ROBOTS {
+        let table = toml::Table::from_iter([("robot".to_string(), robot.name.into())]);
+        configs.push((
+            "arm",
+            mtlhrl::plant::effective_config("arm", &table).unwrap(),
+        ));
+    }
+    for (plant, config) in configs {
+        let body = integral(&json!({"plant": plant, "config": config}));
+        assert_eq!(
+            schema_errors(&create, &body),
+            Vec::<String>::new(),
+            "{body}"
+        );
+    }
+    // Another plant's key, and a mistyped value, are refused by the document as by the server.
+    assert!(accepts(
+        json!({"plant": "hyperchaos8d", "config": {"horizon": 2}})
+    ));
+    assert!(!accepts(
+        json!({"plant": "pendulum", "config": {"horizon": 2}})
+    ));
+    assert!(!accepts(
+        json!({"plant": "pendulum", "config": {"max_steps": "2"}})
+    ));
+    assert!(!accepts(
+        json!({"plant": "arm", "config": {"obstacles": [{"name": "a", "xyz": [0, 0], "geometry": {"sphere": {"radius": 1}}}]}})
+    ));
+    assert!(accepts(
+        json!({"plant": "arm", "config": {"obstacles": [{"name": "a", "xyz": [0, 0, 1], "geometry": {"sphere": {"radius": 1}}}]}})
+    ));
+    // Overrides name the plant's keys as `plant.KEY`; other sections are the algorithm's.
+    let run = json!({"$ref": "#/components/schemas/SubmitRun"});
+    let run_with = |plant: &str, key: &str| {
+        schema_errors(
+            &run,
+            &json!({"algo": "sac", "plant": plant, "config": {key: 2}}),
+        )
+        .is_empty()
+    };
+    assert!(run_with("hyperchaos8d", "plant.horizon"));
+    assert!(!run_with("pendulum", "plant.horizon"));
+    assert!(run_with("pendulum", "sac.batch_size"));
+    assert!(
+        run_with("pendulum", "total_steps"),
+        "a bare key is a [train] key"
+    );
+    assert!(!run_with("pendulum", "0.batch_size"), "not a section");
+    assert!(
+        !run_with("arm", "plant.urdf"),
+        "a run opens no file a client names"
+    );
+    assert!(accepts(
+        json!({"plant": "arm", "config": {"urdf": "ur5.urdf"}})
+    ));
+    assert!(accepts(json!({"plant": "pendulum", "config": null})));
+    // A paired comparison needs 2 seeds.
+    let evaluation = json!({"$ref": "#/components/schemas/SubmitEvaluation"});
+    let paired = |seeds: u64| {
+        let body =
+            json!({"plant": "pendulum", "controller": "zero", "against": "random", "seeds": seeds});
+        schema_errors(&evaluation, &body).is_empty()
+    };
+    assert!(paired(2));
+    assert!(!paired(1));
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn the_run_routes_answer_as_the_document_says() {
     // Without a data dir the run routes say so.

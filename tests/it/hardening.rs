@@ -497,6 +497,21 @@ async fn integers_are_integers_as_json_schema_counts_them() {
         (StatusCode::CREATED, Some(3)),
         "{v}"
     );
+    // So is an integer config key: `max_steps: 20.0` is the episode of `max_steps: 20`, and a
+    // float key takes an integer (hyperchaos8d's `horizon: 2` is 2.0 s).
+    for (plant, config, field, want) in [
+        (
+            "pendulum",
+            json!({"max_steps": 20.0}),
+            "max_steps",
+            json!(20),
+        ),
+        ("hyperchaos8d", json!({"horizon": 2}), "horizon", json!(2.0)),
+    ] {
+        let (status, reply) = post(&r, "/v1/envs", json!({"plant": plant, "config": config})).await;
+        assert_eq!(status, StatusCode::CREATED, "{reply}");
+        assert_eq!(reply["spec"][field], want, "{reply}");
+    }
     let id = a["env_id"].as_str().unwrap();
     let (status, reply) = post(&r, &format!("/v1/envs/{id}/reset"), json!({"seed": 7.0})).await;
     assert_eq!(status, StatusCode::OK, "{reply}");

@@ -64,12 +64,13 @@ pub struct ArmJoint {
 
 /// A collision primitive of the URDF (`<collision><geometry>`), in its link's frame; in a
 /// config (an obstacle's `geometry`) written as URDF writes it, e.g. `{ box = { size = [...] } }`.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Primitive {
     /// `<box size>`: full edge lengths, m.
     Box {
         /// Edge lengths along the shape frame's x, y, z.
+        #[schema(min_items = 3, max_items = 3)]
         size: [f64; 3],
     },
     /// `<cylinder>` along the shape frame's z.
@@ -98,6 +99,7 @@ pub enum Primitive {
         filename: String,
         /// The factors on the mesh's x, y, z (URDF's `scale`, 1 when absent).
         #[serde(default = "unit_scale")]
+        #[schema(min_items = 3, max_items = 3)]
         scale: [f64; 3],
     },
 }

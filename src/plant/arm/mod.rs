@@ -66,6 +66,7 @@ pub const ENTRY: super::PlantEntry = super::PlantEntry {
     build: |config| Ok(Box::new(Arm::new(ID, typed(ID, config)?)?)),
     model: |config| Ok(Arc::new(ArmModel::new(&typed(ID, config)?)?)),
     effective_config: |config| effective(ID, config),
+    config_schema: super::config_schema::<ArmConfig>,
 };
 
 /// The registry entry of any serial manipulator (its defaults those of `configs/arm.toml`).
@@ -86,6 +87,7 @@ pub const GENERIC_ENTRY: super::PlantEntry = super::PlantEntry {
     build: |config| Ok(Box::new(Arm::new(GENERIC_ID, typed(GENERIC_ID, config)?)?)),
     model: |config| Ok(Arc::new(ArmModel::new(&typed(GENERIC_ID, config)?)?)),
     effective_config: |config| effective(GENERIC_ID, config),
+    config_schema: super::config_schema::<ArmConfig>,
 };
 
 /// The meshes a file of path key `key` names: a URDF's; an SRDF names none.
@@ -123,7 +125,7 @@ fn effective(id: &str, config: &toml::Table) -> Result<toml::Table> {
 }
 
 /// A value per joint: one number for every joint, or a list of one per joint.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(untagged)]
 pub enum PerJoint {
     /// The same value for every joint.
@@ -156,7 +158,7 @@ impl PerJoint {
 /// each one. `Default` is the paper's arm; a key missing from a table takes
 /// [`ArmConfig::derived`]'s value (each robot-dependent key derived), so the plants' entries lay
 /// a table over their own defaults.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields, default = "ArmConfig::derived")]
 pub struct ArmConfig {
     /// A shipped robot by name (`GET /v1/robots`, `urdf/README.md`); `None` (and no `urdf`):
@@ -164,10 +166,12 @@ pub struct ArmConfig {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub robot: Option<String>,
     /// URDF file of the arm (in place of `robot`).
+    #[schema(value_type = Option<String>)]
     pub urdf: Option<PathBuf>,
     /// SRDF file whose `disable_collisions` pairs contacts leave out (in place of a shipped
     /// robot's own); `None`: the robot's, or none for a URDF file.
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[schema(value_type = Option<String>)]
     pub srdf: Option<PathBuf>,
     /// The chain's root link (fixed to the world); `None`: the URDF tree's root.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -246,7 +250,7 @@ pub struct ArmConfig {
 }
 
 /// What the arm does with its links' collision shapes.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum ContactMode {
     /// Nothing: the links pass through each other and the ground (the paper's protocol).
@@ -260,15 +264,17 @@ pub enum ContactMode {
 }
 
 /// A static obstacle: a collision primitive at a pose in the world (the base's frame, z up).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Obstacle {
     /// Its name in the contact reports (unique, not a link's, not `ground`).
     pub name: String,
     /// Position of the shape's centre, m.
+    #[schema(min_items = 3, max_items = 3)]
     pub xyz: [f64; 3],
     /// Orientation as URDF's roll, pitch, yaw, rad.
     #[serde(default)]
+    #[schema(min_items = 3, max_items = 3)]
     pub rpy: [f64; 3],
     /// The shape, as URDF's `<geometry>`: box, cylinder, capsule or sphere.
     pub geometry: description::Primitive,
