@@ -90,6 +90,7 @@ impl Unstable {
                 max_steps: STEPS,
                 action_bounds: ActionBounds::Clip,
                 noise: Vec::new(),
+                unmodelled: Vec::new(),
             },
             episode: Episode::default(),
             initial: GaussianStream::new(0, StreamId::InitialState),
@@ -111,6 +112,7 @@ impl Unstable {
             diverged: self.x.abs() > BOUND,
             episode_seed: self.episode.seed,
             contacts: None,
+            parameters: None,
         }
     }
 }

@@ -298,7 +298,7 @@ pub enum EnvVectors {
 #[serde(untagged)]
 pub enum Infos {
     /// A single env's info.
-    Single(StepInfo),
+    Single(Box<StepInfo>),
     /// A vector env's infos, in sub-env order.
     Vector(Vec<StepInfo>),
 }
@@ -319,7 +319,7 @@ impl From<Reset> for ResetReply {
     fn from(reset: Reset) -> Self {
         Self {
             observation: EnvVectors::Single(reset.observation),
-            info: Infos::Single(reset.info),
+            info: Infos::Single(Box::new(reset.info)),
             indices: None,
         }
     }
@@ -457,7 +457,7 @@ impl From<Vec<SubStep>> for VectorStepReply {
 #[serde(untagged)]
 pub enum StateReply {
     /// A single env's current info.
-    Single(StepInfo),
+    Single(Box<StepInfo>),
     /// A vector env's current infos, in sub-env order.
     Vector {
         /// One info per sub-env.

@@ -303,7 +303,7 @@ pub async fn env_state(
 ) -> Result<Json<StateReply>, ApiError> {
     let session = state.store.get(&id)?;
     let reply = with_session(session, |env| match env {
-        Env::Single(plant) => Ok(StateReply::Single(plant.info()?)),
+        Env::Single(plant) => Ok(StateReply::Single(Box::new(plant.info()?))),
         Env::Vector(vector) => Ok(StateReply::Vector {
             envs: vector.infos()?,
         }),

@@ -436,6 +436,7 @@ fn apply(
         Some(mut controller) => {
             let seed = request.seed.unwrap_or(0);
             let reset = plant.reset(Some(seed), &ResetOptions::default())?;
+            controller.episode_model(plant.true_dynamics())?;
             controller.reset(seed);
             Some((controller, reset))
         }

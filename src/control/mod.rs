@@ -4,9 +4,12 @@
 pub mod computed_torque;
 pub mod feedback_lqr;
 
+use std::sync::Arc;
+
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+use crate::model::Dynamics;
 use crate::plant::noise::{GaussianStream, StreamId};
 use crate::plant::{BoxSpace, Plant};
 
@@ -24,6 +27,12 @@ pub trait Controller: Send {
     /// and the action bounds aside), where the law has it in closed form.
     fn linear_closed_loop(&self) -> Option<nalgebra::DMatrix<f64>> {
         None
+    }
+    /// Told the model of the plant's true dynamics after each reset, before `reset` (a
+    /// randomized plant draws its parameters then): the oracle law rebuilds itself on it, every
+    /// other law keeps the model it was built on.
+    fn episode_model(&mut self, _truth: Arc<dyn Dynamics>) -> Result<()> {
+        Ok(())
     }
     /// The actions for `observations` at `times`, each from a fresh episode's state, as
     /// `reset(0)` then `act` on each row gives them; a law without state overrides it to compute
@@ -120,7 +129,63 @@ fn model_based(
     config: &ControllerConfig,
 ) -> Result<Box<dyn Controller>> {
     let spec = plant.spec();
-    build_model_based(name, plant.dynamics(), &spec.action_space, spec.dt, config)
+    if !config.oracle {
+        return build_model_based(name, plant.dynamics(), &spec.action_space, spec.dt, config);
+    }
+    let law = build_model_based(
+        name,
+        plant.true_dynamics(),
+        &spec.action_space,
+        spec.dt,
+        config,
+    )?;
+    Ok(Box::new(Oracle {
+        name: name.to_string(),
+        space: spec.action_space.clone(),
+        control_period: spec.dt,
+        config: config.clone(),
+        law,
+    }))
+}
+
+/// A model-based law on each episode's true plant (`[controller] oracle = true`): rebuilt at
+/// every reset on the parameters the plant drew, the anchor of what the law does with a perfect
+/// model of a randomized plant.
+struct Oracle {
+    name: String,
+    space: BoxSpace,
+    control_period: f64,
+    config: ControllerConfig,
+    law: Box<dyn Controller>,
+}
+
+impl Controller for Oracle {
+    fn reset(&mut self, seed: u64) {
+        self.law.reset(seed);
+    }
+
+    fn act(&mut self, observation: &[f64], time: f64) -> Result<Vec<f64>> {
+        self.law.act(observation, time)
+    }
+
+    fn applied(&mut self, action: &[f64]) {
+        self.law.applied(action);
+    }
+
+    fn linear_closed_loop(&self) -> Option<nalgebra::DMatrix<f64>> {
+        self.law.linear_closed_loop()
+    }
+
+    fn episode_model(&mut self, truth: Arc<dyn Dynamics>) -> Result<()> {
+        self.law = build_model_based(
+            &self.name,
+            truth,
+            &self.space,
+            self.control_period,
+            &self.config,
+        )?;
+        Ok(())
+    }
 }
 
 /// The controllers that apply to `plant` with `config`: those that build for it.
@@ -144,6 +209,9 @@ pub struct ControllerConfig {
     pub computed_torque: computed_torque::ComputedTorqueConfig,
     /// PD + gravity compensation.
     pub pd: computed_torque::SecondOrderGains,
+    /// The model-based laws act on each episode's true plant (its drawn parameters) instead of
+    /// the nominal model: the oracle anchor of a randomized plant (evaluations only).
+    pub oracle: bool,
 }
 
 /// Builds the controller `name` for `plant`; `reference` picks the plant's model-based one by

@@ -66,6 +66,7 @@ pub fn rollout(
     options: &ResetOptions,
 ) -> Result<Trajectory> {
     let reset = plant.reset(Some(seed), options)?;
+    controller.episode_model(plant.true_dynamics())?;
     controller.reset(seed);
     let steps = plant.spec().max_steps;
     let mut trajectory = Trajectory {
@@ -268,6 +269,49 @@ mod tests {
         assert_ne!(returns(&part), returns(&all)[..2]);
         let empty = evaluate_seeds(plant.as_mut(), random.as_mut(), "random", &config, 4..4);
         assert!(matches!(empty, Err(Error::Config(_))));
+    }
+
+    #[test]
+    fn the_oracle_law_is_the_nominal_law_on_a_nominal_plant_and_acts_on_the_drawn_plant() {
+        let plant_with = |gamma_scale: toml::Value| {
+            let mut table = toml::Table::new();
+            table.insert("gamma_scale".into(), gamma_scale);
+            table.insert("horizon".into(), 2.0.into());
+            crate::plant::build_plant("hyperchaos8d", &table).unwrap()
+        };
+        let config = EvalConfig {
+            seeds: 3,
+            ..EvalConfig::default()
+        };
+        let iae = |plant: &mut Box<dyn Plant>, oracle: bool| -> Vec<u64> {
+            let controllers = ControllerConfig {
+                oracle,
+                ..ControllerConfig::default()
+            };
+            let mut law = build_controller("reference", plant.as_ref(), &controllers).unwrap();
+            let (report, _) = evaluate(plant.as_mut(), law.as_mut(), "reference", &config).unwrap();
+            report
+                .per_seed
+                .iter()
+                .map(|s| s.metrics.iae.to_bits())
+                .collect()
+        };
+        let mut nominal = plant_with(1.0.into());
+        assert_eq!(
+            iae(&mut nominal, true),
+            iae(&mut nominal, false),
+            "bit for bit"
+        );
+        // With gamma drawn from [0.5, 1.5] the nominal law's cancellation misses; the oracle's,
+        // rebuilt on each episode's draw, does not, and tracks better on every seed.
+        let mut drawn = plant_with(toml::Value::Array(vec![0.5.into(), 1.5.into()]));
+        let (nominal_law, oracle_law) = (iae(&mut drawn, false), iae(&mut drawn, true));
+        for (n, o) in nominal_law.iter().zip(&oracle_law) {
+            assert!(
+                f64::from_bits(*o) < f64::from_bits(*n),
+                "oracle {o} vs nominal {n}"
+            );
+        }
     }
 
     #[test]

@@ -21,6 +21,7 @@ use crate::error::{Error, Result, check_vector};
 use crate::model::Dynamics;
 use crate::plant::episode::Episode;
 use crate::plant::noise::{GaussianStream, StreamId};
+use crate::plant::randomization::{Factor, ParameterDraws};
 use crate::plant::sde::{euler_maruyama_step, within_bound};
 use crate::plant::{
     ActionBounds, BoxSpace, ErrorCost, NoiseSource, Plant, PlantSpec, Reset, ResetOptions, Step,
@@ -97,6 +98,12 @@ pub struct Hyperchaos8dConfig {
     pub error_cost: ErrorCost,
     /// Weight rho of the action term in the reward -(c(e) + rho |u/u_max|^2) dt.
     pub action_cost: f64,
+    /// Parameter error: the true gamma_i are gamma_i times a factor, one per component (a
+    /// number, or `[low, high]` drawn at every reset); the model keeps the nominal gamma.
+    pub gamma_scale: Factor,
+    /// Parameter error: the plant applies each action component times a factor (drawn as
+    /// `gamma_scale`); the model's input gain stays 1.
+    pub input_gain: Factor,
 }
 
 impl Default for Hyperchaos8dConfig {
@@ -114,6 +121,8 @@ impl Default for Hyperchaos8dConfig {
             divergence_bound: 1e4,
             error_cost: ErrorCost::Squared,
             action_cost: 0.01,
+            gamma_scale: Factor::default(),
+            input_gain: Factor::default(),
         }
     }
 }
@@ -161,7 +170,20 @@ impl Hyperchaos8dConfig {
         if !(self.action_cost.is_finite() && (0.0..=1e6).contains(&self.action_cost)) {
             return bad("action_cost", "must be in [0, 1e6]");
         }
-        Ok(())
+        self.gamma_scale.validate("gamma_scale")?;
+        self.input_gain.validate("input_gain")
+    }
+
+    /// The parameter-error keys that are not nominal.
+    pub fn unmodelled(&self) -> Vec<String> {
+        [
+            ("gamma_scale", &self.gamma_scale),
+            ("input_gain", &self.input_gain),
+        ]
+        .into_iter()
+        .filter(|(_, factor)| !factor.is_nominal())
+        .map(|(key, _)| key.to_string())
+        .collect()
     }
 
     /// Control steps per episode.
@@ -175,18 +197,39 @@ impl Hyperchaos8dConfig {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Hyperchaos8dModel {
     gamma: [f64; 7],
+    input_gain: [f64; N],
     target: [f64; N],
     sigma: f64,
 }
 
 impl Hyperchaos8dModel {
-    /// The model of a plant with this config.
+    /// The model of a plant with this config: its nominal parameters.
     pub fn new(config: &Hyperchaos8dConfig) -> Self {
         Self {
             gamma: config.gamma,
+            input_gain: [1.0; N],
             target: config.target,
             sigma: config.process_noise_variance.sqrt(),
         }
+    }
+
+    /// This model with its gamma and input gain scaled by these factors, component by component
+    /// (a randomized episode's true plant).
+    pub fn scaled(&self, gamma_factors: &[f64; 7], gain_factors: &[f64; N]) -> Self {
+        Self {
+            gamma: std::array::from_fn(|i| self.gamma[i] * gamma_factors[i]),
+            input_gain: std::array::from_fn(|i| self.input_gain[i] * gain_factors[i]),
+            ..self.clone()
+        }
+    }
+
+    /// The parameters a randomized plant reports: gamma and the input gain.
+    fn parameters(&self) -> std::collections::BTreeMap<String, Vec<f64>> {
+        [
+            ("gamma".to_string(), self.gamma.to_vec()),
+            ("input_gain".to_string(), self.input_gain.to_vec()),
+        ]
+        .into()
     }
 
     /// The uncontrolled drift f(x) of the paper's equations (the control enters additively).
@@ -249,7 +292,9 @@ impl Dynamics for Hyperchaos8dModel {
     fn drift(&self, _t: f64, e: &[f64], u: &[f64]) -> Result<DVector<f64>> {
         self.check_point(e, u)?;
         let f = self.physical_drift(&self.state_of(e));
-        Ok(DVector::from_fn(N, |i, _| -(f[i] + u[i])))
+        Ok(DVector::from_fn(N, |i, _| {
+            -(f[i] + self.input_gain[i] * u[i])
+        }))
     }
 
     fn diffusion(&self, _t: f64, e: &[f64], u: &[f64]) -> Result<DMatrix<f64>> {
@@ -272,17 +317,19 @@ impl Dynamics for Hyperchaos8dModel {
 
     fn jacobians(&self, _t: f64, e: &[f64], u: &[f64]) -> Result<(DMatrix<f64>, DMatrix<f64>)> {
         self.check_point(e, u)?;
-        // de/dt = -f(x_d - e) - u: d/de = +J(x), d/du = -I.
+        // de/dt = -f(x_d - e) - G u: d/de = +J(x), d/du = -G (G the input gain, I nominally).
         Ok((
             self.physical_jacobian(&self.state_of(e)),
-            -DMatrix::identity(N, N),
+            self.input_matrix(0.0, e, u)?,
         ))
     }
 
-    /// -I, without the drift's Jacobian that [`Dynamics::jacobians`] also forms.
+    /// -G, without the drift's Jacobian that [`Dynamics::jacobians`] also forms.
     fn input_matrix(&self, _t: f64, e: &[f64], u: &[f64]) -> Result<DMatrix<f64>> {
         self.check_point(e, u)?;
-        Ok(-DMatrix::identity(N, N))
+        Ok(-DMatrix::from_diagonal(&DVector::from_column_slice(
+            &self.input_gain,
+        )))
     }
 }
 
@@ -291,10 +338,14 @@ impl Dynamics for Hyperchaos8dModel {
 pub struct Hyperchaos8d {
     config: Hyperchaos8dConfig,
     spec: PlantSpec,
+    /// The nominal model, as controllers see it.
     model: Arc<Hyperchaos8dModel>,
+    /// This episode's true plant: the model with the drawn parameters.
+    truth: Arc<Hyperchaos8dModel>,
     x: [f64; N],
     episode: Episode,
     noise: GaussianStream,
+    draws: ParameterDraws,
     last_action: Option<[f64; N]>,
     action_clipped: bool,
     diverged: bool,
@@ -321,12 +372,16 @@ impl Hyperchaos8d {
                 description: "additive Wiener noise sigma·dW on every state; scale = sigma".into(),
                 scale: sigma,
             }],
+            unmodelled: config.unmodelled(),
         };
+        let model = Arc::new(Hyperchaos8dModel::new(&config));
         Ok(Self {
-            model: Arc::new(Hyperchaos8dModel::new(&config)),
+            truth: model.clone(),
+            model,
             x: config.initial_state,
             episode: Episode::default(),
             noise: GaussianStream::new(0, StreamId::Process),
+            draws: ParameterDraws::new(0),
             last_action: None,
             action_clipped: false,
             diverged: false,
@@ -357,6 +412,7 @@ impl Hyperchaos8d {
             diverged: self.diverged,
             episode_seed: self.episode.seed,
             contacts: None,
+            parameters: (!self.spec.unmodelled.is_empty()).then(|| self.truth.parameters()),
         }
     }
 
@@ -365,10 +421,10 @@ impl Hyperchaos8d {
     fn integrate(&mut self, u: &[f64; N]) -> bool {
         let h = self.config.dt / self.config.substeps as f64;
         let noise_scale = (self.config.process_noise_variance * h).sqrt();
-        let model = &*self.model;
+        let truth = &*self.truth;
         let drift = |x: &[f64; N]| {
-            let f = model.physical_drift(x);
-            std::array::from_fn(|i| f[i] + u[i])
+            let f = truth.physical_drift(x);
+            std::array::from_fn(|i| f[i] + truth.input_gain[i] * u[i])
         };
         for _ in 0..self.config.substeps {
             let increment: [f64; N] = if noise_scale > 0.0 {
@@ -405,7 +461,11 @@ impl Plant for Hyperchaos8d {
         };
         if let Some(seed) = self.episode.begin(seed) {
             self.noise = GaussianStream::new(seed, StreamId::Process);
+            self.draws = ParameterDraws::new(seed);
         }
+        let gamma_factors = self.draws.factors(&self.config.gamma_scale);
+        let gain_factors = self.draws.factors(&self.config.input_gain);
+        self.truth = Arc::new(self.model.scaled(&gamma_factors, &gain_factors));
         self.x = x0;
         self.last_action = None;
         self.action_clipped = false;
@@ -453,6 +513,10 @@ impl Plant for Hyperchaos8d {
     fn dynamics(&self) -> Arc<dyn Dynamics> {
         self.model.clone()
     }
+
+    fn true_dynamics(&self) -> Arc<dyn Dynamics> {
+        self.truth.clone()
+    }
 }
 
 #[cfg(test)]
@@ -480,6 +544,139 @@ mod tests {
                 step.observation
             );
         }
+    }
+
+    /// Observations and rewards of `plant` from a reset with `seed` under `actions`.
+    fn trajectory(
+        plant: &mut Hyperchaos8d,
+        seed: u64,
+        actions: &[[f64; N]],
+    ) -> Vec<(Vec<f64>, f64)> {
+        plant.reset(Some(seed), &ResetOptions::default()).unwrap();
+        actions
+            .iter()
+            .map(|u| {
+                let step = plant.step(u).unwrap();
+                (step.observation, step.reward)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_drawn_parameter_is_the_one_applied_and_the_noise_is_unchanged() {
+        let actions: Vec<[f64; N]> = (0..50)
+            .map(|k| std::array::from_fn(|i| 20.0 * ((k * N + i) as f64 * 0.37).sin()))
+            .collect();
+        // gamma drawn: the episode is, bit for bit, that of a nominal plant whose gamma is the
+        // drawn one, with the same process noise (the draws have a stream of their own).
+        let randomized = Hyperchaos8dConfig {
+            gamma_scale: Factor::Drawn([0.8, 1.2]),
+            ..Default::default()
+        };
+        let mut plant = Hyperchaos8d::new(randomized).unwrap();
+        assert_eq!(plant.spec().unmodelled, ["gamma_scale"]);
+        let reset = plant.reset(Some(5), &ResetOptions::default()).unwrap();
+        let drawn = reset.info.parameters.clone().unwrap();
+        let gamma: [f64; 7] = drawn["gamma"].clone().try_into().unwrap();
+        assert_ne!(gamma, Hyperchaos8dConfig::default().gamma);
+        assert_eq!(drawn["input_gain"], [1.0; N]);
+        let mut twin = Hyperchaos8d::new(Hyperchaos8dConfig {
+            gamma,
+            ..Default::default()
+        })
+        .unwrap();
+        assert_eq!(
+            trajectory(&mut plant, 5, &actions),
+            trajectory(&mut twin, 5, &actions)
+        );
+        // The plant's own model stays nominal; its true one has the drawn gamma.
+        let (e, u) = ([0.1; N], [0.0; N]);
+        let nominal = Hyperchaos8dModel::new(&Hyperchaos8dConfig::default());
+        assert_eq!(
+            plant.dynamics().drift(0.0, &e, &u).unwrap(),
+            nominal.drift(0.0, &e, &u).unwrap()
+        );
+        assert_eq!(
+            plant.true_dynamics().drift(0.0, &e, &u).unwrap(),
+            twin.dynamics().drift(0.0, &e, &u).unwrap()
+        );
+        // The input gain drawn: the plant applies g u, as a nominal plant given g u does.
+        let mut plant = Hyperchaos8d::new(Hyperchaos8dConfig {
+            input_gain: Factor::Drawn([0.5, 1.0]),
+            ..Default::default()
+        })
+        .unwrap();
+        let reset = plant.reset(Some(9), &ResetOptions::default()).unwrap();
+        let gain = reset.info.parameters.unwrap()["input_gain"].clone();
+        assert!(gain.iter().all(|g| (0.5..1.0).contains(g)), "{gain:?}");
+        let scaled: Vec<[f64; N]> = actions
+            .iter()
+            .map(|u| std::array::from_fn(|i| gain[i] * u[i]))
+            .collect();
+        let mut nominal_plant = Hyperchaos8d::new(Hyperchaos8dConfig::default()).unwrap();
+        let ours = trajectory(&mut plant, 9, &actions);
+        let theirs = trajectory(&mut nominal_plant, 9, &scaled);
+        // Observations equal bit for bit; the reward charges the action asked for, not g u.
+        assert!(ours.iter().zip(&theirs).all(|(a, b)| a.0 == b.0));
+    }
+
+    #[test]
+    fn draws_replay_by_seed_continue_without_one_and_a_point_range_changes_nothing() {
+        let config = Hyperchaos8dConfig {
+            gamma_scale: Factor::Drawn([0.5, 1.5]),
+            input_gain: Factor::Drawn([0.9, 1.1]),
+            ..Default::default()
+        };
+        let mut plant = Hyperchaos8d::new(config.clone()).unwrap();
+        let parameters = |plant: &mut Hyperchaos8d, seed| {
+            plant
+                .reset(seed, &ResetOptions::default())
+                .unwrap()
+                .info
+                .parameters
+                .unwrap()
+        };
+        let first = parameters(&mut plant, Some(3));
+        let next = parameters(&mut plant, None);
+        assert_ne!(
+            first, next,
+            "a reset without a seed draws the stream's next values"
+        );
+        assert_eq!(parameters(&mut plant, Some(3)), first);
+        assert_eq!(
+            plant.info().unwrap().parameters.unwrap(),
+            first,
+            "GET /state reports them"
+        );
+        let other = Hyperchaos8d::new(config)
+            .unwrap()
+            .reset(Some(4), &ResetOptions::default());
+        assert_ne!(other.unwrap().info.parameters.unwrap(), first);
+        // [1, 1] is the nominal plant, bit for bit: same spec, infos and trajectory.
+        let point = Hyperchaos8dConfig {
+            gamma_scale: Factor::Drawn([1.0, 1.0]),
+            input_gain: Factor::Drawn([1.0, 1.0]),
+            ..Default::default()
+        };
+        let mut point = Hyperchaos8d::new(point).unwrap();
+        let mut nominal = Hyperchaos8d::new(Hyperchaos8dConfig::default()).unwrap();
+        assert_eq!(point.spec(), nominal.spec());
+        let actions = vec![[3.0; N]; 30];
+        assert_eq!(
+            trajectory(&mut point, 2, &actions),
+            trajectory(&mut nominal, 2, &actions)
+        );
+        assert_eq!(point.info().unwrap(), nominal.info().unwrap());
+        // Bad factors are refused by name.
+        let inverted = Hyperchaos8dConfig {
+            input_gain: Factor::Drawn([1.2, 0.8]),
+            ..Default::default()
+        };
+        let err = Hyperchaos8d::new(inverted).unwrap_err().to_string();
+        assert!(
+            err.contains("input_gain") && err.contains("low <= high"),
+            "{err}"
+        );
     }
 
     #[test]

@@ -11,6 +11,7 @@ pub mod episode;
 pub mod hyperchaos;
 pub mod noise;
 pub mod pendulum;
+pub mod randomization;
 pub mod sde;
 pub mod vector;
 
@@ -131,6 +132,10 @@ pub struct PlantSpec {
     pub action_bounds: ActionBounds,
     /// The noise sources, each with its own RNG stream.
     pub noise: Vec<NoiseSource>,
+    /// The config keys in which the plant differs from its model (parameter error, fixed or
+    /// drawn at every reset): what the model, and every law built on it, does not know.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub unmodelled: Vec<String>,
 }
 
 /// Options of a reset, beyond the seed.
@@ -169,6 +174,10 @@ pub struct StepInfo {
     /// The clearance of a plant that reports its contacts (arm5dof's `contacts = "report"`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub contacts: Option<ContactReport>,
+    /// A randomized plant's true parameters in this episode, drawn at its reset, by name (the
+    /// model keeps the nominal ones; the spec's `unmodelled` names the config keys).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub parameters: Option<std::collections::BTreeMap<String, Vec<f64>>>,
 }
 
 /// The contacts a plant reports with every observation.
@@ -228,6 +237,12 @@ pub trait Plant: Send {
     /// The plant's analytic model, in the error coordinates the controllers and the Lyapunov
     /// function work in.
     fn dynamics(&self) -> Arc<dyn Dynamics>;
+
+    /// The model of this episode's true plant, its drawn parameters included (the plant's own
+    /// [`Plant::dynamics`] where nothing is randomized): what an oracle law acts on.
+    fn true_dynamics(&self) -> Arc<dyn Dynamics> {
+        self.dynamics()
+    }
 }
 
 /// Checks an action against a spec: shape, finiteness, and bounds (clipping or rejecting).

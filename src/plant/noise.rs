@@ -22,6 +22,8 @@ pub enum StreamId {
     Controller = 3,
     /// Random initial states (plants that draw them at reset).
     InitialState = 4,
+    /// The true parameters of a randomized plant, drawn at reset.
+    Parameters = 5,
 }
 
 /// A stream of independent standard normal draws.

@@ -197,6 +197,7 @@ impl Pendulum {
             max_steps: config.max_steps,
             action_bounds: config.action_bounds,
             noise: vec![],
+            unmodelled: Vec::new(),
         };
         Ok(Self {
             spec,
@@ -225,6 +226,7 @@ impl Pendulum {
             diverged: false,
             episode_seed: self.episode.seed,
             contacts: None,
+            parameters: None,
         }
     }
 }

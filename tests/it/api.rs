@@ -114,6 +114,58 @@ async fn an_episode_over_http_is_the_in_process_episode_bit_for_bit() {
 }
 
 #[tokio::test]
+async fn a_randomized_plant_reports_what_it_drew_and_its_model_stays_nominal() {
+    let r = router();
+    let config = json!({"input_gain": [1.0, 2.0], "gamma_scale": 1.1});
+    let (status, created) = post(
+        &r,
+        "/v1/envs",
+        json!({"plant": "hyperchaos8d", "seed": 4, "config": config}),
+    )
+    .await;
+    assert_eq!(status, StatusCode::CREATED, "{created}");
+    assert_eq!(
+        created["spec"]["unmodelled"],
+        json!(["gamma_scale", "input_gain"])
+    );
+    // The parameters in process with the same seed are the ones served, and the state says them.
+    let mut local = Hyperchaos8d::new(Hyperchaos8dConfig {
+        input_gain: mtlhrl::plant::randomization::Factor::Drawn([1.0, 2.0]),
+        gamma_scale: mtlhrl::plant::randomization::Factor::Fixed(1.1),
+        ..Default::default()
+    })
+    .unwrap();
+    let drawn = local
+        .reset(Some(4), &ResetOptions::default())
+        .unwrap()
+        .info
+        .parameters
+        .unwrap();
+    assert_eq!(
+        created["info"]["parameters"],
+        serde_json::to_value(&drawn).unwrap()
+    );
+    let gains = drawn["input_gain"].clone();
+    assert!(gains.iter().all(|g| (1.0..2.0).contains(g)) && gains.windows(2).any(|w| w[0] != w[1]));
+    let gamma = Hyperchaos8dConfig::default().gamma.map(|g| g * 1.1);
+    assert_eq!(drawn["gamma"], gamma);
+    let id = created["env_id"].as_str().unwrap();
+    let (_, state) = get(&r, &format!("/v1/envs/{id}/state")).await;
+    assert_eq!(state["parameters"], created["info"]["parameters"]);
+    // The model route answers with the nominal model under the same config.
+    let query = |config: Value| {
+        let (states, actions) = (vec![vec![0.1; 8]], vec![vec![1.0; 8]]);
+        json!({"states": states, "actions": actions, "quantities": ["drift"], "config": config})
+    };
+    let (_, randomized) = post(&r, "/v1/plants/hyperchaos8d/model", query(config)).await;
+    let (_, nominal) = post(&r, "/v1/plants/hyperchaos8d/model", query(json!({}))).await;
+    assert_eq!(randomized["drift"], nominal["drift"]);
+    // A nominal plant's replies carry neither (the document's replies are unchanged).
+    let (_, plain) = post(&r, "/v1/envs", json!({"plant": "hyperchaos8d", "seed": 4})).await;
+    assert!(plain["spec"].get("unmodelled").is_none() && plain["info"].get("parameters").is_none());
+}
+
+#[tokio::test]
 async fn every_bad_request_gets_its_status_and_changes_nothing() {
     let r = router();
     let id = create(&r, json!({"plant": "hyperchaos8d", "seed": 1})).await;

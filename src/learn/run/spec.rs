@@ -186,6 +186,12 @@ impl TrainSpec {
         };
         spec.train.validate()?;
         spec.eval.validate()?;
+        if spec.controller.oracle {
+            // Learners see the plant through its nominal model; the oracle law is an anchor.
+            return Err(Error::Config(
+                "controller.oracle: the oracle law is an evaluation anchor (mtlhrl eval); training warm-starts on the nominal model".into(),
+            ));
+        }
         let seeds = spec.train.eval_seed_range();
         if spec.train.keep_best != KeepBest::None && seeds.start < spec.eval.seeds as u64 {
             // Chosen on the protocol's own seeds, the best policy's figures there would flatter.

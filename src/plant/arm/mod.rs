@@ -1027,6 +1027,7 @@ impl Arm {
                     scale: config.sensor_noise_variance.sqrt(),
                 },
             ],
+            unmodelled: Vec::new(),
         };
         let geometry = match config.contacts {
             ContactMode::Off => None,
@@ -1158,6 +1159,7 @@ impl Arm {
                     between: closest.between.clone(),
                     steps_in_contact: *steps_in_contact,
                 }),
+            parameters: None,
         }
     }
 }
