@@ -373,6 +373,11 @@ pub struct ApiResetOptions {
     pub initial_state: Option<Vec<f64>>,
     /// Vector envs: which sub-envs to reset (all when absent).
     pub reset_mask: Option<Vec<bool>>,
+    /// A randomized plant draws its parameters from this seed's stream instead of the episode
+    /// seed's (every sub-env of a vector env the same draw); ignored by a nominal plant.
+    #[serde(default, deserialize_with = "integer")]
+    #[schema(value_type = Option<Seed>)]
+    pub parameter_seed: Option<u64>,
 }
 
 /// Body of `POST /v1/envs/{id}/reset`.

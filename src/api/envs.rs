@@ -169,6 +169,7 @@ pub async fn reset_env(
     let options = body.options.unwrap_or_default();
     let plant_options = ResetOptions {
         initial_state: options.initial_state,
+        parameter_seed: options.parameter_seed,
     };
     let reply = with_session(session, move |env| match env {
         Env::Single(plant) => {

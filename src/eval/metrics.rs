@@ -44,6 +44,9 @@ pub struct Trajectory {
     /// The contacts of a plant that reports them (arm5dof's `contacts = "report"`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub contacts: Option<EpisodeContacts>,
+    /// A randomized plant's true parameters in the episode (its reset info's).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub parameters: Option<std::collections::BTreeMap<String, Vec<f64>>>,
 }
 
 /// An episode's contacts: its smallest clearance and the time it spent in contact.
@@ -323,6 +326,7 @@ mod tests {
             diverged: false,
             max_steps: n,
             contacts: None,
+            parameters: None,
         }
     }
 
@@ -342,6 +346,7 @@ mod tests {
             diverged: n < max_steps,
             max_steps,
             contacts: None,
+            parameters: None,
         }
     }
 
@@ -551,6 +556,7 @@ mod tests {
             diverged: false,
             max_steps: 2,
             contacts: None,
+            parameters: None,
         };
         let text = trajectory.to_csv();
         assert!(

@@ -20,7 +20,13 @@ pub struct EvalConfig {
     pub settling_threshold: f64,
     /// Final fraction of the episode over which the steady error is averaged.
     pub steady_window: f64,
+    /// Fixed parameter draws of a randomized plant: 0, each episode draws from its own seed;
+    /// N, every seed runs on each of N draws (parameter seeds 0..N-1), reported draw by draw.
+    pub draws: usize,
 }
+
+/// The most draws an evaluation takes.
+pub const MAX_DRAWS: usize = 1000;
 
 impl Default for EvalConfig {
     fn default() -> Self {
@@ -28,6 +34,7 @@ impl Default for EvalConfig {
             seeds: 20,
             settling_threshold: 0.5,
             steady_window: 0.1,
+            draws: 0,
         }
     }
 }
@@ -44,7 +51,25 @@ impl EvalConfig {
         if !(self.steady_window > 0.0 && self.steady_window <= 1.0) {
             return Err(Error::Config("eval.steady_window must be in (0, 1]".into()));
         }
+        if self.draws > MAX_DRAWS {
+            return Err(Error::Config(format!(
+                "eval.draws must be at most {MAX_DRAWS}"
+            )));
+        }
         Ok(())
+    }
+
+    /// Episodes of the protocol: every seed on every draw.
+    pub fn episodes(&self) -> usize {
+        self.seeds * self.draws.max(1)
+    }
+
+    /// The parameter seeds of the draws: `None` alone where each episode draws from its seed.
+    fn parameter_seeds(&self) -> Vec<Option<u64>> {
+        match self.draws {
+            0 => vec![None],
+            n => (0..n as u64).map(Some).collect(),
+        }
     }
 
     /// The settings of the indices.
@@ -72,6 +97,7 @@ pub fn rollout(
     let mut trajectory = Trajectory {
         dt: plant.spec().dt,
         max_steps: steps,
+        parameters: reset.info.parameters.clone(),
         ..Default::default()
     };
     let record = |t: &mut Trajectory, info: &crate::plant::StepInfo| {
@@ -110,6 +136,9 @@ pub fn rollout(
 pub struct SeedResult {
     /// The seed.
     pub seed: u64,
+    /// The parameter draw it ran on (`eval.draws`), if fixed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub draw: Option<u64>,
     /// Its indices.
     #[serde(flatten)]
     pub metrics: Metrics,
@@ -140,6 +169,28 @@ pub struct EvalReport {
     pub diverged: usize,
     /// Seeds that never settled (every diverged seed among them).
     pub unsettled: usize,
+    /// With `eval.draws`: each draw's parameters and its seeds' mean IAE and ISE.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub per_draw: Vec<DrawResult>,
+    /// With `eval.draws`: the draw of the highest mean IAE.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub worst_draw: Option<u64>,
+}
+
+/// One parameter draw of an evaluation over `eval.draws`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DrawResult {
+    /// The draw (its parameter seed).
+    pub draw: u64,
+    /// The parameters the plant drew (none for a nominal plant).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub parameters: Option<std::collections::BTreeMap<String, Vec<f64>>>,
+    /// Mean IAE over its seeds.
+    pub iae: f64,
+    /// Mean ISE over its seeds.
+    pub ise: f64,
+    /// Its seeds whose episode diverged.
+    pub diverged: usize,
 }
 
 /// Mean and sample standard deviation (n - 1; 0 for one value) of `values`.
@@ -155,8 +206,19 @@ pub(crate) fn mean_std(values: &[f64]) -> (f64, f64) {
 }
 
 impl EvalReport {
-    /// Summarizes per-seed results.
-    pub fn new(plant: &str, controller: &str, per_seed: Vec<SeedResult>) -> Self {
+    /// Summarizes per-seed results, draw by draw where they carry draws (`parameters`: each
+    /// result's episode's, for the draws' report).
+    pub fn new(
+        plant: &str,
+        controller: &str,
+        per_seed: Vec<SeedResult>,
+        parameters: &[Option<std::collections::BTreeMap<String, Vec<f64>>>],
+    ) -> Self {
+        let per_draw = per_draw(&per_seed, parameters);
+        let worst_draw = per_draw
+            .iter()
+            .max_by(|a, b| a.iae.total_cmp(&b.iae))
+            .map(|d| d.draw);
         let column = |f: fn(&Metrics) -> f64| {
             mean_std(&per_seed.iter().map(|r| f(&r.metrics)).collect::<Vec<_>>())
         };
@@ -189,8 +251,49 @@ impl EvalReport {
             mean: pick(|(mean, _)| mean),
             std: pick(|(_, std)| std),
             per_seed,
+            per_draw,
+            worst_draw,
         }
     }
+}
+
+/// The results grouped by draw, in the order they ran; none where no result has a draw.
+fn per_draw(
+    per_seed: &[SeedResult],
+    parameters: &[Option<std::collections::BTreeMap<String, Vec<f64>>>],
+) -> Vec<DrawResult> {
+    let mut draws: Vec<u64> = Vec::new();
+    for draw in per_seed.iter().filter_map(|r| r.draw) {
+        if !draws.contains(&draw) {
+            draws.push(draw);
+        }
+    }
+    draws
+        .into_iter()
+        .map(|draw| {
+            let runs: Vec<usize> = (0..per_seed.len())
+                .filter(|&i| per_seed[i].draw == Some(draw))
+                .collect();
+            let mean = |f: fn(&Metrics) -> f64| {
+                mean_std(
+                    &runs
+                        .iter()
+                        .map(|&i| f(&per_seed[i].metrics))
+                        .collect::<Vec<_>>(),
+                )
+                .0
+            };
+            DrawResult {
+                draw,
+                parameters: runs
+                    .first()
+                    .and_then(|&i| parameters.get(i).cloned().flatten()),
+                iae: mean(|m| m.iae),
+                ise: mean(|m| m.ise),
+                diverged: runs.iter().filter(|&&i| per_seed[i].diverged).count(),
+            }
+        })
+        .collect()
 }
 
 /// Runs the protocol: one rollout per seed, the indices of each, and their summary. Returns the
@@ -221,21 +324,29 @@ pub fn evaluate_seeds(
         ));
     }
     let settings = config.metric_settings();
-    let mut per_seed = Vec::with_capacity(seeds.clone().count());
+    let mut per_seed = Vec::with_capacity(seeds.clone().count() * config.draws.max(1));
     let mut trajectories = Vec::with_capacity(per_seed.capacity());
-    for seed in seeds {
-        let trajectory = rollout(plant, controller, seed, &ResetOptions::default())?;
-        per_seed.push(SeedResult {
-            seed,
-            metrics: Metrics::of(&trajectory, &settings),
-            diverged: trajectory.diverged,
-            contacts: trajectory.contacts.clone(),
-        });
-        trajectories.push(trajectory);
+    for draw in config.parameter_seeds() {
+        let options = ResetOptions {
+            parameter_seed: draw,
+            ..ResetOptions::default()
+        };
+        for seed in seeds.clone() {
+            let trajectory = rollout(plant, controller, seed, &options)?;
+            per_seed.push(SeedResult {
+                seed,
+                draw,
+                metrics: Metrics::of(&trajectory, &settings),
+                diverged: trajectory.diverged,
+                contacts: trajectory.contacts.clone(),
+            });
+            trajectories.push(trajectory);
+        }
     }
     let id = plant.spec().id.clone();
+    let parameters: Vec<_> = trajectories.iter().map(|t| t.parameters.clone()).collect();
     Ok((
-        EvalReport::new(&id, controller_name, per_seed),
+        EvalReport::new(&id, controller_name, per_seed, &parameters),
         trajectories,
     ))
 }
@@ -312,6 +423,84 @@ mod tests {
                 "oracle {o} vs nominal {n}"
             );
         }
+    }
+
+    #[test]
+    fn fixed_draws_run_every_seed_on_each_draw_and_report_the_worst() {
+        let mut table = toml::Table::new();
+        table.insert(
+            "input_gain".into(),
+            toml::Value::Array(vec![1.0.into(), 2.0.into()]),
+        );
+        table.insert("horizon".into(), 1.0.into());
+        let mut plant = crate::plant::build_plant("hyperchaos8d", &table).unwrap();
+        let controllers = ControllerConfig::default();
+        let mut law = build_controller("reference", plant.as_ref(), &controllers).unwrap();
+        let config = EvalConfig {
+            seeds: 2,
+            draws: 3,
+            ..EvalConfig::default()
+        };
+        let (report, _) = evaluate(plant.as_mut(), law.as_mut(), "reference", &config).unwrap();
+        let runs: Vec<(Option<u64>, u64)> =
+            report.per_seed.iter().map(|r| (r.draw, r.seed)).collect();
+        let want: Vec<(Option<u64>, u64)> = (0..3)
+            .flat_map(|d| (0..2).map(move |s| (Some(d), s)))
+            .collect();
+        assert_eq!(runs, want);
+        // A draw is the same parameters on each of its seeds (a fixed draw), another draw's differ.
+        let gains: Vec<Vec<f64>> = report
+            .per_draw
+            .iter()
+            .map(|d| d.parameters.as_ref().unwrap()["input_gain"].clone())
+            .collect();
+        assert_eq!(gains.len(), 3);
+        assert!(gains[0] != gains[1] && gains[1] != gains[2]);
+        for (k, d) in report.per_draw.iter().enumerate() {
+            let iae =
+                (report.per_seed[2 * k].metrics.iae + report.per_seed[2 * k + 1].metrics.iae) / 2.0;
+            assert_eq!((d.draw, d.iae), (k as u64, iae));
+        }
+        let worst = report
+            .per_draw
+            .iter()
+            .max_by(|a, b| a.iae.total_cmp(&b.iae))
+            .unwrap();
+        assert_eq!(report.worst_draw, Some(worst.draw));
+        let (again, _) = evaluate(plant.as_mut(), law.as_mut(), "reference", &config).unwrap();
+        assert_eq!(again, report, "replayed bit for bit");
+        // A seed's noise is the same on every draw: on a nominal plant its draws tie.
+        let mut nominal = crate::plant::build_plant(
+            "hyperchaos8d",
+            &toml::Table::from_iter([("horizon".to_string(), 1.0.into())]),
+        )
+        .unwrap();
+        let (flat, _) = evaluate(nominal.as_mut(), law.as_mut(), "reference", &config).unwrap();
+        assert_eq!(flat.per_seed[0].metrics, flat.per_seed[2].metrics);
+        assert!(flat.per_draw.iter().all(|d| d.parameters.is_none()));
+        // Without fixed draws, no draw summary.
+        let (plain, _) = evaluate(
+            plant.as_mut(),
+            law.as_mut(),
+            "reference",
+            &EvalConfig {
+                seeds: 2,
+                ..EvalConfig::default()
+            },
+        )
+        .unwrap();
+        assert!(plain.per_draw.is_empty() && plain.worst_draw.is_none());
+        let too_many = EvalConfig {
+            draws: MAX_DRAWS + 1,
+            ..EvalConfig::default()
+        };
+        assert!(
+            too_many
+                .validate()
+                .unwrap_err()
+                .to_string()
+                .contains("eval.draws")
+        );
     }
 
     #[test]

@@ -26,12 +26,16 @@ pub struct EvalOutput<'a> {
     pub config: &'a toml::Table,
 }
 
-/// The rows of a report: each seed with its divergence flag, then `mean` and `std`.
+/// The rows of a report: each seed (`DRAW/SEED` on fixed draws) with its divergence flag, then
+/// `mean` and `std`.
 fn rows(report: &EvalReport) -> Vec<(String, &Metrics, Option<bool>)> {
-    let seeds = report
-        .per_seed
-        .iter()
-        .map(|r| (r.seed.to_string(), &r.metrics, Some(r.diverged)));
+    let seeds = report.per_seed.iter().map(|r| {
+        let name = match r.draw {
+            Some(draw) => format!("{draw}/{}", r.seed),
+            None => r.seed.to_string(),
+        };
+        (name, &r.metrics, Some(r.diverged))
+    });
     let summary =
         [("mean", &report.mean), ("std", &report.std)].map(|(n, m)| (n.to_string(), m, None));
     seeds.chain(summary).collect()
@@ -74,6 +78,26 @@ pub fn table(report: &EvalReport, prediction: Option<&OuPrediction>) -> String {
         "diverged {}  never settled {}",
         report.diverged, report.unsettled
     );
+    for d in &report.per_draw {
+        let parameters = d.parameters.iter().flatten().map(|(name, values)| {
+            let values: Vec<String> = values.iter().map(|v| format!("{v:.4}")).collect();
+            format!("{name} [{}]", values.join(", "))
+        });
+        let _ = writeln!(
+            out,
+            "draw {}: IAE {:.4}  ISE {:.4}  diverged {}{}  {}",
+            d.draw,
+            d.iae,
+            d.ise,
+            d.diverged,
+            if report.worst_draw == Some(d.draw) {
+                "  (worst)"
+            } else {
+                ""
+            },
+            parameters.collect::<Vec<_>>().join("; ")
+        );
+    }
     for r in &report.per_seed {
         if let Some(c) = &r.contacts {
             let _ = writeln!(

@@ -463,6 +463,9 @@ impl Plant for Hyperchaos8d {
             self.noise = GaussianStream::new(seed, StreamId::Process);
             self.draws = ParameterDraws::new(seed);
         }
+        if let Some(parameter_seed) = options.parameter_seed {
+            self.draws = ParameterDraws::new(parameter_seed);
+        }
         let gamma_factors = self.draws.factors(&self.config.gamma_scale);
         let gain_factors = self.draws.factors(&self.config.input_gain);
         self.truth = Arc::new(self.model.scaled(&gamma_factors, &gain_factors));
@@ -533,6 +536,7 @@ mod tests {
         let mut plant = Hyperchaos8d::new(config.clone()).unwrap();
         let options = ResetOptions {
             initial_state: Some(config.target.to_vec()),
+            ..ResetOptions::default()
         };
         plant.reset(Some(0), &options).unwrap();
         let hold = [-1.0, -76.0, 1.0, 6.0, 1.2, 0.1, 0.1, 0.0];

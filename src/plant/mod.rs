@@ -145,6 +145,11 @@ pub struct ResetOptions {
     /// Start from this true state instead of the configured initial state.
     #[serde(default)]
     pub initial_state: Option<Vec<f64>>,
+    /// A randomized plant draws this episode's parameters from this seed's stream instead of
+    /// the episode seed's (the same draw at every such reset: an evaluation's fixed draws); a
+    /// plant without parameter error ignores it.
+    #[serde(default)]
+    pub parameter_seed: Option<u64>,
 }
 
 /// What a plant reports with every observation.

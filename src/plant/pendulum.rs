@@ -312,6 +312,7 @@ mod tests {
         let mut plant = Pendulum::new(PendulumConfig::default()).unwrap();
         let options = ResetOptions {
             initial_state: Some(vec![0.0, 0.0]),
+            ..ResetOptions::default()
         };
         plant.reset(Some(0), &options).unwrap();
         let step = plant.step(&[0.0]).unwrap();
@@ -343,6 +344,7 @@ mod tests {
         let mut plant = Pendulum::new(PendulumConfig::default()).unwrap();
         let options = ResetOptions {
             initial_state: Some(vec![th, thdot]),
+            ..ResetOptions::default()
         };
         plant.reset(Some(0), &options).unwrap();
         let step = plant.step(&[u]).unwrap();

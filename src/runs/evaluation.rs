@@ -253,11 +253,13 @@ impl Evaluations {
         let run = Self::config(&request)?;
         let plant = crate::plant::build_plant(&request.plant, &run.plant_table)?;
         let controllers = Self::names(&request).count();
-        let steps = (run.eval.seeds * controllers).saturating_mul(plant.spec().max_steps);
+        let steps = (run.eval.episodes() * controllers).saturating_mul(plant.spec().max_steps);
         if steps > MAX_STEPS {
             return Err(Error::Config(format!(
-                "{controllers} controller(s) over {} seeds of {} steps are {steps} control steps, over the {MAX_STEPS} a job may take",
+                "{controllers} controller(s) over {} episodes ({} seeds, {} draws) of {} steps are {steps} control steps, over the {MAX_STEPS} a job may take",
+                run.eval.episodes(),
                 run.eval.seeds,
+                run.eval.draws.max(1),
                 plant.spec().max_steps
             )));
         }

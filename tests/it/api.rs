@@ -152,6 +152,13 @@ async fn a_randomized_plant_reports_what_it_drew_and_its_model_stays_nominal() {
     let id = created["env_id"].as_str().unwrap();
     let (_, state) = get(&r, &format!("/v1/envs/{id}/state")).await;
     assert_eq!(state["parameters"], created["info"]["parameters"]);
+    // A reset's `parameter_seed` fixes the draw, whatever the episode's seed.
+    let reset = format!("/v1/envs/{id}/reset");
+    let fixed = |seed: u64| json!({"seed": seed, "options": {"parameter_seed": 7}});
+    let (_, one) = post(&r, &reset, fixed(1)).await;
+    let (_, two) = post(&r, &reset, fixed(2)).await;
+    assert_eq!(one["info"]["parameters"], two["info"]["parameters"]);
+    assert_ne!(one["info"]["parameters"], created["info"]["parameters"]);
     // The model route answers with the nominal model under the same config.
     let query = |config: Value| {
         let (states, actions) = (vec![vec![0.1; 8]], vec![vec![1.0; 8]]);

@@ -51,7 +51,7 @@ proptest! {
     fn one_noise_free_substep_is_an_euler_step(x in prop::array::uniform8(-5.0f64..5.0), u in prop::array::uniform8(-100.0f64..100.0)) {
         let config = Hyperchaos8dConfig { process_noise_variance: 0.0, substeps: 1, ..Default::default() };
         let mut plant = Hyperchaos8d::new(config).unwrap();
-        plant.reset(Some(1), &ResetOptions { initial_state: Some(x.to_vec()) }).unwrap();
+        plant.reset(Some(1), &ResetOptions { initial_state: Some(x.to_vec()), ..ResetOptions::default() }).unwrap();
         let step = plant.step(&u).unwrap();
         let rhs = paper_rhs(&x, &u);
         for i in 0..8 {

@@ -31,6 +31,7 @@ fn stationary_error_variance_matches_the_sampled_ou_covariance() {
     .unwrap();
     let start = ResetOptions {
         initial_state: Some(config.target.to_vec()),
+        ..ResetOptions::default()
     };
     let steps_per_sample = (1.0 / config.dt).round() as usize;
 

@@ -241,7 +241,8 @@ fn a_bad_initial_state_is_refused_and_a_good_one_used() {
             p.reset(
                 Some(0),
                 &ResetOptions {
-                    initial_state: Some(bad)
+                    initial_state: Some(bad),
+                    ..ResetOptions::default()
                 }
             )
             .is_err()
@@ -253,6 +254,7 @@ fn a_bad_initial_state_is_refused_and_a_good_one_used() {
             Some(0),
             &ResetOptions {
                 initial_state: Some(start.clone()),
+                ..ResetOptions::default()
             },
         )
         .unwrap();

@@ -911,6 +911,11 @@ fn the_runs_and_evaluations_a_service_takes_are_bounded_at_their_limits() {
     assert!(message.contains("s of physics"), "{message}");
     let (status, reply) = api.post("/v1/evaluations", job(seeds));
     assert_eq!(status, 201, "{reply}");
+    // Fixed parameter draws multiply the episodes: the seeds that fit, on 2 draws, do not.
+    let mut drawn = job(seeds);
+    drawn["config"]["eval.draws"] = json!(2);
+    let message = refused("/v1/evaluations", drawn, 422, "invalid_config");
+    assert!(message.contains("s of physics"), "{message}");
     // The evaluation queue.
     let light = json!({"plant": "hyperchaos8d", "controller": "reference", "seeds": 2});
     for _ in 1..MAX_QUEUED {

@@ -24,6 +24,8 @@ const COLORS = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e', '#17becf'
 const ARM_QUIET = { process_noise_variance: 0, actuator_noise_std: 0, sensor_noise_variance: 0 };
 const QUIET = { arm5dof: ARM_QUIET, arm: ARM_QUIET, hyperchaos8d: { process_noise_variance: 0 } };
 const CALM = { arm5dof: { disturbance_amplitude: 0 }, arm: { disturbance_amplitude: 0 }, hyperchaos8d: {} };
+// The model-error choices for hyperchaos8d: plant keys of parameter error, drawn at every reset.
+const MODEL_ERRORS = { none: {}, gamma: { gamma_scale: [0.8, 1.2] }, gain: { input_gain: [1.0, 2.0] } };
 // The paper's arm's joints by their role; another robot's by their URDF names.
 const ARM5DOF_JOINTS = ['base yaw', 'shoulder pitch', 'elbow pitch', 'wrist pitch', 'wrist roll'];
 const isArm = (plant) => plant === 'arm5dof' || plant === 'arm';
@@ -456,6 +458,7 @@ async function startEpisode(playing = false) {
     ...($('noise').checked ? {} : QUIET[plant]),
     ...($('disturbance').checked ? {} : CALM[plant]),
     ...(isArm(plant) && $('contacts').checked ? { contacts: 'report' } : {}),
+    ...(plant === 'hyperchaos8d' ? MODEL_ERRORS[$('model-error').value] : {}),
   };
   view.stream?.abort();
   if (view.envId) await call('DELETE', `/v1/envs/${view.envId}`).catch(() => {});
@@ -469,6 +472,7 @@ async function startEpisode(playing = false) {
   $('plots').replaceChildren();
   clearWorld();
   const started = await live({ controller, seed, playing, ...pace() });
+  showParameters((await json('GET', `/v1/envs/${view.envId}/state`)).parameters);
   if (isArm(plant)) {
     const arm = await armDescription(plant, robot);
     const { labels: joints, limits } = arm;
@@ -542,12 +546,22 @@ async function sendOffsets() {
   }
 }
 
+/** The true parameters a randomized plant drew for this episode (none for a nominal plant). */
+function showParameters(parameters) {
+  const box = $('parameters');
+  box.hidden = !parameters;
+  box.textContent = parameters
+    ? `true plant: ${Object.entries(parameters).map(([name, values]) => `${name} [${values.map((v) => v.toPrecision(3)).join(', ')}]`).join('; ')}`
+    : '';
+}
+
 // Each plant's controllers as the server lists them (`GET /v1/plants/{plant}`), asked once.
 const plantControllers = {};
 
 async function fillControllers() {
   const plant = $('plant').value;
   $('robot-choice').hidden = plant !== 'arm';
+  $('error-choice').hidden = plant !== 'hyperchaos8d';
   // A failed request is asked again next time, not kept.
   plantControllers[plant] ??= json('GET', `/v1/plants/${plant}`).then((d) => d.controllers.map((c) => c.name))
     .catch((e) => { delete plantControllers[plant]; throw e; });

@@ -231,6 +231,16 @@ async function main() {
     assert.deepEqual({ series: states.series, columns: states.columns }, { series: 8, columns: 8 });
     assert.ok(states.points >= 300, `${states.points} points of the states`);
     await page.screenshot({ path: path.join(shots, 'web-hyperchaos8d.png') });
+    assert.ok(await page.isHidden('#parameters'), 'a nominal plant shows no drawn parameters');
+    // With a model error the page shows the parameters this episode drew, as the server has them.
+    await page.selectOption('#model-error', 'gain');
+    await page.click('#start');
+    await page.waitForFunction(() => !document.getElementById('parameters').hidden);
+    const envId = await page.evaluate(() => window.mtlhrl.envId);
+    const drawn = (await api(url, `/v1/envs/${envId}/state`)).parameters.input_gain;
+    const shown = await page.textContent('#parameters');
+    assert.ok(shown.includes(`input_gain [${drawn.map((v) => v.toPrecision(3)).join(', ')}]`), shown);
+    await page.selectOption('#model-error', 'none');
 
     // The daemon's run, listed, and its learning curve from the event stream.
     await page.waitForSelector(`#run-table tr[data-run="${run.run_id}"]`, { timeout: 20_000 });

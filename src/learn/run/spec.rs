@@ -225,6 +225,9 @@ impl TrainSpec {
     pub(super) fn eval_config(&self) -> EvalConfig {
         EvalConfig {
             seeds: self.train.eval_seeds,
+            // Each held-out seed draws its own parameters: the protocol's fixed draws
+            // (`eval.draws`) are for the final evaluation, not for every point of the curve.
+            draws: 0,
             ..self.eval.clone()
         }
     }
