@@ -236,10 +236,10 @@ async function main() {
     await page.selectOption('#model-error', 'gain');
     await page.click('#start');
     await page.waitForFunction(() => !document.getElementById('parameters').hidden);
-    const envId = await page.evaluate(() => window.mtlhrl.envId);
-    const drawn = (await api(url, `/v1/envs/${envId}/state`)).parameters.input_gain;
-    const shown = await page.textContent('#parameters');
-    assert.ok(shown.includes(`input_gain [${drawn.map((v) => v.toPrecision(3)).join(', ')}]`), shown);
+    const randomizedEnv = await page.evaluate(() => window.mtlhrl.envId);
+    const drawn = (await api(url, `/v1/envs/${randomizedEnv}/state`)).parameters.input_gain;
+    const drawnText = await page.textContent('#parameters');
+    assert.ok(drawnText.includes(`input_gain [${drawn.map((v) => v.toPrecision(3)).join(', ')}]`), drawnText);
     await page.selectOption('#model-error', 'none');
 
     // The daemon's run, listed, and its learning curve from the event stream.
