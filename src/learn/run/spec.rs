@@ -445,6 +445,26 @@ mod tests {
     }
 
     #[test]
+    fn training_refuses_the_oracle_law_by_name() {
+        let request = |overrides: Vec<String>| TrainRequest {
+            algo: Some(algorithms::named("sac").unwrap()),
+            plant: Some("hyperchaos8d".into()),
+            overrides,
+            ..Default::default()
+        };
+        assert!(
+            request(vec!["controller.oracle=false".into()])
+                .resolve()
+                .is_ok()
+        );
+        let err = request(vec!["controller.oracle=true".into()])
+            .resolve()
+            .err()
+            .expect("refused");
+        assert!(err.to_string().contains("controller.oracle"), "{err}");
+    }
+
+    #[test]
     fn a_new_run_takes_its_plants_training_defaults_for_its_own_algorithm_only() {
         let plants = crate::plant::PLANTS
             .iter()
