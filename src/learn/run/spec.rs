@@ -457,10 +457,9 @@ mod tests {
                 .resolve()
                 .is_ok()
         );
-        let err = request(vec!["controller.oracle=true".into()])
-            .resolve()
-            .err()
-            .expect("refused");
+        let Err(err) = request(vec!["controller.oracle=true".into()]).resolve() else {
+            panic!("controller.oracle = true was accepted");
+        };
         assert!(err.to_string().contains("controller.oracle"), "{err}");
     }
 
