@@ -129,16 +129,14 @@ fn model_based(
     config: &ControllerConfig,
 ) -> Result<Box<dyn Controller>> {
     let spec = plant.spec();
+    let model = match config.oracle {
+        true => plant.true_dynamics(),
+        false => plant.dynamics(),
+    };
+    let law = build_model_based(name, model, &spec.action_space, spec.dt, config)?;
     if !config.oracle {
-        return build_model_based(name, plant.dynamics(), &spec.action_space, spec.dt, config);
+        return Ok(law);
     }
-    let law = build_model_based(
-        name,
-        plant.true_dynamics(),
-        &spec.action_space,
-        spec.dt,
-        config,
-    )?;
     Ok(Box::new(Oracle {
         name: name.to_string(),
         space: spec.action_space.clone(),

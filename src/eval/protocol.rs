@@ -206,19 +206,8 @@ pub(crate) fn mean_std(values: &[f64]) -> (f64, f64) {
 }
 
 impl EvalReport {
-    /// Summarizes per-seed results, draw by draw where they carry draws (`parameters`: each
-    /// result's episode's, for the draws' report).
-    pub fn new(
-        plant: &str,
-        controller: &str,
-        per_seed: Vec<SeedResult>,
-        parameters: &[Option<std::collections::BTreeMap<String, Vec<f64>>>],
-    ) -> Self {
-        let per_draw = per_draw(&per_seed, parameters);
-        let worst_draw = per_draw
-            .iter()
-            .max_by(|a, b| a.iae.total_cmp(&b.iae))
-            .map(|d| d.draw);
+    /// Summarizes per-seed results.
+    pub fn new(plant: &str, controller: &str, per_seed: Vec<SeedResult>) -> Self {
         let column = |f: fn(&Metrics) -> f64| {
             mean_std(&per_seed.iter().map(|r| f(&r.metrics)).collect::<Vec<_>>())
         };
@@ -251,49 +240,30 @@ impl EvalReport {
             mean: pick(|(mean, _)| mean),
             std: pick(|(_, std)| std),
             per_seed,
-            per_draw,
-            worst_draw,
+            per_draw: Vec::new(),
+            worst_draw: None,
         }
     }
 }
 
-/// The results grouped by draw, in the order they ran; none where no result has a draw.
-fn per_draw(
-    per_seed: &[SeedResult],
-    parameters: &[Option<std::collections::BTreeMap<String, Vec<f64>>>],
-) -> Vec<DrawResult> {
-    let mut draws: Vec<u64> = Vec::new();
-    for draw in per_seed.iter().filter_map(|r| r.draw) {
-        if !draws.contains(&draw) {
-            draws.push(draw);
+impl DrawResult {
+    /// The summary of one draw's results (`results`, its seeds) and the parameters it drew.
+    fn of(
+        draw: u64,
+        results: &[SeedResult],
+        parameters: Option<std::collections::BTreeMap<String, Vec<f64>>>,
+    ) -> Self {
+        let mean = |f: fn(&Metrics) -> f64| {
+            mean_std(&results.iter().map(|r| f(&r.metrics)).collect::<Vec<_>>()).0
+        };
+        Self {
+            draw,
+            parameters,
+            iae: mean(|m| m.iae),
+            ise: mean(|m| m.ise),
+            diverged: results.iter().filter(|r| r.diverged).count(),
         }
     }
-    draws
-        .into_iter()
-        .map(|draw| {
-            let runs: Vec<usize> = (0..per_seed.len())
-                .filter(|&i| per_seed[i].draw == Some(draw))
-                .collect();
-            let mean = |f: fn(&Metrics) -> f64| {
-                mean_std(
-                    &runs
-                        .iter()
-                        .map(|&i| f(&per_seed[i].metrics))
-                        .collect::<Vec<_>>(),
-                )
-                .0
-            };
-            DrawResult {
-                draw,
-                parameters: runs
-                    .first()
-                    .and_then(|&i| parameters.get(i).cloned().flatten()),
-                iae: mean(|m| m.iae),
-                ise: mean(|m| m.ise),
-                diverged: runs.iter().filter(|&&i| per_seed[i].diverged).count(),
-            }
-        })
-        .collect()
 }
 
 /// Runs the protocol: one rollout per seed, the indices of each, and their summary. Returns the
@@ -326,6 +296,7 @@ pub fn evaluate_seeds(
     let settings = config.metric_settings();
     let mut per_seed = Vec::with_capacity(seeds.clone().count() * config.draws.max(1));
     let mut trajectories = Vec::with_capacity(per_seed.capacity());
+    let mut per_draw = Vec::with_capacity(config.draws);
     for draw in config.parameter_seeds() {
         let options = ResetOptions {
             parameter_seed: draw,
@@ -342,13 +313,21 @@ pub fn evaluate_seeds(
             });
             trajectories.push(trajectory);
         }
+        if let Some(draw) = draw {
+            // This draw's seeds are the last ones run, all on the parameters the first drew.
+            let first = per_seed.len() - seeds.clone().count();
+            let parameters = trajectories[first].parameters.clone();
+            per_draw.push(DrawResult::of(draw, &per_seed[first..], parameters));
+        }
     }
     let id = plant.spec().id.clone();
-    let parameters: Vec<_> = trajectories.iter().map(|t| t.parameters.clone()).collect();
-    Ok((
-        EvalReport::new(&id, controller_name, per_seed, &parameters),
-        trajectories,
-    ))
+    let mut report = EvalReport::new(&id, controller_name, per_seed);
+    report.worst_draw = per_draw
+        .iter()
+        .max_by(|a, b| a.iae.total_cmp(&b.iae))
+        .map(|d| d.draw);
+    report.per_draw = per_draw;
+    Ok((report, trajectories))
 }
 
 #[cfg(test)]
