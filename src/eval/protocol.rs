@@ -363,11 +363,13 @@ mod tests {
 
     #[test]
     fn the_oracle_law_is_the_nominal_law_on_a_nominal_plant_and_acts_on_the_drawn_plant() {
-        let plant_with = |gamma_scale: toml::Value| {
-            let mut table = toml::Table::new();
-            table.insert("gamma_scale".into(), gamma_scale);
+        let plant_with = |id: &str, error: &[(&str, toml::Value)]| {
+            let mut table: toml::Table = error
+                .iter()
+                .map(|(k, v)| (k.to_string(), v.clone()))
+                .collect();
             table.insert("horizon".into(), 2.0.into());
-            crate::plant::build_plant("hyperchaos8d", &table).unwrap()
+            crate::plant::build_plant(id, &table).unwrap()
         };
         let config = EvalConfig {
             seeds: 3,
@@ -386,21 +388,32 @@ mod tests {
                 .map(|s| s.metrics.iae.to_bits())
                 .collect()
         };
-        let mut nominal = plant_with(1.0.into());
-        assert_eq!(
-            iae(&mut nominal, true),
-            iae(&mut nominal, false),
-            "bit for bit"
-        );
-        // With gamma drawn from [0.5, 1.5] the nominal law's cancellation misses; the oracle's,
-        // rebuilt on each episode's draw, does not, and tracks better on every seed.
-        let mut drawn = plant_with(toml::Value::Array(vec![0.5.into(), 1.5.into()]));
-        let (nominal_law, oracle_law) = (iae(&mut drawn, false), iae(&mut drawn, true));
-        for (n, o) in nominal_law.iter().zip(&oracle_law) {
-            assert!(
-                f64::from_bits(*o) < f64::from_bits(*n),
-                "oracle {o} vs nominal {n}"
+        let range = |low: f64, high: f64| toml::Value::Array(vec![low.into(), high.into()]);
+        // gamma drawn from [0.5, 1.5] on hyperchaos8d; on the arm a payload and weak actuators.
+        for (id, error) in [
+            ("hyperchaos8d", vec![("gamma_scale", range(0.5, 1.5))]),
+            (
+                "arm5dof",
+                vec![
+                    ("payload_mass", range(1.0, 2.0)),
+                    ("actuator_gain", range(0.6, 0.8)),
+                ],
+            ),
+        ] {
+            let mut nominal = plant_with(id, &[]);
+            assert_eq!(
+                iae(&mut nominal, true),
+                iae(&mut nominal, false),
+                "{id}: bit for bit"
             );
+            // The nominal law's cancellation misses; the oracle's, rebuilt on each episode's
+            // draw, does not, and tracks better on every seed.
+            let mut drawn = plant_with(id, &error);
+            let (nominal_law, oracle_law) = (iae(&mut drawn, false), iae(&mut drawn, true));
+            for (n, o) in nominal_law.iter().zip(&oracle_law) {
+                let (n, o) = (f64::from_bits(*n), f64::from_bits(*o));
+                assert!(o < n, "{id}: oracle {o} vs nominal {n}");
+            }
         }
     }
 

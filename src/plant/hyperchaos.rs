@@ -21,7 +21,7 @@ use crate::error::{Error, Result, check_vector};
 use crate::model::Dynamics;
 use crate::plant::episode::Episode;
 use crate::plant::noise::{GaussianStream, StreamId};
-use crate::plant::randomization::{Factor, ParameterDraws};
+use crate::plant::randomization::{Parameter, ParameterDraws};
 use crate::plant::sde::{euler_maruyama_step, within_bound};
 use crate::plant::{
     ActionBounds, BoxSpace, ErrorCost, NoiseSource, Plant, PlantSpec, Reset, ResetOptions, Step,
@@ -100,10 +100,10 @@ pub struct Hyperchaos8dConfig {
     pub action_cost: f64,
     /// Parameter error: the true gamma_i are gamma_i times a factor, one per component (a
     /// number, or `[low, high]` drawn at every reset); the model keeps the nominal gamma.
-    pub gamma_scale: Factor,
+    pub gamma_scale: Parameter,
     /// Parameter error: the plant applies each action component times a factor (drawn as
     /// `gamma_scale`); the model's input gain stays 1.
-    pub input_gain: Factor,
+    pub input_gain: Parameter,
 }
 
 impl Default for Hyperchaos8dConfig {
@@ -121,8 +121,8 @@ impl Default for Hyperchaos8dConfig {
             divergence_bound: 1e4,
             error_cost: ErrorCost::Squared,
             action_cost: 0.01,
-            gamma_scale: Factor::default(),
-            input_gain: Factor::default(),
+            gamma_scale: Parameter::default(),
+            input_gain: Parameter::default(),
         }
     }
 }
@@ -170,8 +170,8 @@ impl Hyperchaos8dConfig {
         if !(self.action_cost.is_finite() && (0.0..=1e6).contains(&self.action_cost)) {
             return bad("action_cost", "must be in [0, 1e6]");
         }
-        self.gamma_scale.validate("gamma_scale")?;
-        self.input_gain.validate("input_gain")
+        self.gamma_scale.validate_factor("gamma_scale")?;
+        self.input_gain.validate_factor("input_gain")
     }
 
     /// The parameter-error keys that are not nominal.
@@ -181,7 +181,7 @@ impl Hyperchaos8dConfig {
             ("input_gain", &self.input_gain),
         ]
         .into_iter()
-        .filter(|(_, factor)| !factor.is_nominal())
+        .filter(|(_, factor)| !factor.is_always(1.0))
         .map(|(key, _)| key.to_string())
         .collect()
     }
@@ -466,8 +466,8 @@ impl Plant for Hyperchaos8d {
         if let Some(parameter_seed) = options.parameter_seed {
             self.draws = ParameterDraws::new(parameter_seed);
         }
-        let gamma_factors = self.draws.factors(&self.config.gamma_scale);
-        let gain_factors = self.draws.factors(&self.config.input_gain);
+        let gamma_factors = self.draws.values(&self.config.gamma_scale);
+        let gain_factors = self.draws.values(&self.config.input_gain);
         self.truth = Arc::new(self.model.scaled(&gamma_factors, &gain_factors));
         self.x = x0;
         self.last_action = None;
@@ -574,7 +574,7 @@ mod tests {
         // gamma drawn: the episode is, bit for bit, that of a nominal plant whose gamma is the
         // drawn one, with the same process noise (the draws have a stream of their own).
         let randomized = Hyperchaos8dConfig {
-            gamma_scale: Factor::Drawn([0.8, 1.2]),
+            gamma_scale: Parameter::Drawn([0.8, 1.2]),
             ..Default::default()
         };
         let mut plant = Hyperchaos8d::new(randomized).unwrap();
@@ -606,7 +606,7 @@ mod tests {
         );
         // The input gain drawn: the plant applies g u, as a nominal plant given g u does.
         let mut plant = Hyperchaos8d::new(Hyperchaos8dConfig {
-            input_gain: Factor::Drawn([0.5, 1.0]),
+            input_gain: Parameter::Drawn([0.5, 1.0]),
             ..Default::default()
         })
         .unwrap();
@@ -627,8 +627,8 @@ mod tests {
     #[test]
     fn draws_replay_by_seed_continue_without_one_and_a_point_range_changes_nothing() {
         let config = Hyperchaos8dConfig {
-            gamma_scale: Factor::Drawn([0.5, 1.5]),
-            input_gain: Factor::Drawn([0.9, 1.1]),
+            gamma_scale: Parameter::Drawn([0.5, 1.5]),
+            input_gain: Parameter::Drawn([0.9, 1.1]),
             ..Default::default()
         };
         let mut plant = Hyperchaos8d::new(config.clone()).unwrap();
@@ -658,8 +658,8 @@ mod tests {
         assert_ne!(other.unwrap().info.parameters.unwrap(), first);
         // [1, 1] is the nominal plant, bit for bit: same spec, infos and trajectory.
         let point = Hyperchaos8dConfig {
-            gamma_scale: Factor::Drawn([1.0, 1.0]),
-            input_gain: Factor::Drawn([1.0, 1.0]),
+            gamma_scale: Parameter::Drawn([1.0, 1.0]),
+            input_gain: Parameter::Drawn([1.0, 1.0]),
             ..Default::default()
         };
         let mut point = Hyperchaos8d::new(point).unwrap();
@@ -673,7 +673,7 @@ mod tests {
         assert_eq!(point.info().unwrap(), nominal.info().unwrap());
         // Bad factors are refused by name.
         let inverted = Hyperchaos8dConfig {
-            input_gain: Factor::Drawn([1.2, 0.8]),
+            input_gain: Parameter::Drawn([1.2, 0.8]),
             ..Default::default()
         };
         let err = Hyperchaos8d::new(inverted).unwrap_err().to_string();

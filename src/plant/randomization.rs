@@ -1,5 +1,5 @@
-//! Parameter error: a plant whose true parameters differ from its model's by factors, fixed or
-//! drawn at every reset (domain randomization, as mjlab's "reset" mode). The draws come from
+//! Parameter error: a plant whose true parameters differ from its model's, by factors or by
+//! values of their own (a payload), fixed or drawn at every reset (domain randomization, as mjlab's "reset" mode). The draws come from
 //! the episode's own stream ([`StreamId::Parameters`]), so randomizing a parameter leaves every
 //! other noise stream unchanged, and a draw from `[f, f]` is `f` exactly.
 
@@ -8,21 +8,24 @@ use serde::{Deserialize, Serialize};
 use crate::error::{Error, Result};
 use crate::plant::noise::{GaussianStream, StreamId};
 
-/// A factor on a nominal parameter: one value, or a range drawn uniformly at every reset.
+/// A parameter of the true plant: one value, or a range drawn uniformly at every reset. A
+/// factor on a nominal parameter (`gamma_scale`, `link_mass_scale`) or a value of its own
+/// (`payload_mass` in kg); each key states its bounds ([`Parameter::validate_factor`],
+/// [`Parameter::validate_within`]).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(untagged)]
-pub enum Factor {
-    /// The same factor in every episode.
+pub enum Parameter {
+    /// The same value in every episode.
     Fixed(f64),
-    /// `[low, high]`: a factor drawn uniformly from it at every reset.
-    #[schema(value_type = FactorRange)]
+    /// `[low, high]`: a value drawn uniformly from it at every reset.
+    #[schema(value_type = ParameterRange)]
     Drawn([f64; 2]),
 }
 
 /// The document's schema of a range: two numbers.
-pub struct FactorRange;
+pub struct ParameterRange;
 
-impl utoipa::PartialSchema for FactorRange {
+impl utoipa::PartialSchema for ParameterRange {
     fn schema() -> utoipa::openapi::RefOr<utoipa::openapi::schema::Schema> {
         use utoipa::openapi::schema::{ArrayBuilder, ObjectBuilder, Type};
         ArrayBuilder::new()
@@ -34,50 +37,73 @@ impl utoipa::PartialSchema for FactorRange {
     }
 }
 
-impl utoipa::ToSchema for FactorRange {}
+impl utoipa::ToSchema for ParameterRange {}
 
-impl Default for Factor {
+impl Default for Parameter {
     fn default() -> Self {
         Self::Fixed(1.0)
     }
 }
 
-impl Factor {
-    /// Whether every draw is 1 (the plant is its model in this parameter).
-    pub fn is_nominal(&self) -> bool {
+impl Parameter {
+    /// The nominal value of an additive parameter (a payload, a friction, a bias).
+    pub const ZERO: Self = Self::Fixed(0.0);
+
+    fn bounds(&self) -> (f64, f64) {
         match *self {
-            Self::Fixed(f) => f == 1.0,
-            Self::Drawn([low, high]) => low == 1.0 && high == 1.0,
+            Self::Fixed(v) => (v, v),
+            Self::Drawn([low, high]) => (low, high),
         }
     }
 
-    /// Checks the factor: finite, positive, and a range with `low <= high`; `key` names it.
-    pub fn validate(&self, key: &str) -> Result<()> {
-        let bad = |why: &str| Err(Error::Config(format!("{key}: {why}")));
-        let (low, high) = match *self {
-            Self::Fixed(f) => (f, f),
-            Self::Drawn([low, high]) => (low, high),
-        };
-        if !(low.is_finite() && high.is_finite()) {
-            return bad("must be finite");
-        }
-        if low <= 0.0 {
-            return bad("a factor must be > 0");
-        }
-        if low > high {
-            return bad("a range is [low, high] with low <= high");
+    /// Whether every draw is `value` (the plant is its model in this parameter when `value`
+    /// is the nominal one).
+    pub fn is_always(&self, value: f64) -> bool {
+        self.bounds() == (value, value)
+    }
+
+    /// Checks a factor: finite, positive, at most 100, and a range with `low <= high`; `key`
+    /// names it.
+    pub fn validate_factor(&self, key: &str) -> Result<()> {
+        if self.bounds().0 <= 0.0 {
+            return Err(Error::Config(format!("{key}: a factor must be > 0")));
         }
         // Bounded so that a scaled parameter stays within the range the plant was checked on.
-        if high > 100.0 {
-            return bad("a factor must be at most 100");
+        self.validate_within(key, 0.0, 100.0)
+    }
+
+    /// Checks a value: finite, within `[min, max]`, and a range with `low <= high`; `key`
+    /// names it.
+    pub fn validate_within(&self, key: &str, min: f64, max: f64) -> Result<()> {
+        let bad = |why: String| Err(Error::Config(format!("{key}: {why}")));
+        let (low, high) = self.bounds();
+        if !(low.is_finite() && high.is_finite()) {
+            return bad("must be finite".into());
+        }
+        if low > high {
+            return bad("a range is [low, high] with low <= high".into());
+        }
+        if low < min || high > max {
+            return bad(format!("must lie in [{min}, {max}]"));
         }
         Ok(())
     }
 
-    /// This episode's factor: the fixed one, or a draw from `draws`.
+    /// Checks a whole number (a count of control periods): as [`Parameter::validate_within`]
+    /// over `[0, max]`, its bounds whole.
+    pub fn validate_whole(&self, key: &str, max: f64) -> Result<()> {
+        self.validate_within(key, 0.0, max)?;
+        let (low, high) = self.bounds();
+        if low.fract() != 0.0 || high.fract() != 0.0 {
+            return Err(Error::Config(format!("{key}: must be a whole number")));
+        }
+        Ok(())
+    }
+
+    /// This episode's value: the fixed one, or a draw from `draws`.
     pub fn draw(&self, draws: &mut GaussianStream) -> f64 {
         match *self {
-            Self::Fixed(f) => f,
+            Self::Fixed(v) => v,
             Self::Drawn([low, high]) => draws.uniform(low, high),
         }
     }
@@ -94,47 +120,88 @@ impl ParameterDraws {
         Self(GaussianStream::new(seed, StreamId::Parameters))
     }
 
-    /// `N` factors, one draw each, in order.
-    pub fn factors<const N: usize>(&mut self, factor: &Factor) -> [f64; N] {
-        std::array::from_fn(|_| factor.draw(&mut self.0))
+    /// `N` values, one draw each, in order.
+    pub fn values<const N: usize>(&mut self, parameter: &Parameter) -> [f64; N] {
+        std::array::from_fn(|_| parameter.draw(&mut self.0))
+    }
+
+    /// `n` values, one draw each, in order.
+    pub fn each(&mut self, parameter: &Parameter, n: usize) -> Vec<f64> {
+        (0..n).map(|_| parameter.draw(&mut self.0)).collect()
+    }
+
+    /// A whole number: the fixed one, or uniform over the integers of `[low, high]` (whole
+    /// bounds, as [`Parameter::validate_whole`] checks), by one draw as any parameter takes.
+    pub fn whole(&mut self, parameter: &Parameter) -> usize {
+        let value = match *parameter {
+            Parameter::Fixed(v) => v,
+            // The floor of a uniform draw from [low, high + 1) is each integer equally often.
+            Parameter::Drawn([low, high]) => self.0.uniform(low, high + 1.0).floor().min(high),
+        };
+        value as usize
     }
 }
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn factors_are_checked_by_name() {
-        for (factor, why) in [
-            (Factor::Fixed(f64::NAN), "finite"),
-            (Factor::Fixed(0.0), "> 0"),
-            (Factor::Drawn([-0.5, 1.0]), "> 0"),
-            (Factor::Drawn([1.2, 0.8]), "low <= high"),
-            (Factor::Drawn([1.0, f64::INFINITY]), "finite"),
-            (Factor::Fixed(1e3), "at most 100"),
+    fn parameters_are_checked_by_name() {
+        for (parameter, why) in [
+            (Parameter::Fixed(f64::NAN), "finite"),
+            (Parameter::Fixed(0.0), "> 0"),
+            (Parameter::Drawn([-0.5, 1.0]), "> 0"),
+            (Parameter::Drawn([1.2, 0.8]), "low <= high"),
+            (Parameter::Drawn([1.0, f64::INFINITY]), "finite"),
+            (Parameter::Fixed(1e3), "[0, 100]"),
         ] {
-            let err = factor.validate("gamma_scale").unwrap_err().to_string();
+            let err = parameter
+                .validate_factor("gamma_scale")
+                .unwrap_err()
+                .to_string();
             assert!(err.contains("gamma_scale") && err.contains(why), "{err}");
         }
-        assert!(Factor::Drawn([0.8, 1.2]).validate("x").is_ok());
+        assert!(Parameter::Drawn([0.8, 1.2]).validate_factor("x").is_ok());
+        let mass = |p: Parameter| p.validate_within("payload_mass", 0.0, 100.0);
+        assert!(mass(Parameter::Drawn([0.0, 2.0])).is_ok());
+        let err = mass(Parameter::Fixed(-1.0)).unwrap_err().to_string();
+        assert!(err.contains("payload_mass: must lie in [0, 100]"), "{err}");
+        let delay = |p: Parameter| p.validate_whole("torque_delay", 10.0);
+        assert!(delay(Parameter::Drawn([0.0, 3.0])).is_ok());
+        let err = delay(Parameter::Fixed(1.5)).unwrap_err().to_string();
+        assert!(
+            err.contains("torque_delay: must be a whole number"),
+            "{err}"
+        );
     }
 
     #[test]
     fn draws_lie_in_their_range_replay_by_seed_and_a_point_range_is_its_point() {
-        let range = Factor::Drawn([0.8, 1.2]);
-        let a: [f64; 64] = ParameterDraws::new(3).factors(&range);
-        let b: [f64; 64] = ParameterDraws::new(3).factors(&range);
-        assert_eq!(a, b);
+        let range = Parameter::Drawn([0.8, 1.2]);
+        let a: [f64; 64] = ParameterDraws::new(3).values(&range);
+        assert_eq!(a.to_vec(), ParameterDraws::new(3).each(&range, 64));
         assert!(a.iter().all(|f| (0.8..1.2).contains(f)));
-        let c: [f64; 64] = ParameterDraws::new(4).factors(&range);
+        let c: [f64; 64] = ParameterDraws::new(4).values(&range);
         assert_ne!(a, c);
         // A zero-width range is its point, bit for bit, and nominal at 1.
-        let point: [f64; 4] = ParameterDraws::new(3).factors(&Factor::Drawn([1.0, 1.0]));
+        let point: [f64; 4] = ParameterDraws::new(3).values(&Parameter::Drawn([1.0, 1.0]));
         assert_eq!(point, [1.0; 4]);
-        assert!(Factor::Drawn([1.0, 1.0]).is_nominal() && !range.is_nominal());
-        // Serde reads a number as a fixed factor and a pair as a range.
-        let read: Vec<Factor> = serde_json::from_str("[1.5, [0.5, 2.0]]").unwrap();
-        assert_eq!(read, [Factor::Fixed(1.5), Factor::Drawn([0.5, 2.0])]);
+        assert!(Parameter::Drawn([1.0, 1.0]).is_always(1.0) && !range.is_always(1.0));
+        // Serde reads a number as a fixed value and a pair as a range.
+        let read: Vec<Parameter> = serde_json::from_str("[1.5, [0.5, 2.0]]").unwrap();
+        assert_eq!(read, [Parameter::Fixed(1.5), Parameter::Drawn([0.5, 2.0])]);
+    }
+
+    #[test]
+    fn a_whole_number_takes_each_integer_of_its_range_equally_often() {
+        let mut draws = ParameterDraws::new(7);
+        let mut counts = [0usize; 4];
+        for _ in 0..4000 {
+            counts[draws.whole(&Parameter::Drawn([0.0, 3.0]))] += 1;
+        }
+        // Each count is Binomial(4000, 1/4): mean 1000, sd 27; 5 sd either side.
+        assert!(counts.iter().all(|c| c.abs_diff(1000) < 137), "{counts:?}");
+        assert_eq!(draws.whole(&Parameter::Fixed(2.0)), 2);
+        assert_eq!(draws.whole(&Parameter::Drawn([2.0, 2.0])), 2);
     }
 }

@@ -130,8 +130,8 @@ async fn a_randomized_plant_reports_what_it_drew_and_its_model_stays_nominal() {
     );
     // The parameters in process with the same seed are the ones served, and the state says them.
     let mut local = Hyperchaos8d::new(Hyperchaos8dConfig {
-        input_gain: mtlhrl::plant::randomization::Factor::Drawn([1.0, 2.0]),
-        gamma_scale: mtlhrl::plant::randomization::Factor::Fixed(1.1),
+        input_gain: mtlhrl::plant::randomization::Parameter::Drawn([1.0, 2.0]),
+        gamma_scale: mtlhrl::plant::randomization::Parameter::Fixed(1.1),
         ..Default::default()
     })
     .unwrap();

@@ -137,6 +137,20 @@ pub struct ArmLink {
     pub collisions: Vec<Collision>,
 }
 
+impl ArmLink {
+    /// Fixes a body of `mass` with its centre at `com` (this link's frame) and inertia
+    /// `inertia` about it to this link (the parallel-axis theorem, as welded links are merged).
+    pub fn attach(&mut self, mass: f64, com: Vector3<f64>, inertia: Matrix3<f64>) {
+        let own = Inertial {
+            mass: self.mass,
+            com: self.com,
+            inertia: self.inertia,
+        };
+        let merged = own.merged(Inertial { mass, com, inertia });
+        (self.mass, self.com, self.inertia) = (merged.mass, merged.com, merged.inertia);
+    }
+}
+
 /// A checked serial arm: `joints[i]` moves `links[i]`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ArmDescription {

@@ -16,6 +16,7 @@
 
 pub mod clearance;
 pub mod description;
+pub mod parameter_error;
 pub mod rigid_body;
 pub mod robots;
 pub mod sim;
@@ -32,12 +33,14 @@ use crate::error::{Error, Result, check_vector};
 use crate::model::Dynamics;
 use crate::plant::episode::Episode;
 use crate::plant::noise::{GaussianStream, StreamId};
+use crate::plant::randomization::{Parameter, ParameterDraws};
 use crate::plant::{
     ActionBounds, BoxSpace, ContactReport, ErrorCost, NoiseSource, Plant, PlantSpec, Reset,
     ResetOptions, Step, StepInfo, apply_action_bounds, check_timing, tracking_reward,
 };
 use clearance::{ArmGeometry, Clearance};
 use description::{ARM5DOF_URDF, ArmDescription, Chain, JointKind};
+use parameter_error::{Actuator, EpisodeParameters};
 use rigid_body::RigidBodyModel;
 use sim::RapierArm;
 
@@ -247,6 +250,38 @@ pub struct ArmConfig {
     pub contacts: ContactMode,
     /// Static shapes in the arm's workspace (need `contacts` other than `off`).
     pub obstacles: Vec<Obstacle>,
+    /// Parameter error: a payload of this mass at the tip, kg, in [0, 100] (one value, or
+    /// `[low, high]` drawn at every reset, as every parameter-error key).
+    pub payload_mass: Parameter,
+    /// The payload's centre in the tip link's frame, m.
+    #[schema(min_items = 3, max_items = 3)]
+    pub payload_offset: [f64; 3],
+    /// The payload's radius as a solid sphere (its inertia 2/5 m r^2), m, in [0, 1].
+    pub payload_radius: f64,
+    /// Parameter error: the factor on each link's mass (one draw per link).
+    pub link_mass_scale: Parameter,
+    /// Parameter error: the factor on each link's centre of mass (one draw per link).
+    pub link_com_scale: Parameter,
+    /// Parameter error: the factor on each link's inertia about its centre of mass (one draw
+    /// per link).
+    pub link_inertia_scale: Parameter,
+    /// Parameter error: viscous friction added to each joint's, N m s/rad, in [0, 1e3] (one
+    /// draw per joint; the model has the URDF's).
+    pub joint_viscous_friction: Parameter,
+    /// Parameter error: Coulomb friction added to each joint's, N m, in [0, 1e3] (one draw per
+    /// joint).
+    pub joint_coulomb_friction: Parameter,
+    /// Parameter error: the factor on each joint's commanded torque (one draw per joint).
+    pub actuator_gain: Parameter,
+    /// Parameter error: a torque added to each joint's command, as a share of its effort, in
+    /// [-1, 1] (one draw per joint).
+    pub actuator_bias: Parameter,
+    /// Parameter error: control periods between a command and the torque it applies, a whole
+    /// number in [0, 50] (zero torque before the first command arrives).
+    pub torque_delay: Parameter,
+    /// Parameter error: the offset on each joint's measured position, rad (m), in [-1, 1]: the
+    /// observed position error is q_d - (q + bias) (one draw per joint).
+    pub sensor_bias: Parameter,
 }
 
 /// What the arm does with its links' collision shapes.
@@ -329,6 +364,18 @@ impl Default for ArmConfig {
             action_cost: 0.01,
             contacts: ContactMode::Off,
             obstacles: Vec::new(),
+            payload_mass: Parameter::ZERO,
+            payload_offset: [0.0; 3],
+            payload_radius: 0.05,
+            link_mass_scale: Parameter::default(),
+            link_com_scale: Parameter::default(),
+            link_inertia_scale: Parameter::default(),
+            joint_viscous_friction: Parameter::ZERO,
+            joint_coulomb_friction: Parameter::ZERO,
+            actuator_gain: Parameter::default(),
+            actuator_bias: Parameter::ZERO,
+            torque_delay: Parameter::ZERO,
+            sensor_bias: Parameter::ZERO,
         }
     }
 }
@@ -478,7 +525,7 @@ impl ArmConfig {
                 return bad(&field, "dimensions must be at most 1e3 m");
             }
         }
-        Ok(())
+        parameter_error::validate(self)
     }
 
     /// Control steps per episode.
@@ -737,6 +784,15 @@ impl Resolved {
     }
 }
 
+/// The joints of `arm` with Coulomb friction (simulated, not modelled).
+fn dry_friction(arm: &ArmDescription) -> Vec<String> {
+    arm.joints
+        .iter()
+        .filter(|j| j.friction > 0.0)
+        .map(|j| j.name.clone())
+        .collect()
+}
+
 /// The analytic model of the arm's error state e = [q_d - q, q_d' - q'] (DESIGN §3):
 /// `de = [e_v, q_d'' - q''(u)] dt + sigma dW` with q'' the rigid-body forward dynamics and the
 /// control-period noise torques as a diffusion of intensity (var_w + (sigma_a u_i)^2) dt per joint.
@@ -751,6 +807,10 @@ pub struct ArmModel {
     dry_friction: Vec<String>,
     /// The collision geometry, with contacts other than `off`.
     geometry: Option<Arc<ArmGeometry>>,
+    /// The actuators' gain and bias of an episode's true arm (`None`: u is the torque).
+    actuator: Option<Actuator>,
+    /// The parameter-error keys in which the plant differs from this model.
+    parameter_error: Vec<String>,
 }
 
 impl ArmModel {
@@ -771,14 +831,32 @@ impl ArmModel {
                 )?)),
             },
             resolved,
-            dry_friction: arm
-                .joints
-                .iter()
-                .filter(|j| j.friction > 0.0)
-                .map(|j| j.name.clone())
-                .collect(),
+            dry_friction: dry_friction(&arm),
+            actuator: None,
+            parameter_error: parameter_error::unmodelled(config),
             config: config.clone(),
         })
+    }
+
+    /// The model of an episode's true arm: this model on `arm` (the drawn links and friction)
+    /// and `actuator`, nothing left unmodelled but what no draw changes (contacts, Coulomb
+    /// friction).
+    pub fn of_true_arm(&self, arm: &ArmDescription, actuator: &Actuator) -> Self {
+        Self {
+            rigid_body: RigidBodyModel::new(arm, self.config.gravity),
+            dry_friction: dry_friction(arm),
+            actuator: Some(actuator.clone()),
+            parameter_error: Vec::new(),
+            ..self.clone()
+        }
+    }
+
+    /// The joint torques of commands `u`: the actuators' `gain ⊙ u + bias`, or `u` itself.
+    fn torques<'a>(&self, u: &'a [f64]) -> std::borrow::Cow<'a, [f64]> {
+        match &self.actuator {
+            None => u.into(),
+            Some(a) => u.iter().enumerate().map(|(i, u)| a.apply(i, *u)).collect(),
+        }
     }
 
     /// The rigid-body model (M, C q', G).
@@ -808,6 +886,20 @@ impl ArmModel {
 
     fn dof(&self) -> usize {
         self.rigid_body.dof()
+    }
+
+    /// de/d(torque) = [0; -M(q)^-1] at the error state e at time t.
+    fn torque_input(&self, t: f64, e: &[f64]) -> Result<DMatrix<f64>> {
+        let n = self.dof();
+        let (q, _) = self.joint_state(t, e);
+        let m_inv = self
+            .rigid_body
+            .mass_matrix(&q)?
+            .try_inverse()
+            .ok_or_else(|| Error::Numerical("M(q) is singular".into()))?;
+        let mut b = DMatrix::zeros(2 * n, n);
+        b.view_mut((n, 0), (n, n)).copy_from(&(-m_inv));
+        Ok(b)
     }
 
     /// The joint state (q, q') of an error state at time t.
@@ -842,6 +934,12 @@ impl Dynamics for ArmModel {
                 self.dry_friction
             ));
         }
+        out.extend(self.parameter_error.iter().map(|key| {
+            format!(
+                "{key}: the plant's differs from this model's (plant.{key}; an episode's value \
+                 in info.parameters)"
+            )
+        }));
         out
     }
     fn action_dim(&self) -> usize {
@@ -855,7 +953,7 @@ impl Dynamics for ArmModel {
         self.check_point(e, u)?;
         let n = self.dof();
         let (q, v) = self.joint_state(t, e);
-        let acceleration = self.rigid_body.forward_dynamics(&q, &v, u)?;
+        let acceleration = self.rigid_body.forward_dynamics(&q, &v, &self.torques(u))?;
         let [_, _, ad] = self.resolved.reference(t);
         Ok(DVector::from_fn(2 * n, |k, _| {
             if k < n {
@@ -867,13 +965,15 @@ impl Dynamics for ArmModel {
     }
 
     fn diffusion(&self, t: f64, e: &[f64], u: &[f64]) -> Result<DMatrix<f64>> {
-        let b = self.input_matrix(t, e, u)?;
+        self.check_point(e, u)?;
         let c = &self.config;
         let variance = &self.resolved.process_noise_variance;
+        let gain = |i: usize| self.actuator.as_ref().map_or(1.0, |a| a.gain[i]);
+        // The actuator noise rides on the applied torque, the process noise on none.
         let scale = DVector::from_fn(self.dof(), |i, _| {
-            ((variance[i] + (c.actuator_noise_std * u[i]).powi(2)) * c.dt).sqrt()
+            ((variance[i] + (c.actuator_noise_std * gain(i) * u[i]).powi(2)) * c.dt).sqrt()
         });
-        Ok(b * DMatrix::from_diagonal(&scale))
+        Ok(self.torque_input(t, e)? * DMatrix::from_diagonal(&scale))
     }
 
     fn jacobians(&self, t: f64, e: &[f64], u: &[f64]) -> Result<(DMatrix<f64>, DMatrix<f64>)> {
@@ -895,17 +995,11 @@ impl Dynamics for ArmModel {
 
     fn input_matrix(&self, t: f64, e: &[f64], u: &[f64]) -> Result<DMatrix<f64>> {
         self.check_point(e, u)?;
-        let n = self.dof();
-        // de_v/du = -M(q)^-1.
-        let (q, _) = self.joint_state(t, e);
-        let m_inv = self
-            .rigid_body
-            .mass_matrix(&q)?
-            .try_inverse()
-            .ok_or_else(|| Error::Numerical("M(q) is singular".into()))?;
-        let mut b = DMatrix::zeros(2 * n, n);
-        b.view_mut((n, 0), (n, n)).copy_from(&(-m_inv));
-        Ok(b)
+        let b = self.torque_input(t, e)?;
+        Ok(match &self.actuator {
+            None => b,
+            Some(a) => b * DMatrix::from_diagonal(&DVector::from_column_slice(&a.gain)),
+        })
     }
 
     fn as_any(&self) -> &dyn std::any::Any {
@@ -969,6 +1063,14 @@ pub struct Arm {
     geometry: Option<ArmGeometry>,
     /// The closest pair now, and the episode's steps that ended in contact.
     contact: Option<(Clearance, usize)>,
+    /// The stream the episodes' true parameters are drawn from.
+    draws: ParameterDraws,
+    /// This episode's true parameters (`None`: the plant is its model).
+    parameters: Option<EpisodeParameters>,
+    /// The model of this episode's true arm (the nominal model without parameter error).
+    truth: Arc<ArmModel>,
+    /// The commands on their way to the actuators (`torque_delay` of them).
+    pending: std::collections::VecDeque<Vec<f64>>,
 }
 
 impl Arm {
@@ -1027,7 +1129,7 @@ impl Arm {
                     scale: config.sensor_noise_variance.sqrt(),
                 },
             ],
-            unmodelled: Vec::new(),
+            unmodelled: parameter_error::unmodelled(&config),
         };
         let geometry = match config.contacts {
             ContactMode::Off => None,
@@ -1057,7 +1159,11 @@ impl Arm {
             sim,
             arm,
             spec,
+            truth: model.clone(),
             model,
+            draws: ParameterDraws::new(0),
+            parameters: None,
+            pending: Default::default(),
             episode: Episode::default(),
             streams: Streams::new(0),
             observation: vec![0.0; 4 * n],
@@ -1120,7 +1226,10 @@ impl Arm {
         let mut obs = Vec::with_capacity(4 * n);
         for i in 0..2 * n {
             let e = if i < n {
-                qd[i] - self.q[i]
+                match &self.parameters {
+                    Some(p) => qd[i] - (self.q[i] + p.sensor_bias[i]),
+                    None => qd[i] - self.q[i],
+                }
             } else {
                 vd[i - n] - self.v[i - n]
             };
@@ -1159,7 +1268,7 @@ impl Arm {
                     between: closest.between.clone(),
                     steps_in_contact: *steps_in_contact,
                 }),
-            parameters: None,
+            parameters: self.parameters.as_ref().map(|p| p.report(&self.config)),
         }
     }
 }
@@ -1199,10 +1308,24 @@ impl Plant for Arm {
         };
         if let Some(seed) = self.episode.begin(seed) {
             self.streams = Streams::new(seed);
+            self.draws = ParameterDraws::new(seed);
         }
+        if let Some(parameter_seed) = options.parameter_seed {
+            self.draws = ParameterDraws::new(parameter_seed);
+        }
+        let true_arm = if self.spec.unmodelled.is_empty() {
+            None
+        } else {
+            let drawn = EpisodeParameters::draw(&self.config, &self.arm, &mut self.draws);
+            let arm = drawn.true_arm(&self.config, &self.arm);
+            self.truth = Arc::new(self.model.of_true_arm(&arm, &drawn.actuator));
+            self.pending = std::iter::repeat_n(vec![0.0; n], drawn.torque_delay).collect();
+            self.parameters = Some(drawn);
+            Some(arm)
+        };
         // A fresh world per episode: nothing of the previous one (solver state) carries over.
         self.sim = RapierArm::new(
-            &self.arm,
+            true_arm.as_ref().unwrap_or(&self.arm),
             self.config.gravity,
             self.config.dt / self.config.substeps as f64,
             &q0,
@@ -1228,13 +1351,25 @@ impl Plant for Arm {
         let model = self.model.clone();
         let resolved = model.resolved();
         let c = &self.config;
+        // The command that reaches the actuators now: this one, or one `torque_delay` periods old.
+        let command = match &self.parameters {
+            Some(p) if p.torque_delay > 0 => {
+                self.pending.push_back(applied[..n].to_vec());
+                self.pending
+                    .pop_front()
+                    .expect("torque_delay commands pending")
+            }
+            _ => applied[..n].to_vec(),
+        };
+        let actuator = self.parameters.as_ref().map(|p| &p.actuator);
         // One draw per joint and period from each stream, whatever the scales, so that setting one
         // scale to 0 leaves the other noises' draws as they were.
         let torque: Vec<f64> = (0..n)
             .map(|i| {
                 let xi = self.streams.actuator.standard_normal();
                 let w = self.streams.process.standard_normal();
-                applied[i] * (1.0 + c.actuator_noise_std * xi)
+                let noisy = command[i] * (1.0 + c.actuator_noise_std * xi);
+                actuator.map_or(noisy, |a| a.apply(i, noisy))
                     + resolved.process_noise_variance[i].sqrt() * w
             })
             .collect();
@@ -1291,6 +1426,10 @@ impl Plant for Arm {
 
     fn dynamics(&self) -> Arc<dyn Dynamics> {
         self.model.clone()
+    }
+
+    fn true_dynamics(&self) -> Arc<dyn Dynamics> {
+        self.truth.clone()
     }
 }
 
