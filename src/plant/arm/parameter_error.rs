@@ -403,9 +403,9 @@ mod tests {
             // velocity errors; the positions' off by the bias.
             assert_eq!(x.info.state, y.info.state);
             assert_eq!(x.observation[5..], y.observation[5..]);
-            for i in 0..5 {
-                let unbiased = y.observation[i] + bias[i];
-                assert!((unbiased - x.observation[i]).abs() < 1e-12);
+            for (i, b) in bias.iter().enumerate() {
+                // One rounding of each of qd - (q + b) and + b: within 1e-12 of qd - q.
+                assert!((y.observation[i] + b - x.observation[i]).abs() < 1e-12);
             }
         }
         // A reset with the seed draws the same; without one, the stream's next values.
