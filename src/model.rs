@@ -51,9 +51,29 @@ pub trait Dynamics: Send + Sync {
     }
 
     /// What the simulation does that this model leaves out, one line each (the arm's contact
-    /// forces with `contacts = "simulate"`); empty when the model covers the plant's dynamics.
+    /// forces with `contacts = "simulate"`, the keys of a parameter error); empty when the model
+    /// covers the plant's dynamics.
     fn unmodelled(&self) -> Vec<String> {
         Vec::new()
+    }
+
+    /// Control periods between a command and the effort it applies (a delayed plant's true
+    /// model; 0 for every nominal model).
+    fn command_delay(&self) -> usize {
+        0
+    }
+
+    /// What an oracle law acts on at time `t` for `observation`, knowing the true plant: the
+    /// time and observation it should see. `pending` are the commands sent and not yet applied
+    /// ([`Dynamics::command_delay`] of them, oldest first). The default: the observation itself.
+    fn oracle_view(
+        &self,
+        t: f64,
+        observation: &[f64],
+        pending: &[Vec<f64>],
+    ) -> Result<(f64, Vec<f64>)> {
+        let _ = pending;
+        Ok((t, observation.to_vec()))
     }
 
     /// The concrete model, for controllers that need more than the SDE (in process only).

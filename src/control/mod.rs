@@ -4,6 +4,7 @@
 pub mod computed_torque;
 pub mod feedback_lqr;
 
+use std::collections::VecDeque;
 use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
@@ -133,7 +134,7 @@ fn model_based(
         true => plant.true_dynamics(),
         false => plant.dynamics(),
     };
-    let law = build_model_based(name, model, &spec.action_space, spec.dt, config)?;
+    let law = build_model_based(name, model.clone(), &spec.action_space, spec.dt, config)?;
     if !config.oracle {
         return Ok(law);
     }
@@ -142,31 +143,51 @@ fn model_based(
         space: spec.action_space.clone(),
         control_period: spec.dt,
         config: config.clone(),
+        truth: model,
+        pending: VecDeque::new(),
         law,
     }))
 }
 
 /// A model-based law on each episode's true plant (`[controller] oracle = true`): rebuilt at
 /// every reset on the parameters the plant drew, the anchor of what the law does with a perfect
-/// model of a randomized plant.
+/// model of a randomized plant. It acts on the true model's [`Dynamics::oracle_view`] of each
+/// observation: on a delayed plant, the state its command will meet (a predictor over the
+/// commands still on their way, which it keeps).
 struct Oracle {
     name: String,
     space: BoxSpace,
     control_period: f64,
     config: ControllerConfig,
+    truth: Arc<dyn Dynamics>,
+    /// The commands sent and not yet applied, oldest first.
+    pending: VecDeque<Vec<f64>>,
     law: Box<dyn Controller>,
 }
 
 impl Controller for Oracle {
     fn reset(&mut self, seed: u64) {
+        // The plant's queue starts with no effort.
+        let delay = self.truth.command_delay();
+        self.pending = std::iter::repeat_n(vec![0.0; self.space.dim()], delay).collect();
         self.law.reset(seed);
     }
 
     fn act(&mut self, observation: &[f64], time: f64) -> Result<Vec<f64>> {
-        self.law.act(observation, time)
+        let pending = self.pending.make_contiguous();
+        let (time, observation) = self.truth.oracle_view(time, observation, pending)?;
+        let action = self.law.act(&observation, time)?;
+        if !self.pending.is_empty() {
+            self.pending.pop_front();
+            self.pending.push_back(action.clone());
+        }
+        Ok(action)
     }
 
     fn applied(&mut self, action: &[f64]) {
+        if let Some(last) = self.pending.back_mut() {
+            last.copy_from_slice(action);
+        }
         self.law.applied(action);
     }
 
@@ -175,6 +196,7 @@ impl Controller for Oracle {
     }
 
     fn episode_model(&mut self, truth: Arc<dyn Dynamics>) -> Result<()> {
+        self.truth = truth.clone();
         self.law = build_model_based(
             &self.name,
             truth,

@@ -200,6 +200,8 @@ pub struct Hyperchaos8dModel {
     input_gain: [f64; N],
     target: [f64; N],
     sigma: f64,
+    /// The parameter-error keys in which the plant differs from this model.
+    parameter_error: Vec<String>,
 }
 
 impl Hyperchaos8dModel {
@@ -210,6 +212,7 @@ impl Hyperchaos8dModel {
             input_gain: [1.0; N],
             target: config.target,
             sigma: config.process_noise_variance.sqrt(),
+            parameter_error: config.unmodelled(),
         }
     }
 
@@ -219,6 +222,7 @@ impl Hyperchaos8dModel {
         Self {
             gamma: std::array::from_fn(|i| self.gamma[i] * gamma_factors[i]),
             input_gain: std::array::from_fn(|i| self.input_gain[i] * gain_factors[i]),
+            parameter_error: Vec::new(),
             ..self.clone()
         }
     }
@@ -281,6 +285,9 @@ impl Hyperchaos8dModel {
 impl Dynamics for Hyperchaos8dModel {
     fn state_dim(&self) -> usize {
         N
+    }
+    fn unmodelled(&self) -> Vec<String> {
+        crate::plant::randomization::unmodelled_lines(&self.parameter_error)
     }
     fn action_dim(&self) -> usize {
         N

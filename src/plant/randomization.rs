@@ -109,6 +109,18 @@ impl Parameter {
     }
 }
 
+/// The lines a nominal model's `unmodelled` gives for these parameter-error keys.
+pub fn unmodelled_lines(keys: &[String]) -> Vec<String> {
+    keys.iter()
+        .map(|key| {
+            format!(
+                "{key}: the plant's differs from this model's (plant.{key}, fixed or drawn at \
+                 every reset; an episode's values in info.parameters)"
+            )
+        })
+        .collect()
+}
+
 /// The stream an episode's parameters are drawn from, continued across resets without a seed
 /// as the noise streams are.
 #[derive(Clone, Debug)]

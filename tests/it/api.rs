@@ -167,9 +167,47 @@ async fn a_randomized_plant_reports_what_it_drew_and_its_model_stays_nominal() {
     let (_, randomized) = post(&r, "/v1/plants/hyperchaos8d/model", query(config)).await;
     let (_, nominal) = post(&r, "/v1/plants/hyperchaos8d/model", query(json!({}))).await;
     assert_eq!(randomized["drift"], nominal["drift"]);
+    // ... and names what it leaves out.
+    let named = |reply: &Value| -> Vec<String> {
+        let lines = reply["unmodelled"].as_array().cloned().unwrap_or_default();
+        lines
+            .iter()
+            .map(|l| l.as_str().unwrap().split(':').next().unwrap().to_string())
+            .collect()
+    };
+    assert_eq!(named(&randomized), ["gamma_scale", "input_gain"]);
+    assert!(named(&nominal).is_empty());
     // A nominal plant's replies carry neither (the document's replies are unchanged).
     let (_, plain) = post(&r, "/v1/envs", json!({"plant": "hyperchaos8d", "seed": 4})).await;
     assert!(plain["spec"].get("unmodelled").is_none() && plain["info"].get("parameters").is_none());
+    // The arm's keys alike: a payload drawn, a delay fixed, served as in process.
+    let arm = json!({"payload_mass": [0.5, 2.0], "torque_delay": 2});
+    let (status, created) = post(
+        &r,
+        "/v1/envs",
+        json!({"plant": "arm5dof", "seed": 4, "config": arm}),
+    )
+    .await;
+    assert_eq!(status, StatusCode::CREATED, "{created}");
+    assert_eq!(
+        created["spec"]["unmodelled"],
+        json!(["payload_mass", "torque_delay"])
+    );
+    let table: toml::Table = serde_json::from_value(arm.clone()).unwrap();
+    let mut local = mtlhrl::plant::build_plant("arm5dof", &table).unwrap();
+    let drawn = local
+        .reset(Some(4), &ResetOptions::default())
+        .unwrap()
+        .info
+        .parameters;
+    assert_eq!(
+        created["info"]["parameters"],
+        serde_json::to_value(&drawn).unwrap()
+    );
+    assert_eq!(created["info"]["parameters"]["torque_delay"], json!([2.0]));
+    let query = json!({"states": [vec![0.1; 10]], "actions": [vec![1.0; 5]], "quantities": ["drift"], "config": arm});
+    let (_, model) = post(&r, "/v1/plants/arm5dof/model", query).await;
+    assert_eq!(named(&model), ["payload_mass", "torque_delay"]);
 }
 
 #[tokio::test]

@@ -809,6 +809,10 @@ pub struct ArmModel {
     geometry: Option<Arc<ArmGeometry>>,
     /// The actuators' gain and bias of an episode's true arm (`None`: u is the torque).
     actuator: Option<Actuator>,
+    /// The torque delay of an episode's true arm, control periods.
+    command_delay: usize,
+    /// The position sensors' offset of an episode's true arm.
+    sensor_bias: Option<Vec<f64>>,
     /// The parameter-error keys in which the plant differs from this model.
     parameter_error: Vec<String>,
 }
@@ -833,19 +837,23 @@ impl ArmModel {
             resolved,
             dry_friction: dry_friction(&arm),
             actuator: None,
+            command_delay: 0,
+            sensor_bias: None,
             parameter_error: parameter_error::unmodelled(config),
             config: config.clone(),
         })
     }
 
     /// The model of an episode's true arm: this model on `arm` (the drawn links and friction)
-    /// and `actuator`, nothing left unmodelled but what no draw changes (contacts, Coulomb
-    /// friction).
-    pub fn of_true_arm(&self, arm: &ArmDescription, actuator: &Actuator) -> Self {
+    /// with the drawn actuators, torque delay and sensor bias, nothing left unmodelled but
+    /// what no draw changes (contacts, Coulomb friction).
+    pub fn of_true_arm(&self, arm: &ArmDescription, drawn: &EpisodeParameters) -> Self {
         Self {
             rigid_body: RigidBodyModel::new(arm, self.config.gravity),
             dry_friction: dry_friction(arm),
-            actuator: Some(actuator.clone()),
+            actuator: Some(drawn.actuator.clone()),
+            command_delay: drawn.torque_delay,
+            sensor_bias: Some(drawn.sensor_bias.clone()),
             parameter_error: Vec::new(),
             ..self.clone()
         }
@@ -934,12 +942,9 @@ impl Dynamics for ArmModel {
                 self.dry_friction
             ));
         }
-        out.extend(self.parameter_error.iter().map(|key| {
-            format!(
-                "{key}: the plant's differs from this model's (plant.{key}; an episode's value \
-                 in info.parameters)"
-            )
-        }));
+        out.extend(crate::plant::randomization::unmodelled_lines(
+            &self.parameter_error,
+        ));
         out
     }
     fn action_dim(&self) -> usize {
@@ -947,6 +952,53 @@ impl Dynamics for ArmModel {
     }
     fn noise_dim(&self) -> usize {
         self.dof()
+    }
+    fn command_delay(&self) -> usize {
+        self.command_delay
+    }
+
+    fn oracle_view(
+        &self,
+        t: f64,
+        observation: &[f64],
+        pending: &[Vec<f64>],
+    ) -> Result<(f64, Vec<f64>)> {
+        let n = self.dof();
+        check_vector("observation", observation, 4 * n)?;
+        // The error without the sensors' offset (the observed one is q_d - (q + bias)) ...
+        let mut e = observation[..2 * n].to_vec();
+        for (e, bias) in e.iter_mut().zip(self.sensor_bias.iter().flatten()) {
+            *e += bias;
+        }
+        if pending.is_empty() {
+            let mut view = observation.to_vec();
+            view[..2 * n].copy_from_slice(&e);
+            return Ok((t, view));
+        }
+        // ... carried by the model over the commands still on their way, to the time the next
+        // one takes effect, substep by substep as rapier integrates (semi-implicit Euler: the
+        // velocity first, the position with the new velocity).
+        let c = &self.config;
+        let h = c.dt / c.substeps as f64;
+        let (mut q, mut v) = self.joint_state(t, &e);
+        let mut time = t;
+        for u in pending {
+            let torques = self.torques(u);
+            for _ in 0..c.substeps {
+                let acceleration = self.rigid_body.forward_dynamics(&q, &v, &torques)?;
+                for i in 0..n {
+                    v[i] += h * acceleration[i];
+                    q[i] += h * v[i];
+                }
+                time += h;
+            }
+        }
+        let [qd, vd, _] = self.resolved.reference(time);
+        let mut view: Vec<f64> = (0..n).map(|i| qd[i] - q[i]).collect();
+        view.extend((0..n).map(|i| vd[i] - v[i]));
+        view.extend(qd);
+        view.extend(vd);
+        Ok((time, view))
     }
 
     fn drift(&self, t: f64, e: &[f64], u: &[f64]) -> Result<DVector<f64>> {
@@ -1318,7 +1370,7 @@ impl Plant for Arm {
         } else {
             let drawn = EpisodeParameters::draw(&self.config, &self.arm, &mut self.draws);
             let arm = drawn.true_arm(&self.config, &self.arm);
-            self.truth = Arc::new(self.model.of_true_arm(&arm, &drawn.actuator));
+            self.truth = Arc::new(self.model.of_true_arm(&arm, &drawn));
             self.pending = std::iter::repeat_n(vec![0.0; n], drawn.torque_delay).collect();
             self.parameters = Some(drawn);
             Some(arm)

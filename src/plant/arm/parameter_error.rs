@@ -333,11 +333,9 @@ mod tests {
         }
         // The episode's model is the model of that arm with those actuators; the nominal
         // model names what it leaves out.
-        let actuator = Actuator {
-            gain: gain.clone(),
-            bias: bias.clone(),
-        };
-        let by_hand = plant.model.of_true_arm(&arm, &actuator);
+        let by_hand = plant
+            .model
+            .of_true_arm(&arm, plant.parameters.as_ref().unwrap());
         let (e, u) = (
             [0.1, -0.2, 0.05, 0.0, 0.3, 0.5, 0.1, -0.4, 0.2, 0.0],
             [1.0; 5],
@@ -462,6 +460,69 @@ mod tests {
             );
             assert_eq!(x.info.state, y.info.state, "step {k}");
         }
+    }
+
+    #[test]
+    fn the_oracles_view_is_the_unbiased_error_its_command_will_meet() {
+        let config = ArmConfig {
+            torque_delay: Parameter::Fixed(3.0),
+            sensor_bias: Parameter::Fixed(0.02),
+            payload_mass: Parameter::Fixed(1.0),
+            disturbance_scale: 0.0,
+            ..quiet()
+        };
+        let mut plant = Arm::new("arm5dof", config).unwrap();
+        let mut observation = plant
+            .reset(Some(2), &ResetOptions::default())
+            .unwrap()
+            .observation;
+        let truth = plant.true_dynamics();
+        assert_eq!(truth.command_delay(), 3);
+        // The commands sent so far, behind the three periods of no effort the plant starts with.
+        let mut sent = vec![vec![0.0; 5]; 3];
+        for k in 0..4 {
+            let pending = sent[sent.len() - 3..].to_vec();
+            let t = plant.info().unwrap().time;
+            let (at, view) = truth.oracle_view(t, &observation, &pending).unwrap();
+            // The next three steps apply the pending commands, whatever is sent meanwhile.
+            let mut step = None;
+            for j in 0..3 {
+                let command = vec![10.0 - (3 * k + j) as f64, 4.0, -3.0, 1.0, 0.5];
+                step = Some(plant.step(&command).unwrap());
+                sent.push(command);
+            }
+            let step = step.unwrap();
+            let (state, reference) = (&step.info.state, &step.info.reference);
+            assert!((step.info.time - at).abs() < 1e-12);
+            // The model integrated as rapier integrates, against rapier, over 30 ms: within
+            // 1e-4 rad and 5e-3 rad/s (the rigid-body model's and the multibody's arithmetic
+            // differ), where the error itself moves by 0.1 to 1 rad/s: the view is the error
+            // the command will meet, not the one observed.
+            let (mut missed, mut moved) = (0.0, 0.0);
+            for i in 0..5 {
+                let q_missed = (view[i] - (reference[i] - state[i])).abs();
+                let v_missed = (view[5 + i] - step.observation[5 + i]).abs();
+                assert!(
+                    q_missed < 1e-4 && v_missed < 5e-3,
+                    "k {k} joint {i}: {q_missed} rad, {v_missed} rad/s"
+                );
+                missed += v_missed;
+                moved += (step.observation[5 + i] - observation[5 + i]).abs();
+            }
+            assert!(missed < 0.02 * moved, "k {k}: {missed} of {moved} rad/s");
+            observation = step.observation;
+        }
+        // Without a delay or a bias the view is the observation.
+        let mut nominal = Arm::new("arm5dof", quiet()).unwrap();
+        let observation = nominal
+            .reset(Some(2), &ResetOptions::default())
+            .unwrap()
+            .observation;
+        let model = nominal.true_dynamics();
+        assert_eq!(
+            model.oracle_view(0.0, &observation, &[]).unwrap(),
+            (0.0, observation)
+        );
     }
 
     #[test]
