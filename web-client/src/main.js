@@ -24,8 +24,18 @@ const COLORS = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e', '#17becf'
 const ARM_QUIET = { process_noise_variance: 0, actuator_noise_std: 0, sensor_noise_variance: 0 };
 const QUIET = { arm5dof: ARM_QUIET, arm: ARM_QUIET, hyperchaos8d: { process_noise_variance: 0 } };
 const CALM = { arm5dof: { disturbance_amplitude: 0 }, arm: { disturbance_amplitude: 0 }, hyperchaos8d: {} };
-// The model-error choices for hyperchaos8d: plant keys of parameter error, drawn at every reset.
-const MODEL_ERRORS = { none: {}, gamma: { gamma_scale: [0.8, 1.2] }, gain: { input_gain: [1.0, 2.0] } };
+// The model-error choices per plant: a label and plant keys of parameter error, drawn at every
+// reset (the scenarios of docs/results.md).
+const ARM_ERRORS = {
+  none: ['none', {}],
+  payload: ['payload 0–2 kg, links ±20 %, friction', { payload_mass: [0, 2], link_mass_scale: [0.8, 1.2], joint_viscous_friction: [0, 0.5] }],
+  delay: ['… and a torque delay of 1–2 periods', { payload_mass: [0, 2], link_mass_scale: [0.8, 1.2], joint_viscous_friction: [0, 0.5], torque_delay: [1, 2] }],
+};
+const MODEL_ERRORS = {
+  hyperchaos8d: { none: ['none', {}], gamma: ['gamma ±20 %', { gamma_scale: [0.8, 1.2] }], gain: ['actuators ×[1, 2]', { input_gain: [1.0, 2.0] }] },
+  arm5dof: ARM_ERRORS,
+  arm: ARM_ERRORS,
+};
 // The paper's arm's joints by their role; another robot's by their URDF names.
 const ARM5DOF_JOINTS = ['base yaw', 'shoulder pitch', 'elbow pitch', 'wrist pitch', 'wrist roll'];
 const isArm = (plant) => plant === 'arm5dof' || plant === 'arm';
@@ -458,7 +468,7 @@ async function startEpisode(playing = false) {
     ...($('noise').checked ? {} : QUIET[plant]),
     ...($('disturbance').checked ? {} : CALM[plant]),
     ...(isArm(plant) && $('contacts').checked ? { contacts: 'report' } : {}),
-    ...(plant === 'hyperchaos8d' ? MODEL_ERRORS[$('model-error').value] : {}),
+    ...(MODEL_ERRORS[plant]?.[$('model-error').value]?.[1] ?? {}),
   };
   view.stream?.abort();
   if (view.envId) await call('DELETE', `/v1/envs/${view.envId}`).catch(() => {});
@@ -561,7 +571,13 @@ const plantControllers = {};
 async function fillControllers() {
   const plant = $('plant').value;
   $('robot-choice').hidden = plant !== 'arm';
-  $('error-choice').hidden = plant !== 'hyperchaos8d';
+  const errors = MODEL_ERRORS[plant];
+  $('error-choice').hidden = !errors;
+  if (errors && $('model-error').dataset.plant !== plant) {
+    // The choices of this plant, `none` first.
+    $('model-error').replaceChildren(...Object.entries(errors).map(([value, [label]]) => new Option(label, value)));
+    $('model-error').dataset.plant = plant;
+  }
   // A failed request is asked again next time, not kept.
   plantControllers[plant] ??= json('GET', `/v1/plants/${plant}`).then((d) => d.controllers.map((c) => c.name))
     .catch((e) => { delete plantControllers[plant]; throw e; });

@@ -215,6 +215,15 @@ async function main() {
     const ur5File = 'example-robot-data/robots/ur_description/urdf/ur5_robot.urdf';
     assert.ok((await api(url, '/v1/urdf-files')).files.includes(ur5File));
     const fileBlue = await drawnRobot(`file:${ur5File}`, 6, 'the UR5 file', 'web-urdf-file.png');
+    // (d'') The arms' model errors: a torque delay drawn, shown as the server has it.
+    await page.selectOption('#model-error', 'delay');
+    await page.click('#start');
+    await page.waitForFunction(() => !document.getElementById('parameters').hidden);
+    const delayEnv = await page.evaluate(() => window.mtlhrl.envId);
+    const delay = (await api(url, `/v1/envs/${delayEnv}/state`)).parameters.torque_delay[0];
+    const delayText = await page.textContent('#parameters');
+    assert.ok([1, 2].includes(delay) && delayText.includes(`torque_delay [${delay.toPrecision(3)}]`), delayText);
+    await page.selectOption('#model-error', 'none');
 
     // (e) hyperchaos8d: 8 state series, plotted.
     await page.selectOption('#plant', 'hyperchaos8d');

@@ -97,6 +97,14 @@ pub struct MtlhrlConfig {
     /// Both levels' networks also see the time, as `t / horizon` (the arm's disturbance window
     /// is a function of time its observation does not reveal).
     pub time_input: bool,
+    /// Both levels' networks also see the model's error: the observed error's one-step change
+    /// less the model's prediction `f(e, u) dt`, per unit time, low-pass filtered with
+    /// `model_error_time_constant` (0 at each episode's start). Under parameter error it is
+    /// what the nominal model misses — an actuator's gain times u, a delayed torque — which a
+    /// memoryless policy cannot otherwise see.
+    pub model_error_input: bool,
+    /// The filter's time constant, s (> 0).
+    pub model_error_time_constant: f64,
     /// Running observation normalization of both levels' network inputs (the statistics are
     /// saved in checkpoints and frozen into the greedy policy).
     pub normalize_observations: bool,
@@ -169,6 +177,8 @@ impl Default for MtlhrlConfig {
             scale_weight: 1.0,
             action_repeat: 1,
             time_input: false,
+            model_error_input: false,
+            model_error_time_constant: 0.1,
             normalize_observations: true,
             actor_delay: 2000,
             kl_limit: Some(0.01),
@@ -208,6 +218,10 @@ impl MtlhrlConfig {
         let fail = |what: &str| Err(Error::Config(format!("mtlhrl: {what}")));
         if self.high_period == 0 || self.high_period > 100_000 {
             return fail("high_period must be in 1..=100000");
+        }
+        let tau = self.model_error_time_constant;
+        if !(tau.is_finite() && tau > 0.0 && tau <= 1e3) {
+            return fail("model_error_time_constant must be in (0, 1e3] s");
         }
         if self.action_repeat == 0 || self.action_repeat > 1000 {
             return fail("action_repeat must be in 1..=1000");

@@ -10,7 +10,7 @@ use crate::learn::residual::ActionMap;
 use crate::learn::{batch, cpu, values};
 use crate::model::Dynamics;
 
-use super::layout::{Layout, Segment, normalized, observed_error, segment_due};
+use super::layout::{Layout, ModelErrorFilter, Segment, normalized, observed_error, segment_due};
 
 /// The greedy hierarchical policy: a new high output every T_h steps, the low level every step.
 pub struct HierarchicalController {
@@ -24,12 +24,17 @@ pub struct HierarchicalController {
     pub(super) held: Option<(Vec<f64>, usize)>,
     pub(super) action_repeat: usize,
     pub(super) observation_norm: Option<RunningNorm>,
+    pub(super) model_error: ModelErrorFilter,
+    /// The last step's time, error and action, for the model's error at the next.
+    pub(super) last_step: Option<(f64, Vec<f64>, Vec<f64>)>,
 }
 
 impl Controller for HierarchicalController {
     fn reset(&mut self, seed: u64) {
         self.segment = None;
         self.held = None;
+        self.model_error.reset();
+        self.last_step = None;
         self.actions.reset(seed);
     }
 
@@ -40,7 +45,13 @@ impl Controller for HierarchicalController {
         let e = observed_error(self.model.as_ref(), plant_observation)?;
         let plain = cpu();
         let o = l.obs_dim;
-        let observation = &l.observation_input(plant_observation, time);
+        if let Some((then, last_e, last_u)) = &self.last_step {
+            let step = (&last_e[..], &last_u[..], &e[..]);
+            self.model_error
+                .update(self.model.as_ref(), *then, time - then, step)?;
+        }
+        let observation =
+            &l.observation_input(plant_observation, time, self.model_error.estimate());
         let normalized_observation =
             normalized(self.observation_norm.as_ref(), observation.to_vec(), o);
         if let Some(high) = &self.high
@@ -70,10 +81,21 @@ impl Controller for HierarchicalController {
             }
             None => Vec::new(),
         };
-        self.actions.act(
+        let action = self.actions.act(
             plant_observation,
             time,
             &self.layout.compose(&high_output, &low),
-        )
+        )?;
+        if self.model_error.estimate().is_empty() {
+            return Ok(action);
+        }
+        self.last_step = Some((time, e, action.clone()));
+        Ok(action)
+    }
+
+    fn applied(&mut self, action: &[f64]) {
+        if let Some((_, _, last)) = self.last_step.as_mut() {
+            last.copy_from_slice(action);
+        }
     }
 }

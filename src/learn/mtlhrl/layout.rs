@@ -50,9 +50,11 @@ pub(super) struct Hold {
 pub(super) struct Layout {
     /// Dimension of the plant's observation.
     pub(super) plant_obs_dim: usize,
-    /// Dimension of the networks' observation: the plant's, and `t / horizon` with
-    /// `time_input`.
+    /// Dimension of the networks' observation: the plant's, the model's error with
+    /// `model_error_input`, and `t / horizon` with `time_input`.
     pub(super) obs_dim: usize,
+    /// Dimension of the model's error input (the error state's, or 0).
+    pub(super) model_error_dim: usize,
     /// `1 / horizon` with `time_input`.
     pub(super) time_scale: Option<f64>,
     /// Dimension of the error state (the observation's leading components).
@@ -98,7 +100,18 @@ impl Layout {
         };
         Ok(Self {
             plant_obs_dim: obs_dim,
-            obs_dim: obs_dim + usize::from(config.time_input),
+            obs_dim: obs_dim
+                + usize::from(config.time_input)
+                + if config.model_error_input {
+                    state_dim
+                } else {
+                    0
+                },
+            model_error_dim: if config.model_error_input {
+                state_dim
+            } else {
+                0
+            },
             time_scale: config.time_input.then(|| 1.0 / spec.horizon),
             state_dim,
             action_dim,
@@ -110,11 +123,24 @@ impl Layout {
         })
     }
 
-    /// The networks' observation of a plant observation at `time`.
-    pub(super) fn observation_input(&self, observation: &[f64], time: f64) -> Vec<f64> {
+    /// The networks' observation of a plant observation at `time` with the model's error
+    /// estimate `model_error` (empty without `model_error_input`).
+    pub(super) fn observation_input(
+        &self,
+        observation: &[f64],
+        time: f64,
+        model_error: &[f64],
+    ) -> Vec<f64> {
         let mut input = observation.to_vec();
+        input.extend_from_slice(model_error);
         input.extend(self.time_scale.map(|s| time * s));
         input
+    }
+
+    /// The leading columns of the networks' observation that the running norm normalizes:
+    /// the plant's observation and the model's error.
+    pub(super) fn normalized_dim(&self) -> usize {
+        self.plant_obs_dim + self.model_error_dim
     }
 
     /// The low level's network input: observation and goal input.
@@ -178,6 +204,54 @@ pub(super) struct Rows {
     pub(super) errors: Vec<f64>,
     pub(super) times: Vec<f64>,
     pub(super) bases: Vec<f64>,
+}
+
+/// The model's error as the networks see it: `r = (e' - e) / dt - f(t, e, u)` of each step,
+/// low-pass filtered (`d <- d + a (r - d)`, `a = dt / (tau + dt)`), 0 at the episode's start.
+#[derive(Clone, Debug)]
+pub(super) struct ModelErrorFilter {
+    /// The filter's gain a (none without `model_error_input`).
+    gain: Option<f64>,
+    estimate: Vec<f64>,
+}
+
+impl ModelErrorFilter {
+    pub(super) fn new(config: &MtlhrlConfig, layout: &Layout, dt: f64) -> Self {
+        let tau = config.model_error_time_constant;
+        Self {
+            gain: config.model_error_input.then(|| dt / (tau + dt)),
+            estimate: vec![0.0; layout.model_error_dim],
+        }
+    }
+
+    /// The estimate now (empty without `model_error_input`).
+    pub(super) fn estimate(&self) -> &[f64] {
+        &self.estimate
+    }
+
+    /// Starts an episode: the estimate at 0.
+    pub(super) fn reset(&mut self) {
+        self.estimate.fill(0.0);
+    }
+
+    /// Takes in the step from error `e` at `time` under action `u` to `next_e`, `dt` later.
+    pub(super) fn update(
+        &mut self,
+        model: &dyn Dynamics,
+        time: f64,
+        dt: f64,
+        (e, u, next_e): (&[f64], &[f64], &[f64]),
+    ) -> Result<()> {
+        let Some(gain) = self.gain else {
+            return Ok(());
+        };
+        let drift = model.drift(time, e, u)?;
+        for (i, d) in self.estimate.iter_mut().enumerate() {
+            let residual = (next_e[i] - e[i]) / dt - drift[i];
+            *d += gain * (residual - *d);
+        }
+        Ok(())
+    }
 }
 
 /// A new high output is due: no segment open, or it has run T_h steps.

@@ -72,7 +72,9 @@ pub use config::{
 };
 use constraint::{ModelTerms, dual_step, line_search, lyapunov_generator};
 pub use controller::HierarchicalController;
-use layout::{Hold, Layout, Rows, Segment, normalized, observed_error, repeat, segment_due};
+use layout::{
+    Hold, Layout, ModelErrorFilter, Rows, Segment, normalized, observed_error, repeat, segment_due,
+};
 
 /// What a checkpoint's sidecar holds besides the low level's [`Experience`].
 #[derive(Serialize, Deserialize)]
@@ -110,6 +112,7 @@ pub struct Mtlhrl {
     segment: Option<Segment>,
     hold: Option<Hold>,
     observation_norm: Option<RunningNorm>,
+    model_error: ModelErrorFilter,
 }
 
 /// A low-level update's sampled rows, split as the low level reads them.
@@ -205,7 +208,8 @@ impl Mtlhrl {
             hold: None,
             observation_norm: config
                 .normalize_observations
-                .then(|| RunningNorm::new(layout.plant_obs_dim, 10.0)),
+                .then(|| RunningNorm::new(layout.normalized_dim(), 10.0)),
+            model_error: ModelErrorFilter::new(&config, &layout, spec.dt),
             layout,
             config,
         })
@@ -907,7 +911,12 @@ impl Mtlhrl {
     /// Adds step `t` to the low level's held action (its goal fixed over the step; the reward
     /// less the subgoal miss); when the hold ends (after `action_repeat` steps or at the
     /// episode's end) records it as one transition. Returns whether a low-level update is due.
-    fn hold_low_step(&mut self, t: &Transition<'_>, next_observation: &[f64]) -> Result<bool> {
+    fn hold_low_step(
+        &mut self,
+        t: &Transition<'_>,
+        observation: &[f64],
+        next_observation: &[f64],
+    ) -> Result<bool> {
         let l = self.layout.clone();
         let ended = t.terminated || t.truncated;
         let (e, next_e) = (
@@ -941,12 +950,7 @@ impl Mtlhrl {
             .as_mut()
             .expect("the act of this step holds an output");
         if hold.first.is_none() {
-            let row = row_of(
-                &l.observation_input(t.observation, t.time),
-                &e,
-                t.time,
-                &base,
-            );
+            let row = row_of(observation, &e, t.time, &base);
             let low = self.actions.squashed(&base, t.action)[l.action_dim - l.low_dim..].to_vec();
             hold.first = Some((row, low, t.time));
         }
@@ -1006,7 +1010,10 @@ impl Agent for Mtlhrl {
     fn act(&mut self, plant_observation: &[f64], time: f64, explore: bool) -> Result<Vec<f64>> {
         crate::error::check_vector("observation", plant_observation, self.layout.plant_obs_dim)?;
         let e = self.error_of(plant_observation)?;
-        let observation = &self.layout.observation_input(plant_observation, time);
+        let observation =
+            &self
+                .layout
+                .observation_input(plant_observation, time, self.model_error.estimate());
         // Both levels' networks see the same normalized observation.
         let network_observation = self.inputs(observation.to_vec(), self.layout.obs_dim);
         let warming = explore && self.experience.steps < self.config.off_policy.learning_starts;
@@ -1051,13 +1058,27 @@ impl Agent for Mtlhrl {
     }
 
     fn observe(&mut self, t: &Transition<'_>, progress: f64) -> Result<Option<UpdateStats>> {
-        let next_observation = self
-            .layout
-            .observation_input(t.next_observation, t.time + self.dt);
-        let due = self.hold_low_step(t, &next_observation)?;
+        let l = &self.layout;
+        let observation = l.observation_input(t.observation, t.time, self.model_error.estimate());
+        let step = (
+            &*self.error_of(t.observation)?,
+            t.action,
+            &*self.error_of(t.next_observation)?,
+        );
+        self.model_error
+            .update(self.model.as_ref(), t.time, self.dt, step)?;
+        let next_observation = self.layout.observation_input(
+            t.next_observation,
+            t.time + self.dt,
+            self.model_error.estimate(),
+        );
+        if t.terminated || t.truncated {
+            self.model_error.reset();
+        }
+        let due = self.hold_low_step(t, &observation, &next_observation)?;
         let segment_closed = self.advance_segment(t, &next_observation);
         if let Some(norm) = self.observation_norm.as_mut() {
-            norm.update(t.observation, 1);
+            norm.update(&observation[..self.layout.normalized_dim()], 1);
         }
         if !due {
             return Ok(None);
@@ -1107,6 +1128,8 @@ impl Agent for Mtlhrl {
             held: None,
             action_repeat: self.config.action_repeat,
             observation_norm: self.observation_norm.clone(),
+            model_error: self.model_error.clone(),
+            last_step: None,
         }))
     }
 
@@ -1305,15 +1328,16 @@ mod tests {
     fn a_fresh_residual_agent_acts_as_the_reference_law() {
         // The warm start: zero output layers make the first greedy policy the reference
         // controller bit for bit, on both plants and with every hierarchy.
-        for (plant, hierarchy) in [
-            ("hyperchaos8d", Hierarchy::Subgoal),
-            ("hyperchaos8d", Hierarchy::None),
-            ("arm5dof", Hierarchy::Subgoal),
-            ("arm5dof", Hierarchy::Split),
+        for (plant, hierarchy, model_error_input) in [
+            ("hyperchaos8d", Hierarchy::Subgoal, false),
+            ("hyperchaos8d", Hierarchy::None, true),
+            ("arm5dof", Hierarchy::Subgoal, true),
+            ("arm5dof", Hierarchy::Split, false),
         ] {
             let mut plant = crate::plant::build_plant(plant, &toml::Table::new()).unwrap();
             let config = MtlhrlConfig {
                 hierarchy,
+                model_error_input,
                 actor: narrow(),
                 critic: narrow(),
                 lyapunov_constraint: false,
@@ -1335,6 +1359,69 @@ mod tests {
                 (observation, time) = (next.observation, next.info.time);
             }
         }
+    }
+
+    #[test]
+    fn the_model_error_input_is_what_the_nominal_model_misses() {
+        // hyperchaos8d without noise under the reference law: with the plant's input gain at 2
+        // the model misses -(2 - 1) u of de/dt, and the filtered residual follows the filtered
+        // -u; at 1 only the one-step discretization of the drift is left.
+        let filtered_miss = |gain: f64| {
+            let mut table = toml::Table::new();
+            table.insert("process_noise_variance".into(), 0.0.into());
+            table.insert("input_gain".into(), gain.into());
+            let mut plant = crate::plant::build_plant("hyperchaos8d", &table).unwrap();
+            let config = MtlhrlConfig {
+                model_error_input: true,
+                ..Default::default()
+            };
+            let spec = plant.spec().clone();
+            let model = plant.dynamics();
+            let layout = Layout::of(&config, &spec, model.as_ref()).unwrap();
+            let mut filter = ModelErrorFilter::new(&config, &layout, spec.dt);
+            let mut law = crate::control::build_controller(
+                "reference",
+                plant.as_ref(),
+                &ControllerConfig::default(),
+            )
+            .unwrap();
+            let reset = plant.reset(Some(1), &ResetOptions::default()).unwrap();
+            let (mut observation, mut time) = (reset.observation, reset.info.time);
+            let a = spec.dt / (config.model_error_time_constant + spec.dt);
+            let mut mean_action = vec![0.0; 8];
+            for _ in 0..300 {
+                let u = law.act(&observation, time).unwrap();
+                let next = plant.step(&u).unwrap();
+                let (e, next_e) = (
+                    model.observed_error(&observation).unwrap(),
+                    model.observed_error(&next.observation).unwrap(),
+                );
+                filter
+                    .update(model.as_ref(), time, spec.dt, (&e, &u, &next_e))
+                    .unwrap();
+                for (m, u) in mean_action.iter_mut().zip(&u) {
+                    *m += a * (u - *m);
+                }
+                (observation, time) = (next.observation, next.info.time);
+            }
+            let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let miss: Vec<f64> = filter
+                .estimate()
+                .iter()
+                .zip(&mean_action)
+                .map(|(d, u)| d + (gain - 1.0) * u)
+                .collect();
+            (norm(&miss), norm(filter.estimate()), norm(&mean_action))
+        };
+        // Without process noise the plant's substeps follow the model's drift exactly: what
+        // is left is rounding (1e-12 of a filtered action of ~70).
+        let (miss, estimate, action) = filtered_miss(2.0);
+        assert!(
+            miss < 1e-9 * action && estimate > 0.5 * action,
+            "{miss} {estimate} {action}"
+        );
+        let (_, estimate, action) = filtered_miss(1.0);
+        assert!(estimate < 1e-9 * action, "{estimate} {action}");
     }
 
     #[test]
