@@ -271,6 +271,13 @@ fn applies_to(item: &str, algo: Algo) -> bool {
 
 /// The overrides an evaluation of the grid's plant takes from the grid's: `[plant]` and
 /// `[eval]` keys (a trained policy's controller and algorithm come from its checkpoint).
+/// Whether `plant` under `overrides` differs from its model (a parameter error set).
+fn randomized(plant: &str, overrides: &[String]) -> Result<bool> {
+    let config = crate::eval::run::RunConfig::load(plant, None, overrides, None)?;
+    let built = crate::plant::build_plant(plant, &config.plant_table)?;
+    Ok(!built.spec().unmodelled.is_empty())
+}
+
 pub(crate) fn evaluation_overrides(overrides: &[String]) -> Vec<String> {
     overrides
         .iter()
@@ -385,6 +392,21 @@ impl Grid {
                     steps: vec![eval_step(plant, "reference", &dir, budget.eval_seeds, &set)],
                     dir,
                 });
+                // Under parameter error, the warm start's law on each episode's true plant too:
+                // what a perfect model would give it.
+                if anchor.slug == WARM_START && randomized(plant, &eval_set)? {
+                    let name = format!("anchor-{plant}-oracle");
+                    let dir = format!("anchors/{name}");
+                    set.push("controller.oracle=true".into());
+                    tasks.push(Task {
+                        name,
+                        plant: plant.clone(),
+                        label: "oracle: the warm start's law on each episode's true plant".into(),
+                        kind: TaskKind::Anchor,
+                        steps: vec![eval_step(plant, "reference", &dir, budget.eval_seeds, &set)],
+                        dir,
+                    });
+                }
             }
         }
         for plant in &self.plants {
@@ -522,6 +544,35 @@ mod tests {
                 "{plant}"
             );
         }
+    }
+
+    #[test]
+    fn a_grid_under_parameter_error_adds_the_oracle_row_of_its_warm_start() {
+        let grid = |overrides: &[&str]| Grid {
+            plants: vec!["hyperchaos8d".into()],
+            overrides: strings(overrides),
+            ..Grid::default()
+        };
+        let oracle = |plan: &Plan| {
+            plan.tasks
+                .iter()
+                .find(|t| t.name == "anchor-hyperchaos8d-oracle")
+                .cloned()
+        };
+        assert!(oracle(&grid(&[]).plan().unwrap()).is_none());
+        // A nominal value set is no parameter error.
+        assert!(oracle(&grid(&["plant.input_gain=1.0"]).plan().unwrap()).is_none());
+        let plan = grid(&["plant.input_gain=[1.0,2.0]"]).plan().unwrap();
+        let task = oracle(&plan).expect("the oracle row");
+        let warm = plan
+            .tasks
+            .iter()
+            .find(|t| t.name == warm_start_task("hyperchaos8d"))
+            .unwrap();
+        let mut expected = arg_after(&warm.steps[0], "--set");
+        expected.push("controller.oracle=true");
+        assert_eq!(arg_after(&task.steps[0], "--set"), expected);
+        assert!(expected.contains(&"plant.input_gain=[1.0,2.0]"));
     }
 
     #[test]
