@@ -105,6 +105,10 @@ pub struct MtlhrlConfig {
     pub model_error_input: bool,
     /// The filter's time constant, s (> 0).
     pub model_error_time_constant: f64,
+    /// Both levels' networks also see the last this many applied actions (each component over
+    /// its bound's half-width, oldest first, 0 before the episode's first): on a plant whose
+    /// torque arrives late, the commands still on their way are part of its state.
+    pub action_history: usize,
     /// Running observation normalization of both levels' network inputs (the statistics are
     /// saved in checkpoints and frozen into the greedy policy).
     pub normalize_observations: bool,
@@ -179,6 +183,7 @@ impl Default for MtlhrlConfig {
             time_input: false,
             model_error_input: false,
             model_error_time_constant: 0.1,
+            action_history: 0,
             normalize_observations: true,
             actor_delay: 2000,
             kl_limit: Some(0.01),
@@ -218,6 +223,9 @@ impl MtlhrlConfig {
         let fail = |what: &str| Err(Error::Config(format!("mtlhrl: {what}")));
         if self.high_period == 0 || self.high_period > 100_000 {
             return fail("high_period must be in 1..=100000");
+        }
+        if self.action_history > 100 {
+            return fail("action_history must be in 0..=100");
         }
         let tau = self.model_error_time_constant;
         if !(tau.is_finite() && tau > 0.0 && tau <= 1e3) {

@@ -10,7 +10,7 @@ use crate::learn::residual::ActionMap;
 use crate::learn::{batch, cpu, values};
 use crate::model::Dynamics;
 
-use super::layout::{Layout, ModelErrorFilter, Segment, normalized, observed_error, segment_due};
+use super::layout::{EpisodeMemory, Layout, Segment, normalized, observed_error, segment_due};
 
 /// The greedy hierarchical policy: a new high output every T_h steps, the low level every step.
 pub struct HierarchicalController {
@@ -24,7 +24,7 @@ pub struct HierarchicalController {
     pub(super) held: Option<(Vec<f64>, usize)>,
     pub(super) action_repeat: usize,
     pub(super) observation_norm: Option<RunningNorm>,
-    pub(super) model_error: ModelErrorFilter,
+    pub(super) memory: EpisodeMemory,
     /// The last step's time, error and action, for the model's error at the next.
     pub(super) last_step: Option<(f64, Vec<f64>, Vec<f64>)>,
 }
@@ -33,7 +33,7 @@ impl Controller for HierarchicalController {
     fn reset(&mut self, seed: u64) {
         self.segment = None;
         self.held = None;
-        self.model_error.reset();
+        self.memory.reset();
         self.last_step = None;
         self.actions.reset(seed);
     }
@@ -47,11 +47,10 @@ impl Controller for HierarchicalController {
         let o = l.obs_dim;
         if let Some((then, last_e, last_u)) = &self.last_step {
             let step = (&last_e[..], &last_u[..], &e[..]);
-            self.model_error
+            self.memory
                 .update(self.model.as_ref(), *then, time - then, step)?;
         }
-        let observation =
-            &l.observation_input(plant_observation, time, self.model_error.estimate());
+        let observation = &l.observation_input(plant_observation, time, self.memory.inputs());
         let normalized_observation =
             normalized(self.observation_norm.as_ref(), observation.to_vec(), o);
         if let Some(high) = &self.high
@@ -86,7 +85,7 @@ impl Controller for HierarchicalController {
             time,
             &self.layout.compose(&high_output, &low),
         )?;
-        if self.model_error.estimate().is_empty() {
+        if self.memory.inputs().is_empty() {
             return Ok(action);
         }
         self.last_step = Some((time, e, action.clone()));

@@ -50,11 +50,12 @@ pub(super) struct Hold {
 pub(super) struct Layout {
     /// Dimension of the plant's observation.
     pub(super) plant_obs_dim: usize,
-    /// Dimension of the networks' observation: the plant's, the model's error with
-    /// `model_error_input`, and `t / horizon` with `time_input`.
+    /// Dimension of the networks' observation: the plant's, the episode's memory, and
+    /// `t / horizon` with `time_input`.
     pub(super) obs_dim: usize,
-    /// Dimension of the model's error input (the error state's, or 0).
-    pub(super) model_error_dim: usize,
+    /// Dimension of the episode's memory input: the model's error (the error state's
+    /// dimension, with `model_error_input`) and `action_history` actions.
+    pub(super) memory_dim: usize,
     /// `1 / horizon` with `time_input`.
     pub(super) time_scale: Option<f64>,
     /// Dimension of the error state (the observation's leading components).
@@ -84,6 +85,11 @@ impl Layout {
                 spec.id
             )));
         }
+        let memory_dim = if config.model_error_input {
+            state_dim
+        } else {
+            0
+        } + config.action_history * action_dim;
         let (high_dim, low_dim) = match config.hierarchy {
             Hierarchy::Subgoal => (state_dim, action_dim),
             Hierarchy::Split => {
@@ -100,18 +106,8 @@ impl Layout {
         };
         Ok(Self {
             plant_obs_dim: obs_dim,
-            obs_dim: obs_dim
-                + usize::from(config.time_input)
-                + if config.model_error_input {
-                    state_dim
-                } else {
-                    0
-                },
-            model_error_dim: if config.model_error_input {
-                state_dim
-            } else {
-                0
-            },
+            obs_dim: obs_dim + usize::from(config.time_input) + memory_dim,
+            memory_dim,
             time_scale: config.time_input.then(|| 1.0 / spec.horizon),
             state_dim,
             action_dim,
@@ -123,24 +119,24 @@ impl Layout {
         })
     }
 
-    /// The networks' observation of a plant observation at `time` with the model's error
-    /// estimate `model_error` (empty without `model_error_input`).
+    /// The networks' observation of a plant observation at `time` with the episode's
+    /// `memory` ([`EpisodeMemory::inputs`]).
     pub(super) fn observation_input(
         &self,
         observation: &[f64],
         time: f64,
-        model_error: &[f64],
+        memory: &[f64],
     ) -> Vec<f64> {
         let mut input = observation.to_vec();
-        input.extend_from_slice(model_error);
+        input.extend_from_slice(memory);
         input.extend(self.time_scale.map(|s| time * s));
         input
     }
 
     /// The leading columns of the networks' observation that the running norm normalizes:
-    /// the plant's observation and the model's error.
+    /// the plant's observation and the episode's memory.
     pub(super) fn normalized_dim(&self) -> usize {
-        self.plant_obs_dim + self.model_error_dim
+        self.plant_obs_dim + self.memory_dim
     }
 
     /// The low level's network input: observation and goal input.
@@ -206,32 +202,55 @@ pub(super) struct Rows {
     pub(super) bases: Vec<f64>,
 }
 
-/// The model's error as the networks see it: `r = (e' - e) / dt - f(t, e, u)` of each step,
-/// low-pass filtered (`d <- d + a (r - d)`, `a = dt / (tau + dt)`), 0 at the episode's start.
+/// What the networks remember of the episode (`model_error_input`, `action_history`): the
+/// model's error `r = (e' - e) / dt - f(t, e, u)` of each step, low-pass filtered
+/// (`d <- d + a (r - d)`, `a = dt / (tau + dt)`), and the last actions, each component over its
+/// bound's half-width, oldest first; all 0 at the episode's start.
 #[derive(Clone, Debug)]
-pub(super) struct ModelErrorFilter {
+pub(super) struct EpisodeMemory {
     /// The filter's gain a (none without `model_error_input`).
     gain: Option<f64>,
-    estimate: Vec<f64>,
+    /// The model's error estimate, then the action history.
+    inputs: Vec<f64>,
+    /// Where the action history starts in `inputs`.
+    history_from: usize,
+    /// The action space's centre and half-width.
+    centre: Vec<f64>,
+    half_width: Vec<f64>,
 }
 
-impl ModelErrorFilter {
-    pub(super) fn new(config: &MtlhrlConfig, layout: &Layout, dt: f64) -> Self {
+impl EpisodeMemory {
+    pub(super) fn new(config: &MtlhrlConfig, layout: &Layout, spec: &PlantSpec) -> Self {
         let tau = config.model_error_time_constant;
+        let space = &spec.action_space;
+        let dt = spec.dt;
         Self {
             gain: config.model_error_input.then(|| dt / (tau + dt)),
-            estimate: vec![0.0; layout.model_error_dim],
+            inputs: vec![0.0; layout.memory_dim],
+            history_from: layout.memory_dim - config.action_history * layout.action_dim,
+            centre: space
+                .low
+                .iter()
+                .zip(&space.high)
+                .map(|(l, h)| 0.5 * (l + h))
+                .collect(),
+            half_width: space
+                .low
+                .iter()
+                .zip(&space.high)
+                .map(|(l, h)| 0.5 * (h - l))
+                .collect(),
         }
     }
 
-    /// The estimate now (empty without `model_error_input`).
-    pub(super) fn estimate(&self) -> &[f64] {
-        &self.estimate
+    /// The networks' inputs now (empty with neither key).
+    pub(super) fn inputs(&self) -> &[f64] {
+        &self.inputs
     }
 
-    /// Starts an episode: the estimate at 0.
+    /// Starts an episode: everything at 0.
     pub(super) fn reset(&mut self) {
-        self.estimate.fill(0.0);
+        self.inputs.fill(0.0);
     }
 
     /// Takes in the step from error `e` at `time` under action `u` to `next_e`, `dt` later.
@@ -242,13 +261,21 @@ impl ModelErrorFilter {
         dt: f64,
         (e, u, next_e): (&[f64], &[f64], &[f64]),
     ) -> Result<()> {
-        let Some(gain) = self.gain else {
-            return Ok(());
-        };
-        let drift = model.drift(time, e, u)?;
-        for (i, d) in self.estimate.iter_mut().enumerate() {
-            let residual = (next_e[i] - e[i]) / dt - drift[i];
-            *d += gain * (residual - *d);
+        if let Some(gain) = self.gain {
+            let drift = model.drift(time, e, u)?;
+            for (i, d) in self.inputs[..self.history_from].iter_mut().enumerate() {
+                let residual = (next_e[i] - e[i]) / dt - drift[i];
+                *d += gain * (residual - *d);
+            }
+        }
+        let history = &mut self.inputs[self.history_from..];
+        if !history.is_empty() {
+            let m = u.len();
+            history.rotate_left(m);
+            let newest = history.len() - m;
+            for (i, slot) in history[newest..].iter_mut().enumerate() {
+                *slot = (u[i] - self.centre[i]) / self.half_width[i];
+            }
         }
         Ok(())
     }

@@ -73,7 +73,7 @@ pub use config::{
 use constraint::{ModelTerms, dual_step, line_search, lyapunov_generator};
 pub use controller::HierarchicalController;
 use layout::{
-    Hold, Layout, ModelErrorFilter, Rows, Segment, normalized, observed_error, repeat, segment_due,
+    EpisodeMemory, Hold, Layout, Rows, Segment, normalized, observed_error, repeat, segment_due,
 };
 
 /// What a checkpoint's sidecar holds besides the low level's [`Experience`].
@@ -112,7 +112,7 @@ pub struct Mtlhrl {
     segment: Option<Segment>,
     hold: Option<Hold>,
     observation_norm: Option<RunningNorm>,
-    model_error: ModelErrorFilter,
+    memory: EpisodeMemory,
 }
 
 /// A low-level update's sampled rows, split as the low level reads them.
@@ -209,7 +209,7 @@ impl Mtlhrl {
             observation_norm: config
                 .normalize_observations
                 .then(|| RunningNorm::new(layout.normalized_dim(), 10.0)),
-            model_error: ModelErrorFilter::new(&config, &layout, spec.dt),
+            memory: EpisodeMemory::new(&config, &layout, spec),
             layout,
             config,
         })
@@ -1013,7 +1013,7 @@ impl Agent for Mtlhrl {
         let observation =
             &self
                 .layout
-                .observation_input(plant_observation, time, self.model_error.estimate());
+                .observation_input(plant_observation, time, self.memory.inputs());
         // Both levels' networks see the same normalized observation.
         let network_observation = self.inputs(observation.to_vec(), self.layout.obs_dim);
         let warming = explore && self.experience.steps < self.config.off_policy.learning_starts;
@@ -1059,21 +1059,21 @@ impl Agent for Mtlhrl {
 
     fn observe(&mut self, t: &Transition<'_>, progress: f64) -> Result<Option<UpdateStats>> {
         let l = &self.layout;
-        let observation = l.observation_input(t.observation, t.time, self.model_error.estimate());
+        let observation = l.observation_input(t.observation, t.time, self.memory.inputs());
         let step = (
             &*self.error_of(t.observation)?,
             t.action,
             &*self.error_of(t.next_observation)?,
         );
-        self.model_error
+        self.memory
             .update(self.model.as_ref(), t.time, self.dt, step)?;
         let next_observation = self.layout.observation_input(
             t.next_observation,
             t.time + self.dt,
-            self.model_error.estimate(),
+            self.memory.inputs(),
         );
         if t.terminated || t.truncated {
-            self.model_error.reset();
+            self.memory.reset();
         }
         let due = self.hold_low_step(t, &observation, &next_observation)?;
         let segment_closed = self.advance_segment(t, &next_observation);
@@ -1128,7 +1128,7 @@ impl Agent for Mtlhrl {
             held: None,
             action_repeat: self.config.action_repeat,
             observation_norm: self.observation_norm.clone(),
-            model_error: self.model_error.clone(),
+            memory: self.memory.clone(),
             last_step: None,
         }))
     }
@@ -1328,16 +1328,17 @@ mod tests {
     fn a_fresh_residual_agent_acts_as_the_reference_law() {
         // The warm start: zero output layers make the first greedy policy the reference
         // controller bit for bit, on both plants and with every hierarchy.
-        for (plant, hierarchy, model_error_input) in [
-            ("hyperchaos8d", Hierarchy::Subgoal, false),
-            ("hyperchaos8d", Hierarchy::None, true),
-            ("arm5dof", Hierarchy::Subgoal, true),
-            ("arm5dof", Hierarchy::Split, false),
+        for (plant, hierarchy, model_error_input, action_history) in [
+            ("hyperchaos8d", Hierarchy::Subgoal, false, 0),
+            ("hyperchaos8d", Hierarchy::None, true, 0),
+            ("arm5dof", Hierarchy::Subgoal, true, 2),
+            ("arm5dof", Hierarchy::Split, false, 1),
         ] {
             let mut plant = crate::plant::build_plant(plant, &toml::Table::new()).unwrap();
             let config = MtlhrlConfig {
                 hierarchy,
                 model_error_input,
+                action_history,
                 actor: narrow(),
                 critic: narrow(),
                 lyapunov_constraint: false,
@@ -1378,7 +1379,7 @@ mod tests {
             let spec = plant.spec().clone();
             let model = plant.dynamics();
             let layout = Layout::of(&config, &spec, model.as_ref()).unwrap();
-            let mut filter = ModelErrorFilter::new(&config, &layout, spec.dt);
+            let mut filter = EpisodeMemory::new(&config, &layout, &spec);
             let mut law = crate::control::build_controller(
                 "reference",
                 plant.as_ref(),
@@ -1406,12 +1407,12 @@ mod tests {
             }
             let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
             let miss: Vec<f64> = filter
-                .estimate()
+                .inputs()
                 .iter()
                 .zip(&mean_action)
                 .map(|(d, u)| d + (gain - 1.0) * u)
                 .collect();
-            (norm(&miss), norm(filter.estimate()), norm(&mean_action))
+            (norm(&miss), norm(filter.inputs()), norm(&mean_action))
         };
         // Without process noise the plant's substeps follow the model's drift exactly: what
         // is left is rounding (1e-12 of a filtered action of ~70).
@@ -1422,6 +1423,39 @@ mod tests {
         );
         let (_, estimate, action) = filtered_miss(1.0);
         assert!(estimate < 1e-9 * action, "{estimate} {action}");
+    }
+
+    #[test]
+    fn the_action_history_is_the_last_actions_over_their_bounds_oldest_first() {
+        let plant = crate::plant::build_plant("arm5dof", &toml::Table::new()).unwrap();
+        let config = MtlhrlConfig {
+            model_error_input: true,
+            action_history: 2,
+            ..Default::default()
+        };
+        let spec = plant.spec().clone();
+        let model = plant.dynamics();
+        let layout = Layout::of(&config, &spec, model.as_ref()).unwrap();
+        assert_eq!(layout.obs_dim, 20 + 10 + 2 * 5);
+        let mut memory = EpisodeMemory::new(&config, &layout, &spec);
+        assert_eq!(memory.inputs(), vec![0.0; 20]);
+        let e = vec![0.1; 10];
+        let efforts = &spec.action_space.high;
+        let (first, second, third): (Vec<f64>, Vec<f64>, Vec<f64>) = (
+            efforts.iter().map(|h| 0.5 * h).collect(),
+            efforts.iter().map(|h| -h).collect(),
+            vec![0.0; 5],
+        );
+        for u in [&first, &second, &third] {
+            memory
+                .update(model.as_ref(), 0.0, spec.dt, (&e, u, &e))
+                .unwrap();
+        }
+        // The two latest, over the efforts (symmetric bounds: the centre is 0).
+        let history: Vec<f64> = [vec![-1.0; 5], vec![0.0; 5]].concat();
+        assert_eq!(memory.inputs()[10..], history);
+        memory.reset();
+        assert_eq!(memory.inputs(), vec![0.0; 20]);
     }
 
     #[test]
