@@ -3,6 +3,7 @@
 
 use crate::error::{Error, Result};
 use crate::learn::normalize::RunningNorm;
+use crate::learn::policy::ActionScale;
 use crate::model::Dynamics;
 use crate::plant::PlantSpec;
 
@@ -214,33 +215,20 @@ pub(super) struct EpisodeMemory {
     inputs: Vec<f64>,
     /// Where the action history starts in `inputs`.
     history_from: usize,
-    /// The action space's centre and half-width.
-    centre: Vec<f64>,
-    half_width: Vec<f64>,
+    /// The action box the history is scaled by.
+    scale: ActionScale,
 }
 
 impl EpisodeMemory {
-    pub(super) fn new(config: &MtlhrlConfig, layout: &Layout, spec: &PlantSpec) -> Self {
+    pub(super) fn new(config: &MtlhrlConfig, layout: &Layout, spec: &PlantSpec) -> Result<Self> {
         let tau = config.model_error_time_constant;
-        let space = &spec.action_space;
         let dt = spec.dt;
-        Self {
+        Ok(Self {
             gain: config.model_error_input.then(|| dt / (tau + dt)),
             inputs: vec![0.0; layout.memory_dim],
             history_from: layout.memory_dim - config.action_history * layout.action_dim,
-            centre: space
-                .low
-                .iter()
-                .zip(&space.high)
-                .map(|(l, h)| 0.5 * (l + h))
-                .collect(),
-            half_width: space
-                .low
-                .iter()
-                .zip(&space.high)
-                .map(|(l, h)| 0.5 * (h - l))
-                .collect(),
-        }
+            scale: ActionScale::of(&spec.action_space)?,
+        })
     }
 
     /// The networks' inputs now (empty with neither key).
@@ -274,7 +262,7 @@ impl EpisodeMemory {
             history.rotate_left(m);
             let newest = history.len() - m;
             for (i, slot) in history[newest..].iter_mut().enumerate() {
-                *slot = (u[i] - self.centre[i]) / self.half_width[i];
+                *slot = (u[i] - self.scale.center[i]) / self.scale.half_width[i];
             }
         }
         Ok(())

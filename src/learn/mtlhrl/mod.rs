@@ -209,7 +209,7 @@ impl Mtlhrl {
             observation_norm: config
                 .normalize_observations
                 .then(|| RunningNorm::new(layout.normalized_dim(), 10.0)),
-            memory: EpisodeMemory::new(&config, &layout, spec),
+            memory: EpisodeMemory::new(&config, &layout, spec)?,
             layout,
             config,
         })
@@ -1379,7 +1379,7 @@ mod tests {
             let spec = plant.spec().clone();
             let model = plant.dynamics();
             let layout = Layout::of(&config, &spec, model.as_ref()).unwrap();
-            let mut filter = EpisodeMemory::new(&config, &layout, &spec);
+            let mut filter = EpisodeMemory::new(&config, &layout, &spec).unwrap();
             let mut law = crate::control::build_controller(
                 "reference",
                 plant.as_ref(),
@@ -1437,7 +1437,7 @@ mod tests {
         let model = plant.dynamics();
         let layout = Layout::of(&config, &spec, model.as_ref()).unwrap();
         assert_eq!(layout.obs_dim, 20 + 10 + 2 * 5);
-        let mut memory = EpisodeMemory::new(&config, &layout, &spec);
+        let mut memory = EpisodeMemory::new(&config, &layout, &spec).unwrap();
         assert_eq!(memory.inputs(), vec![0.0; 20]);
         let e = vec![0.1; 10];
         let efforts = &spec.action_space.high;
