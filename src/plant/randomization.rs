@@ -132,14 +132,19 @@ impl ParameterDraws {
         Self(GaussianStream::new(seed, StreamId::Parameters))
     }
 
+    /// One value.
+    pub fn one(&mut self, parameter: &Parameter) -> f64 {
+        parameter.draw(&mut self.0)
+    }
+
     /// `N` values, one draw each, in order.
     pub fn values<const N: usize>(&mut self, parameter: &Parameter) -> [f64; N] {
-        std::array::from_fn(|_| parameter.draw(&mut self.0))
+        std::array::from_fn(|_| self.one(parameter))
     }
 
     /// `n` values, one draw each, in order.
     pub fn each(&mut self, parameter: &Parameter, n: usize) -> Vec<f64> {
-        (0..n).map(|_| parameter.draw(&mut self.0)).collect()
+        (0..n).map(|_| self.one(parameter)).collect()
     }
 
     /// A whole number: the fixed one, or uniform over the integers of `[low, high]` (whole

@@ -47,8 +47,7 @@ impl Controller for HierarchicalController {
         let o = l.obs_dim;
         if let Some((then, last_e, last_u)) = &self.last_step {
             let step = (&last_e[..], &last_u[..], &e[..]);
-            self.memory
-                .update(self.model.as_ref(), *then, time - then, step)?;
+            self.memory.update(self.model.as_ref(), *then, step)?;
         }
         let observation = &l.observation_input(plant_observation, time, self.memory.inputs());
         let normalized_observation =

@@ -211,6 +211,8 @@ pub(super) struct Rows {
 pub(super) struct EpisodeMemory {
     /// The filter's gain a (none without `model_error_input`).
     gain: Option<f64>,
+    /// The control period, s.
+    dt: f64,
     /// The model's error estimate, then the action history.
     inputs: Vec<f64>,
     /// Where the action history starts in `inputs`.
@@ -225,6 +227,7 @@ impl EpisodeMemory {
         let dt = spec.dt;
         Ok(Self {
             gain: config.model_error_input.then(|| dt / (tau + dt)),
+            dt,
             inputs: vec![0.0; layout.memory_dim],
             history_from: layout.memory_dim - config.action_history * layout.action_dim,
             scale: ActionScale::of(&spec.action_space)?,
@@ -241,14 +244,15 @@ impl EpisodeMemory {
         self.inputs.fill(0.0);
     }
 
-    /// Takes in the step from error `e` at `time` under action `u` to `next_e`, `dt` later.
+    /// Takes in the step from error `e` at `time` under action `u` to `next_e`, a control
+    /// period later.
     pub(super) fn update(
         &mut self,
         model: &dyn Dynamics,
         time: f64,
-        dt: f64,
         (e, u, next_e): (&[f64], &[f64], &[f64]),
     ) -> Result<()> {
+        let dt = self.dt;
         if let Some(gain) = self.gain {
             let drift = model.drift(time, e, u)?;
             for (i, d) in self.inputs[..self.history_from].iter_mut().enumerate() {

@@ -911,18 +911,15 @@ impl Mtlhrl {
     /// Adds step `t` to the low level's held action (its goal fixed over the step; the reward
     /// less the subgoal miss); when the hold ends (after `action_repeat` steps or at the
     /// episode's end) records it as one transition. Returns whether a low-level update is due.
+    /// `now` and `next` are the step's network observations and error states, before and after.
     fn hold_low_step(
         &mut self,
         t: &Transition<'_>,
-        observation: &[f64],
-        next_observation: &[f64],
+        (observation, e): (&[f64], &[f64]),
+        (next_observation, next_e): (&[f64], &[f64]),
     ) -> Result<bool> {
         let l = self.layout.clone();
         let ended = t.terminated || t.truncated;
-        let (e, next_e) = (
-            self.error_of(t.observation)?,
-            self.error_of(t.next_observation)?,
-        );
         // (The next row's base is never read: next rows feed only the critic's bootstrap
         // input.)
         let base = self.actions.take_chosen()?;
@@ -940,7 +937,7 @@ impl Mtlhrl {
             let miss: f64 = segment
                 .subgoal
                 .iter()
-                .zip(&next_e)
+                .zip(next_e)
                 .map(|(g, e)| (g - e) * (g - e))
                 .sum();
             reward -= self.config.subgoal_weight * miss * self.dt;
@@ -950,7 +947,7 @@ impl Mtlhrl {
             .as_mut()
             .expect("the act of this step holds an output");
         if hold.first.is_none() {
-            let row = row_of(observation, &e, t.time, &base);
+            let row = row_of(observation, e, t.time, &base);
             let low = self.actions.squashed(&base, t.action)[l.action_dim - l.low_dim..].to_vec();
             hold.first = Some((row, low, t.time));
         }
@@ -964,7 +961,7 @@ impl Mtlhrl {
         let (row, low_action, time) = hold.first.expect("set at the first step");
         let next_row = row_of(
             next_observation,
-            &next_e,
+            next_e,
             next_time,
             &vec![0.0; l.action_dim],
         );
@@ -1058,15 +1055,15 @@ impl Agent for Mtlhrl {
     }
 
     fn observe(&mut self, t: &Transition<'_>, progress: f64) -> Result<Option<UpdateStats>> {
-        let l = &self.layout;
-        let observation = l.observation_input(t.observation, t.time, self.memory.inputs());
-        let step = (
-            &*self.error_of(t.observation)?,
-            t.action,
-            &*self.error_of(t.next_observation)?,
+        let (e, next_e) = (
+            self.error_of(t.observation)?,
+            self.error_of(t.next_observation)?,
         );
+        let observation =
+            self.layout
+                .observation_input(t.observation, t.time, self.memory.inputs());
         self.memory
-            .update(self.model.as_ref(), t.time, self.dt, step)?;
+            .update(self.model.as_ref(), t.time, (&e, t.action, &next_e))?;
         let next_observation = self.layout.observation_input(
             t.next_observation,
             t.time + self.dt,
@@ -1075,7 +1072,7 @@ impl Agent for Mtlhrl {
         if t.terminated || t.truncated {
             self.memory.reset();
         }
-        let due = self.hold_low_step(t, &observation, &next_observation)?;
+        let due = self.hold_low_step(t, (&observation, &e), (&next_observation, &next_e))?;
         let segment_closed = self.advance_segment(t, &next_observation);
         if let Some(norm) = self.observation_norm.as_mut() {
             norm.update(&observation[..self.layout.normalized_dim()], 1);
@@ -1398,7 +1395,7 @@ mod tests {
                     model.observed_error(&next.observation).unwrap(),
                 );
                 filter
-                    .update(model.as_ref(), time, spec.dt, (&e, &u, &next_e))
+                    .update(model.as_ref(), time, (&e, &u, &next_e))
                     .unwrap();
                 for (m, u) in mean_action.iter_mut().zip(&u) {
                     *m += a * (u - *m);
@@ -1447,9 +1444,7 @@ mod tests {
             vec![0.0; 5],
         );
         for u in [&first, &second, &third] {
-            memory
-                .update(model.as_ref(), 0.0, spec.dt, (&e, u, &e))
-                .unwrap();
+            memory.update(model.as_ref(), 0.0, (&e, u, &e)).unwrap();
         }
         // The two latest, over the efforts (symmetric bounds: the centre is 0).
         let history: Vec<f64> = [vec![-1.0; 5], vec![0.0; 5]].concat();

@@ -40,7 +40,7 @@ use crate::plant::{
 };
 use clearance::{ArmGeometry, Clearance};
 use description::{ARM5DOF_URDF, ArmDescription, Chain, JointKind};
-use parameter_error::{Actuator, EpisodeParameters};
+use parameter_error::EpisodeParameters;
 use rigid_body::RigidBodyModel;
 use sim::RapierArm;
 
@@ -807,12 +807,9 @@ pub struct ArmModel {
     dry_friction: Vec<String>,
     /// The collision geometry, with contacts other than `off`.
     geometry: Option<Arc<ArmGeometry>>,
-    /// The actuators' gain and bias of an episode's true arm (`None`: u is the torque).
-    actuator: Option<Actuator>,
-    /// The torque delay of an episode's true arm, control periods.
-    command_delay: usize,
-    /// The position sensors' offset of an episode's true arm.
-    sensor_bias: Option<Vec<f64>>,
+    /// The draws of an episode's true arm, its actuators, delay and sensor bias among them
+    /// (`None`: the nominal model, u the torque).
+    drawn: Option<EpisodeParameters>,
     /// The parameter-error keys in which the plant differs from this model.
     parameter_error: Vec<String>,
 }
@@ -836,9 +833,7 @@ impl ArmModel {
             },
             resolved,
             dry_friction: dry_friction(&arm),
-            actuator: None,
-            command_delay: 0,
-            sensor_bias: None,
+            drawn: None,
             parameter_error: parameter_error::unmodelled(config),
             config: config.clone(),
         })
@@ -851,9 +846,7 @@ impl ArmModel {
         Self {
             rigid_body: RigidBodyModel::new(arm, self.config.gravity),
             dry_friction: dry_friction(arm),
-            actuator: Some(drawn.actuator.clone()),
-            command_delay: drawn.torque_delay,
-            sensor_bias: Some(drawn.sensor_bias.clone()),
+            drawn: Some(drawn.clone()),
             parameter_error: Vec::new(),
             ..self.clone()
         }
@@ -861,9 +854,13 @@ impl ArmModel {
 
     /// The joint torques of commands `u`: the actuators' `gain ⊙ u + bias`, or `u` itself.
     fn torques<'a>(&self, u: &'a [f64]) -> std::borrow::Cow<'a, [f64]> {
-        match &self.actuator {
+        match &self.drawn {
             None => u.into(),
-            Some(a) => u.iter().enumerate().map(|(i, u)| a.apply(i, *u)).collect(),
+            Some(d) => u
+                .iter()
+                .enumerate()
+                .map(|(i, u)| d.actuator.apply(i, *u))
+                .collect(),
         }
     }
 
@@ -954,7 +951,7 @@ impl Dynamics for ArmModel {
         self.dof()
     }
     fn command_delay(&self) -> usize {
-        self.command_delay
+        self.drawn.as_ref().map_or(0, |d| d.torque_delay)
     }
 
     fn oracle_view(
@@ -967,7 +964,8 @@ impl Dynamics for ArmModel {
         check_vector("observation", observation, 4 * n)?;
         // The error without the sensors' offset (the observed one is q_d - (q + bias)) ...
         let mut e = observation[..2 * n].to_vec();
-        for (e, bias) in e.iter_mut().zip(self.sensor_bias.iter().flatten()) {
+        let bias = self.drawn.as_ref().map(|d| &d.sensor_bias);
+        for (e, bias) in e.iter_mut().zip(bias.into_iter().flatten()) {
             *e += bias;
         }
         if pending.is_empty() {
@@ -1020,7 +1018,7 @@ impl Dynamics for ArmModel {
         self.check_point(e, u)?;
         let c = &self.config;
         let variance = &self.resolved.process_noise_variance;
-        let gain = |i: usize| self.actuator.as_ref().map_or(1.0, |a| a.gain[i]);
+        let gain = |i: usize| self.drawn.as_ref().map_or(1.0, |d| d.actuator.gain[i]);
         // The actuator noise rides on the applied torque, the process noise on none.
         let scale = DVector::from_fn(self.dof(), |i, _| {
             ((variance[i] + (c.actuator_noise_std * gain(i) * u[i]).powi(2)) * c.dt).sqrt()
@@ -1048,9 +1046,9 @@ impl Dynamics for ArmModel {
     fn input_matrix(&self, t: f64, e: &[f64], u: &[f64]) -> Result<DMatrix<f64>> {
         self.check_point(e, u)?;
         let b = self.torque_input(t, e)?;
-        Ok(match &self.actuator {
+        Ok(match &self.drawn {
             None => b,
-            Some(a) => b * DMatrix::from_diagonal(&DVector::from_column_slice(&a.gain)),
+            Some(d) => b * DMatrix::from_diagonal(&DVector::from_column_slice(&d.actuator.gain)),
         })
     }
 
@@ -1404,14 +1402,12 @@ impl Plant for Arm {
         let resolved = model.resolved();
         let c = &self.config;
         // The command that reaches the actuators now: this one, or one `torque_delay` periods old.
-        let command = match &self.parameters {
-            Some(p) if p.torque_delay > 0 => {
+        let command: std::borrow::Cow<'_, [f64]> = match self.pending.pop_front() {
+            Some(late) => {
                 self.pending.push_back(applied[..n].to_vec());
-                self.pending
-                    .pop_front()
-                    .expect("torque_delay commands pending")
+                late.into()
             }
-            _ => applied[..n].to_vec(),
+            None => (&applied[..n]).into(),
         };
         let actuator = self.parameters.as_ref().map(|p| &p.actuator);
         // One draw per joint and period from each stream, whatever the scales, so that setting one

@@ -164,7 +164,7 @@ impl EpisodeParameters {
                 .collect()
         };
         Self {
-            payload_mass: draws.values::<1>(&config.payload_mass)[0],
+            payload_mass: draws.one(&config.payload_mass),
             link_mass_scale: draws.each(&config.link_mass_scale, n),
             link_com_scale: draws.each(&config.link_com_scale, n),
             link_inertia_scale: draws.each(&config.link_inertia_scale, n),
@@ -207,29 +207,24 @@ impl EpisodeParameters {
     /// The values that differ from the model's, by key (the nominal keys left out): the
     /// episode's `info.parameters`.
     pub fn report(&self, config: &ArmConfig) -> BTreeMap<String, Vec<f64>> {
-        let unmodelled = unmodelled(config);
+        // In the order of `keys`.
         let values = [
-            ("payload_mass", vec![self.payload_mass]),
-            ("link_mass_scale", self.link_mass_scale.clone()),
-            ("link_com_scale", self.link_com_scale.clone()),
-            ("link_inertia_scale", self.link_inertia_scale.clone()),
-            (
-                "joint_viscous_friction",
-                self.joint_viscous_friction.clone(),
-            ),
-            (
-                "joint_coulomb_friction",
-                self.joint_coulomb_friction.clone(),
-            ),
-            ("actuator_gain", self.actuator.gain.clone()),
-            ("actuator_bias", self.actuator.bias.clone()),
-            ("torque_delay", vec![self.torque_delay as f64]),
-            ("sensor_bias", self.sensor_bias.clone()),
+            vec![self.payload_mass],
+            self.link_mass_scale.clone(),
+            self.link_com_scale.clone(),
+            self.link_inertia_scale.clone(),
+            self.joint_viscous_friction.clone(),
+            self.joint_coulomb_friction.clone(),
+            self.actuator.gain.clone(),
+            self.actuator.bias.clone(),
+            vec![self.torque_delay as f64],
+            self.sensor_bias.clone(),
         ];
-        values
+        keys(config)
             .into_iter()
-            .filter(|(key, _)| unmodelled.iter().any(|k| k == key))
-            .map(|(key, v)| (key.to_string(), v))
+            .zip(values)
+            .filter(|((_, parameter, kind), _)| !parameter.is_always(kind.nominal()))
+            .map(|((key, ..), v)| (key.to_string(), v))
             .collect()
     }
 }
