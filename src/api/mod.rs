@@ -264,17 +264,23 @@ impl utoipa::Modify for BodyRules {
         let any_plant = serde_json::json!([{"properties": {"config": {"anyOf": schemas}}}]);
         rule("ModelQuery", any_plant.clone());
         rule("KinematicsQuery", any_plant);
-        // `section.key` overrides: the `plant.` keys are the named plant's; a paired comparison
-        // needs 2 seeds.
+        // `section.key` overrides: each section's keys with their types (the `plant.` keys the
+        // named plant's), the algorithm's own section only, and no oracle law in training; a
+        // paired comparison needs 2 seeds.
+        let oracle_off = serde_json::json!({"properties": {"config": {"properties": {
+            "controller.oracle": {"const": false}}}}});
         rule(
             "SubmitRun",
-            serde_json::json!([by_plant(dotted_plant_keys)]),
+            serde_json::json!([
+                by_plant(|p| override_keys(p, &run_sections())),
+                by_algorithm(),
+                oracle_off,
+            ]),
         );
         rule(
             "SubmitEvaluation",
             serde_json::json!([
-                by_plant(dotted_plant_keys),
-                {"properties": {"config": {"propertyNames": {"pattern": "^(plant|controller|eval)\\."}}}},
+                by_plant(|p| override_keys(p, &["controller", "eval"])),
                 {"dependentSchemas": {"against": {"properties": {"seeds": {"minimum": 2}}}}},
             ]),
         );
@@ -328,24 +334,154 @@ fn plant_schemas() -> Vec<serde_json::Value> {
     schemas
 }
 
-/// A plant's config keys as `section.key` overrides name them: each `plant.KEY` with its type,
-/// and no other key in the `plant.` section (nor a path key: runs and evaluations open no file
-/// a client names).
-fn dotted_plant_keys(plant: &PlantEntry) -> serde_json::Value {
-    let schema = (plant.config_schema)();
-    let properties: serde_json::Map<String, serde_json::Value> = schema
+/// The sections a run's overrides may name besides `plant` (each algorithm's; `train` also by
+/// its bare keys).
+fn run_sections() -> Vec<&'static str> {
+    let mut sections = vec!["controller", "eval", "train"];
+    for algo in crate::learn::algorithms::ALGORITHMS {
+        if !sections.contains(&algo.section()) {
+            sections.push(algo.section());
+        }
+    }
+    sections
+}
+
+/// The JSON Schema of a section's keys: the named plant's `[plant]` table, or one of
+/// [`run_sections`].
+fn section_schema(plant: &PlantEntry, section: &str) -> serde_json::Value {
+    use crate::config::schema;
+    match section {
+        "plant" => (plant.config_schema)(),
+        "controller" => schema::<crate::control::ControllerConfig>(),
+        "eval" => schema::<crate::eval::protocol::EvalConfig>(),
+        "train" => schema::<crate::learn::run::TrainConfig>(),
+        _ => crate::learn::algorithms::ALGORITHMS
+            .iter()
+            .find(|a| a.section() == section)
+            .map(|a| a.config_schema())
+            .unwrap_or_default(),
+    }
+}
+
+/// The config keys of `plant` and `sections` as `section.key` overrides name them, each with
+/// its type, and no other key: a nested table's keys dotted on (`sac.actor.width`), a bare
+/// key for each `[train]` key when `train` is one of them, and no path key of the plant's (runs
+/// and evaluations open no file a client names). The service's bounds on a run's budget and
+/// seed are stated on their keys.
+fn override_keys(plant: &PlantEntry, sections: &[&str]) -> serde_json::Value {
+    let mut keys = serde_json::Map::new();
+    for section in std::iter::once(&"plant").chain(sections) {
+        dotted_keys(section, &section_schema(plant, section), &mut keys);
+    }
+    for path in plant.path_keys {
+        keys.remove(&format!("plant.{path}"));
+    }
+    let bounds = serde_json::json!({
+        "train.total_steps": {"minimum": 1, "maximum": crate::runs::MAX_RUN_STEPS},
+        "train.seed": {"maximum": crate::runs::MAX_SEED},
+    });
+    for (key, bound) in bounds.as_object().into_iter().flatten() {
+        if let Some(serde_json::Value::Object(schema)) = keys.get_mut(key) {
+            schema.extend(bound.as_object().cloned().unwrap_or_default());
+        }
+    }
+    if sections.contains(&"train") {
+        let bare: Vec<_> = keys
+            .iter()
+            .filter_map(|(k, v)| Some((k.strip_prefix("train.")?.to_string(), v.clone())))
+            .collect();
+        keys.extend(bare);
+    }
+    let names: Vec<&String> = keys.keys().collect();
+    serde_json::json!({"propertyNames": {"enum": names}, "properties": keys})
+}
+
+/// Adds the keys of the table `schema` describes to `keys` as `prefix.key`, a nested table's
+/// (`properties`, or the branches of an `allOf`, `oneOf` or `anyOf`: flattened or tagged
+/// tables) dotted on; a key two branches type differently takes either type.
+fn dotted_keys(
+    prefix: &str,
+    schema: &serde_json::Value,
+    keys: &mut serde_json::Map<String, serde_json::Value>,
+) {
+    let mut properties = Vec::new();
+    table_properties(schema, &mut properties);
+    for (key, value) in properties {
+        let name = format!("{prefix}.{key}");
+        let mut nested = Vec::new();
+        table_properties(value, &mut nested);
+        if !nested.is_empty() {
+            dotted_keys(&name, value, keys);
+            continue;
+        }
+        match keys.get_mut(&name) {
+            Some(known) if known != value => {
+                let mut either = match known.get("anyOf").and_then(serde_json::Value::as_array) {
+                    Some(branches) => branches.clone(),
+                    None => vec![known.clone()],
+                };
+                either.push(value.clone());
+                *known = serde_json::json!({ "anyOf": either });
+            }
+            Some(_) => {}
+            None => {
+                keys.insert(name, value.clone());
+            }
+        }
+    }
+}
+
+/// The properties of a table's schema, with those of its `allOf`, `oneOf` and `anyOf` branches.
+fn table_properties<'a>(
+    schema: &'a serde_json::Value,
+    into: &mut Vec<(&'a String, &'a serde_json::Value)>,
+) {
+    if let Some(properties) = schema
         .get("properties")
         .and_then(serde_json::Value::as_object)
+    {
+        into.extend(properties);
+    }
+    for key in ["allOf", "oneOf", "anyOf"] {
+        for branch in schema
+            .get(key)
+            .and_then(serde_json::Value::as_array)
+            .into_iter()
+            .flatten()
+        {
+            table_properties(branch, into);
+        }
+    }
+}
+
+/// A run's algorithm and its config: the overrides name no other algorithm's section (it would
+/// be refused, not ignored).
+fn by_algorithm() -> serde_json::Value {
+    let algorithms: Vec<_> = run_sections()
         .into_iter()
-        .flatten()
-        .filter(|(key, _)| !plant.path_keys.contains(&key.as_str()))
-        .map(|(key, value)| (format!("plant.{key}"), value.clone()))
+        .filter(|s| crate::learn::algorithms::is_section(s))
         .collect();
-    let names: Vec<&String> = properties.keys().collect();
-    serde_json::json!({
-        "propertyNames": {"anyOf": [{"enum": names}, {"not": {"pattern": "^plant\\."}}]},
-        "properties": properties,
-    })
+    let branches: Vec<_> = algorithms
+        .iter()
+        .map(|section| {
+            let names: Vec<_> = crate::learn::algorithms::ALGORITHMS
+                .iter()
+                .filter(|a| a.section() == *section)
+                .map(|a| a.name())
+                .collect();
+            let others: Vec<_> = algorithms
+                .iter()
+                .filter(|s| s != &section)
+                .copied()
+                .collect();
+            let pattern = format!("^({})\\.", others.join("|"));
+            serde_json::json!({"properties": {
+                "algo": {"enum": names},
+                "config": {"propertyNames": {"not": {"pattern": pattern}}},
+            }})
+        })
+        .collect();
+    serde_json::json!({"oneOf": branches})
 }
 
 /// The routes with their OpenAPI paths, one source for both.

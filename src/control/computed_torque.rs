@@ -25,7 +25,7 @@ use crate::plant::BoxSpace;
 use crate::plant::arm::ArmModel;
 
 /// Gains as a natural frequency and damping ratio (`[controller.computed_torque]`, `[controller.pd]`).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct SecondOrderGains {
     /// Natural frequency omega of each joint's error dynamics, rad/s.
@@ -67,7 +67,7 @@ fn split_dims(model: &dyn Dynamics, what: &str) -> Result<usize> {
 }
 
 /// The computed torque's config (`[controller.computed_torque]`): its gains and its observer.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct ComputedTorqueConfig {
     /// Natural frequency omega of each joint's error dynamics, rad/s.
@@ -93,7 +93,7 @@ impl Default for ComputedTorqueConfig {
 /// acceleration `d` (a random walk: the disturbance, the model's errors), predicting with the
 /// model's error acceleration under the torque applied. The law then acts on the estimate and
 /// cancels the estimated `d` (an extended-state observer).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct ObserverConfig {
     /// Whether the law acts on the observer's estimate.

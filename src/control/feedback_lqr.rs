@@ -26,7 +26,7 @@ use crate::model::Dynamics;
 use crate::plant::BoxSpace;
 
 /// Parameters of the reference controller (`[controller.feedback_lqr]`).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct FeedbackLqrConfig {
     /// Q = state_weight · I in the LQR cost.
@@ -39,7 +39,7 @@ pub struct FeedbackLqrConfig {
 }
 
 /// The time base of the LQR design.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum LqrDesign {
     /// The continuous algebraic Riccati equation of (A, B).

@@ -220,7 +220,7 @@ pub fn controllers_for(
 }
 
 /// Configs of the controllers, the `[controller]` section of a run config.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct ControllerConfig {
     /// Feedback linearization + LQR.

@@ -11,7 +11,7 @@ use crate::eval::metrics::{MetricSettings, Metrics, Trajectory};
 use crate::plant::{Plant, ResetOptions};
 
 /// The `[eval]` section of a run config.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct EvalConfig {
     /// Number of seeds; seeds 0..seeds-1 are used.

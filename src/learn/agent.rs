@@ -51,6 +51,8 @@ pub struct AlgoEntry {
     pub description: &'static str,
     /// Its config section (the MTLHRL variants share `[mtlhrl]`).
     pub section: &'static str,
+    /// The JSON Schema of its section: its keys and their types ([`crate::config::schema`]).
+    pub config_schema: fn() -> serde_json::Value,
     /// The typed config of its section (missing keys take their defaults; a variant's switches
     /// applied), validated.
     pub config: fn(&toml::Table) -> Result<Box<dyn AlgoConfig>>,
@@ -69,6 +71,11 @@ impl Algo {
     /// Its config section (the MTLHRL variants share `[mtlhrl]`).
     pub fn section(self) -> &'static str {
         self.0.section
+    }
+
+    /// The JSON Schema of its section's keys and their types.
+    pub fn config_schema(self) -> serde_json::Value {
+        (self.0.config_schema)()
     }
 
     /// Its typed config from its section `table`, validated.

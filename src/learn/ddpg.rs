@@ -29,7 +29,7 @@ use crate::learn::{autodiff, batch, cpu, scalar, values};
 use crate::plant::Plant;
 
 /// The `[ddpg]` section of a training config.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(default)]
 pub struct DdpgConfig {
     /// Actor network.
@@ -338,6 +338,7 @@ pub const DDPG: crate::learn::agent::Algo =
         name: "ddpg",
         description: "Deep deterministic policy gradient",
         section: "ddpg",
+        config_schema: crate::config::schema::<DdpgConfig>,
         config: crate::learn::agent::typed_config::<DdpgConfig>,
     });
 

@@ -30,7 +30,7 @@ pub struct LyapunovConstraint {
 }
 
 /// The shape of a neural Lyapunov function.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct LyapunovConfig {
     /// The feature network psi (its activation must be smooth: squareplus, softplus or tanh);
@@ -48,7 +48,7 @@ pub struct LyapunovConfig {
 }
 
 /// The form of V's features psi.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum LyapunovForm {
     /// psi = MLP(e) - MLP(0).
@@ -399,7 +399,7 @@ impl NeuralLyapunov {
 }
 
 /// How V is pretrained on the linearization (DESIGN §5, the paper's Algorithm 1 line 3).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct PretrainConfig {
     /// Adam steps of the fit (0: no pretraining).
@@ -419,7 +419,7 @@ pub struct PretrainConfig {
 }
 
 /// The linear closed loop V is pretrained on.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum PretrainLoop {
     /// The LQR of the linearization with `state_weight` and `action_weight`.

@@ -187,7 +187,7 @@ impl ExperienceState {
 /// The hyperparameters every off-policy agent shares (SAC, DDPG, each MTLHRL level): discount,
 /// target rate, and the replay. Flattened into each algorithm's section, so the keys stay where
 /// they were (`sac.gamma`, `mtlhrl.buffer_size`); each algorithm's `Default` says its own values.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct OffPolicyConfig {
     /// Discount.
     pub gamma: f64,

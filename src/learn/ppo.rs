@@ -34,7 +34,7 @@ use crate::learn::{autodiff, batch, cpu, scalar, values};
 use crate::plant::Plant;
 
 /// The `[ppo]` section of a training config.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(default)]
 pub struct PpoConfig {
     /// Policy mean network.
@@ -572,6 +572,7 @@ pub const PPO: crate::learn::agent::Algo =
         name: "ppo",
         description: "Proximal policy optimization",
         section: "ppo",
+        config_schema: crate::config::schema::<PpoConfig>,
         config: crate::learn::agent::typed_config::<PpoConfig>,
     });
 

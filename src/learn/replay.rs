@@ -207,7 +207,7 @@ impl SumTree {
 }
 
 /// Settings of prioritized replay.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct PrioritizedConfig {
     /// Priority exponent: sampling probability is proportional to priority^alpha.

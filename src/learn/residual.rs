@@ -18,7 +18,7 @@ use crate::model::Dynamics;
 use crate::plant::{BoxSpace, PlantSpec};
 
 /// What a policy's squashed output is added to.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum PolicyBase {
     /// Nothing: the output spans the action box.
@@ -29,7 +29,7 @@ pub enum PolicyBase {
 
 /// The warm-start keys of a policy's config section (flattened into it: `sac.policy_base`,
 /// `mtlhrl.residual_scale`).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 pub struct WarmStart {
     /// What the policy's output is added to: the plant's reference law (a residual policy,
     /// warm-started on it: the first greedy policy is the reference) or nothing.

@@ -27,7 +27,7 @@ use crate::learn::{autodiff, batch, cpu, values};
 use crate::plant::Plant;
 
 /// The `[sac]` section of a training config.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(default)]
 pub struct SacConfig {
     /// Actor network.
@@ -283,6 +283,7 @@ pub const SAC: crate::learn::agent::Algo =
         name: "sac",
         description: "Soft actor-critic",
         section: "sac",
+        config_schema: crate::config::schema::<SacConfig>,
         config: crate::learn::agent::typed_config::<SacConfig>,
     });
 

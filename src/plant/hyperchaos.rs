@@ -64,7 +64,7 @@ pub const ENTRY: super::PlantEntry = super::PlantEntry {
         typed.validate()?;
         crate::config::to_table(&typed)
     },
-    config_schema: super::config_schema::<Hyperchaos8dConfig>,
+    config_schema: crate::config::schema::<Hyperchaos8dConfig>,
 };
 
 /// Every parameter of the plant; `configs/hyperchaos8d.toml` documents each one.

@@ -369,7 +369,7 @@ pub struct PlantEntry {
     pub model: fn(&toml::Table) -> Result<Arc<dyn Dynamics>>,
     /// The effective `[plant]` section: every default filled in, validated.
     pub effective_config: fn(&toml::Table) -> Result<toml::Table>,
-    /// The JSON Schema of the `[plant]` table: its keys and their types ([`config_schema`]).
+    /// The JSON Schema of the `[plant]` table: its keys and their types ([`crate::config::schema`]).
     pub config_schema: fn() -> serde_json::Value,
 }
 
@@ -388,82 +388,6 @@ pub const PLANTS: &[PlantEntry] = &[
     arm::GENERIC_ENTRY,
     pendulum::ENTRY,
 ];
-
-/// A config type's schema, whole: the schemas it names put in place of their `$ref`s, `null`
-/// taken out of every type (a config has no null: a key left out takes its default), and no
-/// `default`s (an arm's depend on its robot: `GET /v1/plants/{plant}` has each plant's). Keys
-/// and types only: the ranges, and what one key implies for another, are the type's `validate`.
-pub fn config_schema<T: utoipa::ToSchema>() -> serde_json::Value {
-    let mut named = Vec::new();
-    T::schemas(&mut named);
-    // Schemas are plain data: serializing them cannot fail.
-    let named: std::collections::HashMap<String, serde_json::Value> = named
-        .into_iter()
-        .map(|(name, schema)| (name, serde_json::to_value(schema).unwrap_or_default()))
-        .collect();
-    let mut schema = serde_json::to_value(T::schema()).unwrap_or_default();
-    inline_schema(&mut schema, &named);
-    schema
-}
-
-/// [`config_schema`]'s rewrite of one schema, recursively.
-fn inline_schema(
-    schema: &mut serde_json::Value,
-    named: &std::collections::HashMap<String, serde_json::Value>,
-) {
-    use serde_json::Value;
-    let Value::Object(map) = schema else {
-        if let Value::Array(items) = schema {
-            items.iter_mut().for_each(|item| inline_schema(item, named));
-        }
-        return;
-    };
-    if let Some(Value::Array(types)) = map.get_mut("type") {
-        types.retain(|t| t != "null");
-        if let [one] = types.as_slice() {
-            let one = one.clone();
-            map.insert("type".into(), one);
-        }
-    }
-    for key in ["oneOf", "anyOf"] {
-        let Some(Value::Array(branches)) = map.get_mut(key) else {
-            continue;
-        };
-        branches.retain(|b| b.get("type").and_then(Value::as_str) != Some("null"));
-        if let [one] = branches.as_slice() {
-            let one = one.clone();
-            map.remove(key);
-            if let Value::Object(inner) = one {
-                for (k, v) in inner {
-                    map.entry(k).or_insert(v);
-                }
-            }
-        }
-    }
-    let referenced = map
-        .get("$ref")
-        .and_then(Value::as_str)
-        .and_then(|r| r.strip_prefix("#/components/schemas/"))
-        .and_then(|name| named.get(name));
-    if let Some(target) = referenced {
-        let description = map.get("description").cloned();
-        *schema = target.clone();
-        if let (Some(description), Value::Object(map)) = (description, &mut *schema) {
-            map.insert("description".into(), description);
-        }
-        return inline_schema(schema, named);
-    }
-    map.remove("default");
-    for (key, value) in map.iter_mut() {
-        // Values, not schemas.
-        if !matches!(
-            key.as_str(),
-            "enum" | "const" | "default" | "example" | "examples"
-        ) {
-            inline_schema(value, named);
-        }
-    }
-}
 
 /// The registry entry of plant `id`.
 pub fn entry(id: &str) -> Result<&'static PlantEntry> {

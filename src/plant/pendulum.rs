@@ -55,7 +55,7 @@ pub const ENTRY: super::PlantEntry = super::PlantEntry {
         typed.validate()?;
         crate::config::to_table(&typed)
     },
-    config_schema: super::config_schema::<PendulumConfig>,
+    config_schema: crate::config::schema::<PendulumConfig>,
 };
 
 /// Gymnasium's constants; only the episode length and bounds handling are configurable.

@@ -895,6 +895,27 @@ fn the_document_states_each_plants_config_keys_and_types() {
         json!({"plant": "arm", "config": {"urdf": "ur5.urdf"}})
     ));
     assert!(accepts(json!({"plant": "pendulum", "config": null})));
+    // Every key of every algorithm's effective run config (nested tables dotted, `[plant]`
+    // without its path keys), as an override of a run of that algorithm, is in the document
+    // with its type; the refused overrides are not.
+    for algo in mtlhrl::learn::algorithms::ALGORITHMS {
+        for plant in mtlhrl::plant::PLANTS {
+            let spec =
+                mtlhrl::learn::run::TrainSpec::from_table(*algo, plant.id, &toml::Table::new())
+                    .unwrap();
+            let mut config = serde_json::Map::new();
+            dotted(&spec.table().unwrap(), "", &mut config);
+            for key in plant.path_keys {
+                config.remove(&format!("plant.{key}"));
+            }
+            let body = integral(&json!({"algo": algo.name(), "plant": plant.id, "config": config}));
+            assert_eq!(schema_errors(&run, &body), Vec::<String>::new(), "{body}");
+        }
+    }
+    for config in refused_run_overrides() {
+        let body = json!({"algo": "sac", "plant": "pendulum", "config": config});
+        assert!(!schema_errors(&run, &body).is_empty(), "{body}");
+    }
     // A paired comparison needs 2 seeds.
     let evaluation = json!({"$ref": "#/components/schemas/SubmitEvaluation"});
     let paired = |seeds: u64| {
@@ -904,6 +925,34 @@ fn the_document_states_each_plants_config_keys_and_types() {
     };
     assert!(paired(2));
     assert!(!paired(1));
+}
+
+/// A TOML table's values as `section.key` overrides name them, nested tables dotted on.
+fn dotted(table: &toml::Table, prefix: &str, into: &mut serde_json::Map<String, Value>) {
+    for (key, value) in table {
+        let name = format!("{prefix}{key}");
+        match value {
+            toml::Value::Table(inner) => dotted(inner, &format!("{name}."), into),
+            other => {
+                into.insert(name, serde_json::to_value(other).unwrap());
+            }
+        }
+    }
+}
+
+/// Overrides of a SAC run on the pendulum that break the document, each refused by the
+/// server as well.
+fn refused_run_overrides() -> Vec<Value> {
+    vec![
+        json!({"total_stepz": 1}),
+        json!({"eval.seedz": 1}),
+        json!({"sac.actor.widht": 8}),
+        json!({"sac.actor.width": "wide"}),
+        json!({"ppo.clip": 0.1}),
+        json!({"controller.oracle": true}),
+        json!({"train.total_steps": 0}),
+        json!({"total_steps": 10_000_001}),
+    ]
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
@@ -927,6 +976,11 @@ async fn the_run_routes_answer_as_the_document_says() {
     let (status, run) = post(&r, "/v1/runs", body).await;
     assert_eq!(status, StatusCode::CREATED, "{run}");
     let id = run["run_id"].as_str().unwrap().to_string();
+    for config in refused_run_overrides() {
+        let body = json!({"algo": "sac", "plant": "pendulum", "config": config});
+        let (status, reply) = post(&r, "/v1/runs", body.clone()).await;
+        assert_eq!(status, StatusCode::UNPROCESSABLE_ENTITY, "{body}: {reply}");
+    }
     let start = std::time::Instant::now();
     let run = loop {
         let (status, run) = get(&r, &format!("/v1/runs/{id}")).await;

@@ -13,7 +13,7 @@ use crate::learn::residual::WarmStart;
 use crate::learn::schedule::Schedule;
 
 /// How the levels share the control.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Hierarchy {
     /// HIRO-style error-space subgoals.
@@ -25,7 +25,7 @@ pub enum Hierarchy {
 }
 
 /// The `[mtlhrl]` section of a training config.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(default)]
 pub struct MtlhrlConfig {
     /// How the levels share the control.
@@ -292,6 +292,7 @@ pub const MTLHRL: Algo = Algo(&AlgoEntry {
     name: "mtlhrl",
     description: "MTLHRL: hierarchical, multi-timescale, Lyapunov-constrained (the `[mtlhrl]` defaults)",
     section: "mtlhrl",
+    config_schema: crate::config::schema::<MtlhrlConfig>,
     config: crate::learn::agent::typed_config::<MtlhrlConfig>,
 });
 
@@ -300,6 +301,7 @@ pub const STLHRL: Algo = Algo(&AlgoEntry {
     name: "stlhrl",
     description: "Single-timescale variant: every learner on one schedule, the high level updated every step",
     section: "mtlhrl",
+    config_schema: crate::config::schema::<MtlhrlConfig>,
     config: |t| {
         variant(t, |c| {
             c.multiscale = false;
@@ -313,6 +315,7 @@ pub const NO_HIERARCHY: Algo = Algo(&AlgoEntry {
     name: "mtlhrl-no-hierarchy",
     description: "Ablation: one level (no hierarchy)",
     section: "mtlhrl",
+    config_schema: crate::config::schema::<MtlhrlConfig>,
     config: |t| variant(t, |c| c.hierarchy = Hierarchy::None),
 });
 
@@ -321,6 +324,7 @@ pub const NO_LYAPUNOV: Algo = Algo(&AlgoEntry {
     name: "mtlhrl-no-lyapunov",
     description: "Ablation: no Lyapunov constraint",
     section: "mtlhrl",
+    config_schema: crate::config::schema::<MtlhrlConfig>,
     config: |t| variant(t, |c| c.lyapunov_constraint = false),
 });
 
@@ -329,5 +333,6 @@ pub const NO_MULTISCALE: Algo = Algo(&AlgoEntry {
     name: "mtlhrl-no-multiscale",
     description: "Ablation: one timescale (the high level still updated every T_h steps)",
     section: "mtlhrl",
+    config_schema: crate::config::schema::<MtlhrlConfig>,
     config: |t| variant(t, |c| c.multiscale = false),
 });

@@ -16,7 +16,7 @@ use crate::learn::run::state::CheckpointState;
 use crate::plant::Plant;
 
 /// Which in-training evaluation's policy a run keeps as its best (`train.keep_best`).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum KeepBest {
     /// None: the run's policy is its latest.
@@ -55,7 +55,7 @@ impl KeepBest {
 }
 
 /// The `[train]` section of a run config.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, utoipa::ToSchema)]
 #[serde(deny_unknown_fields, default)]
 pub struct TrainConfig {
     /// The budget in environment steps (`--set total_steps=N`).

@@ -69,7 +69,7 @@ pub const ENTRY: super::PlantEntry = super::PlantEntry {
     build: |config| Ok(Box::new(Arm::new(ID, typed(ID, config)?)?)),
     model: |config| Ok(Arc::new(ArmModel::new(&typed(ID, config)?)?)),
     effective_config: |config| effective(ID, config),
-    config_schema: super::config_schema::<ArmConfig>,
+    config_schema: crate::config::schema::<ArmConfig>,
 };
 
 /// The registry entry of any serial manipulator (its defaults those of `configs/arm.toml`).
@@ -90,7 +90,7 @@ pub const GENERIC_ENTRY: super::PlantEntry = super::PlantEntry {
     build: |config| Ok(Box::new(Arm::new(GENERIC_ID, typed(GENERIC_ID, config)?)?)),
     model: |config| Ok(Arc::new(ArmModel::new(&typed(GENERIC_ID, config)?)?)),
     effective_config: |config| effective(GENERIC_ID, config),
-    config_schema: super::config_schema::<ArmConfig>,
+    config_schema: crate::config::schema::<ArmConfig>,
 };
 
 /// The meshes a file of path key `key` names: a URDF's; an SRDF names none.
