@@ -92,13 +92,13 @@ fn run_on_service(args: &EvalArgs, run: &str) -> Result<()> {
         || args.config.run.print_config
     {
         bail!(
-            "with --controller run:ID only --plant, --seeds, --training-defaults, --set and --format apply"
+            "with --controller run:ID only --plant, --seeds, --training-defaults, --set, --scenario and --format apply"
         );
     }
     let mut body = serde_json::json!({
         "plant": args.config.plant,
         "controller": args.controller,
-        "config": args.config.run.members()?,
+        "config": args.config.run.members(&args.config.plant)?,
     });
     if let Some(seeds) = args.seeds {
         body["seeds"] = seeds.into();

@@ -96,16 +96,57 @@ struct OverrideArgs {
     /// bare [train] key `--set total_steps=20000` (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     overrides: Vec<String>,
+    #[command(flatten)]
+    scenario: ScenarioArg,
     /// Print the effective config (every default filled in) as TOML and exit.
     #[arg(long)]
     print_config: bool,
 }
 
 impl OverrideArgs {
+    /// The scenario's overrides (for `plant`), then the `--set`s.
+    fn overrides(&self, plant: &str) -> Result<Vec<String>> {
+        self.scenario.before(plant, &self.overrides)
+    }
+
     /// The overrides as the JSON members `{"section.key": value}` the service's job routes
     /// take: each value read as `--set` reads it (a TOML literal, else a string).
-    fn members(&self) -> Result<serde_json::Map<String, serde_json::Value>> {
-        self.overrides.iter().map(|o| override_member(o)).collect()
+    fn members(&self, plant: &str) -> Result<serde_json::Map<String, serde_json::Value>> {
+        self.overrides(plant)?
+            .iter()
+            .map(|o| override_member(o))
+            .collect()
+    }
+}
+
+/// A named parameter-error scenario.
+#[derive(clap::Args)]
+struct ScenarioArg {
+    /// A parameter-error scenario: a built-in name (arm-delay, hyperchaos8d-input-gain;
+    /// configs/scenarios/) or a scenario file, its [plant] keys put before the --set overrides.
+    #[arg(long, value_name = "NAME|FILE")]
+    scenario: Option<String>,
+}
+
+impl ScenarioArg {
+    /// The scenario's keys as `plant.KEY=VALUE` overrides (checked to be for `plant`), then
+    /// `overrides`.
+    fn before(&self, plant: &str, overrides: &[String]) -> Result<Vec<String>> {
+        self.before_each(&[plant], overrides)
+    }
+
+    /// [`ScenarioArg::before`] for every plant of `plants`.
+    fn before_each(&self, plants: &[&str], overrides: &[String]) -> Result<Vec<String>> {
+        let mut all = Vec::new();
+        if let Some(name) = &self.scenario {
+            let scenario = mtlhrl::plant::scenario::Scenario::named_or_file(name)?;
+            for plant in plants {
+                scenario.check_plant(plant)?;
+            }
+            all = scenario.overrides();
+        }
+        all.extend_from_slice(overrides);
+        Ok(all)
     }
 }
 
@@ -139,7 +180,7 @@ impl ConfigArgs {
         Ok(mtlhrl::eval::run::RunConfig::load_with(
             &self.plant,
             self.run.config.as_deref(),
-            &self.run.overrides,
+            &self.run.overrides(&self.plant)?,
             seeds,
             self.training_defaults,
         )?)

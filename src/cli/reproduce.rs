@@ -18,7 +18,7 @@ pub struct ReproduceArgs {
     /// --plants / --algos extending its lists) grow it, keeping the runs done.
     #[arg(long)]
     out: PathBuf,
-    /// Plants, comma-separated (default: hyperchaos8d,arm5dof).
+    /// Plants, comma-separated (default: hyperchaos8d,arm5dof, or the --scenario's plants).
     #[arg(long, value_delimiter = ',')]
     plants: Option<Vec<String>>,
     /// Algorithms, comma-separated (default: all eight `mtlhrl train --algo` names).
@@ -35,6 +35,8 @@ pub struct ReproduceArgs {
     /// algorithms only; repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     overrides: Vec<String>,
+    #[command(flatten)]
+    scenario: super::ScenarioArg,
     /// Training processes at once (default: the number of cores).
     #[arg(long)]
     jobs: Option<usize>,
@@ -52,12 +54,23 @@ pub struct ReproduceArgs {
 
 /// Runs what the options ask for.
 pub fn run(args: &ReproduceArgs) -> Result<()> {
+    let mut plants = args.plants.clone();
+    let mut overrides = args.overrides.clone();
+    if let Some(name) = &args.scenario.scenario {
+        let scenario = mtlhrl::plant::scenario::Scenario::named_or_file(name)?;
+        let grid: Vec<&str> = match &plants {
+            Some(plants) => plants.iter().map(String::as_str).collect(),
+            None => scenario.plants.iter().map(String::as_str).collect(),
+        };
+        overrides = args.scenario.before_each(&grid, &overrides)?;
+        plants.get_or_insert_with(|| scenario.plants.clone());
+    }
     let request = GridRequest {
-        plants: args.plants.clone(),
+        plants,
         algos: args.algos.clone(),
         seeds: args.seeds,
         budget: args.budget.clone(),
-        overrides: (!args.overrides.is_empty()).then(|| args.overrides.clone()),
+        overrides: (!overrides.is_empty()).then_some(overrides),
     };
     let plan = prepare(&args.out, &request)?;
     if args.plan {

@@ -43,6 +43,8 @@ enum RunsCommand {
         /// Override a config key, e.g. `--set sac.batch_size=128` (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         overrides: Vec<String>,
+        #[command(flatten)]
+        scenario: super::ScenarioArg,
         /// Then follow it with a progress bar until it ends.
         #[arg(long)]
         watch: bool,
@@ -98,9 +100,11 @@ pub fn run(args: RunsArgs) -> Result<()> {
             seed,
             total_steps,
             overrides,
+            scenario,
             watch: follow,
         } => {
-            let config: serde_json::Map<String, Value> = overrides
+            let config: serde_json::Map<String, Value> = scenario
+                .before(&plant, &overrides)?
                 .iter()
                 .map(|o| super::override_member(o))
                 .collect::<Result<_>>()?;

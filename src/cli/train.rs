@@ -40,11 +40,16 @@ pub struct TrainArgs {
 
 /// Trains (or prints the effective config), then says where the run stands.
 pub fn run(args: TrainArgs) -> Result<()> {
+    let overrides = match (&args.plant, &args.run.scenario.scenario) {
+        (Some(plant), _) => args.run.overrides(plant)?,
+        (None, Some(_)) => anyhow::bail!("--scenario: a resumed run keeps its own plant"),
+        (None, None) => args.run.overrides.clone(),
+    };
     let request = TrainRequest {
         algo: args.algo,
         plant: args.plant,
         config: args.run.config,
-        overrides: args.run.overrides,
+        overrides,
         seed: args.seed,
         out: args.out,
         resume: args.resume,

@@ -12,6 +12,7 @@ pub mod hyperchaos;
 pub mod noise;
 pub mod pendulum;
 pub mod randomization;
+pub mod scenario;
 pub mod sde;
 pub mod vector;
 

@@ -97,6 +97,50 @@ fn eval_is_reproducible_and_its_printed_config_replays_it() {
 }
 
 #[test]
+fn a_scenario_is_its_plant_keys_before_the_sets() {
+    // EVAL on two seeds with the scenario is EVAL with its key spelled out, bit for bit; a
+    // later --set wins over the scenario's; its config names the drawn range.
+    let with = |extra: &[&str]| {
+        let mut args: Vec<&str> = EVAL
+            .iter()
+            .map(|&a| if a == "20" { "2" } else { a })
+            .collect();
+        args.extend_from_slice(extra);
+        ok_json(&args)
+    };
+    let named = with(&["--scenario", "hyperchaos8d-input-gain"]);
+    assert_eq!(named, with(&["--set", "plant.input_gain=[1.0,2.0]"]));
+    assert_eq!(
+        named["config"]["plant"]["input_gain"],
+        serde_json::json!([1.0, 2.0])
+    );
+    assert_ne!(named["mean"], with(&[])["mean"], "the gain is drawn");
+    let fixed = with(&[
+        "--scenario",
+        "hyperchaos8d-input-gain",
+        "--set",
+        "plant.input_gain=1.5",
+    ]);
+    assert_eq!(fixed, with(&["--set", "plant.input_gain=1.5"]));
+    // Another plant's scenario, and an unknown one, are refused by name.
+    let err = failure(&["eval", "--plant", "hyperchaos8d", "--scenario", "arm-delay"]);
+    assert!(
+        err.contains("arm5dof") && err.contains("not hyperchaos8d"),
+        "{err}"
+    );
+    let err = failure(&["eval", "--plant", "hyperchaos8d", "--scenario", "nope"]);
+    assert!(err.contains("hyperchaos8d-input-gain"), "{err}");
+    let err = failure(&[
+        "train",
+        "--resume",
+        "/nonexistent",
+        "--scenario",
+        "arm-delay",
+    ]);
+    assert!(err.contains("keeps its own plant"), "{err}");
+}
+
+#[test]
 fn training_defaults_evaluate_the_warm_start_law_that_set_spells_out() {
     let with = |extra: &[&str]| {
         // EVAL on two evaluation seeds.
