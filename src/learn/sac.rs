@@ -84,6 +84,11 @@ impl SacConfig {
                 "sac: learning rates and initial_alpha must be > 0".into(),
             ));
         }
+        if self.target_entropy.is_some_and(|h| !h.is_finite()) {
+            return Err(Error::Config(
+                "sac.target_entropy must be a finite number (nats)".into(),
+            ));
+        }
         self.warm_start.validate("sac")?;
         self.off_policy.validate("sac")
     }
@@ -288,3 +293,100 @@ pub const SAC: crate::learn::agent::Algo =
     });
 
 crate::learn::agent::spec_only_algo_config!(SacConfig, Sac);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_rate_or_temperature_that_is_not_a_positive_number_is_refused() {
+        assert!(SacConfig::default().validate().is_ok());
+        // 0 is refused (a rate of 0 never learns, an alpha of 0 has no log), and so are a
+        // negative rate, NaN and infinity, each field on its own.
+        for bad in [0.0, -1e-3, f64::NAN, f64::INFINITY] {
+            for field in 0..4 {
+                let mut config = SacConfig::default();
+                let fields = [
+                    &mut config.actor_lr,
+                    &mut config.critic_lr,
+                    &mut config.alpha_lr,
+                    &mut config.initial_alpha,
+                ];
+                *fields.into_iter().nth(field).unwrap() = bad;
+                let err = config.validate().unwrap_err().to_string();
+                assert!(
+                    err.contains("sac: learning rates"),
+                    "{field} = {bad}: {err}"
+                );
+            }
+        }
+        for bad in [f64::NAN, f64::INFINITY] {
+            let config = SacConfig {
+                target_entropy: Some(bad),
+                ..SacConfig::default()
+            };
+            let err = config.validate().unwrap_err().to_string();
+            assert!(err.contains("sac.target_entropy"), "{err}");
+        }
+        let any_entropy = SacConfig {
+            target_entropy: Some(-3.5),
+            ..SacConfig::default()
+        };
+        assert!(any_entropy.validate().is_ok());
+    }
+
+    #[test]
+    fn the_nested_sections_are_checked_under_their_names() {
+        let mut config = SacConfig::default();
+        config.critic.width = 0;
+        let err = config.validate().unwrap_err().to_string();
+        assert!(err.contains("sac.critic"), "{err}");
+        let mut config = SacConfig::default();
+        config.actor.depth = 0;
+        let err = config.validate().unwrap_err().to_string();
+        assert!(err.contains("sac.actor"), "{err}");
+        let mut config = SacConfig::default();
+        config.off_policy.tau = 1.5;
+        let err = config.validate().unwrap_err().to_string();
+        assert!(err.contains("sac: gamma and tau"), "{err}");
+        let mut config = SacConfig::default();
+        config.warm_start.residual_scale = -1.0;
+        assert!(config.validate().is_err());
+    }
+
+    #[test]
+    fn it_updates_once_per_transition_from_learning_starts_on() {
+        use crate::learn::agent::AlgoConfig;
+        let mut plant = crate::plant::build_plant("pendulum", &toml::Table::new()).unwrap();
+        let mut config = SacConfig::default();
+        config.actor.width = 8;
+        config.critic.width = 8;
+        config.off_policy.batch_size = 4;
+        config.off_policy.learning_starts = 6;
+        let mut agent = config
+            .agent(plant.as_ref(), &ControllerConfig::default(), 0)
+            .unwrap();
+        let mut observation = plant
+            .reset(Some(0), &Default::default())
+            .unwrap()
+            .observation;
+        let dt = plant.spec().dt;
+        for k in 1..=10_u64 {
+            let time = (k - 1) as f64 * dt;
+            let action = agent.act(&observation, time, true).unwrap();
+            let step = plant.step(&action).unwrap();
+            let transition =
+                crate::learn::off_policy::Transition::of(&observation, time, &action, &step);
+            let stats = agent.observe(&transition, 0.0).unwrap();
+            // The 6th transition is the first after learning_starts = 6 recorded ones (and the
+            // batch of 4 is there by then): one update each from there on.
+            assert_eq!(stats.is_some(), k >= 6, "transition {k}");
+            if let Some(stats) = stats {
+                assert_eq!(stats.updates, 1);
+                assert!(stats.critic_loss > 0.0, "{stats:?}");
+            }
+            assert_eq!(agent.updates(), k.saturating_sub(5), "transition {k}");
+            observation = step.observation;
+        }
+    }
+}
