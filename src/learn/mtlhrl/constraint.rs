@@ -164,3 +164,34 @@ pub(super) fn lyapunov_generator(
         Some(probes) => v.generator_estimated(e, f, sigma, probes, noise),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_model_terms_are_b_transpose_w_and_f_plus_b_du_row_by_row() {
+        // Two rows, 3 states, 2 inputs; each row's B^T row-major. Every product and sum below
+        // is exact in f64, so the results are compared exactly.
+        let terms = ModelTerms {
+            rows: 2,
+            state_dim: 3,
+            action_dim: 2,
+            drift: vec![1.0, 2.0, 3.0, -1.0, 0.5, 4.0],
+            input_t: vec![
+                1.0, 0.0, 2.0, 0.0, 3.0, -1.0, // row 0: B^T = [[1, 0, 2], [0, 3, -1]]
+                0.5, 1.0, 0.0, 2.0, 0.0, 1.0, // row 1: B^T = [[0.5, 1, 0], [2, 0, 1]]
+            ],
+            sigma: Vec::new(),
+        };
+        // B^T w: row 0 [1 + 0 + 6, 0 + 6 - 3], row 1 [-1 + 1 + 0, -4 + 0 + 0.5].
+        let w = [1.0, 2.0, 3.0, -2.0, 1.0, 0.5];
+        assert_eq!(terms.along_input(&w), vec![7.0, 3.0, 0.0, -3.5]);
+        // f + B du: row 0 [1 + 1 - 0, 2 + 0 - 3, 3 + 2 + 1], row 1 [-1 + 1 + 1, 0.5 + 2 + 0, 4 + 0 + 0.5].
+        let du = [1.0, -1.0, 2.0, 0.5];
+        assert_eq!(
+            terms.drift_shifted(&du),
+            vec![2.0, -1.0, 6.0, 1.0, 2.5, 4.5]
+        );
+    }
+}
