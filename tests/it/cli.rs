@@ -96,18 +96,21 @@ fn eval_is_reproducible_and_its_printed_config_replays_it() {
     assert_eq!(a["config"]["plant"]["horizon"], 2.0);
 }
 
+/// EVAL's JSON report on two evaluation seeds, with `extra` arguments.
+fn eval_on_two_seeds(extra: &[&str]) -> Value {
+    let mut args: Vec<&str> = EVAL
+        .iter()
+        .map(|&a| if a == "20" { "2" } else { a })
+        .collect();
+    args.extend_from_slice(extra);
+    ok_json(&args)
+}
+
 #[test]
 fn a_scenario_is_its_plant_keys_before_the_sets() {
     // EVAL on two seeds with the scenario is EVAL with its key spelled out, bit for bit; a
     // later --set wins over the scenario's; its config names the drawn range.
-    let with = |extra: &[&str]| {
-        let mut args: Vec<&str> = EVAL
-            .iter()
-            .map(|&a| if a == "20" { "2" } else { a })
-            .collect();
-        args.extend_from_slice(extra);
-        ok_json(&args)
-    };
+    let with = eval_on_two_seeds;
     let named = with(&["--scenario", "hyperchaos8d-input-gain"]);
     assert_eq!(named, with(&["--set", "plant.input_gain=[1.0,2.0]"]));
     assert_eq!(
@@ -142,15 +145,7 @@ fn a_scenario_is_its_plant_keys_before_the_sets() {
 
 #[test]
 fn training_defaults_evaluate_the_warm_start_law_that_set_spells_out() {
-    let with = |extra: &[&str]| {
-        // EVAL on two evaluation seeds.
-        let mut args: Vec<&str> = EVAL
-            .iter()
-            .map(|&a| if a == "20" { "2" } else { a })
-            .collect();
-        args.extend_from_slice(extra);
-        ok_json(&args)
-    };
+    let with = eval_on_two_seeds;
     let defaults = with(&["--training-defaults"]);
     // configs/training/hyperchaos8d.toml: the LQR of the held action, R = 1e-6, and the
     // absolute error cost.
