@@ -129,25 +129,38 @@ struct ScenarioArg {
 }
 
 impl ScenarioArg {
+    /// The scenario named, if any.
+    fn load(&self) -> Result<Option<mtlhrl::plant::scenario::Scenario>> {
+        Ok(self
+            .scenario
+            .as_deref()
+            .map(mtlhrl::plant::scenario::Scenario::named_or_file)
+            .transpose()?)
+    }
+
     /// The scenario's keys as `plant.KEY=VALUE` overrides (checked to be for `plant`), then
     /// `overrides`.
     fn before(&self, plant: &str, overrides: &[String]) -> Result<Vec<String>> {
-        self.before_each(&[plant], overrides)
+        before_overrides(self.load()?.as_ref(), &[plant], overrides)
     }
+}
 
-    /// [`ScenarioArg::before`] for every plant of `plants`.
-    fn before_each(&self, plants: &[&str], overrides: &[String]) -> Result<Vec<String>> {
-        let mut all = Vec::new();
-        if let Some(name) = &self.scenario {
-            let scenario = mtlhrl::plant::scenario::Scenario::named_or_file(name)?;
-            for plant in plants {
-                scenario.check_plant(plant)?;
-            }
-            all = scenario.overrides();
+/// `scenario`'s keys as `plant.KEY=VALUE` overrides (checked to be for every one of `plants`),
+/// then `overrides`.
+fn before_overrides(
+    scenario: Option<&mtlhrl::plant::scenario::Scenario>,
+    plants: &[&str],
+    overrides: &[String],
+) -> Result<Vec<String>> {
+    let mut all = Vec::new();
+    if let Some(scenario) = scenario {
+        for plant in plants {
+            scenario.check_plant(plant)?;
         }
-        all.extend_from_slice(overrides);
-        Ok(all)
+        all = scenario.overrides();
     }
+    all.extend_from_slice(overrides);
+    Ok(all)
 }
 
 /// `KEY=VALUE` as a JSON member (see [`OverrideArgs::members`]).

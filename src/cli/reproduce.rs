@@ -54,17 +54,10 @@ pub struct ReproduceArgs {
 
 /// Runs what the options ask for.
 pub fn run(args: &ReproduceArgs) -> Result<()> {
-    let mut plants = args.plants.clone();
-    let mut overrides = args.overrides.clone();
-    if let Some(name) = &args.scenario.scenario {
-        let scenario = mtlhrl::plant::scenario::Scenario::named_or_file(name)?;
-        let grid: Vec<&str> = match &plants {
-            Some(plants) => plants.iter().map(String::as_str).collect(),
-            None => scenario.plants.iter().map(String::as_str).collect(),
-        };
-        overrides = args.scenario.before_each(&grid, &overrides)?;
-        plants.get_or_insert_with(|| scenario.plants.clone());
-    }
+    let scenario = args.scenario.load()?;
+    let plants = (args.plants.clone()).or_else(|| scenario.as_ref().map(|s| s.plants.clone()));
+    let grid: Vec<&str> = plants.iter().flatten().map(String::as_str).collect();
+    let overrides = super::before_overrides(scenario.as_ref(), &grid, &args.overrides)?;
     let request = GridRequest {
         plants,
         algos: args.algos.clone(),
