@@ -338,6 +338,13 @@ fn plant_schemas() -> Vec<serde_json::Value> {
 /// its bare keys).
 fn run_sections() -> Vec<&'static str> {
     let mut sections = vec!["controller", "eval", "train"];
+    sections.extend(algorithm_sections());
+    sections
+}
+
+/// The algorithms' config sections, each once (the MTLHRL variants share theirs).
+fn algorithm_sections() -> Vec<&'static str> {
+    let mut sections: Vec<&'static str> = Vec::new();
     for algo in crate::learn::algorithms::ALGORITHMS {
         if !sections.contains(&algo.section()) {
             sections.push(algo.section());
@@ -457,10 +464,7 @@ fn table_properties<'a>(
 /// A run's algorithm and its config: the overrides name no other algorithm's section (it would
 /// be refused, not ignored).
 fn by_algorithm() -> serde_json::Value {
-    let algorithms: Vec<_> = run_sections()
-        .into_iter()
-        .filter(|s| crate::learn::algorithms::is_section(s))
-        .collect();
+    let algorithms = algorithm_sections();
     let branches: Vec<_> = algorithms
         .iter()
         .map(|section| {

@@ -304,15 +304,15 @@ mod tests {
         // 0 is refused (a rate of 0 never learns, an alpha of 0 has no log), and so are a
         // negative rate, NaN and infinity, each field on its own.
         for bad in [0.0, -1e-3, f64::NAN, f64::INFINITY] {
-            for field in 0..4 {
+            let fields: [fn(&mut SacConfig) -> &mut f64; 4] = [
+                |c| &mut c.actor_lr,
+                |c| &mut c.critic_lr,
+                |c| &mut c.alpha_lr,
+                |c| &mut c.initial_alpha,
+            ];
+            for (field, of) in fields.iter().enumerate() {
                 let mut config = SacConfig::default();
-                let fields = [
-                    &mut config.actor_lr,
-                    &mut config.critic_lr,
-                    &mut config.alpha_lr,
-                    &mut config.initial_alpha,
-                ];
-                *fields.into_iter().nth(field).unwrap() = bad;
+                *of(&mut config) = bad;
                 let err = config.validate().unwrap_err().to_string();
                 assert!(
                     err.contains("sac: learning rates"),
